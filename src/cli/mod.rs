@@ -1,0 +1,44 @@
+//! Argument parsing and dispatch. Each subcommand lives in its own file and is one library call;
+//! every error is printed as one line and exits with code 2.
+use clap::{Parser, Subcommand};
+
+/// Lane-level GNSS by cooperation between connected vehicles.
+#[derive(Debug, Parser)]
+#[command(name = "coopnav", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Print the version (placeholder until subcommands land).
+    Version,
+}
+
+/// Runs the command line and returns the process exit code.
+pub fn main() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
+        }
+    };
+    match run(cli) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("coopnav: error: {e:#}");
+            2
+        }
+    }
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Version => {
+            println!("coopnav {}", env!("CARGO_PKG_VERSION"));
+            Ok(())
+        }
+    }
+}

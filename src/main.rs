@@ -1,0 +1,6 @@
+//! The `coopnav` command line: a thin layer over the library.
+mod cli;
+
+fn main() {
+    std::process::exit(cli::main());
+}
