@@ -4,6 +4,10 @@
 //!
 //! OWNERS: gnss-core helper (ephemeris/orbit, rinex, atmosphere, spp); emulator helper
 //! (emulator/, truth).
+pub mod atmosphere;
+pub mod orbit;
+pub mod truth;
+
 use crate::frames::GpsTime;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
