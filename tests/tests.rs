@@ -1,0 +1,2 @@
+//! coopnav's integration tests: one binary, one module per area.
+mod it;
