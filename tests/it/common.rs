@@ -25,13 +25,21 @@ pub fn testdata() -> Option<PathBuf> {
 /// The Python virtualenv with SUMO and the check tools (`$COOPNAV_VENV`, else `.venv` in the
 /// crate root), or `None` (with a note) where it is absent. In CI its absence is a failure.
 pub fn venv() -> Option<PathBuf> {
-    let p = std::env::var_os("COOPNAV_VENV").map(PathBuf::from).unwrap_or_else(|| root().join(".venv"));
+    let p = std::env::var_os("COOPNAV_VENV")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join(".venv"));
     if p.join("bin/python").exists() {
         Some(p)
     } else if std::env::var_os("CI").is_some() {
-        panic!("Python virtualenv {} missing in CI (.ci/install.sh makes it)", p.display());
+        panic!(
+            "Python virtualenv {} missing in CI (.ci/install.sh makes it)",
+            p.display()
+        );
     } else {
-        eprintln!("note: no virtualenv at {} (run .ci/install.sh): test skipped", p.display());
+        eprintln!(
+            "note: no virtualenv at {} (run .ci/install.sh): test skipped",
+            p.display()
+        );
         None
     }
 }

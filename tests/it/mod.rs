@@ -1,6 +1,8 @@
 //! Integration test modules, one per area (each owned by the work that built the area).
 pub mod common;
+mod emulate;
 mod estimate;
 mod gnss;
+mod map;
 mod output;
 mod sumo;
