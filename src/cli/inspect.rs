@@ -1,6 +1,6 @@
 //! `coopnav inspect FILE`: a summary of a SUMO network or FCD trace, told apart by the root
 //! element (`<net>` or `<fcd-export>`).
-use anyhow::{bail, Context};
+use anyhow::Context;
 use coopnav::sumo;
 use std::path::PathBuf;
 
@@ -16,13 +16,13 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
     let path = &args.file;
     let reader = coopnav::util::open_maybe_gz(path)
         .with_context(|| format!("cannot open {}", path.display()))?;
-    let root = sumo::root_element(reader, &path.display().to_string())?;
-    match root.as_str() {
-        "net" => {
+    let kind = sumo::file_kind(reader, &path.display().to_string())?;
+    match kind {
+        sumo::FileKind::Net => {
             let map = sumo::read_net(path)?;
             print!("{}", sumo::NetSummary::of(&map, None));
         }
-        "fcd-export" => {
+        sumo::FileKind::Fcd => {
             let size = std::fs::metadata(path)
                 .with_context(|| format!("cannot read the size of {}", path.display()))?
                 .len();
@@ -34,10 +34,6 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
             s.import_s = Some(dt);
             print!("{s}");
         }
-        other => bail!(
-            "{}: expected a SUMO network (<net>) or FCD trace (<fcd-export>), found root element <{other}>",
-            path.display()
-        ),
     }
     Ok(())
 }

@@ -20,7 +20,7 @@ pub use net::{
     DEFAULT_LANE_WIDTH_M,
 };
 pub use summary::{NetSummary, TraceSummary, FUNCTIONS as SUMMARY_FUNCTIONS};
-pub use xml::root_element;
+pub use xml::{file_kind, FileKind};
 
 use serde::{Deserialize, Serialize};
 

@@ -178,7 +178,13 @@ pub(crate) fn attributes<'a, R: BufRead>(
         let value = if a.value.contains('&') {
             let v = a
                 .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                .map_err(|err| xml.error("a predefined XML entity", err.to_string()))?;
+                .map_err(|err| {
+                    xml.error(
+                        "only the predefined XML entities (DOCTYPE entity declarations are \
+                         never expanded)",
+                        err.to_string(),
+                    )
+                })?;
             Cow::Owned(v.into_owned())
         } else {
             a.value
@@ -342,19 +348,32 @@ pub(crate) fn describe(e: &Event<'_>) -> String {
     }
 }
 
-/// The name of the first element of an XML document (to tell a network from a trace).
-pub fn root_element<R: BufRead>(reader: R, name: &str) -> Result<String, SumoError> {
+/// What a SUMO file holds, told by its root element.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// A network (`<net>`).
+    Net,
+    /// A floating-car-data trace (`<fcd-export>`).
+    Fcd,
+}
+
+/// Tells a network from a trace by the root element; any other root is an error at its line.
+pub fn file_kind<R: BufRead>(reader: R, name: &str) -> Result<FileKind, SumoError> {
     let mut xml = XmlReader::new(reader, name);
     let mut buf = Vec::new();
+    let expected = "root element <net> or <fcd-export>";
     loop {
-        match xml.next(&mut buf)? {
+        let ev = xml.next(&mut buf)?;
+        match &ev {
             Event::Start(s) | Event::Empty(s) => {
-                return Ok(s.name().as_ref().to_string())
+                return match s.name().as_ref() {
+                    "net" => Ok(FileKind::Net),
+                    "fcd-export" => Ok(FileKind::Fcd),
+                    _ => Err(xml.error(expected, describe(&ev))),
+                }
             }
-            Event::Eof => return Err(xml.error("a root element", "end of file")),
-            Event::Text(t) if !t.trim().is_empty() => {
-                return Err(xml.error("a root element", "text"))
-            }
+            Event::Eof => return Err(xml.error(expected, "end of file")),
+            Event::Text(t) if !t.trim().is_empty() => return Err(xml.error(expected, "text")),
             _ => {}
         }
     }
