@@ -6,6 +6,12 @@
 use crate::frames::NetLocation;
 use serde::{Deserialize, Serialize};
 
+pub mod index;
+
+pub use index::{
+    heading_difference_rad, LaneIndex, LaneIndexParams, LaneMatch, LaneSegment, SegmentProjection,
+};
+
 /// What an edge is for, from SUMO's `function` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
