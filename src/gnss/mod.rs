@@ -6,6 +6,8 @@
 //! (emulator/, truth).
 pub mod atmosphere;
 pub mod orbit;
+pub mod rinex;
+pub mod spp;
 pub mod truth;
 
 use crate::frames::GpsTime;

@@ -1,0 +1,131 @@
+//! `coopnav spp OBS NAV`: single-point positioning of every epoch of a RINEX observation
+//! file, written as CSV.
+use anyhow::Context;
+use coopnav::frames::ecef_to_geodetic;
+use coopnav::gnss::rinex::{read_nav, read_obs};
+use coopnav::gnss::spp::{solve_epoch, SppConfig};
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Arguments of `coopnav spp`.
+#[derive(Debug, clap::Args)]
+pub struct SppArgs {
+    /// RINEX observation file (2.1x or 3.0x; `.gz` accepted).
+    pub obs: PathBuf,
+    /// RINEX navigation file with the GPS broadcast ephemerides.
+    pub nav: PathBuf,
+    /// Output CSV file (written atomically); standard output when absent.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Elevation mask (degrees).
+    #[arg(long, default_value_t = 15.0)]
+    pub elevation_mask: f64,
+    /// Fix the ellipsoidal height (m) with a pseudo-measurement of `--height-sigma`.
+    #[arg(long)]
+    pub height: Option<f64>,
+    /// Standard deviation of the height constraint (m).
+    #[arg(long, default_value_t = 0.1)]
+    pub height_sigma: f64,
+}
+
+/// The CSV header `coopnav spp` writes (other tools read these names).
+pub const CSV_HEADER: &str = "gps_week,gps_tow_s,x_ecef_m,y_ecef_m,z_ecef_m,lat_deg,lon_deg,height_m,clock_bias_m,num_sats,gdop,pdop,hdop,vdop";
+
+fn config(args: &SppArgs) -> anyhow::Result<SppConfig> {
+    if !(args.elevation_mask.is_finite() && (-10.0..90.0).contains(&args.elevation_mask)) {
+        anyhow::bail!(
+            "--elevation-mask must be between -10 and 90 degrees, got {}",
+            args.elevation_mask
+        );
+    }
+    let height_constraint = match args.height {
+        Some(h) => {
+            if !h.is_finite() || !(args.height_sigma.is_finite() && args.height_sigma > 0.0) {
+                anyhow::bail!("--height and --height-sigma must be finite, sigma positive");
+            }
+            Some((h, args.height_sigma))
+        }
+        None => None,
+    };
+    Ok(SppConfig {
+        elevation_mask_deg: args.elevation_mask,
+        height_constraint,
+        ..SppConfig::default()
+    })
+}
+
+/// Runs `coopnav spp`.
+pub fn run(args: SppArgs) -> anyhow::Result<()> {
+    let cfg = config(&args)?;
+    let obs = read_obs(&args.obs).context("reading the observation file")?;
+    let nav = read_nav(&args.nav).context("reading the navigation file")?;
+    let mut csv = String::with_capacity(64 + 160 * obs.epochs.len());
+    csv += CSV_HEADER;
+    csv.push('\n');
+    let mut prior = None;
+    let mut solved = 0usize;
+    for ep in &obs.epochs {
+        match solve_epoch(ep, &nav, &cfg, prior) {
+            Ok(fix) => {
+                let g = ecef_to_geodetic(&fix.pos_ecef_m);
+                let p = fix.pos_ecef_m;
+                csv += &format!(
+                    "{},{:.3},{:.4},{:.4},{:.4},{:.9},{:.9},{:.4},{:.4},{},{:.3},{:.3},{:.3},{:.3}\n",
+                    ep.time.week,
+                    ep.time.tow_s,
+                    p.x,
+                    p.y,
+                    p.z,
+                    g.lat_deg(),
+                    g.lon_deg(),
+                    g.height_m,
+                    fix.clock_bias_m,
+                    fix.num_sats,
+                    fix.dop.gdop,
+                    fix.dop.pdop,
+                    fix.dop.hdop,
+                    fix.dop.vdop
+                );
+                prior = Some(fix.pos_ecef_m);
+                solved += 1;
+            }
+            Err(_) => {}
+        }
+    }
+    match &args.out {
+        Some(path) => coopnav::util::write_atomic(path, csv.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?,
+        None => std::io::stdout()
+            .lock()
+            .write_all(csv.as_bytes())
+            .context("writing to standard output")?,
+    }
+    eprintln!(
+        "coopnav spp: {solved} of {} epochs solved ({})",
+        obs.epochs.len(),
+        args.obs.display()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flags_resolve_into_a_config() {
+        let mut a = SppArgs {
+            obs: "o".into(),
+            nav: "n".into(),
+            out: None,
+            elevation_mask: 10.0,
+            height: Some(100.0),
+            height_sigma: 0.5,
+        };
+        let c = config(&a).unwrap();
+        assert_eq!(c.elevation_mask_deg, 10.0);
+        assert_eq!(c.height_constraint, Some((100.0, 0.5)));
+        a.elevation_mask = f64::NAN;
+        assert!(config(&a).is_err());
+    }
+}

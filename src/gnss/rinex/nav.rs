@@ -1,0 +1,376 @@
+//! RINEX navigation files: reader (2.1x GPS, 3.0x GPS or mixed; GPS LNAV kept) and RINEX
+//! 3.04 GPS writer.
+use super::{
+    check_version, epoch_time, fortran_exp, full_year, header_line, opt_f64, req_f64, req_i64,
+    Line, Lines, RinexError,
+};
+use crate::frames::{GpsTime, SECONDS_PER_WEEK};
+use crate::gnss::{GpsEphemeris, NavData};
+use std::io::{self, BufRead, Write};
+use std::path::Path;
+
+/// Reads a RINEX 2.1x or 3.0x navigation file (`.gz` decompressed on the fly).
+pub fn read_nav(path: impl AsRef<Path>) -> Result<NavData, RinexError> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    let reader = crate::util::open_maybe_gz(path).map_err(|source| RinexError::Io {
+        path: name.clone(),
+        source,
+    })?;
+    parse_nav(reader, &name)
+}
+
+/// Parses a RINEX navigation file from a reader; `name` is used in error messages.
+///
+/// RINEX 2 files must be GPS navigation files (type `N`); GLONASS (`G`) and other 2.x
+/// navigation types are rejected. RINEX 3 files may be mixed: records of other systems are
+/// skipped.
+pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexError> {
+    let mut lines = Lines::new(reader, name);
+    let first = lines.expect_line("the header line 'RINEX VERSION / TYPE'")?;
+    let (_, major) = check_version(&lines, &first)?;
+    let ftype = first.field(20, 21);
+    if ftype != "N" {
+        return Err(lines.err(
+            &first,
+            20,
+            "file type 'N' (GPS or GNSS navigation data)",
+            &format!("'{ftype}'"),
+        ));
+    }
+    let mut nav = NavData::default();
+    loop {
+        let line = lines.expect_line("a header record or 'END OF HEADER'")?;
+        match line.label() {
+            "END OF HEADER" => break,
+            "ION ALPHA" if major == 2 => nav.iono_alpha = Some(four(&lines, &line, 2, 12)?),
+            "ION BETA" if major == 2 => nav.iono_beta = Some(four(&lines, &line, 2, 12)?),
+            "IONOSPHERIC CORR" if major == 3 => match line.field(0, 4) {
+                "GPSA" => nav.iono_alpha = Some(four(&lines, &line, 5, 12)?),
+                "GPSB" => nav.iono_beta = Some(four(&lines, &line, 5, 12)?),
+                _ => {}
+            },
+            "LEAP SECONDS" => {
+                nav.leap_seconds = Some(req_i64(&lines, &line, 0, 6, "leap seconds")? as i32)
+            }
+            _ => {}
+        }
+    }
+    while let Some(line) = lines.next_line()? {
+        if line.text.trim().is_empty() {
+            continue;
+        }
+        if major == 3 {
+            let sys = line.field(0, 1);
+            if sys == " " {
+                return Err(lines.err(
+                    &line,
+                    0,
+                    "the first line of an ephemeris record (satellite id in columns 1-3)",
+                    "a continuation line",
+                ));
+            }
+            if sys != "G" {
+                // Another system: skip its continuation lines (they start with blanks).
+                while let Some(next) = lines.peek()? {
+                    if next.starts_with(' ') || next.trim().is_empty() {
+                        lines.next_line()?;
+                    } else {
+                        break;
+                    }
+                }
+                continue;
+            }
+            nav.ephemerides.push(gps_record(&mut lines, &line, true)?);
+        } else {
+            nav.ephemerides.push(gps_record(&mut lines, &line, false)?);
+        }
+    }
+    Ok(nav)
+}
+
+fn four<R: BufRead>(
+    lines: &Lines<R>,
+    line: &Line,
+    start: usize,
+    width: usize,
+) -> Result<[f64; 4], RinexError> {
+    let mut out = [0.0; 4];
+    for (k, o) in out.iter_mut().enumerate() {
+        let a = start + width * k;
+        *o = opt_f64(lines, line, a, a + width, "an ionosphere coefficient")?.unwrap_or(0.0);
+    }
+    Ok(out)
+}
+
+/// Reads one GPS ephemeris record (first line already read).
+fn gps_record<R: BufRead>(
+    lines: &mut Lines<R>,
+    first: &Line,
+    v3: bool,
+) -> Result<GpsEphemeris, RinexError> {
+    let (prn, toc, data_col, orbit_col) = if v3 {
+        let prn = req_i64(lines, first, 1, 3, "a GPS satellite number")?;
+        let y = req_i64(lines, first, 4, 8, "year")?;
+        let mo = req_i64(lines, first, 9, 11, "month")?;
+        let d = req_i64(lines, first, 12, 14, "day")?;
+        let h = req_i64(lines, first, 15, 17, "hour")?;
+        let mi = req_i64(lines, first, 18, 20, "minute")?;
+        let s = req_i64(lines, first, 21, 23, "second")?;
+        let t = epoch_time(lines, first, 4, y, mo, d, h, mi, s as f64)?;
+        (prn, t, 23, 4)
+    } else {
+        let prn = req_i64(lines, first, 0, 2, "a GPS satellite number")?;
+        let y = full_year(req_i64(lines, first, 2, 5, "year")?);
+        let mo = req_i64(lines, first, 5, 8, "month")?;
+        let d = req_i64(lines, first, 8, 11, "day")?;
+        let h = req_i64(lines, first, 11, 14, "hour")?;
+        let mi = req_i64(lines, first, 14, 17, "minute")?;
+        let s = req_f64(lines, first, 17, 22, "second")?;
+        let t = epoch_time(lines, first, 2, y, mo, d, h, mi, s)?;
+        (prn, t, 22, 3)
+    };
+    if !(1..=99).contains(&prn) {
+        return Err(lines.err(first, 0, "a GPS satellite number 1-99", &prn.to_string()));
+    }
+    let mut v = [0.0f64; 29];
+    for k in 0..3 {
+        let a = data_col + 19 * k;
+        v[k] = req_f64(lines, first, a, a + 19, "a clock parameter (D19.12)")?;
+    }
+    for orbit in 0..7 {
+        let l = lines.expect_line(&format!(
+            "BROADCAST ORBIT - {} of the ephemeris record of line {}",
+            orbit + 1,
+            first.no
+        ))?;
+        if !l.text.starts_with("   ") || l.field(0, orbit_col).trim() != "" {
+            return Err(lines.err(
+                &l,
+                0,
+                &format!("BROADCAST ORBIT - {} (a line starting with {orbit_col} blanks)", orbit + 1),
+                &format!("'{}'", l.field(0, 12).trim_end()),
+            ));
+        }
+        for k in 0..4 {
+            let a = orbit_col + 19 * k;
+            let idx = 3 + orbit * 4 + k;
+            if idx >= v.len() {
+                break;
+            }
+            let val = opt_f64(lines, &l, a, a + 19, "an orbit parameter (D19.12)")?;
+            // The first six orbit lines are required; spare and trailing fields may be blank.
+            if val.is_none() && orbit < 5 {
+                return Err(lines.err(
+                    &l,
+                    a,
+                    &format!("an orbit parameter (D19.12) in columns {}-{}", a + 1, a + 19),
+                    "a blank field",
+                ));
+            }
+            v[idx] = val.unwrap_or(0.0);
+        }
+    }
+    let week = v[21] as i32;
+    let toe_s = v[11];
+    // Week of toe: the broadcast week, shifted if toe and toc sit on different sides of a
+    // week boundary.
+    let mut toe_week = week;
+    let dt = GpsTime {
+        week: toe_week,
+        tow_s: toe_s,
+    }
+    .diff_s(&toc);
+    if dt > SECONDS_PER_WEEK / 2.0 {
+        toe_week -= 1;
+    } else if dt < -SECONDS_PER_WEEK / 2.0 {
+        toe_week += 1;
+    }
+    Ok(GpsEphemeris {
+        prn: prn as u8,
+        toc,
+        af0_s: v[0],
+        af1: v[1],
+        af2: v[2],
+        iode: v[3],
+        crs_m: v[4],
+        delta_n_rad_s: v[5],
+        m0_rad: v[6],
+        cuc_rad: v[7],
+        e: v[8],
+        cus_rad: v[9],
+        sqrt_a: v[10],
+        toe_s,
+        cic_rad: v[12],
+        omega0_rad: v[13],
+        cis_rad: v[14],
+        i0_rad: v[15],
+        crc_m: v[16],
+        omega_rad: v[17],
+        omega_dot_rad_s: v[18],
+        idot_rad_s: v[19],
+        codes_l2: v[20],
+        week: toe_week,
+        l2p_flag: v[22],
+        sv_accuracy_m: v[23],
+        sv_health: v[24],
+        tgd_s: v[25],
+        iodc: v[26],
+        transmission_time_s: v[27],
+        fit_interval_h: v[28],
+    })
+}
+
+/// Writes GPS navigation data as RINEX 3.04 (IONOSPHERIC CORR GPSA/GPSB and LEAP SECONDS
+/// when the data has them). The PGM / RUN BY / DATE record carries the first ephemeris's
+/// time of clock, so the bytes depend only on the data.
+pub fn write_nav<W: Write>(w: &mut W, nav: &NavData) -> io::Result<()> {
+    let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
+    let mut out = String::with_capacity(4096);
+    out += &header_line(
+        &format!("{:9.2}{:11}{:<20}{:<20}", 3.04, "", "N: GNSS NAV DATA", "G: GPS"),
+        "RINEX VERSION / TYPE",
+    );
+    let date = nav
+        .ephemerides
+        .iter()
+        .map(|e| e.toc)
+        .min_by(|a, b| a.diff_s(b).total_cmp(&0.0))
+        .map(|t| {
+            let (y, mo, d, hh, mi, s) = t.to_calendar();
+            format!("{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS", s.floor() as u32)
+        })
+        .unwrap_or_default();
+    out += &header_line(
+        &format!(
+            "{:<20}{:<20}{:<20}",
+            format!("coopnav {}", env!("CARGO_PKG_VERSION")),
+            "coopnav",
+            date
+        ),
+        "PGM / RUN BY / DATE",
+    );
+    for (name, c) in [("GPSA", nav.iono_alpha), ("GPSB", nav.iono_beta)] {
+        if let Some(c) = c {
+            if c.iter().any(|v| !v.is_finite()) {
+                return Err(bad("non-finite ionosphere coefficient"));
+            }
+            let mut s = format!("{name} ");
+            for v in c {
+                s += &fortran_exp(v, 12, 4);
+            }
+            out += &header_line(&s, "IONOSPHERIC CORR");
+        }
+    }
+    if let Some(ls) = nav.leap_seconds {
+        out += &header_line(&format!("{ls:6}"), "LEAP SECONDS");
+    }
+    out += &header_line("", "END OF HEADER");
+    let mut ephs: Vec<&GpsEphemeris> = nav.ephemerides.iter().collect();
+    ephs.sort_by(|a, b| a.toc.diff_s(&b.toc).total_cmp(&0.0).then(a.prn.cmp(&b.prn)));
+    for e in ephs {
+        let (y, mo, d, hh, mi, s) = e.toc.to_calendar();
+        let vals = [
+            e.af0_s,
+            e.af1,
+            e.af2,
+            e.iode,
+            e.crs_m,
+            e.delta_n_rad_s,
+            e.m0_rad,
+            e.cuc_rad,
+            e.e,
+            e.cus_rad,
+            e.sqrt_a,
+            e.toe_s,
+            e.cic_rad,
+            e.omega0_rad,
+            e.cis_rad,
+            e.i0_rad,
+            e.crc_m,
+            e.omega_rad,
+            e.omega_dot_rad_s,
+            e.idot_rad_s,
+            e.codes_l2,
+            e.week as f64,
+            e.l2p_flag,
+            e.sv_accuracy_m,
+            e.sv_health,
+            e.tgd_s,
+            e.iodc,
+            e.transmission_time_s,
+            e.fit_interval_h,
+        ];
+        if vals.iter().any(|v| !v.is_finite()) || e.prn == 0 || e.prn > 99 {
+            return Err(bad(&format!("ephemeris of G{:02} has a non-finite value or bad PRN", e.prn)));
+        }
+        if s.fract() > 1e-6 && (1.0 - s.fract()) > 1e-6 {
+            return Err(bad(&format!("G{:02}: time of clock must be a whole second", e.prn)));
+        }
+        out += &format!(
+            "G{:02} {y:04} {mo:02} {d:02} {hh:02} {mi:02} {:02}",
+            e.prn,
+            s.round() as u32
+        );
+        for v in &vals[..3] {
+            out += &fortran_exp(*v, 19, 12);
+        }
+        out.push('\n');
+        for chunk in vals[3..].chunks(4) {
+            out += "    ";
+            for v in chunk {
+                out += &fortran_exp(*v, 19, 12);
+            }
+            out.push('\n');
+        }
+    }
+    w.write_all(out.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn eph(prn: u8) -> GpsEphemeris {
+        GpsEphemeris {
+            prn,
+            toc: GpsTime::new(2312, 439_200.0),
+            af0_s: -2.202996984124e-05,
+            af1: -2.046363078989e-12,
+            iode: 42.0,
+            crs_m: -9.5625,
+            delta_n_rad_s: 4.543403536708e-09,
+            m0_rad: 1.651359513615,
+            e: 1.256587530952e-02,
+            sqrt_a: 5.153678092957e+03,
+            toe_s: 439_200.0,
+            i0_rad: 0.9623,
+            week: 2312,
+            sv_accuracy_m: 2.0,
+            tgd_s: 1.862645149231e-09,
+            iodc: 42.0,
+            transmission_time_s: 432_018.0,
+            fit_interval_h: 4.0,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn write_then_read_round_trips() {
+        let nav = NavData {
+            ephemerides: vec![eph(27), eph(3)],
+            iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
+            iono_beta: Some([1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04]),
+            leap_seconds: Some(18),
+        };
+        let mut buf = Vec::new();
+        write_nav(&mut buf, &nav).unwrap();
+        let back = parse_nav(io::Cursor::new(buf), "mem").unwrap();
+        assert_eq!(back.iono_alpha, nav.iono_alpha);
+        assert_eq!(back.iono_beta, nav.iono_beta);
+        assert_eq!(back.leap_seconds, Some(18));
+        assert_eq!(back.ephemerides.len(), 2);
+        assert_eq!(back.ephemerides[0], eph(3));
+        assert_eq!(back.ephemerides[1], eph(27));
+    }
+}

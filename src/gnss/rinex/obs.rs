@@ -1,0 +1,703 @@
+//! RINEX observation files: reader (2.1x, 3.0x; GPS L1 C/A pseudo-range, Doppler and signal
+//! strength kept) and RINEX 3.04 writer.
+use super::{
+    check_version, epoch_time, full_year, header_line, opt_f64, opt_i64, req_f64, req_i64, Line,
+    Lines, RinexError,
+};
+use crate::gnss::{ObsEpoch, ObsHeader, ObsLog, SatObs};
+use std::io::{self, BufRead, Write};
+use std::path::Path;
+
+/// Reads a RINEX 2.1x or 3.0x observation file (`.gz` decompressed on the fly).
+pub fn read_obs(path: impl AsRef<Path>) -> Result<ObsLog, RinexError> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    let reader = crate::util::open_maybe_gz(path).map_err(|source| RinexError::Io {
+        path: name.clone(),
+        source,
+    })?;
+    parse_obs(reader, &name)
+}
+
+/// Where the GPS L1 quantities sit in a satellite's list of observations.
+#[derive(Debug, Clone, Copy, Default)]
+struct L1Index {
+    code: Option<usize>,
+    doppler: Option<usize>,
+    snr: Option<usize>,
+}
+
+/// Picks the L1 code (C/A first, then the others in RTKLIB's priority order) and the Doppler
+/// and signal strength of the same tracking mode.
+fn l1_index(types: &[String], rinex2: bool) -> L1Index {
+    let pos = |t: &str| types.iter().position(|x| x == t);
+    if rinex2 {
+        let (code, attr) = match pos("C1") {
+            Some(i) => (Some(i), ()),
+            None => (pos("P1"), ()),
+        };
+        let _ = attr;
+        return L1Index {
+            code,
+            doppler: pos("D1"),
+            snr: pos("S1"),
+        };
+    }
+    for attr in ['C', 'P', 'W', 'Y', 'M', 'S', 'L', 'X'] {
+        if let Some(i) = pos(&format!("C1{attr}")) {
+            return L1Index {
+                code: Some(i),
+                doppler: pos(&format!("D1{attr}")),
+                snr: pos(&format!("S1{attr}")),
+            };
+        }
+    }
+    L1Index::default()
+}
+
+struct ObsHead {
+    header: ObsHeader,
+    major: u8,
+    /// RINEX 2: observation types (all systems). RINEX 3: GPS types.
+    l1: L1Index,
+    /// Number of observation types per satellite (RINEX 2, all systems).
+    n_types_v2: usize,
+    /// RINEX 2 file system character (blank satellite system means this one).
+    v2_system: char,
+}
+
+/// Parses a RINEX observation file from a reader; `name` is used in error messages.
+pub fn parse_obs<R: BufRead>(reader: R, name: &str) -> Result<ObsLog, RinexError> {
+    let mut lines = Lines::new(reader, name);
+    let head = parse_header(&mut lines)?;
+    let mut epochs = Vec::new();
+    if head.major == 3 {
+        read_epochs_v3(&mut lines, &head, &mut epochs)?;
+    } else {
+        read_epochs_v2(&mut lines, &head, &mut epochs)?;
+    }
+    Ok(ObsLog {
+        header: head.header,
+        epochs,
+    })
+}
+
+fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError> {
+    let first = lines.expect_line("the header line 'RINEX VERSION / TYPE'")?;
+    let (version, major) = check_version(lines, &first)?;
+    let ftype = first.field(20, 21);
+    if ftype != "O" {
+        return Err(lines.err(&first, 20, "file type 'O' (observation data)", &format!("'{ftype}'")));
+    }
+    let sys = first.field(40, 41).chars().next().unwrap_or(' ');
+    let mut header = ObsHeader {
+        version,
+        ..Default::default()
+    };
+    let mut v2_types: Vec<String> = Vec::new();
+    let mut v2_expected: Option<usize> = None;
+    let mut v3_sys: Option<(char, usize, Vec<String>)> = None;
+    let mut gps_types_declared = false;
+    loop {
+        let line = lines.expect_line("a header record or 'END OF HEADER'")?;
+        let label = line.label();
+        match label {
+            "END OF HEADER" => break,
+            "MARKER NAME" => header.marker_name = line.field(0, 60).trim().to_string(),
+            "MARKER TYPE" => header.marker_type = line.field(0, 20).trim().to_string(),
+            "APPROX POSITION XYZ" => {
+                let x = req_f64(lines, &line, 0, 14, "APPROX POSITION X")?;
+                let y = req_f64(lines, &line, 14, 28, "APPROX POSITION Y")?;
+                let z = req_f64(lines, &line, 28, 42, "APPROX POSITION Z")?;
+                header.approx_position_m = (x != 0.0 || y != 0.0 || z != 0.0).then_some([x, y, z]);
+            }
+            "INTERVAL" => header.interval_s = opt_f64(lines, &line, 0, 10, "INTERVAL")?,
+            "# / TYPES OF OBSERV" if major == 2 => {
+                if let Some(n) = opt_i64(lines, &line, 0, 6, "number of observation types")? {
+                    if !(0..=99).contains(&n) {
+                        return Err(lines.err(&line, 0, "a number of observation types 0-99", &n.to_string()));
+                    }
+                    v2_expected = Some(n as usize);
+                }
+                for k in 0..9 {
+                    let t = line.field(6 + 6 * k + 4, 6 + 6 * k + 6).trim();
+                    if !t.is_empty() {
+                        v2_types.push(t.to_string());
+                    }
+                }
+            }
+            "SYS / # / OBS TYPES" if major == 3 => {
+                let s = line.field(0, 1).chars().next().unwrap_or(' ');
+                if s != ' ' {
+                    if let Some((ps, n, t)) = v3_sys.take() {
+                        finish_sys(lines, &line, ps, n, &t, &mut header, &mut gps_types_declared)?;
+                    }
+                    let n = req_i64(lines, &line, 3, 6, "number of observation types")?;
+                    if !(0..=999).contains(&n) {
+                        return Err(lines.err(&line, 3, "a number of observation types", &n.to_string()));
+                    }
+                    v3_sys = Some((s, n as usize, Vec::new()));
+                }
+                let Some((_, _, types)) = v3_sys.as_mut() else {
+                    return Err(lines.err(&line, 0, "a satellite system letter", "a continuation line with no system before it"));
+                };
+                for k in 0..13 {
+                    let t = line.field(7 + 4 * k, 10 + 4 * k).trim();
+                    if !t.is_empty() {
+                        types.push(t.to_string());
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    let _ = sys;
+    if let Some((ps, n, t)) = v3_sys.take() {
+        let line = Line {
+            text: String::new(),
+            no: 0,
+        };
+        finish_sys(lines, &line, ps, n, &t, &mut header, &mut gps_types_declared)?;
+    }
+    if major == 2 {
+        if let Some(n) = v2_expected {
+            if n != v2_types.len() {
+                let line = Line {
+                    text: String::new(),
+                    no: lines_no(lines),
+                };
+                return Err(lines.err_line(
+                    &line,
+                    &format!("{n} observation types in '# / TYPES OF OBSERV'"),
+                    &format!("{} types before END OF HEADER", v2_types.len()),
+                ));
+            }
+        } else {
+            let line = Line {
+                text: String::new(),
+                no: lines_no(lines),
+            };
+            return Err(lines.err_line(&line, "a '# / TYPES OF OBSERV' header record", "END OF HEADER without it"));
+        }
+        let l1 = l1_index(&v2_types, true);
+        header.gps_obs_types = v2_types.clone();
+        Ok(ObsHead {
+            header,
+            major,
+            l1,
+            n_types_v2: v2_types.len(),
+            v2_system: if sys == ' ' { 'G' } else { sys },
+        })
+    } else {
+        let l1 = l1_index(&header.gps_obs_types, false);
+        Ok(ObsHead {
+            header,
+            major,
+            l1,
+            n_types_v2: 0,
+            v2_system: 'G',
+        })
+    }
+}
+
+fn lines_no<R: BufRead>(lines: &Lines<R>) -> usize {
+    lines.line_no
+}
+
+fn finish_sys<R: BufRead>(
+    lines: &Lines<R>,
+    line: &Line,
+    sys: char,
+    n: usize,
+    types: &[String],
+    header: &mut ObsHeader,
+    gps_done: &mut bool,
+) -> Result<(), RinexError> {
+    if types.len() != n {
+        let l = Line {
+            text: String::new(),
+            no: if line.no == 0 { lines.line_no } else { line.no - 1 },
+        };
+        return Err(lines.err_line(
+            &l,
+            &format!("{n} observation types for system {sys} in 'SYS / # / OBS TYPES'"),
+            &format!("{}", types.len()),
+        ));
+    }
+    if sys == 'G' && !*gps_done {
+        header.gps_obs_types = types.to_vec();
+        *gps_done = true;
+    }
+    Ok(())
+}
+
+/// One observation value of `width`-16 records starting at `col`: F14.3 (LLI, SSI ignored).
+/// Blank and exactly zero values are missing.
+fn obs_value<R: BufRead>(
+    lines: &Lines<R>,
+    line: &Line,
+    col: usize,
+) -> Result<Option<f64>, RinexError> {
+    let v = opt_f64(lines, line, col, col + 14, "an observation value (F14.3)")?;
+    Ok(v.filter(|&x| x != 0.0))
+}
+
+fn sat_obs_from(values: &[Option<f64>], l1: &L1Index, prn: u8) -> Option<SatObs> {
+    let get = |i: Option<usize>| i.and_then(|i| values.get(i).copied().flatten());
+    let pr = get(l1.code)?;
+    Some(SatObs {
+        prn,
+        pseudorange_m: pr,
+        doppler_hz: get(l1.doppler),
+        snr_dbhz: get(l1.snr),
+    })
+}
+
+fn parse_prn<R: BufRead>(
+    lines: &Lines<R>,
+    line: &Line,
+    col: usize,
+    default_sys: char,
+) -> Result<(char, u8), RinexError> {
+    let f = line.field(col, col + 3);
+    let mut chars = f.chars();
+    let s = chars.next().unwrap_or(' ');
+    let s = if s == ' ' { default_sys } else { s };
+    let num = f.get(1..).unwrap_or("").trim();
+    if !"GRESCJIM".contains(s) || s == 'M' {
+        return Err(lines.err(line, col, "a satellite id (system letter G, R, E, S, C, J or I and a number)", &format!("'{f}'")));
+    }
+    match num.parse::<u8>() {
+        Ok(n) if n > 0 => Ok((s, n)),
+        _ => Err(lines.err(line, col, "a satellite number", &format!("'{f}'"))),
+    }
+}
+
+fn read_epochs_v3<R: BufRead>(
+    lines: &mut Lines<R>,
+    head: &ObsHead,
+    epochs: &mut Vec<ObsEpoch>,
+) -> Result<(), RinexError> {
+    let ntypes = head.header.gps_obs_types.len();
+    let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
+    while let Some(line) = lines.next_line()? {
+        if line.text.trim().is_empty() {
+            continue;
+        }
+        if !line.text.starts_with('>') {
+            return Err(lines.err(&line, 0, "an epoch record starting with '>'", &format!("'{}'", line.field(0, 20).trim_end())));
+        }
+        let flag = req_i64(lines, &line, 31, 32, "epoch flag")?;
+        let n = req_i64(lines, &line, 32, 35, "number of satellites or special records")?;
+        if n < 0 {
+            return Err(lines.err(&line, 32, "a non-negative count", &n.to_string()));
+        }
+        match flag {
+            0 | 1 => {}
+            2..=6 => {
+                // Events, header records inside the data (2-5) and cycle-slip records (6):
+                // n lines follow that carry no observations coopnav uses.
+                for _ in 0..n {
+                    lines.expect_line("a special record announced by the epoch flag")?;
+                }
+                continue;
+            }
+            _ => return Err(lines.err(&line, 31, "an epoch flag 0-6", &flag.to_string())),
+        }
+        let year = req_i64(lines, &line, 2, 6, "year")?;
+        let month = req_i64(lines, &line, 6, 9, "month")?;
+        let day = req_i64(lines, &line, 9, 12, "day")?;
+        let hour = req_i64(lines, &line, 12, 15, "hour")?;
+        let minute = req_i64(lines, &line, 15, 18, "minute")?;
+        let second = req_f64(lines, &line, 18, 29, "second")?;
+        let time = epoch_time(lines, &line, 2, year, month, day, hour, minute, second)?;
+        let mut sats = Vec::with_capacity(n as usize);
+        for _ in 0..n {
+            let sl = lines.expect_line("a satellite observation record")?;
+            if sl.text.starts_with('>') {
+                return Err(lines.err(&sl, 0, &format!("{n} satellite records after the epoch line {}", line.no), "a new epoch record (truncated epoch)"));
+            }
+            let (s, prn) = parse_prn(lines, &sl, 0, 'G')?;
+            if s != 'G' {
+                continue;
+            }
+            if sl.len() > 3 + 16 * ntypes {
+                return Err(lines.err(&sl, 3 + 16 * ntypes, &format!("at most {ntypes} GPS observations (line length {})", 3 + 16 * ntypes), &format!("a line of {} characters", sl.len())));
+            }
+            values.clear();
+            for k in 0..ntypes {
+                values.push(obs_value(lines, &sl, 3 + 16 * k)?);
+            }
+            if let Some(o) = sat_obs_from(&values, &head.l1, prn) {
+                sats.push(o);
+            }
+        }
+        epochs.push(ObsEpoch {
+            time,
+            flag: flag as u8,
+            sats,
+        });
+    }
+    Ok(())
+}
+
+fn read_epochs_v2<R: BufRead>(
+    lines: &mut Lines<R>,
+    head: &ObsHead,
+    epochs: &mut Vec<ObsEpoch>,
+) -> Result<(), RinexError> {
+    let ntypes = head.n_types_v2;
+    let lines_per_sat = ntypes.div_ceil(5).max(1);
+    let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
+    let mut sat_ids: Vec<(char, u8)> = Vec::with_capacity(64);
+    while let Some(line) = lines.next_line()? {
+        if line.text.trim().is_empty() {
+            continue;
+        }
+        let flag = opt_i64(lines, &line, 28, 29, "epoch flag")?.unwrap_or(0);
+        let n = req_i64(lines, &line, 29, 32, "number of satellites or special records")?;
+        if n < 0 {
+            return Err(lines.err(&line, 29, "a non-negative count", &n.to_string()));
+        }
+        match flag {
+            0 | 1 | 6 => {}
+            2..=5 => {
+                for _ in 0..n {
+                    lines.expect_line("a special record announced by the epoch flag")?;
+                }
+                continue;
+            }
+            _ => return Err(lines.err(&line, 28, "an epoch flag 0-6", &flag.to_string())),
+        }
+        let year = full_year(req_i64(lines, &line, 0, 3, "year")?);
+        let month = req_i64(lines, &line, 3, 6, "month")?;
+        let day = req_i64(lines, &line, 6, 9, "day")?;
+        let hour = req_i64(lines, &line, 9, 12, "hour")?;
+        let minute = req_i64(lines, &line, 12, 15, "minute")?;
+        let second = req_f64(lines, &line, 15, 26, "second")?;
+        let time = epoch_time(lines, &line, 0, year, month, day, hour, minute, second)?;
+        sat_ids.clear();
+        let mut cur = line;
+        for k in 0..n as usize {
+            if k > 0 && k % 12 == 0 {
+                cur = lines.expect_line("a continuation line of the epoch's satellite list")?;
+            }
+            let col = 32 + 3 * (k % 12);
+            sat_ids.push(parse_prn(lines, &cur, col, head.v2_system)?);
+        }
+        let mut sats = Vec::with_capacity(sat_ids.len());
+        for &(s, prn) in &sat_ids {
+            values.clear();
+            for j in 0..lines_per_sat {
+                let ol = lines.expect_line("an observation record line")?;
+                let in_line = (ntypes - 5 * j).min(5);
+                if ol.len() > 16 * in_line && !ol.field(16 * in_line, ol.len()).trim().is_empty() {
+                    return Err(lines.err(&ol, 16 * in_line, &format!("at most {in_line} observations on this line"), &format!("a line of {} characters", ol.len())));
+                }
+                for k in 0..in_line {
+                    values.push(obs_value(lines, &ol, 16 * k)?);
+                }
+            }
+            if flag == 6 || s != 'G' {
+                continue;
+            }
+            if let Some(o) = sat_obs_from(&values, &head.l1, prn) {
+                sats.push(o);
+            }
+        }
+        if flag == 6 {
+            continue;
+        }
+        epochs.push(ObsEpoch {
+            time,
+            flag: flag as u8,
+            sats,
+        });
+    }
+    Ok(())
+}
+
+/// Options of the RINEX 3.04 observation writer. The header's marker name, marker type
+/// (default `GROUND_CRAFT`), approximate position and interval come from the log itself.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObsWriteOptions {
+    /// Write D1C (Doppler, Hz) when the epochs carry it.
+    pub doppler: bool,
+    /// Write S1C (signal strength, dB-Hz) when the epochs carry it.
+    pub snr: bool,
+    /// RUN BY field of the PGM / RUN BY / DATE record.
+    pub run_by: String,
+    /// OBSERVER field.
+    pub observer: String,
+    /// AGENCY field.
+    pub agency: String,
+    /// Receiver type (REC # / TYPE / VERS).
+    pub receiver_type: String,
+    /// Antenna type (ANT # / TYPE).
+    pub antenna_type: String,
+    /// COMMENT lines written after PGM / RUN BY / DATE (cut to 60 characters each).
+    pub comments: Vec<String>,
+}
+
+impl Default for ObsWriteOptions {
+    fn default() -> Self {
+        ObsWriteOptions {
+            doppler: true,
+            snr: true,
+            run_by: "coopnav".into(),
+            observer: "coopnav".into(),
+            agency: String::new(),
+            receiver_type: "COOPNAV EMULATOR".into(),
+            antenna_type: String::new(),
+            comments: Vec::new(),
+        }
+    }
+}
+
+/// Writes a GPS observation log as RINEX 3.04 (C1C, plus D1C and S1C when asked for and
+/// present). The bytes depend only on the log and the options: the PGM / RUN BY / DATE
+/// record carries the time of the first observation, not the wall clock.
+pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
+    let any_doppler = log
+        .epochs
+        .iter()
+        .any(|e| e.sats.iter().any(|s| s.doppler_hz.is_some()));
+    let any_snr = log
+        .epochs
+        .iter()
+        .any(|e| e.sats.iter().any(|s| s.snr_dbhz.is_some()));
+    let with_d = opt.doppler && any_doppler;
+    let with_s = opt.snr && any_snr;
+    let mut types = vec!["C1C"];
+    if with_d {
+        types.push("D1C");
+    }
+    if with_s {
+        types.push("S1C");
+    }
+    for (i, e) in log.epochs.iter().enumerate() {
+        for s in &e.sats {
+            let vals = [Some(s.pseudorange_m), s.doppler_hz, s.snr_dbhz];
+            if vals.iter().flatten().any(|v| !v.is_finite() || v.abs() >= 1e10) {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidInput,
+                    format!("epoch {i}: G{:02} has a value that F14.3 cannot hold", s.prn),
+                ));
+            }
+        }
+    }
+    let h = &log.header;
+    let mut out = String::with_capacity(4096);
+    out += &header_line(
+        &format!("{:9.2}{:11}{:<20}{:<20}", 3.04, "", "OBSERVATION DATA", "G (GPS)"),
+        "RINEX VERSION / TYPE",
+    );
+    let date = log
+        .epochs
+        .first()
+        .map(|e| {
+            let (y, mo, d, hh, mi, s) = e.time.to_calendar();
+            format!("{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS", s.floor() as u32)
+        })
+        .unwrap_or_default();
+    out += &header_line(
+        &format!(
+            "{:<20}{:<20}{:<20}",
+            format!("coopnav {}", env!("CARGO_PKG_VERSION")),
+            cut(&opt.run_by, 20),
+            date
+        ),
+        "PGM / RUN BY / DATE",
+    );
+    for c in &opt.comments {
+        out += &header_line(&cut(c, 60), "COMMENT");
+    }
+    out += &header_line(&cut(&h.marker_name, 60), "MARKER NAME");
+    let mtype = if h.marker_type.is_empty() {
+        "GROUND_CRAFT"
+    } else {
+        &h.marker_type
+    };
+    out += &header_line(&cut(mtype, 20), "MARKER TYPE");
+    out += &header_line(
+        &format!("{:<20}{:<40}", cut(&opt.observer, 20), cut(&opt.agency, 40)),
+        "OBSERVER / AGENCY",
+    );
+    out += &header_line(
+        &format!("{:<20}{:<20}{:<20}", "0", cut(&opt.receiver_type, 20), env!("CARGO_PKG_VERSION")),
+        "REC # / TYPE / VERS",
+    );
+    out += &header_line(
+        &format!("{:<20}{:<20}", "0", cut(&opt.antenna_type, 20)),
+        "ANT # / TYPE",
+    );
+    let p = h.approx_position_m.unwrap_or([0.0; 3]);
+    out += &header_line(
+        &format!("{:14.4}{:14.4}{:14.4}", p[0], p[1], p[2]),
+        "APPROX POSITION XYZ",
+    );
+    out += &header_line(
+        &format!("{:14.4}{:14.4}{:14.4}", 0.0, 0.0, 0.0),
+        "ANTENNA: DELTA H/E/N",
+    );
+    let mut st = format!("G  {:3}", types.len());
+    for t in &types {
+        st += &format!(" {t}");
+    }
+    out += &header_line(&st, "SYS / # / OBS TYPES");
+    if with_s {
+        out += &header_line("DBHZ", "SIGNAL STRENGTH UNIT");
+    }
+    let interval = h.interval_s.or_else(|| {
+        (log.epochs.len() > 1).then(|| log.epochs[1].time.diff_s(&log.epochs[0].time))
+    });
+    if let Some(iv) = interval.filter(|v| v.is_finite() && *v > 0.0) {
+        out += &header_line(&format!("{iv:10.3}"), "INTERVAL");
+    }
+    if let Some(e) = log.epochs.first() {
+        let (y, mo, d, hh, mi, s) = e.time.to_calendar();
+        out += &header_line(
+            &format!("{y:6}{mo:6}{d:6}{hh:6}{mi:6}{s:13.7}{:5}{}", "", "GPS"),
+            "TIME OF FIRST OBS",
+        );
+    }
+    out += &header_line(&format!("{:6}", 0), "RCV CLOCK OFFS APPL");
+    out += &header_line("", "END OF HEADER");
+    w.write_all(out.as_bytes())?;
+
+    let mut line = String::with_capacity(128);
+    for e in &log.epochs {
+        out.clear();
+        let (y, mo, d, hh, mi, s) = e.time.to_calendar();
+        // Round the seconds to the format's 7 decimals, carrying into the minute if needed.
+        let (y, mo, d, hh, mi, s) = if format!("{s:.7}").starts_with("60") {
+            let t = e.time.add_s(60.0 - s);
+            let c = t.to_calendar();
+            (c.0, c.1, c.2, c.3, c.4, 0.0)
+        } else {
+            (y, mo, d, hh, mi, s)
+        };
+        out += &format!(
+            "> {y:04} {mo:02} {d:02} {hh:02} {mi:02}{s:11.7}  {}{:3}\n",
+            e.flag.min(6),
+            e.sats.len()
+        );
+        for sat in &e.sats {
+            line.clear();
+            line += &format!("G{:02}{:14.3}  ", sat.prn, sat.pseudorange_m);
+            if with_d {
+                match sat.doppler_hz {
+                    Some(v) => line += &format!("{v:14.3}  "),
+                    None => line += &" ".repeat(16),
+                }
+            }
+            if with_s {
+                match sat.snr_dbhz {
+                    Some(v) => line += &format!("{v:14.3}  "),
+                    None => line += &" ".repeat(16),
+                }
+            }
+            out += line.trim_end();
+            out.push('\n');
+        }
+        w.write_all(out.as_bytes())?;
+    }
+    Ok(())
+}
+
+fn cut(s: &str, n: usize) -> String {
+    s.chars()
+        .map(|c| if c.is_ascii() && !c.is_ascii_control() { c } else { '?' })
+        .take(n)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::GpsTime;
+
+    fn log() -> ObsLog {
+        ObsLog {
+            header: ObsHeader {
+                marker_name: "veh0".into(),
+                approx_position_m: Some([1.0, 2.0, 3.0]),
+                interval_s: Some(0.1),
+                ..Default::default()
+            },
+            epochs: (0..3)
+                .map(|i| ObsEpoch {
+                    time: GpsTime::new(2300, 100.0 + 0.1 * i as f64),
+                    flag: 0,
+                    sats: vec![
+                        SatObs {
+                            prn: 3,
+                            pseudorange_m: 21_000_000.123 + i as f64,
+                            doppler_hz: Some(-1234.5),
+                            snr_dbhz: Some(45.0),
+                        },
+                        SatObs {
+                            prn: 17,
+                            pseudorange_m: 23_456_789.5,
+                            doppler_hz: None,
+                            snr_dbhz: Some(40.25),
+                        },
+                    ],
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn write_then_read_round_trips() {
+        let l = log();
+        let mut buf = Vec::new();
+        write_obs(&mut buf, &l, &ObsWriteOptions::default()).unwrap();
+        let text = String::from_utf8(buf.clone()).unwrap();
+        for line in text.lines().take_while(|l| !l.contains("END OF HEADER")) {
+            assert!(line.len() <= 80 && line.len() >= 61, "{line}");
+        }
+        assert!(text.contains("GROUND_CRAFT        "));
+        let back = parse_obs(io::Cursor::new(buf), "mem").unwrap();
+        assert_eq!(back.header.gps_obs_types, ["C1C", "D1C", "S1C"]);
+        assert_eq!(back.header.marker_name, "veh0");
+        assert_eq!(back.epochs.len(), 3);
+        for (a, b) in l.epochs.iter().zip(&back.epochs) {
+            assert!(a.time.diff_s(&b.time).abs() < 1e-7);
+            assert_eq!(a.sats.len(), b.sats.len());
+            for (x, y) in a.sats.iter().zip(&b.sats) {
+                assert_eq!(x.prn, y.prn);
+                assert!((x.pseudorange_m - y.pseudorange_m).abs() < 6e-4);
+                assert_eq!(x.doppler_hz, y.doppler_hz);
+                assert_eq!(x.snr_dbhz, y.snr_dbhz);
+            }
+        }
+    }
+
+    #[test]
+    fn rinex2_continuation_lines_for_satellites_and_types() {
+        // 14 satellites (continuation of the satellite list) and 7 types (two lines each).
+        let mut s = String::new();
+        s += &header_line("     2.11           OBSERVATION DATA    M (MIXED)", "RINEX VERSION / TYPE");
+        s += &header_line("some comment", "COMMENT");
+        s += &header_line("     7    L1    C1    L2    P2    D1    S1    P1", "# / TYPES OF OBSERV");
+        s += &header_line("", "END OF HEADER");
+        let ids: Vec<String> = (1..=14)
+            .map(|i| if i == 5 { "R05".to_string() } else { format!("G{i:02}") })
+            .collect();
+        s += &format!(" 24  5  3  0  0  0.0000000  0 14{}\n", ids[..12].concat());
+        s += &format!("{:32}{}\n", "", ids[12..].concat());
+        for i in 1..=14 {
+            s += &format!("{:14.3}  {:14.3}  {:14.3}  {:14.3}  {:14.3}  \n", 1.0, 2.0e7 + i as f64, 3.0, 0.0, -100.0);
+            s += &format!("{:14.3}  {:14.3}\n", 44.0, 0.0);
+        }
+        let log = parse_obs(io::Cursor::new(s), "v2").unwrap();
+        assert_eq!(log.epochs.len(), 1);
+        let sats = &log.epochs[0].sats;
+        assert_eq!(sats.len(), 13);
+        assert_eq!(sats[12].prn, 14);
+        assert_eq!(sats[12].pseudorange_m, 2.0e7 + 14.0);
+        assert_eq!(sats[0].doppler_hz, Some(-100.0));
+        assert_eq!(sats[0].snr_dbhz, Some(44.0));
+    }
+}

@@ -1,0 +1,587 @@
+//! Single-receiver (single point) positioning from GPS L1 C/A pseudo-ranges and broadcast
+//! ephemeris: per epoch, iterated weighted least squares for ECEF position and receiver
+//! clock bias, with Klobuchar ionosphere and Saastamoinen troposphere corrections, Earth
+//! rotation during signal travel, an elevation mask, elevation-dependent weights and an
+//! optional height constraint (the map's height as a pseudo-measurement).
+//!
+//! The measurement model and the default weights follow RTKLIB 2.4.3's `pntpos`, so that the
+//! two agree on the same files: residual `v = P - (rho + b - c dts + c TGD + I + T)` with the
+//! geometric range `rho` corrected for the Sagnac effect, and variance
+//! `sigma^2 = a^2 + b^2 / sin(el) + URA^2 + sigma_code^2 + (0.5 I)^2 + (0.3 / (sin(el) + 0.1))^2`.
+//!
+//! # References
+//! - IS-GPS-200: user range, clock and ephemeris algorithms.
+//! - T. Takasu, RTKLIB ver. 2.4.2 Manual, Appendix E.6 (code positioning, error model).
+use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
+use super::orbit::{sat_state, select_ephemeris};
+use super::{GpsEphemeris, NavData, ObsEpoch, C_MPS, OMEGA_E_DOT_RAD_S};
+use crate::frames::{ecef_to_geodetic, Geodetic};
+use nalgebra::{Matrix4, Vector3, Vector4};
+use statrs::distribution::{ChiSquared, ContinuousCDF};
+use std::sync::OnceLock;
+
+/// How the pseudo-ranges are weighted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Weighting {
+    /// All pseudo-ranges with the same standard deviation (m).
+    Equal {
+        /// Standard deviation of every pseudo-range (m).
+        sigma_m: f64,
+    },
+    /// RTKLIB's model: `a^2 + b^2 / sin(el)` plus, when `model_terms` is set, the broadcast
+    /// ephemeris URA, a code bias term, 50 % of the Klobuchar delay and the Saastamoinen
+    /// residual `0.3 / (sin(el) + 0.1)` (all squared, metres).
+    Elevation {
+        /// Constant term a (m); RTKLIB: 100 x 0.003 = 0.3.
+        a_m: f64,
+        /// Elevation term b (m); RTKLIB: 0.3.
+        b_m: f64,
+        /// Add the model error terms (URA, code bias, iono, tropo) as RTKLIB does.
+        model_terms: bool,
+    },
+}
+
+/// Configuration of [`solve_epoch`]. `Default` gives RTKLIB's single-point settings with the
+/// corrections on (its `spp.conf` in the test data): 15 degree mask, Klobuchar, Saastamoinen,
+/// elevation weighting with model terms, chi-square and GDOP validation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SppConfig {
+    /// Elevation mask (degrees). Default 15.
+    pub elevation_mask_deg: f64,
+    /// Apply the broadcast Klobuchar ionosphere (needs alpha/beta in the NAV data; without
+    /// them no correction is applied). Default true.
+    pub use_iono: bool,
+    /// Apply the Saastamoinen troposphere with a standard atmosphere. Default true.
+    pub use_tropo: bool,
+    /// Weighting of the pseudo-ranges. Default [`Weighting::Elevation`] with a = b = 0.3 m
+    /// and the model terms.
+    pub weighting: Weighting,
+    /// Constrain the ellipsoidal height to `(height_m, sigma_m)` by a pseudo-measurement
+    /// (e.g. the map's height). Default none (height free).
+    pub height_constraint: Option<(f64, f64)>,
+    /// Maximum number of least-squares iterations. Default 20.
+    pub max_iterations: usize,
+    /// Convergence threshold on the norm of the state update (m). Default 1e-4.
+    pub convergence_m: f64,
+    /// Reject fixes whose GDOP exceeds this. Default 30 (RTKLIB's `maxgdop`).
+    pub max_gdop: f64,
+    /// Reject fixes whose weighted residuals fail a chi-square test at 0.1 % (RTKLIB's
+    /// validation). Default true.
+    pub chi2_test: bool,
+}
+
+impl Default for SppConfig {
+    fn default() -> Self {
+        SppConfig {
+            elevation_mask_deg: 15.0,
+            use_iono: true,
+            use_tropo: true,
+            weighting: Weighting::Elevation {
+                a_m: 0.3,
+                b_m: 0.3,
+                model_terms: true,
+            },
+            height_constraint: None,
+            max_iterations: 20,
+            convergence_m: 1e-4,
+            max_gdop: 30.0,
+            chi2_test: true,
+        }
+    }
+}
+
+/// Dilutions of precision of a fix (from the geometry of the satellites used).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Dop {
+    /// Geometric DOP.
+    pub gdop: f64,
+    /// Position DOP.
+    pub pdop: f64,
+    /// Horizontal DOP.
+    pub hdop: f64,
+    /// Vertical DOP.
+    pub vdop: f64,
+}
+
+/// One epoch's single-point fix.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SppFix {
+    /// Receiver antenna position (m, ECEF).
+    pub pos_ecef_m: Vector3<f64>,
+    /// Receiver clock bias times c (m).
+    pub clock_bias_m: f64,
+    /// Covariance of (x, y, z, clock bias) (m^2), from the weights.
+    pub cov_m2: Matrix4<f64>,
+    /// Dilutions of precision.
+    pub dop: Dop,
+    /// Number of satellites used.
+    pub num_sats: usize,
+    /// Post-fit pseudo-range residuals (m) of the satellites used, by PRN.
+    pub residuals: Vec<(u8, f64)>,
+    /// PRNs used, in the order of the epoch.
+    pub used_prns: Vec<u8>,
+    /// Least-squares iterations taken.
+    pub iterations: usize,
+}
+
+/// Why an epoch has no fix.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SppError {
+    /// Fewer usable satellites than unknowns.
+    #[error("{found} usable satellites, need at least {needed} (check the elevation mask and the NAV file's time span)")]
+    TooFewSatellites {
+        /// Satellites with ephemeris, above the mask and with a pseudo-range.
+        found: usize,
+        /// Unknowns to solve for (4, or 3 with a height constraint... still 4 with the constraint row).
+        needed: usize,
+    },
+    /// The normal equations are singular (degenerate geometry).
+    #[error("singular geometry")]
+    Singular,
+    /// The iteration did not converge; the last iterate is attached.
+    #[error("least squares did not converge in {iterations} iterations")]
+    NotConverged {
+        /// Iterations run.
+        iterations: usize,
+        /// Last position (m, ECEF).
+        last_pos_ecef_m: Vector3<f64>,
+    },
+    /// GDOP above the configured limit.
+    #[error("GDOP {gdop:.1} above the limit {limit:.1}")]
+    Gdop {
+        /// The fix's GDOP.
+        gdop: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// The residuals fail the chi-square test.
+    #[error("chi-square test failed: {chi2:.1} > {threshold:.1} with {dof} degrees of freedom")]
+    Chi2 {
+        /// Sum of squared weighted residuals.
+        chi2: f64,
+        /// The 99.9 % quantile.
+        threshold: f64,
+        /// Degrees of freedom.
+        dof: usize,
+    },
+}
+
+/// Satellites coopnav handles in one epoch (GPS PRNs are at most 32; a margin for files
+/// that number higher).
+const MAX_SATS: usize = 64;
+
+/// One satellite prepared for the least squares: state at transmission, pseudo-range,
+/// ephemeris URA.
+#[derive(Clone, Copy)]
+struct Prepared {
+    prn: u8,
+    pr_m: f64,
+    pos_m: Vector3<f64>,
+    clock_s: f64,
+    ura_m: f64,
+}
+
+/// RTKLIB's URA index values (m): the nominal accuracy RTKLIB gives a broadcast ephemeris
+/// from the SV accuracy field (the smallest tabulated value not below it).
+const URA_M: [f64; 15] = [
+    2.4, 3.4, 4.85, 6.85, 9.65, 13.65, 24.0, 48.0, 96.0, 192.0, 384.0, 768.0, 1536.0, 3072.0,
+    6144.0,
+];
+
+fn ura_m(sv_accuracy_m: f64) -> f64 {
+    URA_M
+        .iter()
+        .copied()
+        .find(|&u| u >= sv_accuracy_m)
+        .unwrap_or(6144.0)
+}
+
+/// Satellite position and clock at the transmission time of a pseudo-range received at
+/// `t_rx`: transmission time from the pseudo-range and the clock polynomial (as RTKLIB).
+fn prepare(eph: &GpsEphemeris, t_rx: &crate::frames::GpsTime, pr_m: f64) -> Prepared {
+    let t0 = t_rx.add_s(-pr_m / C_MPS);
+    // Clock polynomial iterated for the transmission time (relativity and TGD left to the
+    // state below).
+    let ts = t0.diff_s(&eph.toc);
+    let mut t = ts;
+    for _ in 0..2 {
+        t = ts - (eph.af0_s + eph.af1 * t + eph.af2 * t * t);
+    }
+    let dts = eph.af0_s + eph.af1 * t + eph.af2 * t * t;
+    let tx = t0.add_s(-dts);
+    let s = sat_state(eph, &tx);
+    Prepared {
+        prn: eph.prn,
+        pr_m,
+        pos_m: s.pos_m,
+        clock_s: s.clock_s,
+        ura_m: ura_m(eph.sv_accuracy_m),
+    }
+}
+
+fn chi2_threshold(dof: usize) -> f64 {
+    static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
+    let t = TABLE.get_or_init(|| {
+        (1..=MAX_SATS)
+            .map(|k| {
+                ChiSquared::new(k as f64)
+                    .map(|d| d.inverse_cdf(0.999))
+                    .unwrap_or(f64::INFINITY)
+            })
+            .collect()
+    });
+    t.get(dof.saturating_sub(1)).copied().unwrap_or(f64::INFINITY)
+}
+
+/// Solves one epoch. `prior` is a starting position (ECEF, m); without it the iteration
+/// starts at the Earth's centre, as RTKLIB does for its first epoch.
+///
+/// Satellites without a valid healthy ephemeris, without a pseudo-range or below the mask
+/// are left out. The mask and the atmosphere corrections use the current iterate; while the
+/// iterate is far below the surface (the first step from the Earth's centre) every satellite
+/// is kept and no correction applied.
+pub fn solve_epoch(
+    epoch: &ObsEpoch,
+    nav: &NavData,
+    cfg: &SppConfig,
+    prior: Option<Vector3<f64>>,
+) -> Result<SppFix, SppError> {
+    let mut prepared = [None::<Prepared>; MAX_SATS];
+    let mut n_prep = 0;
+    for s in &epoch.sats {
+        if n_prep >= MAX_SATS || !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1e6) {
+            continue;
+        }
+        if let Some(eph) = select_ephemeris(&nav.ephemerides, s.prn, &epoch.time) {
+            prepared[n_prep] = Some(prepare(eph, &epoch.time, s.pseudorange_m));
+            n_prep += 1;
+        }
+    }
+    let sats = &prepared[..n_prep];
+    let mask_rad = cfg.elevation_mask_deg.to_radians();
+    let iono = match (cfg.use_iono, nav.iono_alpha, nav.iono_beta) {
+        (true, Some(a), Some(b)) => Some((a, b)),
+        _ => None,
+    };
+    let mut x = Vector4::zeros();
+    if let Some(p) = prior.filter(|p| p.iter().all(|v| v.is_finite())) {
+        x.fixed_rows_mut::<3>(0).copy_from(&p);
+    }
+    let mut used = [false; MAX_SATS];
+    let mut resid = [0.0f64; MAX_SATS];
+    let mut weight = [0.0f64; MAX_SATS];
+    let mut azel = [(0.0f64, 0.0f64); MAX_SATS];
+    let needed = if cfg.height_constraint.is_some() { 3 } else { 4 };
+    for iter in 0..cfg.max_iterations {
+        let rr = Vector3::new(x[0], x[1], x[2]);
+        let meaningful = rr.norm() > 6.0e6;
+        let geo = if meaningful {
+            ecef_to_geodetic(&rr)
+        } else {
+            Geodetic {
+                lat_rad: 0.0,
+                lon_rad: 0.0,
+                height_m: -6.4e6,
+            }
+        };
+        let enu = enu_rows(&geo);
+        let mut hth = Matrix4::<f64>::zeros();
+        let mut htv = Vector4::<f64>::zeros();
+        let mut nv = 0usize;
+        for (k, s) in sats.iter().enumerate() {
+            used[k] = false;
+            let Some(s) = s else { continue };
+            let d = s.pos_m - rr;
+            let r = d.norm();
+            if r <= 0.0 {
+                continue;
+            }
+            let e = d / r;
+            let (az, el) = if meaningful {
+                let l = Vector3::new(enu[0].dot(&e), enu[1].dot(&e), enu[2].dot(&e));
+                (l.x.atan2(l.y), l.z.clamp(-1.0, 1.0).asin())
+            } else {
+                (0.0, std::f64::consts::FRAC_PI_2)
+            };
+            if el < mask_rad {
+                continue;
+            }
+            // Sagnac: Earth rotation during the signal's travel.
+            let rho = r + OMEGA_E_DOT_RAD_S * (s.pos_m.x * rr.y - s.pos_m.y * rr.x) / C_MPS;
+            let (di, dt) = if meaningful {
+                let di = iono
+                    .filter(|_| geo.height_m >= -1e3)
+                    .map(|(a, b)| {
+                        klobuchar_delay_m(&a, &b, geo.lat_rad, geo.lon_rad, az, el, epoch.time.tow_s)
+                    })
+                    .unwrap_or(0.0);
+                let dt = if cfg.use_tropo {
+                    saastamoinen_delay_m(geo.lat_rad, geo.height_m, el)
+                } else {
+                    0.0
+                };
+                (di, dt)
+            } else {
+                (0.0, 0.0)
+            };
+            let v = s.pr_m - (rho + x[3] - C_MPS * s.clock_s + di + dt);
+            let var = match cfg.weighting {
+                Weighting::Equal { sigma_m } => sigma_m * sigma_m,
+                Weighting::Elevation {
+                    a_m,
+                    b_m,
+                    model_terms,
+                } => {
+                    let sin_el = el.max(5f64.to_radians()).sin();
+                    let mut var = a_m * a_m + b_m * b_m / sin_el;
+                    if model_terms {
+                        var += s.ura_m * s.ura_m + 0.3 * 0.3;
+                        if iono.is_some() {
+                            var += (0.5 * di) * (0.5 * di);
+                        }
+                        if cfg.use_tropo {
+                            let t = 0.3 / (el.sin() + 0.1);
+                            var += t * t;
+                        }
+                    }
+                    var
+                }
+            };
+            let w = 1.0 / var;
+            let h = Vector4::new(-e.x, -e.y, -e.z, 1.0);
+            hth += h * h.transpose() * w;
+            htv += h * (v * w);
+            used[k] = true;
+            resid[k] = v;
+            weight[k] = w;
+            azel[k] = (az, el);
+            nv += 1;
+        }
+        let mut nrows = nv;
+        let mut chi2: f64 = (0..n_prep)
+            .filter(|&k| used[k])
+            .map(|k| resid[k] * resid[k] * weight[k])
+            .sum();
+        if let (Some((h0, sigma)), true) = (cfg.height_constraint, meaningful) {
+            let up = enu[2];
+            let v = h0 - geo.height_m;
+            let w = 1.0 / (sigma * sigma);
+            let h = Vector4::new(up.x, up.y, up.z, 0.0);
+            hth += h * h.transpose() * w;
+            htv += h * (v * w);
+            chi2 += v * v * w;
+            nrows += 1;
+        }
+        if nv < needed || (cfg.height_constraint.is_none() && nrows < 4) {
+            return Err(SppError::TooFewSatellites { found: nv, needed });
+        }
+        if cfg.height_constraint.is_some() && !meaningful && nv < 4 {
+            // The constraint needs a position near the surface to linearise about.
+            return Err(SppError::TooFewSatellites { found: nv, needed: 4 });
+        }
+        let q = hth.try_inverse().ok_or(SppError::Singular)?;
+        let dx = q * htv;
+        x += dx;
+        if dx.norm() < cfg.convergence_m {
+            let pos = Vector3::new(x[0], x[1], x[2]);
+            let mut residuals = Vec::with_capacity(nv);
+            let mut used_prns = Vec::with_capacity(nv);
+            let mut g = Matrix4::<f64>::zeros();
+            for k in 0..n_prep {
+                if used[k] {
+                    let prn = sats[k].map(|s| s.prn).unwrap_or(0);
+                    residuals.push((prn, resid[k]));
+                    used_prns.push(prn);
+                    let (az, el) = azel[k];
+                    let (se, ce) = el.sin_cos();
+                    let h = Vector4::new(ce * az.sin(), ce * az.cos(), se, 1.0);
+                    g += h * h.transpose();
+                }
+            }
+            let dop = g
+                .try_inverse()
+                .map(|q| Dop {
+                    gdop: q.trace().max(0.0).sqrt(),
+                    pdop: (q[(0, 0)] + q[(1, 1)] + q[(2, 2)]).max(0.0).sqrt(),
+                    hdop: (q[(0, 0)] + q[(1, 1)]).max(0.0).sqrt(),
+                    vdop: q[(2, 2)].max(0.0).sqrt(),
+                })
+                .unwrap_or(Dop {
+                    gdop: f64::INFINITY,
+                    pdop: f64::INFINITY,
+                    hdop: f64::INFINITY,
+                    vdop: f64::INFINITY,
+                });
+            if cfg.chi2_test && nrows > 4 {
+                let threshold = chi2_threshold(nrows - 4);
+                if chi2 > threshold {
+                    return Err(SppError::Chi2 {
+                        chi2,
+                        threshold,
+                        dof: nrows - 4,
+                    });
+                }
+            }
+            if !(dop.gdop.is_finite() && dop.gdop > 0.0 && dop.gdop <= cfg.max_gdop) {
+                return Err(SppError::Gdop {
+                    gdop: dop.gdop,
+                    limit: cfg.max_gdop,
+                });
+            }
+            return Ok(SppFix {
+                pos_ecef_m: pos,
+                clock_bias_m: x[3],
+                cov_m2: q,
+                dop,
+                num_sats: nv,
+                residuals,
+                used_prns,
+                iterations: iter + 1,
+            });
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(SppError::Singular);
+        }
+    }
+    Err(SppError::NotConverged {
+        iterations: cfg.max_iterations,
+        last_pos_ecef_m: Vector3::new(x[0], x[1], x[2]),
+    })
+}
+
+/// East, north and up unit vectors (ECEF) at a geodetic position.
+fn enu_rows(g: &Geodetic) -> [Vector3<f64>; 3] {
+    let (sl, cl) = g.lat_rad.sin_cos();
+    let (so, co) = g.lon_rad.sin_cos();
+    [
+        Vector3::new(-so, co, 0.0),
+        Vector3::new(-sl * co, -sl * so, cl),
+        Vector3::new(cl * co, cl * so, sl),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::GpsTime;
+    use crate::gnss::SatObs;
+
+    /// Eight satellites on circular orbits spread over the sky of a receiver.
+    fn constellation(t: GpsTime) -> NavData {
+        let ephemerides = (0..8)
+            .map(|k| GpsEphemeris {
+                prn: k as u8 + 1,
+                toc: t,
+                toe_s: t.tow_s,
+                week: t.week,
+                sqrt_a: 26_560_000f64.sqrt(),
+                i0_rad: 55f64.to_radians(),
+                omega0_rad: (k as f64 * 45.0).to_radians(),
+                m0_rad: (k as f64 * 95.0).to_radians(),
+                af0_s: 1e-5 * (k as f64 - 3.5),
+                fit_interval_h: 4.0,
+                ..Default::default()
+            })
+            .collect();
+        NavData {
+            ephemerides,
+            ..Default::default()
+        }
+    }
+
+    /// Pseudo-ranges for a static receiver, modelled exactly: light time solved by
+    /// iteration, Earth rotation during the travel applied to the satellite position.
+    fn epoch(nav: &NavData, rx: &Vector3<f64>, t: GpsTime, clock_m: f64) -> ObsEpoch {
+        let mut sats = Vec::new();
+        for e in &nav.ephemerides {
+            let mut tau = 0.075;
+            let mut s = sat_state(e, &t);
+            for _ in 0..10 {
+                s = sat_state(e, &t.add_s(-tau));
+                let a = OMEGA_E_DOT_RAD_S * tau;
+                let p = Vector3::new(
+                    s.pos_m.x * a.cos() + s.pos_m.y * a.sin(),
+                    -s.pos_m.x * a.sin() + s.pos_m.y * a.cos(),
+                    s.pos_m.z,
+                );
+                tau = (p - rx).norm() / C_MPS;
+            }
+            let g = ecef_to_geodetic(rx);
+            let d = (s.pos_m - rx).normalize();
+            let up = enu_rows(&g)[2];
+            if up.dot(&d) < 0.3 {
+                continue;
+            }
+            sats.push(SatObs {
+                prn: e.prn,
+                pseudorange_m: tau * C_MPS + clock_m - C_MPS * s.clock_s,
+                doppler_hz: None,
+                snr_dbhz: None,
+            });
+        }
+        ObsEpoch { time: t, flag: 0, sats }
+    }
+
+    #[test]
+    fn recovers_a_static_receiver_from_exact_pseudo_ranges() {
+        let t = GpsTime::new(2300, 345_600.0);
+        let nav = constellation(t);
+        let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
+        let cfg = SppConfig {
+            use_iono: false,
+            use_tropo: false,
+            elevation_mask_deg: 0.0,
+            ..Default::default()
+        };
+        for dt in [0.0, 600.0, 1800.0] {
+            let ep = epoch(&nav, &rx, t.add_s(dt), 1234.5);
+            assert!(ep.sats.len() >= 5, "{} satellites", ep.sats.len());
+            let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
+            assert!((fix.pos_ecef_m - rx).norm() < 1e-3, "{}", (fix.pos_ecef_m - rx).norm());
+            assert!((fix.clock_bias_m - 1234.5).abs() < 1e-3);
+            assert!(fix.dop.gdop >= fix.dop.pdop && fix.dop.pdop >= fix.dop.hdop);
+            assert!(fix.residuals.iter().all(|(_, r)| r.abs() < 1e-3));
+        }
+    }
+
+    #[test]
+    fn height_constraint_pulls_height_to_the_given_value() {
+        let t = GpsTime::new(2300, 345_600.0);
+        let nav = constellation(t);
+        let g = Geodetic::from_degrees(48.1, 11.6, 520.0);
+        let rx = g.to_ecef();
+        let mut ep = epoch(&nav, &rx, t, 0.0);
+        // A common 5 m error on every range moves the free solution's height and clock.
+        for s in &mut ep.sats {
+            s.pseudorange_m += 5.0;
+        }
+        let free = SppConfig {
+            use_iono: false,
+            use_tropo: false,
+            elevation_mask_deg: 0.0,
+            chi2_test: false,
+            ..Default::default()
+        };
+        let fixed = SppConfig {
+            height_constraint: Some((520.0, 0.01)),
+            ..free
+        };
+        let f = solve_epoch(&ep, &nav, &fixed, Some(rx)).unwrap();
+        let h = ecef_to_geodetic(&f.pos_ecef_m).height_m;
+        assert!((h - 520.0).abs() < 0.02, "{h}");
+        assert!(solve_epoch(&ep, &nav, &free, None).is_ok());
+    }
+
+    #[test]
+    fn too_few_satellites_is_an_error_not_a_panic() {
+        let t = GpsTime::new(2300, 345_600.0);
+        let nav = constellation(t);
+        let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
+        let mut ep = epoch(&nav, &rx, t, 0.0);
+        ep.sats.truncate(3);
+        assert!(matches!(
+            solve_epoch(&ep, &nav, &SppConfig::default(), None),
+            Err(SppError::TooFewSatellites { .. })
+        ));
+    }
+}
