@@ -1,1 +1,541 @@
-//! Integration tests: gnss.
+//! Integration tests: gnss (RINEX readers and writers, single-point positioning), checked
+//! against programs nobody here wrote: RTKLIB's rnx2rtkp and georinex.
+use super::common;
+use coopnav::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
+use coopnav::gnss::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
+use coopnav::gnss::orbit::sat_state;
+use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};
+use coopnav::gnss::{
+    GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS, OMEGA_E_DOT_RAD_S,
+};
+use nalgebra::Vector3;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Done-when budget of issue 3: coopnav spp's mean position on a real receiver's file agrees
+/// with RTKLIB's within 0.1 m horizontally.
+const MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M: f64 = 0.1;
+/// Same models as RTKLIB on the same file: the mean vertical offset should be as small as
+/// the horizontal one (measured 0.0001 m); 0.1 m leaves room for rounding of the .pos file.
+const MAX_MEAN_VERTICAL_OFFSET_VS_RTKLIB_M: f64 = 0.1;
+/// Synthetic files whose pseudo-ranges carry exactly the broadcast models' delays: RTKLIB
+/// and coopnav should agree to a few centimetres (the .pos file has 0.1 mm resolution;
+/// RTKLIB linearises Earth rotation, the synthetic ranges rotate the satellite exactly).
+const MAX_SYNTHETIC_RTKLIB_VS_COOPNAV_M: f64 = 0.05;
+/// ... and both recover the true static position to within the pseudo-ranges' 1 mm
+/// rounding and the Sagnac linearisation (a few mm), with margin.
+const MAX_SYNTHETIC_ERROR_VS_TRUTH_M: f64 = 0.05;
+
+/// RTKLIB's configuration for GPS L1 single-point positioning with the broadcast iono and
+/// Saastamoinen tropo corrections (its defaults leave both off).
+fn rtklib_conf(dir: &Path, mask_deg: f64) -> PathBuf {
+    let p = dir.join("spp.conf");
+    std::fs::write(
+        &p,
+        format!(
+            "pos1-posmode       =single\npos1-frequency     =l1\npos1-soltype       =forward\n\
+             pos1-elmask        ={mask_deg}\npos1-ionoopt       =brdc\npos1-tropopt       =saas\n\
+             pos1-sateph        =brdc\npos1-navsys        =1\nout-solformat      =xyz\n\
+             out-outhead        =on\nout-timesys        =gpst\nout-timeform       =tow\n"
+        ),
+    )
+    .unwrap();
+    p
+}
+
+/// An RTKLIB solution file (`out-solformat=xyz`): seconds of week -> ECEF position.
+fn read_rtklib_pos(path: &Path) -> BTreeMap<i64, Vector3<f64>> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut out = BTreeMap::new();
+    for l in text.lines().filter(|l| !l.starts_with('%') && !l.trim().is_empty()) {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        // "YYYY/MM/DD HH:MM:SS.SSS x y z ..." (hms) or "WEEK TOW x y z ..." (tow).
+        let (tow, rest) = if f[0].contains('/') {
+            let hms: Vec<f64> = f[1].split(':').map(|v| v.parse().unwrap()).collect();
+            let ymd: Vec<u32> = f[0].split('/').map(|v| v.parse().unwrap()).collect();
+            let t = GpsTime::from_calendar(ymd[0] as i64, ymd[1], ymd[2], hms[0] as u32, hms[1] as u32, hms[2]);
+            (t.tow_s, &f[2..])
+        } else {
+            (f[1].parse::<f64>().unwrap(), &f[2..])
+        };
+        let p: Vec<f64> = rest[..3].iter().map(|v| v.parse().unwrap()).collect();
+        out.insert(tow.round() as i64, Vector3::new(p[0], p[1], p[2]));
+    }
+    out
+}
+
+/// coopnav spp's CSV: seconds of week -> (ECEF position, num_sats, hdop).
+fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for col in [
+        "gps_week", "gps_tow_s", "x_ecef_m", "y_ecef_m", "z_ecef_m", "lat_deg", "lon_deg",
+        "height_m", "num_sats", "hdop",
+    ] {
+        assert!(head.contains(&col), "column {col} missing from {head:?}");
+    }
+    let idx = |n: &str| head.iter().position(|h| *h == n).unwrap();
+    let mut out = BTreeMap::new();
+    for l in lines {
+        let f: Vec<&str> = l.split(',').collect();
+        let v = |n: &str| f[idx(n)].parse::<f64>().unwrap();
+        for x in &f {
+            assert!(!x.contains("NaN") && !x.contains("inf"), "non-finite value in {l}");
+        }
+        out.insert(
+            v("gps_tow_s").round() as i64,
+            (
+                Vector3::new(v("x_ecef_m"), v("y_ecef_m"), v("z_ecef_m")),
+                v("num_sats") as usize,
+                v("hdop"),
+            ),
+        );
+    }
+    out
+}
+
+fn mean(v: impl Iterator<Item = Vector3<f64>>) -> Vector3<f64> {
+    let (s, n) = v.fold((Vector3::zeros(), 0usize), |(s, n), p| (s + p, n + 1));
+    s / n as f64
+}
+
+fn run_spp(obs: &Path, nav: &Path, out: &Path, mask: f64) {
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .arg("spp")
+            .arg(obs)
+            .arg(nav)
+            .arg("--out")
+            .arg(out)
+            .arg("--elevation-mask")
+            .arg(mask.to_string()),
+    );
+    assert_eq!(code, 0, "coopnav spp failed: {err}");
+}
+
+/// Compares coopnav spp with RTKLIB's stored solution of a real file; returns the mean
+/// offset (E, N, U) in metres and the epoch counts.
+fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f64>, usize, usize) {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join(format!("{name}.csv"));
+    run_spp(obs, nav, &csv, 15.0);
+    let ours = read_spp_csv(&csv);
+    let theirs = read_rtklib_pos(rtklib);
+    let missing: Vec<_> = theirs.keys().filter(|k| !ours.contains_key(k)).collect();
+    assert!(missing.is_empty(), "{name}: epochs RTKLIB solves but coopnav does not: {missing:?}");
+    let m_ours = mean(theirs.keys().map(|k| ours[k].0));
+    let m_theirs = mean(theirs.values().copied());
+    let frame = LocalFrame::new(ecef_to_geodetic(&m_theirs));
+    let d = frame.rotate_to_enu(&(m_ours - m_theirs));
+    eprintln!(
+        "{name}: coopnav {} epochs, RTKLIB {}; mean offset E {:.4} N {:.4} U {:.4} m",
+        ours.len(),
+        theirs.len(),
+        d.x,
+        d.y,
+        d.z
+    );
+    (d, ours.len(), theirs.len())
+}
+
+#[test]
+fn spp_agrees_with_rtklib_on_real_rinex2_file() {
+    let Some(td) = common::testdata() else { return };
+    let r = td.join("rinex");
+    let (d, ours, theirs) = compare_real(
+        &r.join("rtklib_0759/07590920.05o"),
+        &r.join("rtklib_0759/07590920.05n"),
+        &r.join("rtklib_baseline/0759_spp_xyz.pos"),
+        "0759",
+    );
+    assert!(ours >= theirs);
+    assert!(d.xy().norm() < MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M, "{d}");
+    assert!(d.z.abs() < MAX_MEAN_VERTICAL_OFFSET_VS_RTKLIB_M, "{d}");
+}
+
+#[test]
+fn spp_agrees_with_rtklib_on_real_rinex3_mixed_file() {
+    let Some(td) = common::testdata() else { return };
+    let r = td.join("rinex/nya1_2024124");
+    let (d, ours, theirs) = compare_real(
+        &r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx"),
+        &r.join("NYA100NOR_S_20241240000_01D_GN.rnx"),
+        &td.join("rinex/rtklib_baseline/nya1_spp_xyz.pos"),
+        "nya1",
+    );
+    assert!(ours >= theirs);
+    assert!(d.xy().norm() < MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M, "{d}");
+    assert!(d.z.abs() < MAX_MEAN_VERTICAL_OFFSET_VS_RTKLIB_M, "{d}");
+}
+
+#[test]
+fn real_files_read_as_rinex_says() {
+    let Some(td) = common::testdata() else { return };
+    let r = td.join("rinex");
+    let o2 = read_obs(r.join("rtklib_0759/07590920.05o")).unwrap();
+    assert_eq!(o2.epochs.len(), 120);
+    assert_eq!(o2.header.gps_obs_types, ["L1", "C1", "L2", "P2"]);
+    let first = &o2.epochs[0];
+    assert_eq!(first.sats.len(), 8);
+    assert_eq!((first.sats[0].prn, first.sats[0].pseudorange_m), (3, 24_767_686.375));
+    let o3 = read_obs(r.join("nya1_2024124/NYA100NOR_S_20241240000_01H_30S_MO.rnx")).unwrap();
+    assert_eq!(o3.epochs.len(), 120);
+    // 36 satellites in the first epoch, 12 of them GPS.
+    assert_eq!(o3.epochs[0].sats.len(), 12);
+    assert_eq!(o3.epochs[0].sats[0].prn, 27);
+    assert_eq!(o3.epochs[0].sats[0].doppler_hz, Some(314.898));
+    let n3 = read_nav(r.join("nya1_2024124/NYA100NOR_S_20241240000_01D_GN.rnx")).unwrap();
+    assert_eq!(n3.leap_seconds, Some(18));
+    assert_eq!(n3.iono_alpha.unwrap()[0], 1.9558e-08);
+    let g27 = &n3.ephemerides[0];
+    assert_eq!((g27.prn, g27.iode, g27.week, g27.toe_s), (27, 42.0, 2312, 439_200.0));
+    assert_eq!(g27.fit_interval_h, 4.0);
+    let n2 = read_nav(r.join("rtklib_0759/07590920.05n")).unwrap();
+    assert_eq!(n2.iono_beta.unwrap()[0], 8.806e4);
+    assert_eq!(n2.ephemerides[0].prn, 1);
+    assert_eq!(n2.ephemerides[0].af0_s, 3.966595977540e-04);
+}
+
+// ---------------------------------------------------------------------------------------
+// Synthetic files written by write_obs / write_nav, read by RTKLIB and georinex.
+
+/// Where the synthetic receiver stands (a static antenna near Berlin).
+fn receiver() -> Geodetic {
+    Geodetic::from_degrees(52.52, 13.40, 45.0)
+}
+
+const T0_WEEK: i32 = 2312;
+const T0_TOW_S: f64 = 432_000.0;
+const ALPHA: [f64; 4] = [1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07];
+const BETA: [f64; 4] = [1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04];
+
+/// 24 satellites in 6 planes at 55 degrees, circular orbits of radius 26,560 km, with small
+/// non-zero clock terms (RTKLIB mistreats all-zero clock terms).
+fn synthetic_nav() -> NavData {
+    let t0 = GpsTime::new(T0_WEEK, T0_TOW_S);
+    let mut ephemerides = Vec::new();
+    for plane in 0..6 {
+        for slot in 0..4 {
+            let prn = (plane * 4 + slot + 1) as u8;
+            ephemerides.push(GpsEphemeris {
+                prn,
+                toc: t0,
+                af0_s: 1e-6 * (prn as f64 - 12.5),
+                af1: 1e-12 * (prn as f64 % 5.0 - 2.0),
+                iode: prn as f64,
+                m0_rad: (slot as f64 * 90.0 + plane as f64 * 15.0).to_radians(),
+                sqrt_a: 26_560_000f64.sqrt(),
+                toe_s: T0_TOW_S,
+                omega0_rad: (plane as f64 * 60.0).to_radians(),
+                i0_rad: 55f64.to_radians(),
+                week: T0_WEEK,
+                sv_accuracy_m: 2.0,
+                tgd_s: -4.656612873077e-9,
+                iodc: prn as f64,
+                transmission_time_s: T0_TOW_S - 18.0,
+                fit_interval_h: 4.0,
+                ..Default::default()
+            });
+        }
+    }
+    NavData {
+        ephemerides,
+        iono_alpha: Some(ALPHA),
+        iono_beta: Some(BETA),
+        leap_seconds: Some(18),
+    }
+}
+
+/// Exact pseudo-ranges of a static receiver with clock bias `clock_m`: light time solved by
+/// iteration, the satellite rotated by the Earth's turn during the travel, satellite clock
+/// (with TGD), and the broadcast Klobuchar and Saastamoinen delays as the models give them.
+fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> ObsLog {
+    let rx_geo = receiver();
+    let rx = rx_geo.to_ecef();
+    let frame = LocalFrame::new(rx_geo);
+    let mut epochs = Vec::new();
+    for k in 0..n_epochs {
+        let t = GpsTime::new(T0_WEEK, T0_TOW_S + 600.0 + dt_s * k as f64);
+        let mut sats = Vec::new();
+        for e in &nav.ephemerides {
+            let mut tau = 0.07;
+            let mut p = Vector3::zeros();
+            let mut clock_s = 0.0;
+            for _ in 0..8 {
+                let s = sat_state(e, &t.add_s(-tau));
+                let a = OMEGA_E_DOT_RAD_S * tau;
+                p = Vector3::new(
+                    s.pos_m.x * a.cos() + s.pos_m.y * a.sin(),
+                    -s.pos_m.x * a.sin() + s.pos_m.y * a.cos(),
+                    s.pos_m.z,
+                );
+                clock_s = s.clock_s;
+                tau = (p - rx).norm() / C_MPS;
+            }
+            let l = frame.rotate_to_enu(&(p - rx).normalize());
+            let el = l.z.asin();
+            let az = l.x.atan2(l.y);
+            if el < 10f64.to_radians() {
+                continue;
+            }
+            let iono = klobuchar_delay_m(&ALPHA, &BETA, rx_geo.lat_rad, rx_geo.lon_rad, az, el, t.tow_s);
+            let tropo = saastamoinen_delay_m(rx_geo.lat_rad, rx_geo.height_m, el);
+            let pr = tau * C_MPS + clock_m - C_MPS * clock_s + iono + tropo;
+            sats.push(SatObs {
+                prn: e.prn,
+                pseudorange_m: (pr * 1000.0).round() / 1000.0,
+                doppler_hz: Some(-1000.0 + e.prn as f64 * 37.125),
+                snr_dbhz: Some(30.0 + (e.prn % 20) as f64),
+            });
+        }
+        epochs.push(ObsEpoch { time: t, flag: 0, sats });
+    }
+    ObsLog {
+        header: ObsHeader {
+            marker_name: "SYNTH".into(),
+            approx_position_m: Some([rx.x, rx.y, rx.z]),
+            interval_s: Some(dt_s),
+            ..Default::default()
+        },
+        epochs,
+    }
+}
+
+/// Writes the synthetic OBS and NAV into `dir`; returns their paths and the log.
+fn write_synthetic(dir: &Path) -> (PathBuf, PathBuf, ObsLog, NavData) {
+    let nav = synthetic_nav();
+    let log = synthetic_obs(&nav, 30, 1.0, 3_000.0);
+    let obs_path = dir.join("SYNTH00XXX_R_20241240010_01M_01S_GO.rnx");
+    let nav_path = dir.join("SYNTH00XXX_R_20241240000_01H_GN.rnx");
+    let mut f = coopnav::util::AtomicFile::create(&obs_path).unwrap();
+    write_obs(&mut f, &log, &ObsWriteOptions::default()).unwrap();
+    f.commit().unwrap();
+    let mut f = coopnav::util::AtomicFile::create(&nav_path).unwrap();
+    write_nav(&mut f, &nav).unwrap();
+    f.commit().unwrap();
+    (obs_path, nav_path, log, nav)
+}
+
+#[test]
+fn rtklib_solves_our_rinex_like_coopnav_and_the_truth() {
+    let dir = tempfile::tempdir().unwrap();
+    let (obs, nav, log, _) = write_synthetic(dir.path());
+    let truth = receiver().to_ecef();
+    let csv = dir.path().join("spp.csv");
+    run_spp(&obs, &nav, &csv, 15.0);
+    let ours = read_spp_csv(&csv);
+    assert_eq!(ours.len(), log.epochs.len(), "coopnav must solve every synthetic epoch");
+    for (p, n, hdop) in ours.values() {
+        assert!((p - truth).norm() < MAX_SYNTHETIC_ERROR_VS_TRUTH_M, "coopnav off truth by {}", (p - truth).norm());
+        assert!(*n >= 6 && *hdop > 0.0 && *hdop < 5.0);
+    }
+    let conf = rtklib_conf(dir.path(), 15.0);
+    let pos = dir.path().join("rtklib.pos");
+    let (code, _, err) = common::run(
+        std::process::Command::new("rnx2rtkp")
+            .arg("-k")
+            .arg(&conf)
+            .arg("-o")
+            .arg(&pos)
+            .arg(&obs)
+            .arg(&nav),
+    );
+    assert_eq!(code, 0, "rnx2rtkp failed: {err}");
+    let theirs = read_rtklib_pos(&pos);
+    assert_eq!(theirs.len(), log.epochs.len(), "RTKLIB solved {} of {} epochs", theirs.len(), log.epochs.len());
+    let mut worst: f64 = 0.0;
+    for (tow, p) in &theirs {
+        assert!((p - truth).norm() < MAX_SYNTHETIC_ERROR_VS_TRUTH_M, "RTKLIB off truth by {}", (p - truth).norm());
+        let q = ours.get(tow).expect("epoch missing from coopnav").0;
+        worst = worst.max((p - q).norm());
+    }
+    eprintln!("synthetic: RTKLIB vs coopnav worst epoch {worst:.4} m");
+    assert!(worst < MAX_SYNTHETIC_RTKLIB_VS_COOPNAV_M);
+}
+
+#[test]
+fn georinex_reads_our_rinex_to_the_same_values() {
+    let Some(venv) = common::venv() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let (obs, nav, log, navdata) = write_synthetic(dir.path());
+    let out = dir.path().join("georinex.json");
+    let (code, _, err) = common::run(
+        std::process::Command::new(venv.join("bin/python"))
+            .arg("-W")
+            .arg("ignore")
+            .arg(common::root().join("tests/py/georinex_dump.py"))
+            .arg(&obs)
+            .arg(&nav)
+            .arg(&out),
+    );
+    assert_eq!(code, 0, "georinex failed: {err}");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    // Observations: (epoch index, PRN) -> C1C, D1C, S1C.
+    let rows = v["obs"].as_array().unwrap();
+    let n_expected: usize = log.epochs.iter().map(|e| e.sats.len()).sum();
+    assert_eq!(rows.len(), n_expected, "georinex found a different number of observations");
+    let t0 = log.epochs[0].time;
+    for r in rows {
+        // Synthetic epochs are 1 s apart.
+        let k = (r["t_unix_s"].as_f64().unwrap() - unix_s(&t0)).round() as usize;
+        let prn: u8 = r["sv"].as_str().unwrap()[1..].parse().unwrap();
+        let s = log.epochs[k].sats.iter().find(|s| s.prn == prn).expect("satellite not written");
+        assert!((r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4, "{r}");
+        assert!((r["D1C"].as_f64().unwrap() - s.doppler_hz.unwrap()).abs() < 5e-4, "{r}");
+        assert!((r["S1C"].as_f64().unwrap() - s.snr_dbhz.unwrap()).abs() < 5e-4, "{r}");
+    }
+    // Ephemerides: every field georinex names, relative agreement 1e-11 (D19.12 keeps 13
+    // significant digits).
+    let ephs = v["nav"].as_array().unwrap();
+    assert_eq!(ephs.len(), navdata.ephemerides.len());
+    for g in ephs {
+        let prn: u8 = g["sv"].as_str().unwrap()[1..].parse().unwrap();
+        let e = navdata.ephemerides.iter().find(|e| e.prn == prn).unwrap();
+        let pairs = [
+            ("SVclockBias", e.af0_s),
+            ("SVclockDrift", e.af1),
+            ("SVclockDriftRate", e.af2),
+            ("IODE", e.iode),
+            ("Crs", e.crs_m),
+            ("DeltaN", e.delta_n_rad_s),
+            ("M0", e.m0_rad),
+            ("Cuc", e.cuc_rad),
+            ("Eccentricity", e.e),
+            ("Cus", e.cus_rad),
+            ("sqrtA", e.sqrt_a),
+            ("Toe", e.toe_s),
+            ("Cic", e.cic_rad),
+            ("Omega0", e.omega0_rad),
+            ("Cis", e.cis_rad),
+            ("Io", e.i0_rad),
+            ("Crc", e.crc_m),
+            ("omega", e.omega_rad),
+            ("OmegaDot", e.omega_dot_rad_s),
+            ("IDOT", e.idot_rad_s),
+            ("GPSWeek", e.week as f64),
+            ("SVacc", e.sv_accuracy_m),
+            ("health", e.sv_health),
+            ("TGD", e.tgd_s),
+            ("IODC", e.iodc),
+            ("TransTime", e.transmission_time_s),
+        ];
+        for (name, want) in pairs {
+            let got = g[name].as_f64().unwrap_or_else(|| panic!("georinex has no {name}: {g}"));
+            assert!((got - want).abs() <= 1e-11 * want.abs().max(1e-20), "G{prn:02} {name}: georinex {got}, ours {want}");
+        }
+    }
+    let alpha: Vec<f64> = v["alpha"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let beta: Vec<f64> = v["beta"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert_eq!(alpha, ALPHA);
+    assert_eq!(beta, BETA);
+}
+
+/// A GPS time as Unix seconds in the GPS scale (what georinex's datetime64 epochs hold).
+fn unix_s(t: &GpsTime) -> f64 {
+    315_964_800.0 + t.total_s()
+}
+
+#[test]
+fn written_files_are_byte_identical_for_the_same_data() {
+    let a = tempfile::tempdir().unwrap();
+    let b = tempfile::tempdir().unwrap();
+    let (oa, na, ..) = write_synthetic(a.path());
+    let (ob, nb, ..) = write_synthetic(b.path());
+    assert_eq!(std::fs::read(oa).unwrap(), std::fs::read(ob).unwrap());
+    assert_eq!(std::fs::read(na).unwrap(), std::fs::read(nb).unwrap());
+}
+
+// ---------------------------------------------------------------------------------------
+// Malformed RINEX: file:line errors, exit code 2, never a panic.
+
+fn data(name: &str) -> PathBuf {
+    common::root().join("tests/data/rinex").join(name)
+}
+
+/// (file, the line the error must name, a phrase the message must contain)
+const MALFORMED_OBS: &[(&str, usize, &str)] = &[
+    ("obs_truncated_epoch.rnx", 0, "truncated"),
+    ("obs_bad_column.rnx", 0, "observation value"),
+    ("obs_unknown_version.rnx", 1, "supported RINEX version"),
+    ("obs_no_end_of_header.rnx", 0, "END OF HEADER"),
+    ("obs_nan.rnx", 0, "finite number"),
+    ("obs_v2_truncated.11o", 0, "truncated"),
+    ("obs_bad_epoch_flag.rnx", 0, "epoch flag"),
+];
+
+#[test]
+fn malformed_rinex_gives_file_line_errors_and_exit_2() {
+    let nav_ok = data("nav_ok.rnx");
+    for &(name, _, phrase) in MALFORMED_OBS {
+        let path = data(name);
+        let (code, out, err) = common::run(common::coopnav().arg("spp").arg(&path).arg(&nav_ok));
+        assert_eq!(code, 2, "{name}: exit {code}, stderr {err}");
+        assert!(out.is_empty());
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(lines.len(), 1, "{name}: not one line: {err}");
+        let msg = lines[0];
+        assert!(msg.starts_with("coopnav: error: "), "{msg}");
+        let loc = format!("{}:{}", path.display(), expected_line(&path, name));
+        assert!(msg.contains(&loc), "{name}: '{msg}' does not name {loc}");
+        assert!(msg.contains(phrase), "{name}: '{msg}' lacks '{phrase}'");
+        assert!(!msg.contains("panicked"));
+    }
+}
+
+/// The line a malformed test file's error must name: given in the file itself as a COMMENT
+/// `expect error at line N` (or the table's number when non-zero).
+fn expected_line(path: &Path, name: &str) -> usize {
+    if let Some(&(_, l, _)) = MALFORMED_OBS.iter().chain(MALFORMED_NAV).find(|(n, l, _)| *n == name && *l > 0) {
+        return l;
+    }
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines()
+        .find_map(|l| l.split("expect error at line ").nth(1))
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("{name}: no 'expect error at line N' comment"))
+}
+
+const MALFORMED_NAV: &[(&str, usize, &str)] = &[
+    ("nav_truncated.rnx", 0, "truncated"),
+    ("nav_bad_column.rnx", 0, "orbit parameter"),
+    ("nav_unknown_version.rnx", 1, "supported RINEX version"),
+    ("nav_no_end_of_header.rnx", 0, "END OF HEADER"),
+    ("nav_nan.rnx", 0, "finite number"),
+];
+
+#[test]
+fn malformed_nav_gives_file_line_errors_and_exit_2() {
+    let obs_ok = data("obs_ok.rnx");
+    for &(name, _, phrase) in MALFORMED_NAV {
+        let path = data(name);
+        let (code, _, err) = common::run(common::coopnav().arg("spp").arg(&obs_ok).arg(&path));
+        assert_eq!(code, 2, "{name}: exit {code}, stderr {err}");
+        let msg = err.trim_end();
+        assert_eq!(msg.lines().count(), 1, "{msg}");
+        let loc = format!("{}:{}", path.display(), expected_line(&path, name));
+        assert!(msg.contains(&loc), "{name}: '{msg}' does not name {loc}");
+        assert!(msg.contains(phrase), "{name}: '{msg}' lacks '{phrase}'");
+    }
+}
+
+#[test]
+fn tolerant_reader_accepts_what_real_receivers_write() {
+    // Event records, header lines inside the data, cycle slip records, COMMENTs in the
+    // header, `.000` missing values, other systems, D exponents: all in one file each.
+    let o = read_obs(data("obs_tolerant.rnx")).unwrap();
+    assert_eq!(o.epochs.len(), 2, "{:?}", o.epochs);
+    assert_eq!(o.epochs[0].sats.iter().map(|s| s.prn).collect::<Vec<_>>(), [1, 3]);
+    assert_eq!(o.epochs[1].sats.len(), 2);
+    assert_eq!(o.epochs[1].sats[1].doppler_hz, None);
+    let o2 = read_obs(data("obs_tolerant_v2.11o")).unwrap();
+    assert_eq!(o2.epochs.len(), 2);
+    assert_eq!(o2.epochs[0].sats.len(), 13);
+    assert_eq!(o2.epochs[1].sats.len(), 1);
+    let n = read_nav(data("nav_ok.rnx")).unwrap();
+    assert_eq!(n.ephemerides.len(), 2);
+    let n2 = read_nav(data("nav_tolerant_v2.11n")).unwrap();
+    assert_eq!(n2.ephemerides.len(), 1);
+    assert_eq!(n2.ephemerides[0].sqrt_a, 5153.63647842);
+}

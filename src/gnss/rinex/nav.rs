@@ -41,8 +41,24 @@ pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexErro
     let mut nav = NavData::default();
     loop {
         let line = lines.expect_line("a header record or 'END OF HEADER'")?;
+        if looks_like_record(&line, major) {
+            return Err(lines.err(
+                &line,
+                0,
+                "'END OF HEADER' before the first ephemeris record",
+                "an ephemeris record",
+            ));
+        }
         match line.label() {
             "END OF HEADER" => break,
+            "" => {
+                return Err(lines.err(
+                    &line,
+                    60,
+                    "a header label in columns 61-80 (or 'END OF HEADER')",
+                    "a blank label",
+                ))
+            }
             "ION ALPHA" if major == 2 => nav.iono_alpha = Some(four(&lines, &line, 2, 12)?),
             "ION BETA" if major == 2 => nav.iono_beta = Some(four(&lines, &line, 2, 12)?),
             "IONOSPHERIC CORR" if major == 3 => match line.field(0, 4) {
@@ -87,6 +103,24 @@ pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexErro
         }
     }
     Ok(nav)
+}
+
+/// Whether a line inside the header is in fact the first line of an ephemeris record (its
+/// epoch and first clock parameter where the format puts them).
+fn looks_like_record(line: &Line, major: u8) -> bool {
+    let num = |a: usize, b: usize| {
+        let t = line.field(a, b).trim().replace(['D', 'd'], "E");
+        !t.is_empty() && t.parse::<f64>().is_ok()
+    };
+    if major == 3 {
+        "GRECJSI".contains(line.field(0, 1))
+            && line.field(0, 1) != ""
+            && num(1, 3)
+            && num(4, 8)
+            && num(23, 42)
+    } else {
+        num(0, 2) && num(2, 5) && num(22, 41)
+    }
 }
 
 fn four<R: BufRead>(

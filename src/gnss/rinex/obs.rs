@@ -101,6 +101,12 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
     loop {
         let line = lines.expect_line("a header record or 'END OF HEADER'")?;
         let label = line.label();
+        if line.text.starts_with('>') && major == 3 {
+            return Err(lines.err(&line, 0, "'END OF HEADER' before the first epoch record", "an epoch record"));
+        }
+        if label.is_empty() {
+            return Err(lines.err(&line, 60, "a header label in columns 61-80 (or 'END OF HEADER')", "a blank label"));
+        }
         match label {
             "END OF HEADER" => break,
             "MARKER NAME" => header.marker_name = line.field(0, 60).trim().to_string(),
@@ -186,7 +192,8 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
             major,
             l1,
             n_types_v2: v2_types.len(),
-            v2_system: if sys == ' ' { 'G' } else { sys },
+            // A blank system letter means GPS (RINEX 2.11, 5.1), also in mixed files.
+            v2_system: if sys == ' ' || sys == 'M' { 'G' } else { sys },
         })
     } else {
         let l1 = l1_index(&header.gps_obs_types, false);
