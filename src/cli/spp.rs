@@ -3,7 +3,7 @@
 use anyhow::Context;
 use coopnav::frames::ecef_to_geodetic;
 use coopnav::gnss::rinex::{read_nav, read_obs};
-use coopnav::gnss::spp::{solve_epoch, SppConfig};
+use coopnav::gnss::spp::{solve_epoch, SppConfig, SppError};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -40,7 +40,7 @@ fn config(args: &SppArgs) -> anyhow::Result<SppConfig> {
     }
     let height_constraint = match args.height {
         Some(h) => {
-            if !h.is_finite() || !(args.height_sigma.is_finite() && args.height_sigma > 0.0) {
+            if !(h.is_finite() && args.height_sigma.is_finite() && args.height_sigma > 0.0) {
                 anyhow::bail!("--height and --height-sigma must be finite, sigma positive");
             }
             Some((h, args.height_sigma))
@@ -64,6 +64,7 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
     csv.push('\n');
     let mut prior = None;
     let mut solved = 0usize;
+    let mut failures: std::collections::BTreeMap<&'static str, usize> = Default::default();
     for ep in &obs.epochs {
         match solve_epoch(ep, &nav, &cfg, prior) {
             Ok(fix) => {
@@ -89,7 +90,7 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
                 prior = Some(fix.pos_ecef_m);
                 solved += 1;
             }
-            Err(_) => {}
+            Err(e) => *failures.entry(failure_kind(&e)).or_default() += 1,
         }
     }
     match &args.out {
@@ -100,12 +101,28 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
             .write_all(csv.as_bytes())
             .context("writing to standard output")?,
     }
+    let why: Vec<String> = failures.iter().map(|(k, n)| format!("{n} {k}")).collect();
     eprintln!(
-        "coopnav spp: {solved} of {} epochs solved ({})",
+        "coopnav spp: {solved} of {} epochs solved ({}){}",
         obs.epochs.len(),
-        args.obs.display()
+        args.obs.display(),
+        if why.is_empty() {
+            String::new()
+        } else {
+            format!("; unsolved: {}", why.join(", "))
+        }
     );
     Ok(())
+}
+
+fn failure_kind(e: &SppError) -> &'static str {
+    match e {
+        SppError::TooFewSatellites { .. } => "too few satellites",
+        SppError::Singular => "singular geometry",
+        SppError::NotConverged { .. } => "not converged",
+        SppError::Gdop { .. } => "GDOP above the limit",
+        SppError::Chi2 { .. } => "chi-square test failed",
+    }
 }
 
 #[cfg(test)]

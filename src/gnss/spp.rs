@@ -230,7 +230,9 @@ fn chi2_threshold(dof: usize) -> f64 {
             })
             .collect()
     });
-    t.get(dof.saturating_sub(1)).copied().unwrap_or(f64::INFINITY)
+    t.get(dof.saturating_sub(1))
+        .copied()
+        .unwrap_or(f64::INFINITY)
 }
 
 /// Solves one epoch. `prior` is a starting position (ECEF, m); without it the iteration
@@ -271,7 +273,11 @@ pub fn solve_epoch(
     let mut resid = [0.0f64; MAX_SATS];
     let mut weight = [0.0f64; MAX_SATS];
     let mut azel = [(0.0f64, 0.0f64); MAX_SATS];
-    let needed = if cfg.height_constraint.is_some() { 3 } else { 4 };
+    let needed = if cfg.height_constraint.is_some() {
+        3
+    } else {
+        4
+    };
     for iter in 0..cfg.max_iterations {
         let rr = Vector3::new(x[0], x[1], x[2]);
         let meaningful = rr.norm() > 6.0e6;
@@ -312,7 +318,15 @@ pub fn solve_epoch(
                 let di = iono
                     .filter(|_| geo.height_m >= -1e3)
                     .map(|(a, b)| {
-                        klobuchar_delay_m(&a, &b, geo.lat_rad, geo.lon_rad, az, el, epoch.time.tow_s)
+                        klobuchar_delay_m(
+                            &a,
+                            &b,
+                            geo.lat_rad,
+                            geo.lon_rad,
+                            az,
+                            el,
+                            epoch.time.tow_s,
+                        )
                     })
                     .unwrap_or(0.0);
                 let dt = if cfg.use_tropo {
@@ -377,7 +391,10 @@ pub fn solve_epoch(
         }
         if cfg.height_constraint.is_some() && !meaningful && nv < 4 {
             // The constraint needs a position near the surface to linearise about.
-            return Err(SppError::TooFewSatellites { found: nv, needed: 4 });
+            return Err(SppError::TooFewSatellites {
+                found: nv,
+                needed: 4,
+            });
         }
         let q = hth.try_inverse().ok_or(SppError::Singular)?;
         let dx = q * htv;
@@ -466,9 +483,9 @@ mod tests {
     use crate::frames::GpsTime;
     use crate::gnss::SatObs;
 
-    /// Eight satellites on circular orbits spread over the sky of a receiver.
+    /// 24 satellites on circular orbits in 6 planes at 55 degrees.
     fn constellation(t: GpsTime) -> NavData {
-        let ephemerides = (0..8)
+        let ephemerides = (0..24)
             .map(|k| GpsEphemeris {
                 prn: k as u8 + 1,
                 toc: t,
@@ -476,9 +493,9 @@ mod tests {
                 week: t.week,
                 sqrt_a: 26_560_000f64.sqrt(),
                 i0_rad: 55f64.to_radians(),
-                omega0_rad: (k as f64 * 45.0).to_radians(),
-                m0_rad: (k as f64 * 95.0).to_radians(),
-                af0_s: 1e-5 * (k as f64 - 3.5),
+                omega0_rad: ((k / 4) as f64 * 60.0).to_radians(),
+                m0_rad: ((k % 4) as f64 * 90.0 + (k / 4) as f64 * 15.0).to_radians(),
+                af0_s: 1e-5 * (k as f64 - 11.5),
                 fit_interval_h: 4.0,
                 ..Default::default()
             })
@@ -490,14 +507,17 @@ mod tests {
     }
 
     /// Pseudo-ranges for a static receiver, modelled exactly: light time solved by
-    /// iteration, Earth rotation during the travel applied to the satellite position.
+    /// iteration, Earth rotation during the travel applied to the satellite position. As in a
+    /// real receiver, the time tag `t` carries the clock error: the signal arrives at the true
+    /// time `t - clock_m / c`.
     fn epoch(nav: &NavData, rx: &Vector3<f64>, t: GpsTime, clock_m: f64) -> ObsEpoch {
+        let t_true = t.add_s(-clock_m / C_MPS);
         let mut sats = Vec::new();
         for e in &nav.ephemerides {
             let mut tau = 0.075;
             let mut s = sat_state(e, &t);
             for _ in 0..10 {
-                s = sat_state(e, &t.add_s(-tau));
+                s = sat_state(e, &t_true.add_s(-tau));
                 let a = OMEGA_E_DOT_RAD_S * tau;
                 let p = Vector3::new(
                     s.pos_m.x * a.cos() + s.pos_m.y * a.sin(),
@@ -519,7 +539,11 @@ mod tests {
                 snr_dbhz: None,
             });
         }
-        ObsEpoch { time: t, flag: 0, sats }
+        ObsEpoch {
+            time: t,
+            flag: 0,
+            sats,
+        }
     }
 
     #[test]
@@ -537,7 +561,11 @@ mod tests {
             let ep = epoch(&nav, &rx, t.add_s(dt), 1234.5);
             assert!(ep.sats.len() >= 5, "{} satellites", ep.sats.len());
             let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
-            assert!((fix.pos_ecef_m - rx).norm() < 1e-3, "{}", (fix.pos_ecef_m - rx).norm());
+            assert!(
+                (fix.pos_ecef_m - rx).norm() < 1e-3,
+                "{}",
+                (fix.pos_ecef_m - rx).norm()
+            );
             assert!((fix.clock_bias_m - 1234.5).abs() < 1e-3);
             assert!(fix.dop.gdop >= fix.dop.pdop && fix.dop.pdop >= fix.dop.hdop);
             assert!(fix.residuals.iter().all(|(_, r)| r.abs() < 1e-3));

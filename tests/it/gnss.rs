@@ -19,12 +19,13 @@ const MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M: f64 = 0.1;
 /// the horizontal one (measured 0.0001 m); 0.1 m leaves room for rounding of the .pos file.
 const MAX_MEAN_VERTICAL_OFFSET_VS_RTKLIB_M: f64 = 0.1;
 /// Synthetic files whose pseudo-ranges carry exactly the broadcast models' delays: RTKLIB
-/// and coopnav should agree to a few centimetres (the .pos file has 0.1 mm resolution;
-/// RTKLIB linearises Earth rotation, the synthetic ranges rotate the satellite exactly).
-const MAX_SYNTHETIC_RTKLIB_VS_COOPNAV_M: f64 = 0.05;
+/// and coopnav use the same models, so they agree to the .pos file's 0.1 mm resolution
+/// (measured 0.0000 m); 1 cm leaves room for RTKLIB's own rounding of the RINEX values.
+const MAX_SYNTHETIC_RTKLIB_VS_COOPNAV_M: f64 = 0.01;
 /// ... and both recover the true static position to within the pseudo-ranges' 1 mm
-/// rounding and the Sagnac linearisation (a few mm), with margin.
-const MAX_SYNTHETIC_ERROR_VS_TRUTH_M: f64 = 0.05;
+/// rounding and the second-order terms of the linearised Sagnac correction (measured
+/// 1.6 mm).
+const MAX_SYNTHETIC_ERROR_VS_TRUTH_M: f64 = 0.01;
 
 /// RTKLIB's configuration for GPS L1 single-point positioning with the broadcast iono and
 /// Saastamoinen tropo corrections (its defaults leave both off).
@@ -47,13 +48,23 @@ fn rtklib_conf(dir: &Path, mask_deg: f64) -> PathBuf {
 fn read_rtklib_pos(path: &Path) -> BTreeMap<i64, Vector3<f64>> {
     let text = std::fs::read_to_string(path).unwrap();
     let mut out = BTreeMap::new();
-    for l in text.lines().filter(|l| !l.starts_with('%') && !l.trim().is_empty()) {
+    for l in text
+        .lines()
+        .filter(|l| !l.starts_with('%') && !l.trim().is_empty())
+    {
         let f: Vec<&str> = l.split_whitespace().collect();
         // "YYYY/MM/DD HH:MM:SS.SSS x y z ..." (hms) or "WEEK TOW x y z ..." (tow).
         let (tow, rest) = if f[0].contains('/') {
             let hms: Vec<f64> = f[1].split(':').map(|v| v.parse().unwrap()).collect();
             let ymd: Vec<u32> = f[0].split('/').map(|v| v.parse().unwrap()).collect();
-            let t = GpsTime::from_calendar(ymd[0] as i64, ymd[1], ymd[2], hms[0] as u32, hms[1] as u32, hms[2]);
+            let t = GpsTime::from_calendar(
+                ymd[0] as i64,
+                ymd[1],
+                ymd[2],
+                hms[0] as u32,
+                hms[1] as u32,
+                hms[2],
+            );
             (t.tow_s, &f[2..])
         } else {
             (f[1].parse::<f64>().unwrap(), &f[2..])
@@ -70,8 +81,16 @@ fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
     let mut lines = text.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
     for col in [
-        "gps_week", "gps_tow_s", "x_ecef_m", "y_ecef_m", "z_ecef_m", "lat_deg", "lon_deg",
-        "height_m", "num_sats", "hdop",
+        "gps_week",
+        "gps_tow_s",
+        "x_ecef_m",
+        "y_ecef_m",
+        "z_ecef_m",
+        "lat_deg",
+        "lon_deg",
+        "height_m",
+        "num_sats",
+        "hdop",
     ] {
         assert!(head.contains(&col), "column {col} missing from {head:?}");
     }
@@ -81,7 +100,10 @@ fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
         let f: Vec<&str> = l.split(',').collect();
         let v = |n: &str| f[idx(n)].parse::<f64>().unwrap();
         for x in &f {
-            assert!(!x.contains("NaN") && !x.contains("inf"), "non-finite value in {l}");
+            assert!(
+                !x.contains("NaN") && !x.contains("inf"),
+                "non-finite value in {l}"
+            );
         }
         out.insert(
             v("gps_tow_s").round() as i64,
@@ -123,7 +145,10 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
     let ours = read_spp_csv(&csv);
     let theirs = read_rtklib_pos(rtklib);
     let missing: Vec<_> = theirs.keys().filter(|k| !ours.contains_key(k)).collect();
-    assert!(missing.is_empty(), "{name}: epochs RTKLIB solves but coopnav does not: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "{name}: epochs RTKLIB solves but coopnav does not: {missing:?}"
+    );
     let m_ours = mean(theirs.keys().map(|k| ours[k].0));
     let m_theirs = mean(theirs.values().copied());
     let frame = LocalFrame::new(ecef_to_geodetic(&m_theirs));
@@ -150,7 +175,10 @@ fn spp_agrees_with_rtklib_on_real_rinex2_file() {
         "0759",
     );
     assert!(ours >= theirs);
-    assert!(d.xy().norm() < MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M, "{d}");
+    assert!(
+        d.xy().norm() < MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M,
+        "{d}"
+    );
     assert!(d.z.abs() < MAX_MEAN_VERTICAL_OFFSET_VS_RTKLIB_M, "{d}");
 }
 
@@ -165,7 +193,10 @@ fn spp_agrees_with_rtklib_on_real_rinex3_mixed_file() {
         "nya1",
     );
     assert!(ours >= theirs);
-    assert!(d.xy().norm() < MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M, "{d}");
+    assert!(
+        d.xy().norm() < MAX_MEAN_HORIZONTAL_OFFSET_VS_RTKLIB_M,
+        "{d}"
+    );
     assert!(d.z.abs() < MAX_MEAN_VERTICAL_OFFSET_VS_RTKLIB_M, "{d}");
 }
 
@@ -178,7 +209,10 @@ fn real_files_read_as_rinex_says() {
     assert_eq!(o2.header.gps_obs_types, ["L1", "C1", "L2", "P2"]);
     let first = &o2.epochs[0];
     assert_eq!(first.sats.len(), 8);
-    assert_eq!((first.sats[0].prn, first.sats[0].pseudorange_m), (3, 24_767_686.375));
+    assert_eq!(
+        (first.sats[0].prn, first.sats[0].pseudorange_m),
+        (3, 24_767_686.375)
+    );
     let o3 = read_obs(r.join("nya1_2024124/NYA100NOR_S_20241240000_01H_30S_MO.rnx")).unwrap();
     assert_eq!(o3.epochs.len(), 120);
     // 36 satellites in the first epoch, 12 of them GPS.
@@ -189,7 +223,10 @@ fn real_files_read_as_rinex_says() {
     assert_eq!(n3.leap_seconds, Some(18));
     assert_eq!(n3.iono_alpha.unwrap()[0], 1.9558e-08);
     let g27 = &n3.ephemerides[0];
-    assert_eq!((g27.prn, g27.iode, g27.week, g27.toe_s), (27, 42.0, 2312, 439_200.0));
+    assert_eq!(
+        (g27.prn, g27.iode, g27.week, g27.toe_s),
+        (27, 42.0, 2312, 439_200.0)
+    );
     assert_eq!(g27.fit_interval_h, 4.0);
     let n2 = read_nav(r.join("rtklib_0759/07590920.05n")).unwrap();
     assert_eq!(n2.iono_beta.unwrap()[0], 8.806e4);
@@ -247,7 +284,7 @@ fn synthetic_nav() -> NavData {
     }
 }
 
-/// Exact pseudo-ranges of a static receiver with clock bias `clock_m`: light time solved by
+/// Exact pseudo-ranges of a static receiver whose clock is `clock_m` ahead: light time solved by
 /// iteration, the satellite rotated by the Earth's turn during the travel, satellite clock
 /// (with TGD), and the broadcast Klobuchar and Saastamoinen delays as the models give them.
 fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> ObsLog {
@@ -257,13 +294,16 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
     let mut epochs = Vec::new();
     for k in 0..n_epochs {
         let t = GpsTime::new(T0_WEEK, T0_TOW_S + 600.0 + dt_s * k as f64);
+        // The time tag carries the receiver clock error, as in a real receiver: the signal
+        // arrives at the true time t - clock / c.
+        let t_true = t.add_s(-clock_m / C_MPS);
         let mut sats = Vec::new();
         for e in &nav.ephemerides {
             let mut tau = 0.07;
             let mut p = Vector3::zeros();
             let mut clock_s = 0.0;
             for _ in 0..8 {
-                let s = sat_state(e, &t.add_s(-tau));
+                let s = sat_state(e, &t_true.add_s(-tau));
                 let a = OMEGA_E_DOT_RAD_S * tau;
                 p = Vector3::new(
                     s.pos_m.x * a.cos() + s.pos_m.y * a.sin(),
@@ -279,7 +319,15 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
             if el < 10f64.to_radians() {
                 continue;
             }
-            let iono = klobuchar_delay_m(&ALPHA, &BETA, rx_geo.lat_rad, rx_geo.lon_rad, az, el, t.tow_s);
+            let iono = klobuchar_delay_m(
+                &ALPHA,
+                &BETA,
+                rx_geo.lat_rad,
+                rx_geo.lon_rad,
+                az,
+                el,
+                t.tow_s,
+            );
             let tropo = saastamoinen_delay_m(rx_geo.lat_rad, rx_geo.height_m, el);
             let pr = tau * C_MPS + clock_m - C_MPS * clock_s + iono + tropo;
             sats.push(SatObs {
@@ -289,7 +337,11 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
                 snr_dbhz: Some(30.0 + (e.prn % 20) as f64),
             });
         }
-        epochs.push(ObsEpoch { time: t, flag: 0, sats });
+        epochs.push(ObsEpoch {
+            time: t,
+            flag: 0,
+            sats,
+        });
     }
     ObsLog {
         header: ObsHeader {
@@ -325,9 +377,17 @@ fn rtklib_solves_our_rinex_like_coopnav_and_the_truth() {
     let csv = dir.path().join("spp.csv");
     run_spp(&obs, &nav, &csv, 15.0);
     let ours = read_spp_csv(&csv);
-    assert_eq!(ours.len(), log.epochs.len(), "coopnav must solve every synthetic epoch");
+    assert_eq!(
+        ours.len(),
+        log.epochs.len(),
+        "coopnav must solve every synthetic epoch"
+    );
     for (p, n, hdop) in ours.values() {
-        assert!((p - truth).norm() < MAX_SYNTHETIC_ERROR_VS_TRUTH_M, "coopnav off truth by {}", (p - truth).norm());
+        assert!(
+            (p - truth).norm() < MAX_SYNTHETIC_ERROR_VS_TRUTH_M,
+            "coopnav off truth by {}",
+            (p - truth).norm()
+        );
         assert!(*n >= 6 && *hdop > 0.0 && *hdop < 5.0);
     }
     let conf = rtklib_conf(dir.path(), 15.0);
@@ -343,10 +403,29 @@ fn rtklib_solves_our_rinex_like_coopnav_and_the_truth() {
     );
     assert_eq!(code, 0, "rnx2rtkp failed: {err}");
     let theirs = read_rtklib_pos(&pos);
-    assert_eq!(theirs.len(), log.epochs.len(), "RTKLIB solved {} of {} epochs", theirs.len(), log.epochs.len());
+    assert_eq!(
+        theirs.len(),
+        log.epochs.len(),
+        "RTKLIB solved {} of {} epochs",
+        theirs.len(),
+        log.epochs.len()
+    );
     let mut worst: f64 = 0.0;
+    let worst_truth_ours = ours
+        .values()
+        .map(|(p, ..)| (p - truth).norm())
+        .fold(0.0, f64::max);
+    let worst_truth_rtklib = theirs
+        .values()
+        .map(|p| (p - truth).norm())
+        .fold(0.0, f64::max);
+    eprintln!("synthetic: worst error vs truth: coopnav {worst_truth_ours:.4} m, RTKLIB {worst_truth_rtklib:.4} m");
     for (tow, p) in &theirs {
-        assert!((p - truth).norm() < MAX_SYNTHETIC_ERROR_VS_TRUTH_M, "RTKLIB off truth by {}", (p - truth).norm());
+        assert!(
+            (p - truth).norm() < MAX_SYNTHETIC_ERROR_VS_TRUTH_M,
+            "RTKLIB off truth by {}",
+            (p - truth).norm()
+        );
         let q = ours.get(tow).expect("epoch missing from coopnav").0;
         worst = worst.max((p - q).norm());
     }
@@ -370,20 +449,38 @@ fn georinex_reads_our_rinex_to_the_same_values() {
             .arg(&out),
     );
     assert_eq!(code, 0, "georinex failed: {err}");
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     // Observations: (epoch index, PRN) -> C1C, D1C, S1C.
     let rows = v["obs"].as_array().unwrap();
     let n_expected: usize = log.epochs.iter().map(|e| e.sats.len()).sum();
-    assert_eq!(rows.len(), n_expected, "georinex found a different number of observations");
+    assert_eq!(
+        rows.len(),
+        n_expected,
+        "georinex found a different number of observations"
+    );
     let t0 = log.epochs[0].time;
     for r in rows {
         // Synthetic epochs are 1 s apart.
         let k = (r["t_unix_s"].as_f64().unwrap() - unix_s(&t0)).round() as usize;
         let prn: u8 = r["sv"].as_str().unwrap()[1..].parse().unwrap();
-        let s = log.epochs[k].sats.iter().find(|s| s.prn == prn).expect("satellite not written");
-        assert!((r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4, "{r}");
-        assert!((r["D1C"].as_f64().unwrap() - s.doppler_hz.unwrap()).abs() < 5e-4, "{r}");
-        assert!((r["S1C"].as_f64().unwrap() - s.snr_dbhz.unwrap()).abs() < 5e-4, "{r}");
+        let s = log.epochs[k]
+            .sats
+            .iter()
+            .find(|s| s.prn == prn)
+            .expect("satellite not written");
+        assert!(
+            (r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4,
+            "{r}"
+        );
+        assert!(
+            (r["D1C"].as_f64().unwrap() - s.doppler_hz.unwrap()).abs() < 5e-4,
+            "{r}"
+        );
+        assert!(
+            (r["S1C"].as_f64().unwrap() - s.snr_dbhz.unwrap()).abs() < 5e-4,
+            "{r}"
+        );
     }
     // Ephemerides: every field georinex names, relative agreement 1e-11 (D19.12 keeps 13
     // significant digits).
@@ -421,12 +518,27 @@ fn georinex_reads_our_rinex_to_the_same_values() {
             ("TransTime", e.transmission_time_s),
         ];
         for (name, want) in pairs {
-            let got = g[name].as_f64().unwrap_or_else(|| panic!("georinex has no {name}: {g}"));
-            assert!((got - want).abs() <= 1e-11 * want.abs().max(1e-20), "G{prn:02} {name}: georinex {got}, ours {want}");
+            let got = g[name]
+                .as_f64()
+                .unwrap_or_else(|| panic!("georinex has no {name}: {g}"));
+            assert!(
+                (got - want).abs() <= 1e-11 * want.abs().max(1e-20),
+                "G{prn:02} {name}: georinex {got}, ours {want}"
+            );
         }
     }
-    let alpha: Vec<f64> = v["alpha"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    let beta: Vec<f64> = v["beta"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let alpha: Vec<f64> = v["alpha"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let beta: Vec<f64> = v["beta"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
     assert_eq!(alpha, ALPHA);
     assert_eq!(beta, BETA);
 }
@@ -486,7 +598,11 @@ fn malformed_rinex_gives_file_line_errors_and_exit_2() {
 /// The line a malformed test file's error must name: given in the file itself as a COMMENT
 /// `expect error at line N` (or the table's number when non-zero).
 fn expected_line(path: &Path, name: &str) -> usize {
-    if let Some(&(_, l, _)) = MALFORMED_OBS.iter().chain(MALFORMED_NAV).find(|(n, l, _)| *n == name && *l > 0) {
+    if let Some(&(_, l, _)) = MALFORMED_OBS
+        .iter()
+        .chain(MALFORMED_NAV)
+        .find(|(n, l, _)| *n == name && *l > 0)
+    {
         return l;
     }
     let text = std::fs::read_to_string(path).unwrap();
@@ -526,7 +642,10 @@ fn tolerant_reader_accepts_what_real_receivers_write() {
     // header, `.000` missing values, other systems, D exponents: all in one file each.
     let o = read_obs(data("obs_tolerant.rnx")).unwrap();
     assert_eq!(o.epochs.len(), 2, "{:?}", o.epochs);
-    assert_eq!(o.epochs[0].sats.iter().map(|s| s.prn).collect::<Vec<_>>(), [1, 3]);
+    assert_eq!(
+        o.epochs[0].sats.iter().map(|s| s.prn).collect::<Vec<_>>(),
+        [1, 3]
+    );
     assert_eq!(o.epochs[1].sats.len(), 2);
     assert_eq!(o.epochs[1].sats[1].doppler_hz, None);
     let o2 = read_obs(data("obs_tolerant_v2.11o")).unwrap();
@@ -538,4 +657,81 @@ fn tolerant_reader_accepts_what_real_receivers_write() {
     let n2 = read_nav(data("nav_tolerant_v2.11n")).unwrap();
     assert_eq!(n2.ephemerides.len(), 1);
     assert_eq!(n2.ephemerides[0].sqrt_a, 5153.63647842);
+}
+
+/// Satellite positions and clocks of the first epoch of 07590920.05o as RTKLIB 2.4.3 computes
+/// them (`rnx2rtkp -x 4` trace, `satposs`): PRN, transmission time (seconds of week 1316,
+/// printed to 1 us), ECEF position (m), clock without TGD (ns).
+const RTKLIB_SATPOS_0759: &[(u8, f64, [f64; 3], f64)] = &[
+    (
+        3,
+        518_399.917287,
+        [-24_595_184.341, -10_320_589.582, 1_244_218.674],
+        96_721.355,
+    ),
+    (
+        7,
+        518_399.918873,
+        [10_026_487.690, 18_601_864.069, 16_597_421.854],
+        -136_066.263,
+    ),
+    (
+        8,
+        518_399.921947,
+        [-683_949.793, 26_351_230.765, 79_787.480],
+        -25_143.048,
+    ),
+    (
+        11,
+        518_399.932038,
+        [-14_822_915.660, 8_930_208.368, 20_079_386.097],
+        210_127.473,
+    ),
+    (
+        19,
+        518_399.924589,
+        [-23_358_517.500, -5_407_967.004, 11_505_396.179],
+        -17_455.662,
+    ),
+    (
+        20,
+        518_399.928139,
+        [-23_036_169.086, 13_172_079.739, 766_984.165],
+        -75_357.307,
+    ),
+    (
+        24,
+        518_399.925688,
+        [-4_410_870.939, 25_703_724.499, 4_806_330.195],
+        5_949.333,
+    ),
+    (
+        28,
+        518_399.928092,
+        [-2_383_676.578, 17_483_698.398, 19_982_740.575],
+        46_887.234,
+    ),
+];
+/// The trace prints times to 1 us: at 4 km/s that is up to 2 mm of along-track position;
+/// positions are printed to 1 mm.
+const MAX_SATPOS_VS_RTKLIB_M: f64 = 0.005;
+/// Clocks are printed to 1 ps; the 1 us time rounding changes a clock by far less.
+const MAX_SATCLOCK_VS_RTKLIB_NS: f64 = 0.002;
+
+#[test]
+fn orbits_and_clocks_match_rtklib_on_a_real_nav_file() {
+    let Some(td) = common::testdata() else { return };
+    let nav = read_nav(td.join("rinex/rtklib_0759/07590920.05n")).unwrap();
+    for &(prn, tow, pos, dts_ns) in RTKLIB_SATPOS_0759 {
+        let t = GpsTime::new(1316, tow);
+        let eph = coopnav::gnss::orbit::select_ephemeris(&nav.ephemerides, prn, &t).unwrap();
+        let s = sat_state(eph, &t);
+        let d = (s.pos_m - Vector3::from(pos)).norm();
+        assert!(d < MAX_SATPOS_VS_RTKLIB_M, "G{prn:02}: {d} m from RTKLIB");
+        let clock_ns = (s.clock_s + eph.tgd_s) * 1e9;
+        assert!(
+            (clock_ns - dts_ns).abs() < MAX_SATCLOCK_VS_RTKLIB_NS,
+            "G{prn:02}: clock {clock_ns} ns, RTKLIB {dts_ns}"
+        );
+    }
 }

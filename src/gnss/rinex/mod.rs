@@ -156,7 +156,13 @@ impl<R: BufRead> Lines<R> {
         }
     }
 
-    pub(crate) fn err(&self, line: &Line, column0: usize, expected: &str, found: &str) -> RinexError {
+    pub(crate) fn err(
+        &self,
+        line: &Line,
+        column0: usize,
+        expected: &str,
+        found: &str,
+    ) -> RinexError {
         RinexError::Syntax {
             path: self.name.clone(),
             line: line.no,
@@ -223,10 +229,20 @@ pub(crate) fn opt_f64<R: BufRead>(
         t.parse::<f64>()
     };
     match parsed {
-        Ok(v) if v.is_finite() && !t.chars().any(|c| c.is_ascii_alphabetic() && c != 'E' && c != 'e' && c != 'D' && c != 'd') => {
+        Ok(v)
+            if v.is_finite()
+                && !t.chars().any(|c| {
+                    c.is_ascii_alphabetic() && c != 'E' && c != 'e' && c != 'D' && c != 'd'
+                }) =>
+        {
             Ok(Some(v))
         }
-        _ => Err(lines.err(line, a, &format!("{what} (a finite number in columns {}-{})", a + 1, b), &shown(raw))),
+        _ => Err(lines.err(
+            line,
+            a,
+            &format!("{what} (a finite number in columns {}-{})", a + 1, b),
+            &shown(raw),
+        )),
     }
 }
 
@@ -239,7 +255,12 @@ pub(crate) fn req_f64<R: BufRead>(
     what: &str,
 ) -> Result<f64, RinexError> {
     opt_f64(lines, line, a, b, what)?.ok_or_else(|| {
-        lines.err(line, a, &format!("{what} (a number in columns {}-{})", a + 1, b), &shown(line.field(a, b)))
+        lines.err(
+            line,
+            a,
+            &format!("{what} (a number in columns {}-{})", a + 1, b),
+            &shown(line.field(a, b)),
+        )
     })
 }
 
@@ -257,7 +278,12 @@ pub(crate) fn opt_i64<R: BufRead>(
         return Ok(None);
     }
     t.parse::<i64>().map(Some).map_err(|_| {
-        lines.err(line, a, &format!("{what} (an integer in columns {}-{})", a + 1, b), &shown(raw))
+        lines.err(
+            line,
+            a,
+            &format!("{what} (an integer in columns {}-{})", a + 1, b),
+            &shown(raw),
+        )
     })
 }
 
@@ -270,7 +296,12 @@ pub(crate) fn req_i64<R: BufRead>(
     what: &str,
 ) -> Result<i64, RinexError> {
     opt_i64(lines, line, a, b, what)?.ok_or_else(|| {
-        lines.err(line, a, &format!("{what} (an integer in columns {}-{})", a + 1, b), &shown(line.field(a, b)))
+        lines.err(
+            line,
+            a,
+            &format!("{what} (an integer in columns {}-{})", a + 1, b),
+            &shown(line.field(a, b)),
+        )
     })
 }
 
@@ -378,7 +409,10 @@ mod tests {
 
     #[test]
     fn fortran_exponent_format() {
-        assert_eq!(fortran_exp(-2.202996984124e-05, 19, 12), "-2.202996984124E-05");
+        assert_eq!(
+            fortran_exp(-2.202996984124e-05, 19, 12),
+            "-2.202996984124E-05"
+        );
         assert_eq!(fortran_exp(0.0, 19, 12), " 0.000000000000E+00");
         assert_eq!(fortran_exp(1.9558e-8, 12, 4), "  1.9558E-08");
         assert_eq!(fortran_exp(120830.0, 12, 4), "  1.2083E+05");

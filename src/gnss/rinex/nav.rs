@@ -114,7 +114,7 @@ fn looks_like_record(line: &Line, major: u8) -> bool {
     };
     if major == 3 {
         "GRECJSI".contains(line.field(0, 1))
-            && line.field(0, 1) != ""
+            && !line.field(0, 1).is_empty()
             && num(1, 3)
             && num(4, 8)
             && num(23, 42)
@@ -168,9 +168,9 @@ fn gps_record<R: BufRead>(
         return Err(lines.err(first, 0, "a GPS satellite number 1-99", &prn.to_string()));
     }
     let mut v = [0.0f64; 29];
-    for k in 0..3 {
+    for (k, slot) in v.iter_mut().take(3).enumerate() {
         let a = data_col + 19 * k;
-        v[k] = req_f64(lines, first, a, a + 19, "a clock parameter (D19.12)")?;
+        *slot = req_f64(lines, first, a, a + 19, "a clock parameter (D19.12)")?;
     }
     for orbit in 0..7 {
         let l = lines.expect_line(&format!(
@@ -182,7 +182,10 @@ fn gps_record<R: BufRead>(
             return Err(lines.err(
                 &l,
                 0,
-                &format!("BROADCAST ORBIT - {} (a line starting with {orbit_col} blanks)", orbit + 1),
+                &format!(
+                    "BROADCAST ORBIT - {} (a line starting with {orbit_col} blanks)",
+                    orbit + 1
+                ),
                 &format!("'{}'", l.field(0, 12).trim_end()),
             ));
         }
@@ -198,7 +201,11 @@ fn gps_record<R: BufRead>(
                 return Err(lines.err(
                     &l,
                     a,
-                    &format!("an orbit parameter (D19.12) in columns {}-{}", a + 1, a + 19),
+                    &format!(
+                        "an orbit parameter (D19.12) in columns {}-{}",
+                        a + 1,
+                        a + 19
+                    ),
                     "a blank field",
                 ));
             }
@@ -262,7 +269,10 @@ pub fn write_nav<W: Write>(w: &mut W, nav: &NavData) -> io::Result<()> {
     let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
     let mut out = String::with_capacity(4096);
     out += &header_line(
-        &format!("{:9.2}{:11}{:<20}{:<20}", 3.04, "", "N: GNSS NAV DATA", "G: GPS"),
+        &format!(
+            "{:9.2}{:11}{:<20}{:<20}",
+            3.04, "", "N: GNSS NAV DATA", "G: GPS"
+        ),
         "RINEX VERSION / TYPE",
     );
     let date = nav
@@ -272,7 +282,10 @@ pub fn write_nav<W: Write>(w: &mut W, nav: &NavData) -> io::Result<()> {
         .min_by(|a, b| a.diff_s(b).total_cmp(&0.0))
         .map(|t| {
             let (y, mo, d, hh, mi, s) = t.to_calendar();
-            format!("{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS", s.floor() as u32)
+            format!(
+                "{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS",
+                s.floor() as u32
+            )
         })
         .unwrap_or_default();
     out += &header_line(
@@ -336,10 +349,16 @@ pub fn write_nav<W: Write>(w: &mut W, nav: &NavData) -> io::Result<()> {
             e.fit_interval_h,
         ];
         if vals.iter().any(|v| !v.is_finite()) || e.prn == 0 || e.prn > 99 {
-            return Err(bad(&format!("ephemeris of G{:02} has a non-finite value or bad PRN", e.prn)));
+            return Err(bad(&format!(
+                "ephemeris of G{:02} has a non-finite value or bad PRN",
+                e.prn
+            )));
         }
         if s.fract() > 1e-6 && (1.0 - s.fract()) > 1e-6 {
-            return Err(bad(&format!("G{:02}: time of clock must be a whole second", e.prn)));
+            return Err(bad(&format!(
+                "G{:02}: time of clock must be a whole second",
+                e.prn
+            )));
         }
         out += &format!(
             "G{:02} {y:04} {mo:02} {d:02} {hh:02} {mi:02} {:02}",

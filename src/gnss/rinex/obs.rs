@@ -32,13 +32,8 @@ struct L1Index {
 fn l1_index(types: &[String], rinex2: bool) -> L1Index {
     let pos = |t: &str| types.iter().position(|x| x == t);
     if rinex2 {
-        let (code, attr) = match pos("C1") {
-            Some(i) => (Some(i), ()),
-            None => (pos("P1"), ()),
-        };
-        let _ = attr;
         return L1Index {
-            code,
+            code: pos("C1").or_else(|| pos("P1")),
             doppler: pos("D1"),
             snr: pos("S1"),
         };
@@ -60,6 +55,8 @@ struct ObsHead {
     major: u8,
     /// RINEX 2: observation types (all systems). RINEX 3: GPS types.
     l1: L1Index,
+    /// RINEX 3 SYS / SCALE FACTOR of GPS observations: (type, divisor); `None` type = all.
+    gps_scale: Vec<(Option<String>, f64)>,
     /// Number of observation types per satellite (RINEX 2, all systems).
     n_types_v2: usize,
     /// RINEX 2 file system character (blank satellite system means this one).
@@ -87,7 +84,12 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
     let (version, major) = check_version(lines, &first)?;
     let ftype = first.field(20, 21);
     if ftype != "O" {
-        return Err(lines.err(&first, 20, "file type 'O' (observation data)", &format!("'{ftype}'")));
+        return Err(lines.err(
+            &first,
+            20,
+            "file type 'O' (observation data)",
+            &format!("'{ftype}'"),
+        ));
     }
     let sys = first.field(40, 41).chars().next().unwrap_or(' ');
     let mut header = ObsHeader {
@@ -98,14 +100,25 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
     let mut v2_expected: Option<usize> = None;
     let mut v3_sys: Option<(char, usize, Vec<String>)> = None;
     let mut gps_types_declared = false;
+    let mut gps_scale: Vec<(Option<String>, f64)> = Vec::new();
     loop {
         let line = lines.expect_line("a header record or 'END OF HEADER'")?;
         let label = line.label();
         if line.text.starts_with('>') && major == 3 {
-            return Err(lines.err(&line, 0, "'END OF HEADER' before the first epoch record", "an epoch record"));
+            return Err(lines.err(
+                &line,
+                0,
+                "'END OF HEADER' before the first epoch record",
+                "an epoch record",
+            ));
         }
         if label.is_empty() {
-            return Err(lines.err(&line, 60, "a header label in columns 61-80 (or 'END OF HEADER')", "a blank label"));
+            return Err(lines.err(
+                &line,
+                60,
+                "a header label in columns 61-80 (or 'END OF HEADER')",
+                "a blank label",
+            ));
         }
         match label {
             "END OF HEADER" => break,
@@ -117,11 +130,51 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
                 let z = req_f64(lines, &line, 28, 42, "APPROX POSITION Z")?;
                 header.approx_position_m = (x != 0.0 || y != 0.0 || z != 0.0).then_some([x, y, z]);
             }
+            "SYS / SCALE FACTOR" if major == 3 => {
+                // A1, 1X, I4 factor, 2X, I2 number of types (blank: all), 12(1X, A3) types;
+                // continuation lines leave system and factor blank.
+                if line.field(0, 1) == "G" {
+                    let f = req_i64(lines, &line, 2, 6, "a scale factor (1, 10, 100 or 1000)")?;
+                    if ![1, 10, 100, 1000].contains(&f) {
+                        return Err(lines.err(
+                            &line,
+                            2,
+                            "a scale factor 1, 10, 100 or 1000",
+                            &f.to_string(),
+                        ));
+                    }
+                    let n =
+                        opt_i64(lines, &line, 8, 10, "number of observation types")?.unwrap_or(0);
+                    if n == 0 {
+                        gps_scale.push((None, f as f64));
+                    }
+                    for k in 0..12 {
+                        let t = line.field(11 + 4 * k, 14 + 4 * k).trim();
+                        if !t.is_empty() {
+                            gps_scale.push((Some(t.to_string()), f as f64));
+                        }
+                    }
+                } else if line.field(0, 6).trim().is_empty() {
+                    if let Some(&(_, f)) = gps_scale.last() {
+                        for k in 0..12 {
+                            let t = line.field(11 + 4 * k, 14 + 4 * k).trim();
+                            if !t.is_empty() {
+                                gps_scale.push((Some(t.to_string()), f));
+                            }
+                        }
+                    }
+                }
+            }
             "INTERVAL" => header.interval_s = opt_f64(lines, &line, 0, 10, "INTERVAL")?,
             "# / TYPES OF OBSERV" if major == 2 => {
                 if let Some(n) = opt_i64(lines, &line, 0, 6, "number of observation types")? {
                     if !(0..=99).contains(&n) {
-                        return Err(lines.err(&line, 0, "a number of observation types 0-99", &n.to_string()));
+                        return Err(lines.err(
+                            &line,
+                            0,
+                            "a number of observation types 0-99",
+                            &n.to_string(),
+                        ));
                     }
                     v2_expected = Some(n as usize);
                 }
@@ -136,16 +189,34 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
                 let s = line.field(0, 1).chars().next().unwrap_or(' ');
                 if s != ' ' {
                     if let Some((ps, n, t)) = v3_sys.take() {
-                        finish_sys(lines, &line, ps, n, &t, &mut header, &mut gps_types_declared)?;
+                        finish_sys(
+                            lines,
+                            &line,
+                            ps,
+                            n,
+                            &t,
+                            &mut header,
+                            &mut gps_types_declared,
+                        )?;
                     }
                     let n = req_i64(lines, &line, 3, 6, "number of observation types")?;
                     if !(0..=999).contains(&n) {
-                        return Err(lines.err(&line, 3, "a number of observation types", &n.to_string()));
+                        return Err(lines.err(
+                            &line,
+                            3,
+                            "a number of observation types",
+                            &n.to_string(),
+                        ));
                     }
                     v3_sys = Some((s, n as usize, Vec::new()));
                 }
                 let Some((_, _, types)) = v3_sys.as_mut() else {
-                    return Err(lines.err(&line, 0, "a satellite system letter", "a continuation line with no system before it"));
+                    return Err(lines.err(
+                        &line,
+                        0,
+                        "a satellite system letter",
+                        "a continuation line with no system before it",
+                    ));
                 };
                 for k in 0..13 {
                     let t = line.field(7 + 4 * k, 10 + 4 * k).trim();
@@ -163,7 +234,15 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
             text: String::new(),
             no: 0,
         };
-        finish_sys(lines, &line, ps, n, &t, &mut header, &mut gps_types_declared)?;
+        finish_sys(
+            lines,
+            &line,
+            ps,
+            n,
+            &t,
+            &mut header,
+            &mut gps_types_declared,
+        )?;
     }
     if major == 2 {
         if let Some(n) = v2_expected {
@@ -183,7 +262,11 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
                 text: String::new(),
                 no: lines_no(lines),
             };
-            return Err(lines.err_line(&line, "a '# / TYPES OF OBSERV' header record", "END OF HEADER without it"));
+            return Err(lines.err_line(
+                &line,
+                "a '# / TYPES OF OBSERV' header record",
+                "END OF HEADER without it",
+            ));
         }
         let l1 = l1_index(&v2_types, true);
         header.gps_obs_types = v2_types.clone();
@@ -191,6 +274,7 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
             header,
             major,
             l1,
+            gps_scale: Vec::new(),
             n_types_v2: v2_types.len(),
             // A blank system letter means GPS (RINEX 2.11, 5.1), also in mixed files.
             v2_system: if sys == ' ' || sys == 'M' { 'G' } else { sys },
@@ -201,6 +285,7 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
             header,
             major,
             l1,
+            gps_scale,
             n_types_v2: 0,
             v2_system: 'G',
         })
@@ -223,7 +308,11 @@ fn finish_sys<R: BufRead>(
     if types.len() != n {
         let l = Line {
             text: String::new(),
-            no: if line.no == 0 { lines.line_no } else { line.no - 1 },
+            no: if line.no == 0 {
+                lines.line_no
+            } else {
+                line.no - 1
+            },
         };
         return Err(lines.err_line(
             &l,
@@ -272,7 +361,12 @@ fn parse_prn<R: BufRead>(
     let s = if s == ' ' { default_sys } else { s };
     let num = f.get(1..).unwrap_or("").trim();
     if !"GRESCJIM".contains(s) || s == 'M' {
-        return Err(lines.err(line, col, "a satellite id (system letter G, R, E, S, C, J or I and a number)", &format!("'{f}'")));
+        return Err(lines.err(
+            line,
+            col,
+            "a satellite id (system letter G, R, E, S, C, J or I and a number)",
+            &format!("'{f}'"),
+        ));
     }
     match num.parse::<u8>() {
         Ok(n) if n > 0 => Ok((s, n)),
@@ -286,16 +380,40 @@ fn read_epochs_v3<R: BufRead>(
     epochs: &mut Vec<ObsEpoch>,
 ) -> Result<(), RinexError> {
     let ntypes = head.header.gps_obs_types.len();
+    // Divisor of each GPS type from SYS / SCALE FACTOR (1 when not given).
+    let divisor: Vec<f64> = head
+        .header
+        .gps_obs_types
+        .iter()
+        .map(|t| {
+            head.gps_scale
+                .iter()
+                .rev()
+                .find(|(ty, _)| ty.as_deref().is_none_or(|x| x == t))
+                .map_or(1.0, |&(_, f)| f)
+        })
+        .collect();
     let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
     while let Some(line) = lines.next_line()? {
         if line.text.trim().is_empty() {
             continue;
         }
         if !line.text.starts_with('>') {
-            return Err(lines.err(&line, 0, "an epoch record starting with '>'", &format!("'{}'", line.field(0, 20).trim_end())));
+            return Err(lines.err(
+                &line,
+                0,
+                "an epoch record starting with '>'",
+                &format!("'{}'", line.field(0, 20).trim_end()),
+            ));
         }
         let flag = req_i64(lines, &line, 31, 32, "epoch flag")?;
-        let n = req_i64(lines, &line, 32, 35, "number of satellites or special records")?;
+        let n = req_i64(
+            lines,
+            &line,
+            32,
+            35,
+            "number of satellites or special records",
+        )?;
         if n < 0 {
             return Err(lines.err(&line, 32, "a non-negative count", &n.to_string()));
         }
@@ -322,18 +440,31 @@ fn read_epochs_v3<R: BufRead>(
         for _ in 0..n {
             let sl = lines.expect_line("a satellite observation record")?;
             if sl.text.starts_with('>') {
-                return Err(lines.err(&sl, 0, &format!("{n} satellite records after the epoch line {}", line.no), "a new epoch record (truncated epoch)"));
+                return Err(lines.err(
+                    &sl,
+                    0,
+                    &format!("{n} satellite records after the epoch line {}", line.no),
+                    "a new epoch record (truncated epoch)",
+                ));
             }
             let (s, prn) = parse_prn(lines, &sl, 0, 'G')?;
             if s != 'G' {
                 continue;
             }
             if sl.len() > 3 + 16 * ntypes {
-                return Err(lines.err(&sl, 3 + 16 * ntypes, &format!("at most {ntypes} GPS observations (line length {})", 3 + 16 * ntypes), &format!("a line of {} characters", sl.len())));
+                return Err(lines.err(
+                    &sl,
+                    3 + 16 * ntypes,
+                    &format!(
+                        "at most {ntypes} GPS observations (line length {})",
+                        3 + 16 * ntypes
+                    ),
+                    &format!("a line of {} characters", sl.len()),
+                ));
             }
             values.clear();
-            for k in 0..ntypes {
-                values.push(obs_value(lines, &sl, 3 + 16 * k)?);
+            for (k, div) in divisor.iter().enumerate() {
+                values.push(obs_value(lines, &sl, 3 + 16 * k)?.map(|v| v / div));
             }
             if let Some(o) = sat_obs_from(&values, &head.l1, prn) {
                 sats.push(o);
@@ -362,7 +493,13 @@ fn read_epochs_v2<R: BufRead>(
             continue;
         }
         let flag = opt_i64(lines, &line, 28, 29, "epoch flag")?.unwrap_or(0);
-        let n = req_i64(lines, &line, 29, 32, "number of satellites or special records")?;
+        let n = req_i64(
+            lines,
+            &line,
+            29,
+            32,
+            "number of satellites or special records",
+        )?;
         if n < 0 {
             return Err(lines.err(&line, 29, "a non-negative count", &n.to_string()));
         }
@@ -399,7 +536,12 @@ fn read_epochs_v2<R: BufRead>(
                 let ol = lines.expect_line("an observation record line")?;
                 let in_line = (ntypes - 5 * j).min(5);
                 if ol.len() > 16 * in_line && !ol.field(16 * in_line, ol.len()).trim().is_empty() {
-                    return Err(lines.err(&ol, 16 * in_line, &format!("at most {in_line} observations on this line"), &format!("a line of {} characters", ol.len())));
+                    return Err(lines.err(
+                        &ol,
+                        16 * in_line,
+                        &format!("at most {in_line} observations on this line"),
+                        &format!("a line of {} characters", ol.len()),
+                    ));
                 }
                 for k in 0..in_line {
                     values.push(obs_value(lines, &ol, 16 * k)?);
@@ -485,10 +627,17 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
     for (i, e) in log.epochs.iter().enumerate() {
         for s in &e.sats {
             let vals = [Some(s.pseudorange_m), s.doppler_hz, s.snr_dbhz];
-            if vals.iter().flatten().any(|v| !v.is_finite() || v.abs() >= 1e10) {
+            if vals
+                .iter()
+                .flatten()
+                .any(|v| !v.is_finite() || v.abs() >= 1e10)
+            {
                 return Err(io::Error::new(
                     io::ErrorKind::InvalidInput,
-                    format!("epoch {i}: G{:02} has a value that F14.3 cannot hold", s.prn),
+                    format!(
+                        "epoch {i}: G{:02} has a value that F14.3 cannot hold",
+                        s.prn
+                    ),
                 ));
             }
         }
@@ -496,7 +645,10 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
     let h = &log.header;
     let mut out = String::with_capacity(4096);
     out += &header_line(
-        &format!("{:9.2}{:11}{:<20}{:<20}", 3.04, "", "OBSERVATION DATA", "G (GPS)"),
+        &format!(
+            "{:9.2}{:11}{:<20}{:<20}",
+            3.04, "", "OBSERVATION DATA", "G (GPS)"
+        ),
         "RINEX VERSION / TYPE",
     );
     let date = log
@@ -504,7 +656,10 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
         .first()
         .map(|e| {
             let (y, mo, d, hh, mi, s) = e.time.to_calendar();
-            format!("{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS", s.floor() as u32)
+            format!(
+                "{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS",
+                s.floor() as u32
+            )
         })
         .unwrap_or_default();
     out += &header_line(
@@ -531,7 +686,12 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
         "OBSERVER / AGENCY",
     );
     out += &header_line(
-        &format!("{:<20}{:<20}{:<20}", "0", cut(&opt.receiver_type, 20), env!("CARGO_PKG_VERSION")),
+        &format!(
+            "{:<20}{:<20}{:<20}",
+            "0",
+            cut(&opt.receiver_type, 20),
+            env!("CARGO_PKG_VERSION")
+        ),
         "REC # / TYPE / VERS",
     );
     out += &header_line(
@@ -555,9 +715,9 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
     if with_s {
         out += &header_line("DBHZ", "SIGNAL STRENGTH UNIT");
     }
-    let interval = h.interval_s.or_else(|| {
-        (log.epochs.len() > 1).then(|| log.epochs[1].time.diff_s(&log.epochs[0].time))
-    });
+    let interval = h
+        .interval_s
+        .or_else(|| (log.epochs.len() > 1).then(|| log.epochs[1].time.diff_s(&log.epochs[0].time)));
     if let Some(iv) = interval.filter(|v| v.is_finite() && *v > 0.0) {
         out += &header_line(&format!("{iv:10.3}"), "INTERVAL");
     }
@@ -614,7 +774,13 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
 
 fn cut(s: &str, n: usize) -> String {
     s.chars()
-        .map(|c| if c.is_ascii() && !c.is_ascii_control() { c } else { '?' })
+        .map(|c| {
+            if c.is_ascii() && !c.is_ascii_control() {
+                c
+            } else {
+                '?'
+            }
+        })
         .take(n)
         .collect()
 }
@@ -685,17 +851,36 @@ mod tests {
     fn rinex2_continuation_lines_for_satellites_and_types() {
         // 14 satellites (continuation of the satellite list) and 7 types (two lines each).
         let mut s = String::new();
-        s += &header_line("     2.11           OBSERVATION DATA    M (MIXED)", "RINEX VERSION / TYPE");
+        s += &header_line(
+            "     2.11           OBSERVATION DATA    M (MIXED)",
+            "RINEX VERSION / TYPE",
+        );
         s += &header_line("some comment", "COMMENT");
-        s += &header_line("     7    L1    C1    L2    P2    D1    S1    P1", "# / TYPES OF OBSERV");
+        s += &header_line(
+            "     7    L1    C1    L2    P2    D1    S1    P1",
+            "# / TYPES OF OBSERV",
+        );
         s += &header_line("", "END OF HEADER");
         let ids: Vec<String> = (1..=14)
-            .map(|i| if i == 5 { "R05".to_string() } else { format!("G{i:02}") })
+            .map(|i| {
+                if i == 5 {
+                    "R05".to_string()
+                } else {
+                    format!("G{i:02}")
+                }
+            })
             .collect();
         s += &format!(" 24  5  3  0  0  0.0000000  0 14{}\n", ids[..12].concat());
         s += &format!("{:32}{}\n", "", ids[12..].concat());
         for i in 1..=14 {
-            s += &format!("{:14.3}  {:14.3}  {:14.3}  {:14.3}  {:14.3}  \n", 1.0, 2.0e7 + i as f64, 3.0, 0.0, -100.0);
+            s += &format!(
+                "{:14.3}  {:14.3}  {:14.3}  {:14.3}  {:14.3}  \n",
+                1.0,
+                2.0e7 + i as f64,
+                3.0,
+                0.0,
+                -100.0
+            );
             s += &format!("{:14.3}  {:14.3}\n", 44.0, 0.0);
         }
         let log = parse_obs(io::Cursor::new(s), "v2").unwrap();
@@ -706,5 +891,22 @@ mod tests {
         assert_eq!(sats[12].pseudorange_m, 2.0e7 + 14.0);
         assert_eq!(sats[0].doppler_hz, Some(-100.0));
         assert_eq!(sats[0].snr_dbhz, Some(44.0));
+    }
+
+    #[test]
+    fn rinex3_scale_factor_divides_the_values() {
+        let mut s = String::new();
+        s += &header_line(
+            "     3.04           OBSERVATION DATA    G (GPS)",
+            "RINEX VERSION / TYPE",
+        );
+        s += &header_line("G    2 C1C S1C", "SYS / # / OBS TYPES");
+        s += &header_line("G   10   1 S1C", "SYS / SCALE FACTOR");
+        s += &header_line("", "END OF HEADER");
+        s += "> 2024 05 03 00 00  0.0000000  0  1\n";
+        s += &format!("G05{:14.3}  {:14.3}\n", 2.1e7, 455.0);
+        let log = parse_obs(io::Cursor::new(s), "scaled").unwrap();
+        let o = log.epochs[0].sats[0];
+        assert_eq!((o.pseudorange_m, o.snr_dbhz), (2.1e7, Some(45.5)));
     }
 }
