@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod inspect;
+mod spp;
 
 /// Lane-level GNSS by cooperation between connected vehicles.
 #[derive(Debug, Parser)]
@@ -18,6 +19,8 @@ enum Command {
     Version,
     /// Summarise a SUMO network (.net.xml[.gz]) or FCD trace.
     Inspect(inspect::InspectArgs),
+    /// Single-point positioning of a RINEX observation file with a navigation file (CSV out).
+    Spp(spp::SppArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -45,5 +48,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             Ok(())
         }
         Command::Inspect(a) => inspect::run(&a),
+        Command::Spp(args) => spp::run(args),
     }
 }
