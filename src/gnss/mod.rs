@@ -5,6 +5,7 @@
 //! OWNERS: gnss-core helper (ephemeris/orbit, rinex, atmosphere, spp); emulator helper
 //! (emulator/, truth).
 pub mod atmosphere;
+pub mod emulator;
 pub mod orbit;
 pub mod truth;
 

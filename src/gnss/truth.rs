@@ -1,9 +1,105 @@
 //! Ground truth of an emulated run: what the emulator knows and the estimators never read.
 //!
-//! OWNER: emulator helper (file format: CSV files in `truth/` of a run directory, documented
-//! in the README; readers and writers here).
+//! # Files
+//! A run directory's `truth/` folder holds three CSV files (comma-separated, one header line,
+//! fields quoted only when they contain a comma or a quote; times in the GPS time scale):
+//!
+//! - `vehicles.csv`: `vehicle, gps_week, gps_tow_s, x_m, y_m, z_m, lat_deg, lon_deg, height_m,
+//!   vx_mps, vy_mps, lane, clock_bias_m, clock_drift_mps` — one row per vehicle and epoch,
+//!   grouped by vehicle, in time order. x, y are SUMO net coordinates of the antenna (the
+//!   vehicle centre, see the emulator's `AntennaConfig`), z_m = height_m the ellipsoidal
+//!   height; vx, vy east/north velocity; lane the SUMO lane id (empty when none); the
+//!   receiver clock bias and drift in metres and metres per second.
+//! - `common_bias.csv`: `gps_week, gps_tow_s, prn, common_m` — the true common error per
+//!   satellite and epoch at the group's centre (what remains after the broadcast satellite
+//!   clock, Klobuchar and Saastamoinen corrections; see the emulator's module doc).
+//! - `multipath.csv`: `vehicle, gps_week, gps_tow_s, prn, multipath_m` — every pseudo-range
+//!   with non-zero multipath.
+//!
+//! Numbers are written with fixed decimals (positions 0.1 mm, angles 1e-9 deg, times 0.1 us),
+//! so equal truth gives equal bytes.
+//!
+//! OWNER: emulator helper.
 use crate::frames::GpsTime;
+use crate::util::AtomicFile;
 use serde::{Deserialize, Serialize};
+use std::io::{BufRead, Write};
+use std::path::{Path, PathBuf};
+
+/// File names inside a truth directory.
+pub const VEHICLES_CSV: &str = "vehicles.csv";
+/// See [`VEHICLES_CSV`].
+pub const COMMON_BIAS_CSV: &str = "common_bias.csv";
+/// See [`VEHICLES_CSV`].
+pub const MULTIPATH_CSV: &str = "multipath.csv";
+
+const VEHICLES_HEADER: &[&str] = &[
+    "vehicle",
+    "gps_week",
+    "gps_tow_s",
+    "x_m",
+    "y_m",
+    "z_m",
+    "lat_deg",
+    "lon_deg",
+    "height_m",
+    "vx_mps",
+    "vy_mps",
+    "lane",
+    "clock_bias_m",
+    "clock_drift_mps",
+];
+const COMMON_HEADER: &[&str] = &["gps_week", "gps_tow_s", "prn", "common_m"];
+const MULTIPATH_HEADER: &[&str] = &["vehicle", "gps_week", "gps_tow_s", "prn", "multipath_m"];
+
+/// Errors reading or writing truth files.
+#[derive(Debug, thiserror::Error)]
+pub enum TruthError {
+    /// The file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The header line is not the documented one.
+    #[error("{}:1: expected the header {expected:?}, found {found:?}", path.display())]
+    Header {
+        /// The file.
+        path: PathBuf,
+        /// The documented header.
+        expected: String,
+        /// What the file has.
+        found: String,
+    },
+    /// A field could not be parsed.
+    #[error("{}:{line}: column {column} ({name}): {message}", path.display())]
+    Field {
+        /// The file.
+        path: PathBuf,
+        /// Line number (1-based).
+        line: usize,
+        /// Column number (1-based).
+        column: usize,
+        /// Column name.
+        name: &'static str,
+        /// What was expected.
+        message: String,
+    },
+    /// A row has the wrong number of fields.
+    #[error("{}:{line}: expected {expected} fields, found {found}", path.display())]
+    FieldCount {
+        /// The file.
+        path: PathBuf,
+        /// Line number (1-based).
+        line: usize,
+        /// Expected count.
+        expected: usize,
+        /// Found count.
+        found: usize,
+    },
+}
 
 /// A vehicle's true state at one epoch.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -61,4 +157,344 @@ pub struct Truth {
     pub common_bias: Vec<TruthCommonBias>,
     /// Multipath-affected pseudo-ranges.
     pub multipath: Vec<TruthMultipath>,
+}
+
+fn csv_field(out: &mut String, s: &str) {
+    if s.contains([',', '"', '\n', '\r']) {
+        out.push('"');
+        out.push_str(&s.replace('"', "\"\""));
+        out.push('"');
+    } else {
+        out.push_str(s);
+    }
+}
+
+/// Splits one CSV line (RFC 4180 quoting, no embedded newlines).
+fn split_csv(line: &str) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut chars = line.chars().peekable();
+    let mut quoted = false;
+    let mut at_start = true;
+    while let Some(c) = chars.next() {
+        if quoted {
+            if c == '"' {
+                if chars.peek() == Some(&'"') {
+                    cur.push('"');
+                    chars.next();
+                } else {
+                    quoted = false;
+                    if !matches!(chars.peek(), None | Some(',')) {
+                        return Err("text after a closing quote".into());
+                    }
+                }
+            } else {
+                cur.push(c);
+            }
+        } else if c == '"' && at_start {
+            quoted = true;
+            at_start = false;
+        } else if c == ',' {
+            out.push(std::mem::take(&mut cur));
+            at_start = true;
+        } else {
+            cur.push(c);
+            at_start = false;
+        }
+    }
+    if quoted {
+        return Err("unterminated quote".into());
+    }
+    out.push(cur);
+    Ok(out)
+}
+
+fn tow(t: &GpsTime) -> String {
+    format!("{:.7}", t.tow_s)
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> TruthError + '_ {
+    move |source| TruthError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+fn write_file(path: &Path, header: &[&str], body: &str) -> Result<(), TruthError> {
+    let mut f = AtomicFile::create(path).map_err(io_err(path))?;
+    f.write_all(header.join(",").as_bytes())
+        .and_then(|_| f.write_all(b"\n"))
+        .and_then(|_| f.write_all(body.as_bytes()))
+        .map_err(io_err(path))?;
+    f.commit().map_err(io_err(path))
+}
+
+/// Writes `truth` as the three CSV files of [`VEHICLES_CSV`] into `dir` (created if missing),
+/// each atomically.
+pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
+    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    let mut b = String::new();
+    for s in &truth.samples {
+        csv_field(&mut b, &s.vehicle);
+        b.push_str(&format!(
+            ",{},{},{:.4},{:.4},{:.4},{:.9},{:.9},{:.4},{:.4},{:.4},",
+            s.time.week,
+            tow(&s.time),
+            s.pos_m[0],
+            s.pos_m[1],
+            s.pos_m[2],
+            s.lat_lon_h[0],
+            s.lat_lon_h[1],
+            s.lat_lon_h[2],
+            s.vel_mps[0],
+            s.vel_mps[1],
+        ));
+        if let Some(l) = &s.lane {
+            csv_field(&mut b, l);
+        }
+        b.push_str(&format!(",{:.4},{:.6}\n", s.clock_bias_m, s.clock_drift_mps));
+    }
+    write_file(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, &b)?;
+    let mut b = String::new();
+    for c in &truth.common_bias {
+        b.push_str(&format!(
+            "{},{},{},{:.4}\n",
+            c.time.week,
+            tow(&c.time),
+            c.prn,
+            c.common_m
+        ));
+    }
+    write_file(&dir.join(COMMON_BIAS_CSV), COMMON_HEADER, &b)?;
+    let mut b = String::new();
+    for m in &truth.multipath {
+        csv_field(&mut b, &m.vehicle);
+        b.push_str(&format!(
+            ",{},{},{},{:.4}\n",
+            m.time.week,
+            tow(&m.time),
+            m.prn,
+            m.multipath_m
+        ));
+    }
+    write_file(&dir.join(MULTIPATH_CSV), MULTIPATH_HEADER, &b)
+}
+
+/// One data row being parsed: the file, line and fields, with typed accessors.
+struct Row<'a> {
+    path: &'a Path,
+    line: usize,
+    fields: Vec<String>,
+    names: &'static [&'static str],
+}
+
+impl Row<'_> {
+    fn err(&self, col: usize, message: String) -> TruthError {
+        TruthError::Field {
+            path: self.path.to_path_buf(),
+            line: self.line,
+            column: col + 1,
+            name: self.names[col],
+            message,
+        }
+    }
+    fn str(&self, col: usize) -> &str {
+        &self.fields[col]
+    }
+    fn f64(&self, col: usize) -> Result<f64, TruthError> {
+        let s = self.fields[col].trim();
+        match s.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(self.err(col, format!("expected a finite number, found {s:?}"))),
+        }
+    }
+    fn int<T: std::str::FromStr>(&self, col: usize, what: &str) -> Result<T, TruthError> {
+        let s = self.fields[col].trim();
+        s.parse::<T>()
+            .map_err(|_| self.err(col, format!("expected {what}, found {s:?}")))
+    }
+    fn time(&self, wcol: usize) -> Result<GpsTime, TruthError> {
+        let week: i32 = self.int(wcol, "a GPS week number")?;
+        let tow = self.f64(wcol + 1)?;
+        if !(0.0..604_800.0).contains(&tow) {
+            return Err(self.err(wcol + 1, format!("seconds of week {tow} outside [0, 604800)")));
+        }
+        Ok(GpsTime { week, tow_s: tow })
+    }
+}
+
+fn read_rows(
+    path: &Path,
+    names: &'static [&'static str],
+    mut f: impl FnMut(&Row) -> Result<(), TruthError>,
+) -> Result<(), TruthError> {
+    let file = std::fs::File::open(path).map_err(io_err(path))?;
+    let reader = std::io::BufReader::new(file);
+    let mut lines = reader.lines();
+    let header = match lines.next() {
+        Some(l) => l.map_err(io_err(path))?,
+        None => String::new(),
+    };
+    let expected = names.join(",");
+    if header.trim_end_matches('\r') != expected {
+        return Err(TruthError::Header {
+            path: path.to_path_buf(),
+            expected,
+            found: header,
+        });
+    }
+    for (i, l) in lines.enumerate() {
+        let l = l.map_err(io_err(path))?;
+        let l = l.trim_end_matches('\r');
+        let line = i + 2;
+        if l.is_empty() {
+            continue;
+        }
+        let fields = split_csv(l).map_err(|message| TruthError::Field {
+            path: path.to_path_buf(),
+            line,
+            column: 1,
+            name: names[0],
+            message,
+        })?;
+        if fields.len() != names.len() {
+            return Err(TruthError::FieldCount {
+                path: path.to_path_buf(),
+                line,
+                expected: names.len(),
+                found: fields.len(),
+            });
+        }
+        f(&Row {
+            path,
+            line,
+            fields,
+            names,
+        })?;
+    }
+    Ok(())
+}
+
+/// Reads the truth written by [`write_truth`]. `dir` is the truth directory itself or a run
+/// directory containing `truth/`.
+pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
+    let dir = if dir.join("truth").join(VEHICLES_CSV).is_file() {
+        dir.join("truth")
+    } else {
+        dir.to_path_buf()
+    };
+    let mut truth = Truth::default();
+    read_rows(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, |r| {
+        let lane = r.str(11);
+        truth.samples.push(TruthSample {
+            vehicle: r.str(0).to_string(),
+            time: r.time(1)?,
+            pos_m: [r.f64(3)?, r.f64(4)?, r.f64(5)?],
+            lat_lon_h: [r.f64(6)?, r.f64(7)?, r.f64(8)?],
+            vel_mps: [r.f64(9)?, r.f64(10)?],
+            lane: (!lane.is_empty()).then(|| lane.to_string()),
+            clock_bias_m: r.f64(12)?,
+            clock_drift_mps: r.f64(13)?,
+        });
+        Ok(())
+    })?;
+    read_rows(&dir.join(COMMON_BIAS_CSV), COMMON_HEADER, |r| {
+        truth.common_bias.push(TruthCommonBias {
+            time: r.time(0)?,
+            prn: r.int(2, "a PRN (0-255)")?,
+            common_m: r.f64(3)?,
+        });
+        Ok(())
+    })?;
+    read_rows(&dir.join(MULTIPATH_CSV), MULTIPATH_HEADER, |r| {
+        truth.multipath.push(TruthMultipath {
+            vehicle: r.str(0).to_string(),
+            time: r.time(1)?,
+            prn: r.int(3, "a PRN (0-255)")?,
+            multipath_m: r.f64(4)?,
+        });
+        Ok(())
+    })?;
+    Ok(truth)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample_truth() -> Truth {
+        let t = GpsTime::new(2312, 496_800.1);
+        Truth {
+            samples: vec![
+                TruthSample {
+                    vehicle: "veh,0".into(),
+                    time: t,
+                    pos_m: [1.2345, -2.5, 261.0],
+                    lat_lon_h: [42.123456789, -83.5, 261.0],
+                    vel_mps: [10.0, -0.25],
+                    lane: Some("E0_1".into()),
+                    clock_bias_m: 12.3456,
+                    clock_drift_mps: -0.123456,
+                },
+                TruthSample {
+                    vehicle: "v\"1".into(),
+                    time: t.add_s(0.1),
+                    pos_m: [0.0; 3],
+                    lat_lon_h: [0.0; 3],
+                    vel_mps: [0.0; 2],
+                    lane: None,
+                    clock_bias_m: 0.0,
+                    clock_drift_mps: 0.0,
+                },
+            ],
+            common_bias: vec![TruthCommonBias {
+                time: t,
+                prn: 7,
+                common_m: -3.25,
+            }],
+            multipath: vec![TruthMultipath {
+                time: t,
+                vehicle: "veh,0".into(),
+                prn: 7,
+                multipath_m: 4.0,
+            }],
+        }
+    }
+
+    #[test]
+    fn write_then_read_round_trips_to_the_written_precision() {
+        let dir = tempfile::tempdir().unwrap();
+        let truth = sample_truth();
+        write_truth(&dir.path().join("truth"), &truth).unwrap();
+        // Accepts the run directory as well as the truth directory.
+        let back = read_truth(dir.path()).unwrap();
+        assert_eq!(back.samples.len(), 2);
+        assert_eq!(back.samples[0].vehicle, "veh,0");
+        assert_eq!(back.samples[1].vehicle, "v\"1");
+        assert_eq!(back.samples[1].lane, None);
+        assert_eq!(back.samples[0].lane.as_deref(), Some("E0_1"));
+        assert!((back.samples[0].time.diff_s(&truth.samples[0].time)).abs() < 1e-6);
+        assert!((back.samples[0].lat_lon_h[0] - 42.123456789).abs() < 1e-12);
+        assert_eq!(back.common_bias, truth.common_bias);
+        assert_eq!(back.multipath, truth.multipath);
+        let again = read_truth(&dir.path().join("truth")).unwrap();
+        assert_eq!(again, back);
+    }
+
+    #[test]
+    fn bad_field_names_file_line_and_column() {
+        let dir = tempfile::tempdir().unwrap();
+        write_truth(dir.path(), &sample_truth()).unwrap();
+        let p = dir.path().join(COMMON_BIAS_CSV);
+        std::fs::write(&p, "gps_week,gps_tow_s,prn,common_m\n2312,1.0,7,1.0\n2312,2.0,7,NaN\n")
+            .unwrap();
+        let e = read_truth(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("common_bias.csv:3: column 4 (common_m)"), "{e}");
+        std::fs::write(&p, "week,tow\n").unwrap();
+        let e = read_truth(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("common_bias.csv:1: expected the header"), "{e}");
+        std::fs::write(&p, "gps_week,gps_tow_s,prn,common_m\n2312,1.0,7\n").unwrap();
+        let e = read_truth(dir.path()).unwrap_err().to_string();
+        assert!(e.contains(":2: expected 4 fields, found 3"), "{e}");
+    }
 }

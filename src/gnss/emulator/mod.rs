@@ -1,0 +1,942 @@
+//! The GNSS emulator: turns SUMO trajectories into the GPS L1 C/A pseudo-range logs a group of
+//! low-cost receivers would have recorded, with the ground truth the estimators never read.
+//!
+//! # The pseudo-range
+//! For a receiver whose clock reads the epoch tag `T` (GPS time of the nominal epoch) while its
+//! clock is `b` metres ahead, the signal arrives at true time `t_r = T - b / c`. The emulator
+//! solves the light travel time `tau` exactly: it iterates `tau = |R3(omega_e tau) s(t_r - tau) -
+//! r| / c`, where `s` is the broadcast-ephemeris satellite position in the ECEF frame of the
+//! transmission time and `R3(omega_e tau)` rotates it into the ECEF frame of reception (Earth
+//! rotation during the flight). Then
+//!
+//! ```text
+//! P = rho + b - c dt_sat + I_true + T_true + E_sat + m + v
+//! ```
+//!
+//! with `dt_sat` the broadcast satellite clock (polynomial + relativistic term - TGD, as the
+//! estimators apply it), `I_true = (1 + s) K + F(el) r_iono` (K the Klobuchar delay of the NAV
+//! header's alpha/beta), `T_true = T_saas + r_tropo / sin(el)`, `E_sat` the satellite clock and
+//! orbit residual, `m` multipath and `v` white noise. The atmospheric delay is left out of
+//! the light-time iteration (its effect on the satellite position is below 1 mm).
+//! Pseudo-ranges are rounded to 1 mm, as RINEX stores them, so the in-memory log equals what a
+//! reader parses back.
+//!
+//! # What the estimators estimate
+//! An estimator that applies the broadcast satellite clock, Klobuchar and Saastamoinen sees,
+//! per satellite, `P - rho - b + c dt_sat - K - T_saas = C + m + v`, where the common error
+//! ```text
+//! C = E_sat + s K + F(el) r_iono + r_tropo / sin(el)
+//! ```
+//! is the same for all receivers of a compact group up to its (millimetre-level) dependence on
+//! the receiver's position through K and el. [`crate::gnss::truth::TruthCommonBias::common_m`]
+//! is `C` evaluated at the group's centre (the mean antenna position of the vehicles present
+//! at that epoch).
+//!
+//! # Determinism
+//! Every random number comes from a stream derived from `(seed, purpose, index)`
+//! ([`models::stream_rng`]): one per satellite process and one per vehicle (by its index in
+//! the trace). Vehicles are emulated in parallel with rayon; the result does not depend on
+//! the number of threads.
+pub mod config;
+pub mod constellation;
+pub mod models;
+
+pub use config::{
+    AntennaConfig, ClockConfig, CommonResidual, EmulatorConfig, ExtraObservables,
+    IonosphereConfig, MultipathConfig, NoiseConfig, TroposphereConfig, WanderConfig,
+    PRESET_NAMES,
+};
+
+use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
+use super::orbit::{sat_state, select_ephemeris};
+use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthSample};
+use super::{
+    GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, SatState, C_MPS, L1_HZ,
+    OMEGA_E_DOT_RAD_S,
+};
+use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
+use crate::map::{Lane, RoadMap};
+use crate::sumo::{Trajectories, VehicleTrack, NO_LANE};
+use models::{std_normal, stream_rng, GaussMarkov, ReceiverClock, SecondOrderGaussMarkov, Stream};
+use nalgebra::Vector3;
+use rand::RngExt;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+
+/// Highest PRN the emulator handles (GPS uses 1..=32; the table has room for 63).
+const MAX_PRN: usize = 63;
+
+/// The result of an emulation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EmulatedRun {
+    /// One observation log per vehicle that has at least one epoch with satellites, in the
+    /// trace's vehicle order: (SUMO vehicle id, log).
+    pub logs: Vec<(String, ObsLog)>,
+    /// Ground truth.
+    pub truth: Truth,
+    /// The navigation data the logs were made with (what the NAV file must contain).
+    pub nav: NavData,
+}
+
+/// What `coopnav emulate` writes as `manifest.json`: enough to reproduce the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// Scenario name (the FCD file's stem unless given).
+    pub scenario: String,
+    /// The network file, as given.
+    pub net_path: String,
+    /// The FCD trace, as given.
+    pub fcd_path: String,
+    /// The NAV file given instead of the synthetic constellation, if any.
+    pub nav_path: Option<String>,
+    /// The preset the configuration started from.
+    pub preset: String,
+    /// The configuration file merged over the preset, if any.
+    pub config_path: Option<String>,
+    /// The seed.
+    pub seed: u64,
+    /// The complete configuration used.
+    pub config: EmulatorConfig,
+    /// coopnav's version.
+    pub coopnav_version: String,
+    /// Number of vehicles with a log.
+    pub vehicles: usize,
+    /// Number of vehicle-epochs emulated.
+    pub vehicle_epochs: usize,
+}
+
+/// Errors of [`emulate`].
+#[derive(Debug, thiserror::Error)]
+pub enum EmulateError {
+    /// A configuration value is unusable.
+    #[error("invalid emulator configuration: {0}")]
+    Config(String),
+    /// The trace has no sample at all.
+    #[error("the trace has no vehicle samples")]
+    EmptyTrace,
+    /// A sample holds a non-finite number.
+    #[error("vehicle {vehicle:?} at SUMO time {time_s} s: {what} is not a finite number")]
+    BadSample {
+        /// Vehicle id.
+        vehicle: String,
+        /// SUMO time of the sample (s).
+        time_s: f64,
+        /// Which value.
+        what: &'static str,
+    },
+    /// The navigation data do not cover the scenario.
+    #[error(
+        "navigation data not valid at {which} of the scenario (GPS week {week}, {tow_s:.1} s): \
+         {healthy} healthy satellites with a valid ephemeris, at least 4 needed; the \
+         ephemerides cover {coverage}. Choose a start time (config `start`) inside that span \
+         or another NAV file"
+    )]
+    NavNotValid {
+        /// "start" or "end".
+        which: &'static str,
+        /// GPS week.
+        week: i32,
+        /// Seconds of week.
+        tow_s: f64,
+        /// Satellites usable.
+        healthy: usize,
+        /// The span the file's toe values cover, as text.
+        coverage: String,
+    },
+}
+
+/// Klobuchar obliquity factor F = 1 + 16 (0.53 - E)^3, E the elevation in semicircles.
+pub fn klobuchar_obliquity(el_rad: f64) -> f64 {
+    1.0 + 16.0 * (0.53 - el_rad / std::f64::consts::PI).powi(3)
+}
+
+/// Satellite seen from a receiver at true reception time `t_r`: the satellite state at the
+/// transmission time rotated into the ECEF frame of reception, the geometric range (m) and the
+/// light travel time (s), solved by fixed-point iteration to 1e-13 s.
+pub fn light_time_geometry(
+    eph: &GpsEphemeris,
+    t_r: &GpsTime,
+    rx_ecef_m: &Vector3<f64>,
+) -> (SatState, f64, f64) {
+    let mut tau = 0.075;
+    let mut out = None;
+    for _ in 0..12 {
+        let s = sat_state(eph, &t_r.add_s(-tau));
+        let (sn, cs) = (OMEGA_E_DOT_RAD_S * tau).sin_cos();
+        let rot = |v: &Vector3<f64>| Vector3::new(cs * v.x + sn * v.y, -sn * v.x + cs * v.y, v.z);
+        let pos = rot(&s.pos_m);
+        let rho = (pos - rx_ecef_m).norm();
+        let st = SatState {
+            pos_m: pos,
+            vel_mps: rot(&s.vel_mps),
+            ..s
+        };
+        let new_tau = rho / C_MPS;
+        let done = (new_tau - tau).abs() < 1e-13;
+        out = Some((st, rho, tau));
+        tau = new_tau;
+        if done {
+            break;
+        }
+    }
+    out.expect("at least one iteration")
+}
+
+/// Elevation and azimuth (rad) of `sat` from a receiver with local frame `frame` at `rx`.
+fn el_az(frame: &LocalFrame, rx: &Vector3<f64>, sat: &Vector3<f64>) -> (f64, f64) {
+    let d = frame.rotate_to_enu(&(sat - rx));
+    let el = (d.z / d.norm()).asin();
+    let az = d.x.atan2(d.y);
+    (el, az)
+}
+
+/// The synthetic constellation ([`constellation::synthetic_nav`]) covering the whole trace as
+/// `cfg` maps it to GPS time, with `cfg`'s Klobuchar coefficients.
+pub fn synthetic_nav_for(traj: &Trajectories, cfg: &EmulatorConfig) -> NavData {
+    let (t0, t1) = trace_span_s(traj).unwrap_or((0.0, 0.0));
+    constellation::synthetic_nav(
+        &cfg.start.add_s(t0),
+        &cfg.start.add_s(t1),
+        cfg.ionosphere.alpha,
+        cfg.ionosphere.beta,
+    )
+}
+
+fn trace_span_s(traj: &Trajectories) -> Option<(f64, f64)> {
+    let mut span: Option<(f64, f64)> = None;
+    for v in &traj.vehicles {
+        if let (Some(a), Some(b)) = (v.samples.first(), v.samples.last()) {
+            span = Some(match span {
+                None => (a.time_s, b.time_s),
+                Some((x, y)) => (x.min(a.time_s), y.max(b.time_s)),
+            });
+        }
+    }
+    span
+}
+
+/// One epoch of a vehicle before the random parts: antenna on the lane centre.
+#[derive(Debug, Clone, Copy)]
+struct BaseEpoch {
+    k: i64,
+    x: f64,
+    y: f64,
+    h: f64,
+    heading_rad: f64,
+    speed_mps: f64,
+    lane: u32,
+}
+
+/// Height of a lane's centre line at the point nearest (x, y), where the lane has z.
+fn lane_z(lane: &Lane, x: f64, y: f64) -> Option<f64> {
+    if lane.z_m.len() != lane.shape.len() || lane.z_m.iter().all(|z| z.is_none()) {
+        return None;
+    }
+    if lane.shape.len() == 1 {
+        return lane.z_m[0];
+    }
+    let mut best: Option<(f64, f64)> = None;
+    for i in 0..lane.shape.len() - 1 {
+        let (a, b) = (lane.shape[i], lane.shape[i + 1]);
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let l2 = dx * dx + dy * dy;
+        let t = if l2 > 0.0 {
+            (((x - a[0]) * dx + (y - a[1]) * dy) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let (px, py) = (a[0] + t * dx, a[1] + t * dy);
+        let d2 = (x - px).powi(2) + (y - py).powi(2);
+        let z = match (lane.z_m[i], lane.z_m[i + 1]) {
+            (Some(za), Some(zb)) => Some(za + t * (zb - za)),
+            (Some(z), None) | (None, Some(z)) => Some(z),
+            (None, None) => None,
+        };
+        if let Some(z) = z {
+            if best.is_none_or(|(bd, _)| d2 < bd) {
+                best = Some((d2, z));
+            }
+        }
+    }
+    best.map(|(_, z)| z)
+}
+
+fn lerp_angle_deg(a: f64, b: f64, t: f64) -> f64 {
+    let d = (b - a + 540.0).rem_euclid(360.0) - 180.0;
+    a + t * d
+}
+
+/// The epochs of one vehicle on the global grid k / rate (SUMO seconds), interpolated.
+fn base_track(
+    v: &VehicleTrack,
+    lanes_z: &[Option<&Lane>],
+    cfg: &EmulatorConfig,
+) -> Result<Vec<BaseEpoch>, EmulateError> {
+    for s in &v.samples {
+        let bad = |what| EmulateError::BadSample {
+            vehicle: v.id.clone(),
+            time_s: s.time_s,
+            what,
+        };
+        if !s.time_s.is_finite() {
+            return Err(bad("time"));
+        }
+        if !s.x_m.is_finite() || !s.y_m.is_finite() {
+            return Err(bad("x/y"));
+        }
+        if !s.z_m.is_finite() {
+            return Err(bad("z"));
+        }
+        if !s.angle_deg.is_finite() {
+            return Err(bad("angle"));
+        }
+        if !s.speed_mps.is_finite() {
+            return Err(bad("speed"));
+        }
+    }
+    let mut out = Vec::new();
+    let (Some(first), Some(last)) = (v.samples.first(), v.samples.last()) else {
+        return Ok(out);
+    };
+    let rate = cfg.rate_hz;
+    let eps = 1e-6;
+    let k0 = (first.time_s * rate - eps).ceil() as i64;
+    let k1 = (last.time_s * rate + eps).floor() as i64;
+    let back = cfg
+        .antenna
+        .antenna_back_m
+        .unwrap_or(cfg.antenna.vehicle_length_m / 2.0);
+    let mut i = 0usize;
+    for k in k0..=k1 {
+        let t = k as f64 / rate;
+        while i + 1 < v.samples.len() && v.samples[i + 1].time_s <= t + eps {
+            i += 1;
+        }
+        let a = &v.samples[i];
+        let (sx, sy, sz, ang, spd, lane) = if (t - a.time_s).abs() <= eps || i + 1 >= v.samples.len()
+        {
+            if (t - a.time_s).abs() > eps {
+                continue;
+            }
+            (
+                a.x_m,
+                a.y_m,
+                a.z_m as f64,
+                a.angle_deg as f64,
+                a.speed_mps as f64,
+                a.lane,
+            )
+        } else {
+            let b = &v.samples[i + 1];
+            let gap = b.time_s - a.time_s;
+            if gap > cfg.max_interpolation_gap_s || gap <= 0.0 {
+                continue;
+            }
+            let f = (t - a.time_s) / gap;
+            (
+                a.x_m + f * (b.x_m - a.x_m),
+                a.y_m + f * (b.y_m - a.y_m),
+                a.z_m as f64 + f * (b.z_m as f64 - a.z_m as f64),
+                lerp_angle_deg(a.angle_deg as f64, b.angle_deg as f64, f),
+                a.speed_mps as f64 + f * (b.speed_mps as f64 - a.speed_mps as f64),
+                if f < 0.5 { a.lane } else { b.lane },
+            )
+        };
+        let hd = ang.to_radians();
+        let (s, c) = hd.sin_cos();
+        let (x, y) = (sx - back * s, sy - back * c);
+        let z_rel = lanes_z
+            .get(lane as usize)
+            .copied()
+            .flatten()
+            .and_then(|l| lane_z(l, x, y))
+            .or(if v.has_z { Some(sz) } else { None })
+            .unwrap_or(0.0);
+        out.push(BaseEpoch {
+            k,
+            x,
+            y,
+            h: cfg.antenna.ground_height_m + z_rel + cfg.antenna.antenna_height_m,
+            heading_rad: hd,
+            speed_mps: spd,
+            lane,
+        });
+    }
+    Ok(out)
+}
+
+/// Everything shared by the vehicles, per global epoch.
+struct Common {
+    k_min: i64,
+    /// PRNs present in the NAV data, increasing.
+    prns: Vec<u8>,
+    /// Per epoch: ephemeris index per PRN (into nav.ephemerides), usize::MAX if none.
+    eph_idx: Vec<Vec<usize>>,
+    /// Per epoch: bit set of PRNs the receivers may track (the N-highest set, or all).
+    selected: Vec<u64>,
+    /// Per PRN slot (index into prns) and epoch: satellite residual (m).
+    sat_res: Vec<Vec<f64>>,
+    /// Per PRN slot and epoch: zenith ionosphere residual (m).
+    iono_res: Vec<Vec<f64>>,
+    /// Per epoch: zenith troposphere residual (m).
+    tropo_res: Vec<f64>,
+    /// Ionosphere scale error s.
+    iono_scale: f64,
+}
+
+fn series(n: usize, mut f: impl FnMut(usize) -> f64) -> Vec<f64> {
+    (0..n).map(&mut f).collect()
+}
+
+fn gm_series(n: usize, sigma: f64, tau: f64, dt: f64, seed: u64, s: Stream, idx: u64) -> Vec<f64> {
+    if sigma == 0.0 {
+        return vec![0.0; n];
+    }
+    let mut rng = stream_rng(seed, s, idx);
+    let mut g = GaussMarkov::new(sigma, tau, &mut rng);
+    series(n, |i| if i == 0 { g.x } else { g.step(dt, &mut rng) })
+}
+
+/// Emulates every vehicle of `traj` on the network `map` (projected by `proj`) with the
+/// broadcast orbits of `nav` (the synthetic constellation from [`synthetic_nav_for`] or a
+/// real NAV file's), the error model `cfg` and the seed `seed`.
+///
+/// Same inputs and seed give identical results, on any number of threads.
+pub fn emulate(
+    traj: &Trajectories,
+    map: &RoadMap,
+    proj: &NetProjection,
+    nav: &NavData,
+    cfg: &EmulatorConfig,
+    seed: u64,
+) -> Result<EmulatedRun, EmulateError> {
+    emulate_with_progress(traj, map, proj, nav, cfg, seed, &|| {})
+}
+
+/// [`emulate`], calling `vehicle_done` once per vehicle when it is finished (from worker
+/// threads), for a progress bar.
+pub fn emulate_with_progress(
+    traj: &Trajectories,
+    map: &RoadMap,
+    proj: &NetProjection,
+    nav: &NavData,
+    cfg: &EmulatorConfig,
+    seed: u64,
+    vehicle_done: &(dyn Fn() + Sync),
+) -> Result<EmulatedRun, EmulateError> {
+    cfg.validate().map_err(EmulateError::Config)?;
+    let mut nav = nav.clone();
+    if nav.iono_alpha.is_none() || nav.iono_beta.is_none() {
+        nav.iono_alpha = Some(cfg.ionosphere.alpha);
+        nav.iono_beta = Some(cfg.ionosphere.beta);
+    }
+    let alpha = nav.iono_alpha.expect("set above");
+    let beta = nav.iono_beta.expect("set above");
+
+    // Lanes with elevation, by the trace's lane index.
+    let by_id: HashMap<&str, &Lane> = map
+        .lanes
+        .iter()
+        .filter(|l| l.z_m.iter().any(|z| z.is_some()))
+        .map(|l| (l.id.as_str(), l))
+        .collect();
+    let lanes_z: Vec<Option<&Lane>> = traj
+        .lane_ids
+        .iter()
+        .map(|id| by_id.get(id.as_str()).copied())
+        .collect();
+
+    let tracks: Vec<Vec<BaseEpoch>> = traj
+        .vehicles
+        .par_iter()
+        .map(|v| base_track(v, &lanes_z, cfg))
+        .collect::<Result<_, _>>()?;
+    let k_min = tracks.iter().filter_map(|t| t.first()).map(|e| e.k).min();
+    let k_max = tracks.iter().filter_map(|t| t.last()).map(|e| e.k).max();
+    let (Some(k_min), Some(k_max)) = (k_min, k_max) else {
+        return Err(EmulateError::EmptyTrace);
+    };
+    let n_ep = (k_max - k_min + 1) as usize;
+    let dt = 1.0 / cfg.rate_hz;
+    let epoch_time = |k: i64| cfg.start.add_s(k as f64 / cfg.rate_hz);
+
+    // Group centre per epoch (mean antenna position in net coordinates).
+    let mut sum = vec![[0.0f64; 4]; n_ep];
+    for t in &tracks {
+        for e in t {
+            let s = &mut sum[(e.k - k_min) as usize];
+            s[0] += e.x;
+            s[1] += e.y;
+            s[2] += e.h;
+            s[3] += 1.0;
+        }
+    }
+
+    let mut prns: Vec<u8> = nav
+        .ephemerides
+        .iter()
+        .map(|e| e.prn)
+        .filter(|&p| p >= 1 && (p as usize) <= MAX_PRN)
+        .collect();
+    prns.sort_unstable();
+    prns.dedup();
+
+    // Ephemerides per PRN (with their index in `nav.ephemerides`), so that choosing one is a
+    // scan of that satellite's records only.
+    let per_prn: Vec<(Vec<GpsEphemeris>, Vec<usize>)> = prns
+        .iter()
+        .map(|&p| {
+            let idx: Vec<usize> = (0..nav.ephemerides.len())
+                .filter(|&i| nav.ephemerides[i].prn == p)
+                .collect();
+            (idx.iter().map(|&i| nav.ephemerides[i]).collect(), idx)
+        })
+        .collect();
+    let eph_at = |j: usize, t: &GpsTime| -> usize {
+        let (ephs, idx) = &per_prn[j];
+        select_ephemeris(ephs, prns[j], t)
+            .and_then(|e| ephs.iter().position(|x| std::ptr::eq(x, e)))
+            .map(|pos| idx[pos])
+            .unwrap_or(usize::MAX)
+    };
+    for (which, k) in [("start", k_min), ("end", k_max)] {
+        let t = epoch_time(k);
+        let healthy = (0..prns.len()).filter(|&j| eph_at(j, &t) != usize::MAX).count();
+        if healthy < 4 {
+            let cov = nav
+                .ephemerides
+                .iter()
+                .map(|e| GpsTime::new(e.week, e.toe_s))
+                .fold(None, |acc: Option<(GpsTime, GpsTime)>, t| {
+                    Some(match acc {
+                        None => (t, t),
+                        Some((a, b)) => (
+                            if t.diff_s(&a) < 0.0 { t } else { a },
+                            if t.diff_s(&b) > 0.0 { t } else { b },
+                        ),
+                    })
+                });
+            let coverage = match cov {
+                None => "nothing (no GPS ephemeris)".to_string(),
+                Some((a, b)) => format!(
+                    "toe from week {} {:.0} s to week {} {:.0} s (each valid about 2 h either side)",
+                    a.week, a.tow_s, b.week, b.tow_s
+                ),
+            };
+            return Err(EmulateError::NavNotValid {
+                which,
+                week: t.week,
+                tow_s: t.tow_s,
+                healthy,
+                coverage,
+            });
+        }
+    }
+
+    // Ephemeris choice and satellite selection per epoch, at the group centre.
+    let mask = cfg.elevation_mask_deg.to_radians();
+    let mut eph_idx = Vec::with_capacity(n_ep);
+    let mut selected = Vec::with_capacity(n_ep);
+    let mut centre_geom: Vec<Vec<Option<(f64, f64)>>> = Vec::with_capacity(n_ep);
+    let mut centre_geo = Vec::with_capacity(n_ep);
+    let mut set: Vec<u8> = Vec::new();
+    let mut have_set = false;
+    for (i, s) in sum.iter().enumerate() {
+        let k = k_min + i as i64;
+        let t = epoch_time(k);
+        let idx: Vec<usize> = (0..prns.len()).map(|j| eph_at(j, &t)).collect();
+        let mut geom = vec![None; prns.len()];
+        let mut sel = 0u64;
+        if s[3] > 0.0 {
+            let c = [s[0] / s[3], s[1] / s[3], s[2] / s[3]];
+            let rx = proj.net_to_ecef(c);
+            let g = ecef_to_geodetic(&rx);
+            let frame = LocalFrame::new(g);
+            let mut vis: Vec<(f64, u8)> = Vec::new();
+            for (j, &p) in prns.iter().enumerate() {
+                if idx[j] == usize::MAX {
+                    continue;
+                }
+                let (st, _, _) = light_time_geometry(&nav.ephemerides[idx[j]], &t, &rx);
+                let (el, az) = el_az(&frame, &rx, &st.pos_m);
+                geom[j] = Some((el, az));
+                if el >= mask {
+                    vis.push((el, p));
+                }
+            }
+            vis.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+            match cfg.max_satellites {
+                None => sel = vis.iter().fold(0u64, |m, &(_, p)| m | (1u64 << p)),
+                Some(n) => {
+                    let visible = |p: u8| vis.iter().any(|&(_, q)| q == p);
+                    if !have_set {
+                        set = vis.iter().take(n).map(|&(_, p)| p).collect();
+                        have_set = true;
+                    } else {
+                        set.retain(|&p| visible(p));
+                        for &(_, p) in &vis {
+                            if set.len() >= n {
+                                break;
+                            }
+                            if !set.contains(&p) {
+                                set.push(p);
+                            }
+                        }
+                    }
+                    sel = set.iter().fold(0u64, |m, &p| m | (1u64 << p));
+                }
+            }
+            centre_geo.push(Some(g));
+        } else {
+            centre_geo.push(None);
+        }
+        eph_idx.push(idx);
+        selected.push(sel);
+        centre_geom.push(geom);
+    }
+
+    // Common processes.
+    let sat_res: Vec<Vec<f64>> = prns
+        .iter()
+        .map(|&p| match &cfg.satellite_residual {
+            CommonResidual::None => vec![0.0; n_ep],
+            CommonResidual::GaussMarkov { sigma_m, tau_s } => {
+                gm_series(n_ep, *sigma_m, *tau_s, dt, seed, Stream::SatResidual, p as u64)
+            }
+            CommonResidual::PaperRandomWalk {
+                sigma_c2_m2_s2,
+                initial_sigma_m,
+            } => {
+                let mut rng = stream_rng(seed, Stream::SatResidual, p as u64);
+                let mut x = initial_sigma_m * std_normal(&mut rng);
+                let step = sigma_c2_m2_s2.sqrt() * dt;
+                series(n_ep, |i| {
+                    if i > 0 {
+                        x += step * std_normal(&mut rng);
+                    }
+                    x
+                })
+            }
+        })
+        .collect();
+    let io = &cfg.ionosphere;
+    let iono_res: Vec<Vec<f64>> = prns
+        .iter()
+        .map(|&p| {
+            gm_series(
+                n_ep,
+                io.residual_sigma_m,
+                io.residual_tau_s,
+                dt,
+                seed,
+                Stream::IonoResidual,
+                p as u64,
+            )
+        })
+        .collect();
+    let tr = &cfg.troposphere;
+    let tropo_res = gm_series(
+        n_ep,
+        tr.zenith_residual_sigma_m,
+        tr.zenith_residual_tau_s,
+        dt,
+        seed,
+        Stream::Tropo,
+        0,
+    );
+    let iono_scale = io.scale_error_sigma * std_normal(&mut stream_rng(seed, Stream::Run, 0));
+    let common = Common {
+        k_min,
+        prns,
+        eph_idx,
+        selected,
+        sat_res,
+        iono_res,
+        tropo_res,
+        iono_scale,
+    };
+
+    // The true common error at the centre, per epoch and selected satellite.
+    let mut common_bias = Vec::new();
+    for i in 0..n_ep {
+        let Some(g) = centre_geo[i] else { continue };
+        let t = epoch_time(k_min + i as i64);
+        for (j, &p) in common.prns.iter().enumerate() {
+            if common.selected[i] & (1u64 << p) == 0 {
+                continue;
+            }
+            let Some((el, az)) = centre_geom[i][j] else {
+                continue;
+            };
+            if el < mask {
+                continue;
+            }
+            let c = common_error_m(&common, &alpha, &beta, &g, el, az, &t, i, j);
+            common_bias.push(TruthCommonBias {
+                time: t,
+                prn: p,
+                common_m: c,
+            });
+        }
+    }
+
+    let per_vehicle: Vec<VehicleOut> = traj
+        .vehicles
+        .par_iter()
+        .zip(tracks.par_iter())
+        .enumerate()
+        .map(|(vi, (v, track))| {
+            let out = emulate_vehicle(
+                vi, v, track, traj, proj, &nav, &alpha, &beta, cfg, seed, &common,
+            );
+            vehicle_done();
+            out
+        })
+        .collect();
+
+    let mut logs = Vec::new();
+    let mut truth = Truth {
+        common_bias,
+        ..Truth::default()
+    };
+    for o in per_vehicle {
+        if let Some(l) = o.log {
+            logs.push(l);
+        }
+        truth.samples.extend(o.samples);
+        truth.multipath.extend(o.multipath);
+    }
+    Ok(EmulatedRun { logs, truth, nav })
+}
+
+/// The common error C (see the module doc) for a receiver at `g` seeing PRN slot `j` at
+/// elevation/azimuth `el`, `az`, at epoch index `i`.
+#[allow(clippy::too_many_arguments)]
+fn common_error_m(
+    c: &Common,
+    alpha: &[f64; 4],
+    beta: &[f64; 4],
+    g: &crate::frames::Geodetic,
+    el: f64,
+    az: f64,
+    t: &GpsTime,
+    i: usize,
+    j: usize,
+) -> f64 {
+    let k = klobuchar_delay_m(alpha, beta, g.lat_rad, g.lon_rad, az, el, t.tow_s);
+    c.sat_res[j][i]
+        + c.iono_scale * k
+        + klobuchar_obliquity(el) * c.iono_res[j][i]
+        + c.tropo_res[i] / el.sin()
+}
+
+struct VehicleOut {
+    log: Option<(String, ObsLog)>,
+    samples: Vec<TruthSample>,
+    multipath: Vec<TruthMultipath>,
+}
+
+/// Per-satellite multipath state of one receiver.
+enum MpState {
+    Fresh,
+    Gm { g: GaussMarkov, last_k: i64 },
+}
+
+#[allow(clippy::too_many_arguments)]
+fn emulate_vehicle(
+    vi: usize,
+    v: &VehicleTrack,
+    track: &[BaseEpoch],
+    traj: &Trajectories,
+    proj: &NetProjection,
+    nav: &NavData,
+    alpha: &[f64; 4],
+    beta: &[f64; 4],
+    cfg: &EmulatorConfig,
+    seed: u64,
+    common: &Common,
+) -> VehicleOut {
+    let mut rng = stream_rng(seed, Stream::Vehicle, vi as u64);
+    let rate = cfg.rate_hz;
+    let dt = 1.0 / rate;
+    let ck = &cfg.receiver_clock;
+    let b0 = ck.initial_bias_sigma_m * std_normal(&mut rng);
+    let d0 = ck.initial_drift_sigma_mps * std_normal(&mut rng);
+    let mut clock = ReceiverClock::new(ck.q_bias_m2_s, ck.q_drift_m2_s3, b0, d0);
+    let mut wander = (cfg.wander.sigma_m > 0.0)
+        .then(|| SecondOrderGaussMarkov::new(cfg.wander.sigma_m, cfg.wander.tau_s, dt, &mut rng));
+    let mut mp: Vec<MpState> = (0..=MAX_PRN).map(|_| MpState::Fresh).collect();
+    let mask = cfg.elevation_mask_deg.to_radians();
+    let lambda = C_MPS / L1_HZ;
+
+    let mut samples = Vec::with_capacity(track.len());
+    let mut multipath = Vec::new();
+    let mut epochs = Vec::with_capacity(track.len());
+    let mut approx = None;
+    let mut prev_k: Option<i64> = None;
+    for e in track {
+        if let Some(pk) = prev_k {
+            let steps = e.k - pk;
+            clock.step(steps as f64 * dt, &mut rng);
+            if let Some(w) = wander.as_mut() {
+                for _ in 0..steps {
+                    w.step(&mut rng);
+                }
+            }
+        }
+        prev_k = Some(e.k);
+        let (lat_off, lat_rate) = wander.map(|w| (w.y, w.rate)).unwrap_or((0.0, 0.0));
+        let (sh, chd) = e.heading_rad.sin_cos();
+        // Left normal of the heading (E, N) = (sin, cos): (-cos, sin).
+        let x = e.x - lat_off * chd;
+        let y = e.y + lat_off * sh;
+        let vx = e.speed_mps * sh - lat_rate * chd;
+        let vy = e.speed_mps * chd + lat_rate * sh;
+        let net = [x, y, e.h];
+        let rx = proj.net_to_ecef(net);
+        let g = ecef_to_geodetic(&rx);
+        let frame = LocalFrame::new(g);
+        let v_ecef = frame.enu_from_ecef().transpose() * Vector3::new(vx, vy, 0.0);
+        let i = (e.k - common.k_min) as usize;
+        let t = cfg.start.add_s(e.k as f64 / rate);
+        let t_r = t.add_s(-clock.bias_m / C_MPS);
+        let mut sats = Vec::new();
+        for (j, &p) in common.prns.iter().enumerate() {
+            if common.selected[i] & (1u64 << p) == 0 {
+                continue;
+            }
+            let ei = common.eph_idx[i][j];
+            if ei == usize::MAX {
+                continue;
+            }
+            let (st, rho, _) = light_time_geometry(&nav.ephemerides[ei], &t_r, &rx);
+            let (el, az) = el_az(&frame, &rx, &st.pos_m);
+            if el < mask {
+                continue;
+            }
+            let kl = klobuchar_delay_m(alpha, beta, g.lat_rad, g.lon_rad, az, el, t.tow_s);
+            let saas = saastamoinen_delay_m(g.lat_rad, g.height_m, el);
+            let common_m = common_error_m(common, alpha, beta, &g, el, az, &t, i, j);
+            let m = match &cfg.multipath {
+                MultipathConfig::None => 0.0,
+                MultipathConfig::Bernoulli {
+                    probability,
+                    bias_m,
+                } => {
+                    if rng.random::<f64>() < *probability {
+                        *bias_m
+                    } else {
+                        0.0
+                    }
+                }
+                MultipathConfig::ElevationGaussMarkov {
+                    sigma0_m,
+                    elevation_scale_deg,
+                    tau_s,
+                } => {
+                    let u = match &mut mp[p as usize] {
+                        st @ MpState::Fresh => {
+                            let g = GaussMarkov::new(1.0, *tau_s, &mut rng);
+                            let u = g.x;
+                            *st = MpState::Gm { g, last_k: e.k };
+                            u
+                        }
+                        MpState::Gm { g, last_k } => {
+                            let u = g.step((e.k - *last_k) as f64 * dt, &mut rng);
+                            *last_k = e.k;
+                            u
+                        }
+                    };
+                    sigma0_m * (-el.to_degrees() / elevation_scale_deg).exp() * u
+                }
+            };
+            let sigma = if cfg.noise.elevation_dependent {
+                cfg.noise.sigma_z_m / el.sin()
+            } else {
+                cfg.noise.sigma_z_m
+            };
+            let noise = sigma * std_normal(&mut rng);
+            let pr = rho + clock.bias_m - C_MPS * st.clock_s + kl + saas + common_m + m + noise;
+            let doppler_hz = cfg.extra_observables.doppler_sigma_hz.map(|sd| {
+                let los = (st.pos_m - rx) / rho;
+                let rate_mps = (st.vel_mps - v_ecef).dot(&los);
+                let d = -(rate_mps + clock.drift_mps - C_MPS * st.clock_drift) / lambda;
+                round_mm(d + sd * std_normal(&mut rng))
+            });
+            let snr_dbhz = cfg
+                .extra_observables
+                .snr
+                .then(|| round_mm(30.0 + 20.0 * el.sin()));
+            if m != 0.0 {
+                multipath.push(TruthMultipath {
+                    time: t,
+                    vehicle: v.id.clone(),
+                    prn: p,
+                    multipath_m: m,
+                });
+            }
+            sats.push(SatObs {
+                prn: p,
+                pseudorange_m: round_mm(pr),
+                doppler_hz,
+                snr_dbhz,
+            });
+        }
+        if !sats.is_empty() {
+            approx.get_or_insert([round_mm(rx.x), round_mm(rx.y), round_mm(rx.z)]);
+            epochs.push(ObsEpoch {
+                time: t,
+                flag: 0,
+                sats,
+            });
+        }
+        samples.push(TruthSample {
+            vehicle: v.id.clone(),
+            time: t,
+            pos_m: net,
+            lat_lon_h: [g.lat_deg(), g.lon_deg(), g.height_m],
+            vel_mps: [vx, vy],
+            lane: (e.lane != NO_LANE)
+                .then(|| traj.lane_ids.get(e.lane as usize).cloned())
+                .flatten(),
+            clock_bias_m: clock.bias_m,
+            clock_drift_mps: clock.drift_mps,
+        });
+    }
+    let log = (!epochs.is_empty()).then(|| {
+        let mut types = vec!["C1C".to_string()];
+        if cfg.extra_observables.doppler_sigma_hz.is_some() {
+            types.push("D1C".into());
+        }
+        if cfg.extra_observables.snr {
+            types.push("S1C".into());
+        }
+        (
+            v.id.clone(),
+            ObsLog {
+                header: ObsHeader {
+                    version: 3.04,
+                    marker_name: v.id.clone(),
+                    marker_type: "GROUND_CRAFT".into(),
+                    approx_position_m: approx,
+                    interval_s: Some(dt),
+                    gps_obs_types: types,
+                },
+                epochs,
+            },
+        )
+    });
+    VehicleOut {
+        log,
+        samples,
+        multipath,
+    }
+}
+
+fn round_mm(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
+}
+
+#[cfg(test)]
+mod tests;
