@@ -252,7 +252,10 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
         if let Some(l) = &s.lane {
             csv_field(&mut b, l);
         }
-        b.push_str(&format!(",{:.4},{:.6}\n", s.clock_bias_m, s.clock_drift_mps));
+        b.push_str(&format!(
+            ",{:.4},{:.6}\n",
+            s.clock_bias_m, s.clock_drift_mps
+        ));
     }
     write_file(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, &b)?;
     let mut b = String::new();
@@ -317,7 +320,10 @@ impl Row<'_> {
         let week: i32 = self.int(wcol, "a GPS week number")?;
         let tow = self.f64(wcol + 1)?;
         if !(0.0..604_800.0).contains(&tow) {
-            return Err(self.err(wcol + 1, format!("seconds of week {tow} outside [0, 604800)")));
+            return Err(self.err(
+                wcol + 1,
+                format!("seconds of week {tow} outside [0, 604800)"),
+            ));
         }
         Ok(GpsTime { week, tow_s: tow })
     }
@@ -486,8 +492,11 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         write_truth(dir.path(), &sample_truth()).unwrap();
         let p = dir.path().join(COMMON_BIAS_CSV);
-        std::fs::write(&p, "gps_week,gps_tow_s,prn,common_m\n2312,1.0,7,1.0\n2312,2.0,7,NaN\n")
-            .unwrap();
+        std::fs::write(
+            &p,
+            "gps_week,gps_tow_s,prn,common_m\n2312,1.0,7,1.0\n2312,2.0,7,NaN\n",
+        )
+        .unwrap();
         let e = read_truth(dir.path()).unwrap_err().to_string();
         assert!(e.contains("common_bias.csv:3: column 4 (common_m)"), "{e}");
         std::fs::write(&p, "week,tow\n").unwrap();

@@ -442,13 +442,15 @@ impl EmulatorConfig {
         if let Some(b) = self.antenna.antenna_back_m {
             nonneg(b, "antenna.antenna_back_m")?;
         }
-        if !self.antenna.antenna_height_m.is_finite() || !self.antenna.ground_height_m.is_finite()
-        {
+        if !self.antenna.antenna_height_m.is_finite() || !self.antenna.ground_height_m.is_finite() {
             return Err("antenna heights must be finite".into());
         }
         nonneg(self.wander.sigma_m, "wander.sigma_m")?;
         pos(self.wander.tau_s, "wander.tau_s")?;
-        nonneg(self.receiver_clock.q_bias_m2_s, "receiver_clock.q_bias_m2_s")?;
+        nonneg(
+            self.receiver_clock.q_bias_m2_s,
+            "receiver_clock.q_bias_m2_s",
+        )?;
         nonneg(
             self.receiver_clock.q_drift_m2_s3,
             "receiver_clock.q_drift_m2_s3",
@@ -476,7 +478,12 @@ impl EmulatorConfig {
             }
         }
         let io = &self.ionosphere;
-        if io.alpha.iter().chain(io.beta.iter()).any(|v| !v.is_finite()) {
+        if io
+            .alpha
+            .iter()
+            .chain(io.beta.iter())
+            .any(|v| !v.is_finite())
+        {
             return Err("ionosphere.alpha/beta must be finite".into());
         }
         nonneg(io.scale_error_sigma, "ionosphere.scale_error_sigma")?;
@@ -535,8 +542,16 @@ mod tests {
         }
         assert!(EmulatorConfig::preset("paper").is_none());
         let c = ClockConfig::default();
-        assert!((c.q_bias_m2_s - 0.008_987_55).abs() < 1e-6, "{}", c.q_bias_m2_s);
-        assert!((c.q_drift_m2_s3 - 0.035_478).abs() < 1e-5, "{}", c.q_drift_m2_s3);
+        assert!(
+            (c.q_bias_m2_s - 0.008_987_55).abs() < 1e-6,
+            "{}",
+            c.q_bias_m2_s
+        );
+        assert!(
+            (c.q_drift_m2_s3 - 0.035_478).abs() < 1e-5,
+            "{}",
+            c.q_drift_m2_s3
+        );
         assert_eq!(default_start().week, 2312);
         assert_eq!(default_start().tow_s, 496_800.0);
     }

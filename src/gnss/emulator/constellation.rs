@@ -44,20 +44,24 @@ fn wrap_pi(x: f64) -> f64 {
     }
 }
 
+/// Rounds to 5 significant digits (what a RINEX header's D12.4 ionosphere field keeps).
+pub fn rinex_header_exact(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.4e}").parse().unwrap_or(x)
+}
+
 /// The broadcast ephemerides of the synthetic constellation covering `[start, end]` (one
 /// issue every [`ISSUE_INTERVAL_S`], the first at or before `start`, the last at or after
-/// `end`), with the Klobuchar `alpha`/`beta` for the header.
+/// `end`), with the Klobuchar `alpha`/`beta` for the header (rounded to the header's 5 significant
+/// digits).
 ///
 /// Clock terms are small and non-zero (RTKLIB misbehaves when all are exactly zero):
 /// `af0 = (prn - 12.5) * 1e-6 s`, `af1 = (prn % 5 - 2) * 1e-12`, `af2 = 0`,
 /// `TGD = (prn % 3 - 1) * 2.328306436539e-9 s`; `af0` is carried across issues so the clock is
 /// continuous.
-pub fn synthetic_nav(
-    start: &GpsTime,
-    end: &GpsTime,
-    alpha: [f64; 4],
-    beta: [f64; 4],
-) -> NavData {
+pub fn synthetic_nav(start: &GpsTime, end: &GpsTime, alpha: [f64; 4], beta: [f64; 4]) -> NavData {
     let sqrt_a = rinex_exact(ORBIT_RADIUS_M.sqrt());
     let a = sqrt_a * sqrt_a;
     let n0 = (super::super::MU_M3_S2 / (a * a * a)).sqrt();
@@ -127,8 +131,8 @@ pub fn synthetic_nav(
     }
     NavData {
         ephemerides: ephs,
-        iono_alpha: Some(alpha.map(rinex_exact)),
-        iono_beta: Some(beta.map(rinex_exact)),
+        iono_alpha: Some(alpha.map(rinex_header_exact)),
+        iono_beta: Some(beta.map(rinex_header_exact)),
         leap_seconds: Some(crate::frames::GPS_LEAP_SECONDS_2017 as i32),
     }
 }

@@ -40,11 +40,11 @@
 pub mod config;
 pub mod constellation;
 pub mod models;
+pub mod run_dir;
 
 pub use config::{
-    AntennaConfig, ClockConfig, CommonResidual, EmulatorConfig, ExtraObservables,
-    IonosphereConfig, MultipathConfig, NoiseConfig, TroposphereConfig, WanderConfig,
-    PRESET_NAMES,
+    AntennaConfig, ClockConfig, CommonResidual, EmulatorConfig, ExtraObservables, IonosphereConfig,
+    MultipathConfig, NoiseConfig, TroposphereConfig, WanderConfig, PRESET_NAMES,
 };
 
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
@@ -104,6 +104,9 @@ pub struct Manifest {
     pub vehicles: usize,
     /// Number of vehicle-epochs emulated.
     pub vehicle_epochs: usize,
+    /// The observation file of each vehicle, relative to the run directory.
+    #[serde(default)]
+    pub obs_files: std::collections::BTreeMap<String, String>,
 }
 
 /// Errors of [`emulate`].
@@ -314,35 +317,35 @@ fn base_track(
             i += 1;
         }
         let a = &v.samples[i];
-        let (sx, sy, sz, ang, spd, lane) = if (t - a.time_s).abs() <= eps || i + 1 >= v.samples.len()
-        {
-            if (t - a.time_s).abs() > eps {
-                continue;
-            }
-            (
-                a.x_m,
-                a.y_m,
-                a.z_m as f64,
-                a.angle_deg as f64,
-                a.speed_mps as f64,
-                a.lane,
-            )
-        } else {
-            let b = &v.samples[i + 1];
-            let gap = b.time_s - a.time_s;
-            if gap > cfg.max_interpolation_gap_s || gap <= 0.0 {
-                continue;
-            }
-            let f = (t - a.time_s) / gap;
-            (
-                a.x_m + f * (b.x_m - a.x_m),
-                a.y_m + f * (b.y_m - a.y_m),
-                a.z_m as f64 + f * (b.z_m as f64 - a.z_m as f64),
-                lerp_angle_deg(a.angle_deg as f64, b.angle_deg as f64, f),
-                a.speed_mps as f64 + f * (b.speed_mps as f64 - a.speed_mps as f64),
-                if f < 0.5 { a.lane } else { b.lane },
-            )
-        };
+        let (sx, sy, sz, ang, spd, lane) =
+            if (t - a.time_s).abs() <= eps || i + 1 >= v.samples.len() {
+                if (t - a.time_s).abs() > eps {
+                    continue;
+                }
+                (
+                    a.x_m,
+                    a.y_m,
+                    a.z_m as f64,
+                    a.angle_deg as f64,
+                    a.speed_mps as f64,
+                    a.lane,
+                )
+            } else {
+                let b = &v.samples[i + 1];
+                let gap = b.time_s - a.time_s;
+                if gap > cfg.max_interpolation_gap_s || gap <= 0.0 {
+                    continue;
+                }
+                let f = (t - a.time_s) / gap;
+                (
+                    a.x_m + f * (b.x_m - a.x_m),
+                    a.y_m + f * (b.y_m - a.y_m),
+                    a.z_m as f64 + f * (b.z_m as f64 - a.z_m as f64),
+                    lerp_angle_deg(a.angle_deg as f64, b.angle_deg as f64, f),
+                    a.speed_mps as f64 + f * (b.speed_mps as f64 - a.speed_mps as f64),
+                    if f < 0.5 { a.lane } else { b.lane },
+                )
+            };
         let hd = ang.to_radians();
         let (s, c) = hd.sin_cos();
         let (x, y) = (sx - back * s, sy - back * c);
@@ -428,8 +431,8 @@ pub fn emulate_with_progress(
     cfg.validate().map_err(EmulateError::Config)?;
     let mut nav = nav.clone();
     if nav.iono_alpha.is_none() || nav.iono_beta.is_none() {
-        nav.iono_alpha = Some(cfg.ionosphere.alpha);
-        nav.iono_beta = Some(cfg.ionosphere.beta);
+        nav.iono_alpha = Some(cfg.ionosphere.alpha.map(constellation::rinex_header_exact));
+        nav.iono_beta = Some(cfg.ionosphere.beta.map(constellation::rinex_header_exact));
     }
     let alpha = nav.iono_alpha.expect("set above");
     let beta = nav.iono_beta.expect("set above");
@@ -502,7 +505,9 @@ pub fn emulate_with_progress(
     };
     for (which, k) in [("start", k_min), ("end", k_max)] {
         let t = epoch_time(k);
-        let healthy = (0..prns.len()).filter(|&j| eph_at(j, &t) != usize::MAX).count();
+        let healthy = (0..prns.len())
+            .filter(|&j| eph_at(j, &t) != usize::MAX)
+            .count();
         if healthy < 4 {
             let cov = nav
                 .ephemerides
@@ -601,9 +606,15 @@ pub fn emulate_with_progress(
         .iter()
         .map(|&p| match &cfg.satellite_residual {
             CommonResidual::None => vec![0.0; n_ep],
-            CommonResidual::GaussMarkov { sigma_m, tau_s } => {
-                gm_series(n_ep, *sigma_m, *tau_s, dt, seed, Stream::SatResidual, p as u64)
-            }
+            CommonResidual::GaussMarkov { sigma_m, tau_s } => gm_series(
+                n_ep,
+                *sigma_m,
+                *tau_s,
+                dt,
+                seed,
+                Stream::SatResidual,
+                p as u64,
+            ),
             CommonResidual::PaperRandomWalk {
                 sigma_c2_m2_s2,
                 initial_sigma_m,
@@ -939,4 +950,4 @@ fn round_mm(x: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

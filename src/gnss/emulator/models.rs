@@ -135,7 +135,10 @@ impl SecondOrderGaussMarkov {
         let q = 4.0 * w.powi(3) * sigma * sigma;
         let phi_at = |t: f64| {
             let e = (-w * t).exp();
-            [[e * (1.0 + w * t), e * t], [-e * w * w * t, e * (1.0 - w * t)]]
+            [
+                [e * (1.0 + w * t), e * t],
+                [-e * w * w * t, e * (1.0 - w * t)],
+            ]
         };
         // Q = integral_0^dt phi(s) G q G^T phi(s)^T ds, G = [0, 1]^T, by Simpson's rule.
         let n = 200;
@@ -246,7 +249,10 @@ mod tests {
         let vr = sr / runs as f64;
         assert!((v / (sigma * sigma) - 1.0).abs() < var_tol(runs), "{v}");
         let want_r = (sigma / tau).powi(2);
-        assert!((vr / want_r - 1.0).abs() < var_tol(runs), "{vr} vs {want_r}");
+        assert!(
+            (vr / want_r - 1.0).abs() < var_tol(runs),
+            "{vr} vs {want_r}"
+        );
     }
 
     #[test]

@@ -6,7 +6,7 @@ use crate::sumo::FcdSample;
 
 /// `n` vehicles driving east at 10 m/s on a straight lane along y = 0, 20 m apart, sampled at
 /// 1 s (SUMO's default step) for `secs` seconds.
-pub(super) fn straight_road(n: usize, secs: usize, lane_z: Option<f64>) -> (Trajectories, RoadMap) {
+pub(crate) fn straight_road(n: usize, secs: usize, lane_z: Option<f64>) -> (Trajectories, RoadMap) {
     let vehicles = (0..n)
         .map(|i| VehicleTrack {
             id: format!("veh{i}"),
@@ -69,7 +69,11 @@ fn antenna_is_half_a_length_behind_the_bumper_and_height_comes_from_the_lane() {
     let cfg = EmulatorConfig::paper_multipath_free();
     let r = run(&traj, &map, &cfg, 1);
     let s = &r.truth.samples[0];
-    assert_eq!(r.truth.samples.len(), 31, "10 Hz over 3 s, both ends included");
+    assert_eq!(
+        r.truth.samples.len(),
+        31,
+        "10 Hz over 3 s, both ends included"
+    );
     assert!((s.pos_m[0] - 97.5).abs() < 1e-9, "{:?}", s.pos_m);
     assert!(s.pos_m[1].abs() < 1e-9);
     // Lane z rises from 5 m at x = 0 to 15 m at x = 10 km: 5.00975 m at x = 97.5.
@@ -142,10 +146,14 @@ fn user_nav_outside_its_validity_is_a_clear_error() {
     let (traj, map) = straight_road(1, 2, None);
     let cfg = EmulatorConfig::paper_multipath_free();
     let old_start = GpsTime::from_calendar(2020, 1, 1, 0, 0, 0.0);
-    let nav = constellation::synthetic_nav(&old_start, &old_start.add_s(3600.0), [0.0; 4], [0.0; 4]);
+    let nav =
+        constellation::synthetic_nav(&old_start, &old_start.add_s(3600.0), [0.0; 4], [0.0; 4]);
     let e = emulate(&traj, &map, &proj(&map), &nav, &cfg, 1).unwrap_err();
     let msg = e.to_string();
-    assert!(matches!(e, EmulateError::NavNotValid { which: "start", .. }), "{msg}");
+    assert!(
+        matches!(e, EmulateError::NavNotValid { which: "start", .. }),
+        "{msg}"
+    );
     assert!(msg.contains("toe from week 2086"), "{msg}");
 }
 
@@ -168,12 +176,20 @@ fn earth_rotation_during_flight_is_tens_of_metres() {
     let nav = constellation::synthetic_nav(&cfg.start, &cfg.start, [0.0; 4], [0.0; 4]);
     let rx = crate::frames::DEFAULT_ORIGIN.to_ecef();
     let mut max_sagnac: f64 = 0.0;
-    for e in nav.ephemerides.iter().filter(|e| e.toe_s == nav.ephemerides[0].toe_s) {
+    for e in nav
+        .ephemerides
+        .iter()
+        .filter(|e| e.toe_s == nav.ephemerides[0].toe_s)
+    {
         let (st, rho, tau) = light_time_geometry(e, &cfg.start, &rx);
         let s0 = sat_state(e, &cfg.start.add_s(-tau));
         let sagnac = OMEGA_E_DOT_RAD_S / C_MPS * (s0.pos_m.x * rx.y - s0.pos_m.y * rx.x);
         let approx = (s0.pos_m - rx).norm() + sagnac;
-        assert!((approx - rho).abs() < 2e-3, "prn {}: {approx} vs {rho}", e.prn);
+        assert!(
+            (approx - rho).abs() < 2e-3,
+            "prn {}: {approx} vs {rho}",
+            e.prn
+        );
         assert!(((st.pos_m - rx).norm() / C_MPS - tau).abs() < 1e-12);
         max_sagnac = max_sagnac.max(sagnac.abs());
     }
