@@ -1,5 +1,5 @@
 //! Small helpers shared by the readers and writers: atomic file output and input decoding.
-use std::io::{self, Write};
+use std::io::{self, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
 /// A file written under a temporary name in the target's directory and renamed into place by
@@ -51,6 +51,12 @@ impl Write for AtomicFile {
     }
     fn flush(&mut self) -> io::Result<()> {
         self.writer().flush()
+    }
+}
+
+impl Seek for AtomicFile {
+    fn seek(&mut self, pos: SeekFrom) -> io::Result<u64> {
+        self.writer().seek(pos)
     }
 }
 

@@ -1,0 +1,604 @@
+//! One MCAP file per vehicle, readable by Foxglove and by any MCAP reader.
+//!
+//! Topics (JSON encoding, every channel with a JSON schema from [`super::schemas`]):
+//!
+//! | topic | schema | content |
+//! | --- | --- | --- |
+//! | `/estimate/fix` | `foxglove.LocationFix` | estimated latitude, longitude, altitude; ENU covariance, type KNOWN |
+//! | `/truth/fix` | `foxglove.LocationFix` | ground truth (covariance zero, type UNKNOWN) |
+//! | `/estimate/pose` | `foxglove.PoseInFrame` | estimate in frame `map` (net x, y, height), heading from velocity |
+//! | `/tf` | `foxglove.FrameTransform` | `map` -> vehicle id, per estimate |
+//! | `/map/lanes` | `foxglove.SceneUpdate` | lane centre lines in `map`, once, at the first epoch |
+//! | `/estimate/state` | `coopnav.VehicleState` | velocity, clock, lane, covariance, diagnostics |
+//! | `/estimate/common_bias` | `coopnav.CommonBias` | per-satellite common-bias estimates with sigma |
+//!
+//! Log and publish times are nanoseconds of UTC (GPS time minus the leap seconds). The file is
+//! written under a temporary name and renamed by [`VehicleMcapWriter::finish`]; zstd runs on one
+//! thread so that the bytes do not depend on the machine.
+use super::{heading_from_velocity, yaw_quaternion, OutputError, HEADING_MIN_SPEED_MPS};
+use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
+use crate::frames::{GpsTime, NetProjection, GPS_LEAP_SECONDS_2017};
+use crate::gnss::truth::TruthSample;
+use crate::map::RoadMap;
+use crate::util::AtomicFile;
+use nalgebra::Matrix2;
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The local frame of the map (SUMO net coordinates: x east, y north, z height, metres).
+pub const MAP_FRAME: &str = "map";
+
+/// Vertical variance (m^2) written into `/estimate/fix`: coopnav does not estimate height (it
+/// comes from the map, the paper's assumption 3), so the fix carries this stated 1 m standard
+/// deviation, a plain figure for the map's height accuracy rather than an estimate.
+pub const FIX_VERTICAL_VARIANCE_M2: f64 = 1.0;
+
+/// Topic of the estimated fix.
+pub const TOPIC_ESTIMATE_FIX: &str = "/estimate/fix";
+/// Topic of the true fix.
+pub const TOPIC_TRUTH_FIX: &str = "/truth/fix";
+/// Topic of the estimated pose in [`MAP_FRAME`].
+pub const TOPIC_ESTIMATE_POSE: &str = "/estimate/pose";
+/// Topic of the frame transforms.
+pub const TOPIC_TF: &str = "/tf";
+/// Topic of the lane scene.
+pub const TOPIC_MAP_LANES: &str = "/map/lanes";
+/// Topic of coopnav's vehicle state.
+pub const TOPIC_ESTIMATE_STATE: &str = "/estimate/state";
+/// Topic of the common-bias estimates.
+pub const TOPIC_COMMON_BIAS: &str = "/estimate/common_bias";
+
+#[derive(Clone, Copy)]
+enum Ch {
+    EstFix,
+    TruthFix,
+    Pose,
+    Tf,
+    Lanes,
+    State,
+    Bias,
+}
+const CHANNELS: usize = 7;
+
+struct LaneLine {
+    points: Vec<[f64; 2]>,
+    z_m: Vec<Option<f64>>,
+    internal: bool,
+}
+
+/// Writes one vehicle's estimates (and, where known, its truth) to one MCAP file.
+///
+/// ```no_run
+/// # fn demo(map: &coopnav::map::RoadMap, proj: &coopnav::frames::NetProjection,
+/// #         est: &[coopnav::estimate::VehicleEstimate]) -> Result<(), coopnav::output::OutputError> {
+/// use coopnav::output::VehicleMcapWriter;
+/// let mut w = VehicleMcapWriter::create("out/veh0.mcap".as_ref(), "veh0", map, proj)?;
+/// for e in est {
+///     w.write_estimate(e)?;
+/// }
+/// w.finish()?;
+/// # Ok(()) }
+/// ```
+pub struct VehicleMcapWriter {
+    path: PathBuf,
+    vehicle: String,
+    proj: NetProjection,
+    lanes: Vec<LaneLine>,
+    lanes_written: bool,
+    writer: ::mcap::Writer<AtomicFile>,
+    channel_ids: [u16; CHANNELS],
+    sequence: [u32; CHANNELS],
+    yaw_rad: f64,
+}
+
+impl VehicleMcapWriter {
+    /// Creates `path` (under a temporary name until [`finish`](Self::finish)) for `vehicle`,
+    /// with the lanes of `map` (vehicle lanes only) and the projection used for latitude and
+    /// longitude.
+    pub fn create(
+        path: &Path,
+        vehicle: &str,
+        map: &RoadMap,
+        proj: &NetProjection,
+    ) -> Result<Self, OutputError> {
+        let io_err = |source| OutputError::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let mcap_err = |source| OutputError::Mcap {
+            path: path.to_path_buf(),
+            source,
+        };
+        let file = AtomicFile::create(path).map_err(io_err)?;
+        let mut writer = ::mcap::WriteOptions::new()
+            .compression(Some(::mcap::Compression::Zstd))
+            .compression_threads(0)
+            .library(concat!("coopnav ", env!("CARGO_PKG_VERSION")))
+            .create(file)
+            .map_err(mcap_err)?;
+        let schemas: [(&str, Value); 6] = [
+            ("foxglove.LocationFix", super::schemas::location_fix()),
+            ("foxglove.PoseInFrame", super::schemas::pose_in_frame()),
+            ("foxglove.FrameTransform", super::schemas::frame_transform()),
+            ("foxglove.SceneUpdate", super::schemas::scene_update()),
+            ("coopnav.VehicleState", super::schemas::vehicle_state()),
+            ("coopnav.CommonBias", super::schemas::common_bias()),
+        ];
+        let mut schema_ids = [0u16; 6];
+        for (i, (name, schema)) in schemas.iter().enumerate() {
+            let bytes = serde_json::to_vec(schema).expect("schema serialises");
+            schema_ids[i] = writer
+                .add_schema(name, "jsonschema", &bytes)
+                .map_err(mcap_err)?;
+        }
+        let topics: [(&str, usize); CHANNELS] = [
+            (TOPIC_ESTIMATE_FIX, 0),
+            (TOPIC_TRUTH_FIX, 0),
+            (TOPIC_ESTIMATE_POSE, 1),
+            (TOPIC_TF, 2),
+            (TOPIC_MAP_LANES, 3),
+            (TOPIC_ESTIMATE_STATE, 4),
+            (TOPIC_COMMON_BIAS, 5),
+        ];
+        let mut channel_ids = [0u16; CHANNELS];
+        for (i, (topic, schema)) in topics.iter().enumerate() {
+            channel_ids[i] = writer
+                .add_channel(schema_ids[*schema], topic, "json", &BTreeMap::new())
+                .map_err(mcap_err)?;
+        }
+        let mut meta = BTreeMap::new();
+        meta.insert("vehicle".to_string(), vehicle.to_string());
+        meta.insert("map_frame".to_string(), MAP_FRAME.to_string());
+        meta.insert(
+            "proj_parameter".to_string(),
+            map.location.proj_parameter.clone(),
+        );
+        meta.insert(
+            "net_offset_m".to_string(),
+            format!(
+                "{} {}",
+                map.location.net_offset_m[0], map.location.net_offset_m[1]
+            ),
+        );
+        writer
+            .write_metadata(&::mcap::records::Metadata {
+                name: "coopnav".to_string(),
+                metadata: meta,
+            })
+            .map_err(mcap_err)?;
+        let lanes = map
+            .lanes
+            .iter()
+            .filter(|l| l.allows_vehicles && l.shape.len() >= 2)
+            .map(|l| LaneLine {
+                points: l.shape.clone(),
+                z_m: l.z_m.clone(),
+                internal: l.function == crate::map::EdgeFunction::Internal,
+            })
+            .collect();
+        Ok(VehicleMcapWriter {
+            path: path.to_path_buf(),
+            vehicle: vehicle.to_string(),
+            proj: proj.clone(),
+            lanes,
+            lanes_written: false,
+            writer,
+            channel_ids,
+            sequence: [0; CHANNELS],
+            yaw_rad: 0.0,
+        })
+    }
+
+    /// The vehicle this file is for.
+    pub fn vehicle(&self) -> &str {
+        &self.vehicle
+    }
+
+    fn mcap_err(&self, source: ::mcap::McapError) -> OutputError {
+        OutputError::Mcap {
+            path: self.path.clone(),
+            source,
+        }
+    }
+
+    fn non_finite(&self, time: GpsTime, what: &'static str) -> OutputError {
+        OutputError::NonFinite {
+            path: self.path.clone(),
+            vehicle: self.vehicle.clone(),
+            week: time.week,
+            tow_s: time.tow_s,
+            what,
+        }
+    }
+
+    fn check_vehicle(&self, got: &str) -> Result<(), OutputError> {
+        if got == self.vehicle {
+            Ok(())
+        } else {
+            Err(OutputError::WrongVehicle {
+                path: self.path.clone(),
+                expected: self.vehicle.clone(),
+                got: got.to_string(),
+            })
+        }
+    }
+
+    fn put(&mut self, ch: Ch, log_time_ns: u64, msg: &Value) -> Result<(), OutputError> {
+        let i = ch as usize;
+        let bytes = serde_json::to_vec(msg).expect("message serialises");
+        let header = ::mcap::records::MessageHeader {
+            channel_id: self.channel_ids[i],
+            sequence: self.sequence[i],
+            log_time: log_time_ns,
+            publish_time: log_time_ns,
+        };
+        self.sequence[i] = self.sequence[i].wrapping_add(1);
+        self.writer
+            .write_to_known_channel(&header, &bytes)
+            .map_err(|e| self.mcap_err(e))
+    }
+
+    /// Writes the lanes once, at the first message's time; lanes without heights are drawn at
+    /// `default_z_m` (the height of the vehicle's first position).
+    fn ensure_lanes(&mut self, log_time_ns: u64, default_z_m: f64) -> Result<(), OutputError> {
+        if self.lanes_written {
+            return Ok(());
+        }
+        self.lanes_written = true;
+        let ts = timestamp(log_time_ns);
+        let lines: Vec<Value> = self
+            .lanes
+            .iter()
+            .map(|l| {
+                let points: Vec<Value> = l
+                    .points
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| {
+                        let z = l.z_m.get(k).copied().flatten().unwrap_or(default_z_m);
+                        json!({"x": p[0], "y": p[1], "z": z})
+                    })
+                    .collect();
+                let grey = if l.internal { 0.65 } else { 0.35 };
+                json!({
+                    "type": 0,
+                    "pose": identity_pose(),
+                    "thickness": 0.15,
+                    "scale_invariant": false,
+                    "points": points,
+                    "color": {"r": grey, "g": grey, "b": grey, "a": 1.0},
+                    "colors": [],
+                    "indices": []
+                })
+            })
+            .collect();
+        let msg = json!({
+            "deletions": [],
+            "entities": [{
+                "timestamp": ts,
+                "frame_id": MAP_FRAME,
+                "id": "lanes",
+                "lifetime": {"sec": 0, "nsec": 0},
+                "frame_locked": false,
+                "metadata": [],
+                "arrows": [], "cubes": [], "spheres": [], "cylinders": [],
+                "lines": lines,
+                "triangles": [], "texts": [], "models": []
+            }]
+        });
+        self.put(Ch::Lanes, log_time_ns, &msg)
+    }
+
+    /// ENU covariance (3x3 row-major) of a horizontal net-frame covariance at `net`: the
+    /// Jacobian of net -> ENU at the point maps it (for unprojected nets it is close to the
+    /// identity; for projected nets it carries the grid convergence and scale).
+    fn enu_covariance(&self, net: [f64; 3], cov_xy_m2: [f64; 4]) -> [f64; 9] {
+        let frame = self.proj.local_frame_at(net);
+        let j_ecef = self.proj.ecef_jacobian_xy(net);
+        let j_enu = frame.enu_from_ecef() * j_ecef; // 3x2
+        let j: Matrix2<f64> = j_enu.fixed_rows::<2>(0).into_owned(); // east, north rows
+        let c = Matrix2::new(cov_xy_m2[0], cov_xy_m2[1], cov_xy_m2[2], cov_xy_m2[3]);
+        let c = 0.5 * (c + c.transpose());
+        let e = j * c * j.transpose();
+        [
+            e[(0, 0)],
+            e[(0, 1)],
+            0.0,
+            e[(1, 0)],
+            e[(1, 1)],
+            0.0,
+            0.0,
+            0.0,
+            FIX_VERTICAL_VARIANCE_M2,
+        ]
+    }
+
+    /// Writes one estimate: `/estimate/fix`, `/estimate/pose`, `/tf` and `/estimate/state` (and
+    /// the lanes before the first message).
+    pub fn write_estimate(&mut self, e: &VehicleEstimate) -> Result<(), OutputError> {
+        self.check_vehicle(&e.vehicle)?;
+        if !e.pos_m.iter().all(|v| v.is_finite()) {
+            return Err(self.non_finite(e.time, "position"));
+        }
+        if !e.vel_mps.iter().all(|v| v.is_finite()) {
+            return Err(self.non_finite(e.time, "velocity"));
+        }
+        if !e.cov_xy_m2.iter().all(|v| v.is_finite()) {
+            return Err(self.non_finite(e.time, "covariance"));
+        }
+        if !(e.clock_bias_m.is_finite() && e.clock_drift_mps.is_finite()) {
+            return Err(self.non_finite(e.time, "clock"));
+        }
+        if !e.diag.rejected_sats.is_finite()
+            || e.diag.effective_sample_size.is_some_and(|v| !v.is_finite())
+        {
+            return Err(self.non_finite(e.time, "diagnostics"));
+        }
+        let t = e.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
+        self.ensure_lanes(t, e.pos_m[2])?;
+        let ts = timestamp(t);
+        let g = self.proj.net_to_geodetic(e.pos_m);
+        let cov = self.enu_covariance(e.pos_m, e.cov_xy_m2);
+        self.yaw_rad = heading_from_velocity(e.vel_mps, self.yaw_rad, HEADING_MIN_SPEED_MPS);
+        let q = yaw_quaternion(self.yaw_rad);
+        let heading_cw_from_north = wrap_2pi(std::f64::consts::FRAC_PI_2 - self.yaw_rad);
+        let fix = json!({
+            "timestamp": ts,
+            "frame_id": self.vehicle,
+            "latitude": g.lat_deg(),
+            "longitude": g.lon_deg(),
+            "altitude": g.height_m,
+            "position_covariance": cov,
+            "position_covariance_type": 3,
+            "heading": heading_cw_from_north,
+            "velocity": {"x": e.vel_mps[0], "y": e.vel_mps[1], "z": 0.0},
+            "color": {"r": 0.12, "g": 0.47, "b": 0.71, "a": 1.0}
+        });
+        self.put(Ch::EstFix, t, &fix)?;
+        let position = json!({"x": e.pos_m[0], "y": e.pos_m[1], "z": e.pos_m[2]});
+        let orientation = json!({"x": q[0], "y": q[1], "z": q[2], "w": q[3]});
+        let pose = json!({
+            "timestamp": ts,
+            "frame_id": MAP_FRAME,
+            "pose": {"position": position, "orientation": orientation}
+        });
+        self.put(Ch::Pose, t, &pose)?;
+        let tf = json!({
+            "timestamp": ts,
+            "parent_frame_id": MAP_FRAME,
+            "child_frame_id": self.vehicle,
+            "translation": position,
+            "rotation": orientation
+        });
+        self.put(Ch::Tf, t, &tf)?;
+        let state = json!({
+            "timestamp": ts,
+            "vehicle": self.vehicle,
+            "frame_id": MAP_FRAME,
+            "gps_week": e.time.week,
+            "gps_tow_s": e.time.tow_s,
+            "position_m": position,
+            "velocity_mps": {"east": e.vel_mps[0], "north": e.vel_mps[1]},
+            "clock_bias_m": e.clock_bias_m,
+            "clock_drift_mps": e.clock_drift_mps,
+            "covariance_xy_m2": e.cov_xy_m2,
+            "lane": e.lane,
+            "diagnostics": {
+                "used_sats": e.diag.used_sats,
+                "rejected_sats": e.diag.rejected_sats,
+                "effective_sample_size": e.diag.effective_sample_size,
+                "reseeded": e.diag.reseeded,
+                "uses_truth": e.diag.uses_truth
+            }
+        });
+        self.put(Ch::State, t, &state)
+    }
+
+    /// Writes one true sample to `/truth/fix`.
+    pub fn write_truth(&mut self, s: &TruthSample) -> Result<(), OutputError> {
+        self.check_vehicle(&s.vehicle)?;
+        if !s.lat_lon_h.iter().chain(s.pos_m.iter()).all(|v| v.is_finite()) {
+            return Err(self.non_finite(s.time, "true position"));
+        }
+        let t = s.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
+        self.ensure_lanes(t, s.pos_m[2])?;
+        let mut fix = json!({
+            "timestamp": timestamp(t),
+            "frame_id": format!("{}/truth", self.vehicle),
+            "latitude": s.lat_lon_h[0],
+            "longitude": s.lat_lon_h[1],
+            "altitude": s.lat_lon_h[2],
+            "position_covariance": ZERO_COV,
+            "position_covariance_type": 0,
+            "color": {"r": 0.2, "g": 0.63, "b": 0.17, "a": 1.0}
+        });
+        if s.vel_mps.iter().all(|v| v.is_finite()) {
+            fix["velocity"] = json!({"x": s.vel_mps[0], "y": s.vel_mps[1], "z": 0.0});
+        }
+        self.put(Ch::TruthFix, t, &fix)
+    }
+
+    /// Writes common-bias estimates to `/estimate/common_bias`: one message per run of
+    /// consecutive entries with the same epoch (pass one epoch's satellites at a time).
+    pub fn write_common_bias(&mut self, biases: &[CommonBiasEstimate]) -> Result<(), OutputError> {
+        let mut start = 0;
+        while start < biases.len() {
+            let time = biases[start].time;
+            let mut end = start + 1;
+            while end < biases.len() && biases[end].time == time {
+                end += 1;
+            }
+            let group = &biases[start..end];
+            if group
+                .iter()
+                .any(|b| !(b.bias_m.is_finite() && b.sigma_m.is_finite()) || b.sigma_m < 0.0)
+            {
+                return Err(OutputError::NonFinite {
+                    path: self.path.clone(),
+                    vehicle: "common bias".into(),
+                    week: time.week,
+                    tow_s: time.tow_s,
+                    what: "bias or sigma",
+                });
+            }
+            let t = time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
+            let sats: Vec<Value> = group
+                .iter()
+                .map(|b| json!({"prn": b.prn, "bias_m": b.bias_m, "sigma_m": b.sigma_m}))
+                .collect();
+            let msg = json!({
+                "timestamp": timestamp(t),
+                "gps_week": time.week,
+                "gps_tow_s": time.tow_s,
+                "satellites": sats
+            });
+            self.put(Ch::Bias, t, &msg)?;
+            start = end;
+        }
+        Ok(())
+    }
+
+    /// Finishes the file (summary, indexes) and renames it into place. The lanes are written
+    /// (at log time 0) if no message came.
+    pub fn finish(mut self) -> Result<PathBuf, OutputError> {
+        self.ensure_lanes(0, 0.0)?;
+        self.writer.finish().map_err(|e| self.mcap_err(e))?;
+        let path = self.path.clone();
+        let file = self.writer.into_inner();
+        file.commit().map_err(|source| OutputError::Io {
+            path: path.clone(),
+            source,
+        })?;
+        Ok(path)
+    }
+}
+
+const ZERO_COV: [f64; 9] = [0.0; 9];
+
+fn wrap_2pi(a: f64) -> f64 {
+    a.rem_euclid(std::f64::consts::TAU)
+}
+
+fn identity_pose() -> Value {
+    json!({
+        "position": {"x": 0.0, "y": 0.0, "z": 0.0},
+        "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+    })
+}
+
+/// `{sec, nsec}` of a nanosecond time.
+fn timestamp(ns: u64) -> Value {
+    json!({"sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000})
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::estimate::Diagnostics;
+    use crate::frames::NetLocation;
+
+    fn sample_map() -> (RoadMap, NetProjection) {
+        let map = RoadMap {
+            location: NetLocation {
+                proj_parameter: "!".into(),
+                ..Default::default()
+            },
+            lanes: vec![crate::map::Lane {
+                id: "e_0".into(),
+                edge_id: "e".into(),
+                function: crate::map::EdgeFunction::Normal,
+                index: 0,
+                width_m: 3.2,
+                speed_mps: 13.9,
+                length_m: 100.0,
+                shape: vec![[0.0, 0.0], [100.0, 0.0]],
+                z_m: vec![],
+                allows_vehicles: true,
+            }],
+            ..Default::default()
+        };
+        let proj = NetProjection::from_location(&map.location, None).unwrap();
+        (map, proj)
+    }
+
+    fn estimate(k: usize) -> VehicleEstimate {
+        VehicleEstimate {
+            vehicle: "veh0".into(),
+            time: GpsTime::new(2312, 1000.0 + 0.1 * k as f64),
+            pos_m: [k as f64, 1.0, 260.0],
+            vel_mps: [10.0, 0.0],
+            clock_bias_m: 3.0,
+            clock_drift_mps: 0.1,
+            cov_xy_m2: [2.0, 0.5, 0.5, 1.0],
+            lane: Some("e_0".into()),
+            diag: Diagnostics::default(),
+        }
+    }
+
+    fn write(path: &Path) -> Vec<u8> {
+        let (map, proj) = sample_map();
+        let mut w = VehicleMcapWriter::create(path, "veh0", &map, &proj).unwrap();
+        for k in 0..20 {
+            w.write_estimate(&estimate(k)).unwrap();
+        }
+        w.finish().unwrap();
+        std::fs::read(path).unwrap()
+    }
+
+    #[test]
+    fn same_input_same_bytes_and_readable() {
+        let dir = tempfile::tempdir().unwrap();
+        let a = write(&dir.path().join("a.mcap"));
+        let b = write(&dir.path().join("b.mcap"));
+        assert_eq!(a, b);
+        let summary = ::mcap::Summary::read(&a).unwrap().unwrap();
+        let stats = summary.stats.unwrap();
+        // 20 epochs x (fix, pose, tf, state) + one lane scene.
+        assert_eq!(stats.message_count, 81);
+        let mut topics = std::collections::BTreeSet::new();
+        for m in ::mcap::MessageStream::new(&a).unwrap() {
+            let m = m.unwrap();
+            let v: Value = serde_json::from_slice(&m.data).unwrap();
+            if m.channel.topic == TOPIC_ESTIMATE_FIX {
+                assert_eq!(v["position_covariance_type"], 3);
+                let c = v["position_covariance"].as_array().unwrap();
+                // Tangent-plane net: the ENU frame at a point x m east of the origin is turned
+                // by x tan(lat) / R (meridian convergence, 3e-6 rad at 19 m), which moves these
+                // entries by less than 1e-5 m^2.
+                assert!((c[0].as_f64().unwrap() - 2.0).abs() < 1e-5);
+                assert!((c[1].as_f64().unwrap() - 0.5).abs() < 1e-5);
+                assert!((c[4].as_f64().unwrap() - 1.0).abs() < 1e-5);
+                assert_eq!(c[8].as_f64().unwrap(), FIX_VERTICAL_VARIANCE_M2);
+            }
+            topics.insert(m.channel.topic.clone());
+        }
+        assert_eq!(topics.len(), 5);
+    }
+
+    #[test]
+    fn nan_position_is_an_error_and_leaves_no_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("bad.mcap");
+        let (map, proj) = sample_map();
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        let mut e = estimate(0);
+        e.pos_m[0] = f64::NAN;
+        let err = w.write_estimate(&e).unwrap_err();
+        assert!(err.to_string().contains("position is not finite"), "{err}");
+        drop(w);
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    }
+
+    #[test]
+    fn other_vehicle_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let (map, proj) = sample_map();
+        let mut w =
+            VehicleMcapWriter::create(&dir.path().join("x.mcap"), "veh1", &map, &proj).unwrap();
+        assert!(matches!(
+            w.write_estimate(&estimate(0)),
+            Err(OutputError::WrongVehicle { .. })
+        ));
+    }
+}

@@ -1,0 +1,134 @@
+//! TUM trajectory files for the `evo` tool: one line per pose,
+//! `timestamp tx ty tz qx qy qz qw`, with the timestamp in UTC seconds since 1970 (nanosecond
+//! digits), the position in the map's net frame (m) and the orientation a yaw about the up axis
+//! taken from the velocity (kept while the vehicle stands). Write one file per vehicle, for the
+//! estimate and for the truth, then e.g. `evo_ape tum truth.tum estimate.tum`.
+use super::{heading_from_velocity, yaw_quaternion, OutputError, HEADING_MIN_SPEED_MPS};
+use crate::estimate::VehicleEstimate;
+use crate::frames::GpsTime;
+use crate::gnss::truth::TruthSample;
+use std::io::Write;
+use std::path::Path;
+
+/// One TUM pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TumPose {
+    /// Epoch.
+    pub time: GpsTime,
+    /// Position in the net frame (m).
+    pub pos_m: [f64; 3],
+    /// Yaw (rad, counter-clockwise from east).
+    pub yaw_rad: f64,
+}
+
+fn poses<'a>(
+    items: impl Iterator<Item = (GpsTime, [f64; 3], [f64; 2])> + 'a,
+) -> impl Iterator<Item = TumPose> + 'a {
+    let mut yaw = 0.0;
+    items.map(move |(time, pos_m, vel)| {
+        yaw = heading_from_velocity(vel, yaw, HEADING_MIN_SPEED_MPS);
+        TumPose {
+            time,
+            pos_m,
+            yaw_rad: yaw,
+        }
+    })
+}
+
+/// Poses of one vehicle's estimates (in the order given).
+pub fn tum_from_estimates<'a>(
+    estimates: impl IntoIterator<Item = &'a VehicleEstimate>,
+) -> Vec<TumPose> {
+    poses(
+        estimates
+            .into_iter()
+            .map(|e| (e.time, e.pos_m, e.vel_mps)),
+    )
+    .collect()
+}
+
+/// Poses of one vehicle's true samples (in the order given).
+pub fn tum_from_truth<'a>(samples: impl IntoIterator<Item = &'a TruthSample>) -> Vec<TumPose> {
+    poses(samples.into_iter().map(|s| (s.time, s.pos_m, s.vel_mps))).collect()
+}
+
+/// Formats poses as TUM lines into any writer.
+pub fn format_tum<W: Write>(w: &mut W, poses: &[TumPose]) -> std::io::Result<()> {
+    for p in poses {
+        let q = yaw_quaternion(p.yaw_rad);
+        writeln!(
+            w,
+            "{} {} {} {} {} {} {} {}",
+            super::csv::utc_seconds_text(&p.time),
+            p.pos_m[0],
+            p.pos_m[1],
+            p.pos_m[2],
+            q[0],
+            q[1],
+            q[2],
+            q[3]
+        )?;
+    }
+    Ok(())
+}
+
+/// Writes a TUM file atomically; non-finite values are refused.
+pub fn write_tum(path: &Path, poses: &[TumPose]) -> Result<(), OutputError> {
+    if let Some(p) = poses
+        .iter()
+        .find(|p| !(p.pos_m.iter().all(|v| v.is_finite()) && p.yaw_rad.is_finite()))
+    {
+        return Err(OutputError::NonFinite {
+            path: path.to_path_buf(),
+            vehicle: String::new(),
+            week: p.time.week,
+            tow_s: p.time.tow_s,
+            what: "pose",
+        });
+    }
+    let io = |source| OutputError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut f = crate::util::AtomicFile::create(path).map_err(io)?;
+    format_tum(&mut f, poses).map_err(io)?;
+    f.commit().map_err(io)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn heading_follows_velocity_and_holds_when_standing() {
+        let s = |vx: f64, vy: f64, k: f64| TruthSample {
+            vehicle: "v".into(),
+            time: GpsTime::new(2312, 100.0 + k),
+            pos_m: [k, 0.0, 1.0],
+            lat_lon_h: [0.0; 3],
+            vel_mps: [vx, vy],
+            lane: None,
+            clock_bias_m: 0.0,
+            clock_drift_mps: 0.0,
+        };
+        let v = [s(0.0, 5.0, 0.0), s(0.0, 0.0, 1.0)];
+        let p = tum_from_truth(&v);
+        assert!((p[0].yaw_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert_eq!(p[1].yaw_rad, p[0].yaw_rad);
+        let mut out = Vec::new();
+        format_tum(&mut out, &p).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let first: Vec<f64> = text
+            .lines()
+            .next()
+            .unwrap()
+            .split(' ')
+            .map(|f| f.parse().unwrap())
+            .collect();
+        assert_eq!(first.len(), 8);
+        // 90 degrees about up: qz = qw = sqrt(1/2).
+        assert!((first[6] - 0.5f64.sqrt()).abs() < 1e-12 && (first[7] - 0.5f64.sqrt()).abs() < 1e-12);
+        // GPS week 2312 + 100 s is 2024-04-28 00:01:40 GPS = 1714262482 s UTC (18 leap seconds).
+        assert_eq!(text.split(' ').next().unwrap(), "1714262482.000000000");
+    }
+}
