@@ -218,10 +218,16 @@ fn read_table(path: &Path, required: &str) -> Result<Table, OutputError> {
     let mut lines = reader.lines().enumerate();
     let header = match lines.next() {
         Some((_, l)) => l.map_err(io)?,
-        None => return Err(parse(1, "header", format!("empty file, expected `{required}`"))),
+        None => {
+            return Err(parse(
+                1,
+                "header",
+                format!("empty file, expected `{required}`"),
+            ))
+        }
     };
-    let names = split_csv(header.trim_end_matches('\r'))
-        .map_err(|m| parse(1, "header", m.to_string()))?;
+    let names =
+        split_csv(header.trim_end_matches('\r')).map_err(|m| parse(1, "header", m.to_string()))?;
     let columns: HashMap<String, usize> = names
         .iter()
         .enumerate()
@@ -229,7 +235,11 @@ fn read_table(path: &Path, required: &str) -> Result<Table, OutputError> {
         .collect();
     for need in required.split(',') {
         if !columns.contains_key(need) {
-            return Err(parse(1, need, format!("missing column; expected header `{required}`")));
+            return Err(parse(
+                1,
+                need,
+                format!("missing column; expected header `{required}`"),
+            ));
         }
     }
     let mut rows = Vec::new();
@@ -316,10 +326,7 @@ pub fn read_estimates_csv(path: &Path) -> Result<Vec<VehicleEstimate>, OutputErr
         let lane = r.text("lane");
         out.push(VehicleEstimate {
             vehicle: r.text("vehicle").to_string(),
-            time: GpsTime::new(
-                r.num("gps_week", "an integer week")?,
-                r.f64("gps_tow_s")?,
-            ),
+            time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
             pos_m: [r.f64("x_m")?, r.f64("y_m")?, r.f64("z_m")?],
             vel_mps: [r.f64("vel_east_mps")?, r.f64("vel_north_mps")?],
             clock_bias_m: r.f64("clock_bias_m")?,
@@ -355,10 +362,7 @@ pub fn read_common_bias_csv(path: &Path) -> Result<Vec<CommonBiasEstimate>, Outp
             columns: &table.columns,
         };
         out.push(CommonBiasEstimate {
-            time: GpsTime::new(
-                r.num("gps_week", "an integer week")?,
-                r.f64("gps_tow_s")?,
-            ),
+            time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
             prn: r.num("prn", "a PRN (1-255)")?,
             bias_m: r.f64("bias_m")?,
             sigma_m: r.f64("sigma_m")?,
@@ -424,7 +428,11 @@ mod tests {
         }];
         write_common_bias_csv(&path, &v).unwrap();
         assert_eq!(read_common_bias_csv(&path).unwrap(), v);
-        std::fs::write(&path, format!("{COMMON_BIAS_CSV_HEADER}\n2312,10,7,x,0.3\n")).unwrap();
+        std::fs::write(
+            &path,
+            format!("{COMMON_BIAS_CSV_HEADER}\n2312,10,7,x,0.3\n"),
+        )
+        .unwrap();
         let e = read_common_bias_csv(&path).unwrap_err().to_string();
         assert!(e.contains(":2: column \"bias_m\""), "{e}");
     }

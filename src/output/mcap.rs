@@ -398,7 +398,12 @@ impl VehicleMcapWriter {
     /// Writes one true sample to `/truth/fix`.
     pub fn write_truth(&mut self, s: &TruthSample) -> Result<(), OutputError> {
         self.check_vehicle(&s.vehicle)?;
-        if !s.lat_lon_h.iter().chain(s.pos_m.iter()).all(|v| v.is_finite()) {
+        if !s
+            .lat_lon_h
+            .iter()
+            .chain(s.pos_m.iter())
+            .all(|v| v.is_finite())
+        {
             return Err(self.non_finite(s.time, "true position"));
         }
         let t = s.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);

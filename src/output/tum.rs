@@ -39,12 +39,7 @@ fn poses<'a>(
 pub fn tum_from_estimates<'a>(
     estimates: impl IntoIterator<Item = &'a VehicleEstimate>,
 ) -> Vec<TumPose> {
-    poses(
-        estimates
-            .into_iter()
-            .map(|e| (e.time, e.pos_m, e.vel_mps)),
-    )
-    .collect()
+    poses(estimates.into_iter().map(|e| (e.time, e.pos_m, e.vel_mps))).collect()
 }
 
 /// Poses of one vehicle's true samples (in the order given).
@@ -127,7 +122,9 @@ mod tests {
             .collect();
         assert_eq!(first.len(), 8);
         // 90 degrees about up: qz = qw = sqrt(1/2).
-        assert!((first[6] - 0.5f64.sqrt()).abs() < 1e-12 && (first[7] - 0.5f64.sqrt()).abs() < 1e-12);
+        assert!(
+            (first[6] - 0.5f64.sqrt()).abs() < 1e-12 && (first[7] - 0.5f64.sqrt()).abs() < 1e-12
+        );
         // GPS week 2312 + 100 s is 2024-04-28 00:01:40 GPS = 1714262482 s UTC (18 leap seconds).
         assert_eq!(text.split(' ').next().unwrap(), "1714262482.000000000");
     }
