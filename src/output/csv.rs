@@ -129,6 +129,7 @@ pub fn write_estimates_csv(
         path: path.to_path_buf(),
         source,
     };
+    super::ensure_parent(path)?;
     let mut f = AtomicFile::create(path).map_err(io)?;
     format_estimates_csv(&mut f, estimates, proj).map_err(io)?;
     f.commit().map_err(io)
@@ -155,6 +156,7 @@ pub fn write_common_bias_csv(
         path: path.to_path_buf(),
         source,
     };
+    super::ensure_parent(path)?;
     let mut f = AtomicFile::create(path).map_err(io)?;
     (|| -> std::io::Result<()> {
         writeln!(f, "{COMMON_BIAS_CSV_HEADER}")?;

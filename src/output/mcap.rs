@@ -90,6 +90,7 @@ pub struct VehicleMcapWriter {
     channel_ids: [u16; CHANNELS],
     sequence: [u32; CHANNELS],
     yaw_rad: f64,
+    metadata: BTreeMap<String, String>,
 }
 
 impl VehicleMcapWriter {
@@ -110,6 +111,7 @@ impl VehicleMcapWriter {
             path: path.to_path_buf(),
             source,
         };
+        super::ensure_parent(path)?;
         let file = AtomicFile::create(path).map_err(io_err)?;
         let mut writer = ::mcap::WriteOptions::new()
             .compression(Some(::mcap::Compression::Zstd))
@@ -161,12 +163,6 @@ impl VehicleMcapWriter {
                 map.location.net_offset_m[0], map.location.net_offset_m[1]
             ),
         );
-        writer
-            .write_metadata(&::mcap::records::Metadata {
-                name: "coopnav".to_string(),
-                metadata: meta,
-            })
-            .map_err(mcap_err)?;
         let lanes = map
             .lanes
             .iter()
@@ -187,6 +183,7 @@ impl VehicleMcapWriter {
             channel_ids,
             sequence: [0; CHANNELS],
             yaw_rad: 0.0,
+            metadata: meta,
         })
     }
 
@@ -468,6 +465,13 @@ impl VehicleMcapWriter {
     /// (at log time 0) if no message came.
     pub fn finish(mut self) -> Result<PathBuf, OutputError> {
         self.ensure_lanes(0, 0.0)?;
+        let metadata = ::mcap::records::Metadata {
+            name: "coopnav".to_string(),
+            metadata: std::mem::take(&mut self.metadata),
+        };
+        self.writer
+            .write_metadata(&metadata)
+            .map_err(|e| self.mcap_err(e))?;
         self.writer.finish().map_err(|e| self.mcap_err(e))?;
         let path = self.path.clone();
         let file = self.writer.into_inner();

@@ -74,6 +74,19 @@ pub enum OutputError {
     },
 }
 
+/// Creates the parent directory of an output file if it is missing.
+pub(crate) fn ensure_parent(path: &std::path::Path) -> Result<(), OutputError> {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => {
+            std::fs::create_dir_all(d).map_err(|source| OutputError::Io {
+                path: d.to_path_buf(),
+                source,
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Heading (rad, counter-clockwise from east) of a horizontal velocity, or `previous` when the
 /// speed is below `min_speed_mps` (a standing vehicle keeps its heading).
 pub fn heading_from_velocity(vel_mps: [f64; 2], previous: f64, min_speed_mps: f64) -> f64 {

@@ -85,6 +85,7 @@ pub fn write_tum(path: &Path, poses: &[TumPose]) -> Result<(), OutputError> {
         path: path.to_path_buf(),
         source,
     };
+    super::ensure_parent(path)?;
     let mut f = crate::util::AtomicFile::create(path).map_err(io)?;
     format_tum(&mut f, poses).map_err(io)?;
     f.commit().map_err(io)

@@ -175,6 +175,16 @@ fn encode_png(rgb: &[u8], w: u32, h: u32) -> Vec<u8> {
     out
 }
 
+/// Tick label: no decimals for whole numbers, else up to three significant decimals.
+fn tick(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("{:.0}", v.round() + 0.0)
+    } else {
+        let t = format!("{v:.3}");
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
 fn span(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
@@ -252,7 +262,14 @@ fn time_series<DB: DrawingBackend>(
                     [(t0, lo), (t0 + warmup_s.min(t1 - t0), hi)],
                     RGBColor(230, 230, 230).filled(),
                 )))
-                .map_err(e)?;
+                .map_err(e)?
+                .label("warm-up (not scored)")
+                .legend(|(x, y)| {
+                    Rectangle::new(
+                        [(x, y - 7), (x + 24, y + 7)],
+                        RGBColor(210, 210, 210).filled(),
+                    )
+                });
         }
         for l in lines {
             let c = method_color(&l.method);
@@ -291,6 +308,8 @@ fn time_series<DB: DrawingBackend>(
             .y_desc(y_label)
             .label_style(("sans-serif", TICK_PX))
             .axis_desc_style(("sans-serif", LABEL_PX))
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .draw()
             .map_err(e)?;
         if warmup_s > 0.0 {
@@ -299,7 +318,14 @@ fn time_series<DB: DrawingBackend>(
                     [(t0, 0.0), (t0 + warmup_s.min(t1 - t0), hi)],
                     RGBColor(230, 230, 230).filled(),
                 )))
-                .map_err(e)?;
+                .map_err(e)?
+                .label("warm-up (not scored)")
+                .legend(|(x, y)| {
+                    Rectangle::new(
+                        [(x, y - 7), (x + 24, y + 7)],
+                        RGBColor(210, 210, 210).filled(),
+                    )
+                });
         }
         for l in lines {
             let c = method_color(&l.method);
@@ -352,6 +378,8 @@ fn cdf_plot<DB: DrawingBackend>(
         .y_desc("share of epochs with smaller error")
         .label_style(("sans-serif", TICK_PX))
         .axis_desc_style(("sans-serif", LABEL_PX))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .draw()
         .map_err(e)?;
     for (method, v) in errors {
@@ -428,6 +456,8 @@ fn bias_plot<DB: DrawingBackend>(
             .y_desc("estimate − truth (m)")
             .label_style(("sans-serif", TICK_PX))
             .axis_desc_style(("sans-serif", LABEL_PX))
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .draw()
             .map_err(e)?;
         let c = method_color(&p.method);
@@ -519,12 +549,19 @@ fn map_plot<DB: DrawingBackend>(
         .y_desc("north, net y (m)")
         .label_style(("sans-serif", TICK_PX))
         .axis_desc_style(("sans-serif", LABEL_PX))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .draw()
         .map_err(e)?;
     let grey = RGBColor(190, 190, 190);
-    let inside = |p: &(f64, f64)| p.0 >= x0 && p.0 <= x1 && p.1 >= y0 && p.1 <= y1;
     let mut first = true;
-    for l in m.lanes.iter().filter(|l| l.iter().any(inside)) {
+    let visible = |l: &Vec<(f64, f64)>| {
+        l.windows(2).any(|w| {
+            let (a, b) = (w[0], w[1]);
+            a.0.min(b.0) <= x1 && a.0.max(b.0) >= x0 && a.1.min(b.1) <= y1 && a.1.max(b.1) >= y0
+        })
+    };
+    for l in m.lanes.iter().filter(|l| visible(l)) {
         let s = chart
             .draw_series(std::iter::once(PathElement::new(
                 l.clone(),

@@ -1,1 +1,400 @@
-//! Integration tests: output.
+//! Integration tests: output (MCAP, CSV, TUM) and scoring, on a synthetic intersection.
+//!
+//! The synthetic run is made here, with a fixed seed: four vehicles crossing a two-road
+//! intersection (two braking to a stop line and starting again), ground truth, and three
+//! "methods" whose estimates are the truth plus a common offset and white noise of known size
+//! (standing in for the estimators, which are tested in their own module). The MCAP files are
+//! checked by the independent Python reader (`tests/py/check_mcap.py`).
+use super::common;
+use coopnav::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
+use coopnav::frames::{GpsTime, NetLocation, NetProjection};
+use coopnav::gnss::truth::{Truth, TruthCommonBias, TruthSample};
+use coopnav::map::{EdgeFunction, Lane, RoadMap};
+use coopnav::output::{self, VehicleMcapWriter};
+use coopnav::score::{self, ReportMeta, RunInput, ScoreParams, Scorer};
+use rand::{rngs::StdRng, SeedableRng};
+use rand_distr::{Distribution, Normal};
+use std::path::{Path, PathBuf};
+
+const EPOCHS: usize = 300;
+const DT_S: f64 = 0.1;
+const START: GpsTime = GpsTime {
+    week: 2312,
+    tow_s: 432_000.0,
+};
+
+fn lane(id: &str, a: [f64; 2], b: [f64; 2]) -> Lane {
+    Lane {
+        id: id.into(),
+        edge_id: id.trim_end_matches("_0").into(),
+        function: EdgeFunction::Normal,
+        index: 0,
+        width_m: 3.2,
+        speed_mps: 13.9,
+        length_m: ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt(),
+        shape: vec![a, b],
+        z_m: vec![],
+        allows_vehicles: true,
+    }
+}
+
+fn map() -> RoadMap {
+    RoadMap {
+        location: NetLocation {
+            proj_parameter: "!".into(),
+            ..Default::default()
+        },
+        lanes: vec![
+            lane("eb_0", [-150.0, -1.6], [150.0, -1.6]),
+            lane("wb_0", [150.0, 1.6], [-150.0, 1.6]),
+            lane("nb_0", [1.6, -150.0], [1.6, 150.0]),
+            lane("sb_0", [-1.6, 150.0], [-1.6, -150.0]),
+        ],
+        ..Default::default()
+    }
+}
+
+/// Position along the lane at time t: cruise at 8 m/s; vehicles that yield brake to a stop
+/// 10 m before the junction, wait 3 s and accelerate again.
+fn along(t: f64, yields: bool) -> (f64, f64) {
+    let start = -100.0;
+    if !yields {
+        return (start + 8.0 * t, 8.0);
+    }
+    // cruise 0..8.75 s to s=-30 m, brake at 3.2 m/s^2 over 20 m to -10 m (2.5 s), stand 3 s,
+    // then accelerate at 2 m/s^2.
+    let (t1, t2, t3) = (8.75, 11.25, 14.25);
+    if t < t1 {
+        (start + 8.0 * t, 8.0)
+    } else if t < t2 {
+        let u = t - t1;
+        (-30.0 + 8.0 * u - 1.6 * u * u, 8.0 - 3.2 * u)
+    } else if t < t3 {
+        (-10.0, 0.0)
+    } else {
+        let u = t - t3;
+        (-10.0 + u * u, (2.0 * u).min(20.0))
+    }
+}
+
+fn truth() -> Truth {
+    let vehicles = [
+        ("veh0", "eb_0", [1.0, 0.0], [0.0, -1.6], false),
+        ("veh1", "nb_0", [0.0, 1.0], [1.6, 0.0], true),
+        ("veh2", "wb_0", [-1.0, 0.0], [0.0, 1.6], false),
+        ("veh3", "sb_0", [0.0, -1.0], [-1.6, 0.0], true),
+    ];
+    let mut samples = Vec::new();
+    for (id, lane, dir, offset, yields) in vehicles {
+        for k in 0..EPOCHS {
+            let t = k as f64 * DT_S;
+            let (s, v) = along(t, yields);
+            samples.push(TruthSample {
+                vehicle: id.into(),
+                time: START.add_s(t),
+                pos_m: [offset[0] + dir[0] * s, offset[1] + dir[1] * s, 260.0],
+                lat_lon_h: [42.2995, -83.6983, 260.0],
+                vel_mps: [dir[0] * v, dir[1] * v],
+                lane: Some(lane.into()),
+                clock_bias_m: 100.0,
+                clock_drift_mps: 0.1,
+            });
+        }
+    }
+    let common_bias = (0..EPOCHS)
+        .flat_map(|k| {
+            (1..=6u8).map(move |prn| TruthCommonBias {
+                time: START.add_s(k as f64 * DT_S),
+                prn,
+                common_m: 2.0 * prn as f64 + 0.01 * k as f64,
+            })
+        })
+        .collect();
+    Truth {
+        samples,
+        common_bias,
+        multipath: vec![],
+    }
+}
+
+/// Synthetic estimates of one method: truth + common offset + white noise (sigma_m), with the
+/// reported covariance `reported_sigma_m^2 I`.
+fn estimates(
+    truth: &Truth,
+    sigma_m: f64,
+    reported_sigma_m: f64,
+    seed: u64,
+) -> Vec<VehicleEstimate> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let n = Normal::new(0.0, sigma_m).unwrap();
+    truth
+        .samples
+        .iter()
+        .map(|s| {
+            let e = [n.sample(&mut rng), n.sample(&mut rng)];
+            // Off the lane centre by more than half a lane width: on the other lane.
+            let east_west = matches!(s.lane.as_deref(), Some("eb_0") | Some("wb_0"));
+            let cross = if east_west { e[1] } else { e[0] };
+            let lane = if cross.abs() < 1.6 {
+                s.lane.clone()
+            } else {
+                Some("other_0".into())
+            };
+            VehicleEstimate {
+                vehicle: s.vehicle.clone(),
+                time: s.time,
+                pos_m: [s.pos_m[0] + e[0], s.pos_m[1] + e[1], s.pos_m[2]],
+                vel_mps: s.vel_mps,
+                clock_bias_m: s.clock_bias_m + 0.3,
+                clock_drift_mps: s.clock_drift_mps,
+                cov_xy_m2: [reported_sigma_m.powi(2), 0.0, 0.0, reported_sigma_m.powi(2)],
+                lane,
+                diag: Diagnostics {
+                    used_sats: 6,
+                    rejected_sats: 0.5,
+                    effective_sample_size: Some(150.0),
+                    reseeded: false,
+                    uses_truth: false,
+                },
+            }
+        })
+        .collect()
+}
+
+fn common_bias(truth: &Truth, sigma_m: f64, seed: u64) -> Vec<CommonBiasEstimate> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let n = Normal::new(0.0, sigma_m).unwrap();
+    truth
+        .common_bias
+        .iter()
+        .map(|b| CommonBiasEstimate {
+            time: b.time,
+            prn: b.prn,
+            bias_m: b.common_m + n.sample(&mut rng),
+            sigma_m,
+        })
+        .collect()
+}
+
+fn write_mcaps(
+    dir: &Path,
+    map: &RoadMap,
+    truth: &Truth,
+    est: &[VehicleEstimate],
+    bias: &[CommonBiasEstimate],
+) -> Vec<PathBuf> {
+    let proj = NetProjection::from_location(&map.location, None).unwrap();
+    let mut files = Vec::new();
+    for v in ["veh0", "veh1", "veh2", "veh3"] {
+        let path = dir.join(format!("{v}.mcap"));
+        let mut w = VehicleMcapWriter::create(&path, v, map, &proj).unwrap();
+        let mine: Vec<_> = est.iter().filter(|e| e.vehicle == v).collect();
+        let truths: Vec<_> = truth.samples.iter().filter(|s| s.vehicle == v).collect();
+        for (k, e) in mine.iter().enumerate() {
+            w.write_estimate(e).unwrap();
+            w.write_truth(truths[k]).unwrap();
+            let epoch: Vec<_> = bias.iter().filter(|b| b.time == e.time).copied().collect();
+            w.write_common_bias(&epoch).unwrap();
+        }
+        files.push(w.finish().unwrap());
+    }
+    files
+}
+
+/// Where to keep outputs: `$COOPNAV_TEST_OUT/NAME` when set (to look at the plots), else a
+/// temporary directory.
+fn out_dir(name: &str) -> (Option<tempfile::TempDir>, PathBuf) {
+    match std::env::var_os("COOPNAV_TEST_OUT") {
+        Some(d) => {
+            let p = PathBuf::from(d).join(name);
+            std::fs::create_dir_all(&p).unwrap();
+            (None, p)
+        }
+        None => {
+            let t = tempfile::tempdir().unwrap();
+            let p = t.path().to_path_buf();
+            (Some(t), p)
+        }
+    }
+}
+
+#[test]
+fn mcap_files_pass_the_independent_python_checks_and_are_deterministic() {
+    let map = map();
+    let truth = truth();
+    let est = estimates(&truth, 0.4, 0.4, 7);
+    let bias = common_bias(&truth, 0.2, 8);
+    let (_keep, dir) = out_dir("mcap");
+    let a = write_mcaps(&dir.join("a"), &map, &truth, &est, &bias);
+    let b = write_mcaps(&dir.join("b"), &map, &truth, &est, &bias);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(
+            std::fs::read(x).unwrap(),
+            std::fs::read(y).unwrap(),
+            "{} differs from {}",
+            x.display(),
+            y.display()
+        );
+    }
+    let Some(venv) = common::venv() else { return };
+    let mut cmd = std::process::Command::new(venv.join("bin/python"));
+    cmd.arg(common::root().join("tests/py/check_mcap.py"))
+        .args([
+            "--require",
+            "/truth/fix",
+            "--require",
+            "/estimate/common_bias",
+        ])
+        .args(&a);
+    let (code, stdout, stderr) = common::run(&mut cmd);
+    assert_eq!(code, 0, "check_mcap.py failed:\n{stdout}\n{stderr}");
+    assert_eq!(
+        stdout.lines().filter(|l| l.starts_with("OK ")).count(),
+        4,
+        "{stdout}"
+    );
+    // Per file: 300 epochs x (fix, pose, tf, state, truth fix, common bias) + the lane scene.
+    assert!(stdout.contains(": 1801 messages"), "{stdout}");
+}
+
+#[test]
+fn broken_mcap_is_caught_by_the_python_checks() {
+    // The checker must be able to fail: flip one byte inside the compressed data.
+    let map = map();
+    let truth = truth();
+    let est = estimates(&truth, 0.4, 0.4, 7);
+    let (_keep, dir) = out_dir("mcap_broken");
+    let files = write_mcaps(&dir, &map, &truth, &est, &[]);
+    let mut bytes = std::fs::read(&files[0]).unwrap();
+    let mid = bytes.len() / 2;
+    bytes[mid] ^= 0xff;
+    std::fs::write(&files[0], &bytes).unwrap();
+    let Some(venv) = common::venv() else { return };
+    let mut cmd = std::process::Command::new(venv.join("bin/python"));
+    cmd.arg(common::root().join("tests/py/check_mcap.py"))
+        .arg(&files[0]);
+    let (code, stdout, stderr) = common::run(&mut cmd);
+    assert_ne!(code, 0, "a corrupted file passed:\n{stdout}\n{stderr}");
+}
+
+#[test]
+fn csv_and_tum_exports_round_trip() {
+    let truth = truth();
+    let est = estimates(&truth, 1.0, 1.0, 3);
+    let (_keep, dir) = out_dir("tables");
+    let proj = NetProjection::from_location(&map().location, None).unwrap();
+    let csv = dir.join("estimates.csv");
+    output::write_estimates_csv(&csv, &est, Some(&proj)).unwrap();
+    assert_eq!(output::read_estimates_csv(&csv).unwrap(), est);
+    let veh0: Vec<_> = est.iter().filter(|e| e.vehicle == "veh0").collect();
+    let tum = dir.join("veh0.tum");
+    output::write_tum(&tum, &output::tum_from_estimates(veh0.iter().copied())).unwrap();
+    let text = std::fs::read_to_string(&tum).unwrap();
+    assert_eq!(text.lines().count(), EPOCHS);
+    for l in text.lines() {
+        let f: Vec<f64> = l.split(' ').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(f.len(), 8);
+        let qnorm = (f[4] * f[4] + f[5] * f[5] + f[6] * f[6] + f[7] * f[7]).sqrt();
+        assert!((qnorm - 1.0).abs() < 1e-12);
+    }
+}
+
+/// Budget for recovering the synthetic noise: RMS of 2-D Gaussian noise with per-axis sigma s
+/// is s*sqrt(2); over 4 x 250 scored epochs the sample RMS is within 5 % of it (its relative
+/// standard error is about 1/sqrt(2*1000) = 2 %).
+const RMS_RELATIVE_BUDGET: f64 = 0.05;
+
+#[test]
+fn scoring_recovers_known_noise_and_writes_report_and_plots() {
+    let map = map();
+    let truth = truth();
+    let methods = [
+        ("static", 2.4, 1.0),
+        ("smoothed_static", 0.8, 0.8),
+        ("rbpf", 0.4, 0.4),
+    ];
+    let mut scorer = Scorer::new(ScoreParams::default());
+    for nm in [score::PAPER_MULTIPATH_FREE, score::PAPER_MULTIPATH] {
+        for seed in 1..=2u64 {
+            for (i, (method, sigma, reported)) in methods.iter().enumerate() {
+                let scale = if nm == score::PAPER_MULTIPATH {
+                    1.5
+                } else {
+                    1.0
+                };
+                let est = estimates(&truth, sigma * scale, *reported, seed * 10 + i as u64);
+                let bias = if *method == "static" {
+                    vec![]
+                } else {
+                    common_bias(&truth, sigma * 0.5, seed)
+                };
+                let run = format!("seed-{seed}");
+                let row = scorer
+                    .add_run(&RunInput {
+                        noise_model: nm,
+                        method,
+                        run: &run,
+                        seed: Some(seed),
+                        estimates: &est,
+                        common_bias: &bias,
+                        truth: &truth,
+                        map: &map,
+                        run_time_s: Some(0.5),
+                    })
+                    .unwrap();
+                let rms = row.overall.horizontal.unwrap().rms_m;
+                let expected = sigma * scale * 2f64.sqrt();
+                assert!(
+                    (rms / expected - 1.0).abs() < RMS_RELATIVE_BUDGET,
+                    "{method}: rms {rms}, expected {expected}"
+                );
+                // The honestly reported covariance holds the truth 95 % of the time.
+                if (*reported - sigma).abs() < 1e-12 && nm == score::PAPER_MULTIPATH_FREE {
+                    let c = row.overall.consistency_95.unwrap();
+                    assert!((c - 0.95).abs() < 0.03, "{method}: consistency {c}");
+                }
+            }
+        }
+    }
+    let report = scorer.report(&ReportMeta {
+        scenario: "synthetic-intersection".into(),
+        configuration: serde_json::json!({"synthetic": true}),
+    });
+    let (_keep, dir) = out_dir("score");
+    score::write_report(&dir, &report).unwrap();
+    let files = score::render_all(
+        &dir.join("plots"),
+        scorer.plot_data(),
+        &map,
+        &scorer.plot_options(),
+    )
+    .unwrap();
+    assert_eq!(files.len(), 2 * 5 * 2);
+    for f in &files {
+        let len = std::fs::metadata(f).unwrap().len();
+        assert!(len > 5_000, "{} is only {len} bytes", f.display());
+    }
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap();
+    assert_eq!(json["results"].as_array().unwrap().len(), 6);
+    assert_eq!(json["seeds"], serde_json::json!([1, 2]));
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        md.contains("| multipath free (`paper-multipath-free`) | 2.37 |"),
+        "{md}"
+    );
+    // Same data, added in another order: identical report and plots.
+    let mut rows = scorer.rows().to_vec();
+    rows.reverse();
+    assert_eq!(
+        score::build_report(
+            rows,
+            scorer.params(),
+            &ReportMeta {
+                scenario: "synthetic-intersection".into(),
+                configuration: serde_json::json!({"synthetic": true}),
+            }
+        ),
+        report
+    );
+}
