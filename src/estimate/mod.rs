@@ -1,9 +1,152 @@
 //! Estimators behind one small trait: an epoch of the group's pseudo-ranges in, one estimate
 //! per vehicle out, pushed to a [`Sink`].
 //!
+//! Methods by id ([`METHODS`]): `spp` (single receiver per epoch), `ekf` (one EKF per vehicle,
+//! no map), `static` and `smoothed_static` (Rohani et al.'s cooperative map matching as the
+//! paper describes it), `rbpf` (the paper's Rao-Blackwellized particle filter, coopnav's
+//! configuration) and `rbpf_paper` (configured exactly as the paper, truth-seeded).
+//! Build one with [`build`]; feed it [`GroupEpoch`]s; estimates arrive at a [`Sink`].
+//!
 //! OWNER: estimators helper.
-use crate::frames::GpsTime;
+pub mod cmm;
+pub mod config;
+pub mod ekf;
+pub mod geom;
+pub mod input;
+pub mod rbpf;
+pub mod resample;
+mod single;
+pub mod synthetic;
+
+pub use config::{ConfigError, EstimatorConfig};
+pub use input::{GroupEpoch, Measurement, VehicleEpoch};
+
+use crate::frames::{GpsTime, NetProjection};
+use crate::map::prob::{LaneSet, SegmentSource};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// Every method id, in the order of the paper's comparison.
+pub const METHODS: [&str; 6] = ["spp", "ekf", "static", "smoothed_static", "rbpf", "rbpf_paper"];
+
+/// Errors of the estimators.
+#[derive(Debug, thiserror::Error)]
+pub enum EstimateError {
+    /// A method id that does not exist.
+    #[error("unknown method {0:?}: expected one of spp, ekf, static, smoothed_static, rbpf, rbpf_paper")]
+    UnknownMethod(String),
+    /// Too few satellites for a fix.
+    #[error("vehicle {vehicle}: {found} usable satellites, at least {needed} needed")]
+    TooFewSatellites {
+        /// Vehicle id.
+        vehicle: String,
+        /// Satellites found.
+        found: usize,
+        /// Satellites needed.
+        needed: usize,
+    },
+    /// The satellite geometry gave a singular or non-finite solution.
+    #[error("vehicle {vehicle}: singular satellite geometry")]
+    BadGeometry {
+        /// Vehicle id.
+        vehicle: String,
+    },
+    /// `rbpf_paper` (or `rbpf.init = "truth"`) without the true common biases.
+    #[error("method {method} seeds its particles from the true common biases: pass them (the truth of the run)")]
+    NeedsTruth {
+        /// The method id.
+        method: String,
+    },
+    /// Epochs out of time order.
+    #[error("epoch {time:?} is not after the previous epoch {previous:?}")]
+    TimeOrder {
+        /// This epoch.
+        time: GpsTime,
+        /// The previous one.
+        previous: GpsTime,
+    },
+    /// The configuration is invalid.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+}
+
+/// What every estimator needs besides the epochs: the map and its projection.
+pub struct Context {
+    /// Net coordinates <-> ECEF.
+    pub proj: NetProjection,
+    /// The lanes (brute-force source now; a spatial index later).
+    pub lanes: Box<dyn SegmentSource + Send + Sync>,
+    /// Default height where the map has none (m).
+    pub ground_height_m: f64,
+    /// Where a vehicle's first fix starts iterating (net m): the map's centre.
+    pub start_xy: [f64; 2],
+}
+
+impl Context {
+    /// A context from a road map.
+    pub fn new(proj: NetProjection, map: &crate::map::RoadMap, ground_height_m: f64) -> Context {
+        let set = LaneSet::from_map(map);
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        for s in set.segments() {
+            for i in 0..2 {
+                lo[i] = lo[i].min(s.a[i]);
+                hi[i] = hi[i].max(s.a[i]);
+            }
+        }
+        let start_xy = if lo[0].is_finite() {
+            [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])]
+        } else {
+            [0.0, 0.0]
+        };
+        Context {
+            proj,
+            lanes: Box::new(set),
+            ground_height_m,
+            start_xy,
+        }
+    }
+
+    /// Height at a net point (m).
+    pub fn height_at(&self, xy: [f64; 2]) -> f64 {
+        self.lanes.height_at(xy, self.ground_height_m)
+    }
+}
+
+/// One estimator: epochs in order, estimates out.
+pub trait Estimator: Send {
+    /// Processes one epoch of the group and pushes one estimate per vehicle it could solve
+    /// (and common-bias estimates where the method has them) to `sink`.
+    fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError>;
+    /// The method id.
+    fn method(&self) -> &'static str;
+}
+
+/// Builds the estimator `method` (one of [`METHODS`]). `truth_common_bias` (PRN -> m) is
+/// used only by `rbpf_paper` (and `rbpf` configured with `init = "truth"`), whose outputs say
+/// `diag.uses_truth = true`.
+pub fn build(
+    method: &str,
+    ctx: Context,
+    config: &EstimatorConfig,
+    truth_common_bias: Option<BTreeMap<u8, f64>>,
+) -> Result<Box<dyn Estimator>, EstimateError> {
+    config.validate()?;
+    Ok(match method {
+        "spp" => Box::new(single::Spp::new(ctx, config.clone())),
+        "ekf" => Box::new(single::EkfEstimator::new(ctx, config.clone())),
+        "static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), false)),
+        "smoothed_static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), true)),
+        "rbpf" => Box::new(rbpf::Rbpf::new(ctx, config.clone(), truth_common_bias, "rbpf")?),
+        "rbpf_paper" => Box::new(rbpf::Rbpf::new(
+            ctx,
+            config.paper_preset(),
+            truth_common_bias,
+            "rbpf_paper",
+        )?),
+        other => return Err(EstimateError::UnknownMethod(other.to_string())),
+    })
+}
 
 /// Diagnostics an estimator reports with each vehicle estimate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]

@@ -3,6 +3,8 @@
 //! Gaussian lies on a lane).
 //!
 //! Knows nothing of XML: [`crate::sumo`] builds a [`RoadMap`] from a `.net.xml` file.
+pub mod prob;
+
 use crate::frames::NetLocation;
 use serde::{Deserialize, Serialize};
 

@@ -1,0 +1,33 @@
+//! Prints horizontal RMS and 95 % consistency of every method on the synthetic scenario, for
+//! several seeds and both of the paper's noise models:
+//! `cargo run --release --example synthetic_table -- [seeds] [epochs]`.
+use coopnav::estimate::synthetic::{evaluate, generate, run_method, ScenarioParams};
+use coopnav::estimate::{EstimatorConfig, METHODS};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let seeds: u64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3);
+    let epochs: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(600);
+    let braking = args.iter().any(|a| a == "--braking");
+    for mp in [0.0, 0.25] {
+        println!("multipath probability {mp}{}", if braking { ", braking" } else { "" });
+        for m in METHODS {
+            let (mut rms, mut c95) = (Vec::new(), Vec::new());
+            for seed in 1..=seeds {
+                let s = generate(&ScenarioParams { seed, epochs, multipath_prob: mp, braking, ..Default::default() });
+                let cfg = EstimatorConfig { seed, ..Default::default() };
+                let est = run_method(&s, m, &cfg).expect("run");
+                let r = evaluate(&s, &est, 10);
+                rms.push(r.rms_m);
+                c95.push(r.within95);
+            }
+            let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+            println!(
+                "  {m:16} rms {:6.2} m  within95 {:5.1} %   per seed rms {:?}",
+                mean(&rms),
+                100.0 * mean(&c95),
+                rms.iter().map(|x| (x * 100.0).round() / 100.0).collect::<Vec<_>>()
+            );
+        }
+    }
+}

@@ -1,0 +1,297 @@
+//! Rohani et al.'s cooperative map matching, as the paper describes it ("static") and with
+//! each vehicle's fix first smoothed by a constant-velocity Kalman filter in position space
+//! ("smoothed static").
+//!
+//! Each epoch: every vehicle's single-receiver fix p_i (covariance P_i); one common 2-D
+//! correction searched by particles: offsets drawn from N(0, k (H^T H)^-1) (k =
+//! `static.spread_factor`, the authors' 9, with the group's mean cofactor) plus isotropic
+//! jitter; a particle keeps its weight for every corrected fix inside a lane and is multiplied by
+//! exp(-(d - d0)^2 / (2 (trace P_i + blur))) for a fix at distance d outside every lane. The
+//! estimate and its covariance are the weighted mean and spread of the particles.
+//!
+//! Common biases are reported as the group's mean residual per satellite at the corrected
+//! positions, with each vehicle's clock taken as its mean residual: they are relative to their
+//! mean over the satellites in view (the part a receiver clock cannot absorb).
+use super::config::EstimatorConfig;
+use super::resample::{normalise_log_weights, stream};
+use super::single::{fix, lane_of, finite_estimate, FORGET_AFTER_S};
+use super::{
+    CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
+    VehicleEstimate,
+};
+use crate::frames::GpsTime;
+use crate::map::prob::SegmentSource;
+use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
+use rand_distr::{Distribution, StandardNormal};
+use std::collections::BTreeMap;
+
+/// Search radius for the distance to the nearest lane (m); farther counts as this far.
+const MAX_LANE_DISTANCE_M: f64 = 100.0;
+
+/// Distance from a point to the nearest lane (0 inside one).
+pub fn distance_to_lanes(src: &dyn SegmentSource, p: [f64; 2], scratch: &mut Vec<u32>) -> f64 {
+    scratch.clear();
+    src.segments_near(p, MAX_LANE_DISTANCE_M, scratch);
+    let segs = src.segments();
+    scratch
+        .iter()
+        .map(|&i| segs[i as usize].distance_m(p))
+        .fold(MAX_LANE_DISTANCE_M, f64::min)
+}
+
+/// One vehicle's input to the search: position and its covariance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prior {
+    /// Position (net m).
+    pub xy: [f64; 2],
+    /// Covariance (m^2).
+    pub cov: Matrix2<f64>,
+}
+
+/// Result of the common-correction search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Correction {
+    /// Weighted mean correction (m).
+    pub mean: Vector2<f64>,
+    /// Weighted covariance of the correction particles (m^2).
+    pub cov: Matrix2<f64>,
+    /// The particles and their normalised weights.
+    pub particles: Vec<(Vector2<f64>, f64)>,
+}
+
+/// The static search: `n` offsets from N(0, spread) + jitter, weighted by the blurred map.
+/// Returns `None` if every weight vanished (cannot happen with finite inputs).
+#[allow(clippy::too_many_arguments)]
+pub fn search_correction(
+    src: &dyn SegmentSource,
+    priors: &[Prior],
+    spread: &Matrix2<f64>,
+    jitter_m: f64,
+    d0_m: f64,
+    blur_m2: f64,
+    n: usize,
+    rng: &mut impl rand::Rng,
+) -> Option<Correction> {
+    let l = spread.cholesky().map(|c| c.l()).unwrap_or_else(|| {
+        Matrix2::from_diagonal(&Vector2::new(spread[(0, 0)].max(0.0).sqrt(), spread[(1, 1)].max(0.0).sqrt()))
+    });
+    let mut scratch = Vec::new();
+    let mut parts = Vec::with_capacity(n);
+    let mut logw = Vec::with_capacity(n);
+    for _ in 0..n {
+        let z = Vector2::new(StandardNormal.sample(rng), StandardNormal.sample(rng));
+        let j = Vector2::new(StandardNormal.sample(rng), StandardNormal.sample(rng));
+        let d: Vector2<f64> = l * z + j * jitter_m;
+        let mut lw = 0.0;
+        for p in priors {
+            let q = [p.xy[0] + d[0], p.xy[1] + d[1]];
+            let dist = distance_to_lanes(src, q, &mut scratch);
+            if dist > 0.0 {
+                let e = (dist - d0_m).max(0.0);
+                lw -= e * e / (2.0 * (p.cov.trace() + blur_m2));
+            }
+        }
+        parts.push(d);
+        logw.push(lw);
+    }
+    let w = normalise_log_weights(&mut logw)?;
+    let mut mean = Vector2::zeros();
+    for (d, wk) in parts.iter().zip(&w) {
+        mean += d * *wk;
+    }
+    let mut cov = Matrix2::zeros();
+    for (d, wk) in parts.iter().zip(&w) {
+        let e = d - mean;
+        cov += e * e.transpose() * *wk;
+    }
+    Some(Correction {
+        mean,
+        cov,
+        particles: parts.into_iter().zip(w).collect(),
+    })
+}
+
+struct Smoother {
+    x: Vector4<f64>,
+    p: Matrix4<f64>,
+    last: GpsTime,
+}
+
+/// A constant-velocity KF step in position space (state x, vx, y, vy) with fix z, covariance r.
+fn smooth(s: &mut Smoother, dt: f64, sa2: f64, z: [f64; 2], r: &Matrix2<f64>) {
+    let mut a = Matrix4::identity();
+    a[(0, 1)] = dt;
+    a[(2, 3)] = dt;
+    let mut q = Matrix4::zeros();
+    let (f4, f3, f2) = (dt.powi(4) / 4.0, dt.powi(3) / 2.0, dt * dt);
+    for b in [0, 2] {
+        q[(b, b)] = sa2 * f4;
+        q[(b, b + 1)] = sa2 * f3;
+        q[(b + 1, b)] = sa2 * f3;
+        q[(b + 1, b + 1)] = sa2 * f2;
+    }
+    s.x = a * s.x;
+    s.p = a * s.p * a.transpose() + q;
+    let mut h = nalgebra::Matrix2x4::zeros();
+    h[(0, 0)] = 1.0;
+    h[(1, 2)] = 1.0;
+    let sm = h * s.p * h.transpose() + r;
+    let Some(si) = sm.try_inverse() else {
+        return;
+    };
+    let k = s.p * h.transpose() * si;
+    s.x += k * (Vector2::new(z[0], z[1]) - h * s.x);
+    let ikh = Matrix4::identity() - k * h;
+    s.p = ikh * s.p * ikh.transpose() + k * r * k.transpose();
+}
+
+/// `static` / `smoothed_static`.
+pub struct StaticCmm {
+    ctx: Context,
+    cfg: EstimatorConfig,
+    smoothed: bool,
+    last_fix: BTreeMap<String, [f64; 2]>,
+    smoothers: BTreeMap<String, Smoother>,
+    epoch_index: u64,
+}
+
+impl StaticCmm {
+    /// A new estimator; `smoothed` selects `smoothed_static`.
+    pub fn new(ctx: Context, cfg: EstimatorConfig, smoothed: bool) -> StaticCmm {
+        StaticCmm {
+            ctx,
+            cfg,
+            smoothed,
+            last_fix: BTreeMap::new(),
+            smoothers: BTreeMap::new(),
+            epoch_index: 0,
+        }
+    }
+}
+
+impl Estimator for StaticCmm {
+    fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
+        let s2 = self.cfg.measurement.sigma_z2_m2;
+        let mut fixes = Vec::new();
+        for ve in &epoch.vehicles {
+            if let Ok(f) = fix(&self.ctx, &self.cfg, ve, self.last_fix.get(&ve.id).copied()) {
+                self.last_fix.insert(ve.id.clone(), f.xy);
+                fixes.push((ve, f));
+            }
+        }
+        if fixes.is_empty() {
+            self.epoch_index += 1;
+            return Ok(());
+        }
+        let mut priors = Vec::with_capacity(fixes.len());
+        let mut vels = Vec::with_capacity(fixes.len());
+        let mut cof = Matrix2::zeros();
+        for (ve, f) in &fixes {
+            let c = f.cofactor.fixed_view::<2, 2>(0, 0).into_owned();
+            cof += c / fixes.len() as f64;
+            let r = c * s2;
+            if self.smoothed {
+                let sm = self.smoothers.entry(ve.id.clone()).or_insert_with(|| Smoother {
+                    x: Vector4::new(f.xy[0], 0.0, f.xy[1], 0.0),
+                    p: Matrix4::from_diagonal(&Vector4::new(
+                        r[(0, 0)],
+                        self.cfg.init.sigma_vel_mps.powi(2),
+                        r[(1, 1)],
+                        self.cfg.init.sigma_vel_mps.powi(2),
+                    )),
+                    last: epoch.time,
+                });
+                let dt = epoch.time.diff_s(&sm.last);
+                if dt > FORGET_AFTER_S || dt < 0.0 {
+                    sm.x = Vector4::new(f.xy[0], 0.0, f.xy[1], 0.0);
+                } else if dt > 0.0 {
+                    smooth(sm, dt, self.cfg.static_cmm.smoother_sigma_a2_m2s4, f.xy, &r);
+                }
+                sm.last = epoch.time;
+                let p = Matrix2::new(sm.p[(0, 0)], sm.p[(0, 2)], sm.p[(2, 0)], sm.p[(2, 2)]);
+                priors.push(Prior {
+                    xy: [sm.x[0], sm.x[2]],
+                    cov: p,
+                });
+                vels.push([sm.x[1], sm.x[3]]);
+            } else {
+                priors.push(Prior { xy: f.xy, cov: r });
+                vels.push([0.0, 0.0]);
+            }
+        }
+        let sc = &self.cfg.static_cmm;
+        let mut rng = stream(self.cfg.seed, self.epoch_index, 0, 11);
+        let corr = search_correction(
+            self.ctx.lanes.as_ref(),
+            &priors,
+            &(cof * sc.spread_factor * s2),
+            sc.jitter_m,
+            sc.d0_m,
+            sc.blur_m2,
+            sc.particles,
+            &mut rng,
+        );
+        self.epoch_index += 1;
+        let Some(corr) = corr else {
+            return Ok(());
+        };
+        let ess = 1.0 / corr.particles.iter().map(|(_, w)| w * w).sum::<f64>();
+        // Common biases: mean residual per satellite at the corrected positions.
+        let mut per_sat: BTreeMap<u8, Vec<f64>> = BTreeMap::new();
+        for (((ve, f), pr), v) in fixes.iter().zip(&priors).zip(&vels) {
+            let xy = [pr.xy[0] + corr.mean[0], pr.xy[1] + corr.mean[1]];
+            let g = &f.geom;
+            let p = g.ecef(xy[0], xy[1]);
+            let res: Vec<f64> = (0..g.sats.len())
+                .map(|k| g.sats[k].rho_m - g.range_and_grad(k, &p).0)
+                .collect();
+            let clock = res.iter().sum::<f64>() / res.len().max(1) as f64;
+            for (k, r) in res.iter().enumerate() {
+                per_sat.entry(g.sats[k].prn).or_default().push(r - clock);
+            }
+            let c = corr.cov;
+            let e = VehicleEstimate {
+                vehicle: ve.id.clone(),
+                time: epoch.time,
+                pos_m: [xy[0], xy[1], g.z_m],
+                vel_mps: *v,
+                clock_bias_m: clock,
+                clock_drift_mps: 0.0,
+                cov_xy_m2: [c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]],
+                lane: lane_of(&self.ctx, &self.cfg, xy, *v),
+                diag: Diagnostics {
+                    used_sats: g.sats.len() as u32,
+                    effective_sample_size: Some(ess),
+                    ..Default::default()
+                },
+            };
+            if finite_estimate(&e) {
+                sink.vehicle(&e);
+            }
+        }
+        for (prn, v) in per_sat {
+            let n = v.len() as f64;
+            let m = v.iter().sum::<f64>() / n;
+            let sd = if v.len() > 1 {
+                (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1.0) / n).sqrt()
+            } else {
+                s2.sqrt()
+            };
+            sink.common_bias(&CommonBiasEstimate {
+                time: epoch.time,
+                prn,
+                bias_m: m,
+                sigma_m: sd,
+            });
+        }
+        Ok(())
+    }
+
+    fn method(&self) -> &'static str {
+        if self.smoothed {
+            "smoothed_static"
+        } else {
+            "static"
+        }
+    }
+}

@@ -1,0 +1,252 @@
+//! The per-vehicle extended Kalman filter of the paper, stateless: a state goes in, the next
+//! comes out.
+//!
+//! State X = [x, vx, y, vy, b, bdot] (paper eq. for X^i_t): net position (m), velocity (m/s),
+//! receiver clock bias (m) and drift (m/s). Transition A = blockdiag(B, B, B) with
+//! B = [[1, dt], [0, 1]]. Process noise R_t (the paper's name; `Q` in most texts) with the
+//! acceleration variances sigma_ax^2 along and sigma_ay^2 across the heading, rotated into the
+//! vehicle's direction of travel. Measurement rows h = [dZ/dx, 0, dZ/dy, 0, 1, 0] (the clock
+//! column is 1, not the text's 0). Updates use the Joseph form.
+use nalgebra::{SMatrix, SVector};
+
+/// The 6-state vector.
+pub type State = SVector<f64, 6>;
+/// Its covariance.
+pub type Cov = SMatrix<f64, 6, 6>;
+
+/// Index of x in the state.
+pub const IX: usize = 0;
+/// Index of vx.
+pub const IVX: usize = 1;
+/// Index of y.
+pub const IY: usize = 2;
+/// Index of vy.
+pub const IVY: usize = 3;
+/// Index of the clock bias b.
+pub const IB: usize = 4;
+/// Index of the clock drift.
+pub const ID: usize = 5;
+
+/// A Gaussian over the state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ekf {
+    /// Mean.
+    pub x: State,
+    /// Covariance.
+    pub p: Cov,
+}
+
+/// Process-noise parameters (paper Table 1 symbols).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProcessNoise {
+    /// sigma_ax^2 along the heading (m^2/s^4).
+    pub sigma_ax2_m2s4: f64,
+    /// sigma_ay^2 across the heading (m^2/s^4).
+    pub sigma_ay2_m2s4: f64,
+    /// sigma_b^2 (m^2/s^2).
+    pub sigma_b2_m2s2: f64,
+    /// sigma_d^2 (m^2/s^4).
+    pub sigma_d2_m2s4: f64,
+    /// Below this speed the acceleration noise is isotropic with sigma_ax^2 (m/s).
+    pub min_heading_speed_mps: f64,
+}
+
+/// The paper's R_t for heading taken from velocity (vx, vy), over `dt_s`, with the along-track
+/// variance multiplied by `along_scale` (1 = the paper).
+pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64, along_scale: f64) -> Cov {
+    let sp = (vx * vx + vy * vy).sqrt();
+    let sa = q.sigma_ax2_m2s4 * along_scale;
+    // 2x2 acceleration covariance in (x, y).
+    let (axx, axy, ayy) = if sp < q.min_heading_speed_mps || !sp.is_finite() {
+        (sa, 0.0, sa)
+    } else {
+        let (c, s) = (vx / sp, vy / sp);
+        let sc = q.sigma_ay2_m2s4;
+        (sa * c * c + sc * s * s, (sa - sc) * c * s, sa * s * s + sc * c * c)
+    };
+    let dt2 = dt_s * dt_s;
+    let (f4, f3, f2) = (dt2 * dt2 / 4.0, dt2 * dt_s / 2.0, dt2);
+    let mut r = Cov::zeros();
+    let a = [[axx, axy], [axy, ayy]];
+    let idx = [[IX, IVX], [IY, IVY]];
+    for i in 0..2 {
+        for j in 0..2 {
+            let (pi, vi) = (idx[i][0], idx[i][1]);
+            let (pj, vj) = (idx[j][0], idx[j][1]);
+            r[(pi, pj)] = a[i][j] * f4;
+            r[(pi, vj)] = a[i][j] * f3;
+            r[(vi, pj)] = a[i][j] * f3;
+            r[(vi, vj)] = a[i][j] * f2;
+        }
+    }
+    r[(IB, IB)] = q.sigma_d2_m2s4 * f4 + q.sigma_b2_m2s2 * dt2;
+    r[(IB, ID)] = q.sigma_d2_m2s4 * f3;
+    r[(ID, IB)] = q.sigma_d2_m2s4 * f3;
+    r[(ID, ID)] = q.sigma_d2_m2s4 * f2;
+    r
+}
+
+/// Prediction: X = A X, Sigma = A Sigma A^T + R_t (A applied blockwise, no matrix product).
+pub fn predict(s: &Ekf, q: &ProcessNoise, dt_s: f64, along_scale: f64) -> Ekf {
+    let mut x = s.x;
+    for k in [IX, IY, IB] {
+        x[k] += dt_s * s.x[k + 1];
+    }
+    // A P: row k += dt row k+1 for k in (x, y, b); then (A P) A^T: col k += dt col k+1.
+    let mut p = s.p;
+    for k in [IX, IY, IB] {
+        for c in 0..6 {
+            p[(k, c)] += dt_s * p[(k + 1, c)];
+        }
+    }
+    for k in [IX, IY, IB] {
+        for r in 0..6 {
+            p[(r, k)] += dt_s * p[(r, k + 1)];
+        }
+    }
+    p += process_noise(q, s.x[IVX], s.x[IVY], dt_s, along_scale);
+    Ekf { x, p }
+}
+
+/// Variance of the predicted pseudo-range with row h = [gx, 0, gy, 0, 1, 0] plus `r_m2`:
+/// h Sigma h^T + r (the full row, clock column included).
+#[inline]
+pub fn innovation_variance(p: &Cov, gx: f64, gy: f64, r_m2: f64) -> f64 {
+    let h = [(IX, gx), (IY, gy), (IB, 1.0)];
+    let mut s = r_m2;
+    for &(i, hi) in &h {
+        for &(j, hj) in &h {
+            s += hi * p[(i, j)] * hj;
+        }
+    }
+    s
+}
+
+/// Scalar Joseph-form update with row h = [gx, 0, gy, 0, 1, 0], innovation `nu_m` and noise
+/// variance `r_m2`. Returns the innovation variance S used. The state is changed in place.
+#[inline]
+pub fn scalar_update(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
+    let ph: SVector<f64, 6> = s.p.column(IX) * gx + s.p.column(IY) * gy + s.p.column(IB);
+    let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r_m2;
+    let k = ph / sv;
+    s.x += k * nu_m;
+    // Joseph: (I - k h) P (I - k h)^T + k r k^T = P - k ph^T - ph k^T + (h P h^T + r) k k^T.
+    let kp = k * ph.transpose();
+    s.p = s.p - kp - kp.transpose() + (k * k.transpose()) * sv;
+    sv
+}
+
+/// Batch Joseph-form update with rows `h` (gx, gy per row; clock column 1), innovations `nu`
+/// and diagonal noise `r_m2`. Returns false (state unchanged) if the innovation covariance is
+/// singular.
+pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64)], nu: &[f64], r_m2: f64) -> bool {
+    let n = rows.len();
+    if n == 0 {
+        return true;
+    }
+    let mut h = nalgebra::DMatrix::<f64>::zeros(n, 6);
+    for (k, &(gx, gy)) in rows.iter().enumerate() {
+        h[(k, IX)] = gx;
+        h[(k, IY)] = gy;
+        h[(k, IB)] = 1.0;
+    }
+    let p = nalgebra::DMatrix::from_column_slice(6, 6, s.p.as_slice());
+    let r = nalgebra::DMatrix::<f64>::identity(n, n) * r_m2;
+    let sm = &h * &p * h.transpose() + &r;
+    let Some(si) = sm.try_inverse() else {
+        return false;
+    };
+    let k = &p * h.transpose() * si;
+    let v = nalgebra::DVector::from_column_slice(nu);
+    let dx = &k * v;
+    let ikh = nalgebra::DMatrix::<f64>::identity(6, 6) - &k * &h;
+    let pn = &ikh * &p * ikh.transpose() + &k * &r * k.transpose();
+    for i in 0..6 {
+        s.x[i] += dx[i];
+        for j in 0..6 {
+            s.p[(i, j)] = 0.5 * (pn[(i, j)] + pn[(j, i)]);
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q() -> ProcessNoise {
+        ProcessNoise {
+            sigma_ax2_m2s4: 1.0,
+            sigma_ay2_m2s4: 0.01,
+            sigma_b2_m2s2: 1.0,
+            sigma_d2_m2s4: 1.0,
+            min_heading_speed_mps: 0.5,
+        }
+    }
+
+    #[test]
+    fn predict_matches_hand_computed_a_p_at_plus_r() {
+        let s = Ekf {
+            x: State::from_column_slice(&[1.0, 2.0, 3.0, -1.0, 10.0, 0.5]),
+            p: Cov::identity(),
+        };
+        let dt = 0.1;
+        // Heading along +x (vx = 2, vy = -1 is not axis aligned: use vy = 0 for the hand case).
+        let mut s0 = s;
+        s0.x[IVY] = 0.0;
+        let n = predict(&s0, &q(), dt, 1.0);
+        assert!((n.x[IX] - 1.2).abs() < 1e-12 && (n.x[IB] - 10.05).abs() < 1e-12);
+        // P_xx = 1 + dt^2 + sigma_ax^2 dt^4/4; P_x,vx = dt + sigma_ax^2 dt^3/2.
+        assert!((n.p[(IX, IX)] - (1.0 + 0.01 + 0.0001 / 4.0)).abs() < 1e-12);
+        assert!((n.p[(IX, IVX)] - (0.1 + 0.001 / 2.0)).abs() < 1e-12);
+        assert!((n.p[(IY, IY)] - (1.0 + 0.01 + 0.01 * 0.0001 / 4.0)).abs() < 1e-12);
+        // Clock: 1 + dt^2 + sigma_d^2 dt^4/4 + sigma_b^2 dt^2.
+        assert!((n.p[(IB, IB)] - (1.0 + 0.01 + 0.0001 / 4.0 + 0.01)).abs() < 1e-12);
+        // Cross-heading noise: heading along +y swaps the roles of x and y.
+        let r = process_noise(&q(), 0.0, 3.0, dt, 1.0);
+        assert!((r[(IX, IX)] - 0.01 * 0.0001 / 4.0).abs() < 1e-15);
+        assert!((r[(IY, IY)] - 0.0001 / 4.0).abs() < 1e-15);
+        // 45 degrees: off-diagonal (sax - say)/2 * dt^4/4.
+        let r = process_noise(&q(), 1.0, 1.0, dt, 1.0);
+        assert!((r[(IX, IY)] - 0.99 / 2.0 * 0.0001 / 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn scalar_update_matches_hand_computed_one_d_case() {
+        // Only the clock is uncertain (variance 4), measurement noise 1, innovation 2:
+        // K = 4/5, new clock = b + 1.6, new variance 4/5.
+        let mut p = Cov::identity() * 1e-12;
+        p[(IB, IB)] = 4.0;
+        let mut s = Ekf {
+            x: State::zeros(),
+            p,
+        };
+        let sv = scalar_update(&mut s, 0.0, 0.0, 2.0, 1.0);
+        assert!((sv - 5.0).abs() < 1e-9);
+        assert!((s.x[IB] - 1.6).abs() < 1e-9);
+        assert!((s.p[(IB, IB)] - 0.8).abs() < 1e-9);
+    }
+
+    #[test]
+    fn sequential_scalar_updates_equal_batch_update() {
+        let mut p = Cov::identity() * 3.0;
+        p[(IX, IY)] = 0.5;
+        p[(IY, IX)] = 0.5;
+        let s0 = Ekf {
+            x: State::zeros(),
+            p,
+        };
+        let rows = [(0.3, -0.8), (-0.7, 0.1), (0.2, 0.6), (0.9, 0.3)];
+        let nu = [1.0, -0.5, 0.25, 2.0];
+        let mut a = s0;
+        // Sequential: innovation relative to the running state.
+        for (k, &(gx, gy)) in rows.iter().enumerate() {
+            let pred = gx * (a.x[IX] - s0.x[IX]) + gy * (a.x[IY] - s0.x[IY]) + (a.x[IB] - s0.x[IB]);
+            scalar_update(&mut a, gx, gy, nu[k] - pred, 1.0);
+        }
+        let mut b = s0;
+        assert!(batch_update(&mut b, &rows, &nu, 1.0));
+        assert!((a.x - b.x).norm() < 1e-9, "{} vs {}", a.x, b.x);
+        assert!((a.p - b.p).norm() < 1e-9);
+    }
+}

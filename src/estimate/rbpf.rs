@@ -1,0 +1,921 @@
+//! The paper's Rao-Blackwellized particle filter, with the slips of its text fixed.
+//!
+//! Particles carry the common bias C^j of every satellite in view (random walk with variance
+//! sigma_c^2 dt^2 per epoch); each particle holds one EKF per vehicle conditioned on its biases
+//! ([`super::ekf`]). Per epoch: predict; per vehicle and satellite the chi-square test of the
+//! prior innovation D^2 = nu^2 / P with P from the full row (clock column included), accepted
+//! below F^-1(alpha1), rejected above F^-1(alpha2) and in between rejected at random with
+//! probability (F(D^2) - alpha1) / (alpha2 - alpha1); log weights from the accepted
+//! pseudo-ranges (exact joint predictive likelihood by sequential scalar updates, or the paper's
+//! product of prior scalar terms with the normaliser 1/sqrt(2 pi P)), a rejected one weighs
+//! exp(-F^-1(alpha3)/2)/sqrt(2 pi P); Joseph-form EKF update with the accepted ones; map weight
+//! from the probability that the vehicle's Gaussian lies on a lane (exact or Monte Carlo,
+//! direction-aware); log-sum-exp normalisation; the estimate is the mixture's mean and
+//! covariance; systematic resampling (every epoch or on an ESS trigger) and optional roughening.
+//!
+//! Initialisation: the paper's (`init = "truth"`) seeds the biases from the truth plus
+//! N(0, sigma_n^2). coopnav's (`init = "map"`) uses no truth: the part of the common biases
+//! orthogonal to the position/clock geometry is the group's mean single-receiver residual, and
+//! the part that moves every fix by one common offset e (C = r + g e) is drawn from a wide
+//! prior, weighted by the map over a large candidate set and resampled to the particle count.
+//! Roughening then moves a particle's common offset and all its vehicles together (C -= g eta,
+//! x += eta), which keeps the pseudo-range fit and lets the map keep exploring the offset.
+//! Vehicles join (initialised per particle from their fix corrected by the particle's biases)
+//! and leave (forgotten after a while); a rising satellite's bias is seeded per particle from
+//! the group's residual given that particle's vehicles; a set one is dropped. A particle set
+//! whose weights all vanish is re-seeded and the estimates say so.
+use super::config::{BiasInit, EstimatorConfig, LaneProbability, Resample, WeightForm};
+use super::ekf::{self, Ekf, ProcessNoise};
+use super::geom::{Fix, VehicleGeometry};
+use super::resample::{effective_sample_size, normalise_log_weights, stream, systematic};
+use super::single::{estimate_from_ekf, finite_estimate, fix, mask_rad, process_noise, FORGET_AFTER_S};
+use super::{
+    CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
+};
+use crate::frames::GpsTime;
+use crate::map::prob::{
+    on_lane_probability_exact, on_lane_probability_mc, DirectionFilter, Gaussian2,
+};
+use rand::RngExt;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+use statrs::distribution::{ChiSquared, ContinuousCDF};
+use std::collections::BTreeMap;
+
+/// A satellite unseen for this long is dropped from the particles (s).
+const DROP_SAT_AFTER_S: f64 = 30.0;
+/// Map-initialisation candidates per particle.
+const INIT_CANDIDATES_PER_PARTICLE: usize = 10;
+/// Jitter of the map-initialisation offsets after resampling (m).
+const INIT_JITTER_M: f64 = 0.1;
+/// Median of the chi-square(1) distribution (adaptive process noise).
+const CHI2_1_MEDIAN: f64 = 0.454_936_423_119_572_7;
+/// EWMA gain of the adaptive process-noise ratio.
+const ADAPT_GAIN: f64 = 0.3;
+
+/// The chi-square gate of one pseudo-range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gate {
+    /// alpha_1.
+    pub alpha1: f64,
+    /// alpha_2.
+    pub alpha2: f64,
+    /// F^-1(alpha_1).
+    pub t1: f64,
+    /// F^-1(alpha_2) (infinite for alpha_2 = 1).
+    pub t2: f64,
+    /// F^-1(alpha_3).
+    pub t3: f64,
+}
+
+impl Gate {
+    /// The gate for alpha_1 < alpha_2 <= 1 and alpha_3.
+    pub fn new(alpha1: f64, alpha2: f64, alpha3: f64) -> Gate {
+        let chi = ChiSquared::new(1.0).expect("1 degree of freedom");
+        Gate {
+            alpha1,
+            alpha2,
+            t1: chi.inverse_cdf(alpha1),
+            t2: if alpha2 >= 1.0 {
+                f64::INFINITY
+            } else {
+                chi.inverse_cdf(alpha2)
+            },
+            t3: chi.inverse_cdf(alpha3),
+        }
+    }
+
+    /// Chi-square(1) CDF F(x) = erf(sqrt(x / 2)).
+    #[inline]
+    pub fn cdf(x: f64) -> f64 {
+        statrs::function::erf::erf((0.5 * x.max(0.0)).sqrt())
+    }
+
+    /// Whether the pseudo-range with Mahalanobis distance `d2` is rejected (lambda = 1), given
+    /// a uniform draw `u` in [0, 1).
+    #[inline]
+    pub fn reject(&self, d2: f64, u: f64) -> bool {
+        if d2 <= self.t1 {
+            false
+        } else if d2 >= self.t2 {
+            true
+        } else {
+            u <= (Self::cdf(d2) - self.alpha1) / (self.alpha2 - self.alpha1)
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct VehFilter {
+    ekf: Ekf,
+    adapt: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct Particle {
+    bias: Vec<f64>,
+    veh: Vec<Option<VehFilter>>,
+}
+
+#[derive(Debug, Clone)]
+struct SatSlot {
+    prn: u8,
+    last_seen: GpsTime,
+}
+
+#[derive(Debug, Clone)]
+struct VehSlot {
+    id: String,
+    last: GpsTime,
+}
+
+/// One vehicle's work at this epoch, shared by all particles.
+struct VehWork {
+    slot: usize,
+    geom: VehicleGeometry,
+    sat_slot: Vec<usize>,
+    dt_s: f64,
+    fresh: bool,
+}
+
+/// What one particle reports back from its update.
+struct ParticleOut {
+    dlogw: f64,
+    rejected: Vec<u32>,
+}
+
+/// The RBPF estimator (`rbpf` and `rbpf_paper`).
+pub struct Rbpf {
+    ctx: Context,
+    cfg: EstimatorConfig,
+    method: &'static str,
+    truth: Option<BTreeMap<u8, f64>>,
+    gate: Gate,
+    q: ProcessNoise,
+    sats: Vec<SatSlot>,
+    vehs: Vec<VehSlot>,
+    parts: Vec<Particle>,
+    logw: Vec<f64>,
+    epoch_index: u64,
+    last_time: Option<GpsTime>,
+    reseeds: u64,
+}
+
+impl Rbpf {
+    /// A new filter. `truth` (PRN -> true common bias, m) is required when the configuration
+    /// seeds from the truth (`rbpf_paper`).
+    pub fn new(
+        ctx: Context,
+        cfg: EstimatorConfig,
+        truth: Option<BTreeMap<u8, f64>>,
+        method: &'static str,
+    ) -> Result<Rbpf, EstimateError> {
+        cfg.validate()?;
+        if cfg.rbpf.init == BiasInit::Truth && truth.is_none() {
+            return Err(EstimateError::NeedsTruth {
+                method: method.to_string(),
+            });
+        }
+        let gate = Gate::new(cfg.rbpf.alpha1, cfg.rbpf.alpha2, cfg.rbpf.alpha3);
+        let q = process_noise(&cfg);
+        Ok(Rbpf {
+            ctx,
+            cfg,
+            method,
+            truth,
+            gate,
+            q,
+            sats: Vec::new(),
+            vehs: Vec::new(),
+            parts: Vec::new(),
+            logw: Vec::new(),
+            epoch_index: 0,
+            last_time: None,
+            reseeds: 0,
+        })
+    }
+
+    /// How many times the particle set was re-seeded because every weight vanished.
+    pub fn reseeds(&self) -> u64 {
+        self.reseeds
+    }
+
+    fn uses_truth(&self) -> bool {
+        self.cfg.rbpf.init == BiasInit::Truth
+    }
+
+    fn sat_slot(&self, prn: u8) -> Option<usize> {
+        self.sats.iter().position(|s| s.prn == prn)
+    }
+
+    fn veh_slot(&self, id: &str) -> Option<usize> {
+        self.vehs.iter().position(|v| v.id == id)
+    }
+
+    /// Per-particle state correction of a vehicle's fix for biases `c` (over the fix's
+    /// satellites): Delta = (H^T H)^-1 H^T c, to be subtracted.
+    fn fix_shift(f: &Fix, c: &[f64]) -> [f64; 3] {
+        let g = &f.geom;
+        let mut htc = nalgebra::Vector3::zeros();
+        for k in 0..g.sats.len() {
+            let (_, gx, gy) = g.range_and_grad(k, &g.p0);
+            htc += nalgebra::Vector3::new(gx, gy, 1.0) * c[k];
+        }
+        let d = f.cofactor * htc;
+        [-d[0], -d[1], -d[2]]
+    }
+
+    /// (Re-)initialises the whole group from this epoch. Returns false if no vehicle had a fix.
+    fn initialise(&mut self, epoch: &GroupEpoch) -> bool {
+        let n = self.cfg.rbpf.particles;
+        let fixes: Vec<(String, Fix)> = epoch
+            .vehicles
+            .iter()
+            .filter_map(|ve| fix(&self.ctx, &self.cfg, ve, None).ok().map(|f| (ve.id.clone(), f)))
+            .collect();
+        if fixes.is_empty() {
+            return false;
+        }
+        // Satellite slots: every satellite in a fix.
+        let mut prns: Vec<u8> = fixes
+            .iter()
+            .flat_map(|(_, f)| f.geom.sats.iter().map(|s| s.prn))
+            .collect();
+        prns.sort_unstable();
+        prns.dedup();
+        self.sats = prns
+            .iter()
+            .map(|&prn| SatSlot {
+                prn,
+                last_seen: epoch.time,
+            })
+            .collect();
+        self.vehs = fixes
+            .iter()
+            .map(|(id, _)| VehSlot {
+                id: id.clone(),
+                last: epoch.time,
+            })
+            .collect();
+        let ns = prns.len();
+        // Mean residual and mean range gradient per satellite over the group.
+        let mut rbar = vec![0.0; ns];
+        let mut gbar = vec![[0.0; 2]; ns];
+        let mut cnt = vec![0usize; ns];
+        for (_, f) in &fixes {
+            for (k, s) in f.geom.sats.iter().enumerate() {
+                let j = prns.binary_search(&s.prn).expect("slot");
+                let (_, gx, gy) = f.geom.range_and_grad(k, &f.geom.p0);
+                rbar[j] += f.residuals_m[k];
+                gbar[j][0] += gx;
+                gbar[j][1] += gy;
+                cnt[j] += 1;
+            }
+        }
+        for j in 0..ns {
+            let c = cnt[j].max(1) as f64;
+            rbar[j] /= c;
+            gbar[j][0] /= c;
+            gbar[j][1] /= c;
+        }
+        let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 21 + self.reseeds);
+        let biases: Vec<Vec<f64>> = match self.cfg.rbpf.init {
+            BiasInit::Truth => {
+                let truth = self.truth.as_ref().expect("checked in new");
+                let sn = self.cfg.rbpf.truth_sigma_n2_m2.sqrt();
+                (0..n)
+                    .map(|_| {
+                        prns.iter()
+                            .enumerate()
+                            .map(|(j, prn)| {
+                                let z: f64 = StandardNormal.sample(&mut rng);
+                                match truth.get(prn) {
+                                    Some(t) => t + sn * z,
+                                    None => rbar[j] + self.cfg.rbpf.new_sat_sigma_m * z,
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect()
+            }
+            BiasInit::Map => {
+                // Candidate common offsets e from a wide prior, weighted by the map.
+                let s2 = self.cfg.measurement.sigma_z2_m2;
+                let mut cof = nalgebra::Matrix2::zeros();
+                for (_, f) in &fixes {
+                    cof += f.cofactor.fixed_view::<2, 2>(0, 0) / fixes.len() as f64;
+                }
+                let sp = self.cfg.rbpf.init_spread_m;
+                let spread = cof * (self.cfg.rbpf.init_spread_factor * s2)
+                    + nalgebra::Matrix2::identity() * sp * sp;
+                let l = spread
+                    .cholesky()
+                    .map(|c| c.l())
+                    .unwrap_or_else(|| nalgebra::Matrix2::identity() * 3.0);
+                let m = n * INIT_CANDIDATES_PER_PARTICLE;
+                let mut cand = Vec::with_capacity(m);
+                let mut lw = Vec::with_capacity(m);
+                let mut scratch = Vec::new();
+                for _ in 0..m {
+                    let z = nalgebra::Vector2::new(
+                        StandardNormal.sample(&mut rng),
+                        StandardNormal.sample(&mut rng),
+                    );
+                    let e = l * z;
+                    let mut w = 0.0;
+                    for (_, f) in &fixes {
+                        let c = f.cofactor * s2;
+                        let g = Gaussian2 {
+                            mean: [f.xy[0] - e[0], f.xy[1] - e[1]],
+                            cov: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+                        };
+                        let p = on_lane_probability_exact(self.ctx.lanes.as_ref(), &g, None, &mut scratch);
+                        w += p.max(self.cfg.map.min_lane_probability).ln();
+                    }
+                    cand.push(e);
+                    lw.push(w);
+                }
+                let w = normalise_log_weights(&mut lw).unwrap_or_else(|| vec![1.0 / m as f64; m]);
+                let idx = systematic(&w, n, rng.random::<f64>());
+                idx.iter()
+                    .map(|&i| {
+                        let e = cand[i]
+                            + nalgebra::Vector2::new(
+                                StandardNormal.sample(&mut rng),
+                                StandardNormal.sample(&mut rng),
+                            ) * INIT_JITTER_M;
+                        (0..ns)
+                            .map(|j| rbar[j] + gbar[j][0] * e[0] + gbar[j][1] * e[1])
+                            .collect()
+                    })
+                    .collect()
+            }
+        };
+        self.parts = biases
+            .into_iter()
+            .map(|bias| {
+                let veh = fixes
+                    .iter()
+                    .map(|(_, f)| {
+                        let c: Vec<f64> = f
+                            .geom
+                            .sats
+                            .iter()
+                            .map(|s| bias[prns.binary_search(&s.prn).expect("slot")])
+                            .collect();
+                        Some(VehFilter {
+                            ekf: super::single::ekf_from_fix(&self.cfg, f, &Self::fix_shift(f, &c)),
+                            adapt: 1.0,
+                        })
+                    })
+                    .collect();
+                Particle { bias, veh }
+            })
+            .collect();
+        self.logw = vec![-(n as f64).ln(); n];
+        true
+    }
+
+    /// Adds vehicles seen for the first time (or after being forgotten) to every particle.
+    fn join_vehicles(&mut self, epoch: &GroupEpoch) -> Vec<usize> {
+        let mut fresh = Vec::new();
+        for ve in &epoch.vehicles {
+            if self.veh_slot(&ve.id).is_some() {
+                continue;
+            }
+            let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
+                continue;
+            };
+            let slots: Vec<Option<usize>> = f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
+            self.vehs.push(VehSlot {
+                id: ve.id.clone(),
+                last: epoch.time,
+            });
+            let vslot = self.vehs.len() - 1;
+            for p in &mut self.parts {
+                let c: Vec<f64> = slots.iter().map(|s| s.map_or(0.0, |j| p.bias[j])).collect();
+                p.veh.push(Some(VehFilter {
+                    ekf: super::single::ekf_from_fix(&self.cfg, &f, &Self::fix_shift(&f, &c)),
+                    adapt: 1.0,
+                }));
+            }
+            fresh.push(vslot);
+        }
+        fresh
+    }
+
+    /// Seeds satellites seen for the first time in every particle from the group's residuals
+    /// given that particle's vehicles.
+    fn seed_new_sats(&mut self, epoch: &GroupEpoch, work: &[VehWork]) {
+        let mut new_prns: Vec<u8> = work
+            .iter()
+            .flat_map(|w| w.geom.sats.iter().map(|s| s.prn))
+            .filter(|&prn| self.sat_slot(prn).is_none())
+            .collect();
+        new_prns.sort_unstable();
+        new_prns.dedup();
+        for prn in new_prns {
+            self.sats.push(SatSlot {
+                prn,
+                last_seen: epoch.time,
+            });
+            let sz = self.cfg.measurement.sigma_z2_m2.sqrt();
+            let seen: Vec<(usize, usize)> = work
+                .iter()
+                .enumerate()
+                .filter_map(|(wi, w)| w.geom.sats.iter().position(|s| s.prn == prn).map(|k| (wi, k)))
+                .collect();
+            let seed = self.cfg.seed;
+            let ei = self.epoch_index;
+            for (pk, p) in self.parts.iter_mut().enumerate() {
+                let mut acc = 0.0;
+                let mut n = 0usize;
+                for &(wi, k) in &seen {
+                    let w = &work[wi];
+                    if let Some(vf) = &p.veh[w.slot] {
+                        let x = &vf.ekf.x;
+                        let pos = w.geom.ecef(x[ekf::IX], x[ekf::IY]);
+                        let (r, _, _) = w.geom.range_and_grad(k, &pos);
+                        acc += w.geom.sats[k].rho_m - r - x[ekf::IB];
+                        n += 1;
+                    }
+                }
+                let mut rng = stream(seed, ei, pk as u64, 1000 + prn as u64);
+                let z: f64 = StandardNormal.sample(&mut rng);
+                let b = if n > 0 {
+                    acc / n as f64 + z * sz / (n as f64).sqrt()
+                } else {
+                    z * self.cfg.rbpf.new_sat_sigma_m
+                };
+                p.bias.push(b);
+            }
+        }
+    }
+
+    fn drop_stale(&mut self, now: GpsTime) {
+        let mut j = 0;
+        while j < self.sats.len() {
+            if now.diff_s(&self.sats[j].last_seen) > DROP_SAT_AFTER_S {
+                self.sats.swap_remove(j);
+                for p in &mut self.parts {
+                    p.bias.swap_remove(j);
+                }
+            } else {
+                j += 1;
+            }
+        }
+        let mut i = 0;
+        while i < self.vehs.len() {
+            if now.diff_s(&self.vehs[i].last) > FORGET_AFTER_S {
+                self.vehs.swap_remove(i);
+                for p in &mut self.parts {
+                    p.veh.swap_remove(i);
+                }
+            } else {
+                i += 1;
+            }
+        }
+    }
+
+    fn direction_of(cfg: &EstimatorConfig, e: &Ekf) -> Option<DirectionFilter> {
+        let (vx, vy) = (e.x[ekf::IVX], e.x[ekf::IVY]);
+        let vsd = (e.p[(ekf::IVX, ekf::IVX)] + e.p[(ekf::IVY, ekf::IVY)]).max(0.0).sqrt();
+        let sp = (vx * vx + vy * vy).sqrt();
+        if sp < 2.0 * vsd {
+            return None;
+        }
+        super::single::direction(cfg, vx, vy)
+    }
+
+    /// One particle's update over the epoch's vehicles.
+    #[allow(clippy::too_many_arguments)]
+    fn update_particle(
+        cfg: &EstimatorConfig,
+        ctx: &Context,
+        gate: &Gate,
+        q: &ProcessNoise,
+        p: &mut Particle,
+        work: &[VehWork],
+        rng: &mut rand::rngs::Xoshiro256PlusPlus,
+        scratch: &mut Vec<u32>,
+    ) -> ParticleOut {
+        let r = cfg.measurement.sigma_z2_m2;
+        let ln2pi = (2.0 * std::f64::consts::PI).ln();
+        let mut dlogw = 0.0;
+        let mut rejected = vec![0u32; work.len()];
+        for (wi, w) in work.iter().enumerate() {
+            let Some(vf) = p.veh[w.slot].as_mut() else {
+                continue;
+            };
+            if !w.fresh {
+                vf.ekf = ekf::predict(&vf.ekf, q, w.dt_s, vf.adapt);
+                let x0 = vf.ekf.x;
+                let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
+                let ns = w.geom.sats.len();
+                let mut rows = [(0.0, 0.0, 0.0, 0.0); 32];
+                let mut d2s = [0.0f64; 32];
+                for k in 0..ns.min(32) {
+                    let (rg, gx, gy) = w.geom.range_and_grad(k, &pos);
+                    let nu = w.geom.sats[k].rho_m - (rg + p.bias[w.sat_slot[k]] + x0[ekf::IB]);
+                    let pv = ekf::innovation_variance(&vf.ekf.p, gx, gy, r);
+                    rows[k] = (gx, gy, nu, pv);
+                    d2s[k] = nu * nu / pv;
+                }
+                let ns = ns.min(32);
+                let mut accept = [false; 32];
+                for k in 0..ns {
+                    let u: f64 = rng.random();
+                    let rej = gate.reject(d2s[k], u);
+                    accept[k] = !rej;
+                    let pv = rows[k].3;
+                    if rej {
+                        rejected[wi] += 1;
+                        dlogw += -0.5 * (ln2pi + pv.ln()) - 0.5 * gate.t3;
+                    } else if cfg.rbpf.weight == WeightForm::Paper {
+                        dlogw += -0.5 * (ln2pi + pv.ln()) - 0.5 * d2s[k];
+                    }
+                }
+                for k in 0..ns {
+                    if !accept[k] {
+                        continue;
+                    }
+                    let (gx, gy, nu, _) = rows[k];
+                    let x = &vf.ekf.x;
+                    let lin = gx * (x[ekf::IX] - x0[ekf::IX])
+                        + gy * (x[ekf::IY] - x0[ekf::IY])
+                        + (x[ekf::IB] - x0[ekf::IB]);
+                    let nu_s = nu - lin;
+                    let s = ekf::scalar_update(&mut vf.ekf, gx, gy, nu_s, r);
+                    if cfg.rbpf.weight == WeightForm::Exact {
+                        dlogw += -0.5 * (ln2pi + s.ln()) - 0.5 * nu_s * nu_s / s;
+                    }
+                }
+                if cfg.motion.adaptive && ns > 0 {
+                    let mut v: Vec<f64> = d2s[..ns].to_vec();
+                    v.sort_by(f64::total_cmp);
+                    let med = v[ns / 2] / CHI2_1_MEDIAN;
+                    let a = (1.0 - ADAPT_GAIN) * vf.adapt + ADAPT_GAIN * med;
+                    vf.adapt = a.clamp(1.0, cfg.motion.adaptive_max_scale);
+                }
+            }
+            // Map weight.
+            let e = &vf.ekf;
+            let g = Gaussian2 {
+                mean: [e.x[ekf::IX], e.x[ekf::IY]],
+                cov: [
+                    [e.p[(ekf::IX, ekf::IX)], e.p[(ekf::IX, ekf::IY)]],
+                    [e.p[(ekf::IY, ekf::IX)], e.p[(ekf::IY, ekf::IY)]],
+                ],
+            };
+            let dir = Self::direction_of(cfg, e);
+            let pm = match cfg.map.lane_probability {
+                LaneProbability::Exact => {
+                    on_lane_probability_exact(ctx.lanes.as_ref(), &g, dir.as_ref(), scratch)
+                }
+                LaneProbability::MonteCarlo => on_lane_probability_mc(
+                    ctx.lanes.as_ref(),
+                    &g,
+                    dir.as_ref(),
+                    cfg.map.mc_samples,
+                    rng,
+                    scratch,
+                ),
+            };
+            dlogw += pm.max(cfg.map.min_lane_probability).ln();
+        }
+        if !dlogw.is_finite() {
+            dlogw = f64::NEG_INFINITY;
+        }
+        ParticleOut { dlogw, rejected }
+    }
+
+    fn emit(&self, epoch: &GroupEpoch, w: &[f64], work: &[VehWork], rej: &[f64], reseeded: bool, sink: &mut dyn Sink) {
+        let ess = effective_sample_size(w);
+        for (wi, wk) in work.iter().enumerate() {
+            let mut m = ekf::State::zeros();
+            let mut tot = 0.0;
+            for (p, &pw) in self.parts.iter().zip(w) {
+                if let Some(vf) = &p.veh[wk.slot] {
+                    m += vf.ekf.x * pw;
+                    tot += pw;
+                }
+            }
+            if tot <= 0.0 {
+                continue;
+            }
+            m /= tot;
+            let mut c = ekf::Cov::zeros();
+            for (p, &pw) in self.parts.iter().zip(w) {
+                if let Some(vf) = &p.veh[wk.slot] {
+                    let d = vf.ekf.x - m;
+                    c += (vf.ekf.p + d * d.transpose()) * (pw / tot);
+                }
+            }
+            let mix = Ekf { x: m, p: c };
+            let est = estimate_from_ekf(
+                &self.ctx,
+                &self.cfg,
+                &self.vehs[wk.slot].id,
+                epoch.time,
+                &mix,
+                wk.geom.z_m,
+                Diagnostics {
+                    used_sats: wk.geom.sats.len() as u32,
+                    rejected_sats: rej[wi],
+                    effective_sample_size: Some(ess),
+                    reseeded,
+                    uses_truth: self.uses_truth(),
+                },
+            );
+            if finite_estimate(&est) {
+                sink.vehicle(&est);
+            }
+        }
+        for (j, s) in self.sats.iter().enumerate() {
+            if s.last_seen != epoch.time {
+                continue;
+            }
+            let m: f64 = self.parts.iter().zip(w).map(|(p, &pw)| p.bias[j] * pw).sum();
+            let v: f64 = self
+                .parts
+                .iter()
+                .zip(w)
+                .map(|(p, &pw)| (p.bias[j] - m).powi(2) * pw)
+                .sum();
+            if m.is_finite() && v.is_finite() {
+                sink.common_bias(&CommonBiasEstimate {
+                    time: epoch.time,
+                    prn: s.prn,
+                    bias_m: m,
+                    sigma_m: v.sqrt(),
+                });
+            }
+        }
+    }
+
+    fn resample_and_roughen(&mut self, w: &[f64], work: &[VehWork]) {
+        let n = self.cfg.rbpf.particles;
+        let ess = effective_sample_size(w);
+        let due = match self.cfg.rbpf.resample {
+            Resample::Always => true,
+            Resample::Ess => ess < self.cfg.rbpf.ess_threshold * n as f64,
+        };
+        if !due {
+            return;
+        }
+        let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 31);
+        let idx = systematic(w, n, rng.random::<f64>());
+        self.parts = idx.iter().map(|&i| self.parts[i].clone()).collect();
+        self.logw = vec![-(n as f64).ln(); n];
+        if self.cfg.rbpf.roughening_factor <= 0.0 {
+            return;
+        }
+        // Spread of the common offset: mean over vehicles of each particle's position relative
+        // to the set's mean position of that vehicle.
+        let nv = self.vehs.len();
+        let mut mean = vec![[0.0; 2]; nv];
+        let mut cnt = vec![0usize; nv];
+        for p in &self.parts {
+            for (i, v) in p.veh.iter().enumerate() {
+                if let Some(vf) = v {
+                    mean[i][0] += vf.ekf.x[ekf::IX];
+                    mean[i][1] += vf.ekf.x[ekf::IY];
+                    cnt[i] += 1;
+                }
+            }
+        }
+        for i in 0..nv {
+            if cnt[i] > 0 {
+                mean[i][0] /= cnt[i] as f64;
+                mean[i][1] /= cnt[i] as f64;
+            }
+        }
+        let mut var = 0.0;
+        for p in &self.parts {
+            let mut o = [0.0; 2];
+            let mut k = 0;
+            for (i, v) in p.veh.iter().enumerate() {
+                if let Some(vf) = v {
+                    o[0] += vf.ekf.x[ekf::IX] - mean[i][0];
+                    o[1] += vf.ekf.x[ekf::IY] - mean[i][1];
+                    k += 1;
+                }
+            }
+            if k > 0 {
+                var += (o[0] * o[0] + o[1] * o[1]) / (k * k) as f64 / 2.0;
+            }
+        }
+        let sd = (var / n as f64).sqrt();
+        let sr = (self.cfg.rbpf.roughening_factor * sd).max(self.cfg.rbpf.roughening_min_m);
+        // Mean range gradient per satellite slot over this epoch's vehicles.
+        let ns = self.sats.len();
+        let mut g = vec![[0.0; 2]; ns];
+        let mut gc = vec![0usize; ns];
+        for wk in work {
+            let p0 = wk.geom.p0;
+            for (k, &j) in wk.sat_slot.iter().enumerate() {
+                let (_, gx, gy) = wk.geom.range_and_grad(k, &p0);
+                g[j][0] += gx;
+                g[j][1] += gy;
+                gc[j] += 1;
+            }
+        }
+        for j in 0..ns {
+            if gc[j] > 0 {
+                g[j][0] /= gc[j] as f64;
+                g[j][1] /= gc[j] as f64;
+            }
+        }
+        let seed = self.cfg.seed;
+        let ei = self.epoch_index;
+        for (k, p) in self.parts.iter_mut().enumerate() {
+            let mut r = stream(seed, ei, k as u64, 41);
+            let z0: f64 = StandardNormal.sample(&mut r);
+            let z1: f64 = StandardNormal.sample(&mut r);
+            let eta = [sr * z0, sr * z1];
+            for v in p.veh.iter_mut().flatten() {
+                v.ekf.x[ekf::IX] += eta[0];
+                v.ekf.x[ekf::IY] += eta[1];
+            }
+            for j in 0..ns {
+                p.bias[j] -= g[j][0] * eta[0] + g[j][1] * eta[1];
+            }
+        }
+    }
+}
+
+impl Estimator for Rbpf {
+    fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
+        if let Some(prev) = self.last_time {
+            if epoch.time.diff_s(&prev) <= 0.0 {
+                return Err(EstimateError::TimeOrder {
+                    time: epoch.time,
+                    previous: prev,
+                });
+            }
+        }
+        let mut reseeded = false;
+        let mut fresh_all = false;
+        if self.parts.is_empty() {
+            if !self.initialise(epoch) {
+                self.epoch_index += 1;
+                return Ok(());
+            }
+            fresh_all = true;
+        } else {
+            // Predict the biases.
+            let dt = self.last_time.map_or(self.cfg.dt_s, |t| epoch.time.diff_s(&t));
+            let sc = self.cfg.rbpf.sigma_c2_m2s2.sqrt() * dt;
+            let (seed, ei) = (self.cfg.seed, self.epoch_index);
+            for (k, p) in self.parts.iter_mut().enumerate() {
+                let mut r = stream(seed, ei, k as u64, 51);
+                for b in p.bias.iter_mut() {
+                    let z: f64 = StandardNormal.sample(&mut r);
+                    *b += sc * z;
+                }
+            }
+        }
+        let fresh = if fresh_all {
+            (0..self.vehs.len()).collect()
+        } else {
+            self.join_vehicles(epoch)
+        };
+        let mut work = self.make_work(epoch, &fresh);
+        self.seed_new_sats(epoch, &work);
+        for w in work.iter_mut() {
+            w.sat_slot = w
+                .geom
+                .sats
+                .iter()
+                .map(|s| self.sat_slot(s.prn).expect("seeded"))
+                .collect();
+        }
+        for w in &work {
+            for s in &w.geom.sats {
+                if let Some(j) = self.sat_slot(s.prn) {
+                    self.sats[j].last_seen = epoch.time;
+                }
+            }
+        }
+        // Update every particle (in parallel; each has its own random stream).
+        let (cfg, ctx, gate, q) = (&self.cfg, &self.ctx, &self.gate, &self.q);
+        let (seed, ei) = (cfg.seed, self.epoch_index);
+        let outs: Vec<ParticleOut> = self
+            .parts
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(8)
+            .map_init(Vec::new, |scratch, (k, p)| {
+                let mut rng = stream(seed, ei, k as u64, 1);
+                Self::update_particle(cfg, ctx, gate, q, p, &work, &mut rng, scratch)
+            })
+            .collect();
+        for (lw, o) in self.logw.iter_mut().zip(&outs) {
+            *lw += o.dlogw;
+        }
+        let mut w = normalise_log_weights(&mut self.logw);
+        if w.is_none() {
+            // Every weight vanished: re-seed the group from this epoch and say so.
+            self.reseeds += 1;
+            reseeded = true;
+            self.parts.clear();
+            if !self.initialise(epoch) {
+                self.epoch_index += 1;
+                return Ok(());
+            }
+            let fresh: Vec<usize> = (0..self.vehs.len()).collect();
+            work = self.make_work(epoch, &fresh);
+            for wk in work.iter_mut() {
+                wk.sat_slot = wk.geom.sats.iter().map(|s| self.sat_slot(s.prn).expect("slot")).collect();
+            }
+            let n = self.parts.len();
+            w = Some(vec![1.0 / n as f64; n]);
+        }
+        let w = w.expect("weights");
+        let mut rej = vec![0.0; work.len()];
+        if !reseeded {
+            for (o, &pw) in outs.iter().zip(&w) {
+                for (i, &r) in o.rejected.iter().enumerate() {
+                    rej[i] += pw * r as f64;
+                }
+            }
+        }
+        self.emit(epoch, &w, &work, &rej, reseeded, sink);
+        for wk in &work {
+            self.vehs[wk.slot].last = epoch.time;
+        }
+        self.resample_and_roughen(&w, &work);
+        self.drop_stale(epoch.time);
+        self.last_time = Some(epoch.time);
+        self.epoch_index += 1;
+        Ok(())
+    }
+
+    fn method(&self) -> &'static str {
+        self.method
+    }
+}
+
+impl Rbpf {
+    fn make_work(&self, epoch: &GroupEpoch, fresh: &[usize]) -> Vec<VehWork> {
+        let mut work = Vec::new();
+        for ve in &epoch.vehicles {
+            let Some(slot) = self.veh_slot(&ve.id) else {
+                continue;
+            };
+            let is_fresh = fresh.contains(&slot);
+            let dt = epoch.time.diff_s(&self.vehs[slot].last);
+            // Reference point: the particles' mean predicted position.
+            let mut xy = [0.0; 2];
+            let mut c = 0usize;
+            for p in &self.parts {
+                if let Some(vf) = &p.veh[slot] {
+                    let dtp = if is_fresh { 0.0 } else { dt };
+                    xy[0] += vf.ekf.x[ekf::IX] + dtp * vf.ekf.x[ekf::IVX];
+                    xy[1] += vf.ekf.x[ekf::IY] + dtp * vf.ekf.x[ekf::IVY];
+                    c += 1;
+                }
+            }
+            if c == 0 {
+                continue;
+            }
+            xy = [xy[0] / c as f64, xy[1] / c as f64];
+            let geom = VehicleGeometry::new(&self.ctx.proj, xy, self.ctx.height_at(xy), ve, mask_rad(&self.cfg));
+            if geom.sats.is_empty() {
+                continue;
+            }
+            work.push(VehWork {
+                slot,
+                geom,
+                sat_slot: Vec::new(),
+                dt_s: dt,
+                fresh: is_fresh,
+            });
+        }
+        work
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gate_thresholds_and_decisions() {
+        let g = Gate::new(0.95, 1.0, 0.99);
+        assert!((g.t1 - 3.841_458_820_694_124).abs() < 1e-6, "{}", g.t1);
+        assert!((g.t3 - 6.634_896_601_021_214).abs() < 1e-6);
+        assert!(g.t2.is_infinite());
+        // Below F^-1(alpha1): always accepted, whatever u.
+        assert!(!g.reject(3.0, 0.0));
+        // D^2 = 6.635: F = 0.99, rejection probability (0.99 - 0.95)/0.05 = 0.8.
+        assert!(g.reject(g.t3, 0.79));
+        assert!(!g.reject(g.t3, 0.81));
+        // Huge D^2: F -> 1, rejection probability -> 1.
+        assert!(g.reject(100.0, 0.999_999));
+        // alpha2 < 1: above F^-1(alpha2) rejected with certainty.
+        let g2 = Gate::new(0.95, 0.99, 0.99);
+        assert!(g2.reject(7.0, 1.0));
+        assert!((Gate::cdf(3.841_458_820_694_124) - 0.95).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,470 @@
+//! Probability that a 2-D Gaussian position lies on a lane, direction-aware.
+//!
+//! Lanes are cut into straight segments (rectangles: centre line from `a` along unit `u` for
+//! `len_m`, half-width either side). For one segment, with the Gaussian written in the
+//! segment's along (t) / across (n) coordinates,
+//!
+//! P = integral over t in [0, L] of N(t; mu_t, s_t^2) [Phi((w/2 - m(t))/s) - Phi((-w/2 - m(t))/s)] dt
+//!
+//! where m(t), s^2 are the conditional mean and variance of n given t. It is exact (to
+//! quadrature precision, 1e-10 here) for straight segments; when the Gaussian lies well inside
+//! the segment's length it is the 1-D normal CDF across it. The probability over a lane set is
+//! the sum over the candidate segments, clamped to 1 (adjacent lanes and consecutive segments do
+//! not overlap; the small wedges at bends and crossing junction lanes are the approximation,
+//! and the direction filter removes the crossing road). Monte Carlo with N_m samples (the
+//! paper's eq.) is selectable and counts a sample once however many lanes contain it.
+//!
+//! Candidate segments come from a [`SegmentSource`]: [`LaneSet`] is brute force over the map
+//! with a bounding-box test, the seam where a spatial index plugs in.
+use super::RoadMap;
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+use std::sync::OnceLock;
+
+/// One straight piece of a lane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LaneSegment {
+    /// Index of the lane in [`RoadMap::lanes`].
+    pub lane: usize,
+    /// Start of the centre line (net m).
+    pub a: [f64; 2],
+    /// Unit direction of travel.
+    pub u: [f64; 2],
+    /// Length (m).
+    pub len_m: f64,
+    /// Half the lane width (m).
+    pub half_width_m: f64,
+    /// Height at the start and end where the net gives them (m).
+    pub z_m: [Option<f64>; 2],
+}
+
+impl LaneSegment {
+    /// Along / across coordinates of a point.
+    #[inline]
+    pub fn local(&self, p: [f64; 2]) -> (f64, f64) {
+        let d = [p[0] - self.a[0], p[1] - self.a[1]];
+        (
+            d[0] * self.u[0] + d[1] * self.u[1],
+            -d[0] * self.u[1] + d[1] * self.u[0],
+        )
+    }
+
+    /// Whether a point lies on the segment's rectangle.
+    #[inline]
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        let (t, n) = self.local(p);
+        (0.0..=self.len_m).contains(&t) && n.abs() <= self.half_width_m
+    }
+
+    /// Distance from a point to the rectangle (0 inside).
+    pub fn distance_m(&self, p: [f64; 2]) -> f64 {
+        let (t, n) = self.local(p);
+        let dt = if t < 0.0 {
+            -t
+        } else if t > self.len_m {
+            t - self.len_m
+        } else {
+            0.0
+        };
+        let dn = (n.abs() - self.half_width_m).max(0.0);
+        (dt * dt + dn * dn).sqrt()
+    }
+}
+
+/// A horizontal Gaussian: mean (net m) and covariance (m^2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gaussian2 {
+    /// Mean.
+    pub mean: [f64; 2],
+    /// Covariance [[xx, xy], [xy, yy]].
+    pub cov: [[f64; 2]; 2],
+}
+
+impl Gaussian2 {
+    /// Largest standard deviation (square root of the largest eigenvalue).
+    pub fn max_sigma(&self) -> f64 {
+        let (a, b, d) = (self.cov[0][0], self.cov[0][1], self.cov[1][1]);
+        let tr = 0.5 * (a + d);
+        let disc = (0.25 * (a - d) * (a - d) + b * b).sqrt();
+        (tr + disc).max(0.0).sqrt()
+    }
+}
+
+/// Which lanes count: all, or those whose direction is within an angle of a heading.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DirectionFilter {
+    /// Unit heading of the vehicle.
+    pub heading: [f64; 2],
+    /// cos of the largest admitted angle between heading and lane direction.
+    pub min_cos: f64,
+}
+
+impl DirectionFilter {
+    /// Whether a segment passes.
+    #[inline]
+    pub fn admits(&self, s: &LaneSegment) -> bool {
+        s.u[0] * self.heading[0] + s.u[1] * self.heading[1] >= self.min_cos
+    }
+}
+
+/// Source of candidate lane segments near a point.
+pub trait SegmentSource {
+    /// All segments.
+    fn segments(&self) -> &[LaneSegment];
+    /// Appends to `out` the indices of segments whose rectangle may be within `radius_m` of
+    /// `p` (a superset is fine).
+    fn segments_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>);
+    /// The id of lane `lane` (a [`LaneSegment::lane`]).
+    fn lane_id(&self, lane: usize) -> &str;
+
+    /// Height at a point from the nearest segment with z within 20 m, else `default_m`.
+    fn height_at(&self, p: [f64; 2], default_m: f64) -> f64 {
+        let mut best: Option<(f64, f64)> = None;
+        let mut near = Vec::new();
+        self.segments_near(p, 20.0, &mut near);
+        for &i in &near {
+            let s = &self.segments()[i as usize];
+            let (Some(z0), Some(z1)) = (s.z_m[0], s.z_m[1]) else {
+                continue;
+            };
+            let d = s.distance_m(p);
+            if d <= 20.0 && best.is_none_or(|(bd, _)| d < bd) {
+                let (t, _) = s.local(p);
+                let f = (t / s.len_m).clamp(0.0, 1.0);
+                best = Some((d, z0 + f * (z1 - z0)));
+            }
+        }
+        best.map_or(default_m, |(_, z)| z)
+    }
+}
+
+/// The map's vehicle lanes as segments, queried by brute force.
+#[derive(Debug, Clone, Default)]
+pub struct LaneSet {
+    segs: Vec<LaneSegment>,
+    /// Per segment: xmin, ymin, xmax, ymax of the rectangle.
+    bbox: Vec<[f64; 4]>,
+    lane_ids: Vec<String>,
+}
+
+impl LaneSet {
+    /// Segments of every lane that allows vehicles.
+    pub fn from_map(map: &RoadMap) -> LaneSet {
+        let mut set = LaneSet {
+            lane_ids: map.lanes.iter().map(|l| l.id.clone()).collect(),
+            ..Default::default()
+        };
+        for (li, lane) in map.lanes.iter().enumerate() {
+            if !lane.allows_vehicles || lane.shape.len() < 2 {
+                continue;
+            }
+            for k in 0..lane.shape.len() - 1 {
+                let (a, b) = (lane.shape[k], lane.shape[k + 1]);
+                let d = [b[0] - a[0], b[1] - a[1]];
+                let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                if !(len > 1e-6) {
+                    continue;
+                }
+                let z = |i: usize| lane.z_m.get(i).copied().flatten();
+                set.push(LaneSegment {
+                    lane: li,
+                    a,
+                    u: [d[0] / len, d[1] / len],
+                    len_m: len,
+                    half_width_m: 0.5 * lane.width_m,
+                    z_m: [z(k), z(k + 1)],
+                });
+            }
+        }
+        set
+    }
+
+    fn push(&mut self, s: LaneSegment) {
+        let b = [s.a[0] + s.u[0] * s.len_m, s.a[1] + s.u[1] * s.len_m];
+        let w = s.half_width_m;
+        self.bbox.push([
+            s.a[0].min(b[0]) - w,
+            s.a[1].min(b[1]) - w,
+            s.a[0].max(b[0]) + w,
+            s.a[1].max(b[1]) + w,
+        ]);
+        self.segs.push(s);
+    }
+
+}
+
+impl SegmentSource for LaneSet {
+    fn segments(&self) -> &[LaneSegment] {
+        &self.segs
+    }
+
+    fn lane_id(&self, lane: usize) -> &str {
+        &self.lane_ids[lane]
+    }
+
+    fn segments_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>) {
+        for (i, b) in self.bbox.iter().enumerate() {
+            if p[0] >= b[0] - radius_m
+                && p[0] <= b[2] + radius_m
+                && p[1] >= b[1] - radius_m
+                && p[1] <= b[3] + radius_m
+            {
+                out.push(i as u32);
+            }
+        }
+    }
+}
+
+/// Standard normal CDF.
+#[inline]
+pub fn normal_cdf(x: f64) -> f64 {
+    0.5 * statrs::function::erf::erfc(-x / std::f64::consts::SQRT_2)
+}
+
+const GL_N: usize = 24;
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton iteration on P_n).
+fn gauss_legendre() -> &'static ([f64; GL_N], [f64; GL_N]) {
+    static GL: OnceLock<([f64; GL_N], [f64; GL_N])> = OnceLock::new();
+    GL.get_or_init(|| {
+        let n = GL_N;
+        let mut x = [0.0; GL_N];
+        let mut w = [0.0; GL_N];
+        for i in 0..n {
+            let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 1.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, z);
+                for k in 2..=n {
+                    let p2 = ((2 * k - 1) as f64 * z * p1 - (k - 1) as f64 * p0) / k as f64;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                dp = n as f64 * (z * p1 - p0) / (z * z - 1.0);
+                let dz = p1 / dp;
+                z -= dz;
+                if dz.abs() < 1e-15 {
+                    break;
+                }
+            }
+            x[i] = z;
+            w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+        }
+        (x, w)
+    })
+}
+
+/// Standard deviations beyond which a Gaussian's mass is ignored (tail < 1e-15).
+const TAIL_SIGMAS: f64 = 8.0;
+
+/// Exact probability that the Gaussian lies on one straight segment.
+pub fn segment_probability(seg: &LaneSegment, g: &Gaussian2) -> f64 {
+    let (mt, mn) = seg.local(g.mean);
+    let (u, nv) = (seg.u, [-seg.u[1], seg.u[0]]);
+    let c = &g.cov;
+    let quad = |a: [f64; 2], b: [f64; 2]| {
+        a[0] * (c[0][0] * b[0] + c[0][1] * b[1]) + a[1] * (c[1][0] * b[0] + c[1][1] * b[1])
+    };
+    let vt = quad(u, u).max(1e-18);
+    let vn = quad(nv, nv).max(1e-18);
+    let ctn = quad(u, nv);
+    let st = vt.sqrt();
+    let hw = seg.half_width_m;
+    let lo = (mt - TAIL_SIGMAS * st).max(0.0);
+    let hi = (mt + TAIL_SIGMAS * st).min(seg.len_m);
+    if lo >= hi {
+        return 0.0;
+    }
+    if lo > 0.0 && hi < seg.len_m {
+        // The whole along-track mass is inside: the 1-D normal CDF across the strip.
+        let sn = vn.sqrt();
+        return (normal_cdf((hw - mn) / sn) - normal_cdf((-hw - mn) / sn)).max(0.0);
+    }
+    let beta = ctn / vt;
+    let s = (vn - ctn * ctn / vt).max(1e-18).sqrt();
+    let (xs, ws) = gauss_legendre();
+    let half = 0.5 * (hi - lo);
+    let mid = 0.5 * (hi + lo);
+    let mut acc = 0.0;
+    for k in 0..GL_N {
+        let t = mid + half * xs[k];
+        let z = (t - mt) / st;
+        let pdf = (-0.5 * z * z).exp() / (st * (2.0 * std::f64::consts::PI).sqrt());
+        let m = mn + beta * (t - mt);
+        let across = normal_cdf((hw - m) / s) - normal_cdf((-hw - m) / s);
+        acc += ws[k] * pdf * across;
+    }
+    (acc * half).clamp(0.0, 1.0)
+}
+
+/// Exact (straight-segment) probability that the Gaussian lies on any admitted lane.
+pub fn on_lane_probability_exact(
+    src: &dyn SegmentSource,
+    g: &Gaussian2,
+    dir: Option<&DirectionFilter>,
+    scratch: &mut Vec<u32>,
+) -> f64 {
+    scratch.clear();
+    let r = TAIL_SIGMAS * g.max_sigma();
+    src.segments_near(g.mean, r, scratch);
+    let segs = src.segments();
+    let mut p = 0.0;
+    for &i in scratch.iter() {
+        let s = &segs[i as usize];
+        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
+            continue;
+        }
+        p += segment_probability(s, g);
+    }
+    p.min(1.0)
+}
+
+/// Monte Carlo estimate with `n` samples (the paper's N_m): the share of samples that fall on
+/// any admitted lane.
+pub fn on_lane_probability_mc<R: Rng + ?Sized>(
+    src: &dyn SegmentSource,
+    g: &Gaussian2,
+    dir: Option<&DirectionFilter>,
+    n: usize,
+    rng: &mut R,
+    scratch: &mut Vec<u32>,
+) -> f64 {
+    scratch.clear();
+    let r = 6.0 * g.max_sigma();
+    src.segments_near(g.mean, r, scratch);
+    let segs = src.segments();
+    scratch.retain(|&i| dir.is_none_or(|d| d.admits(&segs[i as usize])));
+    let (a, b, d) = (g.cov[0][0], g.cov[0][1], g.cov[1][1]);
+    let l11 = a.max(0.0).sqrt();
+    let l21 = if l11 > 0.0 { b / l11 } else { 0.0 };
+    let l22 = (d - l21 * l21).max(0.0).sqrt();
+    let mut hits = 0usize;
+    for _ in 0..n {
+        let z1: f64 = StandardNormal.sample(rng);
+        let z2: f64 = StandardNormal.sample(rng);
+        let p = [g.mean[0] + l11 * z1, g.mean[1] + l21 * z1 + l22 * z2];
+        if scratch.iter().any(|&i| segs[i as usize].contains(p)) {
+            hits += 1;
+        }
+    }
+    hits as f64 / n.max(1) as f64
+}
+
+/// The admitted segment containing a point, nearest centre line first.
+pub fn lane_at<'a>(
+    src: &'a dyn SegmentSource,
+    p: [f64; 2],
+    dir: Option<&DirectionFilter>,
+    scratch: &mut Vec<u32>,
+) -> Option<&'a LaneSegment> {
+    scratch.clear();
+    src.segments_near(p, 0.0, scratch);
+    let segs = src.segments();
+    scratch
+        .iter()
+        .map(|&i| &segs[i as usize])
+        .filter(|s| dir.is_none_or(|d| d.admits(s)) && s.contains(p))
+        .min_by(|a, b| a.local(p).1.abs().total_cmp(&b.local(p).1.abs()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::{EdgeFunction, Lane};
+    use rand::SeedableRng;
+
+    fn lane(id: &str, shape: Vec<[f64; 2]>) -> Lane {
+        Lane {
+            id: id.into(),
+            edge_id: id.into(),
+            function: EdgeFunction::Normal,
+            index: 0,
+            width_m: 3.5,
+            speed_mps: 13.9,
+            length_m: 0.0,
+            shape,
+            z_m: vec![],
+            allows_vehicles: true,
+        }
+    }
+
+    fn map() -> RoadMap {
+        RoadMap {
+            lanes: vec![
+                lane("e_0", vec![[-100.0, -1.75], [100.0, -1.75]]),
+                lane("w_0", vec![[100.0, 1.75], [-100.0, 1.75]]),
+                lane("bend", vec![[200.0, 0.0], [210.0, 0.0], [215.0, 8.0]]),
+            ],
+            ..Default::default()
+        }
+    }
+
+    fn mc(set: &LaneSet, g: &Gaussian2, dir: Option<&DirectionFilter>) -> f64 {
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(3);
+        on_lane_probability_mc(set, g, dir, 400_000, &mut rng, &mut Vec::new())
+    }
+
+    #[test]
+    fn exact_equals_normal_cdf_inside_a_long_lane() {
+        let set = LaneSet::from_map(&map());
+        let g = Gaussian2 {
+            mean: [0.0, -1.0],
+            cov: [[1.0, 0.0], [0.0, 0.25]],
+        };
+        let dir = DirectionFilter {
+            heading: [1.0, 0.0],
+            min_cos: 0.5,
+        };
+        let p = on_lane_probability_exact(&set, &g, Some(&dir), &mut Vec::new());
+        // Across: n = y + 1.75 ~ N(0.75, 0.5^2) within +-1.75.
+        let want = normal_cdf((1.75 - 0.75) / 0.5) - normal_cdf((-1.75 - 0.75) / 0.5);
+        assert!((p - want).abs() < 1e-12, "{p} vs {want}");
+        // Without direction both lanes count: N(-1, 0.25) within [-3.5, 3.5].
+        let p2 = on_lane_probability_exact(&set, &g, None, &mut Vec::new());
+        let want2 = normal_cdf(4.5 / 0.5) - normal_cdf(-2.5 / 0.5);
+        assert!((p2 - want2).abs() < 1e-12, "{p2} vs {want2}");
+        // The westbound lane alone for a vehicle heading east: nothing.
+        let g3 = Gaussian2 {
+            mean: [0.0, 1.75],
+            cov: [[0.01, 0.0], [0.0, 0.01]],
+        };
+        assert!(on_lane_probability_exact(&set, &g3, Some(&dir), &mut Vec::new()) < 1e-12);
+    }
+
+    #[test]
+    fn exact_agrees_with_large_monte_carlo_at_ends_and_bends() {
+        let set = LaneSet::from_map(&map());
+        let cases = [
+            // Straddling the lane end, correlated.
+            Gaussian2 {
+                mean: [99.0, -1.0],
+                cov: [[2.0, 0.6], [0.6, 1.0]],
+            },
+            // Near the bend of the third lane.
+            Gaussian2 {
+                mean: [210.0, 0.5],
+                cov: [[1.5, -0.4], [-0.4, 0.8]],
+            },
+            // Wide, across both lanes.
+            Gaussian2 {
+                mean: [-20.0, 0.3],
+                cov: [[9.0, 2.0], [2.0, 4.0]],
+            },
+        ];
+        for g in &cases {
+            let e = on_lane_probability_exact(&set, g, None, &mut Vec::new());
+            let m = mc(&set, g, None);
+            // 400k samples: binomial sd <= 0.0008; the bend's wedge adds a little more.
+            assert!((e - m).abs() < 0.006, "exact {e} vs MC {m} for {g:?}");
+        }
+    }
+
+    #[test]
+    fn height_comes_from_lane_z_or_default() {
+        let mut m = map();
+        m.lanes[0].z_m = vec![Some(10.0), Some(20.0)];
+        let set = LaneSet::from_map(&m);
+        assert!((set.height_at([0.0, -1.75], 5.0) - 15.0).abs() < 1e-9);
+        assert_eq!(set.height_at([0.0, 500.0], 5.0), 5.0);
+    }
+}
