@@ -144,6 +144,31 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
     run_spp(obs, nav, &csv, 15.0);
     let ours = read_spp_csv(&csv);
     let theirs = read_rtklib_pos(rtklib);
+    // The stored solution is what the installed rnx2rtkp computes with the stored config.
+    let conf = rtklib.parent().unwrap().join("spp.conf");
+    let fresh = dir.path().join(format!("{name}_rtklib.pos"));
+    let (code, _, err) = common::run(
+        std::process::Command::new("rnx2rtkp")
+            .arg("-k")
+            .arg(&conf)
+            .arg("-o")
+            .arg(&fresh)
+            .arg(obs)
+            .arg(nav),
+    );
+    assert_eq!(code, 0, "rnx2rtkp failed: {err}");
+    let fresh = read_rtklib_pos(&fresh);
+    assert_eq!(
+        fresh.len(),
+        theirs.len(),
+        "{name}: installed RTKLIB differs from the stored solution"
+    );
+    for (k, p) in &fresh {
+        assert!(
+            (p - theirs[k]).norm() < 1e-3,
+            "{name}: installed RTKLIB differs at {k}"
+        );
+    }
     let missing: Vec<_> = theirs.keys().filter(|k| !ours.contains_key(k)).collect();
     assert!(
         missing.is_empty(),

@@ -451,7 +451,8 @@ fn read_epochs_v3<R: BufRead>(
             if s != 'G' {
                 continue;
             }
-            if sl.len() > 3 + 16 * ntypes {
+            if sl.len() > 3 + 16 * ntypes && !sl.field(3 + 16 * ntypes, sl.len()).trim().is_empty()
+            {
                 return Err(lines.err(
                     &sl,
                     3 + 16 * ntypes,
