@@ -255,8 +255,12 @@ pub fn solve_epoch(
             continue;
         }
         if let Some(eph) = select_ephemeris(&nav.ephemerides, s.prn, &epoch.time) {
-            prepared[n_prep] = Some(prepare(eph, &epoch.time, s.pseudorange_m));
-            n_prep += 1;
+            let p = prepare(eph, &epoch.time, s.pseudorange_m);
+            // A degenerate ephemeris (e.g. zero semi-major axis) must not poison the fix.
+            if p.pos_m.iter().all(|v| v.is_finite()) && p.clock_s.is_finite() {
+                prepared[n_prep] = Some(p);
+                n_prep += 1;
+            }
         }
     }
     let sats = &prepared[..n_prep];

@@ -426,4 +426,28 @@ mod tests {
         assert_eq!(back.ephemerides[0], eph(3));
         assert_eq!(back.ephemerides[1], eph(27));
     }
+
+    proptest::proptest! {
+        /// Mutated navigation files give data or an error, never a panic.
+        #[test]
+        fn reader_never_panics_on_mutated_files(
+            edits in proptest::collection::vec((0usize..4000, 0u8..128), 1..8),
+            cut in 0usize..4000,
+        ) {
+            let nav = NavData {
+                ephemerides: vec![eph(27), eph(3)],
+                iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
+                iono_beta: None,
+                leap_seconds: Some(18),
+            };
+            let mut buf = Vec::new();
+            write_nav(&mut buf, &nav).unwrap();
+            for (pos, b) in edits {
+                let n = buf.len();
+                buf[pos % n] = b;
+            }
+            buf.truncate(buf.len() - cut % buf.len());
+            let _ = parse_nav(io::Cursor::new(buf), "fuzz");
+        }
+    }
 }

@@ -626,7 +626,19 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
         types.push("S1C");
     }
     for (i, e) in log.epochs.iter().enumerate() {
+        if e.sats.len() > 999 {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!("epoch {i}: more than 999 satellites"),
+            ));
+        }
         for s in &e.sats {
+            if !(1..=99).contains(&s.prn) {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidInput,
+                    format!("epoch {i}: PRN {} outside 1-99", s.prn),
+                ));
+            }
             let vals = [Some(s.pseudorange_m), s.doppler_hz, s.snr_dbhz];
             if vals
                 .iter()
@@ -909,5 +921,31 @@ mod tests {
         let log = parse_obs(io::Cursor::new(s), "scaled").unwrap();
         let o = log.epochs[0].sats[0];
         assert_eq!((o.pseudorange_m, o.snr_dbhz), (2.1e7, Some(45.5)));
+    }
+
+    proptest::proptest! {
+        /// Whatever a file's bytes are, the reader returns a log or an error, never panics,
+        /// and never yields a non-finite value.
+        #[test]
+        fn reader_never_panics_on_mutated_files(
+            edits in proptest::collection::vec((0usize..4000, 0u8..128), 1..8),
+            cut in 0usize..4000,
+        ) {
+            let l = log();
+            let mut buf = Vec::new();
+            write_obs(&mut buf, &l, &ObsWriteOptions::default()).unwrap();
+            for (pos, b) in edits {
+                let n = buf.len();
+                buf[pos % n] = b;
+            }
+            buf.truncate(buf.len() - cut % buf.len());
+            if let Ok(o) = parse_obs(io::Cursor::new(buf), "fuzz") {
+                for e in &o.epochs {
+                    for s in &e.sats {
+                        proptest::prop_assert!(s.pseudorange_m.is_finite());
+                    }
+                }
+            }
+        }
     }
 }
