@@ -132,7 +132,7 @@ pub enum SppError {
     TooFewSatellites {
         /// Satellites with ephemeris, above the mask and with a pseudo-range.
         found: usize,
-        /// Unknowns to solve for (4, or 3 with a height constraint... still 4 with the constraint row).
+        /// Satellites needed: 4, or 3 when a height constraint supplies the fourth row.
         needed: usize,
     },
     /// The normal equations are singular (degenerate geometry).

@@ -44,7 +44,14 @@ fn rtklib_conf(dir: &Path, mask_deg: f64) -> PathBuf {
     p
 }
 
-/// An RTKLIB solution file (`out-solformat=xyz`): seconds of week -> ECEF position.
+/// The key epochs are matched by: seconds of week on a 0.1 s grid (the emulator's 10 Hz).
+/// RTKLIB tags a solution with the receiver time minus the estimated clock bias (0759's
+/// receiver clock runs several milliseconds off), coopnav with the receiver's time tag.
+fn epoch_key(tow_s: f64) -> i64 {
+    (tow_s * 10.0).round() as i64
+}
+
+/// An RTKLIB solution file (`out-solformat=xyz`): epoch key -> ECEF position.
 fn read_rtklib_pos(path: &Path) -> BTreeMap<i64, Vector3<f64>> {
     let text = std::fs::read_to_string(path).unwrap();
     let mut out = BTreeMap::new();
@@ -70,12 +77,12 @@ fn read_rtklib_pos(path: &Path) -> BTreeMap<i64, Vector3<f64>> {
             (f[1].parse::<f64>().unwrap(), &f[2..])
         };
         let p: Vec<f64> = rest[..3].iter().map(|v| v.parse().unwrap()).collect();
-        out.insert(tow.round() as i64, Vector3::new(p[0], p[1], p[2]));
+        out.insert(epoch_key(tow), Vector3::new(p[0], p[1], p[2]));
     }
     out
 }
 
-/// coopnav spp's CSV: seconds of week -> (ECEF position, num_sats, hdop).
+/// coopnav spp's CSV: epoch key -> (ECEF position, num_sats, hdop).
 fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
@@ -106,7 +113,7 @@ fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
             );
         }
         out.insert(
-            v("gps_tow_s").round() as i64,
+            epoch_key(v("gps_tow_s")),
             (
                 Vector3::new(v("x_ecef_m"), v("y_ecef_m"), v("z_ecef_m")),
                 v("num_sats") as usize,
@@ -268,6 +275,8 @@ fn receiver() -> Geodetic {
 }
 
 const T0_WEEK: i32 = 2312;
+/// Epoch interval of the synthetic log (s).
+const SYNTHETIC_DT_S: f64 = 0.1;
 const T0_TOW_S: f64 = 432_000.0;
 const ALPHA: [f64; 4] = [1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07];
 const BETA: [f64; 4] = [1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04];
@@ -382,7 +391,8 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
 /// Writes the synthetic OBS and NAV into `dir`; returns their paths and the log.
 fn write_synthetic(dir: &Path) -> (PathBuf, PathBuf, ObsLog, NavData) {
     let nav = synthetic_nav();
-    let log = synthetic_obs(&nav, 30, 1.0, 3_000.0);
+    // 10 Hz, the emulator's default rate: fractional epoch seconds must survive both readers.
+    let log = synthetic_obs(&nav, 30, SYNTHETIC_DT_S, 3_000.0);
     let obs_path = dir.join("SYNTH00XXX_R_20241240010_01M_01S_GO.rnx");
     let nav_path = dir.join("SYNTH00XXX_R_20241240000_01H_GN.rnx");
     let mut f = coopnav::util::AtomicFile::create(&obs_path).unwrap();
@@ -486,8 +496,8 @@ fn georinex_reads_our_rinex_to_the_same_values() {
     );
     let t0 = log.epochs[0].time;
     for r in rows {
-        // Synthetic epochs are 1 s apart.
-        let k = (r["t_unix_s"].as_f64().unwrap() - unix_s(&t0)).round() as usize;
+        // georinex may truncate fractional seconds by up to 1 ms: round to the epoch grid.
+        let k = ((r["t_unix_s"].as_f64().unwrap() - unix_s(&t0)) / SYNTHETIC_DT_S).round() as usize;
         let prn: u8 = r["sv"].as_str().unwrap()[1..].parse().unwrap();
         let s = log.epochs[k]
             .sats

@@ -64,6 +64,21 @@ struct ObsHead {
 }
 
 /// Parses a RINEX observation file from a reader; `name` is used in error messages.
+///
+/// ```
+/// let text = concat!(
+///     "     3.04           OBSERVATION DATA    G (GPS)             RINEX VERSION / TYPE\n",
+///     "G    1 C1C                                                  SYS / # / OBS TYPES\n",
+///     "                                                            END OF HEADER\n",
+///     "> 2024 05 03 00 00  0.0000000  0  1\n",
+///     "G05  21000000.125\n",
+/// );
+/// let log = coopnav::gnss::rinex::parse_obs(text.as_bytes(), "mem.rnx").unwrap();
+/// assert_eq!(log.epochs[0].sats[0].pseudorange_m, 21_000_000.125);
+/// let bad = text.replace("21000000.125", "2100000X.125");
+/// let err = coopnav::gnss::rinex::parse_obs(bad.as_bytes(), "mem.rnx").unwrap_err();
+/// assert!(err.to_string().starts_with("mem.rnx:5:4: expected an observation value"));
+/// ```
 pub fn parse_obs<R: BufRead>(reader: R, name: &str) -> Result<ObsLog, RinexError> {
     let mut lines = Lines::new(reader, name);
     let head = parse_header(&mut lines)?;
