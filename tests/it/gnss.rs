@@ -770,3 +770,50 @@ fn orbits_and_clocks_match_rtklib_on_a_real_nav_file() {
         );
     }
 }
+
+/// With the height held to 5 cm, a fix's height may move from the constraint only by the
+/// constraint's share of the vertical error: sigma_c^2 / (sigma_c^2 + sigma_v^2) times a few
+/// metres, about 1 cm for NYA1's ~1 m vertical sigma; 0.1 m is that with margin.
+const MAX_CONSTRAINED_HEIGHT_DEVIATION_M: f64 = 0.1;
+/// The constrained fixes' mean stays on the station: RTKLIB's free mean is 0.07 m from the
+/// header position horizontally (testdata README), the constraint moved it by 0.07 m.
+const MAX_CONSTRAINED_MEAN_HORIZONTAL_VS_HEADER_M: f64 = 0.3;
+
+#[test]
+fn spp_height_constraint_holds_the_maps_height_on_a_real_file() {
+    let Some(td) = common::testdata() else { return };
+    let r = td.join("rinex/nya1_2024124");
+    let obs = r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx");
+    let header = Vector3::new(1_202_434.1303, 252_632.2212, 6_237_772.4351);
+    let h0 = ecef_to_geodetic(&header).height_m;
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("h.csv");
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .arg("spp")
+            .arg(&obs)
+            .arg(r.join("NYA100NOR_S_20241240000_01D_GN.rnx"))
+            .arg("--out")
+            .arg(&csv)
+            .arg("--height")
+            .arg(format!("{h0:.4}"))
+            .arg("--height-sigma")
+            .arg("0.05"),
+    );
+    assert_eq!(code, 0, "{err}");
+    let fixes = read_spp_csv(&csv);
+    assert_eq!(fixes.len(), 120);
+    for (p, ..) in fixes.values() {
+        let h = ecef_to_geodetic(p).height_m;
+        assert!(
+            (h - h0).abs() < MAX_CONSTRAINED_HEIGHT_DEVIATION_M,
+            "height {h} vs {h0}"
+        );
+    }
+    let m = mean(fixes.values().map(|(p, ..)| *p));
+    let d = LocalFrame::new(ecef_to_geodetic(&header)).rotate_to_enu(&(m - header));
+    assert!(
+        d.xy().norm() < MAX_CONSTRAINED_MEAN_HORIZONTAL_VS_HEADER_M,
+        "{d}"
+    );
+}

@@ -265,7 +265,7 @@ fn gps_record<R: BufRead>(
 /// Writes GPS navigation data as RINEX 3.04 (IONOSPHERIC CORR GPSA/GPSB and LEAP SECONDS
 /// when the data has them). The PGM / RUN BY / DATE record carries the first ephemeris's
 /// time of clock, so the bytes depend only on the data.
-pub fn write_nav<W: Write>(w: &mut W, nav: &NavData) -> io::Result<()> {
+pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
     let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
     let mut out = String::with_capacity(4096);
     out += &header_line(

@@ -622,7 +622,7 @@ impl Default for ObsWriteOptions {
 /// Writes a GPS observation log as RINEX 3.04 (C1C, plus D1C and S1C when asked for and
 /// present). The bytes depend only on the log and the options: the PGM / RUN BY / DATE
 /// record carries the time of the first observation, not the wall clock.
-pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
+pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
     let any_doppler = log
         .epochs
         .iter()
