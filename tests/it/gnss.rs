@@ -784,7 +784,7 @@ fn spp_height_constraint_holds_the_maps_height_on_a_real_file() {
     let Some(td) = common::testdata() else { return };
     let r = td.join("rinex/nya1_2024124");
     let obs = r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx");
-    let header = Vector3::new(1_202_434.1303, 252_632.2212, 6_237_772.4351);
+    let header = Vector3::from(read_obs(&obs).unwrap().header.approx_position_m.unwrap());
     let h0 = ecef_to_geodetic(&header).height_m;
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("h.csv");
