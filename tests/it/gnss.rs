@@ -44,7 +44,14 @@ fn rtklib_conf(dir: &Path, mask_deg: f64) -> PathBuf {
     p
 }
 
-/// An RTKLIB solution file (`out-solformat=xyz`): seconds of week -> ECEF position.
+/// The key epochs are matched by: seconds of week on a 0.1 s grid (the emulator's 10 Hz).
+/// RTKLIB tags a solution with the receiver time minus the estimated clock bias (0759's
+/// receiver clock runs several milliseconds off), coopnav with the receiver's time tag.
+fn epoch_key(tow_s: f64) -> i64 {
+    (tow_s * 10.0).round() as i64
+}
+
+/// An RTKLIB solution file (`out-solformat=xyz`): epoch key -> ECEF position.
 fn read_rtklib_pos(path: &Path) -> BTreeMap<i64, Vector3<f64>> {
     let text = std::fs::read_to_string(path).unwrap();
     let mut out = BTreeMap::new();
@@ -70,12 +77,12 @@ fn read_rtklib_pos(path: &Path) -> BTreeMap<i64, Vector3<f64>> {
             (f[1].parse::<f64>().unwrap(), &f[2..])
         };
         let p: Vec<f64> = rest[..3].iter().map(|v| v.parse().unwrap()).collect();
-        out.insert(tow.round() as i64, Vector3::new(p[0], p[1], p[2]));
+        out.insert(epoch_key(tow), Vector3::new(p[0], p[1], p[2]));
     }
     out
 }
 
-/// coopnav spp's CSV: seconds of week -> (ECEF position, num_sats, hdop).
+/// coopnav spp's CSV: epoch key -> (ECEF position, num_sats, hdop).
 fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
@@ -106,7 +113,7 @@ fn read_spp_csv(path: &Path) -> BTreeMap<i64, (Vector3<f64>, usize, f64)> {
             );
         }
         out.insert(
-            v("gps_tow_s").round() as i64,
+            epoch_key(v("gps_tow_s")),
             (
                 Vector3::new(v("x_ecef_m"), v("y_ecef_m"), v("z_ecef_m")),
                 v("num_sats") as usize,
@@ -144,6 +151,31 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
     run_spp(obs, nav, &csv, 15.0);
     let ours = read_spp_csv(&csv);
     let theirs = read_rtklib_pos(rtklib);
+    // The stored solution is what the installed rnx2rtkp computes with the stored config.
+    let conf = rtklib.parent().unwrap().join("spp.conf");
+    let fresh = dir.path().join(format!("{name}_rtklib.pos"));
+    let (code, _, err) = common::run(
+        std::process::Command::new("rnx2rtkp")
+            .arg("-k")
+            .arg(&conf)
+            .arg("-o")
+            .arg(&fresh)
+            .arg(obs)
+            .arg(nav),
+    );
+    assert_eq!(code, 0, "rnx2rtkp failed: {err}");
+    let fresh = read_rtklib_pos(&fresh);
+    assert_eq!(
+        fresh.len(),
+        theirs.len(),
+        "{name}: installed RTKLIB differs from the stored solution"
+    );
+    for (k, p) in &fresh {
+        assert!(
+            (p - theirs[k]).norm() < 1e-3,
+            "{name}: installed RTKLIB differs at {k}"
+        );
+    }
     let missing: Vec<_> = theirs.keys().filter(|k| !ours.contains_key(k)).collect();
     assert!(
         missing.is_empty(),
@@ -243,6 +275,8 @@ fn receiver() -> Geodetic {
 }
 
 const T0_WEEK: i32 = 2312;
+/// Epoch interval of the synthetic log (s).
+const SYNTHETIC_DT_S: f64 = 0.1;
 const T0_TOW_S: f64 = 432_000.0;
 const ALPHA: [f64; 4] = [1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07];
 const BETA: [f64; 4] = [1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04];
@@ -357,7 +391,8 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
 /// Writes the synthetic OBS and NAV into `dir`; returns their paths and the log.
 fn write_synthetic(dir: &Path) -> (PathBuf, PathBuf, ObsLog, NavData) {
     let nav = synthetic_nav();
-    let log = synthetic_obs(&nav, 30, 1.0, 3_000.0);
+    // 10 Hz, the emulator's default rate: fractional epoch seconds must survive both readers.
+    let log = synthetic_obs(&nav, 30, SYNTHETIC_DT_S, 3_000.0);
     let obs_path = dir.join("SYNTH00XXX_R_20241240010_01M_01S_GO.rnx");
     let nav_path = dir.join("SYNTH00XXX_R_20241240000_01H_GN.rnx");
     let mut f = coopnav::util::AtomicFile::create(&obs_path).unwrap();
@@ -461,8 +496,8 @@ fn georinex_reads_our_rinex_to_the_same_values() {
     );
     let t0 = log.epochs[0].time;
     for r in rows {
-        // Synthetic epochs are 1 s apart.
-        let k = (r["t_unix_s"].as_f64().unwrap() - unix_s(&t0)).round() as usize;
+        // georinex may truncate fractional seconds by up to 1 ms: round to the epoch grid.
+        let k = ((r["t_unix_s"].as_f64().unwrap() - unix_s(&t0)) / SYNTHETIC_DT_S).round() as usize;
         let prn: u8 = r["sv"].as_str().unwrap()[1..].parse().unwrap();
         let s = log.epochs[k]
             .sats
@@ -734,4 +769,51 @@ fn orbits_and_clocks_match_rtklib_on_a_real_nav_file() {
             "G{prn:02}: clock {clock_ns} ns, RTKLIB {dts_ns}"
         );
     }
+}
+
+/// With the height held to 5 cm, a fix's height may move from the constraint only by the
+/// constraint's share of the vertical error: sigma_c^2 / (sigma_c^2 + sigma_v^2) times a few
+/// metres, about 1 cm for NYA1's ~1 m vertical sigma; 0.1 m is that with margin.
+const MAX_CONSTRAINED_HEIGHT_DEVIATION_M: f64 = 0.1;
+/// The constrained fixes' mean stays on the station: RTKLIB's free mean is 0.07 m from the
+/// header position horizontally (testdata README), the constraint moved it by 0.07 m.
+const MAX_CONSTRAINED_MEAN_HORIZONTAL_VS_HEADER_M: f64 = 0.3;
+
+#[test]
+fn spp_height_constraint_holds_the_maps_height_on_a_real_file() {
+    let Some(td) = common::testdata() else { return };
+    let r = td.join("rinex/nya1_2024124");
+    let obs = r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx");
+    let header = Vector3::from(read_obs(&obs).unwrap().header.approx_position_m.unwrap());
+    let h0 = ecef_to_geodetic(&header).height_m;
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("h.csv");
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .arg("spp")
+            .arg(&obs)
+            .arg(r.join("NYA100NOR_S_20241240000_01D_GN.rnx"))
+            .arg("--out")
+            .arg(&csv)
+            .arg("--height")
+            .arg(format!("{h0:.4}"))
+            .arg("--height-sigma")
+            .arg("0.05"),
+    );
+    assert_eq!(code, 0, "{err}");
+    let fixes = read_spp_csv(&csv);
+    assert_eq!(fixes.len(), 120);
+    for (p, ..) in fixes.values() {
+        let h = ecef_to_geodetic(p).height_m;
+        assert!(
+            (h - h0).abs() < MAX_CONSTRAINED_HEIGHT_DEVIATION_M,
+            "height {h} vs {h0}"
+        );
+    }
+    let m = mean(fixes.values().map(|(p, ..)| *p));
+    let d = LocalFrame::new(ecef_to_geodetic(&header)).rotate_to_enu(&(m - header));
+    assert!(
+        d.xy().norm() < MAX_CONSTRAINED_MEAN_HORIZONTAL_VS_HEADER_M,
+        "{d}"
+    );
 }

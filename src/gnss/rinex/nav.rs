@@ -265,7 +265,7 @@ fn gps_record<R: BufRead>(
 /// Writes GPS navigation data as RINEX 3.04 (IONOSPHERIC CORR GPSA/GPSB and LEAP SECONDS
 /// when the data has them). The PGM / RUN BY / DATE record carries the first ephemeris's
 /// time of clock, so the bytes depend only on the data.
-pub fn write_nav<W: Write>(w: &mut W, nav: &NavData) -> io::Result<()> {
+pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
     let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
     let mut out = String::with_capacity(4096);
     out += &header_line(
@@ -425,5 +425,29 @@ mod tests {
         assert_eq!(back.ephemerides.len(), 2);
         assert_eq!(back.ephemerides[0], eph(3));
         assert_eq!(back.ephemerides[1], eph(27));
+    }
+
+    proptest::proptest! {
+        /// Mutated navigation files give data or an error, never a panic.
+        #[test]
+        fn reader_never_panics_on_mutated_files(
+            edits in proptest::collection::vec((0usize..4000, 0u8..128), 1..8),
+            cut in 0usize..4000,
+        ) {
+            let nav = NavData {
+                ephemerides: vec![eph(27), eph(3)],
+                iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
+                iono_beta: None,
+                leap_seconds: Some(18),
+            };
+            let mut buf = Vec::new();
+            write_nav(&mut buf, &nav).unwrap();
+            for (pos, b) in edits {
+                let n = buf.len();
+                buf[pos % n] = b;
+            }
+            buf.truncate(buf.len() - cut % buf.len());
+            let _ = parse_nav(io::Cursor::new(buf), "fuzz");
+        }
     }
 }

@@ -64,6 +64,21 @@ struct ObsHead {
 }
 
 /// Parses a RINEX observation file from a reader; `name` is used in error messages.
+///
+/// ```
+/// let text = concat!(
+///     "     3.04           OBSERVATION DATA    G (GPS)             RINEX VERSION / TYPE\n",
+///     "G    1 C1C                                                  SYS / # / OBS TYPES\n",
+///     "                                                            END OF HEADER\n",
+///     "> 2024 05 03 00 00  0.0000000  0  1\n",
+///     "G05  21000000.125\n",
+/// );
+/// let log = coopnav::gnss::rinex::parse_obs(text.as_bytes(), "mem.rnx").unwrap();
+/// assert_eq!(log.epochs[0].sats[0].pseudorange_m, 21_000_000.125);
+/// let bad = text.replace("21000000.125", "2100000X.125");
+/// let err = coopnav::gnss::rinex::parse_obs(bad.as_bytes(), "mem.rnx").unwrap_err();
+/// assert!(err.to_string().starts_with("mem.rnx:5:4: expected an observation value"));
+/// ```
 pub fn parse_obs<R: BufRead>(reader: R, name: &str) -> Result<ObsLog, RinexError> {
     let mut lines = Lines::new(reader, name);
     let head = parse_header(&mut lines)?;
@@ -451,7 +466,8 @@ fn read_epochs_v3<R: BufRead>(
             if s != 'G' {
                 continue;
             }
-            if sl.len() > 3 + 16 * ntypes {
+            if sl.len() > 3 + 16 * ntypes && !sl.field(3 + 16 * ntypes, sl.len()).trim().is_empty()
+            {
                 return Err(lines.err(
                     &sl,
                     3 + 16 * ntypes,
@@ -606,7 +622,7 @@ impl Default for ObsWriteOptions {
 /// Writes a GPS observation log as RINEX 3.04 (C1C, plus D1C and S1C when asked for and
 /// present). The bytes depend only on the log and the options: the PGM / RUN BY / DATE
 /// record carries the time of the first observation, not the wall clock.
-pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
+pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
     let any_doppler = log
         .epochs
         .iter()
@@ -625,7 +641,19 @@ pub fn write_obs<W: Write>(w: &mut W, log: &ObsLog, opt: &ObsWriteOptions) -> io
         types.push("S1C");
     }
     for (i, e) in log.epochs.iter().enumerate() {
+        if e.sats.len() > 999 {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!("epoch {i}: more than 999 satellites"),
+            ));
+        }
         for s in &e.sats {
+            if !(1..=99).contains(&s.prn) {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidInput,
+                    format!("epoch {i}: PRN {} outside 1-99", s.prn),
+                ));
+            }
             let vals = [Some(s.pseudorange_m), s.doppler_hz, s.snr_dbhz];
             if vals
                 .iter()
@@ -908,5 +936,31 @@ mod tests {
         let log = parse_obs(io::Cursor::new(s), "scaled").unwrap();
         let o = log.epochs[0].sats[0];
         assert_eq!((o.pseudorange_m, o.snr_dbhz), (2.1e7, Some(45.5)));
+    }
+
+    proptest::proptest! {
+        /// Whatever a file's bytes are, the reader returns a log or an error, never panics,
+        /// and never yields a non-finite value.
+        #[test]
+        fn reader_never_panics_on_mutated_files(
+            edits in proptest::collection::vec((0usize..4000, 0u8..128), 1..8),
+            cut in 0usize..4000,
+        ) {
+            let l = log();
+            let mut buf = Vec::new();
+            write_obs(&mut buf, &l, &ObsWriteOptions::default()).unwrap();
+            for (pos, b) in edits {
+                let n = buf.len();
+                buf[pos % n] = b;
+            }
+            buf.truncate(buf.len() - cut % buf.len());
+            if let Ok(o) = parse_obs(io::Cursor::new(buf), "fuzz") {
+                for e in &o.epochs {
+                    for s in &e.sats {
+                        proptest::prop_assert!(s.pseudorange_m.is_finite());
+                    }
+                }
+            }
+        }
     }
 }
