@@ -35,7 +35,7 @@ pub struct ScenarioParams {
     pub multipath_m: f64,
     /// Vehicle speed (m/s). Paper 2.
     pub speed_mps: f64,
-    /// Whether the eastbound vehicle brakes to a stop and drives off again (as SUMO traffic
+    /// Whether the eastbound vehicle (at 8 m/s, 60 m before the junction) brakes to a stop and drives off again (as SUMO traffic
     /// yielding at a junction does) instead of keeping its speed.
     pub braking: bool,
 }
@@ -91,7 +91,7 @@ fn lane(id: &str, a: [f64; 2], b: [f64; 2]) -> Lane {
 }
 
 /// The crossing roads: eastbound y = -1.75, westbound y = +1.75, northbound x = +1.75,
-/// southbound x = -1.75, 300 m long, crossing at the origin (right-hand traffic).
+/// southbound x = -1.75, 1 km long, crossing at the origin (right-hand traffic).
 pub fn cross_map() -> RoadMap {
     RoadMap {
         location: NetLocation {
@@ -99,10 +99,10 @@ pub fn cross_map() -> RoadMap {
             ..Default::default()
         },
         lanes: vec![
-            lane("eb_0", [-150.0, -1.75], [150.0, -1.75]),
-            lane("wb_0", [150.0, 1.75], [-150.0, 1.75]),
-            lane("nb_0", [1.75, -150.0], [1.75, 150.0]),
-            lane("sb_0", [-1.75, 150.0], [-1.75, -150.0]),
+            lane("eb_0", [-500.0, -1.75], [500.0, -1.75]),
+            lane("wb_0", [500.0, 1.75], [-500.0, 1.75]),
+            lane("nb_0", [1.75, -500.0], [1.75, 500.0]),
+            lane("sb_0", [-1.75, 500.0], [-1.75, -500.0]),
         ],
         edge_count: 4,
         junction_count: 1,
@@ -172,6 +172,7 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
     let mut speed = [p.speed_mps; 4];
     if p.braking {
         speed[0] = 8.0;
+        along[0] = -20.0;
     }
     let mut epochs = Vec::with_capacity(p.epochs);
     let mut truth_xy = Vec::with_capacity(p.epochs);

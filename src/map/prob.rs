@@ -7,11 +7,13 @@
 //! P = integral over t in [0, L] of N(t; mu_t, s_t^2) [Phi((w/2 - m(t))/s) - Phi((-w/2 - m(t))/s)] dt
 //!
 //! where m(t), s^2 are the conditional mean and variance of n given t. It is exact (to
-//! quadrature precision, 1e-10 here) for straight segments; when the Gaussian lies well inside
-//! the segment's length it is the 1-D normal CDF across it. The probability over a lane set is
-//! the sum over the candidate segments, clamped to 1 (adjacent lanes and consecutive segments do
-//! not overlap; the small wedges at bends and crossing junction lanes are the approximation,
-//! and the direction filter removes the crossing road). Monte Carlo with N_m samples (the
+//! quadrature precision) for straight segments; when the Gaussian lies well inside the
+//! segment's length it is the 1-D normal CDF across it. Consecutive segments of a lane are
+//! mitred (cut at the bisector of their joint), so they neither overlap nor leave a gap and the
+//! integral runs over each quadrilateral exactly. The probability over a lane set is the sum
+//! over the candidate segments, clamped to 1: exact where lanes do not overlap (adjacent lanes,
+//! one lane's polyline); overlapping lanes (crossing roads, junction-internal lanes) are counted
+//! twice, which the direction filter largely removes. Monte Carlo with N_m samples (the
 //! paper's eq.) is selectable and counts a sample once however many lanes contain it.
 //!
 //! Candidate segments come from a [`SegmentSource`]: [`LaneSet`] is brute force over the map
@@ -36,6 +38,12 @@ pub struct LaneSegment {
     pub half_width_m: f64,
     /// Height at the start and end where the net gives them (m).
     pub z_m: [Option<f64>; 2],
+    /// Start cut in local (t, n): points with `c[0] t + c[1] n >= 0` belong to the segment.
+    /// (1, 0) for a lane's first segment; the bisector of the joint otherwise (mitred joints:
+    /// consecutive segments neither overlap nor leave a gap).
+    pub cut0: [f64; 2],
+    /// End cut in local (t, n): points with `c[0] (t - len) + c[1] n <= 0` belong.
+    pub cut1: [f64; 2],
 }
 
 impl LaneSegment {
@@ -49,15 +57,60 @@ impl LaneSegment {
         )
     }
 
-    /// Whether a point lies on the segment's rectangle.
+    /// Whether a point lies on the segment (its mitred quadrilateral).
     #[inline]
     pub fn contains(&self, p: [f64; 2]) -> bool {
         let (t, n) = self.local(p);
-        (0.0..=self.len_m).contains(&t) && n.abs() <= self.half_width_m
+        n.abs() <= self.half_width_m
+            && self.cut0[0] * t + self.cut0[1] * n >= 0.0
+            && self.cut1[0] * (t - self.len_m) + self.cut1[1] * n <= 0.0
+    }
+
+    /// The admitted across-track interval at along-track position t: [lo, hi] (empty when
+    /// lo > hi).
+    #[inline]
+    fn n_range(&self, t: f64) -> (f64, f64) {
+        let hw = self.half_width_m;
+        let (mut lo, mut hi) = (-hw, hw);
+        // cut0: c0 t + c1 n >= 0.
+        let (c0, c1) = (self.cut0[0], self.cut0[1]);
+        if c1.abs() < 1e-12 {
+            if c0 * t < 0.0 {
+                return (1.0, -1.0);
+            }
+        } else if c1 > 0.0 {
+            lo = lo.max(-c0 * t / c1);
+        } else {
+            hi = hi.min(-c0 * t / c1);
+        }
+        // cut1: d0 (t - L) + d1 n <= 0.
+        let (d0, d1) = (self.cut1[0], self.cut1[1]);
+        let tl = t - self.len_m;
+        if d1.abs() < 1e-12 {
+            if d0 * tl > 0.0 {
+                return (1.0, -1.0);
+            }
+        } else if d1 > 0.0 {
+            hi = hi.min(-d0 * tl / d1);
+        } else {
+            lo = lo.max(-d0 * tl / d1);
+        }
+        (lo, hi)
+    }
+
+    /// Along-track extent of the quadrilateral and the interval where the cuts do not bind.
+    fn t_extents(&self) -> (f64, f64, f64, f64) {
+        let hw = self.half_width_m;
+        let a = self.cut0[1].abs() * hw / self.cut0[0];
+        let b = self.cut1[1].abs() * hw / self.cut1[0];
+        (-a, a, self.len_m - b, self.len_m + b)
     }
 
     /// Distance from a point to the rectangle (0 inside).
     pub fn distance_m(&self, p: [f64; 2]) -> f64 {
+        if self.contains(p) {
+            return 0.0;
+        }
         let (t, n) = self.local(p);
         let dt = if t < 0.0 {
             -t
@@ -158,6 +211,9 @@ impl LaneSet {
             if !lane.allows_vehicles || lane.shape.len() < 2 {
                 continue;
             }
+            // Non-degenerate pieces first, then the mitred cuts between neighbours.
+            let z = |i: usize| lane.z_m.get(i).copied().flatten();
+            let mut pieces: Vec<LaneSegment> = Vec::new();
             for k in 0..lane.shape.len() - 1 {
                 let (a, b) = (lane.shape[k], lane.shape[k + 1]);
                 let d = [b[0] - a[0], b[1] - a[1]];
@@ -165,15 +221,32 @@ impl LaneSet {
                 if !(len > 1e-6) {
                     continue;
                 }
-                let z = |i: usize| lane.z_m.get(i).copied().flatten();
-                set.push(LaneSegment {
+                pieces.push(LaneSegment {
                     lane: li,
                     a,
                     u: [d[0] / len, d[1] / len],
                     len_m: len,
                     half_width_m: 0.5 * lane.width_m,
                     z_m: [z(k), z(k + 1)],
+                    cut0: [1.0, 0.0],
+                    cut1: [1.0, 0.0],
                 });
+            }
+            for k in 1..pieces.len() {
+                let (u0, u1) = (pieces[k - 1].u, pieces[k].u);
+                let m = [u0[0] + u1[0], u0[1] + u1[1]];
+                let ml = (m[0] * m[0] + m[1] * m[1]).sqrt();
+                // A joint turning by more than ~150 degrees keeps square ends.
+                if ml < 0.5 {
+                    continue;
+                }
+                let m = [m[0] / ml, m[1] / ml];
+                let local = |u: [f64; 2]| [m[0] * u[0] + m[1] * u[1], -m[0] * u[1] + m[1] * u[0]];
+                pieces[k - 1].cut1 = local(u0);
+                pieces[k].cut0 = local(u1);
+            }
+            for p in pieces {
+                set.push(p);
             }
         }
         set
@@ -181,7 +254,8 @@ impl LaneSet {
 
     fn push(&mut self, s: LaneSegment) {
         let b = [s.a[0] + s.u[0] * s.len_m, s.a[1] + s.u[1] * s.len_m];
-        let w = s.half_width_m;
+        let (t0, _, _, t1) = s.t_extents();
+        let w = s.half_width_m + (-t0).max(t1 - s.len_m).max(0.0);
         self.bbox.push([
             s.a[0].min(b[0]) - w,
             s.a[1].min(b[1]) - w,
@@ -270,31 +344,50 @@ pub fn segment_probability(seg: &LaneSegment, g: &Gaussian2) -> f64 {
     let ctn = quad(u, nv);
     let st = vt.sqrt();
     let hw = seg.half_width_m;
-    let lo = (mt - TAIL_SIGMAS * st).max(0.0);
-    let hi = (mt + TAIL_SIGMAS * st).min(seg.len_m);
+    let (tmin, free0, free1, tmax) = seg.t_extents();
+    let lo = (mt - TAIL_SIGMAS * st).max(tmin);
+    let hi = (mt + TAIL_SIGMAS * st).min(tmax);
     if lo >= hi {
         return 0.0;
     }
-    if lo > 0.0 && hi < seg.len_m {
-        // The whole along-track mass is inside: the 1-D normal CDF across the strip.
+    if lo > free0 && hi < free1 {
+        // The whole along-track mass is where no cut binds: the 1-D normal CDF across.
         let sn = vn.sqrt();
         return (normal_cdf((hw - mn) / sn) - normal_cdf((-hw - mn) / sn)).max(0.0);
     }
     let beta = ctn / vt;
     let s = (vn - ctn * ctn / vt).max(1e-18).sqrt();
     let (xs, ws) = gauss_legendre();
-    let half = 0.5 * (hi - lo);
-    let mid = 0.5 * (hi + lo);
-    let mut acc = 0.0;
-    for k in 0..GL_N {
-        let t = mid + half * xs[k];
-        let z = (t - mt) / st;
-        let pdf = (-0.5 * z * z).exp() / (st * (2.0 * std::f64::consts::PI).sqrt());
-        let m = mn + beta * (t - mt);
-        let across = normal_cdf((hw - m) / s) - normal_cdf((-hw - m) / s);
-        acc += ws[k] * pdf * across;
+    // Panels split where the admitted across-track interval has kinks.
+    let mut cuts = vec![lo, hi];
+    for k in [tmin, free0, free1, tmax, 0.0, seg.len_m] {
+        if k > lo && k < hi {
+            cuts.push(k);
+        }
     }
-    (acc * half).clamp(0.0, 1.0)
+    cuts.sort_by(f64::total_cmp);
+    let norm = 1.0 / (st * (2.0 * std::f64::consts::PI).sqrt());
+    let mut acc = 0.0;
+    for w in cuts.windows(2) {
+        let half = 0.5 * (w[1] - w[0]);
+        if half <= 0.0 {
+            continue;
+        }
+        let mid = 0.5 * (w[1] + w[0]);
+        for k in 0..GL_N {
+            let t = mid + half * xs[k];
+            let (nlo, nhi) = seg.n_range(t);
+            if nlo >= nhi {
+                continue;
+            }
+            let z = (t - mt) / st;
+            let pdf = (-0.5 * z * z).exp() * norm;
+            let m = mn + beta * (t - mt);
+            let across = normal_cdf((nhi - m) / s) - normal_cdf((nlo - m) / s);
+            acc += ws[k] * half * pdf * across;
+        }
+    }
+    acc.clamp(0.0, 1.0)
 }
 
 /// Exact (straight-segment) probability that the Gaussian lies on any admitted lane.
@@ -454,8 +547,8 @@ mod tests {
         for g in &cases {
             let e = on_lane_probability_exact(&set, g, None, &mut Vec::new());
             let m = mc(&set, g, None);
-            // 400k samples: binomial sd <= 0.0008; the bend's wedge adds a little more.
-            assert!((e - m).abs() < 0.006, "exact {e} vs MC {m} for {g:?}");
+            // 400k samples: binomial sd <= 0.0008, so 4 sd = 0.0032 (mitred joints: exact).
+            assert!((e - m).abs() < 0.0032, "exact {e} vs MC {m} for {g:?}");
         }
     }
 
