@@ -136,6 +136,24 @@ pub fn scalar_update(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64
     sv
 }
 
+/// Scalar update in the covariance form P - (P h^T)(P h^T)^T / S, which equals the Joseph form
+/// for the optimal gain and costs a third of it (the RBPF's inner loop). Returns S.
+#[inline]
+pub fn scalar_update_fast(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
+    let ph: SVector<f64, 6> = s.p.column(IX) * gx + s.p.column(IY) * gy + s.p.column(IB);
+    let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r_m2;
+    let inv = 1.0 / sv;
+    s.x += ph * (nu_m * inv);
+    for j in 0..6 {
+        for i in j..6 {
+            let v = s.p[(i, j)] - ph[i] * ph[j] * inv;
+            s.p[(i, j)] = v;
+            s.p[(j, i)] = v;
+        }
+    }
+    sv
+}
+
 /// Batch Joseph-form update with rows `h` (gx, gy per row; clock column 1), innovations `nu`
 /// and diagonal noise `r_m2`. Returns false (state unchanged) if the innovation covariance is
 /// singular.
@@ -246,6 +264,12 @@ mod tests {
         }
         let mut b = s0;
         assert!(batch_update(&mut b, &rows, &nu, 1.0));
+        let mut c = s0;
+        for (k, &(gx, gy)) in rows.iter().enumerate() {
+            let pred = gx * (c.x[IX] - s0.x[IX]) + gy * (c.x[IY] - s0.x[IY]) + (c.x[IB] - s0.x[IB]);
+            scalar_update_fast(&mut c, gx, gy, nu[k] - pred, 1.0);
+        }
+        assert!((c.x - b.x).norm() < 1e-9 && (c.p - b.p).norm() < 1e-9);
         assert!((a.x - b.x).norm() < 1e-9, "{} vs {}", a.x, b.x);
         assert!((a.p - b.p).norm() < 1e-9);
     }

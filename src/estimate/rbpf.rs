@@ -8,7 +8,7 @@
 //! probability (F(D^2) - alpha1) / (alpha2 - alpha1); log weights from the accepted
 //! pseudo-ranges (exact joint predictive likelihood by sequential scalar updates, or the paper's
 //! product of prior scalar terms with the normaliser 1/sqrt(2 pi P)), a rejected one weighs
-//! exp(-F^-1(alpha3)/2)/sqrt(2 pi P); Joseph-form EKF update with the accepted ones; map weight
+//! exp(-F^-1(alpha3)/2)/sqrt(2 pi P); EKF update with the accepted ones (the covariance form equal to Joseph for the optimal gain); map weight
 //! from the probability that the vehicle's Gaussian lies on a lane (exact or Monte Carlo,
 //! direction-aware); log-sum-exp normalisation; the estimate is the mixture's mean and
 //! covariance; systematic resampling (every epoch or on an ESS trigger) and optional roughening.
@@ -34,7 +34,7 @@ use super::{
 };
 use crate::frames::GpsTime;
 use crate::map::prob::{
-    on_lane_probability_exact, on_lane_probability_mc, DirectionFilter, Gaussian2,
+    on_lane_probability_exact, on_lane_probability_mc_with, DirectionFilter, Gaussian2,
 };
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -496,6 +496,7 @@ impl Rbpf {
         q: &ProcessNoise,
         p: &mut Particle,
         work: &[VehWork],
+        mc_z: &[Vec<[f64; 2]>],
         rng: &mut rand::rngs::Xoshiro256PlusPlus,
         scratch: &mut Vec<u32>,
     ) -> ParticleOut {
@@ -545,14 +546,14 @@ impl Rbpf {
                         + gy * (x[ekf::IY] - x0[ekf::IY])
                         + (x[ekf::IB] - x0[ekf::IB]);
                     let nu_s = nu - lin;
-                    let s = ekf::scalar_update(&mut vf.ekf, gx, gy, nu_s, r);
+                    let s = ekf::scalar_update_fast(&mut vf.ekf, gx, gy, nu_s, r);
                     if cfg.rbpf.weight == WeightForm::Exact {
                         dlogw += -0.5 * (ln2pi + s.ln()) - 0.5 * nu_s * nu_s / s;
                     }
                 }
                 if cfg.motion.adaptive && ns > 0 {
-                    let mut v: Vec<f64> = d2s[..ns].to_vec();
-                    v.sort_by(f64::total_cmp);
+                    let mut v = d2s;
+                    v[..ns].sort_by(f64::total_cmp);
                     let med = v[ns / 2] / CHI2_1_MEDIAN;
                     let a = (1.0 - ADAPT_GAIN) * vf.adapt + ADAPT_GAIN * med;
                     vf.adapt = a.clamp(1.0, cfg.motion.adaptive_max_scale);
@@ -572,12 +573,11 @@ impl Rbpf {
                 LaneProbability::Exact => {
                     on_lane_probability_exact(ctx.lanes.as_ref(), &g, dir.as_ref(), scratch)
                 }
-                LaneProbability::MonteCarlo => on_lane_probability_mc(
+                LaneProbability::MonteCarlo => on_lane_probability_mc_with(
                     ctx.lanes.as_ref(),
                     &g,
                     dir.as_ref(),
-                    cfg.map.mc_samples,
-                    rng,
+                    &mc_z[wi],
                     scratch,
                 ),
             };
@@ -800,6 +800,20 @@ impl Estimator for Rbpf {
         // Update every particle (in parallel; each has its own random stream).
         let (cfg, ctx, gate, q) = (&self.cfg, &self.ctx, &self.gate, &self.q);
         let (seed, ei) = (cfg.seed, self.epoch_index);
+        // Monte Carlo map weight: one set of N_m standard-normal pairs per vehicle and epoch,
+        // shared by the particles (common random numbers).
+        let mc_z: Vec<Vec<[f64; 2]>> = if cfg.map.lane_probability == LaneProbability::MonteCarlo {
+            work.iter()
+                .map(|w| {
+                    let mut r = stream(seed, ei, w.slot as u64, 61);
+                    (0..cfg.map.mc_samples)
+                        .map(|_| [StandardNormal.sample(&mut r), StandardNormal.sample(&mut r)])
+                        .collect()
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         let outs: Vec<ParticleOut> = self
             .parts
             .par_iter_mut()
@@ -807,7 +821,7 @@ impl Estimator for Rbpf {
             .with_min_len(8)
             .map_init(Vec::new, |scratch, (k, p)| {
                 let mut rng = stream(seed, ei, k as u64, 1);
-                Self::update_particle(cfg, ctx, gate, q, p, &work, &mut rng, scratch)
+                Self::update_particle(cfg, ctx, gate, q, p, &work, &mc_z, &mut rng, scratch)
             })
             .collect();
         for (lw, o) in self.logw.iter_mut().zip(&outs) {

@@ -443,6 +443,74 @@ pub fn on_lane_probability_mc<R: Rng + ?Sized>(
     hits as f64 / n.max(1) as f64
 }
 
+/// Monte Carlo estimate from given standard-normal pairs `z` (N_m = `z.len()`): sample l is
+/// mean + L z_l with L the Cholesky factor of the covariance. Sharing one set of `z` across the
+/// particles of an epoch (common random numbers) keeps each particle's estimate an N_m-sample
+/// Monte Carlo of its own Gaussian while saving the draws.
+pub fn on_lane_probability_mc_with(
+    src: &dyn SegmentSource,
+    g: &Gaussian2,
+    dir: Option<&DirectionFilter>,
+    z: &[[f64; 2]],
+    scratch: &mut Vec<u32>,
+) -> f64 {
+    scratch.clear();
+    let r = 6.0 * g.max_sigma();
+    src.segments_near(g.mean, r, scratch);
+    let segs = src.segments();
+    let (a, b, d) = (g.cov[0][0], g.cov[0][1], g.cov[1][1]);
+    let l11 = a.max(0.0).sqrt();
+    let l21 = if l11 > 0.0 { b / l11 } else { 0.0 };
+    let l22 = (d - l21 * l21).max(0.0).sqrt();
+    // Per candidate: local (t, n) of the mean and of the two sample directions.
+    let mut cand: [(f64, f64, f64, f64, f64, f64, usize); 16] = [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0); 16];
+    let mut nc = 0;
+    let mut overflow = false;
+    for &i in scratch.iter() {
+        let s = &segs[i as usize];
+        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
+            continue;
+        }
+        if nc == cand.len() {
+            overflow = true;
+            break;
+        }
+        let (t0, n0) = s.local(g.mean);
+        // Column 1 of L: (l11, l21); column 2: (0, l22).
+        let (u0, u1) = (s.u[0], s.u[1]);
+        cand[nc] = (t0, n0, u0 * l11 + u1 * l21, -u1 * l11 + u0 * l21, u1 * l22, u0 * l22, i as usize);
+        nc += 1;
+    }
+    let mut hits = 0usize;
+    if overflow {
+        for zz in z {
+            let p = [g.mean[0] + l11 * zz[0], g.mean[1] + l21 * zz[0] + l22 * zz[1]];
+            if scratch.iter().any(|&i| {
+                let s = &segs[i as usize];
+                dir.is_none_or(|d| d.admits(s)) && s.contains(p)
+            }) {
+                hits += 1;
+            }
+        }
+    } else {
+        for zz in z {
+            for c in &cand[..nc] {
+                let t = c.0 + c.2 * zz[0] + c.4 * zz[1];
+                let n = c.1 + c.3 * zz[0] + c.5 * zz[1];
+                let s = &segs[c.6];
+                if n.abs() <= s.half_width_m
+                    && s.cut0[0] * t + s.cut0[1] * n >= 0.0
+                    && s.cut1[0] * (t - s.len_m) + s.cut1[1] * n <= 0.0
+                {
+                    hits += 1;
+                    break;
+                }
+            }
+        }
+    }
+    hits as f64 / z.len().max(1) as f64
+}
+
 /// The admitted segment containing a point, nearest centre line first.
 pub fn lane_at<'a>(
     src: &'a dyn SegmentSource,
@@ -550,6 +618,23 @@ mod tests {
             // 400k samples: binomial sd <= 0.0008, so 4 sd = 0.0032 (mitred joints: exact).
             assert!((e - m).abs() < 0.0032, "exact {e} vs MC {m} for {g:?}");
         }
+    }
+
+    #[test]
+    fn shared_sample_monte_carlo_agrees_with_exact() {
+        let set = LaneSet::from_map(&map());
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
+        let z: Vec<[f64; 2]> = (0..200_000)
+            .map(|_| [StandardNormal.sample(&mut rng), StandardNormal.sample(&mut rng)])
+            .collect();
+        let g = Gaussian2 {
+            mean: [210.0, 0.5],
+            cov: [[1.5, -0.4], [-0.4, 0.8]],
+        };
+        let e = on_lane_probability_exact(&set, &g, None, &mut Vec::new());
+        let m = on_lane_probability_mc_with(&set, &g, None, &z, &mut Vec::new());
+        // 200k samples: binomial sd <= 0.0011; 4 sd.
+        assert!((e - m).abs() < 0.0045, "exact {e} vs MC {m}");
     }
 
     #[test]
