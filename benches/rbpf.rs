@@ -28,7 +28,13 @@ impl Runner {
             ..Default::default()
         });
         let est = Self::fresh(&s, method, &cfg);
-        let mut r = Runner { s, method, cfg, est, next: 0 };
+        let mut r = Runner {
+            s,
+            method,
+            cfg,
+            est,
+            next: 0,
+        };
         r.restart();
         r
     }
@@ -66,22 +72,33 @@ fn bench(c: &mut Criterion) {
     let paper = EstimatorConfig::default().paper_preset();
     let exact = EstimatorConfig::default();
     for threads in [1usize, 2] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        for (name, method, cfg) in [("paper_mc100", "rbpf_paper", &paper), ("default_exact", "rbpf", &exact)] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        for (name, method, cfg) in [
+            ("paper_mc100", "rbpf_paper", &paper),
+            ("default_exact", "rbpf", &exact),
+        ] {
             let mut r = Runner::new(method, cfg.clone());
-            c.bench_function(&format!("rbpf_epoch/{name}/4veh_200p_6sat/{threads}thr"), |b| {
-                b.iter_custom(|iters| pool.install(|| r.timed(iters)))
-            });
+            c.bench_function(
+                &format!("rbpf_epoch/{name}/4veh_200p_6sat/{threads}thr"),
+                |b| b.iter_custom(|iters| pool.install(|| r.timed(iters))),
+            );
         }
     }
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     for particles in [100usize, 400, 800] {
         let mut cfg = exact.clone();
         cfg.rbpf.particles = particles;
         let mut r = Runner::new("rbpf", cfg);
-        c.bench_function(&format!("rbpf_epoch/default_exact/4veh_{particles}p_6sat/1thr"), |b| {
-            b.iter_custom(|iters| pool.install(|| r.timed(iters)))
-        });
+        c.bench_function(
+            &format!("rbpf_epoch/default_exact/4veh_{particles}p_6sat/1thr"),
+            |b| b.iter_custom(|iters| pool.install(|| r.timed(iters))),
+        );
     }
 }
 

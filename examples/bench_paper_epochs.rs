@@ -5,11 +5,25 @@ use coopnav::estimate::synthetic::{generate, run_method, ScenarioParams};
 use coopnav::estimate::EstimatorConfig;
 
 fn main() {
-    let method = std::env::args().nth(1).unwrap_or_else(|| "rbpf_paper".into());
-    let s = generate(&ScenarioParams { seed: 3, epochs: 2000, multipath_prob: 0.25, ..Default::default() });
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let method = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "rbpf_paper".into());
+    let s = generate(&ScenarioParams {
+        seed: 3,
+        epochs: 2000,
+        multipath_prob: 0.25,
+        ..Default::default()
+    });
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     let t = std::time::Instant::now();
     let est = pool.install(|| run_method(&s, &method, &EstimatorConfig::default()).unwrap());
     let dt = t.elapsed().as_secs_f64();
-    println!("{method}: {} estimates, {:.0} epochs/s", est.len(), s.epochs.len() as f64 / dt);
+    println!(
+        "{method}: {} estimates, {:.0} epochs/s",
+        est.len(),
+        s.epochs.len() as f64 / dt
+    );
 }

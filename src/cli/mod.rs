@@ -2,6 +2,8 @@
 //! every error is printed as one line and exits with code 2.
 use clap::{Parser, Subcommand};
 
+mod config;
+
 /// Lane-level GNSS by cooperation between connected vehicles.
 #[derive(Debug, Parser)]
 #[command(name = "coopnav", version, about)]
@@ -14,6 +16,8 @@ pub struct Cli {
 enum Command {
     /// Print the version (placeholder until subcommands land).
     Version,
+    /// Show (`--print`) or check (`--config FILE`) the estimator configuration.
+    Config(config::ConfigArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -40,5 +44,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             println!("coopnav {}", env!("CARGO_PKG_VERSION"));
             Ok(())
         }
+        Command::Config(a) => config::run(a),
     }
 }

@@ -7,6 +7,8 @@
 //! acceleration variances sigma_ax^2 along and sigma_ay^2 across the heading, rotated into the
 //! vehicle's direction of travel. Measurement rows h = [dZ/dx, 0, dZ/dy, 0, 1, 0] (the clock
 //! column is 1, not the text's 0). Updates use the Joseph form.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use nalgebra::{SMatrix, SVector};
 
 /// The 6-state vector.
@@ -62,7 +64,11 @@ pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64, along_scale:
     } else {
         let (c, s) = (vx / sp, vy / sp);
         let sc = q.sigma_ay2_m2s4;
-        (sa * c * c + sc * s * s, (sa - sc) * c * s, sa * s * s + sc * c * c)
+        (
+            sa * c * c + sc * s * s,
+            (sa - sc) * c * s,
+            sa * s * s + sc * c * c,
+        )
     };
     let dt2 = dt_s * dt_s;
     let (f4, f3, f2) = (dt2 * dt2 / 4.0, dt2 * dt_s / 2.0, dt2);

@@ -4,6 +4,8 @@
 //! its tangent map p(x, y) = p0 + J [x - x0, y - y0] around a reference point. Over the tens of
 //! metres a filter moves within one epoch the neglected curvature is below 1e-5 m, so every
 //! particle evaluates exact ranges to this plane with a few flops and no projection call.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use super::input::{Measurement, VehicleEpoch};
 use super::EstimateError;
 use crate::frames::NetProjection;
@@ -49,7 +51,9 @@ impl VehicleGeometry {
             .meas
             .iter()
             .filter(|m| m.elevation_rad >= elevation_mask_rad)
-            .filter(|m| m.corrected_m().is_finite() && m.sat_pos_ecef_m.iter().all(|v| v.is_finite()))
+            .filter(|m| {
+                m.corrected_m().is_finite() && m.sat_pos_ecef_m.iter().all(|v| v.is_finite())
+            })
             .map(|m: &Measurement| SatGeom {
                 prn: m.prn,
                 sat_m: m.sat_pos_ecef_m,

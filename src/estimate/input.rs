@@ -1,5 +1,7 @@
 //! What an estimator receives per epoch: the group's pseudo-ranges with the satellite state
 //! already computed from the navigation data, and the builder that makes it from RINEX logs.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use crate::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
 use crate::gnss::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 use crate::gnss::orbit::{sat_state, select_ephemeris};
@@ -125,4 +127,110 @@ pub fn elevation_rad(from: &Vector3<f64>, sat: &Vector3<f64>) -> f64 {
     let g = ecef_to_geodetic(from);
     let enu = LocalFrame::new(g).ecef_to_enu(sat);
     (enu.z / enu.norm()).asin()
+}
+
+/// The group's epochs from every vehicle's observation log: epochs whose times agree within
+/// 1 ms form one group epoch (vehicle ids are the logs' MARKER NAMEs), in time order.
+pub fn group_epochs(
+    logs: &[crate::gnss::ObsLog],
+    nav: &NavData,
+    approx: &Geodetic,
+) -> Vec<GroupEpoch> {
+    let mut all: Vec<(GpsTime, usize, &ObsEpoch)> = logs
+        .iter()
+        .enumerate()
+        .flat_map(|(i, l)| {
+            l.epochs
+                .iter()
+                .filter(|e| e.flag <= 1)
+                .map(move |e| (e.time, i, e))
+        })
+        .collect();
+    all.sort_by(|a, b| a.0.total_s().total_cmp(&b.0.total_s()).then(a.1.cmp(&b.1)));
+    let mut out: Vec<GroupEpoch> = Vec::new();
+    for (t, i, e) in all {
+        let ve = vehicle_epoch(&logs[i].header.marker_name, e, nav, approx);
+        match out.last_mut() {
+            Some(g) if t.diff_s(&g.time).abs() < 1e-3 => {
+                if !g.vehicles.iter().any(|v| v.id == ve.id) {
+                    g.vehicles.push(ve);
+                }
+            }
+            _ => out.push(GroupEpoch {
+                time: t,
+                vehicles: vec![ve],
+            }),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::DEFAULT_ORIGIN;
+    use crate::gnss::{ObsHeader, ObsLog, SatObs};
+
+    #[test]
+    fn builder_undoes_light_time_earth_rotation_and_satellite_clock() {
+        let ephs = crate::estimate::synthetic::constellation(2300);
+        let rx = DEFAULT_ORIGIN.to_ecef();
+        let t_rx = GpsTime::new(2300, 30_000.0);
+        let nav = NavData {
+            ephemerides: ephs.clone(),
+            ..Default::default()
+        };
+        let mut sats = Vec::new();
+        let mut expect = Vec::new();
+        for e in &ephs {
+            let mut tau = 0.07;
+            let mut p = Vector3::zeros();
+            for _ in 0..10 {
+                let s = sat_state(e, &t_rx.add_s(-tau));
+                let a = OMEGA_E_DOT_RAD_S * tau;
+                p = Vector3::new(
+                    a.cos() * s.pos_m.x + a.sin() * s.pos_m.y,
+                    -a.sin() * s.pos_m.x + a.cos() * s.pos_m.y,
+                    s.pos_m.z,
+                );
+                tau = (p - rx).norm() / C_MPS;
+            }
+            if elevation_rad(&rx, &p) <= 0.0 {
+                continue;
+            }
+            let clk = sat_state(e, &t_rx.add_s(-tau)).clock_s;
+            sats.push(SatObs {
+                prn: e.prn,
+                pseudorange_m: C_MPS * tau - C_MPS * clk,
+                doppler_hz: None,
+                snr_dbhz: None,
+            });
+            expect.push((e.prn, (p - rx).norm()));
+        }
+        assert!(sats.len() >= 4);
+        let log = ObsLog {
+            header: ObsHeader {
+                marker_name: "car".into(),
+                ..Default::default()
+            },
+            epochs: vec![ObsEpoch {
+                time: t_rx,
+                flag: 0,
+                sats,
+            }],
+        };
+        let g = group_epochs(&[log.clone(), log], &nav, &DEFAULT_ORIGIN);
+        assert_eq!(g.len(), 1);
+        assert_eq!(g[0].vehicles.len(), 1, "same marker twice is one vehicle");
+        for m in &g[0].vehicles[0].meas {
+            let want = expect.iter().find(|(p, _)| *p == m.prn).unwrap().1;
+            let got = m.corrected_m() + m.iono_m + m.tropo_m;
+            assert!(
+                (got - (m.sat_pos_ecef_m - rx).norm()).abs() < 1e-3,
+                "prn {}",
+                m.prn
+            );
+            assert!((got - want).abs() < 1e-3, "prn {}: {got} vs {want}", m.prn);
+        }
+    }
 }

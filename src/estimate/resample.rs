@@ -1,5 +1,7 @@
 //! Particle-set utilities: log-space normalisation, effective sample size, systematic
 //! resampling, weighted mixture moments, and the per-particle random streams.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use rand::SeedableRng;
 
 /// Normalises log weights in place with log-sum-exp and returns the linear weights (summing to
@@ -92,7 +94,12 @@ pub fn mixture_moments(
 
 /// The random stream of one particle at one epoch for one purpose: identical for any thread
 /// count because it depends only on these numbers.
-pub fn stream(seed: u64, epoch: u64, particle: u64, purpose: u64) -> rand::rngs::Xoshiro256PlusPlus {
+pub fn stream(
+    seed: u64,
+    epoch: u64,
+    particle: u64,
+    purpose: u64,
+) -> rand::rngs::Xoshiro256PlusPlus {
     let mut z = seed ^ 0x9E37_79B9_7F4A_7C15;
     for v in [epoch, particle, purpose] {
         z = splitmix(z ^ splitmix(v.wrapping_add(0x632B_E59B_D9B4_E019)));

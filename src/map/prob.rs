@@ -18,6 +18,8 @@
 //!
 //! Candidate segments come from a [`SegmentSource`]: [`LaneSet`] is brute force over the map
 //! with a bounding-box test, the seam where a spatial index plugs in.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use super::RoadMap;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -218,7 +220,7 @@ impl LaneSet {
                 let (a, b) = (lane.shape[k], lane.shape[k + 1]);
                 let d = [b[0] - a[0], b[1] - a[1]];
                 let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
-                if !(len > 1e-6) {
+                if len.is_nan() || len <= 1e-6 {
                     continue;
                 }
                 pieces.push(LaneSegment {
@@ -264,7 +266,6 @@ impl LaneSet {
         ]);
         self.segs.push(s);
     }
-
 }
 
 impl SegmentSource for LaneSet {
@@ -463,7 +464,8 @@ pub fn on_lane_probability_mc_with(
     let l21 = if l11 > 0.0 { b / l11 } else { 0.0 };
     let l22 = (d - l21 * l21).max(0.0).sqrt();
     // Per candidate: local (t, n) of the mean and of the two sample directions.
-    let mut cand: [(f64, f64, f64, f64, f64, f64, usize); 16] = [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0); 16];
+    let mut cand: [(f64, f64, f64, f64, f64, f64, usize); 16] =
+        [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0); 16];
     let mut nc = 0;
     let mut overflow = false;
     for &i in scratch.iter() {
@@ -478,13 +480,24 @@ pub fn on_lane_probability_mc_with(
         let (t0, n0) = s.local(g.mean);
         // Column 1 of L: (l11, l21); column 2: (0, l22).
         let (u0, u1) = (s.u[0], s.u[1]);
-        cand[nc] = (t0, n0, u0 * l11 + u1 * l21, -u1 * l11 + u0 * l21, u1 * l22, u0 * l22, i as usize);
+        cand[nc] = (
+            t0,
+            n0,
+            u0 * l11 + u1 * l21,
+            -u1 * l11 + u0 * l21,
+            u1 * l22,
+            u0 * l22,
+            i as usize,
+        );
         nc += 1;
     }
     let mut hits = 0usize;
     if overflow {
         for zz in z {
-            let p = [g.mean[0] + l11 * zz[0], g.mean[1] + l21 * zz[0] + l22 * zz[1]];
+            let p = [
+                g.mean[0] + l11 * zz[0],
+                g.mean[1] + l21 * zz[0] + l22 * zz[1],
+            ];
             if scratch.iter().any(|&i| {
                 let s = &segs[i as usize];
                 dir.is_none_or(|d| d.admits(s)) && s.contains(p)
@@ -625,7 +638,12 @@ mod tests {
         let set = LaneSet::from_map(&map());
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
         let z: Vec<[f64; 2]> = (0..200_000)
-            .map(|_| [StandardNormal.sample(&mut rng), StandardNormal.sample(&mut rng)])
+            .map(|_| {
+                [
+                    StandardNormal.sample(&mut rng),
+                    StandardNormal.sample(&mut rng),
+                ]
+            })
             .collect();
         let g = Gaussian2 {
             mean: [210.0, 0.5],

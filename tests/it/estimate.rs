@@ -5,7 +5,9 @@
 //! Budgets come from `cargo run --release --example synthetic_table -- 5 600` (5 seeds, 60 s):
 //! each is the worst seed measured there plus a margin, so that a regression fails while seed
 //! noise does not. The paper's Table 2 is quoted beside each for comparison.
-use coopnav::estimate::synthetic::{evaluate, generate, run_method, Metrics, Scenario, ScenarioParams};
+use coopnav::estimate::synthetic::{
+    evaluate, generate, run_method, Metrics, Scenario, ScenarioParams,
+};
 use coopnav::estimate::{EstimateError, EstimatorConfig, VehicleEstimate};
 
 /// Epochs skipped before scoring (the first second, while filters converge).
@@ -61,7 +63,10 @@ fn paper_ordering_and_budgets_multipath_free() {
         get("rbpf"),
         get("rbpf_paper"),
     );
-    assert!(rb.rms_m < sm.rms_m && sm.rms_m < st.rms_m, "rbpf < smoothed < static: {m:?}");
+    assert!(
+        rb.rms_m < sm.rms_m && sm.rms_m < st.rms_m,
+        "rbpf < smoothed < static: {m:?}"
+    );
     for single in [spp, ekf] {
         assert!(single.rms_m > sm.rms_m && single.rms_m > rb.rms_m, "{m:?}");
     }
@@ -69,7 +74,11 @@ fn paper_ordering_and_budgets_multipath_free() {
     assert!(rb.rms_m <= RBPF_RMS_M, "rbpf {}", rb.rms_m);
     assert!(sm.rms_m <= SMOOTHED_RMS_M, "smoothed {}", sm.rms_m);
     assert!(st.rms_m <= STATIC_RMS_M, "static {}", st.rms_m);
-    assert!(rb.within95 >= RBPF_CONSISTENCY_FLOOR, "rbpf consistency {}", rb.within95);
+    assert!(
+        rb.within95 >= RBPF_CONSISTENCY_FLOOR,
+        "rbpf consistency {}",
+        rb.within95
+    );
     assert!(rb.count >= 4 * (400 - SKIP_EPOCHS));
 }
 
@@ -79,11 +88,21 @@ fn paper_ordering_with_multipath() {
     let st = score(&s, "static").0;
     let sm = score(&s, "smoothed_static").0;
     let (rb, est) = score(&s, "rbpf");
-    assert!(rb.rms_m < sm.rms_m && sm.rms_m < st.rms_m, "{rb:?} {sm:?} {st:?}");
-    assert!(rb.rms_m <= RBPF_MP_RMS_M, "rbpf with multipath {}", rb.rms_m);
+    assert!(
+        rb.rms_m < sm.rms_m && sm.rms_m < st.rms_m,
+        "{rb:?} {sm:?} {st:?}"
+    );
+    assert!(
+        rb.rms_m <= RBPF_MP_RMS_M,
+        "rbpf with multipath {}",
+        rb.rms_m
+    );
     // Multipath is detected: on average about a quarter of the pseudo-ranges are rejected.
     let rej: f64 = est.iter().map(|e| e.diag.rejected_sats).sum::<f64>() / est.len() as f64;
-    assert!(rej > 0.8 && rej < 2.5, "mean rejected per vehicle-epoch {rej} of 6 (expect ~1.5)");
+    assert!(
+        rej > 0.8 && rej < 2.5,
+        "mean rejected per vehicle-epoch {rej} of 6 (expect ~1.5)"
+    );
     assert!(est.iter().all(|e| !e.diag.uses_truth));
 }
 
@@ -140,7 +159,10 @@ fn rbpf_survives_vehicles_leaving_and_satellites_rising_and_setting() {
         }
     }
     let (m, est) = score(&s, "rbpf");
-    assert!(m.rms_m <= RBPF_RMS_M * 1.3, "rbpf with joins and satellite changes {m:?}");
+    assert!(
+        m.rms_m <= RBPF_RMS_M * 1.3,
+        "rbpf with joins and satellite changes {m:?}"
+    );
     let v3: Vec<_> = est.iter().filter(|e| e.vehicle == "v3_south").collect();
     assert_eq!(v3.len(), 300, "v3 estimated before and after its absence");
 }
@@ -159,4 +181,36 @@ fn eastbound_braking_vehicle_is_tracked_by_default_rbpf() {
     // Budget: the multipath-free rbpf budget; a filter that loses the braking vehicle
     // diverges by metres (DESIGN.md).
     assert!(m.rms_m <= RBPF_RMS_M, "braking vehicle {m:?}");
+}
+
+#[test]
+fn config_print_shows_defaults_that_load_back() {
+    use super::common::{coopnav, run};
+    let (code, out, err) = run(coopnav().args(["config", "--print"]));
+    assert_eq!(code, 0, "{err}");
+    let back = EstimatorConfig::from_toml_str(&out, "<stdout>").unwrap();
+    assert_eq!(back, EstimatorConfig::default());
+    let (code, out, _) = run(coopnav().args(["config", "--print", "--paper"]));
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("weight = \"paper\"") && out.contains("lane_probability = \"monte_carlo\""),
+        "{out}"
+    );
+}
+
+#[test]
+fn config_with_impossible_value_is_one_line_error_naming_file() {
+    use super::common::{coopnav, run};
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("bad.toml");
+    std::fs::write(&p, "[rbpf]\nalpha1 = 2\n").unwrap();
+    let (code, _, err) = run(coopnav().args(["config", "--config"]).arg(&p));
+    assert_eq!(code, 2);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("coopnav: error:")
+            && err.contains("bad.toml")
+            && err.contains("rbpf.alpha1"),
+        "{err}"
+    );
 }

@@ -1,0 +1,53 @@
+//! `coopnav config`: show or check the estimator configuration (TOML).
+use anyhow::Context as _;
+use coopnav::estimate::EstimatorConfig;
+use std::path::PathBuf;
+
+/// Arguments of `coopnav config`.
+#[derive(Debug, clap::Args)]
+pub struct ConfigArgs {
+    /// Print the configuration as TOML: the defaults, or FILE merged over them.
+    #[arg(long)]
+    pub print: bool,
+    /// Print the paper's preset (what `--method rbpf_paper` uses) instead of coopnav's defaults.
+    #[arg(long)]
+    pub paper: bool,
+    /// A configuration file to load and validate.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+}
+
+/// Loads `path` (or the defaults) into a validated configuration.
+pub fn load(path: Option<&PathBuf>) -> anyhow::Result<EstimatorConfig> {
+    match path {
+        None => Ok(EstimatorConfig::default()),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("cannot read configuration {}", p.display()))?;
+            Ok(EstimatorConfig::from_toml_str(
+                &text,
+                &p.display().to_string(),
+            )?)
+        }
+    }
+}
+
+/// Runs `coopnav config`.
+pub fn run(args: ConfigArgs) -> anyhow::Result<()> {
+    let mut cfg = load(args.config.as_ref())?;
+    if args.paper {
+        cfg = cfg.paper_preset();
+    }
+    if args.print || args.config.is_none() {
+        print!("{}", cfg.to_toml_string());
+    } else {
+        println!(
+            "configuration {} is valid",
+            args.config
+                .as_ref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_default()
+        );
+    }
+    Ok(())
+}
