@@ -83,8 +83,10 @@ pub struct MotionConfig {
     /// Below this speed the heading is unknown and the process noise is isotropic with the
     /// along-track variance (m/s).
     pub min_heading_speed_mps: f64,
-    /// Adaptive process noise: inflate the along-track acceleration variance when a vehicle's
-    /// normalised innovations say the motion model is too tight (coopnav; off in the paper).
+    /// Adaptive process noise: inflate the along-track acceleration variance by the running
+    /// median of a vehicle's normalised innovations (coopnav option; off in the paper). Off by
+    /// default: on the synthetic scenario with 25 % multipath it cost 0.15-0.3 m RMS, and
+    /// sigma_ax^2 = 10 already tracks a vehicle braking at 3 m/s^2.
     pub adaptive: bool,
     /// Largest inflation factor of the adaptive process noise.
     pub adaptive_max_scale: f64,
@@ -98,7 +100,7 @@ impl Default for MotionConfig {
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
-            adaptive: true,
+            adaptive: false,
             adaptive_max_scale: 20.0,
         }
     }
@@ -254,8 +256,10 @@ pub struct RbpfConfig {
     pub init_spread_factor: f64,
     /// Map initialisation: extra isotropic spread of the drawn common offsets (m).
     pub init_spread_m: f64,
-    /// Roughening after resampling: joint move of a particle's common offset and its
-    /// vehicles, standard deviation = factor x particle spread x N^(-1/2) (coopnav; 0 = off).
+    /// Roughening after resampling: joint move of a particle's common offset and all its
+    /// vehicles, standard deviation = factor x the particles' spread of the common offset
+    /// (coopnav; 0 = off, the paper). 1.0 measured best on the synthetic scenario (0.5: 0.05 m
+    /// worse; 2.0: unstable with multipath).
     pub roughening_factor: f64,
     /// Smallest roughening standard deviation (m) while roughening is on.
     pub roughening_min_m: f64,
@@ -277,7 +281,7 @@ impl Default for RbpfConfig {
             new_sat_sigma_m: 1.0,
             init_spread_factor: 9.0,
             init_spread_m: 1.0,
-            roughening_factor: 0.2,
+            roughening_factor: 1.0,
             roughening_min_m: 0.01,
         }
     }

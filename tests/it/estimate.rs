@@ -12,19 +12,20 @@ use coopnav::estimate::{EstimateError, EstimatorConfig, VehicleEstimate};
 
 /// Epochs skipped before scoring (the first second, while filters converge).
 const SKIP_EPOCHS: usize = 10;
-/// rbpf_paper, multipath-free: paper 0.40 m; measured 0.46-0.83 m over 5 seeds.
-const RBPF_PAPER_RMS_M: f64 = 0.9;
-/// rbpf (no truth), multipath-free: measured 0.54-1.02 m over 5 seeds (the map only bounds the
-/// common offset to the lane's slack, see the README).
-const RBPF_RMS_M: f64 = 1.1;
-/// rbpf (no truth) with multipath: paper's truth-seeded RBPF 0.68 m; measured 0.97-1.37 m.
-const RBPF_MP_RMS_M: f64 = 1.5;
+/// rbpf_paper, multipath-free: paper 0.40 m; measured 0.43-0.93 m over 5 seeds.
+const RBPF_PAPER_RMS_M: f64 = 1.0;
+/// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.44-0.47 m
+/// over 5 seeds.
+const RBPF_RMS_M: f64 = 0.6;
+/// rbpf (no truth) with multipath: paper's truth-seeded RBPF 0.68 m; measured 0.68-1.02 m.
+const RBPF_MP_RMS_M: f64 = 1.2;
 /// smoothed_static, multipath-free: paper 0.80 m; measured 0.77-1.48 m.
 const SMOOTHED_RMS_M: f64 = 1.6;
 /// static, multipath-free: paper 2.37 m; measured 1.57-2.38 m.
 const STATIC_RMS_M: f64 = 2.6;
-/// Regression floor of the rbpf's 95 % consistency (measured 72-83 %; the aim is 95 %).
-const RBPF_CONSISTENCY_FLOOR: f64 = 0.6;
+/// The rbpf's truth inside its 95 % ellipse: the aim is 95 %; measured 98.8-100 % (5-seed
+/// means, both noise models), so 90 % allows seed noise but fails an over-confident filter.
+const RBPF_CONSISTENCY_FLOOR: f64 = 0.9;
 
 fn scenario(multipath: bool) -> Scenario {
     generate(&ScenarioParams {
