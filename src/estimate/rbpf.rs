@@ -157,6 +157,7 @@ pub struct Rbpf {
     sats: Vec<SatSlot>,
     vehs: Vec<VehSlot>,
     parts: Vec<Particle>,
+    spare: Vec<Particle>,
     logw: Vec<f64>,
     epoch_index: u64,
     last_time: Option<GpsTime>,
@@ -190,6 +191,7 @@ impl Rbpf {
             sats: Vec::new(),
             vehs: Vec::new(),
             parts: Vec::new(),
+            spare: Vec::new(),
             logw: Vec::new(),
             epoch_index: 0,
             last_time: None,
@@ -698,7 +700,15 @@ impl Rbpf {
         }
         let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 31);
         let idx = systematic(w, n, rng.random::<f64>());
-        self.parts = idx.iter().map(|&i| self.parts[i].clone()).collect();
+        // Copy into the spare set, reusing its allocations, then swap.
+        self.spare.resize_with(n, || Particle {
+            bias: Vec::new(),
+            veh: Vec::new(),
+        });
+        for (dst, &i) in self.spare.iter_mut().zip(&idx) {
+            dst.clone_from(&self.parts[i]);
+        }
+        std::mem::swap(&mut self.parts, &mut self.spare);
         self.logw = vec![-(n as f64).ln(); n];
         if self.cfg.rbpf.roughening_factor <= 0.0 {
             return;
