@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 
 mod inspect;
 mod spp;
+mod config;
 
 /// Lane-level GNSS by cooperation between connected vehicles.
 #[derive(Debug, Parser)]
@@ -21,6 +22,8 @@ enum Command {
     Inspect(inspect::InspectArgs),
     /// Single-point positioning of a RINEX observation file with a navigation file (CSV out).
     Spp(spp::SppArgs),
+    /// Show (`--print`) or check (`--config FILE`) the estimator configuration.
+    Config(config::ConfigArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -49,5 +52,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Inspect(a) => inspect::run(&a),
         Command::Spp(args) => spp::run(args),
+        Command::Config(a) => config::run(a),
     }
 }

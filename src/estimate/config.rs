@@ -15,8 +15,16 @@ pub enum ConfigError {
         /// The parser's message (with line and column).
         message: String,
     },
+    /// A value of a named configuration file is impossible.
+    #[error("configuration {origin}: {inner}")]
+    InFile {
+        /// Where the text came from.
+        origin: String,
+        /// What is wrong.
+        inner: Box<ConfigError>,
+    },
     /// A value is impossible.
-    #[error("configuration: {field} = {value}: {expected}")]
+    #[error("{field} = {value}: {expected}")]
     Invalid {
         /// The dotted field name, e.g. `rbpf.alpha1`.
         field: &'static str,
@@ -75,8 +83,10 @@ pub struct MotionConfig {
     /// Below this speed the heading is unknown and the process noise is isotropic with the
     /// along-track variance (m/s).
     pub min_heading_speed_mps: f64,
-    /// Adaptive process noise: inflate the along-track acceleration variance when a vehicle's
-    /// normalised innovations say the motion model is too tight (coopnav; off in the paper).
+    /// Adaptive process noise: inflate the along-track acceleration variance by the running
+    /// median of a vehicle's normalised innovations (coopnav option; off in the paper). Off by
+    /// default: on the synthetic scenario with 25 % multipath it cost 0.15-0.3 m RMS, and
+    /// sigma_ax^2 = 10 already tracks a vehicle braking at 3 m/s^2.
     pub adaptive: bool,
     /// Largest inflation factor of the adaptive process noise.
     pub adaptive_max_scale: f64,
@@ -90,7 +100,7 @@ impl Default for MotionConfig {
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
-            adaptive: true,
+            adaptive: false,
             adaptive_max_scale: 20.0,
         }
     }
@@ -246,8 +256,10 @@ pub struct RbpfConfig {
     pub init_spread_factor: f64,
     /// Map initialisation: extra isotropic spread of the drawn common offsets (m).
     pub init_spread_m: f64,
-    /// Roughening after resampling: joint move of a particle's common offset and its
-    /// vehicles, standard deviation = factor x particle spread x N^(-1/2) (coopnav; 0 = off).
+    /// Roughening after resampling: joint move of a particle's common offset and all its
+    /// vehicles, standard deviation = factor x the particles' spread of the common offset
+    /// (coopnav; 0 = off, the paper). 1.0 measured best on the synthetic scenario (0.5: 0.05 m
+    /// worse; 2.0: unstable with multipath).
     pub roughening_factor: f64,
     /// Smallest roughening standard deviation (m) while roughening is on.
     pub roughening_min_m: f64,
@@ -269,7 +281,7 @@ impl Default for RbpfConfig {
             new_sat_sigma_m: 1.0,
             init_spread_factor: 9.0,
             init_spread_m: 1.0,
-            roughening_factor: 0.2,
+            roughening_factor: 1.0,
             roughening_min_m: 0.01,
         }
     }
@@ -354,7 +366,10 @@ impl EstimatorConfig {
             origin: origin.to_string(),
             message: e.to_string().trim().replace('\n', " "),
         })?;
-        c.validate()?;
+        c.validate().map_err(|e| ConfigError::InFile {
+            origin: origin.to_string(),
+            inner: Box::new(e),
+        })?;
         Ok(c)
     }
 
@@ -414,7 +429,10 @@ impl EstimatorConfig {
         pos("motion.sigma_ay2_m2s4", self.motion.sigma_ay2_m2s4)?;
         nonneg("motion.sigma_b2_m2s2", self.motion.sigma_b2_m2s2)?;
         nonneg("motion.sigma_d2_m2s4", self.motion.sigma_d2_m2s4)?;
-        nonneg("motion.min_heading_speed_mps", self.motion.min_heading_speed_mps)?;
+        nonneg(
+            "motion.min_heading_speed_mps",
+            self.motion.min_heading_speed_mps,
+        )?;
         if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
             return Err(ConfigError::Invalid {
                 field: "motion.adaptive_max_scale",
@@ -431,7 +449,10 @@ impl EstimatorConfig {
             });
         }
         pos("init.sigma_vel_mps", self.init.sigma_vel_mps)?;
-        pos("init.sigma_clock_drift_mps", self.init.sigma_clock_drift_mps)?;
+        pos(
+            "init.sigma_clock_drift_mps",
+            self.init.sigma_clock_drift_mps,
+        )?;
         pos("init.min_sigma_pos_m", self.init.min_sigma_pos_m)?;
         count("map.mc_samples", self.map.mc_samples)?;
         if !(self.map.max_heading_diff_deg > 0.0 && self.map.max_heading_diff_deg <= 180.0) {
@@ -441,7 +462,10 @@ impl EstimatorConfig {
                 expected: "an angle in (0, 180] degrees",
             });
         }
-        nonneg("map.min_direction_speed_mps", self.map.min_direction_speed_mps)?;
+        nonneg(
+            "map.min_direction_speed_mps",
+            self.map.min_direction_speed_mps,
+        )?;
         unit_open("map.min_lane_probability", self.map.min_lane_probability)?;
         if !self.map.ground_height_m.is_finite() {
             return Err(ConfigError::Invalid {
@@ -510,7 +534,8 @@ mod tests {
         assert!(e.to_string().contains("rbpf.alpha1"), "{e}");
         let e = EstimatorConfig::from_toml_str("[rbpf]\nalpha2 = 0.5\n", "x").unwrap_err();
         assert!(e.to_string().contains("rbpf.alpha2"), "{e}");
-        let e = EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
+        let e =
+            EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
         assert!(e.to_string().contains("sigma_z2_m2"), "{e}");
         assert!(EstimatorConfig::from_toml_str("seed = 7\n[map]\nmc_samples = 50\n", "x").is_ok());
     }

@@ -7,6 +7,8 @@
 //! acceleration variances sigma_ax^2 along and sigma_ay^2 across the heading, rotated into the
 //! vehicle's direction of travel. Measurement rows h = [dZ/dx, 0, dZ/dy, 0, 1, 0] (the clock
 //! column is 1, not the text's 0). Updates use the Joseph form.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use nalgebra::{SMatrix, SVector};
 
 /// The 6-state vector.
@@ -62,7 +64,11 @@ pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64, along_scale:
     } else {
         let (c, s) = (vx / sp, vy / sp);
         let sc = q.sigma_ay2_m2s4;
-        (sa * c * c + sc * s * s, (sa - sc) * c * s, sa * s * s + sc * c * c)
+        (
+            sa * c * c + sc * s * s,
+            (sa - sc) * c * s,
+            sa * s * s + sc * c * c,
+        )
     };
     let dt2 = dt_s * dt_s;
     let (f4, f3, f2) = (dt2 * dt2 / 4.0, dt2 * dt_s / 2.0, dt2);
@@ -133,6 +139,24 @@ pub fn scalar_update(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64
     // Joseph: (I - k h) P (I - k h)^T + k r k^T = P - k ph^T - ph k^T + (h P h^T + r) k k^T.
     let kp = k * ph.transpose();
     s.p = s.p - kp - kp.transpose() + (k * k.transpose()) * sv;
+    sv
+}
+
+/// Scalar update in the covariance form P - (P h^T)(P h^T)^T / S, which equals the Joseph form
+/// for the optimal gain and costs a third of it (the RBPF's inner loop). Returns S.
+#[inline]
+pub fn scalar_update_fast(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
+    let ph: SVector<f64, 6> = s.p.column(IX) * gx + s.p.column(IY) * gy + s.p.column(IB);
+    let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r_m2;
+    let inv = 1.0 / sv;
+    s.x += ph * (nu_m * inv);
+    for j in 0..6 {
+        for i in j..6 {
+            let v = s.p[(i, j)] - ph[i] * ph[j] * inv;
+            s.p[(i, j)] = v;
+            s.p[(j, i)] = v;
+        }
+    }
     sv
 }
 
@@ -246,6 +270,12 @@ mod tests {
         }
         let mut b = s0;
         assert!(batch_update(&mut b, &rows, &nu, 1.0));
+        let mut c = s0;
+        for (k, &(gx, gy)) in rows.iter().enumerate() {
+            let pred = gx * (c.x[IX] - s0.x[IX]) + gy * (c.x[IY] - s0.x[IY]) + (c.x[IB] - s0.x[IB]);
+            scalar_update_fast(&mut c, gx, gy, nu[k] - pred, 1.0);
+        }
+        assert!((c.x - b.x).norm() < 1e-9 && (c.p - b.p).norm() < 1e-9);
         assert!((a.x - b.x).norm() < 1e-9, "{} vs {}", a.x, b.x);
         assert!((a.p - b.p).norm() < 1e-9);
     }

@@ -8,7 +8,7 @@
 //! probability (F(D^2) - alpha1) / (alpha2 - alpha1); log weights from the accepted
 //! pseudo-ranges (exact joint predictive likelihood by sequential scalar updates, or the paper's
 //! product of prior scalar terms with the normaliser 1/sqrt(2 pi P)), a rejected one weighs
-//! exp(-F^-1(alpha3)/2)/sqrt(2 pi P); Joseph-form EKF update with the accepted ones; map weight
+//! exp(-F^-1(alpha3)/2)/sqrt(2 pi P); EKF update with the accepted ones (the covariance form equal to Joseph for the optimal gain); map weight
 //! from the probability that the vehicle's Gaussian lies on a lane (exact or Monte Carlo,
 //! direction-aware); log-sum-exp normalisation; the estimate is the mixture's mean and
 //! covariance; systematic resampling (every epoch or on an ESS trigger) and optional roughening.
@@ -24,17 +24,19 @@
 //! and leave (forgotten after a while); a rising satellite's bias is seeded per particle from
 //! the group's residual given that particle's vehicles; a set one is dropped. A particle set
 //! whose weights all vanish is re-seeded and the estimates say so.
+// Index loops read like the maths they implement.
+#![allow(clippy::needless_range_loop)]
 use super::config::{BiasInit, EstimatorConfig, LaneProbability, Resample, WeightForm};
 use super::ekf::{self, Ekf, ProcessNoise};
 use super::geom::{Fix, VehicleGeometry};
 use super::resample::{effective_sample_size, normalise_log_weights, stream, systematic};
-use super::single::{estimate_from_ekf, finite_estimate, fix, mask_rad, process_noise, FORGET_AFTER_S};
-use super::{
-    CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
+use super::single::{
+    estimate_from_ekf, finite_estimate, fix, mask_rad, process_noise, FORGET_AFTER_S,
 };
+use super::{CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink};
 use crate::frames::GpsTime;
 use crate::map::prob::{
-    on_lane_probability_exact, on_lane_probability_mc, DirectionFilter, Gaussian2,
+    on_lane_probability_exact, on_lane_probability_mc_with, DirectionFilter, Gaussian2,
 };
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -155,6 +157,7 @@ pub struct Rbpf {
     sats: Vec<SatSlot>,
     vehs: Vec<VehSlot>,
     parts: Vec<Particle>,
+    spare: Vec<Particle>,
     logw: Vec<f64>,
     epoch_index: u64,
     last_time: Option<GpsTime>,
@@ -188,6 +191,7 @@ impl Rbpf {
             sats: Vec::new(),
             vehs: Vec::new(),
             parts: Vec::new(),
+            spare: Vec::new(),
             logw: Vec::new(),
             epoch_index: 0,
             last_time: None,
@@ -231,7 +235,11 @@ impl Rbpf {
         let fixes: Vec<(String, Fix)> = epoch
             .vehicles
             .iter()
-            .filter_map(|ve| fix(&self.ctx, &self.cfg, ve, None).ok().map(|f| (ve.id.clone(), f)))
+            .filter_map(|ve| {
+                fix(&self.ctx, &self.cfg, ve, None)
+                    .ok()
+                    .map(|f| (ve.id.clone(), f))
+            })
             .collect();
         if fixes.is_empty() {
             return false;
@@ -329,7 +337,12 @@ impl Rbpf {
                             mean: [f.xy[0] - e[0], f.xy[1] - e[1]],
                             cov: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
                         };
-                        let p = on_lane_probability_exact(self.ctx.lanes.as_ref(), &g, None, &mut scratch);
+                        let p = on_lane_probability_exact(
+                            self.ctx.lanes.as_ref(),
+                            &g,
+                            None,
+                            &mut scratch,
+                        );
                         w += p.max(self.cfg.map.min_lane_probability).ln();
                     }
                     cand.push(e);
@@ -386,7 +399,8 @@ impl Rbpf {
             let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
                 continue;
             };
-            let slots: Vec<Option<usize>> = f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
+            let slots: Vec<Option<usize>> =
+                f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
             self.vehs.push(VehSlot {
                 id: ve.id.clone(),
                 last: epoch.time,
@@ -423,7 +437,13 @@ impl Rbpf {
             let seen: Vec<(usize, usize)> = work
                 .iter()
                 .enumerate()
-                .filter_map(|(wi, w)| w.geom.sats.iter().position(|s| s.prn == prn).map(|k| (wi, k)))
+                .filter_map(|(wi, w)| {
+                    w.geom
+                        .sats
+                        .iter()
+                        .position(|s| s.prn == prn)
+                        .map(|k| (wi, k))
+                })
                 .collect();
             let seed = self.cfg.seed;
             let ei = self.epoch_index;
@@ -479,7 +499,9 @@ impl Rbpf {
 
     fn direction_of(cfg: &EstimatorConfig, e: &Ekf) -> Option<DirectionFilter> {
         let (vx, vy) = (e.x[ekf::IVX], e.x[ekf::IVY]);
-        let vsd = (e.p[(ekf::IVX, ekf::IVX)] + e.p[(ekf::IVY, ekf::IVY)]).max(0.0).sqrt();
+        let vsd = (e.p[(ekf::IVX, ekf::IVX)] + e.p[(ekf::IVY, ekf::IVY)])
+            .max(0.0)
+            .sqrt();
         let sp = (vx * vx + vy * vy).sqrt();
         if sp < 2.0 * vsd {
             return None;
@@ -496,6 +518,7 @@ impl Rbpf {
         q: &ProcessNoise,
         p: &mut Particle,
         work: &[VehWork],
+        mc_z: &[Vec<[f64; 2]>],
         rng: &mut rand::rngs::Xoshiro256PlusPlus,
         scratch: &mut Vec<u32>,
     ) -> ParticleOut {
@@ -545,14 +568,14 @@ impl Rbpf {
                         + gy * (x[ekf::IY] - x0[ekf::IY])
                         + (x[ekf::IB] - x0[ekf::IB]);
                     let nu_s = nu - lin;
-                    let s = ekf::scalar_update(&mut vf.ekf, gx, gy, nu_s, r);
+                    let s = ekf::scalar_update_fast(&mut vf.ekf, gx, gy, nu_s, r);
                     if cfg.rbpf.weight == WeightForm::Exact {
                         dlogw += -0.5 * (ln2pi + s.ln()) - 0.5 * nu_s * nu_s / s;
                     }
                 }
                 if cfg.motion.adaptive && ns > 0 {
-                    let mut v: Vec<f64> = d2s[..ns].to_vec();
-                    v.sort_by(f64::total_cmp);
+                    let mut v = d2s;
+                    v[..ns].sort_by(f64::total_cmp);
                     let med = v[ns / 2] / CHI2_1_MEDIAN;
                     let a = (1.0 - ADAPT_GAIN) * vf.adapt + ADAPT_GAIN * med;
                     vf.adapt = a.clamp(1.0, cfg.motion.adaptive_max_scale);
@@ -572,12 +595,11 @@ impl Rbpf {
                 LaneProbability::Exact => {
                     on_lane_probability_exact(ctx.lanes.as_ref(), &g, dir.as_ref(), scratch)
                 }
-                LaneProbability::MonteCarlo => on_lane_probability_mc(
+                LaneProbability::MonteCarlo => on_lane_probability_mc_with(
                     ctx.lanes.as_ref(),
                     &g,
                     dir.as_ref(),
-                    cfg.map.mc_samples,
-                    rng,
+                    &mc_z[wi],
                     scratch,
                 ),
             };
@@ -589,7 +611,15 @@ impl Rbpf {
         ParticleOut { dlogw, rejected }
     }
 
-    fn emit(&self, epoch: &GroupEpoch, w: &[f64], work: &[VehWork], rej: &[f64], reseeded: bool, sink: &mut dyn Sink) {
+    fn emit(
+        &self,
+        epoch: &GroupEpoch,
+        w: &[f64],
+        work: &[VehWork],
+        rej: &[f64],
+        reseeded: bool,
+        sink: &mut dyn Sink,
+    ) {
         let ess = effective_sample_size(w);
         for (wi, wk) in work.iter().enumerate() {
             let mut m = ekf::State::zeros();
@@ -635,7 +665,12 @@ impl Rbpf {
             if s.last_seen != epoch.time {
                 continue;
             }
-            let m: f64 = self.parts.iter().zip(w).map(|(p, &pw)| p.bias[j] * pw).sum();
+            let m: f64 = self
+                .parts
+                .iter()
+                .zip(w)
+                .map(|(p, &pw)| p.bias[j] * pw)
+                .sum();
             let v: f64 = self
                 .parts
                 .iter()
@@ -665,7 +700,15 @@ impl Rbpf {
         }
         let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 31);
         let idx = systematic(w, n, rng.random::<f64>());
-        self.parts = idx.iter().map(|&i| self.parts[i].clone()).collect();
+        // Copy into the spare set, reusing its allocations, then swap.
+        self.spare.resize_with(n, || Particle {
+            bias: Vec::new(),
+            veh: Vec::new(),
+        });
+        for (dst, &i) in self.spare.iter_mut().zip(&idx) {
+            dst.clone_from(&self.parts[i]);
+        }
+        std::mem::swap(&mut self.parts, &mut self.spare);
         self.logw = vec![-(n as f64).ln(); n];
         if self.cfg.rbpf.roughening_factor <= 0.0 {
             return;
@@ -764,7 +807,9 @@ impl Estimator for Rbpf {
             fresh_all = true;
         } else {
             // Predict the biases.
-            let dt = self.last_time.map_or(self.cfg.dt_s, |t| epoch.time.diff_s(&t));
+            let dt = self
+                .last_time
+                .map_or(self.cfg.dt_s, |t| epoch.time.diff_s(&t));
             let sc = self.cfg.rbpf.sigma_c2_m2s2.sqrt() * dt;
             let (seed, ei) = (self.cfg.seed, self.epoch_index);
             for (k, p) in self.parts.iter_mut().enumerate() {
@@ -800,6 +845,20 @@ impl Estimator for Rbpf {
         // Update every particle (in parallel; each has its own random stream).
         let (cfg, ctx, gate, q) = (&self.cfg, &self.ctx, &self.gate, &self.q);
         let (seed, ei) = (cfg.seed, self.epoch_index);
+        // Monte Carlo map weight: one set of N_m standard-normal pairs per vehicle and epoch,
+        // shared by the particles (common random numbers).
+        let mc_z: Vec<Vec<[f64; 2]>> = if cfg.map.lane_probability == LaneProbability::MonteCarlo {
+            work.iter()
+                .map(|w| {
+                    let mut r = stream(seed, ei, w.slot as u64, 61);
+                    (0..cfg.map.mc_samples)
+                        .map(|_| [StandardNormal.sample(&mut r), StandardNormal.sample(&mut r)])
+                        .collect()
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         let outs: Vec<ParticleOut> = self
             .parts
             .par_iter_mut()
@@ -807,7 +866,7 @@ impl Estimator for Rbpf {
             .with_min_len(8)
             .map_init(Vec::new, |scratch, (k, p)| {
                 let mut rng = stream(seed, ei, k as u64, 1);
-                Self::update_particle(cfg, ctx, gate, q, p, &work, &mut rng, scratch)
+                Self::update_particle(cfg, ctx, gate, q, p, &work, &mc_z, &mut rng, scratch)
             })
             .collect();
         for (lw, o) in self.logw.iter_mut().zip(&outs) {
@@ -826,7 +885,12 @@ impl Estimator for Rbpf {
             let fresh: Vec<usize> = (0..self.vehs.len()).collect();
             work = self.make_work(epoch, &fresh);
             for wk in work.iter_mut() {
-                wk.sat_slot = wk.geom.sats.iter().map(|s| self.sat_slot(s.prn).expect("slot")).collect();
+                wk.sat_slot = wk
+                    .geom
+                    .sats
+                    .iter()
+                    .map(|s| self.sat_slot(s.prn).expect("slot"))
+                    .collect();
             }
             let n = self.parts.len();
             w = Some(vec![1.0 / n as f64; n]);
@@ -880,7 +944,13 @@ impl Rbpf {
                 continue;
             }
             xy = [xy[0] / c as f64, xy[1] / c as f64];
-            let geom = VehicleGeometry::new(&self.ctx.proj, xy, self.ctx.height_at(xy), ve, mask_rad(&self.cfg));
+            let geom = VehicleGeometry::new(
+                &self.ctx.proj,
+                xy,
+                self.ctx.height_at(xy),
+                ve,
+                mask_rad(&self.cfg),
+            );
             if geom.sats.is_empty() {
                 continue;
             }
