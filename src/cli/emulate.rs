@@ -1,0 +1,255 @@
+//! `coopnav emulate --net NET --fcd FCD --preset NAME --seed N --out DIR [--config FILE]`:
+//! emulates the GNSS logs of every vehicle of a SUMO trace and writes a run directory (one
+//! RINEX 3.04 OBS file per vehicle, a RINEX 3 NAV file, ground truth CSV, manifest.json).
+use anyhow::Context;
+use coopnav::frames::{Geodetic, NetProjection};
+use coopnav::gnss::emulator::run_dir::write_run_dir;
+use coopnav::gnss::emulator::{
+    emulate_with_progress, synthetic_nav_for, EmulatorConfig, Manifest, PRESET_NAMES,
+};
+use coopnav::gnss::rinex::{read_nav, write_nav, write_obs, ObsWriteOptions};
+use coopnav::gnss::{NavData, ObsLog};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `coopnav emulate`.
+#[derive(Debug, clap::Args)]
+pub struct EmulateArgs {
+    /// SUMO network (.net.xml[.gz]).
+    #[arg(long)]
+    pub net: PathBuf,
+    /// SUMO FCD trace (.xml[.gz]) driven on that network.
+    #[arg(long)]
+    pub fcd: PathBuf,
+    /// Error model preset; `--config` changes individual values on top of it.
+    #[arg(long, default_value = "realistic", value_parser = PRESET_NAMES)]
+    pub preset: String,
+    /// Seed of every random process (same inputs and seed give identical files).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output run directory (created; files of an earlier run are replaced).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// TOML (or .json) file with configuration values merged over the preset, e.g.
+    /// `rate_hz = 5.0` or a `[multipath]` table (a table with `model` replaces the preset's).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// RINEX navigation file to use instead of the synthetic constellation (its ephemerides
+    /// must cover the scenario's start, config `start`).
+    #[arg(long)]
+    pub nav: Option<PathBuf>,
+    /// Geodetic origin LAT,LON,HEIGHT (deg, deg, m) for networks without a projection
+    /// (default: 42.2995,-83.6983,260, Mcity Ann Arbor).
+    #[arg(long, value_name = "LAT,LON,H")]
+    pub origin: Option<String>,
+    /// Scenario name in the manifest (default: the FCD file's stem).
+    #[arg(long)]
+    pub scenario: Option<String>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Merges `over` into `base`: tables recursively, except a table that names a `model` (a
+/// tagged enum of the configuration), which replaces the base's table whole.
+fn merge(base: &mut toml::Value, over: toml::Value) {
+    match (base, over) {
+        (toml::Value::Table(b), toml::Value::Table(o)) => {
+            for (k, v) in o {
+                match b.get_mut(&k) {
+                    Some(bv @ toml::Value::Table(_))
+                        if v.as_table().is_some_and(|t| !t.contains_key("model")) =>
+                    {
+                        merge(bv, v)
+                    }
+                    _ => {
+                        b.insert(k, v);
+                    }
+                }
+            }
+        }
+        (b, o) => *b = o,
+    }
+}
+
+/// The configuration: the preset with the file's values merged over it.
+pub fn resolve_config(preset: &str, file: Option<&Path>) -> anyhow::Result<EmulatorConfig> {
+    let base = EmulatorConfig::preset(preset).with_context(|| {
+        format!(
+            "unknown preset {preset:?} (known: {})",
+            PRESET_NAMES.join(", ")
+        )
+    })?;
+    let Some(path) = file else {
+        return Ok(base);
+    };
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read the configuration file {}", path.display()))?;
+    let over: toml::Value = if path.extension().is_some_and(|e| e == "json") {
+        let j: serde_json::Value = serde_json::from_str(&text)
+            .with_context(|| format!("{}: not valid JSON", path.display()))?;
+        toml::Value::try_from(j).with_context(|| format!("{}: unusable JSON", path.display()))?
+    } else {
+        toml::Value::Table(
+            toml::from_str::<toml::Table>(&text)
+                .with_context(|| format!("{}: not valid TOML", path.display()))?,
+        )
+    };
+    let mut v = toml::Value::try_from(&base).context("serializing the preset")?;
+    merge(&mut v, over);
+    let cfg: EmulatorConfig = v
+        .try_into()
+        .with_context(|| format!("{}: not an emulator configuration", path.display()))?;
+    cfg.validate()
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    Ok(cfg)
+}
+
+/// Parses `LAT,LON,H` (degrees, degrees, metres).
+pub fn parse_origin(s: &str) -> anyhow::Result<Geodetic> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .with_context(|| format!("--origin {s:?}: expected LAT,LON,HEIGHT in numbers"))?;
+    match v[..] {
+        [lat, lon, h]
+            if (-90.0..=90.0).contains(&lat)
+                && (-180.0..=360.0).contains(&lon)
+                && h.is_finite() =>
+        {
+            Ok(Geodetic::from_degrees(lat, lon, h))
+        }
+        _ => anyhow::bail!("--origin {s:?}: expected LAT,LON,HEIGHT (degrees, degrees, metres)"),
+    }
+}
+
+fn scenario_name(fcd: &Path) -> String {
+    let name = fcd
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut s = name.as_str();
+    for suffix in [".gz", ".xml", ".fcd"] {
+        s = s.strip_suffix(suffix).unwrap_or(s);
+    }
+    s.to_string()
+}
+
+/// Runs `coopnav emulate`.
+pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
+    let cfg = resolve_config(&args.preset, args.config.as_deref())?;
+    let origin = args.origin.as_deref().map(parse_origin).transpose()?;
+    let map = coopnav::sumo::read_net(&args.net)?;
+    let proj = NetProjection::from_location(&map.location, origin)
+        .with_context(|| format!("{}: the network's <location>", args.net.display()))?;
+    let traj = coopnav::sumo::read_fcd(&args.fcd)?;
+    let nav: NavData = match &args.nav {
+        Some(p) => read_nav(p)?,
+        None => synthetic_nav_for(&traj, &cfg),
+    };
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new(traj.vehicles.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "emulating {bar:40} {pos}/{len} vehicles, {elapsed} elapsed, ETA {eta}",
+            )
+            .expect("valid template"),
+        );
+        b
+    };
+    let run = emulate_with_progress(&traj, &map, &proj, &nav, &cfg, args.seed, &|| bar.inc(1))
+        .with_context(|| format!("emulating {}", args.fcd.display()))?;
+    bar.finish_and_clear();
+
+    let manifest = Manifest {
+        scenario: args
+            .scenario
+            .clone()
+            .unwrap_or_else(|| scenario_name(&args.fcd)),
+        net_path: args.net.display().to_string(),
+        fcd_path: args.fcd.display().to_string(),
+        nav_path: args.nav.as_ref().map(|p| p.display().to_string()),
+        preset: args.preset.clone(),
+        config_path: args.config.as_ref().map(|p| p.display().to_string()),
+        seed: args.seed,
+        config: cfg,
+        coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
+        vehicles: run.logs.len(),
+        vehicle_epochs: run.truth.samples.len(),
+        obs_files: Default::default(),
+    };
+    let opts = ObsWriteOptions {
+        comments: vec![
+            format!(
+                "coopnav emulate, preset {}, seed {}",
+                args.preset, args.seed
+            ),
+            "antenna: vehicle centre, half a length behind SUMO's bumper".into(),
+        ],
+        ..ObsWriteOptions::default()
+    };
+    let obs = |w: &mut dyn Write, log: &ObsLog| {
+        let mut w = w;
+        write_obs(&mut w, log, &opts)
+    };
+    let navw = |w: &mut dyn Write, n: &NavData| {
+        let mut w = w;
+        write_nav(&mut w, n)
+    };
+    let m = write_run_dir(&args.out, &run, &manifest, &obs, &navw)
+        .with_context(|| format!("writing the run directory {}", args.out.display()))?;
+    println!(
+        "emulated {} vehicles, {} vehicle-epochs ({} preset, seed {}) -> {}",
+        m.vehicles,
+        m.vehicle_epochs,
+        m.preset,
+        m.seed,
+        args.out.display()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use coopnav::gnss::emulator::MultipathConfig;
+
+    #[test]
+    fn config_file_merges_over_the_preset() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("c.toml");
+        std::fs::write(&p, "rate_hz = 5.0\n[noise]\nsigma_z_m = 2.0\n").unwrap();
+        let c = resolve_config("paper-multipath", Some(&p)).unwrap();
+        assert_eq!(c.rate_hz, 5.0);
+        assert_eq!(c.noise.sigma_z_m, 2.0);
+        // Values the file does not name stay the preset's.
+        assert!(!c.noise.elevation_dependent);
+        assert_eq!(c.max_satellites, Some(6));
+        assert!(matches!(c.multipath, MultipathConfig::Bernoulli { .. }));
+        std::fs::write(&p, "[multipath]\nmodel = \"none\"\n").unwrap();
+        let c = resolve_config("paper-multipath", Some(&p)).unwrap();
+        assert_eq!(c.multipath, MultipathConfig::None);
+        std::fs::write(&p, "rate_hz = -1.0\n").unwrap();
+        let e = resolve_config("realistic", Some(&p)).unwrap_err();
+        assert!(
+            format!("{e:#}").contains("rate_hz must be a positive number"),
+            "{e:#}"
+        );
+        std::fs::write(&p, "sigma = 1\n").unwrap();
+        assert!(resolve_config("realistic", Some(&p)).is_err());
+        assert!(resolve_config("paper", None).is_err());
+    }
+
+    #[test]
+    fn origin_and_scenario_name() {
+        let g = parse_origin("42.3,-83.7,250").unwrap();
+        assert!((g.lat_deg() - 42.3).abs() < 1e-12 && g.height_m == 250.0);
+        assert!(parse_origin("42.3,-83.7").is_err());
+        assert!(parse_origin("north").is_err());
+        assert_eq!(scenario_name(Path::new("traces/grid.fcd.xml.gz")), "grid");
+        assert_eq!(scenario_name(Path::new("x.xml")), "x");
+    }
+}

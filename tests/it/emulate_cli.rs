@@ -1,0 +1,257 @@
+//! Integration tests: `coopnav emulate` end to end — the run directory, identical bytes for any
+//! thread count, one-line errors, and RTKLIB's single-point solution of an emulated log
+//! against the ground truth.
+use super::common::{coopnav, run};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// A 1 km straight two-lane road without projection, and an FCD trace of `n` vehicles driving
+/// east at 12 m/s for `secs` seconds (1 s steps), written as SUMO writes them.
+fn scenario(dir: &Path, n: usize, secs: usize) -> (PathBuf, PathBuf) {
+    let net = dir.join("road.net.xml");
+    std::fs::write(
+        &net,
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50">
+    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,1000.00,0.00" origBoundary="0.00,0.00,1000.00,0.00" projParameter="!"/>
+    <edge id="E0" from="J0" to="J1" priority="-1">
+        <lane id="E0_0" index="0" speed="13.89" length="1000.00" shape="0.00,-4.80 1000.00,-4.80"/>
+        <lane id="E0_1" index="1" speed="13.89" length="1000.00" shape="0.00,-1.60 1000.00,-1.60"/>
+    </edge>
+    <junction id="J0" type="dead_end" x="0.00" y="0.00" incLanes="" intLanes="" shape="0.00,0.00 0.00,-6.40"/>
+    <junction id="J1" type="dead_end" x="1000.00" y="0.00" incLanes="E0_0 E0_1" intLanes="" shape="1000.00,-6.40 1000.00,0.00"/>
+</net>
+"#,
+    )
+    .unwrap();
+    let mut fcd = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fcd-export>\n");
+    for s in 0..=secs {
+        fcd += &format!("    <timestep time=\"{s}.00\">\n");
+        for i in 0..n {
+            let x = 20.0 + 15.0 * i as f64 + 12.0 * s as f64;
+            let lane = i % 2;
+            let y = if lane == 0 { -4.8 } else { -1.6 };
+            fcd += &format!(
+                "        <vehicle id=\"veh{i}\" x=\"{x:.2}\" y=\"{y:.2}\" angle=\"90.00\" type=\"DEFAULT_VEHTYPE\" speed=\"12.00\" pos=\"{x:.2}\" lane=\"E0_{lane}\" slope=\"0.00\"/>\n"
+            );
+        }
+        fcd += "    </timestep>\n";
+    }
+    fcd += "</fcd-export>\n";
+    let fcd_path = dir.join("road.fcd.xml");
+    std::fs::write(&fcd_path, fcd).unwrap();
+    (net, fcd_path)
+}
+
+fn read_dir_bytes(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    for sub in ["", "obs", "truth"] {
+        for e in std::fs::read_dir(dir.join(sub)).unwrap() {
+            let e = e.unwrap();
+            if e.file_type().unwrap().is_file() {
+                out.insert(
+                    format!("{sub}/{}", e.file_name().to_string_lossy()),
+                    std::fs::read(e.path()).unwrap(),
+                );
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn emulate_writes_the_run_directory_with_identical_bytes_for_any_thread_count() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (net, fcd) = scenario(tmp.path(), 4, 20);
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let out = tmp.path().join(format!("run{threads}"));
+        let (code, stdout, stderr) = run(coopnav()
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["emulate", "--net"])
+            .arg(&net)
+            .arg("--fcd")
+            .arg(&fcd)
+            .args([
+                "--preset",
+                "paper-multipath",
+                "--seed",
+                "5",
+                "--quiet",
+                "--out",
+            ])
+            .arg(&out));
+        assert_eq!(code, 0, "{stderr}");
+        assert!(stdout.contains("emulated 4 vehicles"), "{stdout}");
+        outs.push(read_dir_bytes(&out));
+    }
+    assert_eq!(outs[0], outs[1], "bytes depend on the thread count");
+    let files: Vec<&String> = outs[0].keys().collect();
+    for f in [
+        "/manifest.json",
+        "/nav.rnx",
+        "obs/veh0.obs",
+        "obs/veh3.obs",
+        "truth/vehicles.csv",
+        "truth/common_bias.csv",
+        "truth/multipath.csv",
+    ] {
+        assert!(outs[0].contains_key(f), "{f} missing from {files:?}");
+    }
+    let m: serde_json::Value = serde_json::from_slice(&outs[0]["/manifest.json"]).unwrap();
+    assert_eq!(m["scenario"], "road");
+    assert_eq!(m["seed"], 5);
+    assert_eq!(m["preset"], "paper-multipath");
+    assert_eq!(m["config"]["max_satellites"], 6);
+    assert_eq!(m["config"]["multipath"]["probability"], 0.25);
+    assert_eq!(m["vehicle_epochs"], 4 * 201);
+    assert_eq!(m["coopnav_version"], env!("CARGO_PKG_VERSION"));
+    let obs = String::from_utf8(outs[0]["obs/veh0.obs"].clone()).unwrap();
+    assert!(obs.contains("GROUND_CRAFT"));
+    assert!(obs.starts_with("     3.04"));
+    // The truth reads back with the library reader.
+    let truth = coopnav::gnss::truth::read_truth(&tmp.path().join("run1")).unwrap();
+    assert_eq!(truth.samples.len(), 4 * 201);
+}
+
+#[test]
+fn emulate_errors_are_one_line_with_exit_2() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (net, fcd) = scenario(tmp.path(), 1, 2);
+    let bad_cfg = tmp.path().join("bad.toml");
+    std::fs::write(&bad_cfg, "[noise]\nsigma_z_m = -1.0\n").unwrap();
+    let cases: Vec<(Vec<std::ffi::OsString>, &str)> = vec![
+        (
+            vec![
+                "--net".into(),
+                tmp.path().join("missing.net.xml").into(),
+                "--fcd".into(),
+                fcd.clone().into(),
+            ],
+            "missing.net.xml",
+        ),
+        (
+            vec![
+                "--net".into(),
+                net.clone().into(),
+                "--fcd".into(),
+                fcd.clone().into(),
+                "--config".into(),
+                bad_cfg.clone().into(),
+            ],
+            "noise.sigma_z_m must be a non-negative number",
+        ),
+        (
+            vec![
+                "--net".into(),
+                net.clone().into(),
+                "--fcd".into(),
+                net.clone().into(),
+            ],
+            "road.net.xml",
+        ),
+    ];
+    for (args, want) in cases {
+        let (code, _, stderr) = run(coopnav()
+            .arg("emulate")
+            .args(&args)
+            .arg("--out")
+            .arg(tmp.path().join("out")));
+        assert_eq!(code, 2, "{stderr}");
+        assert!(stderr.starts_with("coopnav: error: "), "{stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(want), "{stderr} lacks {want}");
+    }
+}
+
+/// RTKLIB single-point positioning of an emulated vehicle agrees with the ground truth within
+/// the emulated error budget. `realistic`: SIS 0.6 m, ionosphere residual ~25 % of a few
+/// metres, noise 0.5 m / sin(el), multipath ~1 m at low elevation; with PDOP about 2 the
+/// horizontal RMS error stays well below 5 m and the mean below 3 m. Those are budgets with
+/// margin, not fits: a wrong sign of the Earth rotation or clock term costs tens of metres.
+const HORIZONTAL_RMS_BUDGET_M: f64 = 5.0;
+/// See [`HORIZONTAL_RMS_BUDGET_M`].
+const HORIZONTAL_MEAN_BUDGET_M: f64 = 3.0;
+
+#[test]
+fn rtklib_solves_an_emulated_log_within_the_error_budget() {
+    if std::process::Command::new("rnx2rtkp")
+        .arg("-?")
+        .output()
+        .is_err()
+    {
+        assert!(std::env::var_os("CI").is_none(), "rnx2rtkp missing in CI");
+        eprintln!("note: rnx2rtkp not installed: test skipped");
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (net, fcd) = scenario(tmp.path(), 2, 60);
+    let out = tmp.path().join("run");
+    let (code, _, stderr) = run(coopnav()
+        .args(["emulate", "--net"])
+        .arg(&net)
+        .arg("--fcd")
+        .arg(&fcd)
+        .args(["--preset", "realistic", "--seed", "3", "--quiet", "--out"])
+        .arg(&out));
+    assert_eq!(code, 0, "{stderr}");
+    let conf = tmp.path().join("spp.conf");
+    std::fs::write(
+        &conf,
+        "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
+         pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=10\nout-solformat=xyz\n\
+         out-timesys=gpst\nout-timeform=tow\n",
+    )
+    .unwrap();
+    let pos = tmp.path().join("veh0.pos");
+    let o = std::process::Command::new("rnx2rtkp")
+        .arg("-k")
+        .arg(&conf)
+        .arg("-o")
+        .arg(&pos)
+        .arg(out.join("obs/veh0.obs"))
+        .arg(out.join("nav.rnx"))
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let truth = coopnav::gnss::truth::read_truth(&out).unwrap();
+    let by_time: BTreeMap<i64, &coopnav::gnss::truth::TruthSample> = truth
+        .samples
+        .iter()
+        .filter(|s| s.vehicle == "veh0")
+        .map(|s| ((s.time.tow_s * 10.0).round() as i64, s))
+        .collect();
+    let (mut n, mut se, mut sn, mut s2) = (0usize, 0.0, 0.0, 0.0);
+    for l in std::fs::read_to_string(&pos).unwrap().lines() {
+        if l.starts_with('%') || l.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<f64> = l
+            .split_whitespace()
+            .take(5)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let t = by_time[&((f[1] * 10.0).round() as i64)];
+        let g =
+            coopnav::frames::Geodetic::from_degrees(t.lat_lon_h[0], t.lat_lon_h[1], t.lat_lon_h[2]);
+        let frame = coopnav::frames::LocalFrame::new(g);
+        let d = frame.ecef_to_enu(&nalgebra::Vector3::new(f[2], f[3], f[4]));
+        n += 1;
+        se += d.x;
+        sn += d.y;
+        s2 += d.x * d.x + d.y * d.y;
+    }
+    assert_eq!(
+        n,
+        by_time.len(),
+        "RTKLIB solved {n} of {} epochs",
+        by_time.len()
+    );
+    let rms = (s2 / n as f64).sqrt();
+    let mean = ((se / n as f64).powi(2) + (sn / n as f64).powi(2)).sqrt();
+    eprintln!(
+        "RTKLIB vs truth: horizontal RMS {rms:.2} m, mean offset {mean:.2} m over {n} epochs"
+    );
+    assert!(rms < HORIZONTAL_RMS_BUDGET_M, "{rms}");
+    assert!(mean < HORIZONTAL_MEAN_BUDGET_M, "{mean}");
+}
