@@ -7,6 +7,8 @@
 pub mod atmosphere;
 pub mod emulator;
 pub mod orbit;
+pub mod rinex;
+pub mod spp;
 pub mod truth;
 
 use crate::frames::GpsTime;

@@ -3,8 +3,16 @@
 //! Gaussian lies on a lane).
 //!
 //! Knows nothing of XML: [`crate::sumo`] builds a [`RoadMap`] from a `.net.xml` file.
+pub mod prob;
+
 use crate::frames::NetLocation;
 use serde::{Deserialize, Serialize};
+
+pub mod index;
+
+pub use index::{
+    heading_difference_rad, LaneIndex, LaneIndexParams, LaneMatch, LaneSegment, SegmentProjection,
+};
 
 /// What an edge is for, from SUMO's `function` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
