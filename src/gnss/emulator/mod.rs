@@ -162,7 +162,18 @@ pub fn light_time_geometry(
     t_r: &GpsTime,
     rx_ecef_m: &Vector3<f64>,
 ) -> (SatState, f64, f64) {
-    let mut tau = 0.075;
+    light_time_geometry_from(eph, t_r, rx_ecef_m, 0.075)
+}
+
+/// [`light_time_geometry`] starting the iteration from `tau0_s` (the previous epoch's light
+/// time saves an iteration).
+pub fn light_time_geometry_from(
+    eph: &GpsEphemeris,
+    t_r: &GpsTime,
+    rx_ecef_m: &Vector3<f64>,
+    tau0_s: f64,
+) -> (SatState, f64, f64) {
+    let mut tau = tau0_s;
     let mut out = None;
     for _ in 0..12 {
         let s = sat_state(eph, &t_r.add_s(-tau));
@@ -736,8 +747,13 @@ fn common_error_m(
     j: usize,
 ) -> f64 {
     let k = klobuchar_delay_m(alpha, beta, g.lat_rad, g.lon_rad, az, el, t.tow_s);
+    common_error_from_klobuchar(c, k, el, i, j)
+}
+
+/// [`common_error_m`] given the broadcast Klobuchar delay `k_m` already computed.
+fn common_error_from_klobuchar(c: &Common, k_m: f64, el: f64, i: usize, j: usize) -> f64 {
     c.sat_res[j][i]
-        + c.iono_scale * k
+        + c.iono_scale * k_m
         + klobuchar_obliquity(el) * c.iono_res[j][i]
         + c.tropo_res[i] / el.sin()
 }
@@ -778,6 +794,7 @@ fn emulate_vehicle(
     let mut wander = (cfg.wander.sigma_m > 0.0)
         .then(|| SecondOrderGaussMarkov::new(cfg.wander.sigma_m, cfg.wander.tau_s, dt, &mut rng));
     let mut mp: Vec<MpState> = (0..=MAX_PRN).map(|_| MpState::Fresh).collect();
+    let mut last_tau = [0.075f64; MAX_PRN + 1];
     let mask = cfg.elevation_mask_deg.to_radians();
     let lambda = C_MPS / L1_HZ;
 
@@ -821,14 +838,16 @@ fn emulate_vehicle(
             if ei == usize::MAX {
                 continue;
             }
-            let (st, rho, _) = light_time_geometry(&nav.ephemerides[ei], &t_r, &rx);
+            let (st, rho, tau) =
+                light_time_geometry_from(&nav.ephemerides[ei], &t_r, &rx, last_tau[p as usize]);
+            last_tau[p as usize] = tau;
             let (el, az) = el_az(&frame, &rx, &st.pos_m);
             if el < mask {
                 continue;
             }
             let kl = klobuchar_delay_m(alpha, beta, g.lat_rad, g.lon_rad, az, el, t.tow_s);
             let saas = saastamoinen_delay_m(g.lat_rad, g.height_m, el);
-            let common_m = common_error_m(common, alpha, beta, &g, el, az, &t, i, j);
+            let common_m = common_error_from_klobuchar(common, kl, el, i, j);
             let m = match &cfg.multipath {
                 MultipathConfig::None => 0.0,
                 MultipathConfig::Bernoulli {
