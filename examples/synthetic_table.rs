@@ -10,12 +10,24 @@ fn main() {
     let epochs: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(600);
     let braking = args.iter().any(|a| a == "--braking");
     for mp in [0.0, 0.25] {
-        println!("multipath probability {mp}{}", if braking { ", braking" } else { "" });
+        println!(
+            "multipath probability {mp}{}",
+            if braking { ", braking" } else { "" }
+        );
         for m in METHODS {
             let (mut rms, mut c95) = (Vec::new(), Vec::new());
             for seed in 1..=seeds {
-                let s = generate(&ScenarioParams { seed, epochs, multipath_prob: mp, braking, ..Default::default() });
-                let cfg = EstimatorConfig { seed, ..Default::default() };
+                let s = generate(&ScenarioParams {
+                    seed,
+                    epochs,
+                    multipath_prob: mp,
+                    braking,
+                    ..Default::default()
+                });
+                let cfg = EstimatorConfig {
+                    seed,
+                    ..Default::default()
+                };
                 let est = run_method(&s, m, &cfg).expect("run");
                 let r = evaluate(&s, &est, 10);
                 rms.push(r.rms_m);
@@ -26,7 +38,9 @@ fn main() {
                 "  {m:16} rms {:6.2} m  within95 {:5.1} %   per seed rms {:?}",
                 mean(&rms),
                 100.0 * mean(&c95),
-                rms.iter().map(|x| (x * 100.0).round() / 100.0).collect::<Vec<_>>()
+                rms.iter()
+                    .map(|x| (x * 100.0).round() / 100.0)
+                    .collect::<Vec<_>>()
             );
         }
     }

@@ -2,6 +2,7 @@
 //! every error is printed as one line and exits with code 2.
 use clap::{Parser, Subcommand};
 
+mod emulate;
 mod inspect;
 mod spp;
 
@@ -17,6 +18,8 @@ pub struct Cli {
 enum Command {
     /// Print the version (placeholder until subcommands land).
     Version,
+    /// Emulate the GNSS logs of a SUMO trace: RINEX OBS per vehicle, NAV, truth, manifest.
+    Emulate(emulate::EmulateArgs),
     /// Summarise a SUMO network (.net.xml[.gz]) or FCD trace.
     Inspect(inspect::InspectArgs),
     /// Single-point positioning of a RINEX observation file with a navigation file (CSV out).
@@ -47,6 +50,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             println!("coopnav {}", env!("CARGO_PKG_VERSION"));
             Ok(())
         }
+        Command::Emulate(args) => emulate::run(args),
         Command::Inspect(a) => inspect::run(&a),
         Command::Spp(args) => spp::run(args),
     }

@@ -14,7 +14,7 @@
 //! mean over the satellites in view (the part a receiver clock cannot absorb).
 use super::config::EstimatorConfig;
 use super::resample::{normalise_log_weights, stream};
-use super::single::{fix, lane_of, finite_estimate, FORGET_AFTER_S};
+use super::single::{finite_estimate, fix, lane_of, FORGET_AFTER_S};
 use super::{
     CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
     VehicleEstimate,
@@ -73,7 +73,10 @@ pub fn search_correction(
     rng: &mut impl rand::Rng,
 ) -> Option<Correction> {
     let l = spread.cholesky().map(|c| c.l()).unwrap_or_else(|| {
-        Matrix2::from_diagonal(&Vector2::new(spread[(0, 0)].max(0.0).sqrt(), spread[(1, 1)].max(0.0).sqrt()))
+        Matrix2::from_diagonal(&Vector2::new(
+            spread[(0, 0)].max(0.0).sqrt(),
+            spread[(1, 1)].max(0.0).sqrt(),
+        ))
     });
     let mut scratch = Vec::new();
     let mut parts = Vec::with_capacity(n);
@@ -191,16 +194,19 @@ impl Estimator for StaticCmm {
             cof += c / fixes.len() as f64;
             let r = c * s2;
             if self.smoothed {
-                let sm = self.smoothers.entry(ve.id.clone()).or_insert_with(|| Smoother {
-                    x: Vector4::new(f.xy[0], 0.0, f.xy[1], 0.0),
-                    p: Matrix4::from_diagonal(&Vector4::new(
-                        r[(0, 0)],
-                        self.cfg.init.sigma_vel_mps.powi(2),
-                        r[(1, 1)],
-                        self.cfg.init.sigma_vel_mps.powi(2),
-                    )),
-                    last: epoch.time,
-                });
+                let sm = self
+                    .smoothers
+                    .entry(ve.id.clone())
+                    .or_insert_with(|| Smoother {
+                        x: Vector4::new(f.xy[0], 0.0, f.xy[1], 0.0),
+                        p: Matrix4::from_diagonal(&Vector4::new(
+                            r[(0, 0)],
+                            self.cfg.init.sigma_vel_mps.powi(2),
+                            r[(1, 1)],
+                            self.cfg.init.sigma_vel_mps.powi(2),
+                        )),
+                        last: epoch.time,
+                    });
                 let dt = epoch.time.diff_s(&sm.last);
                 if dt > FORGET_AFTER_S || dt < 0.0 {
                     sm.x = Vector4::new(f.xy[0], 0.0, f.xy[1], 0.0);

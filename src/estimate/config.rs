@@ -414,7 +414,10 @@ impl EstimatorConfig {
         pos("motion.sigma_ay2_m2s4", self.motion.sigma_ay2_m2s4)?;
         nonneg("motion.sigma_b2_m2s2", self.motion.sigma_b2_m2s2)?;
         nonneg("motion.sigma_d2_m2s4", self.motion.sigma_d2_m2s4)?;
-        nonneg("motion.min_heading_speed_mps", self.motion.min_heading_speed_mps)?;
+        nonneg(
+            "motion.min_heading_speed_mps",
+            self.motion.min_heading_speed_mps,
+        )?;
         if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
             return Err(ConfigError::Invalid {
                 field: "motion.adaptive_max_scale",
@@ -431,7 +434,10 @@ impl EstimatorConfig {
             });
         }
         pos("init.sigma_vel_mps", self.init.sigma_vel_mps)?;
-        pos("init.sigma_clock_drift_mps", self.init.sigma_clock_drift_mps)?;
+        pos(
+            "init.sigma_clock_drift_mps",
+            self.init.sigma_clock_drift_mps,
+        )?;
         pos("init.min_sigma_pos_m", self.init.min_sigma_pos_m)?;
         count("map.mc_samples", self.map.mc_samples)?;
         if !(self.map.max_heading_diff_deg > 0.0 && self.map.max_heading_diff_deg <= 180.0) {
@@ -441,7 +447,10 @@ impl EstimatorConfig {
                 expected: "an angle in (0, 180] degrees",
             });
         }
-        nonneg("map.min_direction_speed_mps", self.map.min_direction_speed_mps)?;
+        nonneg(
+            "map.min_direction_speed_mps",
+            self.map.min_direction_speed_mps,
+        )?;
         unit_open("map.min_lane_probability", self.map.min_lane_probability)?;
         if !self.map.ground_height_m.is_finite() {
             return Err(ConfigError::Invalid {
@@ -510,7 +519,8 @@ mod tests {
         assert!(e.to_string().contains("rbpf.alpha1"), "{e}");
         let e = EstimatorConfig::from_toml_str("[rbpf]\nalpha2 = 0.5\n", "x").unwrap_err();
         assert!(e.to_string().contains("rbpf.alpha2"), "{e}");
-        let e = EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
+        let e =
+            EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
         assert!(e.to_string().contains("sigma_z2_m2"), "{e}");
         assert!(EstimatorConfig::from_toml_str("seed = 7\n[map]\nmc_samples = 50\n", "x").is_ok());
     }

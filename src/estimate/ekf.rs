@@ -62,7 +62,11 @@ pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64, along_scale:
     } else {
         let (c, s) = (vx / sp, vy / sp);
         let sc = q.sigma_ay2_m2s4;
-        (sa * c * c + sc * s * s, (sa - sc) * c * s, sa * s * s + sc * c * c)
+        (
+            sa * c * c + sc * s * s,
+            (sa - sc) * c * s,
+            sa * s * s + sc * c * c,
+        )
     };
     let dt2 = dt_s * dt_s;
     let (f4, f3, f2) = (dt2 * dt2 / 4.0, dt2 * dt_s / 2.0, dt2);

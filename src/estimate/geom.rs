@@ -49,7 +49,9 @@ impl VehicleGeometry {
             .meas
             .iter()
             .filter(|m| m.elevation_rad >= elevation_mask_rad)
-            .filter(|m| m.corrected_m().is_finite() && m.sat_pos_ecef_m.iter().all(|v| v.is_finite()))
+            .filter(|m| {
+                m.corrected_m().is_finite() && m.sat_pos_ecef_m.iter().all(|v| v.is_finite())
+            })
             .map(|m: &Measurement| SatGeom {
                 prn: m.prn,
                 sat_m: m.sat_pos_ecef_m,

@@ -27,13 +27,22 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// Every method id, in the order of the paper's comparison.
-pub const METHODS: [&str; 6] = ["spp", "ekf", "static", "smoothed_static", "rbpf", "rbpf_paper"];
+pub const METHODS: [&str; 6] = [
+    "spp",
+    "ekf",
+    "static",
+    "smoothed_static",
+    "rbpf",
+    "rbpf_paper",
+];
 
 /// Errors of the estimators.
 #[derive(Debug, thiserror::Error)]
 pub enum EstimateError {
     /// A method id that does not exist.
-    #[error("unknown method {0:?}: expected one of spp, ekf, static, smoothed_static, rbpf, rbpf_paper")]
+    #[error(
+        "unknown method {0:?}: expected one of spp, ekf, static, smoothed_static, rbpf, rbpf_paper"
+    )]
     UnknownMethod(String),
     /// Too few satellites for a fix.
     #[error("vehicle {vehicle}: {found} usable satellites, at least {needed} needed")]
@@ -137,7 +146,12 @@ pub fn build(
         "ekf" => Box::new(single::EkfEstimator::new(ctx, config.clone())),
         "static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), false)),
         "smoothed_static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), true)),
-        "rbpf" => Box::new(rbpf::Rbpf::new(ctx, config.clone(), truth_common_bias, "rbpf")?),
+        "rbpf" => Box::new(rbpf::Rbpf::new(
+            ctx,
+            config.clone(),
+            truth_common_bias,
+            "rbpf",
+        )?),
         "rbpf_paper" => Box::new(rbpf::Rbpf::new(
             ctx,
             config.paper_preset(),

@@ -28,10 +28,10 @@ use super::config::{BiasInit, EstimatorConfig, LaneProbability, Resample, Weight
 use super::ekf::{self, Ekf, ProcessNoise};
 use super::geom::{Fix, VehicleGeometry};
 use super::resample::{effective_sample_size, normalise_log_weights, stream, systematic};
-use super::single::{estimate_from_ekf, finite_estimate, fix, mask_rad, process_noise, FORGET_AFTER_S};
-use super::{
-    CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
+use super::single::{
+    estimate_from_ekf, finite_estimate, fix, mask_rad, process_noise, FORGET_AFTER_S,
 };
+use super::{CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink};
 use crate::frames::GpsTime;
 use crate::map::prob::{
     on_lane_probability_exact, on_lane_probability_mc, DirectionFilter, Gaussian2,
@@ -231,7 +231,11 @@ impl Rbpf {
         let fixes: Vec<(String, Fix)> = epoch
             .vehicles
             .iter()
-            .filter_map(|ve| fix(&self.ctx, &self.cfg, ve, None).ok().map(|f| (ve.id.clone(), f)))
+            .filter_map(|ve| {
+                fix(&self.ctx, &self.cfg, ve, None)
+                    .ok()
+                    .map(|f| (ve.id.clone(), f))
+            })
             .collect();
         if fixes.is_empty() {
             return false;
@@ -329,7 +333,12 @@ impl Rbpf {
                             mean: [f.xy[0] - e[0], f.xy[1] - e[1]],
                             cov: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
                         };
-                        let p = on_lane_probability_exact(self.ctx.lanes.as_ref(), &g, None, &mut scratch);
+                        let p = on_lane_probability_exact(
+                            self.ctx.lanes.as_ref(),
+                            &g,
+                            None,
+                            &mut scratch,
+                        );
                         w += p.max(self.cfg.map.min_lane_probability).ln();
                     }
                     cand.push(e);
@@ -386,7 +395,8 @@ impl Rbpf {
             let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
                 continue;
             };
-            let slots: Vec<Option<usize>> = f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
+            let slots: Vec<Option<usize>> =
+                f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
             self.vehs.push(VehSlot {
                 id: ve.id.clone(),
                 last: epoch.time,
@@ -423,7 +433,13 @@ impl Rbpf {
             let seen: Vec<(usize, usize)> = work
                 .iter()
                 .enumerate()
-                .filter_map(|(wi, w)| w.geom.sats.iter().position(|s| s.prn == prn).map(|k| (wi, k)))
+                .filter_map(|(wi, w)| {
+                    w.geom
+                        .sats
+                        .iter()
+                        .position(|s| s.prn == prn)
+                        .map(|k| (wi, k))
+                })
                 .collect();
             let seed = self.cfg.seed;
             let ei = self.epoch_index;
@@ -479,7 +495,9 @@ impl Rbpf {
 
     fn direction_of(cfg: &EstimatorConfig, e: &Ekf) -> Option<DirectionFilter> {
         let (vx, vy) = (e.x[ekf::IVX], e.x[ekf::IVY]);
-        let vsd = (e.p[(ekf::IVX, ekf::IVX)] + e.p[(ekf::IVY, ekf::IVY)]).max(0.0).sqrt();
+        let vsd = (e.p[(ekf::IVX, ekf::IVX)] + e.p[(ekf::IVY, ekf::IVY)])
+            .max(0.0)
+            .sqrt();
         let sp = (vx * vx + vy * vy).sqrt();
         if sp < 2.0 * vsd {
             return None;
@@ -589,7 +607,15 @@ impl Rbpf {
         ParticleOut { dlogw, rejected }
     }
 
-    fn emit(&self, epoch: &GroupEpoch, w: &[f64], work: &[VehWork], rej: &[f64], reseeded: bool, sink: &mut dyn Sink) {
+    fn emit(
+        &self,
+        epoch: &GroupEpoch,
+        w: &[f64],
+        work: &[VehWork],
+        rej: &[f64],
+        reseeded: bool,
+        sink: &mut dyn Sink,
+    ) {
         let ess = effective_sample_size(w);
         for (wi, wk) in work.iter().enumerate() {
             let mut m = ekf::State::zeros();
@@ -635,7 +661,12 @@ impl Rbpf {
             if s.last_seen != epoch.time {
                 continue;
             }
-            let m: f64 = self.parts.iter().zip(w).map(|(p, &pw)| p.bias[j] * pw).sum();
+            let m: f64 = self
+                .parts
+                .iter()
+                .zip(w)
+                .map(|(p, &pw)| p.bias[j] * pw)
+                .sum();
             let v: f64 = self
                 .parts
                 .iter()
@@ -764,7 +795,9 @@ impl Estimator for Rbpf {
             fresh_all = true;
         } else {
             // Predict the biases.
-            let dt = self.last_time.map_or(self.cfg.dt_s, |t| epoch.time.diff_s(&t));
+            let dt = self
+                .last_time
+                .map_or(self.cfg.dt_s, |t| epoch.time.diff_s(&t));
             let sc = self.cfg.rbpf.sigma_c2_m2s2.sqrt() * dt;
             let (seed, ei) = (self.cfg.seed, self.epoch_index);
             for (k, p) in self.parts.iter_mut().enumerate() {
@@ -826,7 +859,12 @@ impl Estimator for Rbpf {
             let fresh: Vec<usize> = (0..self.vehs.len()).collect();
             work = self.make_work(epoch, &fresh);
             for wk in work.iter_mut() {
-                wk.sat_slot = wk.geom.sats.iter().map(|s| self.sat_slot(s.prn).expect("slot")).collect();
+                wk.sat_slot = wk
+                    .geom
+                    .sats
+                    .iter()
+                    .map(|s| self.sat_slot(s.prn).expect("slot"))
+                    .collect();
             }
             let n = self.parts.len();
             w = Some(vec![1.0 / n as f64; n]);
@@ -880,7 +918,13 @@ impl Rbpf {
                 continue;
             }
             xy = [xy[0] / c as f64, xy[1] / c as f64];
-            let geom = VehicleGeometry::new(&self.ctx.proj, xy, self.ctx.height_at(xy), ve, mask_rad(&self.cfg));
+            let geom = VehicleGeometry::new(
+                &self.ctx.proj,
+                xy,
+                self.ctx.height_at(xy),
+                ve,
+                mask_rad(&self.cfg),
+            );
             if geom.sats.is_empty() {
                 continue;
             }

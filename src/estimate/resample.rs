@@ -92,7 +92,12 @@ pub fn mixture_moments(
 
 /// The random stream of one particle at one epoch for one purpose: identical for any thread
 /// count because it depends only on these numbers.
-pub fn stream(seed: u64, epoch: u64, particle: u64, purpose: u64) -> rand::rngs::Xoshiro256PlusPlus {
+pub fn stream(
+    seed: u64,
+    epoch: u64,
+    particle: u64,
+    purpose: u64,
+) -> rand::rngs::Xoshiro256PlusPlus {
     let mut z = seed ^ 0x9E37_79B9_7F4A_7C15;
     for v in [epoch, particle, purpose] {
         z = splitmix(z ^ splitmix(v.wrapping_add(0x632B_E59B_D9B4_E019)));

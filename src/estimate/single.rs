@@ -33,7 +33,12 @@ pub(crate) fn direction(cfg: &EstimatorConfig, vx: f64, vy: f64) -> Option<Direc
     })
 }
 
-pub(crate) fn lane_of(ctx: &Context, cfg: &EstimatorConfig, xy: [f64; 2], v: [f64; 2]) -> Option<String> {
+pub(crate) fn lane_of(
+    ctx: &Context,
+    cfg: &EstimatorConfig,
+    xy: [f64; 2],
+    v: [f64; 2],
+) -> Option<String> {
     let dir = direction(cfg, v[0], v[1]);
     let mut scratch = Vec::new();
     lane_at(ctx.lanes.as_ref(), xy, dir.as_ref(), &mut scratch)
@@ -43,7 +48,11 @@ pub(crate) fn lane_of(ctx: &Context, cfg: &EstimatorConfig, xy: [f64; 2], v: [f6
 /// Replaces non-finite numbers by 0 (positions) so that no NaN reaches an output; returns
 /// whether everything was finite.
 pub(crate) fn finite_estimate(e: &VehicleEstimate) -> bool {
-    e.pos_m.iter().chain(&e.vel_mps).chain(&e.cov_xy_m2).all(|v| v.is_finite())
+    e.pos_m
+        .iter()
+        .chain(&e.vel_mps)
+        .chain(&e.cov_xy_m2)
+        .all(|v| v.is_finite())
         && e.clock_bias_m.is_finite()
         && e.clock_drift_mps.is_finite()
 }
@@ -60,7 +69,14 @@ pub(crate) fn fix(
     start: Option<[f64; 2]>,
 ) -> Result<Fix, EstimateError> {
     let h = |xy: [f64; 2]| ctx.height_at(xy);
-    solve_fix(&ctx.proj, ve, start.unwrap_or(ctx.start_xy), &h, mask_rad(cfg), &|_| 0.0)
+    solve_fix(
+        &ctx.proj,
+        ve,
+        start.unwrap_or(ctx.start_xy),
+        &h,
+        mask_rad(cfg),
+        &|_| 0.0,
+    )
 }
 
 /// `spp`: the single-receiver fix of every vehicle, each epoch alone.
@@ -228,7 +244,13 @@ impl Estimator for EkfEstimator {
                 }
             };
             let xy = [e.x[ekf::IX], e.x[ekf::IY]];
-            let g = VehicleGeometry::new(&self.ctx.proj, xy, self.ctx.height_at(xy), ve, mask_rad(&self.cfg));
+            let g = VehicleGeometry::new(
+                &self.ctx.proj,
+                xy,
+                self.ctx.height_at(xy),
+                ve,
+                mask_rad(&self.cfg),
+            );
             let p = g.ecef(xy[0], xy[1]);
             let mut rows = Vec::with_capacity(g.sats.len());
             let mut nu = Vec::with_capacity(g.sats.len());

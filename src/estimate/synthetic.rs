@@ -158,7 +158,10 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
     let chosen: Vec<&GpsEphemeris> = els.iter().take(p.satellites).map(|(_, e)| *e).collect();
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(p.seed);
     let mut n = || -> f64 { StandardNormal.sample(&mut rng) };
-    let mut common: BTreeMap<u8, f64> = chosen.iter().map(|e| (e.prn, p.common_sigma_m * n())).collect();
+    let mut common: BTreeMap<u8, f64> = chosen
+        .iter()
+        .map(|e| (e.prn, p.common_sigma_m * n()))
+        .collect();
     let initial_common_bias = common.clone();
     // Vehicles: (id, start, unit direction).
     let vehicles: [(&str, [f64; 2], [f64; 2]); 4] = [
@@ -291,7 +294,12 @@ pub fn evaluate(s: &Scenario, est: &[super::VehicleEstimate], skip: usize) -> Me
         };
         let d = [e.pos_m[0] - t[0], e.pos_m[1] - t[1]];
         se += d[0] * d[0] + d[1] * d[1];
-        let c = nalgebra::Matrix2::new(e.cov_xy_m2[0], e.cov_xy_m2[1], e.cov_xy_m2[2], e.cov_xy_m2[3]);
+        let c = nalgebra::Matrix2::new(
+            e.cov_xy_m2[0],
+            e.cov_xy_m2[1],
+            e.cov_xy_m2[2],
+            e.cov_xy_m2[3],
+        );
         let v = nalgebra::Vector2::new(d[0], d[1]);
         if let Some(ci) = c.try_inverse() {
             if (v.transpose() * ci * v)[0] <= CHI2_2_95 {

@@ -190,7 +190,6 @@ impl LaneSet {
         ]);
         self.segs.push(s);
     }
-
 }
 
 impl SegmentSource for LaneSet {

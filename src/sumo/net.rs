@@ -474,7 +474,10 @@ mod tests {
             e.starts_with("bad.net.xml:14:9: expected attribute shape on <lane>"),
             "{e}"
         );
-        let e = err(&NET.replace("</edge>\n    <edge id=\":c_w0\"", "</edg>\n    <edge id=\":c_w0\""));
+        let e = err(&NET.replace(
+            "</edge>\n    <edge id=\":c_w0\"",
+            "</edg>\n    <edge id=\":c_w0\"",
+        ));
         assert!(e.starts_with("bad.net.xml:15:"), "{e}");
         let e = err(&NET.replace("netOffset=\"10.00,-5.00\"", "netOffset=\"10.00\""));
         assert!(e.starts_with("bad.net.xml:4:"), "{e}");

@@ -215,11 +215,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
         parse_f64(&a.value).ok_or_else(|| {
             self.xml.error_at(
                 self.at(a),
-                format!(
-                    "a number in attribute {} of <{}>",
-                    a.key,
-                    self.name
-                ),
+                format!("a number in attribute {} of <{}>", a.key, self.name),
                 format!("{:?}", a.value),
             )
         })
@@ -232,8 +228,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                 self.at(a),
                 format!(
                     "a non-negative integer in attribute {} of <{}>",
-                    a.key,
-                    self.name
+                    a.key, self.name
                 ),
                 format!("{:?}", a.value),
             )
@@ -261,8 +256,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
             self.at(a),
             format!(
                 "{N} comma-separated numbers in attribute {} of <{}>",
-                a.key,
-                self.name
+                a.key, self.name
             ),
             format!("{:?}", a.value),
         )
@@ -298,8 +292,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                         self.at(a),
                         format!(
                             "shape points \"x,y\" or \"x,y,z\" in attribute {} of <{}>",
-                            a.key,
-                            self.name
+                            a.key, self.name
                         ),
                         format!("{p:?} as point {}", i + 1),
                     ))
@@ -311,8 +304,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                 self.at(a),
                 format!(
                     "at least {min_points} points in attribute {} of <{}>",
-                    a.key,
-                    self.name
+                    a.key, self.name
                 ),
                 format!("{} in {:?}", xy.len(), a.value),
             ));

@@ -1,6 +1,7 @@
 //! Integration test modules, one per area (each owned by the work that built the area).
 pub mod common;
 mod emulate;
+mod emulate_cli;
 mod estimate;
 mod gnss;
 mod map;
