@@ -7,6 +7,7 @@ use std::path::PathBuf;
 
 pub mod csv;
 pub mod mcap;
+pub mod results;
 pub mod schemas;
 pub mod tum;
 
@@ -15,6 +16,9 @@ pub use self::csv::{
     COMMON_BIAS_CSV_HEADER, ESTIMATES_CSV_HEADER,
 };
 pub use self::mcap::{VehicleMcapWriter, FIX_VERTICAL_VARIANCE_M2, MAP_FRAME};
+pub use self::results::{
+    read_method_results, vehicle_file_stem, write_method_results, MethodResults, RunInfo,
+};
 pub use self::tum::{tum_from_estimates, tum_from_truth, write_tum, TumPose};
 
 /// Errors writing or reading output files.

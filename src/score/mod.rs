@@ -32,8 +32,9 @@ pub use metrics::{
 };
 pub use plots::{render_all, PlotData, PlotOptions};
 pub use report::{
-    aggregate, build_report, merge, read_report, render_markdown, write_report, MeanStd, Report,
-    ReportMeta, ResultRow, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE, PAPER_TABLE2,
+    aggregate, build_report, merge, method_rank, noise_rank, read_report, render_markdown,
+    write_report, MeanStd, Report, ReportMeta, ResultRow, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
+    PAPER_TABLE2,
 };
 
 /// Accumulates scored runs. Rows and plot data do not depend on the order runs are added in:

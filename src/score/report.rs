@@ -48,6 +48,23 @@ pub fn method_rank(method: &str) -> (usize, String) {
     )
 }
 
+/// Sort key of a noise model: the paper's two first (multipath-free, then multipath), then the
+/// others alphabetically.
+pub fn noise_rank(noise_model: &str) -> (usize, String) {
+    let r = match noise_model {
+        PAPER_MULTIPATH_FREE => 0,
+        PAPER_MULTIPATH => 1,
+        _ => 2,
+    };
+    (r, noise_model.to_string())
+}
+
+/// (error RMS, mean sigma, share within 2 sigma) of one satellite in one run.
+type SatSummary = (f64, f64, f64);
+
+/// Sort key of a (noise model, method) pair.
+type PairKey = ((usize, String), (usize, String));
+
 /// Mean and standard deviation over Monte-Carlo runs. `std` is the sample standard deviation
 /// (n - 1 in the denominator), 0 for a single run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -177,16 +194,16 @@ fn sort_runs(runs: &mut [RunRow]) {
 /// Aggregates per-run rows into one row per (noise model, method), in a fixed order (noise
 /// model, then [`METHOD_ORDER`]).
 pub fn aggregate(runs: &[RunRow]) -> Vec<ResultRow> {
-    let mut groups: BTreeMap<(String, (usize, String)), Vec<&RunRow>> = BTreeMap::new();
+    let mut groups: BTreeMap<PairKey, Vec<&RunRow>> = BTreeMap::new();
     for r in runs {
         groups
-            .entry((r.noise_model.clone(), method_rank(&r.method)))
+            .entry((noise_rank(&r.noise_model), method_rank(&r.method)))
             .or_default()
             .push(r);
     }
     groups
         .into_iter()
-        .map(|((noise_model, (_, method)), rows)| {
+        .map(|(((_, noise_model), (_, method)), rows)| {
             let over = |f: &dyn Fn(&Metrics) -> Option<f64>| {
                 MeanStd::of(rows.iter().filter_map(|r| f(&r.overall)))
             };
@@ -475,15 +492,18 @@ pub fn render_markdown(r: &Report) -> String {
         "| noise model | method | vehicle | runs | horizontal RMS (m) | cross-track RMS (m) | lane id | in 95 % ellipse |"
     );
     let _ = writeln!(s, "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |");
-    let mut per: BTreeMap<(String, (usize, String), String), Vec<&Metrics>> = BTreeMap::new();
+    let mut per: BTreeMap<(PairKey, String), Vec<&Metrics>> = BTreeMap::new();
     for run in &r.runs {
         for (v, m) in &run.per_vehicle {
-            per.entry((run.noise_model.clone(), method_rank(&run.method), v.clone()))
-                .or_default()
-                .push(m);
+            per.entry((
+                (noise_rank(&run.noise_model), method_rank(&run.method)),
+                v.clone(),
+            ))
+            .or_default()
+            .push(m);
         }
     }
-    for ((nm, (_, method), v), ms) in &per {
+    for ((((_, nm), (_, method)), v), ms) in &per {
         let mean = |f: &dyn Fn(&Metrics) -> Option<f64>| {
             MeanStd::of(ms.iter().filter_map(|m| f(m))).map(|m| m.mean)
         };
@@ -500,12 +520,15 @@ pub fn render_markdown(r: &Report) -> String {
     let _ = writeln!(s);
 
     // Common biases.
-    let mut sats: BTreeMap<(String, (usize, String), u8), Vec<(f64, f64, f64)>> = BTreeMap::new();
+    let mut sats: BTreeMap<(PairKey, u8), Vec<SatSummary>> = BTreeMap::new();
     for run in &r.runs {
         for b in &run.common_bias {
-            sats.entry((run.noise_model.clone(), method_rank(&run.method), b.prn))
-                .or_default()
-                .push((b.rms_m, b.mean_sigma_m, b.within_2sigma));
+            sats.entry((
+                (noise_rank(&run.noise_model), method_rank(&run.method)),
+                b.prn,
+            ))
+            .or_default()
+            .push((b.rms_m, b.mean_sigma_m, b.within_2sigma));
         }
     }
     if !sats.is_empty() {
@@ -518,7 +541,7 @@ pub fn render_markdown(r: &Report) -> String {
             "| noise model | method | PRN | runs | error RMS (m) | mean sigma (m) | within 2 sigma |"
         );
         let _ = writeln!(s, "| --- | --- | ---: | ---: | ---: | ---: | ---: |");
-        for ((nm, (_, method), prn), v) in &sats {
+        for ((((_, nm), (_, method)), prn), v) in &sats {
             let n = v.len() as f64;
             let _ = writeln!(
                 s,

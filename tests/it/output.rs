@@ -10,7 +10,7 @@ use coopnav::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
 use coopnav::frames::{GpsTime, NetLocation, NetProjection};
 use coopnav::gnss::truth::{Truth, TruthCommonBias, TruthSample};
 use coopnav::map::{EdgeFunction, Lane, RoadMap};
-use coopnav::output::{self, VehicleMcapWriter};
+use coopnav::output;
 use coopnav::score::{self, ReportMeta, RunInput, ScoreParams, Scorer};
 use rand::{rngs::StdRng, SeedableRng};
 use rand_distr::{Distribution, Normal};
@@ -184,21 +184,31 @@ fn write_mcaps(
     bias: &[CommonBiasEstimate],
 ) -> Vec<PathBuf> {
     let proj = NetProjection::from_location(&map.location, None).unwrap();
-    let mut files = Vec::new();
-    for v in ["veh0", "veh1", "veh2", "veh3"] {
-        let path = dir.join(format!("{v}.mcap"));
-        let mut w = VehicleMcapWriter::create(&path, v, map, &proj).unwrap();
-        let mine: Vec<_> = est.iter().filter(|e| e.vehicle == v).collect();
-        let truths: Vec<_> = truth.samples.iter().filter(|s| s.vehicle == v).collect();
-        for (k, e) in mine.iter().enumerate() {
-            w.write_estimate(e).unwrap();
-            w.write_truth(truths[k]).unwrap();
-            let epoch: Vec<_> = bias.iter().filter(|b| b.time == e.time).copied().collect();
-            w.write_common_bias(&epoch).unwrap();
-        }
-        files.push(w.finish().unwrap());
-    }
+    let info = output::RunInfo {
+        method: "rbpf".into(),
+        run: "seed-1".into(),
+        noise_model: Some(score::PAPER_MULTIPATH_FREE.into()),
+        seed: Some(1),
+        run_time_s: Some(0.25),
+        epochs: EPOCHS,
+        configuration: serde_json::json!({"particles": 200}),
+        coopnav_version: env!("CARGO_PKG_VERSION").into(),
+    };
+    let files =
+        output::write_method_results(dir, &info, est, bias, map, &proj, Some(truth)).unwrap();
+    let back = output::read_method_results(dir).unwrap();
+    assert_eq!(
+        (
+            back.info,
+            back.estimates.as_slice(),
+            back.common_bias.as_slice()
+        ),
+        (info, est, bias)
+    );
     files
+        .into_iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "mcap"))
+        .collect()
 }
 
 /// Where to keep outputs: `$COOPNAV_TEST_OUT/NAME` when set (to look at the plots), else a

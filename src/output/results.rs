@@ -1,0 +1,208 @@
+//! The results directory of one method on one run, as `coopnav run` writes it and
+//! `coopnav score` reads it:
+//!
+//! ```text
+//! RESULTS/RUN/METHOD/
+//!   run.json          RunInfo: method, run id, noise model, seed, wall time, epochs, version
+//!   estimates.csv     every vehicle estimate (see output::csv)
+//!   common_bias.csv   per-satellite common-bias estimates (header only for methods without)
+//!   VEHICLE.mcap      one MCAP per vehicle (see output::mcap), with /truth/fix when truth is given
+//!                     and the common biases of the epochs the vehicle has an estimate for
+//!   VEHICLE.tum       the estimate as a TUM trajectory (see output::tum)
+//!   VEHICLE.truth.tum the truth as a TUM trajectory (when truth is given)
+//! ```
+//!
+//! Vehicle ids are used in file names with every character outside `[A-Za-z0-9._-]` replaced
+//! by `_`.
+use super::{
+    read_common_bias_csv, read_estimates_csv, tum_from_estimates, tum_from_truth,
+    write_common_bias_csv, write_estimates_csv, write_tum, OutputError, VehicleMcapWriter,
+};
+use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
+use crate::frames::NetProjection;
+use crate::gnss::truth::Truth;
+use crate::map::RoadMap;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// What `run.json` records about a method's run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunInfo {
+    /// Method name (`spp`, `ekf`, `static`, `smoothed_static`, `rbpf`, `rbpf_paper`).
+    pub method: String,
+    /// Run id (e.g. the logs directory name).
+    pub run: String,
+    /// Noise model (emulator preset) of the logs, if known.
+    pub noise_model: Option<String>,
+    /// Emulator seed of the logs, if known.
+    pub seed: Option<u64>,
+    /// Estimator wall time (s), if measured.
+    pub run_time_s: Option<f64>,
+    /// Epochs processed.
+    pub epochs: usize,
+    /// Method configuration, as the caller gives it.
+    pub configuration: serde_json::Value,
+    /// coopnav version that wrote the results.
+    pub coopnav_version: String,
+}
+
+/// A method's results read back from its directory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MethodResults {
+    /// `run.json`.
+    pub info: RunInfo,
+    /// `estimates.csv`.
+    pub estimates: Vec<VehicleEstimate>,
+    /// `common_bias.csv`.
+    pub common_bias: Vec<CommonBiasEstimate>,
+}
+
+/// A vehicle id made safe as a file name.
+pub fn vehicle_file_stem(vehicle: &str) -> String {
+    let s: String = vehicle
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() || s.starts_with('.') {
+        format!("_{s}")
+    } else {
+        s
+    }
+}
+
+/// Writes every file of a method's results into `dir` (created if needed); returns the files
+/// written. `truth`, when given, adds `/truth/fix` to the MCAP files and `VEHICLE.truth.tum`.
+pub fn write_method_results(
+    dir: &Path,
+    info: &RunInfo,
+    estimates: &[VehicleEstimate],
+    common_bias: &[CommonBiasEstimate],
+    map: &RoadMap,
+    proj: &NetProjection,
+    truth: Option<&Truth>,
+) -> Result<Vec<PathBuf>, OutputError> {
+    std::fs::create_dir_all(dir).map_err(|source| OutputError::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut written = Vec::new();
+    let p = dir.join("estimates.csv");
+    write_estimates_csv(&p, estimates, Some(proj))?;
+    written.push(p);
+    let p = dir.join("common_bias.csv");
+    write_common_bias_csv(&p, common_bias)?;
+    written.push(p);
+
+    let mut by_vehicle: BTreeMap<&str, Vec<&VehicleEstimate>> = BTreeMap::new();
+    for e in estimates {
+        by_vehicle.entry(&e.vehicle).or_default().push(e);
+    }
+    let mut stems: BTreeMap<String, &str> = BTreeMap::new();
+    for v in by_vehicle.keys() {
+        if let Some(other) = stems.insert(vehicle_file_stem(v), v) {
+            return Err(OutputError::Parse {
+                path: dir.to_path_buf(),
+                line: 0,
+                column: "vehicle".into(),
+                message: format!("vehicles {other:?} and {v:?} map to the same file name"),
+            });
+        }
+    }
+    let order =
+        |a: &crate::frames::GpsTime, b: &crate::frames::GpsTime| a.diff_s(b).total_cmp(&0.0);
+    let mut biases: Vec<&CommonBiasEstimate> = common_bias.iter().collect();
+    biases.sort_by(|a, b| order(&a.time, &b.time).then(a.prn.cmp(&b.prn)));
+    for (vehicle, mut ests) in by_vehicle {
+        ests.sort_by(|a, b| order(&a.time, &b.time));
+        let stem = vehicle_file_stem(vehicle);
+        let mut truths: Vec<_> = truth
+            .map(|t| t.samples.iter().filter(|s| s.vehicle == vehicle).collect())
+            .unwrap_or_default();
+        truths.sort_by(|a, b| order(&a.time, &b.time));
+
+        let path = dir.join(format!("{stem}.mcap"));
+        let mut w = VehicleMcapWriter::create(&path, vehicle, map, proj)?;
+        let (mut ti, mut bi) = (0, 0);
+        for e in &ests {
+            while ti < truths.len() && order(&truths[ti].time, &e.time).is_le() {
+                w.write_truth(truths[ti])?;
+                ti += 1;
+            }
+            while bi < biases.len() && order(&biases[bi].time, &e.time).is_lt() {
+                bi += 1;
+            }
+            let start = bi;
+            while bi < biases.len() && biases[bi].time == e.time {
+                bi += 1;
+            }
+            w.write_estimate(e)?;
+            if bi > start {
+                let epoch: Vec<CommonBiasEstimate> =
+                    biases[start..bi].iter().map(|b| **b).collect();
+                w.write_common_bias(&epoch)?;
+            }
+        }
+        for s in &truths[ti..] {
+            w.write_truth(s)?;
+        }
+        written.push(w.finish()?);
+
+        let p = dir.join(format!("{stem}.tum"));
+        write_tum(&p, &tum_from_estimates(ests.iter().copied()))?;
+        written.push(p);
+        if !truths.is_empty() {
+            let p = dir.join(format!("{stem}.truth.tum"));
+            write_tum(&p, &tum_from_truth(truths.iter().copied()))?;
+            written.push(p);
+        }
+    }
+    let p = dir.join("run.json");
+    let mut json = serde_json::to_vec_pretty(info).expect("run info serialises");
+    json.push(b'\n');
+    crate::util::write_atomic(&p, &json).map_err(|source| OutputError::Io {
+        path: p.clone(),
+        source,
+    })?;
+    written.push(p);
+    Ok(written)
+}
+
+/// Reads `run.json`, `estimates.csv` and `common_bias.csv` of a method's results directory.
+pub fn read_method_results(dir: &Path) -> Result<MethodResults, OutputError> {
+    let p = dir.join("run.json");
+    let bytes = std::fs::read(&p).map_err(|source| OutputError::Io {
+        path: p.clone(),
+        source,
+    })?;
+    let info: RunInfo = serde_json::from_slice(&bytes).map_err(|e| OutputError::Parse {
+        path: p.clone(),
+        line: e.line(),
+        column: format!("char {}", e.column()),
+        message: e.to_string(),
+    })?;
+    Ok(MethodResults {
+        info,
+        estimates: read_estimates_csv(&dir.join("estimates.csv"))?,
+        common_bias: read_common_bias_csv(&dir.join("common_bias.csv"))?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn file_stems_are_safe() {
+        assert_eq!(vehicle_file_stem("veh0"), "veh0");
+        assert_eq!(vehicle_file_stem("a/b:c"), "a_b_c");
+        assert_eq!(vehicle_file_stem(".x"), "_.x");
+        assert_eq!(vehicle_file_stem(""), "_");
+    }
+}
