@@ -37,6 +37,110 @@ pub use report::{
     PAPER_TABLE2,
 };
 
+/// Every method results directory (one holding a `run.json`) at most three levels below
+/// `root` (`root` itself, `root/METHOD`, `root/RUN/METHOD`, `root/BATCH/RUN/METHOD`), sorted.
+pub fn find_results_dirs(root: &std::path::Path) -> Result<Vec<std::path::PathBuf>, ScoreError> {
+    fn walk(
+        dir: &std::path::Path,
+        depth: usize,
+        out: &mut Vec<std::path::PathBuf>,
+    ) -> Result<(), ScoreError> {
+        if dir.join("run.json").is_file() {
+            out.push(dir.to_path_buf());
+            return Ok(());
+        }
+        if depth == 0 {
+            return Ok(());
+        }
+        let rd = std::fs::read_dir(dir).map_err(|e| ScoreError::File {
+            path: dir.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let mut subdirs: Vec<std::path::PathBuf> = rd
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.is_dir())
+            .collect();
+        subdirs.sort();
+        for d in subdirs {
+            walk(&d, depth - 1, out)?;
+        }
+        Ok(())
+    }
+    let mut out = Vec::new();
+    walk(root, 3, &mut out)?;
+    Ok(out)
+}
+
+/// Scores every method results directory under `results_root` (see [`find_results_dirs`] and
+/// [`crate::output::results`]): `truth_of(run)` gives the truth of a run id (called once per
+/// run id), `noise_model` and `seed` come from each `run.json`. Runs are scored in parallel; the
+/// result does not depend on the thread count.
+pub fn score_results_dir<F>(
+    results_root: &std::path::Path,
+    truth_of: F,
+    map: &crate::map::RoadMap,
+    params: ScoreParams,
+) -> Result<Scorer, ScoreError>
+where
+    F: Fn(&str) -> Result<crate::gnss::truth::Truth, String> + Sync,
+{
+    use rayon::prelude::*;
+    let dirs = find_results_dirs(results_root)?;
+    if dirs.is_empty() {
+        return Err(ScoreError::File {
+            path: results_root.to_path_buf(),
+            message: "no results directory (with a run.json) found".into(),
+        });
+    }
+    let results: Vec<crate::output::MethodResults> = dirs
+        .par_iter()
+        .map(|d| {
+            crate::output::read_method_results(d).map_err(|e| ScoreError::File {
+                path: d.clone(),
+                message: e.to_string(),
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut run_ids: Vec<&str> = results.iter().map(|r| r.info.run.as_str()).collect();
+    run_ids.sort_unstable();
+    run_ids.dedup();
+    let truths: std::collections::HashMap<&str, crate::gnss::truth::Truth> = run_ids
+        .par_iter()
+        .map(|id| {
+            truth_of(id)
+                .map(|t| (*id, t))
+                .map_err(|message| ScoreError::File {
+                    path: results_root.join(id),
+                    message: format!("truth of run {id}: {message}"),
+                })
+        })
+        .collect::<Result<_, _>>()?;
+    let scored: Vec<(RunRow, RunSeries)> = results
+        .par_iter()
+        .map(|r| {
+            score_run(
+                &RunInput {
+                    noise_model: r.info.noise_model.as_deref().unwrap_or("unknown"),
+                    method: &r.info.method,
+                    run: &r.info.run,
+                    seed: r.info.seed,
+                    estimates: &r.estimates,
+                    common_bias: &r.common_bias,
+                    truth: &truths[r.info.run.as_str()],
+                    map,
+                    run_time_s: r.info.run_time_s,
+                },
+                &params,
+            )
+        })
+        .collect::<Result<_, _>>()?;
+    let mut scorer = Scorer::new(params);
+    for (row, series) in scored {
+        scorer.add_scored(row, series);
+    }
+    Ok(scorer)
+}
+
 /// Accumulates scored runs. Rows and plot data do not depend on the order runs are added in:
 /// the plots' example run of a (noise model, method) is the one with the lowest (seed, run id).
 #[derive(Debug, Clone, Default)]

@@ -408,3 +408,68 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
         report
     );
 }
+
+#[test]
+fn scoring_a_results_tree_equals_scoring_in_memory() {
+    let map = map();
+    let truth = truth();
+    let proj = NetProjection::from_location(&map.location, None).unwrap();
+    let (_keep, dir) = out_dir("results_tree");
+    let mut direct = Scorer::new(ScoreParams::default());
+    for seed in 1..=2u64 {
+        for (i, (method, sigma)) in [("smoothed_static", 0.8), ("rbpf", 0.4)].iter().enumerate() {
+            let est = estimates(&truth, *sigma, *sigma, seed * 100 + i as u64);
+            let bias = common_bias(&truth, 0.3, seed);
+            let run = format!("{}-seed-{seed}", score::PAPER_MULTIPATH);
+            let info = output::RunInfo {
+                method: method.to_string(),
+                run: run.clone(),
+                noise_model: Some(score::PAPER_MULTIPATH.into()),
+                seed: Some(seed),
+                run_time_s: Some(1.5),
+                epochs: EPOCHS,
+                configuration: serde_json::Value::Null,
+                coopnav_version: env!("CARGO_PKG_VERSION").into(),
+            };
+            output::write_method_results(
+                &dir.join(&run).join(method),
+                &info,
+                &est,
+                &bias,
+                &map,
+                &proj,
+                None,
+            )
+            .unwrap();
+            direct
+                .add_run(&RunInput {
+                    noise_model: score::PAPER_MULTIPATH,
+                    method,
+                    run: &run,
+                    seed: Some(seed),
+                    estimates: &est,
+                    common_bias: &bias,
+                    truth: &truth,
+                    map: &map,
+                    run_time_s: Some(1.5),
+                })
+                .unwrap();
+        }
+    }
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let from_files = score::score_results_dir(
+        &dir,
+        |run| {
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            assert!(run.ends_with("seed-1") || run.ends_with("seed-2"), "{run}");
+            Ok(truth.clone())
+        },
+        &map,
+        ScoreParams::default(),
+    )
+    .unwrap();
+    assert_eq!(calls.into_inner(), 2, "truth read once per run");
+    let meta = ReportMeta::default();
+    assert_eq!(from_files.report(&meta), direct.report(&meta));
+    assert_eq!(from_files.plot_data().examples, direct.plot_data().examples);
+}
