@@ -58,6 +58,25 @@ pub struct MethodResults {
     pub common_bias: Vec<CommonBiasEstimate>,
 }
 
+/// A [`Sink`](crate::estimate::Sink) that keeps everything an estimator pushes, ready for
+/// [`write_method_results`] and for scoring.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Collector {
+    /// Vehicle estimates, in the order received.
+    pub estimates: Vec<VehicleEstimate>,
+    /// Common-bias estimates, in the order received.
+    pub common_bias: Vec<CommonBiasEstimate>,
+}
+
+impl crate::estimate::Sink for Collector {
+    fn vehicle(&mut self, estimate: &VehicleEstimate) {
+        self.estimates.push(estimate.clone());
+    }
+    fn common_bias(&mut self, estimate: &CommonBiasEstimate) {
+        self.common_bias.push(*estimate);
+    }
+}
+
 /// A vehicle id made safe as a file name.
 pub fn vehicle_file_stem(vehicle: &str) -> String {
     let s: String = vehicle
