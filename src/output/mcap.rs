@@ -22,6 +22,7 @@ use crate::gnss::truth::TruthSample;
 use crate::map::RoadMap;
 use crate::util::AtomicFile;
 use nalgebra::Matrix2;
+use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -91,6 +92,7 @@ pub struct VehicleMcapWriter {
     sequence: [u32; CHANNELS],
     yaw_rad: f64,
     metadata: BTreeMap<String, String>,
+    buf: Vec<u8>,
 }
 
 impl VehicleMcapWriter {
@@ -184,6 +186,7 @@ impl VehicleMcapWriter {
             sequence: [0; CHANNELS],
             yaw_rad: 0.0,
             metadata: meta,
+            buf: Vec::new(),
         })
     }
 
@@ -222,8 +225,12 @@ impl VehicleMcapWriter {
     }
 
     fn put(&mut self, ch: Ch, log_time_ns: u64, msg: &Value) -> Result<(), OutputError> {
+        let bytes = encode(&mut self.buf, msg);
+        self.put_bytes(ch, log_time_ns, bytes)
+    }
+
+    fn put_bytes(&mut self, ch: Ch, log_time_ns: u64, bytes: Vec<u8>) -> Result<(), OutputError> {
         let i = ch as usize;
-        let bytes = serde_json::to_vec(msg).expect("message serialises");
         let header = ::mcap::records::MessageHeader {
             channel_id: self.channel_ids[i],
             sequence: self.sequence[i],
@@ -231,9 +238,9 @@ impl VehicleMcapWriter {
             publish_time: log_time_ns,
         };
         self.sequence[i] = self.sequence[i].wrapping_add(1);
-        self.writer
-            .write_to_known_channel(&header, &bytes)
-            .map_err(|e| self.mcap_err(e))
+        let r = self.writer.write_to_known_channel(&header, &bytes);
+        self.buf = bytes;
+        r.map_err(|e| self.mcap_err(e))
     }
 
     /// Writes the lanes once, at the first message's time; lanes without heights are drawn at
@@ -340,56 +347,85 @@ impl VehicleMcapWriter {
         self.yaw_rad = heading_from_velocity(e.vel_mps, self.yaw_rad, HEADING_MIN_SPEED_MPS);
         let q = yaw_quaternion(self.yaw_rad);
         let heading_cw_from_north = wrap_2pi(std::f64::consts::FRAC_PI_2 - self.yaw_rad);
-        let fix = json!({
-            "timestamp": ts,
-            "frame_id": self.vehicle,
-            "latitude": g.lat_deg(),
-            "longitude": g.lon_deg(),
-            "altitude": g.height_m,
-            "position_covariance": cov,
-            "position_covariance_type": 3,
-            "heading": heading_cw_from_north,
-            "velocity": {"x": e.vel_mps[0], "y": e.vel_mps[1], "z": 0.0},
-            "color": {"r": 0.12, "g": 0.47, "b": 0.71, "a": 1.0}
-        });
-        self.put(Ch::EstFix, t, &fix)?;
-        let position = json!({"x": e.pos_m[0], "y": e.pos_m[1], "z": e.pos_m[2]});
-        let orientation = json!({"x": q[0], "y": q[1], "z": q[2], "w": q[3]});
-        let pose = json!({
-            "timestamp": ts,
-            "frame_id": MAP_FRAME,
-            "pose": {"position": position, "orientation": orientation}
-        });
-        self.put(Ch::Pose, t, &pose)?;
-        let tf = json!({
-            "timestamp": ts,
-            "parent_frame_id": MAP_FRAME,
-            "child_frame_id": self.vehicle,
-            "translation": position,
-            "rotation": orientation
-        });
-        self.put(Ch::Tf, t, &tf)?;
-        let state = json!({
-            "timestamp": ts,
-            "vehicle": self.vehicle,
-            "frame_id": MAP_FRAME,
-            "gps_week": e.time.week,
-            "gps_tow_s": e.time.tow_s,
-            "position_m": position,
-            "velocity_mps": {"east": e.vel_mps[0], "north": e.vel_mps[1]},
-            "clock_bias_m": e.clock_bias_m,
-            "clock_drift_mps": e.clock_drift_mps,
-            "covariance_xy_m2": e.cov_xy_m2,
-            "lane": e.lane,
-            "diagnostics": {
-                "used_sats": e.diag.used_sats,
-                "rejected_sats": e.diag.rejected_sats,
-                "effective_sample_size": e.diag.effective_sample_size,
-                "reseeded": e.diag.reseeded,
-                "uses_truth": e.diag.uses_truth
-            }
-        });
-        self.put(Ch::State, t, &state)
+        let fix = LocationFix {
+            timestamp: ts,
+            frame_id: &self.vehicle,
+            latitude: g.lat_deg(),
+            longitude: g.lon_deg(),
+            altitude: g.height_m,
+            position_covariance: cov,
+            position_covariance_type: 3,
+            heading: Some(heading_cw_from_north),
+            velocity: Some(Xyz {
+                x: e.vel_mps[0],
+                y: e.vel_mps[1],
+                z: 0.0,
+            }),
+            color: ESTIMATE_COLOR,
+        };
+        let fix = encode(&mut self.buf, &fix);
+        self.put_bytes(Ch::EstFix, t, fix)?;
+        let position = Xyz {
+            x: e.pos_m[0],
+            y: e.pos_m[1],
+            z: e.pos_m[2],
+        };
+        let orientation = Quat {
+            x: q[0],
+            y: q[1],
+            z: q[2],
+            w: q[3],
+        };
+        let pose = encode(
+            &mut self.buf,
+            &PoseInFrame {
+                timestamp: ts,
+                frame_id: MAP_FRAME,
+                pose: Pose {
+                    position,
+                    orientation,
+                },
+            },
+        );
+        self.put_bytes(Ch::Pose, t, pose)?;
+        let tf = encode(
+            &mut self.buf,
+            &FrameTransform {
+                timestamp: ts,
+                parent_frame_id: MAP_FRAME,
+                child_frame_id: &self.vehicle,
+                translation: position,
+                rotation: orientation,
+            },
+        );
+        self.put_bytes(Ch::Tf, t, tf)?;
+        let state = encode(
+            &mut self.buf,
+            &VehicleState {
+                timestamp: ts,
+                vehicle: &self.vehicle,
+                frame_id: MAP_FRAME,
+                gps_week: e.time.week,
+                gps_tow_s: e.time.tow_s,
+                position_m: position,
+                velocity_mps: EastNorth {
+                    east: e.vel_mps[0],
+                    north: e.vel_mps[1],
+                },
+                clock_bias_m: e.clock_bias_m,
+                clock_drift_mps: e.clock_drift_mps,
+                covariance_xy_m2: e.cov_xy_m2,
+                lane: e.lane.as_deref(),
+                diagnostics: StateDiagnostics {
+                    used_sats: e.diag.used_sats,
+                    rejected_sats: e.diag.rejected_sats,
+                    effective_sample_size: e.diag.effective_sample_size,
+                    reseeded: e.diag.reseeded,
+                    uses_truth: e.diag.uses_truth,
+                },
+            },
+        );
+        self.put_bytes(Ch::State, t, state)
     }
 
     /// Writes one true sample to `/truth/fix`.
@@ -405,20 +441,27 @@ impl VehicleMcapWriter {
         }
         let t = s.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
         self.ensure_lanes(t, s.pos_m[2])?;
-        let mut fix = json!({
-            "timestamp": timestamp(t),
-            "frame_id": format!("{}/truth", self.vehicle),
-            "latitude": s.lat_lon_h[0],
-            "longitude": s.lat_lon_h[1],
-            "altitude": s.lat_lon_h[2],
-            "position_covariance": ZERO_COV,
-            "position_covariance_type": 0,
-            "color": {"r": 0.2, "g": 0.63, "b": 0.17, "a": 1.0}
-        });
-        if s.vel_mps.iter().all(|v| v.is_finite()) {
-            fix["velocity"] = json!({"x": s.vel_mps[0], "y": s.vel_mps[1], "z": 0.0});
-        }
-        self.put(Ch::TruthFix, t, &fix)
+        let frame_id = format!("{}/truth", self.vehicle);
+        let fix = encode(
+            &mut self.buf,
+            &LocationFix {
+                timestamp: timestamp(t),
+                frame_id: &frame_id,
+                latitude: s.lat_lon_h[0],
+                longitude: s.lat_lon_h[1],
+                altitude: s.lat_lon_h[2],
+                position_covariance: [0.0; 9],
+                position_covariance_type: 0,
+                heading: None,
+                velocity: s.vel_mps.iter().all(|v| v.is_finite()).then_some(Xyz {
+                    x: s.vel_mps[0],
+                    y: s.vel_mps[1],
+                    z: 0.0,
+                }),
+                color: TRUTH_COLOR,
+            },
+        );
+        self.put_bytes(Ch::TruthFix, t, fix)
     }
 
     /// Writes common-bias estimates to `/estimate/common_bias`: one message per run of
@@ -445,17 +488,23 @@ impl VehicleMcapWriter {
                 });
             }
             let t = time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
-            let sats: Vec<Value> = group
-                .iter()
-                .map(|b| json!({"prn": b.prn, "bias_m": b.bias_m, "sigma_m": b.sigma_m}))
-                .collect();
-            let msg = json!({
-                "timestamp": timestamp(t),
-                "gps_week": time.week,
-                "gps_tow_s": time.tow_s,
-                "satellites": sats
-            });
-            self.put(Ch::Bias, t, &msg)?;
+            let msg = encode(
+                &mut self.buf,
+                &CommonBiasMessage {
+                    timestamp: timestamp(t),
+                    gps_week: time.week,
+                    gps_tow_s: time.tow_s,
+                    satellites: group
+                        .iter()
+                        .map(|b| SatelliteBias {
+                            prn: b.prn,
+                            bias_m: b.bias_m,
+                            sigma_m: b.sigma_m,
+                        })
+                        .collect(),
+                },
+            );
+            self.put_bytes(Ch::Bias, t, msg)?;
             start = end;
         }
         Ok(())
@@ -483,8 +532,6 @@ impl VehicleMcapWriter {
     }
 }
 
-const ZERO_COV: [f64; 9] = [0.0; 9];
-
 fn wrap_2pi(a: f64) -> f64 {
     a.rem_euclid(std::f64::consts::TAU)
 }
@@ -496,9 +543,148 @@ fn identity_pose() -> Value {
     })
 }
 
+/// Serialises a message into the reusable buffer `buf` (taken out; `put_bytes` gives it back).
+fn encode<T: Serialize>(buf: &mut Vec<u8>, msg: &T) -> Vec<u8> {
+    let mut out = std::mem::take(buf);
+    out.clear();
+    serde_json::to_writer(&mut out, msg).expect("message serialises");
+    out
+}
+
 /// `{sec, nsec}` of a nanosecond time.
-fn timestamp(ns: u64) -> Value {
-    json!({"sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000})
+fn timestamp(ns: u64) -> Time {
+    Time {
+        sec: ns / 1_000_000_000,
+        nsec: ns % 1_000_000_000,
+    }
+}
+
+// Message types, serialised field for field as the schemas in `super::schemas` describe them.
+
+#[derive(Serialize, Clone, Copy)]
+struct Time {
+    sec: u64,
+    nsec: u64,
+}
+
+#[derive(Serialize, Clone, Copy)]
+struct Xyz {
+    x: f64,
+    y: f64,
+    z: f64,
+}
+
+#[derive(Serialize, Clone, Copy)]
+struct Quat {
+    x: f64,
+    y: f64,
+    z: f64,
+    w: f64,
+}
+
+#[derive(Serialize, Clone, Copy)]
+struct Rgba {
+    r: f64,
+    g: f64,
+    b: f64,
+    a: f64,
+}
+
+const ESTIMATE_COLOR: Rgba = Rgba {
+    r: 0.12,
+    g: 0.47,
+    b: 0.71,
+    a: 1.0,
+};
+const TRUTH_COLOR: Rgba = Rgba {
+    r: 0.2,
+    g: 0.63,
+    b: 0.17,
+    a: 1.0,
+};
+
+#[derive(Serialize)]
+struct LocationFix<'a> {
+    timestamp: Time,
+    frame_id: &'a str,
+    latitude: f64,
+    longitude: f64,
+    altitude: f64,
+    position_covariance: [f64; 9],
+    position_covariance_type: u8,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    heading: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    velocity: Option<Xyz>,
+    color: Rgba,
+}
+
+#[derive(Serialize)]
+struct Pose {
+    position: Xyz,
+    orientation: Quat,
+}
+
+#[derive(Serialize)]
+struct PoseInFrame<'a> {
+    timestamp: Time,
+    frame_id: &'a str,
+    pose: Pose,
+}
+
+#[derive(Serialize)]
+struct FrameTransform<'a> {
+    timestamp: Time,
+    parent_frame_id: &'a str,
+    child_frame_id: &'a str,
+    translation: Xyz,
+    rotation: Quat,
+}
+
+#[derive(Serialize)]
+struct EastNorth {
+    east: f64,
+    north: f64,
+}
+
+#[derive(Serialize)]
+struct StateDiagnostics {
+    used_sats: u32,
+    rejected_sats: f64,
+    effective_sample_size: Option<f64>,
+    reseeded: bool,
+    uses_truth: bool,
+}
+
+#[derive(Serialize)]
+struct VehicleState<'a> {
+    timestamp: Time,
+    vehicle: &'a str,
+    frame_id: &'a str,
+    gps_week: i32,
+    gps_tow_s: f64,
+    position_m: Xyz,
+    velocity_mps: EastNorth,
+    clock_bias_m: f64,
+    clock_drift_mps: f64,
+    covariance_xy_m2: [f64; 4],
+    lane: Option<&'a str>,
+    diagnostics: StateDiagnostics,
+}
+
+#[derive(Serialize)]
+struct SatelliteBias {
+    prn: u8,
+    bias_m: f64,
+    sigma_m: f64,
+}
+
+#[derive(Serialize)]
+struct CommonBiasMessage {
+    timestamp: Time,
+    gps_week: i32,
+    gps_tow_s: f64,
+    satellites: Vec<SatelliteBias>,
 }
 
 #[cfg(test)]
