@@ -10,7 +10,7 @@ use coopnav::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
 use coopnav::frames::{GpsTime, NetLocation, NetProjection};
 use coopnav::gnss::truth::{Truth, TruthCommonBias, TruthSample};
 use coopnav::map::{EdgeFunction, Lane, RoadMap};
-use coopnav::output::{self, VehicleMcapWriter};
+use coopnav::output;
 use coopnav::score::{self, ReportMeta, RunInput, ScoreParams, Scorer};
 use rand::{rngs::StdRng, SeedableRng};
 use rand_distr::{Distribution, Normal};
@@ -184,21 +184,31 @@ fn write_mcaps(
     bias: &[CommonBiasEstimate],
 ) -> Vec<PathBuf> {
     let proj = NetProjection::from_location(&map.location, None).unwrap();
-    let mut files = Vec::new();
-    for v in ["veh0", "veh1", "veh2", "veh3"] {
-        let path = dir.join(format!("{v}.mcap"));
-        let mut w = VehicleMcapWriter::create(&path, v, map, &proj).unwrap();
-        let mine: Vec<_> = est.iter().filter(|e| e.vehicle == v).collect();
-        let truths: Vec<_> = truth.samples.iter().filter(|s| s.vehicle == v).collect();
-        for (k, e) in mine.iter().enumerate() {
-            w.write_estimate(e).unwrap();
-            w.write_truth(truths[k]).unwrap();
-            let epoch: Vec<_> = bias.iter().filter(|b| b.time == e.time).copied().collect();
-            w.write_common_bias(&epoch).unwrap();
-        }
-        files.push(w.finish().unwrap());
-    }
+    let info = output::RunInfo {
+        method: "rbpf".into(),
+        run: "seed-1".into(),
+        noise_model: Some(score::PAPER_MULTIPATH_FREE.into()),
+        seed: Some(1),
+        run_time_s: Some(0.25),
+        epochs: EPOCHS,
+        configuration: serde_json::json!({"particles": 200}),
+        coopnav_version: env!("CARGO_PKG_VERSION").into(),
+    };
+    let files =
+        output::write_method_results(dir, &info, est, bias, map, &proj, Some(truth)).unwrap();
+    let back = output::read_method_results(dir).unwrap();
+    assert_eq!(
+        (
+            back.info,
+            back.estimates.as_slice(),
+            back.common_bias.as_slice()
+        ),
+        (info, est, bias)
+    );
     files
+        .into_iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "mcap"))
+        .collect()
 }
 
 /// Where to keep outputs: `$COOPNAV_TEST_OUT/NAME` when set (to look at the plots), else a
@@ -397,4 +407,69 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
         ),
         report
     );
+}
+
+#[test]
+fn scoring_a_results_tree_equals_scoring_in_memory() {
+    let map = map();
+    let truth = truth();
+    let proj = NetProjection::from_location(&map.location, None).unwrap();
+    let (_keep, dir) = out_dir("results_tree");
+    let mut direct = Scorer::new(ScoreParams::default());
+    for seed in 1..=2u64 {
+        for (i, (method, sigma)) in [("smoothed_static", 0.8), ("rbpf", 0.4)].iter().enumerate() {
+            let est = estimates(&truth, *sigma, *sigma, seed * 100 + i as u64);
+            let bias = common_bias(&truth, 0.3, seed);
+            let run = format!("{}-seed-{seed}", score::PAPER_MULTIPATH);
+            let info = output::RunInfo {
+                method: method.to_string(),
+                run: run.clone(),
+                noise_model: Some(score::PAPER_MULTIPATH.into()),
+                seed: Some(seed),
+                run_time_s: Some(1.5),
+                epochs: EPOCHS,
+                configuration: serde_json::Value::Null,
+                coopnav_version: env!("CARGO_PKG_VERSION").into(),
+            };
+            output::write_method_results(
+                &dir.join(&run).join(method),
+                &info,
+                &est,
+                &bias,
+                &map,
+                &proj,
+                None,
+            )
+            .unwrap();
+            direct
+                .add_run(&RunInput {
+                    noise_model: score::PAPER_MULTIPATH,
+                    method,
+                    run: &run,
+                    seed: Some(seed),
+                    estimates: &est,
+                    common_bias: &bias,
+                    truth: &truth,
+                    map: &map,
+                    run_time_s: Some(1.5),
+                })
+                .unwrap();
+        }
+    }
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let from_files = score::score_results_dir(
+        &dir,
+        |run| {
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            assert!(run.ends_with("seed-1") || run.ends_with("seed-2"), "{run}");
+            Ok(truth.clone())
+        },
+        &map,
+        ScoreParams::default(),
+    )
+    .unwrap();
+    assert_eq!(calls.into_inner(), 2, "truth read once per run");
+    let meta = ReportMeta::default();
+    assert_eq!(from_files.report(&meta), direct.report(&meta));
+    assert_eq!(from_files.plot_data().examples, direct.plot_data().examples);
 }
