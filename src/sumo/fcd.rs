@@ -107,7 +107,6 @@ impl<R: BufRead> FcdReader<R> {
     }
 
     fn read_inner(&mut self, step: &mut FcdTimestep) -> Result<bool, SumoError> {
-        step.vehicles.clear();
         // Find the root, then the next <timestep> (or the root's end).
         loop {
             let ev = self.xml.next(&mut self.buf)?;
@@ -135,6 +134,7 @@ impl<R: BufRead> FcdReader<R> {
                         }
                         self.last_time_s = step.time_s;
                         if empty {
+                            step.vehicles.clear();
                             return Ok(true);
                         }
                         Act::ReadVehicles
@@ -179,16 +179,25 @@ impl<R: BufRead> FcdReader<R> {
     }
 
     fn read_vehicles(&mut self, step: &mut FcdTimestep) -> Result<(), SumoError> {
+        // Records of the previous step are overwritten in place (their strings reused).
+        let mut n = 0;
         loop {
             let ev = self.xml.next(&mut self.buf)?;
             let skip = match &ev {
                 Event::Start(e) | Event::Empty(e) => {
                     if e.name().as_ref() == "vehicle" {
-                        step.vehicles.push(vehicle(&self.xml, e)?);
+                        if n == step.vehicles.len() {
+                            step.vehicles.push(FcdVehicle::default());
+                        }
+                        vehicle(&self.xml, e, &mut step.vehicles[n])?;
+                        n += 1;
                     }
                     matches!(ev, Event::Start(_))
                 }
-                Event::End(_) => return Ok(()),
+                Event::End(_) => {
+                    step.vehicles.truncate(n);
+                    return Ok(());
+                }
                 Event::Eof => {
                     return Err(self
                         .xml
@@ -258,9 +267,10 @@ fn timestep_time<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<f
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "timestep".into(),
+        name: "timestep",
     };
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         if a.key == "time" {
             return el.f64(&a);
         }
@@ -268,18 +278,26 @@ fn timestep_time<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<f
     Err(el.missing("time"))
 }
 
-fn vehicle<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<FcdVehicle, SumoError> {
+fn vehicle<R: BufRead>(
+    xml: &XmlReader<R>,
+    e: &BytesStart<'_>,
+    v: &mut FcdVehicle,
+) -> Result<(), SumoError> {
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "vehicle".into(),
+        name: "vehicle",
     };
-    let mut v = FcdVehicle::default();
+    v.z_m = None;
+    v.pos_m = None;
+    let mut lane = false;
     let mut have = [false; 5]; // id x y angle speed
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "id" => {
-                v.id = a.value.into_owned();
+                v.id.clear();
+                v.id.push_str(&a.value);
                 have[0] = true;
             }
             "x" => {
@@ -299,17 +317,25 @@ fn vehicle<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<FcdVehi
                 v.speed_mps = el.f64(&a)?;
                 have[4] = true;
             }
-            "lane" => v.lane = Some(a.value.into_owned()),
+            "lane" => {
+                let l = v.lane.get_or_insert_with(String::new);
+                l.clear();
+                l.push_str(&a.value);
+                lane = true;
+            }
             "pos" => v.pos_m = Some(el.f64(&a)?),
             _ => {}
         }
+    }
+    if !lane {
+        v.lane = None;
     }
     for (ok, name) in have.iter().zip(["id", "x", "y", "angle", "speed"]) {
         if !ok {
             return Err(el.missing(name));
         }
     }
-    Ok(v)
+    Ok(())
 }
 
 /// Collects timesteps into [`Trajectories`] (vehicles in order of first appearance, lane ids

@@ -127,11 +127,12 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                         net.edges.push(ne);
                     }
                 } else if depth == 1 && name == "junction" {
-                    let attrs = attributes(&xml, e)?;
-                    if !attrs
-                        .iter()
-                        .any(|a| a.key == "type" && a.value == "internal")
-                    {
+                    let mut internal = false;
+                    for a in attributes(&xml, e) {
+                        let a = a?;
+                        internal |= a.key == "type" && a.value == "internal";
+                    }
+                    if !internal {
                         net.junction_count += 1;
                     }
                 } else if name == "lane" {
@@ -185,7 +186,8 @@ fn read_net_attrs<R: BufRead>(
     e: &BytesStart<'_>,
     net: &mut NetFile,
 ) -> Result<(), SumoError> {
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "version" => net.version = Some(a.value.into_owned()),
             "lefthand" => net.lefthand = matches!(a.value.trim(), "true" | "1"),
@@ -202,14 +204,15 @@ fn read_location<R: BufRead>(
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "location".into(),
+        name: "location",
     };
     let mut loc = NetLocation {
         proj_parameter: "!".into(),
         ..Default::default()
     };
     let mut have_offset = false;
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "netOffset" => {
                 loc.net_offset_m = el.numbers::<2>(&a)?;
@@ -231,11 +234,12 @@ fn read_edge<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetEd
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "edge".into(),
+        name: "edge",
     };
     let mut id = None;
     let mut function = EdgeFunction::Normal;
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "id" => id = Some(a.value.into_owned()),
             "function" => {
@@ -268,7 +272,7 @@ fn read_lane<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetLa
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "lane".into(),
+        name: "lane",
     };
     let mut lane = NetLane {
         id: String::new(),
@@ -282,7 +286,8 @@ fn read_lane<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetLa
         z_m: Vec::new(),
     };
     let (mut have_id, mut have_speed, mut have_shape) = (false, false, false);
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "id" => {
                 lane.id = a.value.into_owned();

@@ -160,13 +160,16 @@ pub(crate) struct Attr<'a> {
 }
 
 /// The attributes of an element, decoded (predefined entities only).
-pub(crate) fn attributes<'a, R: BufRead>(
-    xml: &XmlReader<R>,
+pub(crate) fn attributes<'a, 'x, R: BufRead>(
+    xml: &'x XmlReader<R>,
     e: &'a BytesStart<'a>,
-) -> Result<Vec<Attr<'a>>, SumoError> {
-    let content: &[u8] = e.as_bytes();
-    let mut out = Vec::with_capacity(12);
-    for a in e.attributes() {
+) -> impl Iterator<Item = Result<Attr<'a>, SumoError>> + use<'a, 'x, R> {
+    let content: &'a [u8] = e.as_bytes();
+    // Duplicate-attribute checks are off: they cost 7 % of an FCD import, and a duplicate
+    // (which SUMO never writes) then simply overrides the earlier value.
+    let mut it = e.attributes();
+    it.with_checks(false);
+    it.map(move |a| {
         let a = a.map_err(|err| xml.error("a well-formed attribute", err.to_string()))?;
         let offset = match &a.value {
             Cow::Borrowed(s) => {
@@ -190,16 +193,15 @@ pub(crate) fn attributes<'a, R: BufRead>(
             a.value
         };
         let quick_xml::name::QName(key) = a.key;
-        out.push(Attr { key, value, offset });
-    }
-    Ok(out)
+        Ok(Attr { key, value, offset })
+    })
 }
 
 /// Helpers to turn attribute text into values with located errors.
 pub(crate) struct Elem<'x, 'a, R: BufRead> {
     pub xml: &'x XmlReader<R>,
     pub content: &'a [u8],
-    pub name: String,
+    pub name: &'static str,
 }
 
 impl<R: BufRead> Elem<'_, '_, R> {
@@ -412,11 +414,11 @@ mod tests {
         loop {
             let ev = xml.next(&mut buf).unwrap();
             if let Event::Empty(e) = ev {
-                let attrs = attributes(&xml, &e).unwrap();
+                let attrs: Vec<_> = attributes(&xml, &e).collect::<Result<_, _>>().unwrap();
                 let el = Elem {
                     xml: &xml,
                     content: e.as_bytes(),
-                    name: "b".into(),
+                    name: "b",
                 };
                 assert_eq!(el.f64(&attrs[0]).unwrap(), 1.0);
                 let err = el.f64(&attrs[1]).unwrap_err().to_string();
