@@ -380,7 +380,8 @@ mod tests {
         for (lon, lat, e, n) in KNOWN_UTM32 {
             let xy = p.geodetic_to_net(&Geodetic::from_degrees(lat, lon, 0.0));
             assert!(
-                (xy[0] - e).abs() < NETCONVERT_ROUNDING_M && (xy[1] - n).abs() < NETCONVERT_ROUNDING_M,
+                (xy[0] - e).abs() < NETCONVERT_ROUNDING_M
+                    && (xy[1] - n).abs() < NETCONVERT_ROUNDING_M,
                 "{lon},{lat}: got {xy:?}, expected {e},{n}"
             );
         }
@@ -400,8 +401,15 @@ mod tests {
 
     #[test]
     fn bad_proj_strings_are_errors() {
-        for s in ["+proj=nonsense +ellps=WGS84", "utm zone 32", "+proj=longlat +datum=WGS84"] {
-            let loc = NetLocation { proj_parameter: s.into(), ..Default::default() };
+        for s in [
+            "+proj=nonsense +ellps=WGS84",
+            "utm zone 32",
+            "+proj=longlat +datum=WGS84",
+        ] {
+            let loc = NetLocation {
+                proj_parameter: s.into(),
+                ..Default::default()
+            };
             assert!(NetProjection::from_location(&loc, None).is_err(), "{s}");
         }
     }

@@ -219,9 +219,10 @@ impl<R: BufRead> FcdReader<R> {
                 Event::Start(_) => depth += 1,
                 Event::End(_) => depth -= 1,
                 Event::Eof => {
-                    return Err(self
-                        .xml
-                        .error("the end of the element (the file is truncated)", "end of file"))
+                    return Err(self.xml.error(
+                        "the end of the element (the file is truncated)",
+                        "end of file",
+                    ))
                 }
                 _ => {}
             }
@@ -235,7 +236,9 @@ impl<R: BufRead> FcdReader<R> {
             match &ev {
                 Event::Eof => return Ok(()),
                 Event::Start(_) | Event::Empty(_) => {
-                    return Err(self.xml.error("end of file after </fcd-export>", describe(&ev)))
+                    return Err(self
+                        .xml
+                        .error("end of file after </fcd-export>", describe(&ev)))
                 }
                 _ => {}
             }
@@ -472,7 +475,9 @@ mod tests {
     }
 
     fn err(text: &str) -> String {
-        parse_fcd(text.as_bytes(), "bad.xml").unwrap_err().to_string()
+        parse_fcd(text.as_bytes(), "bad.xml")
+            .unwrap_err()
+            .to_string()
     }
 
     #[test]
@@ -482,7 +487,10 @@ mod tests {
             "bad.xml:1:1: expected root element <fcd-export>, found end of file"
         );
         let e = err(&FCD[..FCD.find("<timestep time=\"0.20\"").unwrap()]);
-        assert!(e.starts_with("bad.xml:11:") && e.contains("truncated"), "{e}");
+        assert!(
+            e.starts_with("bad.xml:11:") && e.contains("truncated"),
+            "{e}"
+        );
         let e = err(&FCD.replace("x=\"9.00\" y=\"9.50\"", "x=\"9.00\" y=\"north\""));
         assert!(
             e.starts_with("bad.xml:13:37: expected a number in attribute y of <vehicle>"),

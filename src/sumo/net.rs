@@ -167,10 +167,8 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                 }
                 break;
             }
-            Event::Text(t) => {
-                if depth == 0 && !t.trim().is_empty() {
-                    return Err(xml.error("an element", "text outside the root element"));
-                }
+            Event::Text(t) if depth == 0 && !t.trim().is_empty() => {
+                return Err(xml.error("an element", "text outside the root element"));
             }
             _ => {}
         }
@@ -479,7 +477,10 @@ mod tests {
             e.starts_with("bad.net.xml:14:9: expected attribute shape on <lane>"),
             "{e}"
         );
-        let e = err(&NET.replace("</edge>\n    <edge id=\":c_w0\"", "</edg>\n    <edge id=\":c_w0\""));
+        let e = err(&NET.replace(
+            "</edge>\n    <edge id=\":c_w0\"",
+            "</edg>\n    <edge id=\":c_w0\"",
+        ));
         assert!(e.starts_with("bad.net.xml:15:"), "{e}");
         let e = err(&NET.replace("netOffset=\"10.00,-5.00\"", "netOffset=\"10.00\""));
         assert!(e.starts_with("bad.net.xml:4:"), "{e}");

@@ -51,7 +51,12 @@ impl NetSummary {
     /// documented default, [`crate::frames::DEFAULT_ORIGIN`]).
     pub fn of(map: &RoadMap, origin: Option<Geodetic>) -> Self {
         let mut by = [(0usize, 0.0f64); 5];
-        let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
         for l in &map.lanes {
             let k = FUNCTIONS.iter().position(|f| *f == l.function).unwrap_or(0);
             by[k].0 += 1;
@@ -105,7 +110,11 @@ impl fmt::Display for NetSummary {
             f,
             "network: SUMO net version {}{}",
             self.version.as_deref().unwrap_or("(none)"),
-            if self.lefthand { ", left-hand traffic" } else { "" }
+            if self.lefthand {
+                ", left-hand traffic"
+            } else {
+                ""
+            }
         )?;
         writeln!(f, "edges: {}", self.edges)?;
         writeln!(f, "junctions: {}", self.junctions)?;
@@ -180,7 +189,12 @@ pub struct TraceSummary {
 impl TraceSummary {
     /// Summarises trajectories (file size and import time are filled in by the caller).
     pub fn of(t: &Trajectories) -> Self {
-        let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
         let mut span: Option<(f64, f64)> = None;
         let mut samples = 0;
         for v in &t.vehicles {
@@ -239,7 +253,11 @@ impl fmt::Display for TraceSummary {
         if let Some(n) = self.file_size_bytes {
             writeln!(f, "file size: {n} bytes ({:.1} MB)", n as f64 / 1e6)?;
             if let Some(s) = self.import_s {
-                let rate = if s > 0.0 { n as f64 / 1e6 / s } else { f64::INFINITY };
+                let rate = if s > 0.0 {
+                    n as f64 / 1e6 / s
+                } else {
+                    f64::INFINITY
+                };
                 writeln!(f, "import: {s:.3} s ({rate:.1} MB/s of file)")?;
             }
         }

@@ -217,11 +217,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
         parse_f64(&a.value).ok_or_else(|| {
             self.xml.error_at(
                 self.at(a),
-                format!(
-                    "a number in attribute {} of <{}>",
-                    a.key,
-                    self.name
-                ),
+                format!("a number in attribute {} of <{}>", a.key, self.name),
                 format!("{:?}", a.value),
             )
         })
@@ -234,8 +230,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                 self.at(a),
                 format!(
                     "a non-negative integer in attribute {} of <{}>",
-                    a.key,
-                    self.name
+                    a.key, self.name
                 ),
                 format!("{:?}", a.value),
             )
@@ -263,8 +258,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
             self.at(a),
             format!(
                 "{N} comma-separated numbers in attribute {} of <{}>",
-                a.key,
-                self.name
+                a.key, self.name
             ),
             format!("{:?}", a.value),
         )
@@ -300,8 +294,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                         self.at(a),
                         format!(
                             "shape points \"x,y\" or \"x,y,z\" in attribute {} of <{}>",
-                            a.key,
-                            self.name
+                            a.key, self.name
                         ),
                         format!("{p:?} as point {}", i + 1),
                     ))
@@ -313,8 +306,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                 self.at(a),
                 format!(
                     "at least {min_points} points in attribute {} of <{}>",
-                    a.key,
-                    self.name
+                    a.key, self.name
                 ),
                 format!("{} in {:?}", xy.len(), a.value),
             ));
