@@ -503,6 +503,22 @@ mod tests {
     }
 
     #[test]
+    fn every_truncation_is_an_error_within_the_file() {
+        let end = FCD.rfind("</fcd-export>").unwrap() + "</fcd-export>".len();
+        let lines = FCD[..end].lines().count() as u64;
+        for cut in 0..end {
+            match parse_fcd(FCD[..cut].as_bytes(), "cut.xml") {
+                Ok(_) => panic!("truncated at byte {cut} parsed"),
+                Err(e) => {
+                    let line = e.line().unwrap();
+                    assert!(line >= 1 && line <= lines, "cut {cut}: {e}");
+                }
+            }
+        }
+        assert!(parse_fcd(FCD[..end].as_bytes(), "whole.xml").is_ok());
+    }
+
+    #[test]
     fn streaming_equals_collected() {
         let steps: Vec<FcdTimestep> = FcdReader::new(FCD.as_bytes(), "t.xml")
             .collect::<Result<_, _>>()

@@ -487,6 +487,32 @@ mod tests {
     }
 
     #[test]
+    fn every_truncation_is_an_error_within_the_file() {
+        let end = NET.rfind("</net>").unwrap() + "</net>".len();
+        let lines = NET[..end].lines().count() as u64;
+        for cut in (0..end).filter(|&c| NET.is_char_boundary(c)) {
+            match parse_net(NET[..cut].as_bytes(), "cut.net.xml") {
+                Ok(_) => panic!("truncated at byte {cut} parsed"),
+                Err(e) => {
+                    let line = e.line().unwrap();
+                    assert!(line >= 1 && line <= lines, "cut {cut}: {e}");
+                    assert!(!e.to_string().contains('\n'), "cut {cut}: {e}");
+                }
+            }
+        }
+        assert!(parse_net(NET[..end].as_bytes(), "whole.net.xml").is_ok());
+    }
+
+    #[test]
+    fn byte_order_mark_and_crlf_are_accepted() {
+        let text = format!("\u{feff}{}", NET.replace('\n', "\r\n"));
+        let m = parse_net(text.as_bytes(), "bom.net.xml").unwrap();
+        assert_eq!(m.lanes.len(), 4);
+        let e = parse_net(text.replace("100,3", "1OO,3").as_bytes(), "bom.net.xml").unwrap_err();
+        assert_eq!(e.line(), Some(14), "{e}");
+    }
+
+    #[test]
     fn entities_are_not_expanded() {
         let text = NET.replace("id=\"x\" type", "id=\"&boom;\" type");
         let e = err(&text);
