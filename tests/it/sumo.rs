@@ -451,6 +451,19 @@ fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
     assert!(ab.z_m.iter().all(Option::is_some));
     // Direction of travel: ab runs from a (x = 0) to b (x = 100).
     assert!(ab.shape[0][0] < ab.shape[ab.shape.len() - 1][0]);
+    let out = inspect_ok(&data("mixed_3d.net.xml"));
+    for want in [
+        "edges: 2\n",
+        "junctions: 1\n",
+        "lanes: 3 (3 open to passenger cars, 2 with z)\n",
+        "  normal: 2 lanes, 100.0 m\n",
+        "  internal: 1 lanes, 5.0 m\n",
+        "total lane length: 105.0 m\n",
+        "lane bounds: x 5000.00 .. 5055.00 m, y 1998.60 .. 2001.60 m\n",
+        "projection: none",
+    ] {
+        assert!(out.contains(want), "{want:?} not in\n{out}");
+    }
     let mixed = sumo::read_net(&data("mixed_3d.net.xml")).unwrap();
     assert_eq!(mixed.lanes[1].z_m, vec![None, Some(11.0), Some(12.0)]);
     assert_eq!(mixed.lanes[1].width_m, 2.75);
