@@ -1,21 +1,21 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 12:55:21.013964 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-13 13:11:42.326389 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
-    <net-file value="/tmp/.tmp38QSFD/grid.net.xml"/>
-    <output-trip-file value="/tmp/.tmp38QSFD/trips.xml"/>
+    <net-file value="/tmp/.tmpBNk9JN/grid.net.xml"/>
+    <output-trip-file value="/tmp/.tmpBNk9JN/trips.xml"/>
     <seed value="5"/>
     <end value="60.0"/>
     <period value="2.0"/>
 </configuration>
 -->
 
-<!-- generated on 2026-12-13T12:55:20.987805+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-13T13:11:42.313549+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/.tmp38QSFD/grid.net.xml"/>
-        <route-files value="/tmp/.tmp38QSFD/trips.xml"/>
+        <net-file value="/tmp/.tmpBNk9JN/grid.net.xml"/>
+        <route-files value="/tmp/.tmpBNk9JN/trips.xml"/>
     </input>
 
     <output>

@@ -153,7 +153,7 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                         net.edges.push(ne);
                     }
                 }
-                depth -= 1;
+                depth = depth.saturating_sub(1);
                 if depth == 0 {
                     root_closed = true;
                 }
