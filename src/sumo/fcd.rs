@@ -507,7 +507,7 @@ mod tests {
         let end = FCD.rfind("</fcd-export>").unwrap() + "</fcd-export>".len();
         let lines = FCD[..end].lines().count() as u64;
         for cut in 0..end {
-            match parse_fcd(FCD[..cut].as_bytes(), "cut.xml") {
+            match parse_fcd(&FCD.as_bytes()[..cut], "cut.xml") {
                 Ok(_) => panic!("truncated at byte {cut} parsed"),
                 Err(e) => {
                     let line = e.line().unwrap();
@@ -515,7 +515,7 @@ mod tests {
                 }
             }
         }
-        assert!(parse_fcd(FCD[..end].as_bytes(), "whole.xml").is_ok());
+        assert!(parse_fcd(&FCD.as_bytes()[..end], "whole.xml").is_ok());
     }
 
     #[test]

@@ -490,8 +490,8 @@ mod tests {
     fn every_truncation_is_an_error_within_the_file() {
         let end = NET.rfind("</net>").unwrap() + "</net>".len();
         let lines = NET[..end].lines().count() as u64;
-        for cut in (0..end).filter(|&c| NET.is_char_boundary(c)) {
-            match parse_net(NET[..cut].as_bytes(), "cut.net.xml") {
+        for cut in 0..end {
+            match parse_net(&NET.as_bytes()[..cut], "cut.net.xml") {
                 Ok(_) => panic!("truncated at byte {cut} parsed"),
                 Err(e) => {
                     let line = e.line().unwrap();
@@ -500,7 +500,7 @@ mod tests {
                 }
             }
         }
-        assert!(parse_net(NET[..end].as_bytes(), "whole.net.xml").is_ok());
+        assert!(parse_net(&NET.as_bytes()[..end], "whole.net.xml").is_ok());
     }
 
     #[test]
