@@ -127,11 +127,12 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                         net.edges.push(ne);
                     }
                 } else if depth == 1 && name == "junction" {
-                    let attrs = attributes(&xml, e)?;
-                    if !attrs
-                        .iter()
-                        .any(|a| a.key == "type" && a.value == "internal")
-                    {
+                    let mut internal = false;
+                    for a in attributes(&xml, e) {
+                        let a = a?;
+                        internal |= a.key == "type" && a.value == "internal";
+                    }
+                    if !internal {
                         net.junction_count += 1;
                     }
                 } else if name == "lane" {
@@ -152,7 +153,7 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                         net.edges.push(ne);
                     }
                 }
-                depth -= 1;
+                depth = depth.saturating_sub(1);
                 if depth == 0 {
                     root_closed = true;
                 }
@@ -166,10 +167,8 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                 }
                 break;
             }
-            Event::Text(t) => {
-                if depth == 0 && !t.trim().is_empty() {
-                    return Err(xml.error("an element", "text outside the root element"));
-                }
+            Event::Text(t) if depth == 0 && !t.trim().is_empty() => {
+                return Err(xml.error("an element", "text outside the root element"));
             }
             _ => {}
         }
@@ -185,7 +184,8 @@ fn read_net_attrs<R: BufRead>(
     e: &BytesStart<'_>,
     net: &mut NetFile,
 ) -> Result<(), SumoError> {
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "version" => net.version = Some(a.value.into_owned()),
             "lefthand" => net.lefthand = matches!(a.value.trim(), "true" | "1"),
@@ -202,14 +202,15 @@ fn read_location<R: BufRead>(
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "location".into(),
+        name: "location",
     };
     let mut loc = NetLocation {
         proj_parameter: "!".into(),
         ..Default::default()
     };
     let mut have_offset = false;
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "netOffset" => {
                 loc.net_offset_m = el.numbers::<2>(&a)?;
@@ -231,11 +232,12 @@ fn read_edge<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetEd
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "edge".into(),
+        name: "edge",
     };
     let mut id = None;
     let mut function = EdgeFunction::Normal;
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "id" => id = Some(a.value.into_owned()),
             "function" => {
@@ -268,7 +270,7 @@ fn read_lane<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetLa
     let el = Elem {
         xml,
         content: e.as_bytes(),
-        name: "lane".into(),
+        name: "lane",
     };
     let mut lane = NetLane {
         id: String::new(),
@@ -282,7 +284,8 @@ fn read_lane<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetLa
         z_m: Vec::new(),
     };
     let (mut have_id, mut have_speed, mut have_shape) = (false, false, false);
-    for a in attributes(xml, e)? {
+    for a in attributes(xml, e) {
+        let a = a?;
         match a.key {
             "id" => {
                 lane.id = a.value.into_owned();
@@ -481,6 +484,32 @@ mod tests {
         assert!(e.starts_with("bad.net.xml:15:"), "{e}");
         let e = err(&NET.replace("netOffset=\"10.00,-5.00\"", "netOffset=\"10.00\""));
         assert!(e.starts_with("bad.net.xml:4:"), "{e}");
+    }
+
+    #[test]
+    fn every_truncation_is_an_error_within_the_file() {
+        let end = NET.rfind("</net>").unwrap() + "</net>".len();
+        let lines = NET[..end].lines().count() as u64;
+        for cut in 0..end {
+            match parse_net(&NET.as_bytes()[..cut], "cut.net.xml") {
+                Ok(_) => panic!("truncated at byte {cut} parsed"),
+                Err(e) => {
+                    let line = e.line().unwrap();
+                    assert!(line >= 1 && line <= lines, "cut {cut}: {e}");
+                    assert!(!e.to_string().contains('\n'), "cut {cut}: {e}");
+                }
+            }
+        }
+        assert!(parse_net(&NET.as_bytes()[..end], "whole.net.xml").is_ok());
+    }
+
+    #[test]
+    fn byte_order_mark_and_crlf_are_accepted() {
+        let text = format!("\u{feff}{}", NET.replace('\n', "\r\n"));
+        let m = parse_net(text.as_bytes(), "bom.net.xml").unwrap();
+        assert_eq!(m.lanes.len(), 4);
+        let e = parse_net(text.replace("100,3", "1OO,3").as_bytes(), "bom.net.xml").unwrap_err();
+        assert_eq!(e.line(), Some(14), "{e}");
     }
 
     #[test]

@@ -175,6 +175,7 @@ fn sumo_package_city_networks_import_in_place() {
     );
     let mut versions = std::collections::BTreeSet::new();
     let (mut gz, mut projected, mut tmerc, mut ped) = (0, 0, 0, 0);
+    let (mut roundabouts, mut traffic_lights) = (0, 0);
     for path in &nets {
         let map = sumo::read_net(path).unwrap_or_else(|e| panic!("{e}"));
         check_map(path, &map);
@@ -193,6 +194,8 @@ fn sumo_package_city_networks_import_in_place() {
             ped += 1;
         }
         gz += path.extension().is_some_and(|e| e == "gz") as usize;
+        roundabouts += (count_tag(path, "roundabout") > 0) as usize;
+        traffic_lights += (count_tag(path, "tlLogic") > 0) as usize;
         versions.insert(map.version.clone().unwrap_or_default());
         inspect_ok(path);
     }
@@ -201,6 +204,7 @@ fn sumo_package_city_networks_import_in_place() {
         "{versions:?}"
     );
     assert!(gz >= 1 && projected >= 4 && tmerc >= 1 && ped >= 1);
+    assert!(roundabouts >= 1 && traffic_lights >= 1);
 }
 
 struct Generated {
@@ -447,6 +451,19 @@ fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
     assert!(ab.z_m.iter().all(Option::is_some));
     // Direction of travel: ab runs from a (x = 0) to b (x = 100).
     assert!(ab.shape[0][0] < ab.shape[ab.shape.len() - 1][0]);
+    let out = inspect_ok(&data("mixed_3d.net.xml"));
+    for want in [
+        "edges: 2\n",
+        "junctions: 1\n",
+        "lanes: 3 (3 open to passenger cars, 2 with z)\n",
+        "  normal: 2 lanes, 100.0 m\n",
+        "  internal: 1 lanes, 5.0 m\n",
+        "total lane length: 105.0 m\n",
+        "lane bounds: x 5000.00 .. 5055.00 m, y 1998.60 .. 2001.60 m\n",
+        "projection: none",
+    ] {
+        assert!(out.contains(want), "{want:?} not in\n{out}");
+    }
     let mixed = sumo::read_net(&data("mixed_3d.net.xml")).unwrap();
     assert_eq!(mixed.lanes[1].z_m, vec![None, Some(11.0), Some(12.0)]);
     assert_eq!(mixed.lanes[1].width_m, 2.75);
