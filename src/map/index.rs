@@ -20,11 +20,14 @@
 //!
 //! # Implementation
 //!
-//! A uniform grid of square cells (default 8 m, see [`LaneIndexParams`]); each cell lists the
-//! segments whose lane area comes within the cell, stored compactly (one offsets array, one
-//! segment-id array). A point query looks at one cell; the nearest-lane query scans rings of
-//! cells outwards until no unseen segment can be nearer. On the grid scenario this is several
-//! times faster than an R-tree (rstar) over the same segments (see `benches/lane_query.rs`).
+//! Point queries use a uniform grid of square cells (default 8 m, see [`LaneIndexParams`]);
+//! each cell lists the segments whose lane area comes within the cell, stored compactly (one
+//! offsets array, one segment-id array). A containment query looks at one cell; the
+//! nearest-lane query scans rings of cells outwards until no unseen segment can be nearer. On
+//! the grid scenario these are 2-3x faster than an R-tree (rstar) over the same segments.
+//! Radius queries ([`LaneIndex::segments_near`]) use an R-tree of segment boxes, which was
+//! faster for them (a long segment sits in many cells but in one tree leaf). Numbers in
+//! `benches/lane_query.rs` and the crate README.
 //!
 //! ```
 //! use coopnav::map::{Lane, EdgeFunction, RoadMap, LaneIndex};
@@ -43,7 +46,12 @@
 //! assert_eq!(index.lane_at(30.0, 2.0), None); // beyond half the width (1.75 m)
 //! ```
 use super::RoadMap;
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::{RTree, AABB};
 use std::f64::consts::PI;
+
+/// A segment's lane-area bounding box in the R-tree, with the segment id.
+type SegmentBox = GeomWithData<Rectangle<[f64; 2]>, u32>;
 
 /// Settings of a [`LaneIndex`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -146,11 +154,17 @@ impl LaneSegment {
     /// segment, and not before the lane's first or past its last point.
     #[inline]
     pub fn contains(&self, x: f64, y: f64) -> bool {
+        let hw = 0.5 * self.width_m;
+        // Quick rejection: the distance is at least the offset from the segment's line.
+        let lateral = self.dir[0] * (y - self.a[1]) - self.dir[1] * (x - self.a[0]);
+        if lateral.abs() > hw {
+            return false;
+        }
         let p = self.project(x, y);
         if (self.first && p.along_m < 0.0) || (self.last && p.along_m > self.length_m) {
             return false;
         }
-        p.distance_m <= 0.5 * self.width_m
+        p.distance_m <= hw
     }
 }
 
@@ -184,6 +198,8 @@ pub struct LaneIndex {
     /// Grid origin (m): the lower-left corner of cell (0, 0).
     origin: [f64; 2],
     cell_m: f64,
+    /// R-tree of the segments' lane-area boxes (for radius queries).
+    tree: RTree<SegmentBox>,
     nx: usize,
     ny: usize,
     /// `cell_start[c]..cell_start[c + 1]` indexes `cell_segs` for cell `c = iy * nx + ix`.
@@ -329,9 +345,21 @@ impl LaneIndex {
                 cell_start[nx * ny] = acc;
             }
         }
+        let tree = RTree::bulk_load(
+            segments
+                .iter()
+                .map(|s| {
+                    let hw = 0.5 * s.width_m;
+                    let lo = [s.a[0].min(s.b[0]) - hw, s.a[1].min(s.b[1]) - hw];
+                    let hi = [s.a[0].max(s.b[0]) + hw, s.a[1].max(s.b[1]) + hw];
+                    GeomWithData::new(Rectangle::from_corners(lo, hi), s.id)
+                })
+                .collect(),
+        );
         Self {
             segments,
             lane_ids,
+            tree,
             origin: lo,
             cell_m,
             nx,
@@ -497,13 +525,30 @@ impl LaneIndex {
                 *best = Some((p.distance_m, id, p));
             }
         };
+        // Whether the point lies in its query cell (false when clamped from far away).
+        let in_cell = fx == qx as f64 && fy == qy as f64;
+        let (px, py) = (x - self.origin[0], y - self.origin[1]);
         for r in r0..=r_max {
-            // Every unseen segment is at least (r - 1) cells away from the point once rings
-            // 0..r-1 are done; stop before scanning ring r when the best beats that.
-            let ring_min_m = ((r - 1).max(0) as f64) * self.cell_m;
-            let bound = best.map_or(max_distance_m, |(d, _, _)| d.min(max_distance_m));
-            if ring_min_m > bound {
-                break;
+            // Once rings 0..r-1 are scanned, a segment not yet seen has no centre-line point
+            // in that block of cells, so it is at least as far as the block's boundary (at
+            // least r - 1 cells when the point is in its cell, and in any case (r - 1) cells
+            // from the clamped query cell). Stop when the best found is nearer.
+            if r > 0 {
+                let k = (r - 1) as f64;
+                let c = self.cell_m;
+                let lower_m = if in_cell {
+                    let left = px - (qx as f64 - k) * c;
+                    let right = (qx as f64 + 1.0 + k) * c - px;
+                    let down = py - (qy as f64 - k) * c;
+                    let up = (qy as f64 + 1.0 + k) * c - py;
+                    left.min(right).min(down).min(up)
+                } else {
+                    k * c
+                };
+                let bound = best.map_or(max_distance_m, |(d, _, _)| d.min(max_distance_m));
+                if lower_m > bound {
+                    break;
+                }
             }
             let y_lo = (qy - r).max(0);
             let y_hi = (qy + r).min(ny - 1);
@@ -542,44 +587,47 @@ impl LaneIndex {
         })
     }
 
-    /// Fills `out` with every segment whose lane area comes within `radius_m` of (x, y), i.e.
-    /// whose centre line is within `radius_m` + half the lane width; ascending by segment id,
-    /// each once (copies: a [`LaneSegment`] is a small `Copy` value, so the buffer does not
-    /// borrow the index). `out` is cleared first and never shrunk: reuse it across calls and
-    /// the query does not allocate. Empty for a non-finite point or a negative radius.
-    pub fn segments_near(&self, x: f64, y: f64, radius_m: f64, out: &mut Vec<LaneSegment>) {
-        out.clear();
-        if !(x.is_finite() && y.is_finite() && radius_m >= 0.0) || self.segments.is_empty() {
+    /// Calls `f` once for every segment whose lane area comes within `radius_m` of (x, y),
+    /// i.e. whose centre line is within `radius_m` + half the lane width, in a deterministic
+    /// order; does not allocate. Nothing for a non-finite point or a negative radius.
+    ///
+    /// Served by the R-tree of segment boxes, not the grid: a long segment is listed in every
+    /// grid cell along it, so a radius query over many cells meets it many times, while the
+    /// tree holds it once (about 2x faster on the grid scenario, see the bench).
+    pub fn for_each_segment_near(
+        &self,
+        x: f64,
+        y: f64,
+        radius_m: f64,
+        mut f: impl FnMut(&LaneSegment),
+    ) {
+        if !(x.is_finite() && y.is_finite() && radius_m >= 0.0) {
             return;
         }
         let r = radius_m.min(1e12);
-        let ix0 = cell_coord(x - r, self.origin[0], self.cell_m, self.nx);
-        let ix1 = cell_coord(x + r, self.origin[0], self.cell_m, self.nx);
-        let iy0 = cell_coord(y - r, self.origin[1], self.cell_m, self.ny);
-        let iy1 = cell_coord(y + r, self.origin[1], self.cell_m, self.ny);
-        // Entirely outside the grid on one side: nothing.
-        if x + r < self.origin[0]
-            || y + r < self.origin[1]
-            || x - r > self.origin[0] + self.nx as f64 * self.cell_m
-            || y - r > self.origin[1] + self.ny as f64 * self.cell_m
-        {
-            return;
-        }
-        let single_cell = ix0 == ix1 && iy0 == iy1;
-        for iy in iy0..=iy1 {
-            for ix in ix0..=ix1 {
-                for &id in self.cell(ix, iy) {
-                    let s = &self.segments[id as usize];
-                    if s.project(x, y).distance_m <= r + 0.5 * s.width_m {
-                        out.push(*s);
-                    }
-                }
+        let query = AABB::from_corners([x - r, y - r], [x + r, y + r]);
+        for hit in self.tree.locate_in_envelope_intersecting(query) {
+            let s = &self.segments[hit.data as usize];
+            let lim = r + 0.5 * s.width_m;
+            let px = x - s.a[0];
+            let py = y - s.a[1];
+            let lateral = s.dir[0] * py - s.dir[1] * px;
+            if lateral.abs() > lim {
+                continue;
+            }
+            if s.project(x, y).distance_m <= lim {
+                f(s);
             }
         }
-        if !single_cell {
-            out.sort_unstable_by_key(|s| s.id);
-            out.dedup_by_key(|s| s.id);
-        }
+    }
+
+    /// Fills `out` with the segments of [`Self::for_each_segment_near`] (copies: a
+    /// [`LaneSegment`] is a small `Copy` value, so the buffer does not borrow the index).
+    /// `out` is cleared first and never shrunk: reuse it across calls and the query does not
+    /// allocate.
+    pub fn segments_near(&self, x: f64, y: f64, radius_m: f64, out: &mut Vec<LaneSegment>) {
+        out.clear();
+        self.for_each_segment_near(x, y, radius_m, |s| out.push(*s));
     }
 }
 
@@ -957,7 +1005,8 @@ mod tests {
                 assert_eq!(lanes, want_lanes, "round {round} q {q}");
                 let radius = rng.random_range(0.0..25.0);
                 idx.segments_near(x, y, radius, &mut buf);
-                let got: Vec<u32> = buf.iter().map(|s| s.id).collect();
+                let mut got: Vec<u32> = buf.iter().map(|s| s.id).collect();
+                got.sort_unstable(); // any order, but each segment once
                 let want_near: Vec<u32> = idx
                     .segments()
                     .iter()
