@@ -2,6 +2,9 @@
 //! every error is printed as one line and exits with code 2.
 use clap::{Parser, Subcommand};
 
+mod inspect;
+mod spp;
+
 /// Lane-level GNSS by cooperation between connected vehicles.
 #[derive(Debug, Parser)]
 #[command(name = "coopnav", version, about)]
@@ -14,6 +17,10 @@ pub struct Cli {
 enum Command {
     /// Print the version (placeholder until subcommands land).
     Version,
+    /// Summarise a SUMO network (.net.xml[.gz]) or FCD trace.
+    Inspect(inspect::InspectArgs),
+    /// Single-point positioning of a RINEX observation file with a navigation file (CSV out).
+    Spp(spp::SppArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -40,5 +47,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             println!("coopnav {}", env!("CARGO_PKG_VERSION"));
             Ok(())
         }
+        Command::Inspect(a) => inspect::run(&a),
+        Command::Spp(args) => spp::run(args),
     }
 }
