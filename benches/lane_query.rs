@@ -2,13 +2,13 @@
 //! of `coopnav::map::LaneIndex`, point queries at three grid cell sizes, beside an R-tree
 //! (rstar 0.14) over the same segments doing the same work (`rstar/...`).
 //!
-//! Query points imitate a filter's particles: a random point of a random vehicle lane, moved
-//! sideways by a Gaussian of 2 m (so some fall between or beside lanes), fixed seed.
+//! Query points imitate a filter's particles: a random point along the vehicle lanes, moved
+//! sideways by a Gaussian of 2 m (so some fall between or beside lanes), fixed seed; the
+//! `junctions/` cases use points of which most lie in junctions (see `particles`).
 //!
 //!     cargo bench --bench lane_query
-use coopnav::map::{EdgeFunction, Lane, LaneIndex, LaneIndexParams, LaneSegment, RoadMap};
+use coopnav::map::{LaneIndex, LaneIndexParams, LaneSegment};
 use criterion::{criterion_group, criterion_main, Criterion};
-use quick_xml::events::Event;
 use rand::{rngs::StdRng, RngExt, SeedableRng};
 use rand_distr::{Distribution, Normal};
 use rstar::primitives::{GeomWithData, Line, Rectangle};
@@ -16,83 +16,32 @@ use rstar::{RTree, AABB};
 use std::hint::black_box;
 use std::path::Path;
 
-/// Reads the lanes of a `.net.xml` with just what the index needs. Stand-in until
-/// `coopnav::sumo::read_net` is merged; then `load_map` becomes `read_net(path).unwrap()`.
-fn load_map(path: &Path) -> RoadMap {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut reader = quick_xml::Reader::from_str(&text);
-    let mut lanes = Vec::new();
-    let mut edge = (String::new(), EdgeFunction::Normal);
-    loop {
-        match reader.read_event().expect("well-formed net") {
-            Event::Eof => break,
-            Event::Start(e) | Event::Empty(e) => {
-                let attr = |k: &str| {
-                    e.attributes()
-                        .flatten()
-                        .find(|a| a.key.as_ref() == k)
-                        .map(|a| a.value.to_string())
-                };
-                match e.name().as_ref() {
-                    "edge" => {
-                        let function = match attr("function").as_deref() {
-                            Some("internal") => EdgeFunction::Internal,
-                            Some("crossing") => EdgeFunction::Crossing,
-                            Some("walkingarea") => EdgeFunction::WalkingArea,
-                            _ => EdgeFunction::Normal,
-                        };
-                        edge = (attr("id").unwrap_or_default(), function);
-                    }
-                    "lane" => {
-                        let num = |k: &str, default: f64| {
-                            attr(k).map_or(default, |v| v.parse().expect("number"))
-                        };
-                        let shape = attr("shape")
-                            .unwrap_or_default()
-                            .split_whitespace()
-                            .map(|p| {
-                                let mut c = p.split(',').map(|v| v.parse::<f64>().expect("coord"));
-                                [c.next().unwrap(), c.next().unwrap()]
-                            })
-                            .collect();
-                        let vehicles =
-                            matches!(edge.1, EdgeFunction::Normal | EdgeFunction::Internal)
-                                && attr("allow").is_none_or(|a| a.contains("passenger"))
-                                && attr("disallow").is_none_or(|d| !d.contains("passenger"));
-                        lanes.push(Lane {
-                            id: attr("id").unwrap_or_default(),
-                            edge_id: edge.0.clone(),
-                            function: edge.1,
-                            index: num("index", 0.0) as u32,
-                            width_m: num("width", 3.2),
-                            speed_mps: num("speed", 13.89),
-                            length_m: num("length", 0.0),
-                            shape,
-                            z_m: vec![],
-                            allows_vehicles: vehicles,
-                        });
-                    }
-                    _ => {}
-                }
-            }
-            _ => {}
-        }
-    }
-    RoadMap {
-        lanes,
-        ..Default::default()
-    }
-}
-
-/// Query points: (x, y, heading of the lane they were drawn from + N(0, 0.1 rad)).
-fn particles(index: &LaneIndex, n: usize) -> Vec<(f64, f64, f64)> {
+/// Query points: (x, y, heading of the lane they were drawn from + N(0, 0.1 rad)), at a
+/// uniform random distance along all lanes (`by_length`, like vehicles spread over the road)
+/// or on a uniformly chosen segment (`!by_length`: junction-heavy, since the many short
+/// internal-lane segments of the junctions are most of the segments).
+fn particles(index: &LaneIndex, n: usize, by_length: bool) -> Vec<(f64, f64, f64)> {
     let mut rng = StdRng::seed_from_u64(2026);
     let side = Normal::new(0.0, 2.0).unwrap();
     let turn = Normal::new(0.0, 0.1).unwrap();
     let segs = index.segments();
+    let cum: Vec<f64> = segs
+        .iter()
+        .scan(0.0, |acc, s| {
+            *acc += s.length_m;
+            Some(*acc)
+        })
+        .collect();
+    let total = *cum.last().unwrap();
     (0..n)
         .map(|_| {
-            let s = &segs[rng.random_range(0..segs.len())];
+            let k = if by_length {
+                let u = rng.random_range(0.0..total);
+                cum.partition_point(|&c| c <= u).min(segs.len() - 1)
+            } else {
+                rng.random_range(0..segs.len())
+            };
+            let s = &segs[k];
             let t = rng.random_range(0.0..s.length_m);
             let d: f64 = side.sample(&mut rng);
             let x = s.a[0] + t * s.dir[0] - d * s.dir[1];
@@ -107,9 +56,10 @@ type SegLine = GeomWithData<Line<[f64; 2]>, u32>;
 
 fn bench(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/grid.net.xml");
-    let map = load_map(&path);
+    let map = coopnav::sumo::read_net(&path).expect("maps/grid.net.xml");
     let index = LaneIndex::new(&map);
-    let pts = particles(&index, 4096);
+    let pts = particles(&index, 4096, true);
+    let junction_pts = particles(&index, 4096, false);
     let mut g = c.benchmark_group("lane_query/grid");
     eprintln!(
         "grid map: {} lanes, {} indexed segments, cell {} m",
@@ -156,9 +106,34 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
-    // Radius queries go to the index's R-tree (the cell size does not matter).
+    // The default index on the junction-heavy points.
     let mut i = 0;
+    let mut lanes = Vec::new();
+    g.bench_function("junctions/lanes_containing_into", |b| {
+        b.iter(|| {
+            i = (i + 1) % junction_pts.len();
+            let (x, y, _) = junction_pts[i];
+            index.lanes_containing_into(x, y, &mut lanes);
+            black_box(lanes.len())
+        })
+    });
+    g.bench_function("junctions/nearest_lane_with_heading", |b| {
+        b.iter(|| {
+            i = (i + 1) % junction_pts.len();
+            let (x, y, h) = junction_pts[i];
+            black_box(index.nearest_lane_with_heading(x, y, h, 0.5))
+        })
+    });
     let mut buf: Vec<LaneSegment> = Vec::new();
+    g.bench_function("junctions/segments_near_r5", |b| {
+        b.iter(|| {
+            i = (i + 1) % junction_pts.len();
+            let (x, y, _) = junction_pts[i];
+            index.segments_near(x, y, 5.0, &mut buf);
+            black_box(buf.len())
+        })
+    });
+    // Radius queries go to the index's R-tree (the cell size does not matter).
     for radius in [5.0, 15.0] {
         g.bench_function(format!("segments_near_r{radius}"), |b| {
             b.iter(|| {

@@ -1,131 +1,36 @@
 //! Integration tests: map (the lane index on the shipped SUMO scenarios, checked against
 //! SUMO's own ground truth: every FCD sample names the lane SUMO put the vehicle on).
 use super::common;
-use coopnav::map::{heading_difference_rad, EdgeFunction, Lane, LaneIndex, RoadMap};
-use quick_xml::events::Event;
+use coopnav::map::{heading_difference_rad, EdgeFunction, LaneIndex, RoadMap};
 use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::io::Read;
 use std::path::Path;
-
-/// Stand-in for `coopnav::sumo::read_net` (being written on another branch): the lanes of a
-/// `.net.xml` with id, edge, function, width (3.2 m default), speed, length, shape and whether
-/// passenger cars may use them. Once `read_net` is merged this becomes
-/// `coopnav::sumo::read_net(path).unwrap()`.
-fn load_net(path: &Path) -> RoadMap {
-    let text = read_text(path);
-    let mut reader = quick_xml::Reader::from_str(&text);
-    let mut lanes = Vec::new();
-    let mut edge = (String::new(), EdgeFunction::Normal);
-    loop {
-        match reader.read_event().expect("well-formed net") {
-            Event::Eof => break,
-            Event::Start(e) | Event::Empty(e) => {
-                let attrs: HashMap<String, String> = e
-                    .attributes()
-                    .flatten()
-                    .map(|a| (a.key.as_ref().to_string(), a.value.to_string()))
-                    .collect();
-                let get = |k: &str| attrs.get(k).map(String::as_str);
-                let num = |k: &str, default: f64| get(k).map_or(default, |v| v.parse().unwrap());
-                match e.name().as_ref() {
-                    "edge" => {
-                        let function = match get("function") {
-                            Some("internal") => EdgeFunction::Internal,
-                            Some("crossing") => EdgeFunction::Crossing,
-                            Some("walkingarea") => EdgeFunction::WalkingArea,
-                            _ => EdgeFunction::Normal,
-                        };
-                        edge = (get("id").unwrap_or_default().to_string(), function);
-                    }
-                    "lane" => {
-                        let shape = get("shape")
-                            .unwrap_or_default()
-                            .split_whitespace()
-                            .map(|p| {
-                                let c: Vec<f64> =
-                                    p.split(',').map(|v| v.parse().unwrap()).collect();
-                                [c[0], c[1]]
-                            })
-                            .collect();
-                        let vehicles =
-                            matches!(edge.1, EdgeFunction::Normal | EdgeFunction::Internal)
-                                && get("allow").is_none_or(|a| a.contains("passenger"))
-                                && get("disallow").is_none_or(|d| !d.contains("passenger"));
-                        lanes.push(Lane {
-                            id: get("id").unwrap_or_default().to_string(),
-                            edge_id: edge.0.clone(),
-                            function: edge.1,
-                            index: num("index", 0.0) as u32,
-                            width_m: num("width", 3.2),
-                            speed_mps: num("speed", 13.89),
-                            length_m: num("length", 0.0),
-                            shape,
-                            z_m: vec![],
-                            allows_vehicles: vehicles,
-                        });
-                    }
-                    _ => {}
-                }
-            }
-            _ => {}
-        }
-    }
-    RoadMap {
-        lanes,
-        ..Default::default()
-    }
-}
 
 /// One FCD vehicle sample: (time s, x m, y m, heading rad math convention, lane id).
 type Sample = (f64, f64, f64, f64, String);
 
-/// Stand-in for `coopnav::sumo::read_fcd`: every vehicle sample of an FCD file.
+/// Every vehicle sample of an FCD file, read with coopnav's own reader.
 fn load_fcd(path: &Path) -> Vec<Sample> {
-    let text = read_text(path);
-    let mut reader = quick_xml::Reader::from_str(&text);
+    let traj = coopnav::sumo::read_fcd(path).unwrap_or_else(|e| panic!("{e}"));
     let mut out = Vec::new();
-    let mut time_s = 0.0;
-    loop {
-        match reader.read_event().expect("well-formed FCD") {
-            Event::Eof => break,
-            Event::Start(e) | Event::Empty(e) => {
-                let attrs: HashMap<String, String> = e
-                    .attributes()
-                    .flatten()
-                    .map(|a| (a.key.as_ref().to_string(), a.value.to_string()))
-                    .collect();
-                let num = |k: &str| attrs[k].parse::<f64>().unwrap();
-                match e.name().as_ref() {
-                    "timestep" => time_s = num("time"),
-                    "vehicle" => out.push((
-                        time_s,
-                        num("x"),
-                        num("y"),
-                        (90.0 - num("angle")).to_radians(),
-                        attrs["lane"].clone(),
-                    )),
-                    _ => {}
-                }
-            }
-            _ => {}
+    for v in &traj.vehicles {
+        for s in &v.samples {
+            let lane = traj
+                .lane_ids
+                .get(s.lane as usize)
+                .cloned()
+                .unwrap_or_default();
+            let heading = (90.0 - f64::from(s.angle_deg)).to_radians();
+            out.push((s.time_s, s.x_m, s.y_m, heading, lane));
         }
     }
     out
 }
 
-fn read_text(path: &Path) -> String {
-    let mut text = String::new();
-    coopnav::util::open_maybe_gz(path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .read_to_string(&mut text)
-        .unwrap();
-    text
-}
-
 fn scenario(name: &str) -> (RoadMap, LaneIndex, Vec<Sample>) {
     let root = common::root();
-    let map = load_net(&root.join(format!("maps/{name}.net.xml")));
+    let net = root.join(format!("maps/{name}.net.xml"));
+    let map = coopnav::sumo::read_net(&net).unwrap_or_else(|e| panic!("{e}"));
     let index = LaneIndex::new(&map);
     let fcd_path = root.join(format!("traces/{name}.fcd.xml"));
     let fcd_path = if fcd_path.exists() {
