@@ -44,7 +44,6 @@ fn main() {
                 let cfg = EstimatorConfig {
                     seed,
                     ..base.clone()
-                    ..Default::default()
                 };
                 let est = run_method(&s, m, &cfg).expect("run");
                 let r = evaluate(&s, &est, 10);
