@@ -2,10 +2,10 @@
 //! every error is printed as one line and exits with code 2.
 use clap::{Parser, Subcommand};
 
+mod config;
 mod emulate;
 mod inspect;
 mod spp;
-mod config;
 
 /// Lane-level GNSS by cooperation between connected vehicles.
 #[derive(Debug, Parser)]

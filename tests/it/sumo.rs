@@ -47,8 +47,16 @@ fn count_tag(path: &Path, tag: &str) -> usize {
 fn check_map(path: &Path, map: &RoadMap) {
     let name = path.display();
     assert!(!map.lanes.is_empty(), "{name}: no lanes");
-    assert_eq!(map.lanes.len(), count_tag(path, "lane"), "{name}: lane count");
-    assert_eq!(map.edge_count, count_tag(path, "edge"), "{name}: edge count");
+    assert_eq!(
+        map.lanes.len(),
+        count_tag(path, "lane"),
+        "{name}: lane count"
+    );
+    assert_eq!(
+        map.edge_count,
+        count_tag(path, "edge"),
+        "{name}: edge count"
+    );
     for l in &map.lanes {
         assert!(l.shape.len() >= 2, "{name}: {} shape", l.id);
         assert!(
@@ -159,7 +167,12 @@ fn sumo_package_city_networks_import_in_place() {
         }
     }
     nets.sort();
-    assert!(nets.len() >= 10, "only {} networks in {}", nets.len(), game.display());
+    assert!(
+        nets.len() >= 10,
+        "only {} networks in {}",
+        nets.len(),
+        game.display()
+    );
     let mut versions = std::collections::BTreeSet::new();
     let (mut gz, mut projected, mut tmerc, mut ped) = (0, 0, 0, 0);
     let (mut roundabouts, mut traffic_lights) = (0, 0);
@@ -186,7 +199,10 @@ fn sumo_package_city_networks_import_in_place() {
         versions.insert(map.version.clone().unwrap_or_default());
         inspect_ok(path);
     }
-    assert!(versions.contains("0.13") && versions.contains("1.20"), "{versions:?}");
+    assert!(
+        versions.contains("0.13") && versions.contains("1.20"),
+        "{versions:?}"
+    );
     assert!(gz >= 1 && projected >= 4 && tmerc >= 1 && ped >= 1);
     assert!(roundabouts >= 1 && traffic_lights >= 1);
 }
@@ -214,19 +230,64 @@ fn netgenerate(venv: &Path, name: &str, args: &[&str]) -> Generated {
 fn netgenerate_modes_import() {
     let Some(venv) = common::venv() else { return };
     let cases: &[(&str, &[&str])] = &[
-        ("grid", &["--grid", "--grid.number", "4", "--grid.length", "150", "--default.lanenumber", "2"]),
-        ("spider", &["--spider", "--spider.arm-number", "5", "--spider.circle-number", "3", "--default.lanewidth", "2.8"]),
-        ("random", &["--rand", "--rand.iterations", "80", "--tls.guess"]),
+        (
+            "grid",
+            &[
+                "--grid",
+                "--grid.number",
+                "4",
+                "--grid.length",
+                "150",
+                "--default.lanenumber",
+                "2",
+            ],
+        ),
+        (
+            "spider",
+            &[
+                "--spider",
+                "--spider.arm-number",
+                "5",
+                "--spider.circle-number",
+                "3",
+                "--default.lanewidth",
+                "2.8",
+            ],
+        ),
+        (
+            "random",
+            &["--rand", "--rand.iterations", "80", "--tls.guess"],
+        ),
         ("lefthand", &["--grid", "--grid.number", "3", "--lefthand"]),
-        ("wide", &["--grid", "--grid.number", "3", "--default.lanewidth", "4.1"]),
-        ("pedestrian", &["--grid", "--grid.number", "3", "--sidewalks.guess", "--crossings.guess", "--tls.guess"]),
-        ("roundabout", &["--rand", "--rand.iterations", "40", "--roundabouts.guess"]),
+        (
+            "wide",
+            &["--grid", "--grid.number", "3", "--default.lanewidth", "4.1"],
+        ),
+        (
+            "pedestrian",
+            &[
+                "--grid",
+                "--grid.number",
+                "3",
+                "--sidewalks.guess",
+                "--crossings.guess",
+                "--tls.guess",
+            ],
+        ),
+        (
+            "roundabout",
+            &["--rand", "--rand.iterations", "40", "--roundabouts.guess"],
+        ),
     ];
     for (name, args) in cases {
         let g = netgenerate(&venv, name, args);
         let map = sumo::read_net(&g.path).unwrap_or_else(|e| panic!("{name}: {e}"));
         check_map(&g.path, &map);
-        let normal = || map.lanes.iter().filter(|l| l.function == EdgeFunction::Normal);
+        let normal = || {
+            map.lanes
+                .iter()
+                .filter(|l| l.function == EdgeFunction::Normal)
+        };
         match *name {
             "spider" => assert!(normal().all(|l| (l.width_m - 2.8).abs() < 1e-9)),
             "wide" => assert!(normal().all(|l| (l.width_m - 4.1).abs() < 1e-9)),
@@ -234,8 +295,14 @@ fn netgenerate_modes_import() {
             "grid" => assert!(normal().all(|l| l.width_m == 3.2)),
             "lefthand" => assert!(map.lefthand),
             "pedestrian" => {
-                assert!(map.lanes.iter().any(|l| l.function == EdgeFunction::Crossing));
-                assert!(map.lanes.iter().any(|l| l.function == EdgeFunction::WalkingArea));
+                assert!(map
+                    .lanes
+                    .iter()
+                    .any(|l| l.function == EdgeFunction::Crossing));
+                assert!(map
+                    .lanes
+                    .iter()
+                    .any(|l| l.function == EdgeFunction::WalkingArea));
                 // Sidewalks (lane 0 of normal edges, pedestrians only) are not vehicle lanes.
                 assert!(normal().any(|l| !l.allows_vehicles));
                 assert!(normal().any(|l| l.allows_vehicles));
@@ -245,7 +312,10 @@ fn netgenerate_modes_import() {
         if *name != "lefthand" {
             assert!(!map.lefthand);
         }
-        assert!(map.lanes.iter().any(|l| l.function == EdgeFunction::Internal));
+        assert!(map
+            .lanes
+            .iter()
+            .any(|l| l.function == EdgeFunction::Internal));
         inspect_ok(&g.path);
     }
 }
@@ -253,45 +323,101 @@ fn netgenerate_modes_import() {
 #[test]
 fn netconvert_variants_import() {
     let Some(venv) = common::venv() else { return };
-    let base = netgenerate(&venv, "base", &["--rand", "--rand.iterations", "60", "--lefthand", "--tls.guess"]);
+    let base = netgenerate(
+        &venv,
+        "base",
+        &[
+            "--rand",
+            "--rand.iterations",
+            "60",
+            "--lefthand",
+            "--tls.guess",
+        ],
+    );
     let dir = base.path.parent().unwrap();
     let orig = sumo::read_net(&base.path).unwrap();
 
     // Without junction-internal lanes.
     let noint = dir.join("noint.net.xml");
-    run_tool(tool(&venv, "netconvert").arg("-s").arg(&base.path).arg("--no-internal-links").arg("-o").arg(&noint));
+    run_tool(
+        tool(&venv, "netconvert")
+            .arg("-s")
+            .arg(&base.path)
+            .arg("--no-internal-links")
+            .arg("-o")
+            .arg(&noint),
+    );
     let m = sumo::read_net(&noint).unwrap();
     check_map(&noint, &m);
     assert!(m.lanes.iter().all(|l| l.function != EdgeFunction::Internal));
     assert_eq!(
         m.lanes.len(),
-        orig.lanes.iter().filter(|l| l.function == EdgeFunction::Normal).count()
+        orig.lanes
+            .iter()
+            .filter(|l| l.function == EdgeFunction::Normal)
+            .count()
     );
 
     // Plain-XML round trip: the rebuilt net has the same normal lanes.
     let prefix = dir.join("plain");
-    run_tool(tool(&venv, "netconvert").arg("-s").arg(&base.path).arg("--plain-output-prefix").arg(&prefix));
+    run_tool(
+        tool(&venv, "netconvert")
+            .arg("-s")
+            .arg(&base.path)
+            .arg("--plain-output-prefix")
+            .arg(&prefix),
+    );
     let rt = dir.join("rt.net.xml");
-    run_tool(tool(&venv, "netconvert").arg("-c").arg(dir.join("plain.netccfg")).arg("-o").arg(&rt));
+    run_tool(
+        tool(&venv, "netconvert")
+            .arg("-c")
+            .arg(dir.join("plain.netccfg"))
+            .arg("-o")
+            .arg(&rt),
+    );
     let m = sumo::read_net(&rt).unwrap();
     check_map(&rt, &m);
     assert!(m.lefthand);
     /// netconvert rounds coordinates to 0.01 m on output and recomputes lane geometry.
     const ROUND_TRIP_SHAPE_TOL_M: f64 = 0.05;
-    for a in orig.lanes.iter().filter(|l| l.function == EdgeFunction::Normal) {
-        let b = m.lanes.iter().find(|l| l.id == a.id).unwrap_or_else(|| panic!("{} lost", a.id));
+    for a in orig
+        .lanes
+        .iter()
+        .filter(|l| l.function == EdgeFunction::Normal)
+    {
+        let b = m
+            .lanes
+            .iter()
+            .find(|l| l.id == a.id)
+            .unwrap_or_else(|| panic!("{} lost", a.id));
         assert_eq!(a.shape.len(), b.shape.len(), "{}", a.id);
         for (p, q) in a.shape.iter().zip(&b.shape) {
-            assert!((p[0] - q[0]).hypot(p[1] - q[1]) < ROUND_TRIP_SHAPE_TOL_M, "{}", a.id);
+            assert!(
+                (p[0] - q[0]).hypot(p[1] - q[1]) < ROUND_TRIP_SHAPE_TOL_M,
+                "{}",
+                a.id
+            );
         }
     }
 
     // Gzip output reads the same.
     let gz = dir.join("base.net.xml.gz");
-    run_tool(tool(&venv, "netconvert").arg("-s").arg(&base.path).arg("-o").arg(&gz));
+    run_tool(
+        tool(&venv, "netconvert")
+            .arg("-s")
+            .arg(&base.path)
+            .arg("-o")
+            .arg(&gz),
+    );
     let g = sumo::read_net(&gz).unwrap();
     let plain = dir.join("again.net.xml");
-    run_tool(tool(&venv, "netconvert").arg("-s").arg(&base.path).arg("-o").arg(&plain));
+    run_tool(
+        tool(&venv, "netconvert")
+            .arg("-s")
+            .arg(&base.path)
+            .arg("-o")
+            .arg(&plain),
+    );
     assert_eq!(g, sumo::read_net(&plain).unwrap());
 }
 
@@ -305,7 +431,15 @@ fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
     // The shape's middle point has no z: netconvert writes it 2-D between 3-D points.
     std::fs::write(&edg, r#"<edges><edge id="ab" from="a" to="b" numLanes="2"/><edge id="bc" from="b" to="c"/><edge id="ca" from="c" to="a" shape="100,100,5 50,60 0,0,10"/></edges>"#).unwrap();
     let net = dir.path().join("z.net.xml");
-    run_tool(tool(&venv, "netconvert").arg("-n").arg(&nod).arg("-e").arg(&edg).arg("-o").arg(&net));
+    run_tool(
+        tool(&venv, "netconvert")
+            .arg("-n")
+            .arg(&nod)
+            .arg("-e")
+            .arg(&edg)
+            .arg("-o")
+            .arg(&net),
+    );
     let m = sumo::read_net(&net).unwrap();
     check_map(&net, &m);
     let ca = m.lanes.iter().find(|l| l.id == "ca_0").unwrap();
@@ -342,7 +476,11 @@ fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
 fn utm_and_tmerc_match_sumo_projection() {
     let Some(venv) = common::venv() else { return };
     let dir = tempfile::tempdir().unwrap();
-    let nodes = [("a", 10.5268, 52.2689), ("b", 10.5401, 52.2799), ("c", 10.5187, 52.2855)];
+    let nodes = [
+        ("a", 10.5268, 52.2689),
+        ("b", 10.5401, 52.2799),
+        ("c", 10.5187, 52.2855),
+    ];
     let mut nod = String::from("<nodes>");
     for (id, lon, lat) in nodes {
         nod += &format!(r#"<node id="{id}" x="{lon}" y="{lat}"/>"#);
@@ -378,7 +516,10 @@ fn utm_and_tmerc_match_sumo_projection() {
         let text = std::fs::read_to_string(&net).unwrap();
         for (id, lon, lat) in nodes {
             let tag = format!(r#"<junction id="{id}" "#);
-            let line = text.lines().find(|l| l.trim_start().starts_with(&tag)).unwrap();
+            let line = text
+                .lines()
+                .find(|l| l.trim_start().starts_with(&tag))
+                .unwrap();
             let attr = |k: &str| -> f64 {
                 let s = line.split(&format!(" {k}=\"")).nth(1).unwrap();
                 s[..s.find('"').unwrap()].parse().unwrap()
@@ -427,20 +568,30 @@ fn bad_files_give_one_line_errors_with_line_and_exit_2() {
     assert_eq!(e.line(), Some(6));
     assert!(e.to_string().contains("\"12.5,abc\""), "{e}");
     let e = sumo::read_net(&data("wrong_root.net.xml")).unwrap_err();
-    assert!(e.to_string().ends_with("expected root element <net>, found <routes>"), "{e}");
+    assert!(
+        e.to_string()
+            .ends_with("expected root element <net>, found <routes>"),
+        "{e}"
+    );
     let e = sumo::read_fcd(&data("bad_number.fcd.xml")).unwrap_err();
     assert!(e.to_string().contains("\"fast\""), "{e}");
     assert!(matches!(
         sumo::read_net(&data("no_such_file.net.xml")),
         Err(SumoError::Io { .. })
     ));
-    let (code, _, err) = common::run(common::coopnav().arg("inspect").arg(data("no_such_file.net.xml")));
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .arg("inspect")
+            .arg(data("no_such_file.net.xml")),
+    );
     assert_eq!((code, err.lines().count()), (2, 1), "{err}");
 }
 
 #[test]
 fn entity_declarations_are_not_expanded() {
-    let e = sumo::read_net(&data("entity.net.xml")).unwrap_err().to_string();
+    let e = sumo::read_net(&data("entity.net.xml"))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("never expanded"), "{e}");
     let host = std::fs::read_to_string("/etc/hostname").unwrap_or_default();
     assert!(host.trim().is_empty() || !e.contains(host.trim()), "{e}");
@@ -450,11 +601,25 @@ fn entity_declarations_are_not_expanded() {
 #[test]
 fn sumo_trace_imports_and_matches_its_network() {
     let Some(venv) = common::venv() else { return };
-    let g = netgenerate(&venv, "grid", &["--grid", "--grid.number", "3", "--grid.length", "120", "--default.lanenumber", "2"]);
+    let g = netgenerate(
+        &venv,
+        "grid",
+        &[
+            "--grid",
+            "--grid.number",
+            "3",
+            "--grid.length",
+            "120",
+            "--default.lanenumber",
+            "2",
+        ],
+    );
     let dir = g.path.parent().unwrap();
     let trips = dir.join("trips.xml");
     run_tool(
         tool(&venv, "python")
+            // randomTrips also writes routes.rou.xml into its working directory.
+            .current_dir(dir)
             .arg(sumo_home(&venv).join("tools/randomTrips.py"))
             .arg("-n")
             .arg(&g.path)
@@ -469,7 +634,15 @@ fn sumo_trace_imports_and_matches_its_network() {
             .arg(&g.path)
             .arg("-r")
             .arg(&trips)
-            .args(["--step-length", "0.1", "-e", "90", "--no-step-log", "--no-warnings", "--fcd-output"])
+            .args([
+                "--step-length",
+                "0.1",
+                "-e",
+                "90",
+                "--no-step-log",
+                "--no-warnings",
+                "--fcd-output",
+            ])
             .arg(&fcd),
     );
     let traj = sumo::read_fcd(&fcd).unwrap();
@@ -490,7 +663,12 @@ fn sumo_trace_imports_and_matches_its_network() {
             let (d, heading) = distance_and_heading(&l.shape, [s.x_m, s.y_m]);
             /// SUMO writes 2 decimals; internal-lane shapes are polylines of arcs.
             const ON_CENTRE_LINE_TOL_M: f64 = 0.05;
-            assert!(d < ON_CENTRE_LINE_TOL_M, "{} at {:?} is {d} m off {lane}", v.id, (s.x_m, s.y_m));
+            assert!(
+                d < ON_CENTRE_LINE_TOL_M,
+                "{} at {:?} is {d} m off {lane}",
+                v.id,
+                (s.x_m, s.y_m)
+            );
             /// SUMO's angle is the direction from the vehicle's back to its front: on the
             /// first vehicle length (5 m by default) of a lane the back is still on the previous
             /// lane. One metre of margin.
@@ -499,14 +677,22 @@ fn sumo_trace_imports_and_matches_its_network() {
             if l.function == EdgeFunction::Normal && from_start > BACK_ON_PREVIOUS_LANE_M {
                 // SUMO's angle: degrees clockwise from north.
                 let diff = (heading - s.angle_deg as f64 + 540.0).rem_euclid(360.0) - 180.0;
-                assert!(diff.abs() < 1.0, "{} heading {heading} vs angle {}", v.id, s.angle_deg);
+                assert!(
+                    diff.abs() < 1.0,
+                    "{} heading {heading} vs angle {}",
+                    v.id,
+                    s.angle_deg
+                );
                 checked += 1;
             }
         }
     }
     assert!(checked > 1000);
     let out = inspect_ok(&fcd);
-    assert!(out.contains(&format!("vehicles: {}", traj.vehicles.len())), "{out}");
+    assert!(
+        out.contains(&format!("vehicles: {}", traj.vehicles.len())),
+        "{out}"
+    );
     assert!(out.contains("MB/s"), "{out}");
 
     // The streaming reader sees the same steps as the collected trajectories.
