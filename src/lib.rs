@@ -14,6 +14,7 @@ pub mod frames;
 pub mod gnss;
 pub mod map;
 pub mod output;
+pub mod pipeline;
 pub mod score;
 pub mod sumo;
 pub mod util;

@@ -2,9 +2,13 @@
 //! every error is printed as one line and exits with code 2.
 use clap::{Parser, Subcommand};
 
+mod batch;
 mod config;
 mod emulate;
 mod inspect;
+mod reproduce;
+mod run;
+mod score;
 mod spp;
 
 /// Lane-level GNSS by cooperation between connected vehicles.
@@ -27,6 +31,25 @@ enum Command {
     Spp(spp::SppArgs),
     /// Show (`--print`) or check (`--config FILE`) the estimator configuration.
     Config(config::ConfigArgs),
+    /// Run one estimator over a stored run (RINEX logs + map) and write its results.
+    Run(run::RunArgs),
+    /// Score results against the ground truth (report.json, report.md, plots), or merge reports.
+    Score(score::ScoreArgs),
+    /// The paper's experiment end to end: emulate, run every method, score, print Table 2.
+    Reproduce(reproduce::ReproduceArgs),
+    /// Run methods over a directory of stored runs: parallel, resumable, shardable.
+    Batch(batch::BatchArgs),
+}
+
+/// A progress bar on stderr with `template`; hidden when `quiet` or stderr is not a terminal.
+fn progress_bar(quiet: bool, template: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let b = indicatif::ProgressBar::new(0);
+    b.set_style(indicatif::ProgressStyle::with_template(template).expect("valid template"));
+    b
 }
 
 /// Runs the command line and returns the process exit code.
@@ -57,5 +80,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Inspect(a) => inspect::run(&a),
         Command::Spp(args) => spp::run(args),
         Command::Config(a) => config::run(a),
+        Command::Run(a) => run::run(a),
+        Command::Score(a) => score::run(a),
+        Command::Reproduce(a) => reproduce::run(a),
+        Command::Batch(a) => batch::run(a),
     }
 }

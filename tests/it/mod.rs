@@ -6,4 +6,5 @@ mod estimate;
 mod gnss;
 mod map;
 mod output;
+mod pipeline;
 mod sumo;

@@ -1,0 +1,76 @@
+//! `coopnav batch --runs DIR --net NET --methods LIST --out DIR [--shard K/N]`: chosen
+//! methods over a directory of stored runs, in parallel, resuming where an interrupted batch
+//! stopped.
+use super::progress_bar;
+use coopnav::pipeline::{batch, BatchOptions, MapInput, Shard};
+use std::path::PathBuf;
+
+/// Arguments of `coopnav batch`.
+#[derive(Debug, clap::Args)]
+pub struct BatchArgs {
+    /// Directory of run directories (each obs/ + nav.rnx, e.g. emulate outputs), or one run.
+    #[arg(long)]
+    pub runs: PathBuf,
+    /// SUMO network of the runs.
+    #[arg(long)]
+    pub net: PathBuf,
+    /// Comma-separated methods.
+    #[arg(long, value_delimiter = ',', required = true)]
+    pub methods: Vec<String>,
+    /// Results root: OUT/RUN/METHOD/. (run, method) pairs already complete there are skipped.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Only the runs whose index in the sorted run list is K-1 modulo N (K = 1..N), e.g.
+    /// `--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// Estimator configuration (TOML).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Geodetic origin LAT,LON,HEIGHT of a network without a projection.
+    #[arg(long, value_name = "LAT,LON,H")]
+    pub origin: Option<String>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Runs `coopnav batch`.
+pub fn run(args: BatchArgs) -> anyhow::Result<()> {
+    let config = super::config::load(args.config.as_ref())?;
+    let origin = args
+        .origin
+        .as_deref()
+        .map(super::emulate::parse_origin)
+        .transpose()?;
+    let map = MapInput::load(&args.net, origin)?;
+    let opts = BatchOptions {
+        runs: args.runs,
+        methods: args.methods,
+        out: args.out.clone(),
+        shard: args.shard,
+        config,
+    };
+    let bar = progress_bar(
+        args.quiet,
+        "batch {bar:40} {pos}/{len} jobs, {elapsed} elapsed, ETA {eta}",
+    );
+    let s = batch(&opts, &map, &bar)?;
+    bar.finish_and_clear();
+    let epochs: usize = s.computed.iter().map(|c| c.epochs).sum();
+    let secs: f64 = s.computed.iter().map(|c| c.run_time_s).sum();
+    println!(
+        "{} of {} runs{}: {} jobs computed, {} already complete; {} epochs at {:.0} epochs/s -> {}",
+        s.runs_selected,
+        s.runs_found,
+        args.shard
+            .map(|sh| format!(" (shard {}/{})", sh.k, sh.n))
+            .unwrap_or_default(),
+        s.computed.len(),
+        s.skipped,
+        epochs,
+        epochs as f64 / secs.max(1e-9),
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,59 @@
+//! `coopnav run --logs DIR --net NET --method ID [--config FILE] --out DIR`: one estimator over
+//! a stored run (an emulate output or a user's RINEX set), written as a results directory.
+use super::progress_bar;
+use coopnav::pipeline::{run_loaded, MapInput, RunLogs};
+use std::path::PathBuf;
+
+/// Arguments of `coopnav run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Run directory: obs/*.obs (RINEX OBS per vehicle) and nav.rnx; truth/ if emulated.
+    #[arg(long)]
+    pub logs: PathBuf,
+    /// SUMO network (.net.xml[.gz]) the vehicles drive on.
+    #[arg(long)]
+    pub net: PathBuf,
+    /// Method: spp, ekf, static, smoothed_static, rbpf or rbpf_paper (reads the truth's
+    /// common biases at the first epoch from DIR/truth).
+    #[arg(long, value_parser = coopnav::estimate::METHODS)]
+    pub method: String,
+    /// Estimator configuration (TOML; `coopnav config --print` shows the defaults).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Results directory (created; files of an earlier result are replaced).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Geodetic origin LAT,LON,HEIGHT of a network without a projection (as given to
+    /// `coopnav emulate`).
+    #[arg(long, value_name = "LAT,LON,H")]
+    pub origin: Option<String>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Runs `coopnav run`.
+pub fn run(args: RunArgs) -> anyhow::Result<()> {
+    let config = super::config::load(args.config.as_ref())?;
+    let origin = args
+        .origin
+        .as_deref()
+        .map(super::emulate::parse_origin)
+        .transpose()?;
+    let map = MapInput::load(&args.net, origin)?;
+    let logs = RunLogs::load(&args.logs)?;
+    let bar = progress_bar(args.quiet, "{msg} {bar:40} {pos}/{len} epochs, ETA {eta}");
+    bar.set_message(args.method.clone());
+    let s = run_loaded(&logs, &map, &args.method, &config, &args.out, &bar)?;
+    bar.finish_and_clear();
+    println!(
+        "{}: {} epochs, {} vehicle estimates in {:.2} s ({:.0} epochs/s) -> {}",
+        s.method,
+        s.epochs,
+        s.vehicle_estimates,
+        s.run_time_s,
+        s.epochs_per_s(),
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,86 @@
+//! `coopnav score --logs DIR --results DIR --out DIR [--warmup-s S]` scores results against
+//! the truth; `coopnav score --merge REPORT.json... --out DIR` merges the reports of shards.
+use coopnav::pipeline::{merge_reports, score, MapInput};
+use coopnav::score::ScoreParams;
+use std::path::PathBuf;
+
+/// Arguments of `coopnav score`.
+#[derive(Debug, clap::Args)]
+pub struct ScoreArgs {
+    /// Run directory, or a directory of run directories, with truth/ (emulate outputs).
+    #[arg(long, required_unless_present = "merge", conflicts_with = "merge")]
+    pub logs: Option<PathBuf>,
+    /// Results: one method's directory, or RESULTS/RUN/METHOD/ trees.
+    #[arg(long, required_unless_present = "merge", conflicts_with = "merge")]
+    pub results: Option<PathBuf>,
+    /// SUMO network of the runs (lane directions for along/cross-track errors, map plot);
+    /// default: the net_path recorded in the first run's manifest.json.
+    #[arg(long)]
+    pub net: Option<PathBuf>,
+    /// Geodetic origin LAT,LON,HEIGHT of a network without a projection.
+    #[arg(long, value_name = "LAT,LON,H")]
+    pub origin: Option<String>,
+    /// Warm-up excluded at the start of every vehicle (s).
+    #[arg(long, default_value_t = ScoreParams::default().warmup_s)]
+    pub warmup_s: f64,
+    /// Merge these report.json files (e.g. the shards of a batch) instead of scoring.
+    #[arg(long, num_args = 1.., value_name = "REPORT.json")]
+    pub merge: Vec<PathBuf>,
+    /// Output directory: report.json, report.md, plots/.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// The network recorded in the manifest of the first run under `logs`.
+fn net_from_manifest(logs: &std::path::Path) -> anyhow::Result<PathBuf> {
+    for d in coopnav::pipeline::find_runs(logs)? {
+        let p = d.join("manifest.json");
+        if let Ok(bytes) = std::fs::read(&p) {
+            let m: coopnav::gnss::emulator::Manifest = serde_json::from_slice(&bytes)
+                .map_err(|e| anyhow::anyhow!("{}: not a coopnav manifest: {e}", p.display()))?;
+            return Ok(PathBuf::from(m.net_path));
+        }
+    }
+    anyhow::bail!(
+        "{}: no manifest.json names the network: pass --net",
+        logs.display()
+    )
+}
+
+/// Runs `coopnav score`.
+pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
+    if !args.merge.is_empty() {
+        let r = merge_reports(&args.merge, &args.out)?;
+        println!(
+            "merged {} reports: {} runs -> {}",
+            args.merge.len(),
+            r.runs.len(),
+            args.out.join("report.json").display()
+        );
+        return Ok(());
+    }
+    let (Some(logs), Some(results)) = (args.logs, args.results) else {
+        anyhow::bail!("--logs and --results are required (or --merge)");
+    };
+    let net = match args.net {
+        Some(n) => n,
+        None => net_from_manifest(&logs)?,
+    };
+    let origin = args
+        .origin
+        .as_deref()
+        .map(super::emulate::parse_origin)
+        .transpose()?;
+    let map = MapInput::load(&net, origin)?;
+    let params = ScoreParams {
+        warmup_s: args.warmup_s,
+        ..ScoreParams::default()
+    };
+    let r = score(&logs, &results, &map, params, &args.out)?;
+    println!(
+        "scored {} runs -> {}",
+        r.runs.len(),
+        args.out.join("report.json").display()
+    );
+    Ok(())
+}

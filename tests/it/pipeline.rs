@@ -1,0 +1,413 @@
+//! The pipeline end to end through the real binary on the shipped intersection (4 vehicles,
+//! 70 s at 10 Hz): emulate -> run -> score, `reproduce` (determinism over thread counts, the
+//! existing-output guard), `batch` (resume, shards) and `score --merge`.
+use super::common::{self, root};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+fn net() -> PathBuf {
+    root().join("maps/intersection.net.xml")
+}
+
+fn fcd() -> PathBuf {
+    root().join("traces/intersection.fcd.xml")
+}
+
+/// Runs the binary and asserts success; returns stdout.
+fn ok(args: &[&str]) -> String {
+    let (code, out, err) = common::run(common::coopnav().args(args));
+    assert_eq!(code, 0, "coopnav {args:?} failed:\n{err}");
+    out
+}
+
+fn emulate(preset: &str, seed: u64, out: &Path) {
+    ok(&[
+        "emulate",
+        "--net",
+        net().to_str().unwrap(),
+        "--fcd",
+        fcd().to_str().unwrap(),
+        "--preset",
+        preset,
+        "--seed",
+        &seed.to_string(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+}
+
+/// Every file under `dir` (relative path -> bytes).
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(base, &p, out);
+            } else {
+                let rel = p.strip_prefix(base).unwrap().to_string_lossy().into_owned();
+                out.insert(rel, std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(dir, dir, &mut out);
+    out
+}
+
+/// A JSON file with the wall-time fields removed.
+fn without_timings(bytes: &[u8]) -> serde_json::Value {
+    fn strip(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Object(m) => {
+                m.remove("run_time_s");
+                m.remove("epochs_per_s");
+                m.values_mut().for_each(strip);
+            }
+            serde_json::Value::Array(a) => a.iter_mut().for_each(strip),
+            _ => {}
+        }
+    }
+    let mut v: serde_json::Value = serde_json::from_slice(bytes).unwrap();
+    strip(&mut v);
+    v
+}
+
+fn read_json(p: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(p).unwrap()).unwrap()
+}
+
+#[test]
+fn run_and_score_an_emulated_run_and_a_users_rinex_set() {
+    let tmp = tempfile::tempdir().unwrap();
+    let logs = tmp.path().join("logs/mf3");
+    emulate("paper-multipath-free", 3, &logs);
+    for m in ["spp", "smoothed_static"] {
+        let out = tmp.path().join("results/mf3").join(m);
+        let s = ok(&[
+            "run",
+            "--logs",
+            logs.to_str().unwrap(),
+            "--net",
+            net().to_str().unwrap(),
+            "--method",
+            m,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(s.contains("700 epochs") && s.contains("epochs/s"), "{s}");
+        for f in ["run.json", "estimates.csv", "common_bias.csv", "north.mcap"] {
+            assert!(out.join(f).is_file(), "{m}: {f} missing");
+        }
+        let info = read_json(&out.join("run.json"));
+        assert_eq!(info["noise_model"], "paper-multipath-free");
+        assert_eq!(info["seed"], 3);
+        assert_eq!(info["epochs"], 700);
+    }
+    let report_dir = tmp.path().join("score");
+    ok(&[
+        "score",
+        "--logs",
+        tmp.path().join("logs").to_str().unwrap(),
+        "--results",
+        tmp.path().join("results").to_str().unwrap(),
+        "--out",
+        report_dir.to_str().unwrap(),
+        "--warmup-s",
+        "3",
+    ]);
+    let r = read_json(&report_dir.join("report.json"));
+    assert_eq!(r["scenario"], "intersection");
+    assert_eq!(r["warmup_s"], 3.0);
+    let rows = r["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    let rms = |m: &str| {
+        rows.iter().find(|x| x["method"] == m).unwrap()["horizontal_rms_m"]["mean"]
+            .as_f64()
+            .unwrap()
+    };
+    // Cooperation with the map must beat a single receiver on the same logs.
+    assert!(
+        rms("smoothed_static") < rms("spp"),
+        "{} vs {}",
+        rms("smoothed_static"),
+        rms("spp")
+    );
+    assert!(report_dir.join("report.md").is_file());
+    assert!(report_dir
+        .join("plots/paper-multipath-free_horizontal_error.svg")
+        .is_file());
+
+    // A user's own RINEX set: obs/ + nav.rnx, no truth, no manifest.
+    let user = tmp.path().join("user");
+    std::fs::create_dir_all(user.join("obs")).unwrap();
+    for e in std::fs::read_dir(logs.join("obs")).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, user.join("obs").join(p.file_name().unwrap())).unwrap();
+    }
+    std::fs::copy(logs.join("nav.rnx"), user.join("nav.rnx")).unwrap();
+    let out = tmp.path().join("user-ekf");
+    ok(&[
+        "run",
+        "--logs",
+        user.to_str().unwrap(),
+        "--net",
+        net().to_str().unwrap(),
+        "--method",
+        "ekf",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let info = read_json(&out.join("run.json"));
+    assert_eq!(info["run"], "user");
+    assert!(info["noise_model"].is_null());
+    // rbpf_paper needs the truth: one line, exit 2.
+    let (code, _, err) = common::run(common::coopnav().args([
+        "run",
+        "--logs",
+        user.to_str().unwrap(),
+        "--net",
+        net().to_str().unwrap(),
+        "--method",
+        "rbpf_paper",
+        "--out",
+        tmp.path().join("user-rp").to_str().unwrap(),
+    ]));
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("coopnav: error: ") && err.contains("truth"),
+        "{err}"
+    );
+}
+
+fn reproduce(out: &Path, threads: usize) -> String {
+    let (code, stdout, err) = common::run(
+        common::coopnav()
+            .env("RAYON_NUM_THREADS", threads.to_string())
+            .args([
+                "reproduce",
+                "--seeds",
+                "1",
+                "--methods",
+                "static,rbpf",
+                "--out",
+                out.to_str().unwrap(),
+                "--quiet",
+            ]),
+    );
+    assert_eq!(code, 0, "reproduce with {threads} threads failed:\n{err}");
+    stdout
+}
+
+#[test]
+fn reproduce_is_byte_identical_for_any_thread_count() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut first: Option<BTreeMap<String, Vec<u8>>> = None;
+    for threads in [1, 2, 8] {
+        let out = tmp.path().join(format!("t{threads}"));
+        let stdout = reproduce(&out, threads);
+        assert!(stdout.contains("Table 2"), "{stdout}");
+        let rbpf = stdout.lines().find(|l| l.starts_with("rbpf ")).unwrap();
+        assert!(rbpf.contains("0.40") && rbpf.contains("0.68"), "{rbpf}");
+        let f = files(&out);
+        for want in [
+            "report.json",
+            "report.md",
+            "logs/paper-multipath-s0001/nav.rnx",
+            "logs/paper-multipath-free-s0001/obs/east.obs",
+            "results/paper-multipath-s0001/rbpf/east.mcap",
+            "plots/paper-multipath_map.png",
+        ] {
+            assert!(f.contains_key(want), "{want} missing: {:?}", f.keys());
+        }
+        let Some(a) = &first else {
+            first = Some(f);
+            continue;
+        };
+        assert_eq!(
+            a.keys().collect::<Vec<_>>(),
+            f.keys().collect::<Vec<_>>(),
+            "{threads} threads"
+        );
+        for (name, bytes) in &f {
+            if name.ends_with("run.json") || name == "report.json" {
+                assert_eq!(
+                    without_timings(&a[name]),
+                    without_timings(bytes),
+                    "{name} with {threads} threads"
+                );
+            } else if name != "report.md" {
+                // report.md shows epochs/s; everything else must be identical bytes.
+                assert!(a[name] == *bytes, "{name} differs with {threads} threads");
+            }
+        }
+    }
+    let r = read_json(&tmp.path().join("t1/report.json"));
+    assert_eq!(r["results"].as_array().unwrap().len(), 4);
+    assert_eq!(r["runs"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn reproduce_refuses_an_existing_output_without_force() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("keep.txt"), "mine").unwrap();
+    let args = |force: bool| {
+        let mut a = vec![
+            "reproduce".to_string(),
+            "--seeds".into(),
+            "1".into(),
+            "--methods".into(),
+            "spp".into(),
+            "--out".into(),
+            out.display().to_string(),
+            "--quiet".into(),
+        ];
+        if force {
+            a.push("--force".into());
+        }
+        a
+    };
+    let (code, stdout, err) = common::run(common::coopnav().args(args(false)));
+    assert_eq!(code, 2, "{stdout}{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("already exists") && err.contains("--force"),
+        "{err}"
+    );
+    assert!(!out.join("logs").exists());
+    let (code, _, err) = common::run(common::coopnav().args(args(true)));
+    assert_eq!(code, 0, "{err}");
+    assert!(out.join("report.json").is_file());
+    // --force replaces coopnav's outputs only.
+    assert_eq!(
+        std::fs::read_to_string(out.join("keep.txt")).unwrap(),
+        "mine"
+    );
+}
+
+fn batch(runs: &Path, out: &Path, shard: Option<&str>) -> String {
+    let mut a = vec![
+        "batch".to_string(),
+        "--runs".into(),
+        runs.display().to_string(),
+        "--net".into(),
+        net().display().to_string(),
+        "--methods".into(),
+        "spp,ekf".into(),
+        "--out".into(),
+        out.display().to_string(),
+        "--quiet".into(),
+    ];
+    if let Some(s) = shard {
+        a.push("--shard".into());
+        a.push(s.into());
+    }
+    let (code, stdout, err) = common::run(common::coopnav().args(a));
+    assert_eq!(code, 0, "{err}");
+    stdout
+}
+
+#[test]
+fn batch_resumes_and_shards_cover_every_run_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let runs = tmp.path().join("runs");
+    for seed in 1..=5 {
+        emulate("paper-multipath", seed, &runs.join(format!("mp{seed}")));
+    }
+    let full = tmp.path().join("full");
+    let s = batch(&runs, &full, None);
+    assert!(s.contains("10 jobs computed, 0 already complete"), "{s}");
+    let before = files(&full);
+
+    // An interrupted job: its run.json (written last) and a table are missing.
+    std::fs::remove_file(full.join("mp3/ekf/run.json")).unwrap();
+    std::fs::remove_file(full.join("mp3/ekf/estimates.csv")).unwrap();
+    let s = batch(&runs, &full, None);
+    assert!(s.contains("1 jobs computed, 9 already complete"), "{s}");
+    let after = files(&full);
+    assert_eq!(
+        before.keys().collect::<Vec<_>>(),
+        after.keys().collect::<Vec<_>>()
+    );
+    for (name, bytes) in &before {
+        if name.starts_with("mp3/ekf/") {
+            continue;
+        }
+        // run.json holds the wall time: unchanged bytes mean the job was not redone.
+        assert!(after[name] == *bytes, "{name} was rewritten");
+    }
+    assert_ne!(
+        before["mp3/ekf/run.json"], after["mp3/ekf/run.json"],
+        "the interrupted job was not recomputed"
+    );
+    assert_eq!(
+        without_timings(&before["mp3/ekf/run.json"]),
+        without_timings(&after["mp3/ekf/run.json"])
+    );
+    assert!(before["mp3/ekf/estimates.csv"] == after["mp3/ekf/estimates.csv"]);
+
+    // Shards: 1/2 takes sorted runs 0, 2, 4; 2/2 takes 1, 3; together every run exactly once.
+    let shards = tmp.path().join("shards");
+    let mut seen: Vec<String> = Vec::new();
+    for (k, want) in [(1, vec!["mp1", "mp3", "mp5"]), (2, vec!["mp2", "mp4"])] {
+        let out = shards.join(format!("s{k}"));
+        let s = batch(&runs, &out, Some(&format!("{k}/2")));
+        assert!(
+            s.contains(&format!("{} of 5 runs (shard {k}/2)", want.len())),
+            "{s}"
+        );
+        let mut got: Vec<String> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        got.sort();
+        assert_eq!(got, want);
+        seen.extend(got);
+        ok(&[
+            "score",
+            "--logs",
+            runs.to_str().unwrap(),
+            "--results",
+            out.to_str().unwrap(),
+            "--out",
+            shards.join(format!("report{k}")).to_str().unwrap(),
+        ]);
+    }
+    seen.sort();
+    assert_eq!(seen, ["mp1", "mp2", "mp3", "mp4", "mp5"]);
+
+    // The merged shard reports equal the report of all shards' results scored at once.
+    let merged = tmp.path().join("merged");
+    ok(&[
+        "score",
+        "--merge",
+        shards.join("report1/report.json").to_str().unwrap(),
+        shards.join("report2/report.json").to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    let whole = tmp.path().join("whole");
+    ok(&[
+        "score",
+        "--logs",
+        runs.to_str().unwrap(),
+        "--results",
+        shards.to_str().unwrap(),
+        "--out",
+        whole.to_str().unwrap(),
+    ]);
+    let m = std::fs::read(merged.join("report.json")).unwrap();
+    let w = std::fs::read(whole.join("report.json")).unwrap();
+    assert!(m == w, "merged report differs from the whole");
+    assert_eq!(
+        read_json(&merged.join("report.json"))["runs"]
+            .as_array()
+            .unwrap()
+            .len(),
+        10
+    );
+}
