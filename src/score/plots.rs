@@ -1,7 +1,8 @@
 //! SVG and PNG plots of scored runs, drawn with plotters and the bundled DejaVu Sans font (no
 //! system font libraries needed).
 //!
-//! Per noise model `NM` ([`render_all`] writes each as `.svg` and `.png`):
+//! Per noise model `NM` ([`render_all`] writes each as `.svg` and `.png`; characters outside
+//! `[A-Za-z0-9._-]` in `NM` become `_`):
 //!
 //! | file | content |
 //! | --- | --- |
@@ -632,6 +633,7 @@ pub fn render_all(
             .map(|(_, s)| s)
             .collect();
         examples.sort_by_key(|s| method_rank(&s.method));
+        let file_nm = crate::output::vehicle_file_stem(nm);
         let vehicle = opts.vehicle.clone().or_else(|| {
             examples
                 .iter()
@@ -661,7 +663,7 @@ pub fn render_all(
             .map(|s| of_vehicle(s, &|e| e.cov_det_m4))
             .collect();
         let title = format!("Horizontal error — {nm}, vehicle {vehicle_label}, {run_label}");
-        let stem = dir.join(format!("{nm}_horizontal_error"));
+        let stem = dir.join(format!("{file_nm}_horizontal_error"));
         written.extend(render_both(
             &stem,
             &|a| {
@@ -686,7 +688,7 @@ pub fn render_all(
             },
         )?);
         let title = format!("Covariance determinant — {nm}, vehicle {vehicle_label}, {run_label}");
-        let stem = dir.join(format!("{nm}_cov_det"));
+        let stem = dir.join(format!("{file_nm}_cov_det"));
         written.extend(render_both(
             &stem,
             &|a| {
@@ -755,7 +757,7 @@ pub fn render_all(
                 .collect();
         }
         let title = format!("Common-bias estimation error with 2σ bars — {nm}, {run_label}");
-        let stem = dir.join(format!("{nm}_common_bias"));
+        let stem = dir.join(format!("{file_nm}_common_bias"));
         written.extend(render_both(
             &stem,
             &|a| bias_plot(a, &title, prn, &panels),
@@ -776,7 +778,7 @@ pub fn render_all(
         cdf.sort_by_key(|(m, _)| method_rank(m));
         let title =
             format!("Horizontal error distribution — {nm}, all runs and vehicles after warm-up");
-        let stem = dir.join(format!("{nm}_error_cdf"));
+        let stem = dir.join(format!("{file_nm}_error_cdf"));
         written.extend(render_both(&stem, &|a| cdf_plot(a, &title, &cdf), &|a| {
             cdf_plot(a, &title, &cdf)
         })?);
@@ -815,7 +817,7 @@ pub fn render_all(
                 .collect(),
         };
         let title = format!("Map view — {nm}, vehicle {vehicle_label}, {run_label}");
-        let stem = dir.join(format!("{nm}_map"));
+        let stem = dir.join(format!("{file_nm}_map"));
         written.extend(render_both(&stem, &|a| map_plot(a, &title, &md), &|a| {
             map_plot(a, &title, &md)
         })?);
@@ -826,6 +828,38 @@ pub fn render_all(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn empty_series_render_message_panels_not_errors() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut data = PlotData::default();
+        let key = ("a/b".to_string(), "spp".to_string());
+        data.examples.insert(
+            key.clone(),
+            RunSeries {
+                noise_model: key.0.clone(),
+                method: key.1.clone(),
+                run: "r".into(),
+                seed: None,
+                epochs: vec![],
+                bias: vec![],
+            },
+        );
+        data.horizontal_errors.insert(key, vec![]);
+        let files = render_all(
+            dir.path(),
+            &data,
+            &RoadMap::default(),
+            &PlotOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(files.len(), 10);
+        assert!(files
+            .iter()
+            .all(|f| f.file_name().unwrap().to_str().unwrap().starts_with("a_b_")));
+        let svg = std::fs::read_to_string(dir.path().join("a_b_horizontal_error.svg")).unwrap();
+        assert!(svg.contains("no epochs to plot"));
+    }
 
     #[test]
     fn png_encoder_writes_a_valid_signature_and_crc() {
