@@ -254,6 +254,7 @@ fn time_series<DB: DrawingBackend>(
             .y_desc(y_label)
             .label_style(("sans-serif", TICK_PX))
             .axis_desc_style(("sans-serif", LABEL_PX))
+            .x_label_formatter(&|v| tick(*v))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(e)?;
