@@ -1,7 +1,7 @@
 //! Integration tests: `coopnav emulate` end to end — the run directory, identical bytes for any
 //! thread count, one-line errors, and RTKLIB's single-point solution of an emulated log
 //! against the ground truth.
-use super::common::{coopnav, run};
+use super::common::{self, coopnav, run};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -254,4 +254,164 @@ fn rtklib_solves_an_emulated_log_within_the_error_budget() {
     );
     assert!(rms < HORIZONTAL_RMS_BUDGET_M, "{rms}");
     assert!(mean < HORIZONTAL_MEAN_BUDGET_M, "{mean}");
+}
+
+/// How closely coopnav `spp` must reproduce RTKLIB's fixes on the same emulated files (m):
+/// both apply the same broadcast models, so only rounding in RTKLIB's output (0.1 mm) and
+/// iteration stopping rules separate them; the issue aims at a few centimetres.
+const SPP_VS_RTKLIB_BUDGET_M: f64 = 0.02;
+
+/// The shipped intersection, emulated with the paper's multipath preset, is read by three
+/// programs: RTKLIB's rnx2rtkp and coopnav `spp` must give the same fixes, and georinex must
+/// read the same pseudo-ranges and ephemerides as coopnav's reader.
+#[test]
+fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
+    if std::process::Command::new("rnx2rtkp")
+        .arg("-?")
+        .output()
+        .is_err()
+    {
+        assert!(std::env::var_os("CI").is_none(), "rnx2rtkp missing in CI");
+        eprintln!("note: rnx2rtkp not installed: test skipped");
+        return;
+    }
+    let Some(venv) = common::venv() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("run");
+    let root = common::root();
+    let (code, _, stderr) = run(coopnav()
+        .arg("emulate")
+        .arg("--net")
+        .arg(root.join("maps/intersection.net.xml"))
+        .arg("--fcd")
+        .arg(root.join("traces/intersection.fcd.xml"))
+        .args([
+            "--preset",
+            "paper-multipath",
+            "--seed",
+            "7",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out));
+    assert_eq!(code, 0, "{stderr}");
+    let obs = out.join("obs/east.obs");
+    let nav = out.join("nav.rnx");
+
+    // coopnav spp and RTKLIB on the same files, same mask and models.
+    let csv = tmp.path().join("spp.csv");
+    let (code, _, stderr) = run(coopnav()
+        .arg("spp")
+        .arg(&obs)
+        .arg(&nav)
+        .args(["--elevation-mask", "10", "--out"])
+        .arg(&csv));
+    assert_eq!(code, 0, "{stderr}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (tow, x, y, z) = (
+        col("gps_tow_s"),
+        col("x_ecef_m"),
+        col("y_ecef_m"),
+        col("z_ecef_m"),
+    );
+    let ours: BTreeMap<i64, [f64; 3]> = lines
+        .map(|l| {
+            let f: Vec<f64> = l
+                .split(',')
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect();
+            ((f[tow] * 10.0).round() as i64, [f[x], f[y], f[z]])
+        })
+        .collect();
+    let conf = tmp.path().join("spp.conf");
+    std::fs::write(
+        &conf,
+        "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
+         pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=10\nout-solformat=xyz\n\
+         out-timesys=gpst\nout-timeform=tow\n",
+    )
+    .unwrap();
+    let pos = tmp.path().join("east.pos");
+    let o = std::process::Command::new("rnx2rtkp")
+        .arg("-k")
+        .arg(&conf)
+        .arg("-o")
+        .arg(&pos)
+        .arg(&obs)
+        .arg(&nav)
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let (mut n, mut worst) = (0usize, 0.0f64);
+    for l in std::fs::read_to_string(&pos).unwrap().lines() {
+        if l.starts_with('%') || l.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<f64> = l
+            .split_whitespace()
+            .take(5)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        let k = (f[1] * 10.0).round() as i64;
+        let p = ours
+            .get(&k)
+            .unwrap_or_else(|| panic!("coopnav spp has no fix at tow {}", f[1]));
+        let d = ((p[0] - f[2]).powi(2) + (p[1] - f[3]).powi(2) + (p[2] - f[4]).powi(2)).sqrt();
+        worst = worst.max(d);
+        n += 1;
+    }
+    eprintln!(
+        "coopnav spp vs RTKLIB: {n} common epochs ({} ours), worst 3-D difference {worst:.4} m",
+        ours.len()
+    );
+    assert!(
+        n >= ours.len() * 99 / 100 && n > 600,
+        "RTKLIB solved {n}, coopnav {}",
+        ours.len()
+    );
+    assert!(worst < SPP_VS_RTKLIB_BUDGET_M, "worst difference {worst} m");
+
+    // georinex reads the same pseudo-ranges and ephemerides.
+    let json = tmp.path().join("georinex.json");
+    let (code, _, err) = run(std::process::Command::new(venv.join("bin/python"))
+        .args(["-W", "ignore"])
+        .arg(root.join("tests/py/georinex_dump.py"))
+        .arg(&obs)
+        .arg(&nav)
+        .arg(&json));
+    assert_eq!(code, 0, "georinex failed: {err}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let log = coopnav::gnss::rinex::read_obs(&obs).unwrap();
+    let t0 = log.epochs[0].time;
+    let unix0 = t0.unix_utc_ns(0) as f64 / 1e9;
+    let rows = v["obs"].as_array().unwrap();
+    let n_obs: usize = log.epochs.iter().map(|e| e.sats.len()).sum();
+    assert_eq!(
+        rows.len(),
+        n_obs,
+        "georinex found a different number of pseudo-ranges"
+    );
+    for r in rows {
+        // georinex may truncate fractional seconds by up to 1 ms: round to the 0.1 s grid.
+        let k = ((r["t_unix_s"].as_f64().unwrap() - unix0) / 0.1).round() as usize;
+        let prn: u8 = r["sv"].as_str().unwrap()[1..].parse().unwrap();
+        let s = log.epochs[k]
+            .sats
+            .iter()
+            .find(|s| s.prn == prn)
+            .expect("satellite not in coopnav's read");
+        assert!(
+            (r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4,
+            "{r}"
+        );
+    }
+    let nav_data = coopnav::gnss::rinex::read_nav(&nav).unwrap();
+    assert_eq!(
+        v["nav"].as_array().unwrap().len(),
+        nav_data.ephemerides.len()
+    );
 }
