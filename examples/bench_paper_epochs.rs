@@ -1,6 +1,6 @@
 //! Runs the paper-configured RBPF over the synthetic scenario on one thread and prints epochs
 //! per second (a profiling target; the criterion bench `rbpf` is the measurement of record):
-//! `cargo run --release --example bench_paper_epochs -- [rbpf|rbpf_paper]`.
+//! `cargo run --release --example bench_paper_epochs -- [rbpf|rbpf_paper] [epochs]`.
 use coopnav::estimate::synthetic::{generate, run_method, ScenarioParams};
 use coopnav::estimate::EstimatorConfig;
 
@@ -10,7 +10,10 @@ fn main() {
         .unwrap_or_else(|| "rbpf_paper".into());
     let s = generate(&ScenarioParams {
         seed: 3,
-        epochs: 2000,
+        epochs: std::env::args()
+            .nth(2)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(2000),
         multipath_prob: 0.25,
         ..Default::default()
     });

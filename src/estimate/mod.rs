@@ -11,6 +11,7 @@
 pub mod cmm;
 pub mod config;
 pub mod ekf;
+pub mod emulated;
 pub mod geom;
 pub mod input;
 pub mod rbpf;

@@ -444,6 +444,11 @@ pub fn on_lane_probability_mc<R: Rng + ?Sized>(
     hits as f64 / n.max(1) as f64
 }
 
+/// Candidate segments the shared-sample Monte Carlo handles on its fast path.
+const MC_MAX_CANDIDATES: usize = 64;
+/// Samples per chunk of the shared-sample Monte Carlo.
+const MC_CHUNK: usize = 128;
+
 /// Monte Carlo estimate from given standard-normal pairs `z` (N_m = `z.len()`): sample l is
 /// mean + L z_l with L the Cholesky factor of the covariance. Sharing one set of `z` across the
 /// particles of an epoch (common random numbers) keeps each particle's estimate an N_m-sample
@@ -463,34 +468,59 @@ pub fn on_lane_probability_mc_with(
     let l11 = a.max(0.0).sqrt();
     let l21 = if l11 > 0.0 { b / l11 } else { 0.0 };
     let l22 = (d - l21 * l21).max(0.0).sqrt();
-    // Per candidate: local (t, n) of the mean and of the two sample directions.
-    let mut cand: [(f64, f64, f64, f64, f64, f64, usize); 16] =
-        [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0); 16];
-    let mut nc = 0;
-    let mut overflow = false;
-    for &i in scratch.iter() {
-        let s = &segs[i as usize];
-        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
-            continue;
+    // Per candidate: local (t, n) of the mean and of the two sample directions (a reused
+    // per-thread buffer: no allocation or initialisation per call).
+    MC_CAND.with_borrow_mut(|cand| {
+        cand.clear();
+        let mut overflow = false;
+        for &i in scratch.iter() {
+            let s = &segs[i as usize];
+            if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
+                continue;
+            }
+            if cand.len() == MC_MAX_CANDIDATES {
+                overflow = true;
+                break;
+            }
+            let (t0, n0) = s.local(g.mean);
+            // Column 1 of L: (l11, l21); column 2: (0, l22).
+            let (u0, u1) = (s.u[0], s.u[1]);
+            cand.push((
+                t0,
+                n0,
+                u0 * l11 + u1 * l21,
+                -u1 * l11 + u0 * l21,
+                u1 * l22,
+                u0 * l22,
+                i as usize,
+            ));
         }
-        if nc == cand.len() {
-            overflow = true;
-            break;
-        }
-        let (t0, n0) = s.local(g.mean);
-        // Column 1 of L: (l11, l21); column 2: (0, l22).
-        let (u0, u1) = (s.u[0], s.u[1]);
-        cand[nc] = (
-            t0,
-            n0,
-            u0 * l11 + u1 * l21,
-            -u1 * l11 + u0 * l21,
-            u1 * l22,
-            u0 * l22,
-            i as usize,
-        );
-        nc += 1;
-    }
+        mc_count(segs, scratch, cand, overflow, g, dir, [l11, l21, l22], z)
+    }) as f64
+        / z.len().max(1) as f64
+}
+
+/// One Monte Carlo candidate: mean's (t, n), the along/across components of the two Cholesky
+/// columns, and the segment index.
+type McCand = (f64, f64, f64, f64, f64, f64, usize);
+
+thread_local! {
+    static MC_CAND: std::cell::RefCell<Vec<McCand>> =
+        std::cell::RefCell::new(Vec::with_capacity(MC_MAX_CANDIDATES));
+}
+
+/// Samples of `z` that fall on a candidate (or, on overflow, on any admitted segment).
+#[allow(clippy::too_many_arguments)]
+fn mc_count(
+    segs: &[LaneSegment],
+    scratch: &[u32],
+    cand: &[McCand],
+    overflow: bool,
+    g: &Gaussian2,
+    dir: Option<&DirectionFilter>,
+    [l11, l21, l22]: [f64; 3],
+    z: &[[f64; 2]],
+) -> usize {
     let mut hits = 0usize;
     if overflow {
         for zz in z {
@@ -506,22 +536,33 @@ pub fn on_lane_probability_mc_with(
             }
         }
     } else {
-        for zz in z {
-            for c in &cand[..nc] {
-                let t = c.0 + c.2 * zz[0] + c.4 * zz[1];
-                let n = c.1 + c.3 * zz[0] + c.5 * zz[1];
+        // Candidate-major over chunks of samples, branch-free inside (the compiler
+        // vectorises it): a sample counts once however many candidates contain it.
+        for zc in z.chunks(MC_CHUNK) {
+            let m = zc.len();
+            let (mut z0, mut z1) = ([0.0f64; MC_CHUNK], [0.0f64; MC_CHUNK]);
+            for (k, zz) in zc.iter().enumerate() {
+                z0[k] = zz[0];
+                z1[k] = zz[1];
+            }
+            let mut hit = [0u64; MC_CHUNK];
+            for c in cand {
                 let s = &segs[c.6];
-                if n.abs() <= s.half_width_m
-                    && s.cut0[0] * t + s.cut0[1] * n >= 0.0
-                    && s.cut1[0] * (t - s.len_m) + s.cut1[1] * n <= 0.0
-                {
-                    hits += 1;
-                    break;
+                let (hw, len) = (s.half_width_m, s.len_m);
+                let (a0, a1, b0, b1) = (s.cut0[0], s.cut0[1], s.cut1[0], s.cut1[1]);
+                for k in 0..m {
+                    let t = c.0 + c.2 * z0[k] + c.4 * z1[k];
+                    let n = c.1 + c.3 * z0[k] + c.5 * z1[k];
+                    let inside = (n.abs() <= hw)
+                        & (a0 * t + a1 * n >= 0.0)
+                        & (b0 * (t - len) + b1 * n <= 0.0);
+                    hit[k] |= inside as u64;
                 }
             }
+            hits += hit[..m].iter().sum::<u64>() as usize;
         }
     }
-    hits as f64 / z.len().max(1) as f64
+    hits
 }
 
 /// The admitted segment containing a point, nearest centre line first.

@@ -1,0 +1,112 @@
+//! Horizontal RMS and 95 % consistency of every method on the emulated SUMO intersection
+//! (maps/intersection.net.xml + traces/intersection.fcd.xml), both of the paper's presets,
+//! several emulator seeds, mean +- std over seeds, with the paper's Table 2 beside it:
+//! `cargo run --release --example intersection_table -- [seeds] [--duration S] [--only METHOD]
+//! [--config FILE] [--per-vehicle]`.
+use coopnav::estimate::emulated::EmulatedScenario;
+use coopnav::estimate::{EstimatorConfig, METHODS};
+use std::path::Path;
+
+/// Paper Table 2 (multipath-free, multipath) horizontal RMS (m).
+fn paper(method: &str) -> Option<(f64, f64)> {
+    match method {
+        "static" => Some((2.37, 4.09)),
+        "smoothed_static" => Some((0.80, 1.11)),
+        "rbpf" | "rbpf_paper" => Some((0.40, 0.68)),
+        _ => None,
+    }
+}
+
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    let m = v.iter().sum::<f64>() / n;
+    let s = if v.len() > 1 {
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    } else {
+        0.0
+    };
+    (m, s)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let seeds: u64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3);
+    let opt = |name: &str| {
+        args.iter()
+            .position(|a| a == name)
+            .and_then(|i| args.get(i + 1).cloned())
+    };
+    let duration: Option<f64> = opt("--duration").and_then(|s| s.parse().ok());
+    let only = opt("--only");
+    let base = match opt("--config") {
+        Some(p) => EstimatorConfig::from_toml_str(&std::fs::read_to_string(&p).expect("config"), &p)
+            .expect("valid config"),
+        None => EstimatorConfig::default(),
+    };
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let map = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).expect("net");
+    let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).expect("fcd");
+    println!("| preset | method | RMS m (mean +- std) | in 95 % ellipse | paper RMS |");
+    println!("| --- | --- | --- | --- | --- |");
+    for (pi, preset) in ["paper-multipath-free", "paper-multipath"].iter().enumerate() {
+        let scen: Vec<EmulatedScenario> = (1..=seeds)
+            .map(|s| EmulatedScenario::new(&map, &traj, preset, s, duration).expect("emulate"))
+            .collect();
+        for m in METHODS {
+            if only.as_deref().is_some_and(|o| o != m) {
+                continue;
+            }
+            let (mut rms, mut c95, mut per) = (Vec::new(), Vec::new(), Vec::new());
+            for sc in &scen {
+                let cfg = EstimatorConfig {
+                    seed: sc.seed,
+                    ..base.clone()
+                };
+                let est = sc.run(m, &cfg).expect("run");
+                let met = sc.score(m, &est, 5.0).expect("score");
+                let h = met.horizontal.as_ref().map_or(f64::NAN, |h| h.rms_m);
+                rms.push(h);
+                c95.push(met.consistency_95.unwrap_or(f64::NAN));
+                per.push((h * 100.0).round() / 100.0);
+                if args.iter().any(|a| a == "--per-vehicle") {
+                    let (row, _) = coopnav::score::metrics::score_run(
+                        &coopnav::score::metrics::RunInput {
+                            noise_model: preset,
+                            method: m,
+                            run: "r",
+                            seed: Some(sc.seed),
+                            estimates: &est,
+                            common_bias: &[],
+                            truth: &sc.truth,
+                            map: &sc.map,
+                            run_time_s: None,
+                        },
+                        &coopnav::score::metrics::ScoreParams {
+                            warmup_s: 5.0,
+                            ..Default::default()
+                        },
+                    )
+                    .expect("score");
+                    for (v, vm) in &row.per_vehicle {
+                        eprintln!(
+                            "    seed {} {m} {v}: rms {:.2} c95 {:.2}",
+                            sc.seed,
+                            vm.horizontal.as_ref().map_or(f64::NAN, |h| h.rms_m),
+                            vm.consistency_95.unwrap_or(f64::NAN)
+                        );
+                    }
+                }
+            }
+            let (rm, rs) = mean_std(&rms);
+            let (cm, cs) = mean_std(&c95);
+            let p = paper(m).map_or("-".to_string(), |p| {
+                format!("{:.2}", if pi == 0 { p.0 } else { p.1 })
+            });
+            println!(
+                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   seeds {per:?}",
+                100.0 * cm,
+                100.0 * cs
+            );
+        }
+    }
+}
