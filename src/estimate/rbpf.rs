@@ -971,6 +971,40 @@ mod tests {
     use super::*;
 
     #[test]
+    fn underflowed_weights_reseed_the_group_and_say_so() {
+        use crate::estimate::synthetic::{generate, ScenarioParams};
+        let s = generate(&ScenarioParams {
+            seed: 2,
+            epochs: 60,
+            ..Default::default()
+        });
+        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+        let ctx = Context::new(proj, &s.map, s.ground_height_m);
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        let mut f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+        let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+        for e in &s.epochs[..30] {
+            f.step(e, &mut out).unwrap();
+        }
+        assert!(out.iter().all(|e| !e.diag.reseeded));
+        // Force every weight to underflow: the next epoch must re-seed and report it.
+        for w in f.logw.iter_mut() {
+            *w = f64::NEG_INFINITY;
+        }
+        out.clear();
+        f.step(&s.epochs[30], &mut out).unwrap();
+        assert_eq!(f.reseeds(), 1);
+        assert!(!out.is_empty() && out.iter().all(|e| e.diag.reseeded), "{out:?}");
+        out.clear();
+        for e in &s.epochs[31..] {
+            f.step(e, &mut out).unwrap();
+        }
+        assert!(out.iter().all(|e| !e.diag.reseeded
+            && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
+    }
+
+    #[test]
     fn gate_thresholds_and_decisions() {
         let g = Gate::new(0.95, 1.0, 0.99);
         assert!((g.t1 - 3.841_458_820_694_124).abs() < 1e-6, "{}", g.t1);

@@ -215,3 +215,252 @@ fn config_with_impossible_value_is_one_line_error_naming_file() {
         "{err}"
     );
 }
+
+// ---------------------------------------------------------------------------------------------
+// The shipped SUMO intersection, emulated in memory with both of the paper's presets (seed 1),
+// every log round-tripped through RINEX text. Budgets come from
+// `cargo run --release --example intersection_table -- 5` (5 emulator seeds; seed 1 is the
+// first column): each is seed 1's value plus a margin, so a regression fails.
+
+mod intersection {
+    use coopnav::estimate::emulated::EmulatedScenario;
+    use coopnav::estimate::{EstimatorConfig, METHODS};
+    use std::collections::BTreeMap;
+    use std::path::Path;
+
+    /// Scoring warm-up (s): the filters' first seconds are not scored.
+    const WARMUP_S: f64 = 5.0;
+    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.46 m on
+    /// seed 1 (0.46-0.48 m over 5 seeds, so the paper's 0.40 is missed by ~0.07 m).
+    const RBPF_RMS_M: f64 = 0.55;
+    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.66 m on seed 1 (0.66-0.93 m).
+    const RBPF_MP_RMS_M: f64 = 0.8;
+    /// smoothed_static: paper 0.80 / 1.11 m; measured 0.82 / 1.05 m on seed 1.
+    const SMOOTHED_RMS_M: [f64; 2] = [1.0, 1.3];
+    /// static: paper 2.37 / 4.09 m; measured 1.45 / 2.34 m on seed 1.
+    const STATIC_RMS_M: [f64; 2] = [1.8, 2.9];
+    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 100 % / 99.7 % on seed 1
+    /// (under-confident rather than over-confident), so 90 % fails an over-confident filter.
+    const RBPF_CONSISTENCY_FLOOR: f64 = 0.9;
+
+    fn scenario(preset: &str) -> EmulatedScenario {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let map = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).unwrap();
+        let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).unwrap();
+        EmulatedScenario::new(&map, &traj, preset, 1, None).unwrap()
+    }
+
+    fn table(sc: &EmulatedScenario) -> BTreeMap<&'static str, (f64, f64)> {
+        let cfg = EstimatorConfig::default();
+        METHODS
+            .iter()
+            .map(|&m| {
+                let est = sc.run(m, &cfg).unwrap();
+                for e in &est {
+                    assert!(
+                        e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite()),
+                        "{m}: non-finite {e:?}"
+                    );
+                    assert_eq!(e.diag.uses_truth, m == "rbpf_paper", "{m}");
+                }
+                let met = sc.score(m, &est, WARMUP_S).unwrap();
+                (
+                    m,
+                    (
+                        met.horizontal.unwrap().rms_m,
+                        met.consistency_95.unwrap(),
+                    ),
+                )
+            })
+            .collect()
+    }
+
+    fn check(preset: &str, k: usize, rbpf_budget: f64) {
+        let t = table(&scenario(preset));
+        eprintln!("{preset}: {t:?}");
+        let rms = |m: &str| t[m].0;
+        assert!(
+            rms("rbpf") < rms("smoothed_static") && rms("smoothed_static") < rms("static"),
+            "rbpf < smoothed_static < static: {t:?}"
+        );
+        // Single-receiver methods are worse than the cooperative ones. Not asserted: ekf vs
+        // static — the per-epoch static map matching is no better than a per-vehicle EKF
+        // here (measured with multipath on seed 1: ekf 2.29 m, static 2.34 m; and on 2 of 5
+        // seeds without multipath), a shortfall of the baseline reported in the note.
+        for coop in ["static", "smoothed_static", "rbpf"] {
+            assert!(rms("spp") > rms(coop), "spp vs {coop}: {t:?}");
+        }
+        for coop in ["smoothed_static", "rbpf"] {
+            assert!(rms("ekf") > rms(coop), "ekf vs {coop}: {t:?}");
+        }
+        assert!(rms("rbpf") <= rbpf_budget, "rbpf {}", rms("rbpf"));
+        assert!(rms("smoothed_static") <= SMOOTHED_RMS_M[k], "{t:?}");
+        assert!(rms("static") <= STATIC_RMS_M[k], "{t:?}");
+        assert!(t["rbpf"].1 >= RBPF_CONSISTENCY_FLOOR, "{t:?}");
+    }
+
+    #[test]
+    fn paper_ordering_and_budgets_on_intersection_multipath_free() {
+        check("paper-multipath-free", 0, RBPF_RMS_M);
+    }
+
+    #[test]
+    fn paper_ordering_and_budgets_on_intersection_multipath() {
+        check("paper-multipath", 1, RBPF_MP_RMS_M);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The filter under stress (issue 6, section 5), on the synthetic scenario (seed 1, 60 s): each
+// case damages the logs, then checks that every output is finite, that the diagnostics show
+// what happened where the estimate carries it, and that the rbpf recovers: its RMS over the
+// last 20 s stays within RECOVERED_RMS_M.
+
+mod stress {
+    use coopnav::estimate::synthetic::{evaluate, generate, run_method, Scenario, ScenarioParams};
+    use coopnav::estimate::{EstimatorConfig, VehicleEstimate};
+
+    /// The undamaged run measures 0.44-0.47 m (5 seeds, multipath-free); 1.0 m after the
+    /// damage means the filter came back to lane level rather than staying lost.
+    const RECOVERED_RMS_M: f64 = 1.0;
+    /// Epochs in the run (60 s at 10 Hz); the last 200 are scored for recovery.
+    const EPOCHS: usize = 600;
+
+    fn base() -> Scenario {
+        generate(&ScenarioParams {
+            seed: 1,
+            epochs: EPOCHS,
+            ..Default::default()
+        })
+    }
+
+    fn run(s: &Scenario) -> Vec<VehicleEstimate> {
+        let est = run_method(s, "rbpf", &EstimatorConfig::default()).unwrap();
+        for e in &est {
+            assert!(
+                e.pos_m
+                    .iter()
+                    .chain(&e.cov_xy_m2)
+                    .chain(&e.vel_mps)
+                    .all(|v| v.is_finite())
+                    && e.clock_bias_m.is_finite(),
+                "non-finite {e:?}"
+            );
+        }
+        est
+    }
+
+    fn recovered(s: &Scenario, est: &[VehicleEstimate]) -> f64 {
+        let r = evaluate(s, est, EPOCHS - 200);
+        assert!(r.count > 0, "no estimates in the last 20 s");
+        r.rms_m
+    }
+
+    #[test]
+    fn every_pseudorange_of_an_epoch_carries_multipath() {
+        let mut s = base();
+        for e in &mut s.epochs[200..203] {
+            for v in &mut e.vehicles {
+                for m in &mut v.meas {
+                    m.pseudorange_m += 4.0;
+                }
+            }
+        }
+        let t = s.epochs[201].time;
+        let est = run(&s);
+        let rej: f64 = est
+            .iter()
+            .filter(|e| e.time == t)
+            .map(|e| e.diag.rejected_sats)
+            .sum();
+        assert!(rej > 0.0, "no rejection reported in the all-multipath epoch");
+        let r = recovered(&s, &est);
+        assert!(r <= RECOVERED_RMS_M, "rms after recovery {r}");
+    }
+
+    #[test]
+    fn fewer_than_four_satellites_for_five_seconds() {
+        let mut s = base();
+        for e in &mut s.epochs[200..250] {
+            for v in &mut e.vehicles {
+                v.meas.truncate(3);
+            }
+        }
+        let t = s.epochs[220].time;
+        let est = run(&s);
+        assert!(
+            est.iter()
+                .filter(|e| e.time == t)
+                .all(|e| e.diag.used_sats <= 3),
+            "used_sats does not show the outage"
+        );
+        let r = recovered(&s, &est);
+        assert!(r <= RECOVERED_RMS_M, "rms after recovery {r}");
+    }
+
+    #[test]
+    fn a_satellite_sets_mid_run_and_another_rises() {
+        let mut s = base();
+        let prns: Vec<u8> = s.epochs[0].vehicles[0].meas.iter().map(|m| m.prn).collect();
+        let (sets, rises) = (prns[0], prns[prns.len() - 1]);
+        for (k, e) in s.epochs.iter_mut().enumerate() {
+            for v in &mut e.vehicles {
+                v.meas
+                    .retain(|m| !(m.prn == sets && k >= 250) && !(m.prn == rises && k < 150));
+            }
+        }
+        let est = run(&s);
+        let r = recovered(&s, &est);
+        assert!(r <= RECOVERED_RMS_M, "rms {r}");
+    }
+
+    #[test]
+    fn a_vehicle_drives_off_every_lane() {
+        // From epoch 300 one vehicle's pseudo-ranges say it is 40 m north of its road (off
+        // every lane): the group must not lose the others.
+        let mut s = base();
+        let proj = coopnav::frames::NetProjection::from_location(&s.location, None).unwrap();
+        let id = s.epochs[0].vehicles[0].id.clone();
+        for k in 300..EPOCHS {
+            let Some(xy) = s.truth_xy[k].get(&id).copied() else {
+                continue;
+            };
+            let p = proj.net_to_ecef([xy[0], xy[1], s.ground_height_m]);
+            let q = proj.net_to_ecef([xy[0], xy[1] + 40.0, s.ground_height_m]);
+            for v in s.epochs[k].vehicles.iter_mut().filter(|v| v.id == id) {
+                for m in &mut v.meas {
+                    m.pseudorange_m += (q - m.sat_pos_ecef_m).norm() - (p - m.sat_pos_ecef_m).norm();
+                }
+            }
+        }
+        let est = run(&s);
+        let others: Vec<VehicleEstimate> = est.into_iter().filter(|e| e.vehicle != id).collect();
+        let r = recovered(&s, &others);
+        assert!(r <= RECOVERED_RMS_M, "other vehicles' rms {r}");
+    }
+
+    #[test]
+    fn a_gap_of_five_seconds_in_the_logs() {
+        let mut s = base();
+        s.epochs.drain(250..300);
+        let est = run(&s);
+        let r = recovered(&s, &est);
+        assert!(r <= RECOVERED_RMS_M, "rms after the gap {r}");
+    }
+
+    #[test]
+    fn one_log_starts_late_and_another_ends_early() {
+        let mut s = base();
+        let ids: Vec<String> = s.epochs[0].vehicles.iter().map(|v| v.id.clone()).collect();
+        let (late, early) = (ids[0].clone(), ids[1].clone());
+        for (k, e) in s.epochs.iter_mut().enumerate() {
+            e.vehicles
+                .retain(|v| !(v.id == late && k < 150) && !(v.id == early && k >= 300));
+        }
+        let est = run(&s);
+        assert!(!est.iter().any(|e| e.vehicle == early && e.time == s.epochs[350].time));
+        assert!(est.iter().any(|e| e.vehicle == late));
+        let r = recovered(&s, &est);
+        assert!(r <= RECOVERED_RMS_M, "rms {r}");
+    }
+}
