@@ -39,8 +39,10 @@ fn main() {
     let duration: Option<f64> = opt("--duration").and_then(|s| s.parse().ok());
     let only = opt("--only");
     let base = match opt("--config") {
-        Some(p) => EstimatorConfig::from_toml_str(&std::fs::read_to_string(&p).expect("config"), &p)
-            .expect("valid config"),
+        Some(p) => {
+            EstimatorConfig::from_toml_str(&std::fs::read_to_string(&p).expect("config"), &p)
+                .expect("valid config")
+        }
         None => EstimatorConfig::default(),
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -48,7 +50,10 @@ fn main() {
     let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).expect("fcd");
     println!("| preset | method | RMS m (mean +- std) | in 95 % ellipse | paper RMS |");
     println!("| --- | --- | --- | --- | --- |");
-    for (pi, preset) in ["paper-multipath-free", "paper-multipath"].iter().enumerate() {
+    for (pi, preset) in ["paper-multipath-free", "paper-multipath"]
+        .iter()
+        .enumerate()
+    {
         let scen: Vec<EmulatedScenario> = (1..=seeds)
             .map(|s| EmulatedScenario::new(&map, &traj, preset, s, duration).expect("emulate"))
             .collect();

@@ -108,12 +108,10 @@ impl EmulatedScenario {
                     message: e.to_string(),
                 }
             })?;
-            logs.push(
-                parse_obs(&b[..], id).map_err(|e| EmulatedError::Rinex {
-                    what: id.clone(),
-                    message: e.to_string(),
-                })?,
-            );
+            logs.push(parse_obs(&b[..], id).map_err(|e| EmulatedError::Rinex {
+                what: id.clone(),
+                message: e.to_string(),
+            })?);
         }
         let ground_height_m = cfg.antenna.ground_height_m;
         let centre = map_centre(map);

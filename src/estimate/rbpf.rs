@@ -995,13 +995,19 @@ mod tests {
         out.clear();
         f.step(&s.epochs[30], &mut out).unwrap();
         assert_eq!(f.reseeds(), 1);
-        assert!(!out.is_empty() && out.iter().all(|e| e.diag.reseeded), "{out:?}");
+        assert!(
+            !out.is_empty() && out.iter().all(|e| e.diag.reseeded),
+            "{out:?}"
+        );
         out.clear();
         for e in &s.epochs[31..] {
             f.step(e, &mut out).unwrap();
         }
-        assert!(out.iter().all(|e| !e.diag.reseeded
-            && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
+        assert!(
+            out.iter()
+                .all(|e| !e.diag.reseeded
+                    && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite()))
+        );
     }
 
     #[test]

@@ -266,10 +266,7 @@ mod intersection {
                 let met = sc.score(m, &est, WARMUP_S).unwrap();
                 (
                     m,
-                    (
-                        met.horizontal.unwrap().rms_m,
-                        met.consistency_95.unwrap(),
-                    ),
+                    (met.horizontal.unwrap().rms_m, met.consistency_95.unwrap()),
                 )
             })
             .collect()
@@ -373,7 +370,10 @@ mod stress {
             .filter(|e| e.time == t)
             .map(|e| e.diag.rejected_sats)
             .sum();
-        assert!(rej > 0.0, "no rejection reported in the all-multipath epoch");
+        assert!(
+            rej > 0.0,
+            "no rejection reported in the all-multipath epoch"
+        );
         let r = recovered(&s, &est);
         assert!(r <= RECOVERED_RMS_M, "rms after recovery {r}");
     }
@@ -406,7 +406,7 @@ mod stress {
         for (k, e) in s.epochs.iter_mut().enumerate() {
             for v in &mut e.vehicles {
                 v.meas
-                    .retain(|m| !(m.prn == sets && k >= 250) && !(m.prn == rises && k < 150));
+                    .retain(|m| !((m.prn == sets && k >= 250) || (m.prn == rises && k < 150)));
             }
         }
         let est = run(&s);
@@ -429,7 +429,8 @@ mod stress {
             let q = proj.net_to_ecef([xy[0], xy[1] + 40.0, s.ground_height_m]);
             for v in s.epochs[k].vehicles.iter_mut().filter(|v| v.id == id) {
                 for m in &mut v.meas {
-                    m.pseudorange_m += (q - m.sat_pos_ecef_m).norm() - (p - m.sat_pos_ecef_m).norm();
+                    m.pseudorange_m +=
+                        (q - m.sat_pos_ecef_m).norm() - (p - m.sat_pos_ecef_m).norm();
                 }
             }
         }
@@ -455,10 +456,12 @@ mod stress {
         let (late, early) = (ids[0].clone(), ids[1].clone());
         for (k, e) in s.epochs.iter_mut().enumerate() {
             e.vehicles
-                .retain(|v| !(v.id == late && k < 150) && !(v.id == early && k >= 300));
+                .retain(|v| !((v.id == late && k < 150) || (v.id == early && k >= 300)));
         }
         let est = run(&s);
-        assert!(!est.iter().any(|e| e.vehicle == early && e.time == s.epochs[350].time));
+        assert!(!est
+            .iter()
+            .any(|e| e.vehicle == early && e.time == s.epochs[350].time));
         assert!(est.iter().any(|e| e.vehicle == late));
         let r = recovered(&s, &est);
         assert!(r <= RECOVERED_RMS_M, "rms {r}");
