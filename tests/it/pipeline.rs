@@ -103,6 +103,25 @@ fn run_and_score_an_emulated_run_and_a_users_rinex_set() {
         assert_eq!(info["noise_model"], "paper-multipath-free");
         assert_eq!(info["seed"], 3);
         assert_eq!(info["epochs"], 700);
+        // The files `coopnav run` writes pass the independent MCAP checks (CRCs, every message
+        // against its embedded JSON schema, pymcap-cli doctor).
+        if let Some(venv) = common::venv() {
+            let files: Vec<_> = ["east", "west", "north", "south"]
+                .iter()
+                .map(|v| out.join(format!("{v}.mcap")))
+                .collect();
+            let mut cmd = std::process::Command::new(venv.join("bin/python"));
+            cmd.arg(common::root().join("tests/py/check_mcap.py"))
+                .args(["--require", "/truth/fix"])
+                .args(&files);
+            let (code, stdout, stderr) = common::run(&mut cmd);
+            assert_eq!(code, 0, "check_mcap.py failed on {m}:\n{stdout}\n{stderr}");
+            assert_eq!(
+                stdout.lines().filter(|l| l.starts_with("OK ")).count(),
+                4,
+                "{stdout}"
+            );
+        }
     }
     let report_dir = tmp.path().join("score");
     ok(&[
