@@ -7,12 +7,18 @@
 //! `<person>` and `<container>`, and unknown attributes, are skipped). `x`, `y` are net
 //! coordinates of the vehicle's front bumper centre, `angle` degrees clockwise from north.
 //! Traces written with `--fcd-output.geo` (longitude/latitude in x/y) are not told apart.
-use super::xml::{attributes, describe, Elem, XmlReader};
+use super::xml::{attributes, describe, Elem, Pos, XmlReader, MAX_ABS_COORD_M};
 use super::{FcdSample, SumoError, Trajectories, VehicleTrack, NO_LANE};
 use quick_xml::events::{BytesStart, Event};
 use std::collections::HashMap;
 use std::io::BufRead;
 use std::path::Path;
+
+/// Largest absolute simulation time accepted (s, about 300 years).
+const MAX_TIME_S: f64 = 1.0e10;
+/// Fastest vehicle speed accepted (m/s); SUMO never writes a negative speed.
+const MAX_SPEED_MPS: f64 = 1000.0;
+const COORD_RANGE: &str = "a coordinate within +-1e8 m";
 
 /// One `<vehicle>` record of a timestep, as written.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -67,6 +73,8 @@ pub struct FcdReader<R: BufRead> {
     finished: bool,
     failed: bool,
     last_time_s: f64,
+    /// Where each vehicle record of the current step starts (for duplicate-id errors).
+    vehicle_pos: Vec<Pos>,
 }
 
 impl FcdReader<Box<dyn BufRead>> {
@@ -90,6 +98,7 @@ impl<R: BufRead> FcdReader<R> {
             finished: false,
             failed: false,
             last_time_s: f64::NEG_INFINITY,
+            vehicle_pos: Vec::new(),
         }
     }
 
@@ -127,9 +136,14 @@ impl<R: BufRead> FcdReader<R> {
                         Act::Nothing
                     } else if name.as_ref() == "timestep" {
                         step.time_s = timestep_time(&self.xml, e)?;
-                        if step.time_s < self.last_time_s {
+                        // Equal times too: a repeated step would give a vehicle two samples
+                        // at one time.
+                        if step.time_s <= self.last_time_s {
                             return Err(self.xml.error(
-                                format!("timestep time >= {} (the previous one)", self.last_time_s),
+                                format!(
+                                    "timestep time > {} (the previous one; time must increase)",
+                                    self.last_time_s
+                                ),
                                 format!("{}", step.time_s),
                             ));
                         }
@@ -179,16 +193,18 @@ impl<R: BufRead> FcdReader<R> {
     }
 
     fn read_vehicles(&mut self, step: &mut FcdTimestep) -> Result<(), SumoError> {
+        self.vehicle_pos.clear();
         loop {
             let ev = self.xml.next(&mut self.buf)?;
             let skip = match &ev {
                 Event::Start(e) | Event::Empty(e) => {
                     if e.name().as_ref() == "vehicle" {
                         step.vehicles.push(vehicle(&self.xml, e)?);
+                        self.vehicle_pos.push(self.xml.start);
                     }
                     matches!(ev, Event::Start(_))
                 }
-                Event::End(_) => return Ok(()),
+                Event::End(_) => return self.check_unique_vehicles(step),
                 Event::Eof => {
                     return Err(self
                         .xml
@@ -202,6 +218,28 @@ impl<R: BufRead> FcdReader<R> {
         }
     }
 
+    /// A vehicle appears at most once in a step.
+    fn check_unique_vehicles(&self, step: &FcdTimestep) -> Result<(), SumoError> {
+        if step.vehicles.len() < 2 {
+            return Ok(());
+        }
+        let mut seen: HashMap<&str, usize> = HashMap::with_capacity(step.vehicles.len());
+        for (i, v) in step.vehicles.iter().enumerate() {
+            if let Some(&first) = seen.get(v.id.as_str()) {
+                return Err(self.xml.error_at(
+                    self.vehicle_pos[i],
+                    format!("each vehicle once in the timestep at time {}", step.time_s),
+                    format!(
+                        "vehicle {:?} again (first on line {})",
+                        v.id, self.vehicle_pos[first].line
+                    ),
+                ));
+            }
+            seen.insert(v.id.as_str(), i);
+        }
+        Ok(())
+    }
+
     /// Skips to the end of the element just opened.
     fn skip_element(&mut self) -> Result<(), SumoError> {
         let mut depth = 1usize;
@@ -210,9 +248,10 @@ impl<R: BufRead> FcdReader<R> {
                 Event::Start(_) => depth += 1,
                 Event::End(_) => depth -= 1,
                 Event::Eof => {
-                    return Err(self
-                        .xml
-                        .error("the end of the element (the file is truncated)", "end of file"))
+                    return Err(self.xml.error(
+                        "the end of the element (the file is truncated)",
+                        "end of file",
+                    ))
                 }
                 _ => {}
             }
@@ -226,7 +265,9 @@ impl<R: BufRead> FcdReader<R> {
             match &ev {
                 Event::Eof => return Ok(()),
                 Event::Start(_) | Event::Empty(_) => {
-                    return Err(self.xml.error("end of file after </fcd-export>", describe(&ev)))
+                    return Err(self
+                        .xml
+                        .error("end of file after </fcd-export>", describe(&ev)))
                 }
                 _ => {}
             }
@@ -262,7 +303,7 @@ fn timestep_time<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<f
     };
     for a in attributes(xml, e)? {
         if a.key == "time" {
-            return el.f64(&a);
+            return el.f64_in(&a, -MAX_TIME_S, MAX_TIME_S, "a time within +-1e10 s");
         }
     }
     Err(el.missing("time"))
@@ -283,24 +324,26 @@ fn vehicle<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<FcdVehi
                 have[0] = true;
             }
             "x" => {
-                v.x_m = el.f64(&a)?;
+                v.x_m = el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?;
                 have[1] = true;
             }
             "y" => {
-                v.y_m = el.f64(&a)?;
+                v.y_m = el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?;
                 have[2] = true;
             }
-            "z" => v.z_m = Some(el.f64(&a)?),
+            "z" => v.z_m = Some(el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?),
             "angle" => {
-                v.angle_deg = el.f64(&a)?;
+                v.angle_deg = el.f64_in(&a, -360.0, 360.0, "an angle within +-360 degrees")?;
                 have[3] = true;
             }
             "speed" => {
-                v.speed_mps = el.f64(&a)?;
+                v.speed_mps = el.f64_in(&a, 0.0, MAX_SPEED_MPS, "a speed >= 0 and <= 1000 m/s")?;
                 have[4] = true;
             }
             "lane" => v.lane = Some(a.value.into_owned()),
-            "pos" => v.pos_m = Some(el.f64(&a)?),
+            "pos" => {
+                v.pos_m = Some(el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?)
+            }
             _ => {}
         }
     }
@@ -446,7 +489,9 @@ mod tests {
     }
 
     fn err(text: &str) -> String {
-        parse_fcd(text.as_bytes(), "bad.xml").unwrap_err().to_string()
+        parse_fcd(text.as_bytes(), "bad.xml")
+            .unwrap_err()
+            .to_string()
     }
 
     #[test]
@@ -456,7 +501,10 @@ mod tests {
             "bad.xml:1:1: expected root element <fcd-export>, found end of file"
         );
         let e = err(&FCD[..FCD.find("<timestep time=\"0.20\"").unwrap()]);
-        assert!(e.starts_with("bad.xml:11:") && e.contains("truncated"), "{e}");
+        assert!(
+            e.starts_with("bad.xml:11:") && e.contains("truncated"),
+            "{e}"
+        );
         let e = err(&FCD.replace("x=\"9.00\" y=\"9.50\"", "x=\"9.00\" y=\"north\""));
         assert!(
             e.starts_with("bad.xml:13:37: expected a number in attribute y of <vehicle>"),

@@ -6,16 +6,29 @@
 //! Everything else (connections, traffic-light programs, roundabouts, params, ...) and every
 //! unknown attribute is skipped. Formats 0.13 to 1.20 (and later) share this subset; very old
 //! nets name the speed attribute `maxspeed`, which is accepted too.
-use super::xml::{attributes, describe, Elem, XmlReader};
+use super::xml::{attributes, describe, Elem, XmlReader, MAX_ABS_COORD_M};
 use super::SumoError;
 use crate::frames::NetLocation;
 use crate::map::{EdgeFunction, Lane, RoadMap};
 use quick_xml::events::{BytesStart, Event};
+use std::collections::HashMap;
 use std::io::BufRead;
 use std::path::Path;
 
 /// SUMO's lane width when the `width` attribute is absent (m).
 pub const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
+
+/// Widest lane accepted (m): real nets stay below 15 m (a racing track's 9.6 m), so a wider one
+/// is an error in the file.
+const MAX_LANE_WIDTH_M: f64 = 100.0;
+/// Fastest lane speed limit accepted (m/s, 3600 km/h).
+const MAX_LANE_SPEED_MPS: f64 = 1000.0;
+/// SUMO's POSITION_EPS (m): the shortest lane length it writes.
+const SUMO_POSITION_EPS_M: f64 = 0.1;
+const SPEED_RANGE: &str = "a speed > 0 and <= 1000 m/s";
+// SUMO writes at least 0.10 m (POSITION_EPS) even for a lane whose shape is one point twice.
+const LENGTH_RANGE: &str = "a length > 0 and <= 1e8 m";
+const WIDTH_RANGE: &str = "a width > 0 and <= 100 m";
 
 /// One `<lane>` as written in the file.
 #[derive(Debug, Clone, PartialEq)]
@@ -101,6 +114,9 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
     // Element depth below the document (the root <net> is depth 1).
     let mut depth = 0usize;
     let mut edge: Option<(NetEdge, usize)> = None;
+    // Line of each edge and lane id, to refuse a second definition of one.
+    let mut edge_lines: HashMap<String, u64> = HashMap::new();
+    let mut lane_lines: HashMap<String, u64> = HashMap::new();
     loop {
         let ev = xml.next(&mut buf)?;
         match &ev {
@@ -121,6 +137,7 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                     seen_location = true;
                 } else if depth == 1 && name == "edge" {
                     let ne = read_edge(&xml, e)?;
+                    unique_id(&xml, &mut edge_lines, &ne.id, "edge")?;
                     if is_start {
                         edge = Some((ne, depth + 1));
                     } else {
@@ -136,7 +153,9 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                     }
                 } else if name == "lane" {
                     if let Some((ne, _)) = edge.as_mut() {
-                        ne.lanes.push(read_lane(&xml, e)?);
+                        let lane = read_lane(&xml, e)?;
+                        unique_id(&xml, &mut lane_lines, &lane.id, "lane")?;
+                        ne.lanes.push(lane);
                     }
                 }
                 if is_start {
@@ -178,6 +197,24 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
         return Err(xml.error("a <location> element in <net>", "none"));
     }
     Ok(net)
+}
+
+/// Records the line of an edge or lane id; a second element with the same id is an error at
+/// its own line naming the first.
+fn unique_id<R: BufRead>(
+    xml: &XmlReader<R>,
+    seen: &mut HashMap<String, u64>,
+    id: &str,
+    what: &str,
+) -> Result<(), SumoError> {
+    if let Some(first) = seen.get(id) {
+        return Err(xml.error(
+            format!("an id not used by an earlier {what}"),
+            format!("{id:?}, already the id of the {what} on line {first}"),
+        ));
+    }
+    seen.insert(id.to_string(), xml.start.line);
+    Ok(())
 }
 
 fn read_net_attrs<R: BufRead>(
@@ -290,11 +327,18 @@ fn read_lane<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<NetLa
             }
             "index" => lane.index = Some(el.u32(&a)?),
             "speed" | "maxspeed" | "maxSpeed" => {
-                lane.speed_mps = el.f64(&a)?;
+                lane.speed_mps =
+                    el.f64_in(&a, f64::MIN_POSITIVE, MAX_LANE_SPEED_MPS, SPEED_RANGE)?;
                 have_speed = true;
             }
-            "length" => lane.length_m = Some(el.f64(&a)?),
-            "width" => lane.width_m = Some(el.f64(&a)?),
+            "length" => {
+                lane.length_m =
+                    Some(el.f64_in(&a, f64::MIN_POSITIVE, MAX_ABS_COORD_M, LENGTH_RANGE)?)
+            }
+            "width" => {
+                lane.width_m =
+                    Some(el.f64_in(&a, f64::MIN_POSITIVE, MAX_LANE_WIDTH_M, WIDTH_RANGE)?)
+            }
             "allow" => lane.allow = Some(a.value.into_owned()),
             "disallow" => lane.disallow = Some(a.value.into_owned()),
             "shape" => {
@@ -350,7 +394,11 @@ impl NetFile {
                     edge.function,
                     EdgeFunction::Crossing | EdgeFunction::WalkingArea
                 );
-                let length_m = l.length_m.unwrap_or_else(|| polyline_length(&l.shape));
+                // Without `length`, the shape's; SUMO never has a lane shorter than
+                // POSITION_EPS, even one whose shape is a single point twice.
+                let length_m = l
+                    .length_m
+                    .unwrap_or_else(|| polyline_length(&l.shape).max(SUMO_POSITION_EPS_M));
                 let z_m = if l.z_m.iter().any(Option::is_some) {
                     l.z_m
                 } else {
@@ -474,7 +522,10 @@ mod tests {
             e.starts_with("bad.net.xml:14:9: expected attribute shape on <lane>"),
             "{e}"
         );
-        let e = err(&NET.replace("</edge>\n    <edge id=\":c_w0\"", "</edg>\n    <edge id=\":c_w0\""));
+        let e = err(&NET.replace(
+            "</edge>\n    <edge id=\":c_w0\"",
+            "</edg>\n    <edge id=\":c_w0\"",
+        ));
         assert!(e.starts_with("bad.net.xml:15:"), "{e}");
         let e = err(&NET.replace("netOffset=\"10.00,-5.00\"", "netOffset=\"10.00\""));
         assert!(e.starts_with("bad.net.xml:4:"), "{e}");

@@ -215,14 +215,25 @@ impl<R: BufRead> Elem<'_, '_, R> {
         parse_f64(&a.value).ok_or_else(|| {
             self.xml.error_at(
                 self.at(a),
-                format!(
-                    "a number in attribute {} of <{}>",
-                    a.key,
-                    self.name
-                ),
+                format!("a number in attribute {} of <{}>", a.key, self.name),
                 format!("{:?}", a.value),
             )
         })
+    }
+
+    /// A finite number in `lo..=hi`; `what` says what the value is (e.g. "a lane width > 0 m").
+    /// The bounds catch absurd values (negative widths, 1e308 coordinates) at their line.
+    pub fn f64_in(&self, a: &Attr<'_>, lo: f64, hi: f64, what: &str) -> Result<f64, SumoError> {
+        let v = self.f64(a)?;
+        if (lo..=hi).contains(&v) {
+            Ok(v)
+        } else {
+            Err(self.xml.error_at(
+                self.at(a),
+                format!("{what} in attribute {} of <{}>", a.key, self.name),
+                format!("{:?}", a.value),
+            ))
+        }
     }
 
     /// A non-negative integer.
@@ -232,20 +243,24 @@ impl<R: BufRead> Elem<'_, '_, R> {
                 self.at(a),
                 format!(
                     "a non-negative integer in attribute {} of <{}>",
-                    a.key,
-                    self.name
+                    a.key, self.name
                 ),
                 format!("{:?}", a.value),
             )
         })
     }
 
-    /// A list of exactly `N` comma-separated numbers.
+    /// A list of exactly `N` comma-separated numbers (coordinates: within
+    /// +-[`MAX_ABS_COORD_M`]).
     pub fn numbers<const N: usize>(&self, a: &Attr<'_>) -> Result<[f64; N], SumoError> {
         let mut out = [0.0; N];
         let mut it = a.value.split(',');
         for o in out.iter_mut() {
-            match it.next().and_then(parse_f64) {
+            match it
+                .next()
+                .and_then(parse_f64)
+                .filter(|v| v.abs() <= MAX_ABS_COORD_M)
+            {
                 Some(v) => *o = v,
                 None => return Err(self.bad_list::<N>(a)),
             }
@@ -260,7 +275,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
         self.xml.error_at(
             self.at(a),
             format!(
-                "{N} comma-separated numbers in attribute {} of <{}>",
+                "{N} comma-separated numbers (each within +-{MAX_ABS_COORD_M:e}) in attribute {} of <{}>",
                 a.key,
                 self.name
             ),
@@ -284,6 +299,17 @@ impl<R: BufRead> Elem<'_, '_, R> {
             let y = c.next().and_then(parse_f64);
             let zz = c.next().map(parse_f64);
             let extra = c.next().is_some();
+            let absurd = |v: &Option<f64>| v.is_some_and(|v| v.abs() > MAX_ABS_COORD_M);
+            if absurd(&x) || absurd(&y) || zz.is_some_and(|z| absurd(&z)) {
+                return Err(self.xml.error_at(
+                    self.at(a),
+                    format!(
+                        "shape coordinates within +-{MAX_ABS_COORD_M:e} m in attribute {} of <{}>",
+                        a.key, self.name
+                    ),
+                    format!("{p:?} as point {}", i + 1),
+                ));
+            }
             match (x, y, zz, extra) {
                 (Some(x), Some(y), None, false) => {
                     xy.push([x, y]);
@@ -298,8 +324,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                         self.at(a),
                         format!(
                             "shape points \"x,y\" or \"x,y,z\" in attribute {} of <{}>",
-                            a.key,
-                            self.name
+                            a.key, self.name
                         ),
                         format!("{p:?} as point {}", i + 1),
                     ))
@@ -311,8 +336,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
                 self.at(a),
                 format!(
                     "at least {min_points} points in attribute {} of <{}>",
-                    a.key,
-                    self.name
+                    a.key, self.name
                 ),
                 format!("{} in {:?}", xy.len(), a.value),
             ));
@@ -328,6 +352,11 @@ impl<R: BufRead> Elem<'_, '_, R> {
         )
     }
 }
+
+/// Largest absolute coordinate (m) a SUMO file may hold: net coordinates are a local projection
+/// (UTM northings reach 1e7), so anything beyond 1e8 m is an error in the file, and refusing it
+/// keeps lengths computed from shapes finite.
+pub(crate) const MAX_ABS_COORD_M: f64 = 1.0e8;
 
 /// Parses a finite decimal number (SUMO writes plain decimals; NaN and infinities are refused).
 pub(crate) fn parse_f64(s: &str) -> Option<f64> {

@@ -1,5 +1,6 @@
 //! Integration test modules, one per area (each owned by the work that built the area).
 pub mod common;
+mod corpus;
 mod emulate;
 mod estimate;
 mod gnss;

@@ -9,6 +9,10 @@ use crate::gnss::{GpsEphemeris, NavData};
 use std::io::{self, BufRead, Write};
 use std::path::Path;
 
+/// Largest GPS week accepted in an ephemeris (the epochs' years stop at 2200, week 11500);
+/// beyond it the week arithmetic would overflow.
+const MAX_GPS_WEEK: f64 = 20000.0;
+
 /// Reads a RINEX 2.1x or 3.0x navigation file (`.gz` decompressed on the fly).
 pub fn read_nav(path: impl AsRef<Path>) -> Result<NavData, RinexError> {
     let path = path.as_ref();
@@ -207,6 +211,14 @@ fn gps_record<R: BufRead>(
                         a + 19
                     ),
                     "a blank field",
+                ));
+            }
+            if idx == 21 && val.is_some_and(|w| !(0.0..=MAX_GPS_WEEK).contains(&w)) {
+                return Err(lines.err(
+                    &l,
+                    a,
+                    "a GPS week 0-20000 (BROADCAST ORBIT - 6, field 3)",
+                    &format!("'{}'", l.field(a, a + 19).trim()),
                 ));
             }
             v[idx] = val.unwrap_or(0.0);

@@ -389,6 +389,36 @@ fn parse_prn<R: BufRead>(
     }
 }
 
+/// Observation epochs must follow each other in time: an epoch at or before the previous one
+/// (a duplicate, or a file concatenated out of order) is an error at its line.
+fn check_order<R: BufRead>(
+    lines: &Lines<R>,
+    epochs: &[ObsEpoch],
+    last_line: &mut usize,
+    time: crate::frames::GpsTime,
+    line_no: usize,
+    column: usize,
+) -> Result<(), RinexError> {
+    if let Some(prev) = epochs.last() {
+        let dt = time.diff_s(&prev.time);
+        if dt <= 0.0 {
+            return Err(RinexError::Syntax {
+                path: lines.name.clone(),
+                line: line_no,
+                column,
+                expected: format!("an epoch later than the one on line {}", *last_line),
+                found: if dt == 0.0 {
+                    "the same epoch again".to_string()
+                } else {
+                    format!("an epoch {:.3} s before it", -dt)
+                },
+            });
+        }
+    }
+    *last_line = line_no;
+    Ok(())
+}
+
 fn read_epochs_v3<R: BufRead>(
     lines: &mut Lines<R>,
     head: &ObsHead,
@@ -409,6 +439,7 @@ fn read_epochs_v3<R: BufRead>(
         })
         .collect();
     let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
+    let mut last_line = 0usize;
     while let Some(line) = lines.next_line()? {
         if line.text.trim().is_empty() {
             continue;
@@ -451,6 +482,7 @@ fn read_epochs_v3<R: BufRead>(
         let minute = req_i64(lines, &line, 15, 18, "minute")?;
         let second = req_f64(lines, &line, 18, 29, "second")?;
         let time = epoch_time(lines, &line, 2, year, month, day, hour, minute, second)?;
+        check_order(lines, epochs, &mut last_line, time, line.no, 3)?;
         let mut sats = Vec::with_capacity(n as usize);
         for _ in 0..n {
             let sl = lines.expect_line("a satellite observation record")?;
@@ -504,6 +536,7 @@ fn read_epochs_v2<R: BufRead>(
     let lines_per_sat = ntypes.div_ceil(5).max(1);
     let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
     let mut sat_ids: Vec<(char, u8)> = Vec::with_capacity(64);
+    let mut last_line = 0usize;
     while let Some(line) = lines.next_line()? {
         if line.text.trim().is_empty() {
             continue;
@@ -536,6 +569,9 @@ fn read_epochs_v2<R: BufRead>(
         let minute = req_i64(lines, &line, 12, 15, "minute")?;
         let second = req_f64(lines, &line, 15, 26, "second")?;
         let time = epoch_time(lines, &line, 0, year, month, day, hour, minute, second)?;
+        if flag != 6 {
+            check_order(lines, epochs, &mut last_line, time, line.no, 1)?;
+        }
         sat_ids.clear();
         let mut cur = line;
         for k in 0..n as usize {

@@ -1,0 +1,6 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fcd-export xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/fcd_file.xsd">
+    <timestep time="0.00">
+        <vehicle id="a" x="5.00" y="-1.60" angle="90.00" type="car" pos="5.00" lane="e_0"/>
+    </timestep>
+</fcd-export>

@@ -1,0 +1,6 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.20">
+    <edge id="e" from="a" to="b">
+        <lane id="e_0" index="0" speed="13.89" length="100.00" shape="0.00,-1.60 100.00,-1.60"/>
+    </edge>
+</net>

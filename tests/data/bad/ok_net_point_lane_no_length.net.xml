@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.20" junctionCornerDetail="5" someFutureAttribute="yes">
+    <location netOffset="-5000.00,-2000.00" convBoundary="5000.00,2000.00,5100.00,2010.00" origBoundary="0.00,0.00,100.00,10.00" projParameter="!"/>
+    <type id="highway" speed="30"/>
+    <edge id=":j_0" function="internal">
+        <lane id=":j_0_0" index="0" speed="10.00" lshape="5.00" shape="5055.00,2000.00,12.00 5055.00,2000.00,12.50"/>
+    </edge>
+    <e]dge id="e" from="a" to="j" priority="1" shape="5000.00," type="priority" x="5050.00" y="2000.00" incLanes="e_0 e_1" intLanes=":j_0_0" shape="5050.00,1997.00 5050.00,2003.00"/>
+</net>
