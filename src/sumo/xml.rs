@@ -250,17 +250,13 @@ impl<R: BufRead> Elem<'_, '_, R> {
         })
     }
 
-    /// A list of exactly `N` comma-separated numbers (coordinates: within
-    /// +-[`MAX_ABS_COORD_M`]).
+    /// A list of exactly `N` comma-separated finite numbers (not bounded: SUMO writes
+    /// `origBoundary` +-1e10 for nets without a projection).
     pub fn numbers<const N: usize>(&self, a: &Attr<'_>) -> Result<[f64; N], SumoError> {
         let mut out = [0.0; N];
         let mut it = a.value.split(',');
         for o in out.iter_mut() {
-            match it
-                .next()
-                .and_then(parse_f64)
-                .filter(|v| v.abs() <= MAX_ABS_COORD_M)
-            {
+            match it.next().and_then(parse_f64) {
                 Some(v) => *o = v,
                 None => return Err(self.bad_list::<N>(a)),
             }
@@ -275,7 +271,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
         self.xml.error_at(
             self.at(a),
             format!(
-                "{N} comma-separated numbers (each within +-{MAX_ABS_COORD_M:e}) in attribute {} of <{}>",
+                "{N} comma-separated numbers in attribute {} of <{}>",
                 a.key,
                 self.name
             ),
