@@ -185,10 +185,8 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                 }
                 break;
             }
-            Event::Text(t) => {
-                if depth == 0 && !t.trim().is_empty() {
-                    return Err(xml.error("an element", "text outside the root element"));
-                }
+            Event::Text(t) if depth == 0 && !t.trim().is_empty() => {
+                return Err(xml.error("an element", "text outside the root element"));
             }
             _ => {}
         }

@@ -272,8 +272,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
             self.at(a),
             format!(
                 "{N} comma-separated numbers in attribute {} of <{}>",
-                a.key,
-                self.name
+                a.key, self.name
             ),
             format!("{:?}", a.value),
         )
