@@ -7,12 +7,18 @@
 //! `<person>` and `<container>`, and unknown attributes, are skipped). `x`, `y` are net
 //! coordinates of the vehicle's front bumper centre, `angle` degrees clockwise from north.
 //! Traces written with `--fcd-output.geo` (longitude/latitude in x/y) are not told apart.
-use super::xml::{attributes, describe, Elem, XmlReader};
+use super::xml::{attributes, describe, Elem, Pos, XmlReader, MAX_ABS_COORD_M};
 use super::{FcdSample, SumoError, Trajectories, VehicleTrack, NO_LANE};
 use quick_xml::events::{BytesStart, Event};
 use std::collections::HashMap;
 use std::io::BufRead;
 use std::path::Path;
+
+/// Largest absolute simulation time accepted (s, about 300 years).
+const MAX_TIME_S: f64 = 1.0e10;
+/// Fastest vehicle speed accepted (m/s); SUMO never writes a negative speed.
+const MAX_SPEED_MPS: f64 = 1000.0;
+const COORD_RANGE: &str = "a coordinate within +-1e8 m";
 
 /// One `<vehicle>` record of a timestep, as written.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -67,6 +73,8 @@ pub struct FcdReader<R: BufRead> {
     finished: bool,
     failed: bool,
     last_time_s: f64,
+    /// Where each vehicle record of the current step starts (for duplicate-id errors).
+    vehicle_pos: Vec<Pos>,
 }
 
 impl FcdReader<Box<dyn BufRead>> {
@@ -90,6 +98,7 @@ impl<R: BufRead> FcdReader<R> {
             finished: false,
             failed: false,
             last_time_s: f64::NEG_INFINITY,
+            vehicle_pos: Vec::new(),
         }
     }
 
@@ -126,9 +135,14 @@ impl<R: BufRead> FcdReader<R> {
                         Act::Nothing
                     } else if name.as_ref() == "timestep" {
                         step.time_s = timestep_time(&self.xml, e)?;
-                        if step.time_s < self.last_time_s {
+                        // Equal times too: a repeated step would give a vehicle two samples
+                        // at one time.
+                        if step.time_s <= self.last_time_s {
                             return Err(self.xml.error(
-                                format!("timestep time >= {} (the previous one)", self.last_time_s),
+                                format!(
+                                    "timestep time > {} (the previous one; time must increase)",
+                                    self.last_time_s
+                                ),
                                 format!("{}", step.time_s),
                             ));
                         }
@@ -181,6 +195,7 @@ impl<R: BufRead> FcdReader<R> {
     fn read_vehicles(&mut self, step: &mut FcdTimestep) -> Result<(), SumoError> {
         // Records of the previous step are overwritten in place (their strings reused).
         let mut n = 0;
+        self.vehicle_pos.clear();
         loop {
             let ev = self.xml.next(&mut self.buf)?;
             let skip = match &ev {
@@ -198,6 +213,12 @@ impl<R: BufRead> FcdReader<R> {
                     step.vehicles.truncate(n);
                     return Ok(());
                 }
+                        step.vehicles.push(vehicle(&self.xml, e)?);
+                        self.vehicle_pos.push(self.xml.start);
+                    }
+                    matches!(ev, Event::Start(_))
+                }
+                Event::End(_) => return self.check_unique_vehicles(step),
                 Event::Eof => {
                     return Err(self
                         .xml
@@ -209,6 +230,28 @@ impl<R: BufRead> FcdReader<R> {
                 self.skip_element()?;
             }
         }
+    }
+
+    /// A vehicle appears at most once in a step.
+    fn check_unique_vehicles(&self, step: &FcdTimestep) -> Result<(), SumoError> {
+        if step.vehicles.len() < 2 {
+            return Ok(());
+        }
+        let mut seen: HashMap<&str, usize> = HashMap::with_capacity(step.vehicles.len());
+        for (i, v) in step.vehicles.iter().enumerate() {
+            if let Some(&first) = seen.get(v.id.as_str()) {
+                return Err(self.xml.error_at(
+                    self.vehicle_pos[i],
+                    format!("each vehicle once in the timestep at time {}", step.time_s),
+                    format!(
+                        "vehicle {:?} again (first on line {})",
+                        v.id, self.vehicle_pos[first].line
+                    ),
+                ));
+            }
+            seen.insert(v.id.as_str(), i);
+        }
+        Ok(())
     }
 
     /// Skips to the end of the element just opened.
@@ -275,7 +318,7 @@ fn timestep_time<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<f
     for a in attributes(xml, e) {
         let a = a?;
         if a.key == "time" {
-            return el.f64(&a);
+            return el.f64_in(&a, -MAX_TIME_S, MAX_TIME_S, "a time within +-1e10 s");
         }
     }
     Err(el.missing("time"))
@@ -304,20 +347,20 @@ fn vehicle<R: BufRead>(
                 have[0] = true;
             }
             "x" => {
-                v.x_m = el.f64(&a)?;
+                v.x_m = el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?;
                 have[1] = true;
             }
             "y" => {
-                v.y_m = el.f64(&a)?;
+                v.y_m = el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?;
                 have[2] = true;
             }
-            "z" => v.z_m = Some(el.f64(&a)?),
+            "z" => v.z_m = Some(el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?),
             "angle" => {
-                v.angle_deg = el.f64(&a)?;
+                v.angle_deg = el.f64_in(&a, -360.0, 360.0, "an angle within +-360 degrees")?;
                 have[3] = true;
             }
             "speed" => {
-                v.speed_mps = el.f64(&a)?;
+                v.speed_mps = el.f64_in(&a, 0.0, MAX_SPEED_MPS, "a speed >= 0 and <= 1000 m/s")?;
                 have[4] = true;
             }
             "lane" => {
@@ -327,6 +370,10 @@ fn vehicle<R: BufRead>(
                 lane = true;
             }
             "pos" => v.pos_m = Some(el.f64(&a)?),
+            "lane" => v.lane = Some(a.value.into_owned()),
+            "pos" => {
+                v.pos_m = Some(el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?)
+            }
             _ => {}
         }
     }

@@ -223,6 +223,21 @@ impl<R: BufRead> Elem<'_, '_, R> {
         })
     }
 
+    /// A finite number in `lo..=hi`; `what` says what the value is (e.g. "a lane width > 0 m").
+    /// The bounds catch absurd values (negative widths, 1e308 coordinates) at their line.
+    pub fn f64_in(&self, a: &Attr<'_>, lo: f64, hi: f64, what: &str) -> Result<f64, SumoError> {
+        let v = self.f64(a)?;
+        if (lo..=hi).contains(&v) {
+            Ok(v)
+        } else {
+            Err(self.xml.error_at(
+                self.at(a),
+                format!("{what} in attribute {} of <{}>", a.key, self.name),
+                format!("{:?}", a.value),
+            ))
+        }
+    }
+
     /// A non-negative integer.
     pub fn u32(&self, a: &Attr<'_>) -> Result<u32, SumoError> {
         a.value.trim().parse::<u32>().map_err(|_| {
@@ -237,7 +252,8 @@ impl<R: BufRead> Elem<'_, '_, R> {
         })
     }
 
-    /// A list of exactly `N` comma-separated numbers.
+    /// A list of exactly `N` comma-separated finite numbers (not bounded: SUMO writes
+    /// `origBoundary` +-1e10 for nets without a projection).
     pub fn numbers<const N: usize>(&self, a: &Attr<'_>) -> Result<[f64; N], SumoError> {
         let mut out = [0.0; N];
         let mut it = a.value.split(',');
@@ -280,6 +296,17 @@ impl<R: BufRead> Elem<'_, '_, R> {
             let y = c.next().and_then(parse_f64);
             let zz = c.next().map(parse_f64);
             let extra = c.next().is_some();
+            let absurd = |v: &Option<f64>| v.is_some_and(|v| v.abs() > MAX_ABS_COORD_M);
+            if absurd(&x) || absurd(&y) || zz.is_some_and(|z| absurd(&z)) {
+                return Err(self.xml.error_at(
+                    self.at(a),
+                    format!(
+                        "shape coordinates within +-{MAX_ABS_COORD_M:e} m in attribute {} of <{}>",
+                        a.key, self.name
+                    ),
+                    format!("{p:?} as point {}", i + 1),
+                ));
+            }
             match (x, y, zz, extra) {
                 (Some(x), Some(y), None, false) => {
                     xy.push([x, y]);
@@ -322,6 +349,11 @@ impl<R: BufRead> Elem<'_, '_, R> {
         )
     }
 }
+
+/// Largest absolute coordinate (m) a SUMO file may hold: net coordinates are a local projection
+/// (UTM northings reach 1e7), so anything beyond 1e8 m is an error in the file, and refusing it
+/// keeps lengths computed from shapes finite.
+pub(crate) const MAX_ABS_COORD_M: f64 = 1.0e8;
 
 /// Parses a finite decimal number (SUMO writes plain decimals; NaN and infinities are refused).
 pub(crate) fn parse_f64(s: &str) -> Option<f64> {
