@@ -205,20 +205,15 @@ impl<R: BufRead> FcdReader<R> {
                             step.vehicles.push(FcdVehicle::default());
                         }
                         vehicle(&self.xml, e, &mut step.vehicles[n])?;
+                        self.vehicle_pos.push(self.xml.start);
                         n += 1;
                     }
                     matches!(ev, Event::Start(_))
                 }
                 Event::End(_) => {
                     step.vehicles.truncate(n);
-                    return Ok(());
+                    return self.check_unique_vehicles(step);
                 }
-                        step.vehicles.push(vehicle(&self.xml, e)?);
-                        self.vehicle_pos.push(self.xml.start);
-                    }
-                    matches!(ev, Event::Start(_))
-                }
-                Event::End(_) => return self.check_unique_vehicles(step),
                 Event::Eof => {
                     return Err(self
                         .xml
@@ -369,8 +364,6 @@ fn vehicle<R: BufRead>(
                 l.push_str(&a.value);
                 lane = true;
             }
-            "pos" => v.pos_m = Some(el.f64(&a)?),
-            "lane" => v.lane = Some(a.value.into_owned()),
             "pos" => {
                 v.pos_m = Some(el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?)
             }
