@@ -195,25 +195,7 @@ fn rtklib_solves_an_emulated_log_within_the_error_budget() {
         .args(["--preset", "realistic", "--seed", "3", "--quiet", "--out"])
         .arg(&out));
     assert_eq!(code, 0, "{stderr}");
-    let conf = tmp.path().join("spp.conf");
-    std::fs::write(
-        &conf,
-        "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
-         pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=10\nout-solformat=xyz\n\
-         out-timesys=gpst\nout-timeform=tow\n",
-    )
-    .unwrap();
-    let pos = tmp.path().join("veh0.pos");
-    let o = std::process::Command::new("rnx2rtkp")
-        .arg("-k")
-        .arg(&conf)
-        .arg("-o")
-        .arg(&pos)
-        .arg(out.join("obs/veh0.obs"))
-        .arg(out.join("nav.rnx"))
-        .output()
-        .unwrap();
-    assert!(o.status.success());
+    let pos = rtklib_spp(tmp.path(), &out.join("obs/veh0.obs"), &out.join("nav.rnx"));
     let truth = coopnav::gnss::truth::read_truth(&out).unwrap();
     let by_time: BTreeMap<i64, &coopnav::gnss::truth::TruthSample> = truth
         .samples
@@ -254,6 +236,38 @@ fn rtklib_solves_an_emulated_log_within_the_error_budget() {
     );
     assert!(rms < HORIZONTAL_RMS_BUDGET_M, "{rms}");
     assert!(mean < HORIZONTAL_MEAN_BUDGET_M, "{mean}");
+}
+
+/// RTKLIB single-point positioning of `obs` with `nav` (broadcast iono, Saastamoinen, GPS L1,
+/// 10 degree mask, ECEF output with GPS week/tow), written into `dir`; returns the .pos path.
+fn rtklib_spp(dir: &Path, obs: &Path, nav: &Path) -> PathBuf {
+    let conf = dir.join("spp.conf");
+    std::fs::write(
+        &conf,
+        "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
+         pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=10\nout-solformat=xyz\n\
+         out-timesys=gpst\nout-timeform=tow\n",
+    )
+    .unwrap();
+    let pos = dir.join(format!(
+        "{}.pos",
+        obs.file_stem().unwrap().to_string_lossy()
+    ));
+    let o = std::process::Command::new("rnx2rtkp")
+        .arg("-k")
+        .arg(&conf)
+        .arg("-o")
+        .arg(&pos)
+        .arg(obs)
+        .arg(nav)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "rnx2rtkp failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    pos
 }
 
 /// How closely coopnav `spp` must reproduce RTKLIB's fixes on the same emulated files (m):
@@ -326,25 +340,7 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
             ((f[tow] * 10.0).round() as i64, [f[x], f[y], f[z]])
         })
         .collect();
-    let conf = tmp.path().join("spp.conf");
-    std::fs::write(
-        &conf,
-        "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
-         pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=10\nout-solformat=xyz\n\
-         out-timesys=gpst\nout-timeform=tow\n",
-    )
-    .unwrap();
-    let pos = tmp.path().join("east.pos");
-    let o = std::process::Command::new("rnx2rtkp")
-        .arg("-k")
-        .arg(&conf)
-        .arg("-o")
-        .arg(&pos)
-        .arg(&obs)
-        .arg(&nav)
-        .output()
-        .unwrap();
-    assert!(o.status.success());
+    let pos = rtklib_spp(tmp.path(), &obs, &nav);
     let (mut n, mut worst) = (0usize, 0.0f64);
     for l in std::fs::read_to_string(&pos).unwrap().lines() {
         if l.starts_with('%') || l.trim().is_empty() {
