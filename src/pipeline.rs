@@ -51,10 +51,25 @@ pub enum PipelineError {
         /// What is wrong and what was expected.
         message: String,
     },
-    /// An output directory exists and would be overwritten.
-    #[error("{}: already exists; pass --force to replace its contents", path.display())]
+    /// An output directory exists, is not empty and would be overwritten.
+    #[error(
+        "{}: output directory exists and is not empty; pass --force to replace its contents{note}",
+        path.display()
+    )]
     OutputExists {
         /// The directory.
+        path: PathBuf,
+        /// More about the refusal (empty, or starting with a space).
+        note: String,
+    },
+    /// A complete result of a batch was made with another configuration than the one given.
+    #[error(
+        "{}: complete result of another configuration (its run.json); pass --force to \
+         recompute it, or give another --out",
+        path.display()
+    )]
+    ConfigurationChanged {
+        /// The results directory.
         path: PathBuf,
     },
     /// A file could not be written or removed.
@@ -105,6 +120,83 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> PipelineError + '_ {
         path: path.to_path_buf(),
         source,
     }
+}
+
+/// Whether `dir` exists and has an entry (any file or directory, hidden ones included).
+fn is_non_empty_dir(dir: &Path) -> Result<bool, PipelineError> {
+    match std::fs::read_dir(dir) {
+        Ok(mut rd) => Ok(rd.next().is_some()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(false),
+        Err(e) if dir.exists() && !dir.is_dir() => Err(input_err(
+            dir,
+            format!("{e}: the output path exists and is not a directory"),
+        )),
+        Err(e) => Err(io_err(dir)(e)),
+    }
+}
+
+/// The rule of every command that writes an output directory (`emulate`, `run`, `batch`,
+/// `reproduce`): an absent or empty directory is used; one with contents is refused unless
+/// `force` ([`PipelineError::OutputExists`]); a path that is a file is refused.
+pub fn check_output_dir(dir: &Path, force: bool) -> Result<(), PipelineError> {
+    if is_non_empty_dir(dir)? && !force {
+        return Err(PipelineError::OutputExists {
+            path: dir.to_path_buf(),
+            note: String::new(),
+        });
+    }
+    Ok(())
+}
+
+/// Whether `dir` is the results root of an earlier batch, which a batch resumes: every entry
+/// (hidden temporary ones aside) a run directory holding only directories named after methods
+/// (`RUN/METHOD/`).
+pub fn is_batch_root(dir: &Path) -> bool {
+    fn visible_entries(dir: &Path) -> Option<Vec<std::fs::DirEntry>> {
+        let rd = std::fs::read_dir(dir).ok()?;
+        let mut v = Vec::new();
+        for e in rd {
+            let e = e.ok()?;
+            if !e.file_name().to_string_lossy().starts_with('.') {
+                v.push(e);
+            }
+        }
+        Some(v)
+    }
+    let Some(runs) = visible_entries(dir) else {
+        return false;
+    };
+    runs.iter().all(|r| {
+        r.path().is_dir()
+            && visible_entries(&r.path()).is_some_and(|ms| {
+                ms.iter().all(|m| {
+                    m.path().is_dir()
+                        && estimate::METHODS.contains(&m.file_name().to_string_lossy().as_ref())
+                })
+            })
+    })
+}
+
+/// The configuration a method actually runs with (`rbpf_paper` uses the paper's preset).
+fn effective_config(method: &str, config: &EstimatorConfig) -> EstimatorConfig {
+    if method == "rbpf_paper" {
+        config.paper_preset()
+    } else {
+        config.clone()
+    }
+}
+
+/// Whether the complete results in `dir` were made with `config` (as `run.json` records it).
+fn made_with(dir: &Path, method: &str, config: &EstimatorConfig) -> Result<bool, PipelineError> {
+    let p = dir.join("run.json");
+    let bytes = std::fs::read(&p).map_err(io_err(&p))?;
+    let v: serde_json::Value = serde_json::from_slice(&bytes)
+        .map_err(|e| input_err(&p, format!("not a coopnav run.json: {e}")))?;
+    // Through text, as run.json was, so that both numbers are parsed alike.
+    let text =
+        serde_json::to_string(&effective_config(method, config)).expect("configuration serialises");
+    let now: serde_json::Value = serde_json::from_str(&text).expect("own JSON parses");
+    Ok(v.get("configuration") == Some(&now))
 }
 
 /// Where progress goes: a progress bar, or `()` for none. Implementations must be cheap and
@@ -393,11 +485,7 @@ pub fn run_loaded(
     } else {
         None
     };
-    let effective = if method == "rbpf_paper" {
-        config.paper_preset()
-    } else {
-        config.clone()
-    };
+    let effective = effective_config(method, config);
     let mut est = estimate::build(method, ctx, config, truth_bias).map_err(est_err)?;
     progress.set_total(epochs.len() as u64);
     let mut sink = Collector::default();
@@ -423,6 +511,8 @@ pub fn run_loaded(
     if run_json.exists() {
         std::fs::remove_file(&run_json).map_err(io_err(&run_json))?;
     }
+    // Temporary files of a killed earlier run in this directory go.
+    crate::util::remove_stale_temps(out_dir).map_err(io_err(out_dir))?;
     let files = write_method_results(
         out_dir,
         &info,
@@ -541,6 +631,9 @@ pub struct BatchOptions {
     pub shard: Option<Shard>,
     /// Estimator configuration.
     pub config: EstimatorConfig,
+    /// Recompute the shard's jobs even when complete, and write into an `out` that is not the
+    /// results root of an earlier batch (nothing else in it is removed).
+    pub force: bool,
 }
 
 /// What a [`batch`] did.
@@ -582,14 +675,27 @@ fn check_methods(methods: &[String]) -> Result<(), PipelineError> {
 }
 
 /// Runs every method on every run of the shard, in parallel, skipping (run, method) pairs
-/// whose results are complete. A failed job does not stop the others; the first failure is
-/// returned after all have run. `progress` counts jobs.
+/// whose results are complete (resume). A failed job does not stop the others; the first
+/// failure is returned after all have run. `progress` counts jobs.
+///
+/// Without `force`, `out` must be absent, empty or the results root of an earlier batch
+/// ([`is_batch_root`]; shards of one batch share it), and a complete result made with another
+/// configuration is an error ([`PipelineError::ConfigurationChanged`]) rather than silently
+/// kept. With `force`, every job of the shard is recomputed.
 pub fn batch(
     opts: &BatchOptions,
     map: &MapInput,
     progress: &dyn Progress,
 ) -> Result<BatchSummary, PipelineError> {
     check_methods(&opts.methods)?;
+    if !opts.force && is_non_empty_dir(&opts.out)? && !is_batch_root(&opts.out) {
+        return Err(PipelineError::OutputExists {
+            path: opts.out.clone(),
+            note: " (a batch resumes only in the results root of an earlier batch, \
+                   OUT/RUN/METHOD/)"
+                .into(),
+        });
+    }
     let all = find_runs(&opts.runs)?;
     let runs = match opts.shard {
         Some(s) => s.select(&all),
@@ -604,12 +710,15 @@ pub fn batch(
     let mut todo: Vec<(PathBuf, Vec<String>)> = Vec::new();
     for r in &runs {
         let id = run_id(r);
-        let pending: Vec<String> = opts
-            .methods
-            .iter()
-            .filter(|m| !is_complete(&results_dir(&opts.out, &id, m)))
-            .cloned()
-            .collect();
+        let mut pending = Vec::new();
+        for m in &opts.methods {
+            let d = results_dir(&opts.out, &id, m);
+            if opts.force || !is_complete(&d) {
+                pending.push(m.clone());
+            } else if !made_with(&d, m, &opts.config)? {
+                return Err(PipelineError::ConfigurationChanged { path: d });
+            }
+        }
         summary.skipped += opts.methods.len() - pending.len();
         if !pending.is_empty() {
             todo.push((r.clone(), pending));
@@ -744,7 +853,7 @@ pub fn merge_reports(reports: &[PathBuf], out: &Path) -> Result<Report, Pipeline
 }
 
 /// Emulates one run of a trace with a preset and seed into `out` (what `coopnav emulate`
-/// writes: `obs/`, `nav.rnx`, `truth/`, `manifest.json`).
+/// writes: `obs/`, `nav.rnx`, `truth/`, `manifest.json`), through [`write_run_dir_atomic`].
 #[allow(clippy::too_many_arguments)]
 pub fn emulate_run(
     traj: &crate::sumo::Trajectories,
@@ -788,8 +897,27 @@ pub fn emulate_run(
         let mut w = w;
         write_nav(&mut w, n)
     };
-    write_run_dir(out, &run, &manifest, &obs, &navw)
-        .map_err(|e| input_err(out, format!("writing the run directory: {e}")))
+    write_run_dir_atomic(out, &run, &manifest, &obs, &navw)
+}
+
+/// Writes a run directory as [`write_run_dir`] does, but into a temporary directory beside
+/// `out` that is renamed to `out` when complete ([`crate::util::AtomicDir`]): an interrupted
+/// emulation leaves no directory that looks like a run (observation files and a NAV file would
+/// pass for a user's RINEX set), only `.NAME.tmp-PID`, which finders skip and the next write
+/// of `out` removes. Whether an existing `out` may be replaced is the caller's decision
+/// ([`check_output_dir`]).
+pub fn write_run_dir_atomic(
+    out: &Path,
+    run: &crate::gnss::emulator::EmulatedRun,
+    manifest: &Manifest,
+    obs: crate::gnss::emulator::run_dir::ObsEncoder,
+    nav: crate::gnss::emulator::run_dir::NavEncoder,
+) -> Result<Manifest, PipelineError> {
+    let staging = crate::util::AtomicDir::create(out).map_err(io_err(out))?;
+    let m = write_run_dir(staging.path(), run, manifest, obs, nav)
+        .map_err(|e| input_err(out, format!("writing the run directory: {e}")))?;
+    staging.commit().map_err(io_err(out))?;
+    Ok(m)
 }
 
 /// What [`reproduce`] does.
@@ -824,8 +952,8 @@ pub fn reproduce_run_id(preset: &str, seed: u64) -> String {
 
 /// The paper's experiment end to end: emulates every (preset, seed) into `OUT/logs/`, runs
 /// every method into `OUT/results/RUN/METHOD/`, scores them into `OUT/report.json`,
-/// `OUT/report.md` and `OUT/plots/`. An existing `out` is an error unless `force`, which
-/// removes (only) those outputs first. `progress` counts emulations, method runs and the
+/// `OUT/report.md` and `OUT/plots/`. An `out` with contents is an error unless `force`
+/// ([`check_output_dir`]), which removes (only) those outputs first. `progress` counts emulations, method runs and the
 /// scoring step.
 pub fn reproduce(
     opts: &ReproduceOptions,
@@ -848,12 +976,8 @@ pub fn reproduce(
         })?;
         cfgs.push((p.clone(), cfg));
     }
+    check_output_dir(&opts.out, opts.force)?;
     if opts.out.exists() {
-        if !opts.force {
-            return Err(PipelineError::OutputExists {
-                path: opts.out.clone(),
-            });
-        }
         for d in ["logs", "results", "plots"] {
             let p = opts.out.join(d);
             if p.exists() {

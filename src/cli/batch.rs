@@ -17,9 +17,17 @@ pub struct BatchArgs {
     /// Comma-separated methods.
     #[arg(long, value_delimiter = ',', required = true)]
     pub methods: Vec<String>,
-    /// Results root: OUT/RUN/METHOD/. (run, method) pairs already complete there are skipped.
+    /// Results root: OUT/RUN/METHOD/. Resume: (run, method) pairs already complete there
+    /// (their run.json exists) are skipped, so rerunning an interrupted batch, or running its
+    /// other shards into the same OUT, needs no flag. OUT must be absent, empty or such a
+    /// results root; a complete pair made with another configuration is an error.
     #[arg(long)]
     pub out: PathBuf,
+    /// Recompute every (run, method) pair of this shard even when complete, and allow an OUT
+    /// that is not a batch's results root. Nothing outside this shard's pairs is removed, so
+    /// other shards' results in OUT stay.
+    #[arg(long)]
+    pub force: bool,
     /// Only the runs whose index in the sorted run list is K-1 modulo N (K = 1..N), e.g.
     /// `--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`.
     #[arg(long, value_name = "K/N")]
@@ -50,6 +58,7 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
         out: args.out.clone(),
         shard: args.shard,
         config,
+        force: args.force,
     };
     let bar = progress_bar(
         args.quiet,

@@ -3,12 +3,12 @@
 //! RINEX 3.04 OBS file per vehicle, a RINEX 3 NAV file, ground truth CSV, manifest.json).
 use anyhow::Context;
 use coopnav::frames::{Geodetic, NetProjection};
-use coopnav::gnss::emulator::run_dir::write_run_dir;
 use coopnav::gnss::emulator::{
     emulate_with_progress, synthetic_nav_for, EmulatorConfig, Manifest, PRESET_NAMES,
 };
 use coopnav::gnss::rinex::{read_nav, write_nav, write_obs, ObsWriteOptions};
 use coopnav::gnss::{NavData, ObsLog};
+use coopnav::pipeline::write_run_dir_atomic;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -27,9 +27,15 @@ pub struct EmulateArgs {
     /// Seed of every random process (same inputs and seed give identical files).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Output run directory (created; files of an earlier run are replaced).
+    /// Output run directory. It is written under a temporary name beside it
+    /// (.NAME.tmp-PID) and renamed when complete, so an interrupted run leaves no run
+    /// directory. One with contents is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
+    /// Replace a run directory with contents: the new run replaces the old one's files in
+    /// one rename; files that are not the run's (e.g. your notes) are kept.
+    #[arg(long)]
+    pub force: bool,
     /// TOML (or .json) file with configuration values merged over the preset, e.g.
     /// `rate_hz = 5.0` or a `[multipath]` table (a table with `model` replaces the preset's).
     #[arg(long)]
@@ -138,6 +144,7 @@ fn scenario_name(fcd: &Path) -> String {
 
 /// Runs `coopnav emulate`.
 pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
+    coopnav::pipeline::check_output_dir(&args.out, args.force)?;
     let cfg = resolve_config(&args.preset, args.config.as_deref())?;
     let origin = args.origin.as_deref().map(parse_origin).transpose()?;
     let map = coopnav::sumo::read_net(&args.net)?;
@@ -199,8 +206,7 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
         let mut w = w;
         write_nav(&mut w, n)
     };
-    let m = write_run_dir(&args.out, &run, &manifest, &obs, &navw)
-        .with_context(|| format!("writing the run directory {}", args.out.display()))?;
+    let m = write_run_dir_atomic(&args.out, &run, &manifest, &obs, &navw)?;
     println!(
         "emulated {} vehicles, {} vehicle-epochs ({} preset, seed {}) -> {}",
         m.vehicles,

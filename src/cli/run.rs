@@ -20,9 +20,14 @@ pub struct RunArgs {
     /// Estimator configuration (TOML; `coopnav config --print` shows the defaults).
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Results directory (created; files of an earlier result are replaced).
+    /// Results directory (created). One with contents is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
+    /// Write into a results directory with contents: the files of an earlier result are
+    /// replaced (its run.json first goes, so an interruption leaves it incomplete, never
+    /// mixed); other files stay.
+    #[arg(long)]
+    pub force: bool,
     /// Geodetic origin LAT,LON,HEIGHT of a network without a projection (as given to
     /// `coopnav emulate`).
     #[arg(long, value_name = "LAT,LON,H")]
@@ -34,6 +39,7 @@ pub struct RunArgs {
 
 /// Runs `coopnav run`.
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
+    coopnav::pipeline::check_output_dir(&args.out, args.force)?;
     let config = super::config::load(args.config.as_ref())?;
     let origin = args
         .origin
@@ -42,6 +48,18 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         .transpose()?;
     let map = MapInput::load(&args.net, origin)?;
     let logs = RunLogs::load(&args.logs)?;
+    let nav_path = ["nav.rnx", "nav.rnx.gz"]
+        .iter()
+        .map(|n| args.logs.join(n))
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| args.logs.join("nav.rnx"));
+    super::spp::check_ephemerides(
+        "run",
+        &logs.logs,
+        &args.logs.join("obs"),
+        &logs.nav,
+        &nav_path,
+    )?;
     let bar = progress_bar(args.quiet, "{msg} {bar:40} {pos}/{len} epochs, ETA {eta}");
     bar.set_message(args.method.clone());
     let s = run_loaded(&logs, &map, &args.method, &config, &args.out, &bar)?;

@@ -411,3 +411,130 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
         nav_data.ephemerides.len()
     );
 }
+
+/// Longest the grid emulation may take before the kill test gives up (it takes ~6 s on one
+/// idle core in release builds; this leaves room for a loaded machine and debug builds).
+const KILL_TEST_LIMIT: std::time::Duration = std::time::Duration::from_secs(600);
+
+/// Hashes of the files under `dir` whose names are final (not hidden), by relative path.
+fn final_file_hashes(dir: &Path) -> BTreeMap<String, u64> {
+    use std::hash::{Hash, Hasher};
+    fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, u64>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let e = e.unwrap();
+            let name = e.file_name().to_string_lossy().into_owned();
+            if name.starts_with('.') {
+                continue;
+            }
+            if e.file_type().unwrap().is_dir() {
+                walk(base, &e.path(), out);
+            } else {
+                let mut h = std::collections::hash_map::DefaultHasher::new();
+                std::fs::read(e.path()).unwrap().hash(&mut h);
+                let rel = e.path().strip_prefix(base).unwrap().display().to_string();
+                out.insert(rel, h.finish());
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(dir, dir, &mut out);
+    out
+}
+
+/// Issue 6, section 3: `coopnav emulate` of the shipped grid (200 vehicles, ~100 MB of RINEX)
+/// killed with SIGKILL (no clean-up can run) while it writes its files leaves no run directory
+/// and no file that looks finished: only its temporary directory `.grid.tmp-PID`, which the
+/// run finder skips, whose files with final names are complete, and which the rerun removes.
+/// The kill waits for the first observation file to be committed (polled, no fixed sleep); if
+/// the emulation ends before the poll sees it, it is tried again.
+#[test]
+fn a_killed_emulate_leaves_nothing_that_looks_finished() {
+    use std::process::Stdio;
+    use std::time::{Duration, Instant};
+    let root = common::root();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("grid");
+    let args = |out: &Path| {
+        let mut c = coopnav();
+        c.arg("emulate")
+            .arg("--net")
+            .arg(root.join("maps/grid.net.xml"))
+            .arg("--fcd")
+            .arg(root.join("traces/grid.fcd.xml.gz"))
+            .args(["--preset", "realistic", "--seed", "3", "--quiet", "--out"])
+            .arg(out)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null());
+        c
+    };
+    let listing = || -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    let mut killed = None;
+    for _attempt in 0..3 {
+        let mut child = args(&out).spawn().unwrap();
+        let staging = tmp.path().join(format!(".grid.tmp-{}", child.id()));
+        let t0 = Instant::now();
+        let committed = || {
+            std::fs::read_dir(staging.join("obs")).is_ok_and(|rd| {
+                rd.filter_map(|e| e.ok())
+                    .any(|e| !e.file_name().to_string_lossy().starts_with('.'))
+            })
+        };
+        let was_killed = loop {
+            if child.try_wait().unwrap().is_some() {
+                break false;
+            }
+            if committed() {
+                child.kill().unwrap();
+                child.wait().unwrap();
+                break true;
+            }
+            if t0.elapsed() > KILL_TEST_LIMIT {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("emulate wrote no observation file in {KILL_TEST_LIMIT:?}");
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        };
+        if was_killed {
+            killed = Some(staging);
+            break;
+        }
+        // It finished first: start again from nothing.
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+    let staging = killed.expect("emulate finished three times before it could be killed");
+    let name = staging.file_name().unwrap().to_string_lossy().into_owned();
+
+    // Nothing with a final name beside the temporary directory; no manifest anywhere; no run
+    // for the run finder.
+    assert_eq!(listing(), [name.clone()], "the killed emulate left more");
+    assert!(!out.exists());
+    let before = final_file_hashes(&staging);
+    assert!(!before.contains_key("manifest.json"));
+    assert!(
+        coopnav::pipeline::find_runs(tmp.path()).unwrap().is_empty(),
+        "the temporary directory passes for a run"
+    );
+    // The rerun removes the dead process's directory and writes the complete run; every file
+    // the killed one had committed is byte-identical to the rerun's.
+    let (code, _, err) = run(args(&out).stderr(Stdio::piped()));
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(
+        listing(),
+        ["grid"],
+        "the stale temporary directory was not removed"
+    );
+    let after = final_file_hashes(&out);
+    assert!(after.contains_key("manifest.json"));
+    assert!(!before.is_empty());
+    for (f, h) in &before {
+        assert_eq!(after.get(f), Some(h), "{f} was committed incomplete");
+    }
+}

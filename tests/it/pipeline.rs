@@ -293,10 +293,7 @@ fn reproduce_refuses_an_existing_output_without_force() {
     let (code, stdout, err) = common::run(common::coopnav().args(args(false)));
     assert_eq!(code, 2, "{stdout}{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(
-        err.contains("already exists") && err.contains("--force"),
-        "{err}"
-    );
+    assert_refused(&err, &out);
     assert!(!out.join("logs").exists());
     let (code, _, err) = common::run(common::coopnav().args(args(true)));
     assert_eq!(code, 0, "{err}");
@@ -305,6 +302,183 @@ fn reproduce_refuses_an_existing_output_without_force() {
     assert_eq!(
         std::fs::read_to_string(out.join("keep.txt")).unwrap(),
         "mine"
+    );
+}
+
+/// The refusal of a non-empty output directory, the same for every command: one line naming
+/// the directory and `--force`.
+fn assert_refused(err: &str, dir: &Path) {
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    let want = format!(
+        "coopnav: error: {}: output directory exists and is not empty; pass --force",
+        dir.display()
+    );
+    assert!(err.starts_with(&want), "{err}");
+}
+
+/// Runs the binary expecting exit 2 and returns stderr.
+fn fails(args: &[&str]) -> String {
+    let (code, stdout, err) = common::run(common::coopnav().args(args));
+    assert_eq!(code, 2, "coopnav {args:?}: expected exit 2\n{stdout}{err}");
+    assert!(stdout.is_empty(), "{stdout}");
+    err
+}
+
+#[test]
+fn emulate_run_and_batch_refuse_a_non_empty_output_without_force() {
+    let tmp = tempfile::tempdir().unwrap();
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let (net, fcd) = (s(&net()), s(&fcd()));
+
+    // emulate: an existing empty directory is used; one with contents needs --force, which
+    // replaces the run and keeps the user's file.
+    let run = tmp.path().join("run");
+    std::fs::create_dir(&run).unwrap();
+    let em = |seed: &str, force: bool| {
+        let mut a: Vec<String> = [
+            "emulate",
+            "--net",
+            &net,
+            "--fcd",
+            &fcd,
+            "--seed",
+            seed,
+            "--out",
+            &s(&run),
+            "--quiet",
+        ]
+        .map(String::from)
+        .to_vec();
+        if force {
+            a.push("--force".into());
+        }
+        a
+    };
+    let (code, _, err) = common::run(common::coopnav().args(em("1", false)));
+    assert_eq!(code, 0, "{err}");
+    let seed1 = files(&run);
+    std::fs::write(run.join("notes.txt"), "mine").unwrap();
+    let (code, _, err) = common::run(common::coopnav().args(em("2", false)));
+    assert_eq!(code, 2, "{err}");
+    assert_refused(&err, &run);
+    assert!(
+        files(&run)["manifest.json"] == seed1["manifest.json"],
+        "refused, yet changed"
+    );
+    let (code, _, err) = common::run(common::coopnav().args(em("2", true)));
+    assert_eq!(code, 0, "{err}");
+    let m = read_json(&run.join("manifest.json"));
+    assert_eq!(m["seed"], 2);
+    assert_eq!(
+        std::fs::read_to_string(run.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    let listing: Vec<String> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        listing,
+        ["run"],
+        "temporary directories left beside the run"
+    );
+
+    // run: the same rule for a results directory.
+    let res = tmp.path().join("res");
+    let run_args = |force: bool| {
+        let mut a: Vec<String> = [
+            "run",
+            "--logs",
+            &s(&run),
+            "--net",
+            &net,
+            "--method",
+            "spp",
+            "--out",
+            &s(&res),
+            "--quiet",
+        ]
+        .map(String::from)
+        .to_vec();
+        if force {
+            a.push("--force".into());
+        }
+        a
+    };
+    let (code, _, err) = common::run(common::coopnav().args(run_args(false)));
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = common::run(common::coopnav().args(run_args(false)));
+    assert_eq!(code, 2, "{err}");
+    assert_refused(&err, &res);
+    let (code, _, err) = common::run(common::coopnav().args(run_args(true)));
+    assert_eq!(code, 0, "{err}");
+    assert!(res.join("run.json").is_file());
+
+    // batch: a results directory of `run` is not a batch's results root: refused.
+    let runs = tmp.path().join("runs");
+    std::fs::create_dir(&runs).unwrap();
+    std::fs::rename(&run, runs.join("r1")).unwrap();
+    let err = fails(&[
+        "batch",
+        "--runs",
+        &s(&runs),
+        "--net",
+        &net,
+        "--methods",
+        "spp",
+        "--out",
+        &s(&res),
+        "--quiet",
+    ]);
+    assert_refused(&err, &res);
+    assert!(
+        err.contains("a batch resumes only in the results root"),
+        "{err}"
+    );
+    // Its own results root is resumed without a flag; --force recomputes.
+    let broot = tmp.path().join("batch");
+    let out = batch(&runs, &broot, None);
+    assert!(out.contains("2 jobs computed, 0 already complete"), "{out}");
+    let out = batch(&runs, &broot, None);
+    assert!(out.contains("0 jobs computed, 2 already complete"), "{out}");
+    let forced = ok(&[
+        "batch",
+        "--runs",
+        &s(&runs),
+        "--net",
+        &net,
+        "--methods",
+        "spp,ekf",
+        "--out",
+        &s(&broot),
+        "--quiet",
+        "--force",
+    ]);
+    assert!(
+        forced.contains("2 jobs computed, 0 already complete"),
+        "{forced}"
+    );
+    // Resuming with another configuration would mix configurations: refused.
+    let cfg = tmp.path().join("other.toml");
+    std::fs::write(&cfg, "[measurement]\nsigma_z2_m2 = 9.0\n").unwrap();
+    let err = fails(&[
+        "batch",
+        "--runs",
+        &s(&runs),
+        "--net",
+        &net,
+        "--methods",
+        "spp,ekf",
+        "--out",
+        &s(&broot),
+        "--quiet",
+        "--config",
+        &s(&cfg),
+    ]);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("complete result of another configuration") && err.contains("--force"),
+        "{err}"
     );
 }
 
