@@ -1,5 +1,4 @@
 //! `coopnav config`: show or check the estimator configuration (TOML).
-use anyhow::Context as _;
 use coopnav::estimate::EstimatorConfig;
 use std::path::PathBuf;
 
@@ -21,14 +20,7 @@ pub struct ConfigArgs {
 pub fn load(path: Option<&PathBuf>) -> anyhow::Result<EstimatorConfig> {
     match path {
         None => Ok(EstimatorConfig::default()),
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .with_context(|| format!("cannot read configuration {}", p.display()))?;
-            Ok(EstimatorConfig::from_toml_str(
-                &text,
-                &p.display().to_string(),
-            )?)
-        }
+        Some(p) => Ok(EstimatorConfig::from_file(p)?),
     }
 }
 

@@ -2,9 +2,12 @@
 //! file, written as CSV.
 use anyhow::Context;
 use coopnav::frames::ecef_to_geodetic;
+use coopnav::frames::GpsTime;
 use coopnav::gnss::rinex::{read_nav, read_obs};
-use coopnav::gnss::spp::{solve_epoch, SppConfig, SppError};
+use coopnav::gnss::spp::{solve_epoch, EphemerisCoverage, SppConfig, SppError};
+use coopnav::gnss::{NavData, ObsLog};
 use std::io::Write;
+use std::path::Path;
 use std::path::PathBuf;
 
 /// Arguments of `coopnav spp`.
@@ -59,6 +62,13 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
     let cfg = config(&args)?;
     let obs = read_obs(&args.obs).context("reading the observation file")?;
     let nav = read_nav(&args.nav).context("reading the navigation file")?;
+    check_ephemerides(
+        "spp",
+        std::slice::from_ref(&obs),
+        &args.obs,
+        &nav,
+        &args.nav,
+    )?;
     let mut csv = String::with_capacity(64 + 160 * obs.epochs.len());
     csv += CSV_HEADER;
     csv.push('\n');
@@ -113,6 +123,72 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
         }
     );
     Ok(())
+}
+
+/// `YYYY-MM-DD HH:MM:SS` (GPS time).
+fn calendar(t: &GpsTime) -> String {
+    let (y, mo, d, h, mi, s) = t.to_calendar();
+    format!(
+        "{y:04}-{mo:02}-{d:02} {h:02}:{mi:02}:{:02}",
+        s.floor() as u32
+    )
+}
+
+/// `FIRST to LAST` of some times, or `none`.
+fn span(times: impl Iterator<Item = GpsTime>) -> String {
+    let mut v: Vec<GpsTime> = times.collect();
+    v.sort_by(|a, b| a.diff_s(b).total_cmp(&0.0));
+    match (v.first(), v.last()) {
+        (Some(a), Some(b)) => format!("{} to {}", calendar(a), calendar(b)),
+        _ => "none".into(),
+    }
+}
+
+/// Checks the observed satellites of `logs` (read from `obs_path`) against `nav` (from
+/// `nav_path`): an error when none of them has a usable ephemeris (nothing could be solved),
+/// else one warning line on stderr per satellite without one (`coopnav COMMAND: warning:`).
+pub fn check_ephemerides(
+    command: &str,
+    logs: &[ObsLog],
+    obs_path: &Path,
+    nav: &NavData,
+    nav_path: &Path,
+) -> anyhow::Result<EphemerisCoverage> {
+    let cov = EphemerisCoverage::of(logs, nav);
+    if cov.none_usable() {
+        let why = if cov.missing.iter().any(|m| m.in_nav) {
+            format!(
+                "no ephemeris is healthy and valid at the observation times (observations {}, \
+                 ephemerides {})",
+                span(
+                    logs.iter()
+                        .flat_map(|l| l.epochs.first().into_iter().chain(l.epochs.last()))
+                        .map(|e| e.time)
+                ),
+                span(nav.ephemerides.iter().map(|e| e.toc)),
+            )
+        } else {
+            "it has no ephemeris of any of them".to_string()
+        };
+        anyhow::bail!(
+            "{}: no usable ephemeris for any of the {} GPS satellites observed in {}: {why}; \
+             nothing solved, nothing written",
+            nav_path.display(),
+            cov.observed,
+            obs_path.display()
+        );
+    }
+    for m in &cov.missing {
+        eprintln!(
+            "coopnav {command}: warning: G{:02} is observed ({} epochs in {}) but not used: {} ({})",
+            m.prn,
+            m.epochs,
+            obs_path.display(),
+            m.reason(),
+            nav_path.display()
+        );
+    }
+    Ok(cov)
 }
 
 fn failure_kind(e: &SppError) -> &'static str {

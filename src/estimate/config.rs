@@ -15,6 +15,14 @@ pub enum ConfigError {
         /// The parser's message (with line and column).
         message: String,
     },
+    /// A configuration file could not be read as text.
+    #[error("configuration {origin}: {message}")]
+    Read {
+        /// The file.
+        origin: String,
+        /// What went wrong (the operating system's error, or where the text is not UTF-8).
+        message: String,
+    },
     /// A value of a named configuration file is impossible.
     #[error("configuration {origin}: {inner}")]
     InFile {
@@ -371,6 +379,25 @@ impl EstimatorConfig {
             inner: Box::new(e),
         })?;
         Ok(c)
+    }
+
+    /// Reads a TOML configuration file and validates it; every error names the file (and the
+    /// line where there is one).
+    pub fn from_file(path: &std::path::Path) -> Result<EstimatorConfig, ConfigError> {
+        let origin = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| ConfigError::Read {
+            origin: origin.clone(),
+            message: format!("cannot read it: {e}"),
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let at = e.utf8_error().valid_up_to();
+            let line = 1 + e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count();
+            ConfigError::Read {
+                origin: origin.clone(),
+                message: format!("line {line}: not UTF-8 text (byte {at} of the file)"),
+            }
+        })?;
+        Self::from_toml_str(&text, &origin)
     }
 
     /// The configuration as TOML text (what `coopnav config --print` shows).

@@ -14,7 +14,7 @@
 //! - T. Takasu, RTKLIB ver. 2.4.2 Manual, Appendix E.6 (code positioning, error model).
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 use super::orbit::{sat_state, select_ephemeris};
-use super::{GpsEphemeris, NavData, ObsEpoch, C_MPS, OMEGA_E_DOT_RAD_S};
+use super::{GpsEphemeris, NavData, ObsEpoch, ObsLog, C_MPS, OMEGA_E_DOT_RAD_S};
 use crate::frames::{ecef_to_geodetic, Geodetic};
 use nalgebra::{Matrix4, Vector3, Vector4};
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -479,6 +479,79 @@ fn enu_rows(g: &Geodetic) -> [Vector3<f64>; 3] {
         Vector3::new(-sl * co, -sl * so, cl),
         Vector3::new(cl * co, cl * so, sl),
     ]
+}
+
+/// A satellite observed in a log for which the navigation data have no ephemeris usable at
+/// any of its observation times (what a reader warns about, once per satellite).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MissingEphemeris {
+    /// GPS PRN.
+    pub prn: u8,
+    /// Epochs in which the satellite has a pseudo-range.
+    pub epochs: usize,
+    /// Whether the navigation data hold some ephemeris of it (then none is healthy and valid
+    /// at the observation times); else it is absent from them.
+    pub in_nav: bool,
+}
+
+impl MissingEphemeris {
+    /// Why the satellite is not used, in words (e.g. for a warning line).
+    pub fn reason(&self) -> &'static str {
+        if self.in_nav {
+            "none of its ephemerides is healthy and valid at the observation times"
+        } else {
+            "the navigation data have no ephemeris of it"
+        }
+    }
+}
+
+/// Which observed satellites of logs can be used with navigation data.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct EphemerisCoverage {
+    /// Distinct GPS satellites with a pseudo-range in some epoch.
+    pub observed: usize,
+    /// Those without an ephemeris usable at any of their epochs, by PRN.
+    pub missing: Vec<MissingEphemeris>,
+}
+
+impl EphemerisCoverage {
+    /// Checks every observed satellite of `logs` against `nav` (the ephemeris selection of
+    /// [`solve_epoch`]: healthy and within the fit interval; pseudo-ranges as it accepts them).
+    pub fn of<'a>(logs: impl IntoIterator<Item = &'a ObsLog>, nav: &NavData) -> Self {
+        // Per PRN: epochs observed, and whether an ephemeris was usable at one of them.
+        let mut seen: std::collections::BTreeMap<u8, (usize, bool)> = Default::default();
+        for log in logs {
+            for ep in &log.epochs {
+                for s in &ep.sats {
+                    if !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1e6) {
+                        continue;
+                    }
+                    let e = seen.entry(s.prn).or_default();
+                    e.0 += 1;
+                    if !e.1 {
+                        e.1 = select_ephemeris(&nav.ephemerides, s.prn, &ep.time).is_some();
+                    }
+                }
+            }
+        }
+        EphemerisCoverage {
+            observed: seen.len(),
+            missing: seen
+                .iter()
+                .filter(|(_, (_, ok))| !ok)
+                .map(|(&prn, &(epochs, _))| MissingEphemeris {
+                    prn,
+                    epochs,
+                    in_nav: nav.ephemerides.iter().any(|e| e.prn == prn),
+                })
+                .collect(),
+        }
+    }
+
+    /// Whether satellites are observed and none of them can be used: nothing can be solved.
+    pub fn none_usable(&self) -> bool {
+        self.observed > 0 && self.missing.len() == self.observed
+    }
 }
 
 #[cfg(test)]

@@ -1,11 +1,9 @@
 //! The corpus of bad inputs (issue 6, section 1): every file in `tests/data/bad/` is fed to the
-//! real binary (or, for the estimator configuration, which has no subcommand yet, to the library
-//! parser) and must give exit code 2 and exactly one line on stderr that names the file, the line
+//! real binary and must give exit code 2 and exactly one line on stderr that names the file, the line
 //! where there is one, and what was wrong; never a panic or a backtrace, never an output file
 //! (`--out`) left behind, never a hang (each run has a time limit). `tests/data/bad/README.md`
 //! says what each file holds.
 use super::common;
-use coopnav::estimate::config::EstimatorConfig;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -273,6 +271,13 @@ const CASES: &[Case] = &[
         "BROADCAST ORBIT - 5",
     ),
     case("nav_week_overflow.rnx", SppNav, Some(12), "a GPS week"),
+    // Well-formed, but no observed satellite has an ephemeris valid at the observation time.
+    case(
+        "nav_out_of_validity.rnx",
+        SppNav,
+        None,
+        "no usable ephemeris for any of the 2 GPS satellites observed",
+    ),
 ];
 
 /// Runs a command with stdout and stderr captured, killing it after [`RUN_LIMIT`].
@@ -426,8 +431,9 @@ fn corpus_files_are_all_cases_and_documented() {
 }
 
 /// Configuration files: (file, dotted field or key the message must name, line where the TOML
-/// parser can give one). There is no `coopnav config` subcommand in this tree yet, so these go
-/// through the library parser `EstimatorConfig::from_toml_str`, which the subcommand will call.
+/// parser can give one). Run through `coopnav config --config FILE`, and the impossible values
+/// also through `coopnav run --config FILE` (the configuration is checked before any input is
+/// read, so the other arguments need not exist).
 const CONFIG_CASES: &[(&str, &str, Option<u32>)] = &[
     ("config_unknown_key.toml", "particle_count", Some(5)),
     ("config_unknown_section.toml", "colour", Some(2)),
@@ -459,40 +465,69 @@ fn bad_configurations_are_refused_in_one_line() {
     for &(file, what, line) in CONFIG_CASES {
         let path = bad(file);
         let origin = path.display().to_string();
-        let bytes = std::fs::read(&path).unwrap();
-        let text = String::from_utf8_lossy(&bytes);
-        let msg = match EstimatorConfig::from_toml_str(&text, &origin) {
-            Ok(_) => {
-                failures.push(format!("{file}: accepted"));
-                continue;
-            }
-            Err(e) => e.to_string(),
-        };
-        let mut broken = Vec::new();
-        if msg.lines().count() != 1 {
-            broken.push("not one line".to_string());
+        let dir = tempfile::tempdir().unwrap();
+        let mut runs = vec![common::coopnav()
+            .arg("config")
+            .arg("--config")
+            .arg(&path)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap()];
+        if line.is_none() {
+            runs.push(
+                common::coopnav()
+                    .args(["run", "--method", "spp", "--net", "absent.net.xml"])
+                    .arg("--logs")
+                    .arg(dir.path().join("absent"))
+                    .arg("--out")
+                    .arg(dir.path().join("out"))
+                    .arg("--config")
+                    .arg(&path)
+                    .output()
+                    .unwrap(),
+            );
         }
-        if !msg.contains(what) {
-            broken.push(format!("does not say {what:?}"));
-        }
-        if let Some(l) = line {
-            // Syntax and schema errors come from the TOML parser: file and line.
-            if !msg.contains(&origin) {
-                broken.push("does not name the file".into());
+        for out in runs {
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            let msg = stderr.trim_end();
+            let mut broken = Vec::new();
+            if out.status.code() != Some(2) {
+                broken.push(format!("exit {:?}", out.status.code()));
             }
-            if !msg.contains(&format!("line {l}")) {
-                broken.push(format!("does not name line {l}"));
+            if msg.lines().count() != 1 {
+                broken.push("not one line".to_string());
             }
-        }
-        if !broken.is_empty() {
-            failures.push(format!("{file}: {}: {msg}", broken.join("; ")));
+            // Every message starts with the file: `configuration FILE: ...`.
+            if !msg.starts_with(&format!("coopnav: error: configuration {origin}: ")) {
+                broken.push("does not start with the file".into());
+            }
+            if !msg.contains(what) {
+                broken.push(format!("does not say {what:?}"));
+            }
+            if let Some(l) = line {
+                // Syntax and schema errors come from the TOML parser, with the line.
+                if !msg.contains(&format!("line {l}")) {
+                    broken.push(format!("does not name line {l}"));
+                }
+            }
+            if !out.stdout.is_empty() {
+                broken.push("output on stdout".into());
+            }
+            if dir.path().join("out").exists() {
+                broken.push("an output directory was made".into());
+            }
+            if !broken.is_empty() {
+                failures.push(format!("{file}: {}: {msg}", broken.join("; ")));
+            }
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 /// A satellite observed but absent from the navigation file is not an error: spp solves with
-/// the others (exit 0, one summary line) and the fixes use fewer satellites. Real files, read
+/// the others (exit 0; one warning line for the satellite, one summary line) and the fixes use
+/// fewer satellites. Real files, read
 /// in place; the reduced navigation file is written to a temporary directory.
 #[test]
 fn satellite_without_ephemeris_is_skipped() {
@@ -538,8 +573,17 @@ fn satellite_without_ephemeris_is_skipped() {
             .arg(&less),
     );
     assert_eq!((c1, c2), (0, 0), "{e1}\n{e2}");
-    assert_eq!(e2.lines().count(), 1, "{e2}");
-    assert!(e2.contains("epochs solved"), "{e2}");
+    // One warning for the satellite (not one per epoch), then the summary line.
+    let lines: Vec<&str> = e2.lines().collect();
+    assert_eq!(lines.len(), 2, "{e2}");
+    assert!(
+        lines[0].starts_with("coopnav spp: warning: G07 is observed")
+            && lines[0].contains("the navigation data have no ephemeris of it")
+            && lines[0].contains(&*nav2.to_string_lossy()),
+        "{e2}"
+    );
+    assert!(lines[1].contains("epochs solved"), "{e2}");
+    assert_eq!(e1.lines().count(), 1, "{e1}");
     let sats = |p: &Path| -> Vec<(String, u32)> {
         std::fs::read_to_string(p)
             .unwrap()
@@ -570,18 +614,17 @@ fn satellite_without_ephemeris_is_skipped() {
     );
 }
 
-/// Ephemerides from another day (2024) for observations of 2005: none is valid at any epoch.
-/// Current behaviour of `coopnav spp`: a success (exit 0) with a CSV of the header only and one
-/// summary line saying no epoch was solved and why. (Issue 6 would rather have exit 2 here; that
-/// is the spp command's decision, recorded in the reliability report.)
+/// Ephemerides from another day (2024) for observations of 2005: none is valid at any epoch,
+/// so nothing can be solved: exit 2, one line naming the navigation file and why (with both
+/// time spans), and no CSV.
 #[test]
-fn ephemerides_out_of_validity_solve_nothing_and_say_so() {
+fn ephemerides_out_of_validity_are_an_error_naming_the_nav_file() {
     let Some(td) = common::testdata() else { return };
     let obs = td.join("rinex/rtklib_0759/07590920.05o");
     let nav = td.join("rinex/nya1_2024124/NYA100NOR_S_20241240000_01D_GN.rnx");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out.csv");
-    let (code, _, err) = common::run(
+    let (code, stdout, err) = common::run(
         common::coopnav()
             .arg("spp")
             .arg(&obs)
@@ -589,14 +632,102 @@ fn ephemerides_out_of_validity_solve_nothing_and_say_so() {
             .arg("--out")
             .arg(&out),
     );
-    assert_eq!(code, 0, "{err}");
+    assert_eq!(code, 2, "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(stdout.is_empty(), "{stdout}");
     assert!(
-        err.contains("0 of 120 epochs solved") && err.contains("120 too few satellites"),
+        err.starts_with(&format!(
+            "coopnav: error: {}: no usable ephemeris",
+            nav.display()
+        )) && err.contains("observations 2005-04-02")
+            && err.contains("ephemerides 2024-"),
         "{err}"
     );
-    let csv = std::fs::read_to_string(&out).unwrap();
-    assert_eq!(csv.lines().count(), 1, "only the header: {csv}");
+    assert!(!out.exists(), "a CSV was written");
+}
+
+/// The estimators' input: a run whose navigation file has no ephemeris valid at the
+/// observation times is an error naming it (exit 2, nothing written); a run whose navigation
+/// file lacks one observed satellite runs, with one warning line for that satellite.
+#[test]
+fn run_checks_the_ephemerides_of_the_observed_satellites() {
+    let root = common::root();
+    let net = root.join("maps/intersection.net.xml");
+    let dir = tempfile::tempdir().unwrap();
+    // No valid ephemeris at all.
+    let logs = dir.path().join("bad");
+    std::fs::create_dir_all(logs.join("obs")).unwrap();
+    std::fs::copy(rinex("obs_ok.rnx"), logs.join("obs/v.obs")).unwrap();
+    std::fs::copy(bad("nav_out_of_validity.rnx"), logs.join("nav.rnx")).unwrap();
+    let out = dir.path().join("res");
+    let run = |logs: &Path| {
+        common::run(
+            common::coopnav()
+                .args(["run", "--method", "ekf", "--quiet", "--net"])
+                .arg(&net)
+                .arg("--logs")
+                .arg(logs)
+                .arg("--out")
+                .arg(&out),
+        )
+    };
+    let (code, stdout, err) = run(&logs);
+    assert_eq!(code, 2, "{stdout}{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with(&format!(
+            "coopnav: error: {}: no usable ephemeris for any of the 2 GPS satellites observed in {}",
+            logs.join("nav.rnx").display(),
+            logs.join("obs").display()
+        )),
+        "{err}"
+    );
+    assert!(!out.exists());
+
+    // One observed satellite missing from nav.rnx.
+    let good = dir.path().join("good");
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .args(["emulate", "--quiet", "--net"])
+            .arg(&net)
+            .arg("--fcd")
+            .arg(root.join("traces/intersection.fcd.xml"))
+            .arg("--out")
+            .arg(&good),
+    );
+    assert_eq!(code, 0, "{err}");
+    let obs_text = std::fs::read_to_string(good.join("obs/east.obs")).unwrap();
+    let first_sat = obs_text
+        .lines()
+        .skip_while(|l| !l.starts_with('>'))
+        .nth(1)
+        .unwrap()[..3]
+        .to_string();
+    let nav_text = std::fs::read_to_string(good.join("nav.rnx")).unwrap();
+    let mut kept = String::new();
+    let mut in_header = true;
+    let mut dropping = false;
+    for l in nav_text.lines() {
+        if !in_header && !l.starts_with(' ') {
+            dropping = l.starts_with(&first_sat);
+        }
+        if !dropping {
+            kept += l;
+            kept.push('\n');
+        }
+        in_header &= !l.contains("END OF HEADER");
+    }
+    assert!(kept.len() < nav_text.len(), "{first_sat} not in nav.rnx");
+    std::fs::write(good.join("nav.rnx"), kept).unwrap();
+    let (code, _, err) = run(&good);
+    assert_eq!(code, 0, "{err}");
+    let warnings: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
+    assert_eq!(warnings.len(), 1, "{err}");
+    assert!(
+        warnings[0].starts_with(&format!("coopnav run: warning: {first_sat} is observed"))
+            && warnings[0].contains("the navigation data have no ephemeris of it"),
+        "{err}"
+    );
 }
 
 /// Odd files the readers must accept (found by fuzzing), with what they must make of them.
