@@ -44,6 +44,17 @@ pub fn venv() -> Option<PathBuf> {
     }
 }
 
+/// Whether RTKLIB's `rnx2rtkp` can be run; where it cannot, says so (the test is skipped).
+/// In CI (`CI` set) its absence is a failure, not a skip.
+pub fn rnx2rtkp_available() -> bool {
+    if Command::new("rnx2rtkp").arg("-?").output().is_ok() {
+        return true;
+    }
+    assert!(std::env::var_os("CI").is_none(), "rnx2rtkp missing in CI");
+    eprintln!("note: rnx2rtkp not installed: test skipped");
+    false
+}
+
 /// The `coopnav` binary under test.
 pub fn coopnav() -> Command {
     Command::new(env!("CARGO_BIN_EXE_coopnav"))

@@ -175,13 +175,7 @@ const HORIZONTAL_MEAN_BUDGET_M: f64 = 3.0;
 
 #[test]
 fn rtklib_solves_an_emulated_log_within_the_error_budget() {
-    if std::process::Command::new("rnx2rtkp")
-        .arg("-?")
-        .output()
-        .is_err()
-    {
-        assert!(std::env::var_os("CI").is_none(), "rnx2rtkp missing in CI");
-        eprintln!("note: rnx2rtkp not installed: test skipped");
+    if !common::rnx2rtkp_available() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
@@ -280,13 +274,7 @@ const SPP_VS_RTKLIB_BUDGET_M: f64 = 0.02;
 /// read the same pseudo-ranges and ephemerides as coopnav's reader.
 #[test]
 fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
-    if std::process::Command::new("rnx2rtkp")
-        .arg("-?")
-        .output()
-        .is_err()
-    {
-        assert!(std::env::var_os("CI").is_none(), "rnx2rtkp missing in CI");
-        eprintln!("note: rnx2rtkp not installed: test skipped");
+    if !common::rnx2rtkp_available() {
         return;
     }
     let Some(venv) = common::venv() else { return };

@@ -14,7 +14,7 @@ fn fcd() -> PathBuf {
 }
 
 /// Runs the binary and asserts success; returns stdout.
-fn ok(args: &[&str]) -> String {
+fn ok<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S]) -> String {
     let (code, out, err) = common::run(common::coopnav().args(args));
     assert_eq!(code, 0, "coopnav {args:?} failed:\n{err}");
     out
@@ -317,7 +317,7 @@ fn assert_refused(err: &str, dir: &Path) {
 }
 
 /// Runs the binary expecting exit 2 and returns stderr.
-fn fails(args: &[&str]) -> String {
+fn fails<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S]) -> String {
     let (code, stdout, err) = common::run(common::coopnav().args(args));
     assert_eq!(code, 2, "coopnav {args:?}: expected exit 2\n{stdout}{err}");
     assert!(stdout.is_empty(), "{stdout}");
@@ -418,18 +418,7 @@ fn emulate_run_and_batch_refuse_a_non_empty_output_without_force() {
     let runs = tmp.path().join("runs");
     std::fs::create_dir(&runs).unwrap();
     std::fs::rename(&run, runs.join("r1")).unwrap();
-    let err = fails(&[
-        "batch",
-        "--runs",
-        &s(&runs),
-        "--net",
-        &net,
-        "--methods",
-        "spp",
-        "--out",
-        &s(&res),
-        "--quiet",
-    ]);
+    let err = fails(&batch_args(&runs, &res, "spp", &[]));
     assert_refused(&err, &res);
     assert!(
         err.contains("a batch resumes only in the results root"),
@@ -441,19 +430,7 @@ fn emulate_run_and_batch_refuse_a_non_empty_output_without_force() {
     assert!(out.contains("2 jobs computed, 0 already complete"), "{out}");
     let out = batch(&runs, &broot, None);
     assert!(out.contains("0 jobs computed, 2 already complete"), "{out}");
-    let forced = ok(&[
-        "batch",
-        "--runs",
-        &s(&runs),
-        "--net",
-        &net,
-        "--methods",
-        "spp,ekf",
-        "--out",
-        &s(&broot),
-        "--quiet",
-        "--force",
-    ]);
+    let forced = ok(&batch_args(&runs, &broot, "spp,ekf", &["--force"]));
     assert!(
         forced.contains("2 jobs computed, 0 already complete"),
         "{forced}"
@@ -461,20 +438,12 @@ fn emulate_run_and_batch_refuse_a_non_empty_output_without_force() {
     // Resuming with another configuration would mix configurations: refused.
     let cfg = tmp.path().join("other.toml");
     std::fs::write(&cfg, "[measurement]\nsigma_z2_m2 = 9.0\n").unwrap();
-    let err = fails(&[
-        "batch",
-        "--runs",
-        &s(&runs),
-        "--net",
-        &net,
-        "--methods",
+    let err = fails(&batch_args(
+        &runs,
+        &broot,
         "spp,ekf",
-        "--out",
-        &s(&broot),
-        "--quiet",
-        "--config",
-        &s(&cfg),
-    ]);
+        &["--config", &s(&cfg)],
+    ));
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     assert!(
         err.contains("complete result of another configuration") && err.contains("--force"),
@@ -482,26 +451,27 @@ fn emulate_run_and_batch_refuse_a_non_empty_output_without_force() {
     );
 }
 
-fn batch(runs: &Path, out: &Path, shard: Option<&str>) -> String {
-    let mut a = vec![
+/// The arguments of `coopnav batch` over `runs` into `out` with `methods`, quiet, and `extra`.
+fn batch_args(runs: &Path, out: &Path, methods: &str, extra: &[&str]) -> Vec<String> {
+    let mut a: Vec<String> = vec![
         "batch".to_string(),
         "--runs".into(),
         runs.display().to_string(),
         "--net".into(),
         net().display().to_string(),
         "--methods".into(),
-        "spp,ekf".into(),
+        methods.into(),
         "--out".into(),
         out.display().to_string(),
         "--quiet".into(),
     ];
-    if let Some(s) = shard {
-        a.push("--shard".into());
-        a.push(s.into());
-    }
-    let (code, stdout, err) = common::run(common::coopnav().args(a));
-    assert_eq!(code, 0, "{err}");
-    stdout
+    a.extend(extra.iter().map(|x| x.to_string()));
+    a
+}
+
+fn batch(runs: &Path, out: &Path, shard: Option<&str>) -> String {
+    let extra = shard.map(|s| vec!["--shard", s]).unwrap_or_default();
+    ok(&batch_args(runs, out, "spp,ekf", &extra))
 }
 
 #[test]

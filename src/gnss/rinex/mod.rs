@@ -394,6 +394,40 @@ pub(crate) fn fortran_exp(v: f64, width: usize, decimals: usize) -> String {
     format!("{body:>width$}")
 }
 
+/// The first two header lines of a RINEX 3.04 file coopnav writes: `RINEX VERSION / TYPE`
+/// (`kind`, e.g. `OBSERVATION DATA`, and `system`, e.g. `G (GPS)`) and `PGM / RUN BY / DATE`
+/// with the date of `first` (GPS time; blank without one), so the bytes depend on the data only.
+pub(crate) fn writer_header_start(
+    kind: &str,
+    system: &str,
+    run_by: &str,
+    first: Option<crate::frames::GpsTime>,
+) -> String {
+    let mut out = header_line(
+        &format!("{:9.2}{:11}{:<20}{:<20}", 3.04, "", kind, system),
+        "RINEX VERSION / TYPE",
+    );
+    let date = first
+        .map(|t| {
+            let (y, mo, d, hh, mi, s) = t.to_calendar();
+            format!(
+                "{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS",
+                s.floor() as u32
+            )
+        })
+        .unwrap_or_default();
+    out += &header_line(
+        &format!(
+            "{:<20}{:<20}{:<20}",
+            format!("coopnav {}", env!("CARGO_PKG_VERSION")),
+            run_by,
+            date
+        ),
+        "PGM / RUN BY / DATE",
+    );
+    out
+}
+
 /// Pads `content` to 60 columns and appends the header label.
 pub(crate) fn header_line(content: &str, label: &str) -> String {
     let mut c: String = content.chars().take(60).collect();

@@ -2,7 +2,7 @@
 //! 3.04 GPS writer.
 use super::{
     check_version, epoch_time, fortran_exp, full_year, header_line, opt_f64, req_f64, req_i64,
-    Line, Lines, RinexError,
+    writer_header_start, Line, Lines, RinexError,
 };
 use crate::frames::{GpsTime, SECONDS_PER_WEEK};
 use crate::gnss::{GpsEphemeris, NavData};
@@ -280,35 +280,12 @@ fn gps_record<R: BufRead>(
 pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
     let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
     let mut out = String::with_capacity(4096);
-    out += &header_line(
-        &format!(
-            "{:9.2}{:11}{:<20}{:<20}",
-            3.04, "", "N: GNSS NAV DATA", "G: GPS"
-        ),
-        "RINEX VERSION / TYPE",
-    );
-    let date = nav
+    let first = nav
         .ephemerides
         .iter()
         .map(|e| e.toc)
-        .min_by(|a, b| a.diff_s(b).total_cmp(&0.0))
-        .map(|t| {
-            let (y, mo, d, hh, mi, s) = t.to_calendar();
-            format!(
-                "{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS",
-                s.floor() as u32
-            )
-        })
-        .unwrap_or_default();
-    out += &header_line(
-        &format!(
-            "{:<20}{:<20}{:<20}",
-            format!("coopnav {}", env!("CARGO_PKG_VERSION")),
-            "coopnav",
-            date
-        ),
-        "PGM / RUN BY / DATE",
-    );
+        .min_by(|a, b| a.diff_s(b).total_cmp(&0.0));
+    out += &writer_header_start("N: GNSS NAV DATA", "G: GPS", "coopnav", first);
     for (name, c) in [("GPSA", nav.iono_alpha), ("GPSB", nav.iono_beta)] {
         if let Some(c) = c {
             if c.iter().any(|v| !v.is_finite()) {

@@ -1,8 +1,8 @@
 //! RINEX observation files: reader (2.1x, 3.0x; GPS L1 C/A pseudo-range, Doppler and signal
 //! strength kept) and RINEX 3.04 writer.
 use super::{
-    check_version, epoch_time, full_year, header_line, opt_f64, opt_i64, req_f64, req_i64, Line,
-    Lines, RinexError,
+    check_version, epoch_time, full_year, header_line, opt_f64, opt_i64, req_f64, req_i64,
+    writer_header_start, Line, Lines, RinexError,
 };
 use crate::gnss::{ObsEpoch, ObsHeader, ObsLog, SatObs};
 use std::io::{self, BufRead, Write};
@@ -708,32 +708,11 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
     }
     let h = &log.header;
     let mut out = String::with_capacity(4096);
-    out += &header_line(
-        &format!(
-            "{:9.2}{:11}{:<20}{:<20}",
-            3.04, "", "OBSERVATION DATA", "G (GPS)"
-        ),
-        "RINEX VERSION / TYPE",
-    );
-    let date = log
-        .epochs
-        .first()
-        .map(|e| {
-            let (y, mo, d, hh, mi, s) = e.time.to_calendar();
-            format!(
-                "{y:04}{mo:02}{d:02} {hh:02}{mi:02}{:02} GPS",
-                s.floor() as u32
-            )
-        })
-        .unwrap_or_default();
-    out += &header_line(
-        &format!(
-            "{:<20}{:<20}{:<20}",
-            format!("coopnav {}", env!("CARGO_PKG_VERSION")),
-            cut(&opt.run_by, 20),
-            date
-        ),
-        "PGM / RUN BY / DATE",
+    out += &writer_header_start(
+        "OBSERVATION DATA",
+        "G (GPS)",
+        &cut(&opt.run_by, 20),
+        log.epochs.first().map(|e| e.time),
     );
     for c in &opt.comments {
         out += &header_line(&cut(c, 60), "COMMENT");
