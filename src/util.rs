@@ -76,14 +76,14 @@ pub fn is_temp_name(name: &str) -> bool {
     temp_pid(name).is_some()
 }
 
-/// The process id in a temporary name `.NAME.tmp-PID`.
-fn temp_pid(name: &str) -> Option<u32> {
+/// The target name and the process id of a temporary name `.NAME.tmp-PID`.
+fn temp_pid(name: &str) -> Option<(&str, u32)> {
     let rest = name.strip_prefix('.')?;
     let (base, pid) = rest.rsplit_once(".tmp-")?;
     if base.is_empty() || pid.is_empty() || !pid.bytes().all(|b| b.is_ascii_digit()) {
         return None;
     }
-    pid.parse().ok()
+    Some((base, pid.parse().ok()?))
 }
 
 /// Whether process `pid` may still be running (and writing its temporary files). Without a
@@ -101,6 +101,13 @@ fn may_be_alive(pid: u32) -> bool {
 /// their number. Temporary entries of running processes are left alone. A missing `dir` has
 /// none.
 pub fn remove_stale_temps(dir: &Path) -> io::Result<usize> {
+    remove_stale(dir, None)
+}
+
+/// [`remove_stale_temps`], limited to the temporary entries of the target named `only` when
+/// given (a directory shared with other writers, e.g. on other hosts, whose processes this
+/// one cannot see).
+fn remove_stale(dir: &Path, only: Option<&str>) -> io::Result<usize> {
     let rd = match std::fs::read_dir(dir) {
         Ok(rd) => rd,
         Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(0),
@@ -110,10 +117,11 @@ pub fn remove_stale_temps(dir: &Path) -> io::Result<usize> {
     for entry in rd {
         let entry = entry?;
         let name = entry.file_name();
-        let Some(pid) = temp_pid(&name.to_string_lossy()) else {
+        let name = name.to_string_lossy();
+        let Some((base, pid)) = temp_pid(&name) else {
             continue;
         };
-        if may_be_alive(pid) {
+        if only.is_some_and(|o| o != base) || may_be_alive(pid) {
             continue;
         }
         let p = entry.path();
@@ -151,7 +159,8 @@ pub struct AtomicDir {
 
 impl AtomicDir {
     /// Creates the empty temporary directory beside `target` (and `target`'s parent if
-    /// needed), after removing the temporary directories of dead processes there.
+    /// needed), after removing the temporary directories of `target` that dead processes left
+    /// there (only `target`'s: other writers, perhaps on other hosts, may share the parent).
     pub fn create(target: &Path) -> io::Result<Self> {
         let target = absolute(target)?;
         let parent = target.parent().ok_or_else(|| {
@@ -161,8 +170,8 @@ impl AtomicDir {
             )
         })?;
         std::fs::create_dir_all(parent)?;
-        remove_stale_temps(parent)?;
         let tmp = temp_path(&target)?;
+        remove_stale(parent, target.file_name().and_then(|n| n.to_str()))?;
         if tmp.exists() {
             std::fs::remove_dir_all(&tmp)?;
         }
@@ -335,6 +344,13 @@ mod tests {
             v.sort();
             v
         };
+        // The temporary directory a dead process left for another target stays (its writer
+        // may be on another host); the one for this target goes (see the kill test).
+        let other = root.path().join(".other.tmp-99999999");
+        std::fs::create_dir(&other).unwrap();
+        drop(AtomicDir::create(&target).unwrap());
+        assert!(other.exists());
+        std::fs::remove_dir(&other).unwrap();
         // Dropped uncommitted: nothing is left.
         {
             let d = AtomicDir::create(&target).unwrap();

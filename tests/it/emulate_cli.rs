@@ -502,7 +502,11 @@ fn a_killed_emulate_leaves_nothing_that_looks_finished() {
 
     // Nothing with a final name beside the temporary directory; no manifest anywhere; no run
     // for the run finder.
-    assert_eq!(listing(), [name.clone()], "the killed emulate left more");
+    assert_eq!(
+        listing(),
+        std::slice::from_ref(&name),
+        "the killed emulate left more"
+    );
     assert!(!out.exists());
     let before = final_file_hashes(&staging);
     assert!(!before.contains_key("manifest.json"));
