@@ -808,7 +808,7 @@ pub fn score(
     )?;
     let mut configuration = serde_json::Map::new();
     for d in score::find_results_dirs(results)? {
-        let info = crate::output::read_method_results(&d)?.info;
+        let info = crate::output::read_run_info(&d)?;
         configuration
             .entry(info.method.clone())
             .or_insert(info.configuration);

@@ -193,8 +193,8 @@ pub fn write_method_results(
     Ok(written)
 }
 
-/// Reads `run.json`, `estimates.csv` and `common_bias.csv` of a method's results directory.
-pub fn read_method_results(dir: &Path) -> Result<MethodResults, OutputError> {
+/// Reads only `run.json` of a method's results directory (method, run, configuration).
+pub fn read_run_info(dir: &Path) -> Result<RunInfo, OutputError> {
     let p = dir.join("run.json");
     let bytes = std::fs::read(&p).map_err(|source| OutputError::Io {
         path: p.clone(),
@@ -206,8 +206,13 @@ pub fn read_method_results(dir: &Path) -> Result<MethodResults, OutputError> {
         column: format!("char {}", e.column()),
         message: e.to_string(),
     })?;
+    Ok(info)
+}
+
+/// Reads `run.json`, `estimates.csv` and `common_bias.csv` of a method's results directory.
+pub fn read_method_results(dir: &Path) -> Result<MethodResults, OutputError> {
     Ok(MethodResults {
-        info,
+        info: read_run_info(dir)?,
         estimates: read_estimates_csv(&dir.join("estimates.csv"))?,
         common_bias: read_common_bias_csv(&dir.join("common_bias.csv"))?,
     })
