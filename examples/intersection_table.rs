@@ -2,7 +2,9 @@
 //! (maps/intersection.net.xml + traces/intersection.fcd.xml), both of the paper's presets,
 //! several emulator seeds, mean +- std over seeds, with the paper's Table 2 beside it:
 //! `cargo run --release --example intersection_table -- [seeds] [--duration S] [--only METHOD]
-//! [--config FILE] [--per-vehicle]`.
+//! [--config FILE] [--per-vehicle] [--seed-list 3,11,17] [--est-seed N] [--preset NAME]`.
+//! `--seed-list` replaces 1..=seeds by the listed emulator seeds; `--est-seed` fixes the
+//! estimator seed (default: the emulator seed; `coopnav reproduce` uses the config's seed, 1).
 use coopnav::estimate::emulated::EmulatedScenario;
 use coopnav::estimate::{EstimatorConfig, METHODS};
 use std::path::Path;
@@ -38,6 +40,15 @@ fn main() {
     };
     let duration: Option<f64> = opt("--duration").and_then(|s| s.parse().ok());
     let only = opt("--only");
+    let seed_list: Vec<u64> = match opt("--seed-list") {
+        Some(l) => l
+            .split(',')
+            .map(|s| s.trim().parse().expect("seed"))
+            .collect(),
+        None => (1..=seeds).collect(),
+    };
+    let est_seed: Option<u64> = opt("--est-seed").and_then(|s| s.parse().ok());
+    let only_preset = opt("--preset");
     let base = match opt("--config") {
         Some(p) => {
             EstimatorConfig::from_toml_str(&std::fs::read_to_string(&p).expect("config"), &p)
@@ -54,20 +65,32 @@ fn main() {
         .iter()
         .enumerate()
     {
-        let scen: Vec<EmulatedScenario> = (1..=seeds)
-            .map(|s| EmulatedScenario::new(&map, &traj, preset, s, duration).expect("emulate"))
+        if only_preset.as_deref().is_some_and(|o| o != *preset) {
+            continue;
+        }
+        let scen: Vec<EmulatedScenario> = seed_list
+            .iter()
+            .map(|&s| EmulatedScenario::new(&map, &traj, preset, s, duration).expect("emulate"))
             .collect();
         for m in METHODS {
             if only.as_deref().is_some_and(|o| o != m) {
                 continue;
             }
             let (mut rms, mut c95, mut per) = (Vec::new(), Vec::new(), Vec::new());
+            let mut reseeds = 0usize;
             for sc in &scen {
                 let cfg = EstimatorConfig {
-                    seed: sc.seed,
+                    seed: est_seed.unwrap_or(sc.seed),
                     ..base.clone()
                 };
                 let est = sc.run(m, &cfg).expect("run");
+                let mut t: Vec<_> = est
+                    .iter()
+                    .filter(|e| e.diag.reseeded)
+                    .map(|e| e.time)
+                    .collect();
+                t.dedup();
+                reseeds += t.len();
                 let met = sc.score(m, &est, 5.0).expect("score");
                 let h = met.horizontal.as_ref().map_or(f64::NAN, |h| h.rms_m);
                 rms.push(h);
@@ -108,7 +131,7 @@ fn main() {
                 format!("{:.2}", if pi == 0 { p.0 } else { p.1 })
             });
             println!(
-                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   seeds {per:?}",
+                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   re-seeded epochs {reseeds}, seeds {per:?}",
                 100.0 * cm,
                 100.0 * cs
             );

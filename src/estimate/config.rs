@@ -263,6 +263,21 @@ pub struct RbpfConfig {
     pub roughening_factor: f64,
     /// Smallest roughening standard deviation (m) while roughening is on.
     pub roughening_min_m: f64,
+    /// Map initialisation: the group's epochs of the last `init_window_s` seconds (the current
+    /// one included) feed the robust per-satellite residual mean and the map search of the
+    /// common offset, so that one epoch's noise and multipath do not set the biases. 0 = the
+    /// current epoch only.
+    pub init_window_s: f64,
+    /// Loss of lock (coopnav; 0 = off, the paper): over this window (s) the particle set's
+    /// mean weighted share of rejected pseudo-ranges and its mixture's on-lane probability are
+    /// judged; when either leaves its bound the group is re-seeded from the map search.
+    pub lock_window_s: f64,
+    /// Loss of lock: the window's mean weighted share of rejected pseudo-ranges above which
+    /// the filter is judged to hold wrong biases.
+    pub lock_max_rejected: f64,
+    /// Loss of lock: the window's geometric-mean on-lane probability per vehicle of the
+    /// particle mixture below which the filter is judged to have lost the map.
+    pub lock_min_lane_probability: f64,
 }
 
 impl Default for RbpfConfig {
@@ -283,6 +298,10 @@ impl Default for RbpfConfig {
             init_spread_m: 1.0,
             roughening_factor: 1.0,
             roughening_min_m: 0.01,
+            init_window_s: 2.0,
+            lock_window_s: 2.0,
+            lock_max_rejected: 0.4,
+            lock_min_lane_probability: 0.2,
         }
     }
 }
@@ -355,6 +374,7 @@ impl EstimatorConfig {
             init: BiasInit::Truth,
             truth_sigma_n2_m2: 0.25,
             roughening_factor: 0.0,
+            lock_window_s: 0.0,
             ..self.rbpf.clone()
         };
         c
@@ -501,6 +521,13 @@ impl EstimatorConfig {
         nonneg("rbpf.init_spread_m", self.rbpf.init_spread_m)?;
         nonneg("rbpf.roughening_factor", self.rbpf.roughening_factor)?;
         nonneg("rbpf.roughening_min_m", self.rbpf.roughening_min_m)?;
+        nonneg("rbpf.init_window_s", self.rbpf.init_window_s)?;
+        nonneg("rbpf.lock_window_s", self.rbpf.lock_window_s)?;
+        unit_open("rbpf.lock_max_rejected", self.rbpf.lock_max_rejected)?;
+        unit_open(
+            "rbpf.lock_min_lane_probability",
+            self.rbpf.lock_min_lane_probability,
+        )?;
         Ok(())
     }
 }

@@ -15,9 +15,22 @@
 //!
 //! Initialisation: the paper's (`init = "truth"`) seeds the biases from the truth plus
 //! N(0, sigma_n^2). coopnav's (`init = "map"`) uses no truth: the part of the common biases
-//! orthogonal to the position/clock geometry is the group's mean single-receiver residual, and
-//! the part that moves every fix by one common offset e (C = r + g e) is drawn from a wide
-//! prior, weighted by the map over a large candidate set and resampled to the particle count.
+//! orthogonal to the position/clock geometry is the group's robust mean single-receiver
+//! residual over the last `rbpf.init_window_s` seconds of epochs (median, values beyond 3
+//! robust sigmas left out), and the part that moves every fix by one common offset e
+//! (C = r + g e) is drawn from a wide prior, weighted by the map (the fixes of up to 5 epochs
+//! of that window) over a large candidate set and resampled to the particle count.
+//!
+//! Loss of lock (coopnav; `rbpf.lock_window_s`, no truth read): a one-epoch initialisation can
+//! hold wrong biases (measured: emulated intersection, multipath, seed 11, 343 m RMS before
+//! this), and a vehicle whose prediction drifted away has every pseudo-range rejected by the
+//! gate and never comes back. Over a sliding window the filter keeps, for the group and for
+//! each vehicle, the particle-weighted share of rejected pseudo-ranges and the weighted mean
+//! log on-lane probability. When the group's share exceeds `rbpf.lock_max_rejected`, or more
+//! than half of the vehicles lost lock, the group is re-seeded from the map search (with a
+//! full window by then); a vehicle alone whose share exceeds that bound or whose on-lane
+//! probability stays below `rbpf.lock_min_lane_probability` is re-initialised in every particle
+//! from its fix corrected by that particle's biases. Either shows as `diag.reseeded`.
 //! Roughening then moves a particle's common offset and all its vehicles together (C -= g eta,
 //! x += eta), which keeps the pseudo-range fit and lets the map keep exploring the offset.
 //! Vehicles join (initialised per particle from their fix corrected by the particle's biases)
@@ -42,18 +55,91 @@ use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, VecDeque};
 
 /// A satellite unseen for this long is dropped from the particles (s).
 const DROP_SAT_AFTER_S: f64 = 30.0;
 /// Map-initialisation candidates per particle.
 const INIT_CANDIDATES_PER_PARTICLE: usize = 10;
+/// Most pseudo-ranges of one vehicle used per epoch.
+const MAX_SATS: usize = 32;
+/// Epochs of the initialisation window used in the map search of the common offset.
+const INIT_MAP_EPOCHS: usize = 5;
+/// Robust mean: residuals further than this many robust sigmas (1.4826 MAD) from the median
+/// are left out.
+const ROBUST_K: f64 = 3.0;
 /// Jitter of the map-initialisation offsets after resampling (m).
 const INIT_JITTER_M: f64 = 0.1;
 /// Median of the chi-square(1) distribution (adaptive process noise).
 const CHI2_1_MEDIAN: f64 = 0.454_936_423_119_572_7;
 /// EWMA gain of the adaptive process-noise ratio.
 const ADAPT_GAIN: f64 = 0.3;
+
+/// Mean of `v` without the values further than [`ROBUST_K`] robust sigmas from the median
+/// (0 for an empty slice). Reorders `v`.
+fn robust_mean(v: &mut [f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    v.sort_by(f64::total_cmp);
+    let med = median_sorted(v);
+    let mut dev: Vec<f64> = v.iter().map(|x| (x - med).abs()).collect();
+    dev.sort_by(f64::total_cmp);
+    let lim = ROBUST_K * 1.4826 * median_sorted(&dev);
+    let (mut sum, mut n) = (0.0, 0usize);
+    for &x in v.iter() {
+        if (x - med).abs() <= lim {
+            sum += x;
+            n += 1;
+        }
+    }
+    if n == 0 {
+        med
+    } else {
+        sum / n as f64
+    }
+}
+
+fn median_sorted(v: &[f64]) -> f64 {
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Pushes one epoch's (rejected share, log on-lane probability) into a lock window and, once
+/// the window spans `win_s`, returns its means.
+fn push_window(
+    q: &mut VecDeque<(GpsTime, f64, f64)>,
+    time: GpsTime,
+    share: f64,
+    log_map: f64,
+    win_s: f64,
+) -> Option<(f64, f64)> {
+    q.push_back((time, share, log_map));
+    if time.diff_s(&q.front().expect("pushed").0) < win_s - 1e-9 {
+        return None;
+    }
+    while q.front().is_some_and(|e| time.diff_s(&e.0) > win_s + 1e-9) {
+        q.pop_front();
+    }
+    let k = q.len() as f64;
+    Some((
+        q.iter().map(|e| e.1).sum::<f64>() / k,
+        q.iter().map(|e| e.2).sum::<f64>() / k,
+    ))
+}
+
+/// The verdict of the lock windows.
+#[derive(Debug, Clone, PartialEq)]
+enum Lock {
+    Held,
+    GroupLost,
+    /// Work indices of the vehicles that lost lock.
+    VehiclesLost(Vec<usize>),
+}
 
 /// The chi-square gate of one pseudo-range.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -129,6 +215,8 @@ struct SatSlot {
 struct VehSlot {
     id: String,
     last: GpsTime,
+    /// Lock window: time, weighted rejected share, weighted log on-lane probability.
+    lock: VecDeque<(GpsTime, f64, f64)>,
 }
 
 /// One vehicle's work at this epoch, shared by all particles.
@@ -144,6 +232,8 @@ struct VehWork {
 struct ParticleOut {
     dlogw: f64,
     rejected: Vec<u32>,
+    /// Log map weight of this epoch (sum over vehicles).
+    log_map: Vec<f64>,
 }
 
 /// The RBPF estimator (`rbpf` and `rbpf_paper`).
@@ -162,6 +252,13 @@ pub struct Rbpf {
     epoch_index: u64,
     last_time: Option<GpsTime>,
     reseeds: u64,
+    lock_reseeds: u64,
+    rejoins: u64,
+    /// The group's recent epochs (the map initialisation's window), oldest first.
+    history: VecDeque<GroupEpoch>,
+    /// Per epoch since the last (re-)seed: time, weighted rejected share, weighted mean log
+    /// on-lane probability per vehicle.
+    lock: VecDeque<(GpsTime, f64, f64)>,
 }
 
 impl Rbpf {
@@ -196,12 +293,27 @@ impl Rbpf {
             epoch_index: 0,
             last_time: None,
             reseeds: 0,
+            lock_reseeds: 0,
+            rejoins: 0,
+            history: VecDeque::new(),
+            lock: VecDeque::new(),
         })
     }
 
-    /// How many times the particle set was re-seeded because every weight vanished.
+    /// How many times the particle set was re-seeded (every weight vanished, or loss of lock).
     pub fn reseeds(&self) -> u64 {
         self.reseeds
+    }
+
+    /// How many of [`Rbpf::reseeds`] were for loss of lock.
+    pub fn lock_reseeds(&self) -> u64 {
+        self.lock_reseeds
+    }
+
+    /// How many times one vehicle lost lock and was re-initialised in every particle from its
+    /// fix (its estimate says `reseeded` at that epoch).
+    pub fn rejoins(&self) -> u64 {
+        self.rejoins
     }
 
     fn uses_truth(&self) -> bool {
@@ -263,18 +375,40 @@ impl Rbpf {
             .map(|(id, _)| VehSlot {
                 id: id.clone(),
                 last: epoch.time,
+                lock: VecDeque::new(),
             })
             .collect();
         let ns = prns.len();
-        // Mean residual and mean range gradient per satellite over the group.
-        let mut rbar = vec![0.0; ns];
+        // The window's fixes (older epochs first, the current one last).
+        let mut window: Vec<Vec<Fix>> = self
+            .history
+            .iter()
+            .filter(|e| e.time != epoch.time)
+            .map(|e| {
+                e.vehicles
+                    .iter()
+                    .filter_map(|ve| fix(&self.ctx, &self.cfg, ve, None).ok())
+                    .collect()
+            })
+            .collect();
+        window.push(fixes.iter().map(|(_, f)| f.clone()).collect());
+        // Robust mean residual per satellite over the window and the group; mean range
+        // gradient over the current fixes.
+        let mut res: Vec<Vec<f64>> = vec![Vec::new(); ns];
+        for f in window.iter().flatten() {
+            for (k, s) in f.geom.sats.iter().enumerate() {
+                if let Ok(j) = prns.binary_search(&s.prn) {
+                    res[j].push(f.residuals_m[k]);
+                }
+            }
+        }
+        let rbar: Vec<f64> = res.iter_mut().map(|v| robust_mean(v)).collect();
         let mut gbar = vec![[0.0; 2]; ns];
         let mut cnt = vec![0usize; ns];
         for (_, f) in &fixes {
             for (k, s) in f.geom.sats.iter().enumerate() {
                 let j = prns.binary_search(&s.prn).expect("slot");
                 let (_, gx, gy) = f.geom.range_and_grad(k, &f.geom.p0);
-                rbar[j] += f.residuals_m[k];
                 gbar[j][0] += gx;
                 gbar[j][1] += gy;
                 cnt[j] += 1;
@@ -282,10 +416,22 @@ impl Rbpf {
         }
         for j in 0..ns {
             let c = cnt[j].max(1) as f64;
-            rbar[j] /= c;
             gbar[j][0] /= c;
             gbar[j][1] /= c;
         }
+        // The window's epochs that weigh the offset candidates: up to INIT_MAP_EPOCHS spread
+        // evenly, the current one included.
+        let nw = window.len();
+        let map_epochs: Vec<usize> = if nw <= INIT_MAP_EPOCHS {
+            (0..nw).collect()
+        } else {
+            let mut v: Vec<usize> = (0..INIT_MAP_EPOCHS)
+                .map(|i| (nw - 1) - i * (nw - 1) / (INIT_MAP_EPOCHS - 1))
+                .collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        };
         let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 21 + self.reseeds);
         let biases: Vec<Vec<f64>> = match self.cfg.rbpf.init {
             BiasInit::Truth => {
@@ -331,7 +477,7 @@ impl Rbpf {
                     );
                     let e = l * z;
                     let mut w = 0.0;
-                    for (_, f) in &fixes {
+                    for f in map_epochs.iter().flat_map(|&i| &window[i]) {
                         let c = f.cofactor * s2;
                         let g = Gaussian2 {
                             mean: [f.xy[0] - e[0], f.xy[1] - e[1]],
@@ -404,6 +550,7 @@ impl Rbpf {
             self.vehs.push(VehSlot {
                 id: ve.id.clone(),
                 last: epoch.time,
+                lock: VecDeque::new(),
             });
             let vslot = self.vehs.len() - 1;
             for p in &mut self.parts {
@@ -526,6 +673,7 @@ impl Rbpf {
         let ln2pi = (2.0 * std::f64::consts::PI).ln();
         let mut dlogw = 0.0;
         let mut rejected = vec![0u32; work.len()];
+        let mut log_map = vec![0.0; work.len()];
         for (wi, w) in work.iter().enumerate() {
             let Some(vf) = p.veh[w.slot].as_mut() else {
                 continue;
@@ -535,17 +683,17 @@ impl Rbpf {
                 let x0 = vf.ekf.x;
                 let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
                 let ns = w.geom.sats.len();
-                let mut rows = [(0.0, 0.0, 0.0, 0.0); 32];
-                let mut d2s = [0.0f64; 32];
-                for k in 0..ns.min(32) {
+                let mut rows = [(0.0, 0.0, 0.0, 0.0); MAX_SATS];
+                let mut d2s = [0.0f64; MAX_SATS];
+                for k in 0..ns.min(MAX_SATS) {
                     let (rg, gx, gy) = w.geom.range_and_grad(k, &pos);
                     let nu = w.geom.sats[k].rho_m - (rg + p.bias[w.sat_slot[k]] + x0[ekf::IB]);
                     let pv = ekf::innovation_variance(&vf.ekf.p, gx, gy, r);
                     rows[k] = (gx, gy, nu, pv);
                     d2s[k] = nu * nu / pv;
                 }
-                let ns = ns.min(32);
-                let mut accept = [false; 32];
+                let ns = ns.min(MAX_SATS);
+                let mut accept = [false; MAX_SATS];
                 for k in 0..ns {
                     let u: f64 = rng.random();
                     let rej = gate.reject(d2s[k], u);
@@ -603,12 +751,18 @@ impl Rbpf {
                     scratch,
                 ),
             };
-            dlogw += pm.max(cfg.map.min_lane_probability).ln();
+            let lm = pm.max(cfg.map.min_lane_probability).ln();
+            dlogw += lm;
+            log_map[wi] = lm;
         }
         if !dlogw.is_finite() {
             dlogw = f64::NEG_INFINITY;
         }
-        ParticleOut { dlogw, rejected }
+        ParticleOut {
+            dlogw,
+            rejected,
+            log_map,
+        }
     }
 
     fn emit(
@@ -617,7 +771,7 @@ impl Rbpf {
         w: &[f64],
         work: &[VehWork],
         rej: &[f64],
-        reseeded: bool,
+        reseeded: &[bool],
         sink: &mut dyn Sink,
     ) {
         let ess = effective_sample_size(w);
@@ -653,7 +807,7 @@ impl Rbpf {
                     used_sats: wk.geom.sats.len() as u32,
                     rejected_sats: rej[wi],
                     effective_sample_size: Some(ess),
-                    reseeded,
+                    reseeded: reseeded[wi],
                     uses_truth: self.uses_truth(),
                 },
             );
@@ -797,9 +951,17 @@ impl Estimator for Rbpf {
                 });
             }
         }
-        let mut reseeded = false;
+        self.history.push_back(epoch.clone());
+        while self
+            .history
+            .front()
+            .is_some_and(|e| epoch.time.diff_s(&e.time) > self.cfg.rbpf.init_window_s + 1e-9)
+        {
+            self.history.pop_front();
+        }
         let mut fresh_all = false;
         if self.parts.is_empty() {
+            self.lock.clear();
             if !self.initialise(epoch) {
                 self.epoch_index += 1;
                 return Ok(());
@@ -873,11 +1035,35 @@ impl Estimator for Rbpf {
             *lw += o.dlogw;
         }
         let mut w = normalise_log_weights(&mut self.logw);
+        let mut rej = vec![0.0; work.len()];
+        let mut rejoined = vec![false; work.len()];
+        if let Some(wv) = &w {
+            for (o, &pw) in outs.iter().zip(wv) {
+                for (i, &r) in o.rejected.iter().enumerate() {
+                    rej[i] += pw * r as f64;
+                }
+            }
+            match self.judge_lock(epoch.time, wv, &outs, &work, &rej) {
+                Lock::Held => {}
+                Lock::GroupLost => {
+                    self.lock_reseeds += 1;
+                    w = None;
+                }
+                Lock::VehiclesLost(lost) => {
+                    self.rejoin_vehicles(epoch, &work, &lost);
+                    self.rejoins += lost.len() as u64;
+                    for wi in lost {
+                        rejoined[wi] = true;
+                    }
+                }
+            }
+        }
         if w.is_none() {
-            // Every weight vanished: re-seed the group from this epoch and say so.
+            // Every weight vanished, or the lock is lost: re-seed the group from this epoch
+            // (and its window) and say so.
             self.reseeds += 1;
-            reseeded = true;
             self.parts.clear();
+            self.lock.clear();
             if !self.initialise(epoch) {
                 self.epoch_index += 1;
                 return Ok(());
@@ -894,17 +1080,11 @@ impl Estimator for Rbpf {
             }
             let n = self.parts.len();
             w = Some(vec![1.0 / n as f64; n]);
+            rej = vec![0.0; work.len()];
+            rejoined = vec![true; work.len()];
         }
         let w = w.expect("weights");
-        let mut rej = vec![0.0; work.len()];
-        if !reseeded {
-            for (o, &pw) in outs.iter().zip(&w) {
-                for (i, &r) in o.rejected.iter().enumerate() {
-                    rej[i] += pw * r as f64;
-                }
-            }
-        }
-        self.emit(epoch, &w, &work, &rej, reseeded, sink);
+        self.emit(epoch, &w, &work, &rej, &rejoined, sink);
         for wk in &work {
             self.vehs[wk.slot].last = epoch.time;
         }
@@ -921,6 +1101,87 @@ impl Estimator for Rbpf {
 }
 
 impl Rbpf {
+    /// Records this epoch's lock statistics (group and per vehicle) and judges the windows
+    /// (see `rbpf.lock_window_s`): the group has lost lock when the particle set holds biases
+    /// the pseudo-ranges or the map keep contradicting; a vehicle has when its own EKFs do
+    /// (e.g. a gate that keeps rejecting every pseudo-range of a vehicle whose prediction
+    /// drifted away).
+    fn judge_lock(
+        &mut self,
+        time: GpsTime,
+        w: &[f64],
+        outs: &[ParticleOut],
+        work: &[VehWork],
+        rej: &[f64],
+    ) -> Lock {
+        let win = self.cfg.rbpf.lock_window_s;
+        if win <= 0.0 {
+            return Lock::Held;
+        }
+        let (max_rej, min_map) = (
+            self.cfg.rbpf.lock_max_rejected,
+            self.cfg.rbpf.lock_min_lane_probability.ln(),
+        );
+        let (mut n_pr, mut n_rej, mut n_v, mut map_sum) = (0usize, 0.0, 0usize, 0.0);
+        let mut lost_vehicles = Vec::new();
+        for (wi, wk) in work.iter().enumerate() {
+            if wk.fresh {
+                continue;
+            }
+            let n = wk.geom.sats.len().min(MAX_SATS);
+            let lm: f64 = outs.iter().zip(w).map(|(o, &pw)| pw * o.log_map[wi]).sum();
+            n_pr += n;
+            n_rej += rej[wi];
+            n_v += 1;
+            map_sum += lm;
+            let share = rej[wi] / n.max(1) as f64;
+            let slot = &mut self.vehs[wk.slot];
+            if let Some((s, m)) = push_window(&mut slot.lock, time, share, lm, win) {
+                if s > max_rej || m < min_map {
+                    lost_vehicles.push(wi);
+                }
+            }
+        }
+        if n_pr == 0 {
+            return Lock::Held;
+        }
+        let share = n_rej / n_pr as f64;
+        let group = push_window(&mut self.lock, time, share, map_sum / n_v as f64, win);
+        // The common biases are wrong when the group's pseudo-ranges keep being rejected, or
+        // when most vehicles lost lock at once; one vehicle alone is re-initialised.
+        if group.is_some_and(|(s, _)| s > max_rej) || 2 * lost_vehicles.len() > n_v {
+            Lock::GroupLost
+        } else if !lost_vehicles.is_empty() {
+            Lock::VehiclesLost(lost_vehicles)
+        } else {
+            Lock::Held
+        }
+    }
+
+    /// Re-initialises the vehicles of `work` indices `lost` in every particle from their
+    /// current fix corrected by that particle's biases (as a joining vehicle).
+    fn rejoin_vehicles(&mut self, epoch: &GroupEpoch, work: &[VehWork], lost: &[usize]) {
+        for &wi in lost {
+            let slot = work[wi].slot;
+            let Some(ve) = epoch.vehicles.iter().find(|v| v.id == self.vehs[slot].id) else {
+                continue;
+            };
+            let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
+                continue;
+            };
+            let slots: Vec<Option<usize>> =
+                f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
+            for p in &mut self.parts {
+                let c: Vec<f64> = slots.iter().map(|s| s.map_or(0.0, |j| p.bias[j])).collect();
+                p.veh[slot] = Some(VehFilter {
+                    ekf: super::single::ekf_from_fix(&self.cfg, &f, &Self::fix_shift(&f, &c)),
+                    adapt: 1.0,
+                });
+            }
+            self.vehs[slot].lock.clear();
+        }
+    }
+
     fn make_work(&self, epoch: &GroupEpoch, fresh: &[usize]) -> Vec<VehWork> {
         let mut work = Vec::new();
         for ve in &epoch.vehicles {
@@ -1008,6 +1269,89 @@ mod tests {
                 .all(|e| !e.diag.reseeded
                     && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite()))
         );
+    }
+
+    fn synthetic_filter(seed: u64) -> (crate::estimate::synthetic::Scenario, Rbpf) {
+        use crate::estimate::synthetic::{generate, ScenarioParams};
+        let s = generate(&ScenarioParams {
+            seed,
+            epochs: 150,
+            ..Default::default()
+        });
+        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+        let ctx = Context::new(proj, &s.map, s.ground_height_m);
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        let f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+        (s, f)
+    }
+
+    #[test]
+    fn wrong_biases_in_every_particle_are_detected_and_the_group_reseeded() {
+        let (s, mut f) = synthetic_filter(3);
+        let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+        for e in &s.epochs[..40] {
+            f.step(e, &mut out).unwrap();
+        }
+        assert_eq!((f.reseeds(), f.rejoins()), (0, 0));
+        // Every particle now holds biases 8 m off, alternating in sign over the satellites:
+        // no common offset explains them and most pseudo-ranges fail the gate.
+        for p in f.parts.iter_mut() {
+            for (j, b) in p.bias.iter_mut().enumerate() {
+                *b += if j % 2 == 0 { 8.0 } else { -8.0 };
+            }
+        }
+        out.clear();
+        for e in &s.epochs[40..70] {
+            f.step(e, &mut out).unwrap();
+        }
+        assert_eq!(f.lock_reseeds(), 1, "rejoins {}", f.rejoins());
+        assert!(out.iter().any(|e| e.diag.reseeded));
+        out.clear();
+        for e in &s.epochs[70..] {
+            f.step(e, &mut out).unwrap();
+        }
+        assert_eq!(f.lock_reseeds(), 1);
+        assert!(
+            out.iter()
+                .all(|e| !e.diag.reseeded
+                    && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite()))
+        );
+    }
+
+    #[test]
+    fn one_lost_vehicle_is_rejoined_alone() {
+        let (s, mut f) = synthetic_filter(4);
+        let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+        for e in &s.epochs[..40] {
+            f.step(e, &mut out).unwrap();
+        }
+        // Vehicle slot 0's EKFs jump 25 m north in every particle: its gate rejects every
+        // pseudo-range from then on and its prediction sits off every lane.
+        for p in f.parts.iter_mut() {
+            if let Some(v) = p.veh[0].as_mut() {
+                v.ekf.x[ekf::IY] += 25.0;
+            }
+        }
+        let id = f.vehs[0].id.clone();
+        out.clear();
+        for e in &s.epochs[40..70] {
+            f.step(e, &mut out).unwrap();
+        }
+        assert_eq!((f.lock_reseeds(), f.rejoins()), (0, 1));
+        assert!(out
+            .iter()
+            .filter(|e| e.diag.reseeded)
+            .all(|e| e.vehicle == id));
+        assert!(out.iter().any(|e| e.diag.reseeded));
+    }
+
+    #[test]
+    fn robust_mean_leaves_out_outliers() {
+        assert_eq!(robust_mean(&mut Vec::new()), 0.0);
+        assert_eq!(robust_mean(&mut [2.0]), 2.0);
+        let mut v = [1.0, 1.2, 0.8, 1.1, 0.9, 9.0];
+        assert!((robust_mean(&mut v) - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -243,11 +243,20 @@ mod intersection {
     /// (under-confident rather than over-confident), so 90 % fails an over-confident filter.
     const RBPF_CONSISTENCY_FLOOR: f64 = 0.9;
 
+    /// rbpf on any seed: the worst of 20 emulator seeds x both presets measures 1.31 m (with
+    /// the loss-of-lock re-seeding); before it, multipath seed 11 locked onto wrong biases
+    /// from its first epoch and diverged to 343 m.
+    const RBPF_ANY_SEED_RMS_M: f64 = 2.0;
+
     fn scenario(preset: &str) -> EmulatedScenario {
+        scenario_seed(preset, 1)
+    }
+
+    fn scenario_seed(preset: &str, seed: u64) -> EmulatedScenario {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let map = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).unwrap();
         let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).unwrap();
-        EmulatedScenario::new(&map, &traj, preset, 1, None).unwrap()
+        EmulatedScenario::new(&map, &traj, preset, seed, None).unwrap()
     }
 
     fn table(sc: &EmulatedScenario) -> BTreeMap<&'static str, (f64, f64)> {
@@ -304,6 +313,22 @@ mod intersection {
     #[test]
     fn paper_ordering_and_budgets_on_intersection_multipath() {
         check("paper-multipath", 1, RBPF_MP_RMS_M);
+    }
+
+    /// Emulator seed 11 with multipath (estimator seed 1, what `coopnav reproduce --seeds 20`
+    /// runs as `paper-multipath-s0011`): the one-epoch initialisation holds wrong biases, the
+    /// lock windows must notice and re-seed the group from the map search.
+    #[test]
+    fn rbpf_regains_lock_on_multipath_seed_11() {
+        let sc = scenario_seed("paper-multipath", 11);
+        let est = sc.run("rbpf", &EstimatorConfig::default()).unwrap();
+        assert!(est
+            .iter()
+            .all(|e| e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
+        assert!(est.iter().any(|e| e.diag.reseeded), "no re-seed reported");
+        let met = sc.score("rbpf", &est, WARMUP_S).unwrap();
+        let rms = met.horizontal.unwrap().rms_m;
+        assert!(rms < RBPF_ANY_SEED_RMS_M, "rms {rms}");
     }
 }
 
