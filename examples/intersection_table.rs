@@ -78,6 +78,7 @@ fn main() {
             }
             let (mut rms, mut c95, mut per) = (Vec::new(), Vec::new(), Vec::new());
             let mut reseeds = 0usize;
+            let mut sd = Vec::new();
             for sc in &scen {
                 let cfg = EstimatorConfig {
                     seed: est_seed.unwrap_or(sc.seed),
@@ -91,6 +92,11 @@ fn main() {
                     .collect();
                 t.dedup();
                 reseeds += t.len();
+                let tr: Vec<f64> = est
+                    .iter()
+                    .map(|e| (e.cov_xy_m2[0] + e.cov_xy_m2[3]).sqrt())
+                    .collect();
+                sd.push(tr.iter().sum::<f64>() / tr.len().max(1) as f64);
                 let met = sc.score(m, &est, 5.0).expect("score");
                 let h = met.horizontal.as_ref().map_or(f64::NAN, |h| h.rms_m);
                 rms.push(h);
@@ -131,9 +137,10 @@ fn main() {
                 format!("{:.2}", if pi == 0 { p.0 } else { p.1 })
             });
             println!(
-                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   re-seeded epochs {reseeds}, seeds {per:?}",
+                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   mean sqrt(trace P) {:.2} m, re-seeded epochs {reseeds}, seeds {per:?}",
                 100.0 * cm,
-                100.0 * cs
+                100.0 * cs,
+                mean_std(&sd).0
             );
         }
     }
