@@ -230,17 +230,18 @@ mod intersection {
 
     /// Scoring warm-up (s): the filters' first seconds are not scored.
     const WARMUP_S: f64 = 5.0;
-    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.46 m on
-    /// seed 1 (0.46-0.48 m over 5 seeds, so the paper's 0.40 is missed by ~0.07 m).
+    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.45 m on
+    /// seed 1 (0.45-0.48 m over 5 seeds, so the paper's 0.40 is missed by ~0.06 m).
     const RBPF_RMS_M: f64 = 0.55;
-    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.66 m on seed 1 (0.66-0.93 m).
+    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.70 m on seed 1 (0.68-1.03 m
+    /// over 5 seeds; 0.66 m on seed 1 before the windowed initialisation, which moved it).
     const RBPF_MP_RMS_M: f64 = 0.8;
     /// smoothed_static: paper 0.80 / 1.11 m; measured 0.82 / 1.05 m on seed 1.
     const SMOOTHED_RMS_M: [f64; 2] = [1.0, 1.3];
     /// static: paper 2.37 / 4.09 m; measured 1.45 / 2.34 m on seed 1.
     const STATIC_RMS_M: [f64; 2] = [1.8, 2.9];
-    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 100 % / 99.7 % on seed 1
-    /// (under-confident rather than over-confident), so 90 % fails an over-confident filter.
+    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 100 % / 97.8 % over seeds
+    /// 1-5 (under-confident rather than over-confident), so 90 % fails an over-confident filter.
     const RBPF_CONSISTENCY_FLOOR: f64 = 0.9;
 
     /// rbpf on any seed: the worst of 20 emulator seeds x both presets measures 1.31 m (with
