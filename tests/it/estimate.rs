@@ -230,24 +230,34 @@ mod intersection {
 
     /// Scoring warm-up (s): the filters' first seconds are not scored.
     const WARMUP_S: f64 = 5.0;
-    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.46 m on
-    /// seed 1 (0.46-0.48 m over 5 seeds, so the paper's 0.40 is missed by ~0.07 m).
+    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.45 m on
+    /// seed 1 (0.45-0.48 m over 5 seeds, so the paper's 0.40 is missed by ~0.06 m).
     const RBPF_RMS_M: f64 = 0.55;
-    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.66 m on seed 1 (0.66-0.93 m).
+    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.70 m on seed 1 (0.68-1.03 m
+    /// over 5 seeds; 0.66 m on seed 1 before the windowed initialisation, which moved it).
     const RBPF_MP_RMS_M: f64 = 0.8;
     /// smoothed_static: paper 0.80 / 1.11 m; measured 0.82 / 1.05 m on seed 1.
     const SMOOTHED_RMS_M: [f64; 2] = [1.0, 1.3];
     /// static: paper 2.37 / 4.09 m; measured 1.45 / 2.34 m on seed 1.
     const STATIC_RMS_M: [f64; 2] = [1.8, 2.9];
-    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 100 % / 99.7 % on seed 1
-    /// (under-confident rather than over-confident), so 90 % fails an over-confident filter.
+    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 100 % / 97.8 % over seeds
+    /// 1-5 (under-confident rather than over-confident), so 90 % fails an over-confident filter.
     const RBPF_CONSISTENCY_FLOOR: f64 = 0.9;
 
+    /// rbpf on any seed: the worst of 20 emulator seeds x both presets measures 1.31 m (with
+    /// the loss-of-lock re-seeding); before it, multipath seed 11 locked onto wrong biases
+    /// from its first epoch and diverged to 343 m.
+    const RBPF_ANY_SEED_RMS_M: f64 = 2.0;
+
     fn scenario(preset: &str) -> EmulatedScenario {
+        scenario_seed(preset, 1)
+    }
+
+    fn scenario_seed(preset: &str, seed: u64) -> EmulatedScenario {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let map = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).unwrap();
         let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).unwrap();
-        EmulatedScenario::new(&map, &traj, preset, 1, None).unwrap()
+        EmulatedScenario::new(&map, &traj, preset, seed, None).unwrap()
     }
 
     fn table(sc: &EmulatedScenario) -> BTreeMap<&'static str, (f64, f64)> {
@@ -304,6 +314,22 @@ mod intersection {
     #[test]
     fn paper_ordering_and_budgets_on_intersection_multipath() {
         check("paper-multipath", 1, RBPF_MP_RMS_M);
+    }
+
+    /// Emulator seed 11 with multipath (estimator seed 1, what `coopnav reproduce --seeds 20`
+    /// runs as `paper-multipath-s0011`): the one-epoch initialisation holds wrong biases, the
+    /// lock windows must notice and re-seed the group from the map search.
+    #[test]
+    fn rbpf_regains_lock_on_multipath_seed_11() {
+        let sc = scenario_seed("paper-multipath", 11);
+        let est = sc.run("rbpf", &EstimatorConfig::default()).unwrap();
+        assert!(est
+            .iter()
+            .all(|e| e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
+        assert!(est.iter().any(|e| e.diag.reseeded), "no re-seed reported");
+        let met = sc.score("rbpf", &est, WARMUP_S).unwrap();
+        let rms = met.horizontal.unwrap().rms_m;
+        assert!(rms < RBPF_ANY_SEED_RMS_M, "rms {rms}");
     }
 }
 
