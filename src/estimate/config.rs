@@ -308,6 +308,8 @@ pub struct EstimatorConfig {
     pub static_cmm: StaticConfig,
     /// The RBPF.
     pub rbpf: RbpfConfig,
+    /// Local cooperative groups of the RBPF.
+    pub groups: GroupConfig,
 }
 
 impl Default for EstimatorConfig {
@@ -321,6 +323,7 @@ impl Default for EstimatorConfig {
             map: MapConfig::default(),
             static_cmm: StaticConfig::default(),
             rbpf: RbpfConfig::default(),
+            groups: GroupConfig::default(),
         }
     }
 }
@@ -501,7 +504,57 @@ impl EstimatorConfig {
         nonneg("rbpf.init_spread_m", self.rbpf.init_spread_m)?;
         nonneg("rbpf.roughening_factor", self.rbpf.roughening_factor)?;
         nonneg("rbpf.roughening_min_m", self.rbpf.roughening_min_m)?;
+        self.groups.validate()?;
         Ok(())
+    }
+}
+
+/// Local cooperative groups: `rbpf` and `rbpf_paper` run one independent particle filter per
+/// group of nearby vehicles instead of one filter over every vehicle in view (one particle set
+/// cannot cover the hypotheses of tens of vehicles: its weights degenerate). See
+/// [`crate::estimate::group`] for how groups form.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GroupConfig {
+    /// Largest number of vehicles in one group. The paper's groups are 4 vehicles. 0 turns
+    /// grouping off: every vehicle in view is in one group (and `radius_m` is ignored).
+    pub max_vehicles: usize,
+    /// A newcomer joins a group only if its first single-receiver fix is within this distance
+    /// of one of the group's vehicles (m); otherwise it starts a new group. 1000 m: a
+    /// vehicle-to-vehicle radio range, and wide enough that the shipped intersection's four
+    /// vehicles (566 m apart on their arms at the start) form one group.
+    pub radius_m: f64,
+}
+
+impl Default for GroupConfig {
+    fn default() -> Self {
+        GroupConfig {
+            max_vehicles: 4,
+            radius_m: 1000.0,
+        }
+    }
+}
+
+impl GroupConfig {
+    /// Checks every value for possibility.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if !(self.radius_m.is_finite() && self.radius_m > 0.0) {
+            return Err(ConfigError::Invalid {
+                field: "groups.radius_m",
+                value: self.radius_m.to_string(),
+                expected: "a finite distance > 0 m",
+            });
+        }
+        Ok(())
+    }
+
+    /// The cap on a group's vehicles: `max_vehicles`, or unlimited for 0.
+    pub fn cap(&self) -> usize {
+        if self.max_vehicles == 0 {
+            usize::MAX
+        } else {
+            self.max_vehicles
+        }
     }
 }
 
@@ -538,5 +591,22 @@ mod tests {
             EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
         assert!(e.to_string().contains("sigma_z2_m2"), "{e}");
         assert!(EstimatorConfig::from_toml_str("seed = 7\n[map]\nmc_samples = 50\n", "x").is_ok());
+    }
+
+    #[test]
+    fn groups_section_parses_and_is_checked() {
+        let c = EstimatorConfig::from_toml_str("[groups]\nmax_vehicles = 8\nradius_m = 300\n", "x")
+            .unwrap();
+        assert_eq!(c.groups.max_vehicles, 8);
+        assert_eq!(c.groups.cap(), 8);
+        let c = EstimatorConfig::from_toml_str("[groups]\nmax_vehicles = 0\n", "x").unwrap();
+        assert_eq!(c.groups.cap(), usize::MAX);
+        let e = EstimatorConfig::from_toml_str("[groups]\nradius_m = 0\n", "x").unwrap_err();
+        assert!(e.to_string().contains("groups.radius_m"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[groups]\nsize = 4\n", "x").unwrap_err();
+        assert!(e.to_string().contains("size"), "{e}");
+        assert!(EstimatorConfig::default()
+            .to_toml_string()
+            .contains("[groups]"));
     }
 }

@@ -5,7 +5,9 @@
 //! no map), `static` and `smoothed_static` (Rohani et al.'s cooperative map matching as the
 //! paper describes it), `rbpf` (the paper's Rao-Blackwellized particle filter, coopnav's
 //! configuration) and `rbpf_paper` (configured exactly as the paper, truth-seeded).
-//! Build one with [`build`]; feed it [`GroupEpoch`]s; estimates arrive at a [`Sink`].
+//! Build one with [`build`]; feed it [`GroupEpoch`]s; estimates arrive at a [`Sink`]. The
+//! RBPF methods run one filter per local group of at most `groups.max_vehicles` vehicles
+//! ([`group`]).
 //!
 //! OWNER: estimators helper.
 pub mod cmm;
@@ -13,6 +15,7 @@ pub mod config;
 pub mod ekf;
 pub mod emulated;
 pub mod geom;
+pub mod group;
 pub mod input;
 pub mod rbpf;
 pub mod resample;
@@ -147,13 +150,13 @@ pub fn build(
         "ekf" => Box::new(single::EkfEstimator::new(ctx, config.clone())),
         "static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), false)),
         "smoothed_static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), true)),
-        "rbpf" => Box::new(rbpf::Rbpf::new(
+        "rbpf" => Box::new(group::Grouped::new(
             ctx,
             config.clone(),
             truth_common_bias,
             "rbpf",
         )?),
-        "rbpf_paper" => Box::new(rbpf::Rbpf::new(
+        "rbpf_paper" => Box::new(group::Grouped::new(
             ctx,
             config.paper_preset(),
             truth_common_bias,

@@ -1,0 +1,428 @@
+//! Local cooperative groups: one independent [`Rbpf`] per group of nearby vehicles, so that the
+//! particle filter scales from the paper's four cars to a city grid with tens in view.
+//!
+//! One particle set over every vehicle in view degenerates: with 40 vehicles the product of
+//! 40 map and pseudo-range likelihoods leaves one particle with all the weight. The paper's
+//! groups are four vehicles; [`Grouped`] keeps every group that small and runs the groups'
+//! filters in parallel.
+//!
+//! # How groups form
+//! - A vehicle joins a group the first time it has a single-receiver fix. Newcomers of one
+//!   epoch are placed in order of their ids: a newcomer joins the group with room (fewer than
+//!   `groups.max_vehicles` members) that has a member nearest to its fix, if that member is
+//!   within `groups.radius_m`; ties go to the lower group number. Otherwise it starts a new
+//!   group with the next group number (numbers are never reused). A member's position is its
+//!   latest estimate (its joining fix before the first one).
+//! - Membership is stable: a vehicle stays in its group while it is in the log, and leaves when
+//!   it has not been seen for the time after which the particle filter forgets a vehicle
+//!   (5 s); a vehicle seen again later is a newcomer. A group without members is dropped.
+//!   Groups are never split or merged: that would throw away a group's particles.
+//! - `groups.max_vehicles = 0` turns grouping off: one group of every vehicle, exactly the
+//!   ungrouped filter.
+//!
+//! # Seeds and determinism
+//! Group number 0 uses the configuration's seed itself (so one group reproduces the ungrouped
+//! filter bit for bit); group g > 0 uses a seed drawn from a stream keyed by the configuration
+//! seed and g. Each group's filter sees the epoch restricted to its members (in the epoch's
+//! order) and only at epochs where one of them observed. Groups run in parallel with rayon and
+//! their outputs are emitted in group-number order, so the output is identical for any number
+//! of threads; all bookkeeping is in ordered maps.
+//!
+//! # Common biases
+//! A satellite is usually estimated by several groups. The groups' filters use disjoint
+//! vehicles, so their estimates are treated as independent measurements of the one common
+//! bias and combined by inverse variance: bias = sum(b_g / s_g^2) / sum(1 / s_g^2), sigma =
+//! sum(1 / s_g^2)^-1/2 (each s_g^2 floored at [`MIN_BIAS_VAR_M2`]). One estimate per PRN
+//! and epoch is reported, in PRN order; when a single group reports at an epoch its
+//! estimates pass through unchanged. The combined sigma is optimistic where groups share a
+//! multipath-free error, and it is not used by any filter.
+use super::config::EstimatorConfig;
+use super::rbpf::Rbpf;
+use super::resample::stream;
+use super::single::{fix, FORGET_AFTER_S};
+use super::{
+    CommonBiasEstimate, Context, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate,
+};
+use crate::frames::{GpsTime, NetProjection};
+use crate::map::prob::{LaneSegment, SegmentSource};
+use rand::RngExt;
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+/// Floor of a group's common-bias variance in the inverse-variance combination (m^2): a
+/// collapsed particle set (spread 0) must not take all the weight.
+pub const MIN_BIAS_VAR_M2: f64 = 1e-6;
+
+/// The lanes shared by every group's context.
+struct SharedLanes(Arc<dyn SegmentSource + Send + Sync>);
+
+impl SegmentSource for SharedLanes {
+    fn segments(&self) -> &[LaneSegment] {
+        self.0.segments()
+    }
+    fn segments_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>) {
+        self.0.segments_near(p, radius_m, out)
+    }
+    fn lane_id(&self, lane: usize) -> &str {
+        self.0.lane_id(lane)
+    }
+    fn height_at(&self, p: [f64; 2], default_m: f64) -> f64 {
+        self.0.height_at(p, default_m)
+    }
+}
+
+/// One member of a group.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Member {
+    /// Latest position (net m): the latest estimate, or the joining fix.
+    xy: [f64; 2],
+    /// When the vehicle was last in an epoch.
+    last_seen: GpsTime,
+}
+
+/// What one group pushed at one epoch.
+#[derive(Default)]
+struct Collected {
+    vehicles: Vec<VehicleEstimate>,
+    biases: Vec<CommonBiasEstimate>,
+}
+
+impl Sink for Collected {
+    fn vehicle(&mut self, estimate: &VehicleEstimate) {
+        self.vehicles.push(estimate.clone());
+    }
+    fn common_bias(&mut self, estimate: &CommonBiasEstimate) {
+        self.biases.push(*estimate);
+    }
+}
+
+/// Pure group bookkeeping (no filters): which vehicle is in which group.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Grouping {
+    cap: usize,
+    radius_m: f64,
+    groups: BTreeMap<u64, BTreeMap<String, Member>>,
+    member_of: BTreeMap<String, u64>,
+    next: u64,
+}
+
+impl Grouping {
+    /// Empty bookkeeping for groups of at most `cap` vehicles (`usize::MAX`: unlimited, and
+    /// the radius is ignored) and the joining radius `radius_m` (m).
+    pub fn new(cap: usize, radius_m: f64) -> Grouping {
+        Grouping {
+            cap: cap.max(1),
+            radius_m,
+            ..Default::default()
+        }
+    }
+
+    /// The group number of `vehicle`, if it is in one.
+    pub fn group_of(&self, vehicle: &str) -> Option<u64> {
+        self.member_of.get(vehicle).copied()
+    }
+
+    /// Every group: number -> member ids (sorted).
+    pub fn groups(&self) -> BTreeMap<u64, Vec<String>> {
+        self.groups
+            .iter()
+            .map(|(g, m)| (*g, m.keys().cloned().collect()))
+            .collect()
+    }
+
+    /// Marks a member as seen at `time`.
+    pub fn seen(&mut self, vehicle: &str, time: GpsTime) {
+        if let Some(g) = self.member_of.get(vehicle) {
+            if let Some(m) = self.groups.get_mut(g).and_then(|g| g.get_mut(vehicle)) {
+                m.last_seen = time;
+            }
+        }
+    }
+
+    /// Moves a member's position to `xy` (net m).
+    pub fn moved(&mut self, vehicle: &str, xy: [f64; 2]) {
+        if let Some(g) = self.member_of.get(vehicle) {
+            if let Some(m) = self.groups.get_mut(g).and_then(|g| g.get_mut(vehicle)) {
+                m.xy = xy;
+            }
+        }
+    }
+
+    /// Places newcomers with their fixes (net m), in order of their ids; returns the group
+    /// numbers created. A vehicle already in a group is ignored.
+    pub fn place(&mut self, newcomers: &BTreeMap<String, [f64; 2]>, time: GpsTime) -> Vec<u64> {
+        let mut created = Vec::new();
+        for (id, &xy) in newcomers {
+            if self.member_of.contains_key(id) {
+                continue;
+            }
+            let unlimited = self.cap == usize::MAX;
+            let mut best: Option<(f64, u64)> = None;
+            for (&g, members) in &self.groups {
+                if members.len() >= self.cap {
+                    continue;
+                }
+                let d = members
+                    .values()
+                    .map(|m| (m.xy[0] - xy[0]).hypot(m.xy[1] - xy[1]))
+                    .fold(f64::INFINITY, f64::min);
+                if (unlimited || d <= self.radius_m) && best.is_none_or(|(bd, _)| d < bd) {
+                    best = Some((d, g));
+                }
+            }
+            let g = match best {
+                Some((_, g)) => g,
+                None => {
+                    let g = self.next;
+                    self.next += 1;
+                    self.groups.insert(g, BTreeMap::new());
+                    created.push(g);
+                    g
+                }
+            };
+            self.groups.get_mut(&g).expect("group exists").insert(
+                id.clone(),
+                Member {
+                    xy,
+                    last_seen: time,
+                },
+            );
+            self.member_of.insert(id.clone(), g);
+        }
+        created
+    }
+
+    /// Removes members unseen for more than `forget_after_s` at `now`; returns the group
+    /// numbers that became empty (and were dropped).
+    pub fn expire(&mut self, now: GpsTime, forget_after_s: f64) -> Vec<u64> {
+        let mut dropped = Vec::new();
+        for (&g, members) in self.groups.iter_mut() {
+            members.retain(|id, m| {
+                let keep = now.diff_s(&m.last_seen) <= forget_after_s;
+                if !keep {
+                    self.member_of.remove(id);
+                }
+                keep
+            });
+            if members.is_empty() {
+                dropped.push(g);
+            }
+        }
+        for g in &dropped {
+            self.groups.remove(g);
+        }
+        dropped
+    }
+}
+
+/// Combines several groups' estimates of one satellite's common bias by inverse variance
+/// (see the module doc). `None` for an empty slice or a non-finite result.
+pub fn combine_common_bias(estimates: &[CommonBiasEstimate]) -> Option<CommonBiasEstimate> {
+    match estimates {
+        [] => None,
+        [one] => Some(*one),
+        [first, ..] => {
+            let (mut sw, mut swb) = (0.0, 0.0);
+            for e in estimates {
+                let w = 1.0 / (e.sigma_m * e.sigma_m).max(MIN_BIAS_VAR_M2);
+                sw += w;
+                swb += w * e.bias_m;
+            }
+            let bias_m = swb / sw;
+            let sigma_m = (1.0 / sw).sqrt();
+            (bias_m.is_finite() && sigma_m.is_finite()).then_some(CommonBiasEstimate {
+                time: first.time,
+                prn: first.prn,
+                bias_m,
+                sigma_m,
+            })
+        }
+    }
+}
+
+/// The seed of group `group` from the configuration seed: the seed itself for group 0.
+pub fn group_seed(seed: u64, group: u64) -> u64 {
+    if group == 0 {
+        seed
+    } else {
+        stream(seed, u64::MAX - 1, group, 71).random::<u64>()
+    }
+}
+
+/// The grouped RBPF (`rbpf` and `rbpf_paper`): one independent [`Rbpf`] per local group.
+pub struct Grouped {
+    proj: NetProjection,
+    lanes: Arc<dyn SegmentSource + Send + Sync>,
+    ground_height_m: f64,
+    start_xy: [f64; 2],
+    fix_ctx: Context,
+    cfg: EstimatorConfig,
+    truth: Option<BTreeMap<u8, f64>>,
+    method: &'static str,
+    grouping: Grouping,
+    groups: BTreeMap<u64, Rbpf>,
+    last_time: Option<GpsTime>,
+}
+
+impl Grouped {
+    /// A grouped filter with `cfg.groups`; each group's filter is an [`Rbpf`] with `cfg` and
+    /// its own seed ([`group_seed`]). `truth` as for [`Rbpf::new`].
+    pub fn new(
+        ctx: Context,
+        cfg: EstimatorConfig,
+        truth: Option<BTreeMap<u8, f64>>,
+        method: &'static str,
+    ) -> Result<Grouped, EstimateError> {
+        cfg.validate()?;
+        // Fails early exactly as the filter would (e.g. truth needed but missing).
+        let Context {
+            proj,
+            lanes,
+            ground_height_m,
+            start_xy,
+        } = ctx;
+        let lanes: Arc<dyn SegmentSource + Send + Sync> = Arc::from(lanes);
+        let g = Grouped {
+            fix_ctx: Context {
+                proj: proj.clone(),
+                lanes: Box::new(SharedLanes(lanes.clone())),
+                ground_height_m,
+                start_xy,
+            },
+            proj,
+            lanes,
+            ground_height_m,
+            start_xy,
+            grouping: Grouping::new(cfg.groups.cap(), cfg.groups.radius_m),
+            cfg,
+            truth,
+            method,
+            groups: BTreeMap::new(),
+            last_time: None,
+        };
+        g.filter(0)?;
+        Ok(g)
+    }
+
+    fn context(&self) -> Context {
+        Context {
+            proj: self.proj.clone(),
+            lanes: Box::new(SharedLanes(self.lanes.clone())),
+            ground_height_m: self.ground_height_m,
+            start_xy: self.start_xy,
+        }
+    }
+
+    fn filter(&self, group: u64) -> Result<Rbpf, EstimateError> {
+        let mut cfg = self.cfg.clone();
+        cfg.seed = group_seed(self.cfg.seed, group);
+        Rbpf::new(self.context(), cfg, self.truth.clone(), self.method)
+    }
+
+    /// Every current group: number -> member ids (sorted).
+    pub fn groups(&self) -> BTreeMap<u64, Vec<String>> {
+        self.grouping.groups()
+    }
+
+    /// Total re-seeds of every current group's particle set.
+    pub fn reseeds(&self) -> u64 {
+        self.groups.values().map(Rbpf::reseeds).sum()
+    }
+}
+
+impl Estimator for Grouped {
+    fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
+        if let Some(prev) = self.last_time {
+            if epoch.time.diff_s(&prev) <= 0.0 {
+                return Err(EstimateError::TimeOrder {
+                    time: epoch.time,
+                    previous: prev,
+                });
+            }
+        }
+        // Leavers first, so that their places are free for this epoch's newcomers.
+        for g in self.grouping.expire(epoch.time, FORGET_AFTER_S) {
+            self.groups.remove(&g);
+        }
+        // Newcomers with a fix (fixes in parallel; placement in id order).
+        let fresh: Vec<&super::VehicleEpoch> = epoch
+            .vehicles
+            .iter()
+            .filter(|v| self.grouping.group_of(&v.id).is_none())
+            .collect();
+        let (ctx, cfg) = (&self.fix_ctx, &self.cfg);
+        let newcomers: BTreeMap<String, [f64; 2]> = fresh
+            .par_iter()
+            .filter_map(|v| fix(ctx, cfg, v, None).ok().map(|f| (v.id.clone(), f.xy)))
+            .collect::<Vec<_>>()
+            .into_iter()
+            .collect();
+        for g in self.grouping.place(&newcomers, epoch.time) {
+            let filter = self.filter(g)?;
+            self.groups.insert(g, filter);
+        }
+        // Each group's share of the epoch, in the epoch's order.
+        let mut shares: BTreeMap<u64, GroupEpoch> = BTreeMap::new();
+        for ve in &epoch.vehicles {
+            if let Some(g) = self.grouping.group_of(&ve.id) {
+                self.grouping.seen(&ve.id, epoch.time);
+                shares
+                    .entry(g)
+                    .or_insert_with(|| GroupEpoch {
+                        time: epoch.time,
+                        vehicles: Vec::new(),
+                    })
+                    .vehicles
+                    .push(ve.clone());
+            }
+        }
+        let mut jobs: Vec<(u64, &mut Rbpf, &GroupEpoch)> = self
+            .groups
+            .iter_mut()
+            .filter_map(|(g, grp)| shares.get(g).map(|e| (*g, grp, e)))
+            .collect();
+        let results: Vec<(u64, Result<Collected, EstimateError>)> = jobs
+            .par_iter_mut()
+            .map(|(g, grp, e)| {
+                let mut out = Collected::default();
+                let r = grp.step(e, &mut out).map(|()| out);
+                (*g, r)
+            })
+            .collect();
+        let mut biases: BTreeMap<u8, Vec<CommonBiasEstimate>> = BTreeMap::new();
+        let mut reporting = 0usize;
+        let mut single: Vec<CommonBiasEstimate> = Vec::new();
+        for (_, r) in results {
+            let out = r?;
+            for est in &out.vehicles {
+                self.grouping.moved(&est.vehicle, [est.pos_m[0], est.pos_m[1]]);
+                sink.vehicle(est);
+            }
+            if !out.biases.is_empty() {
+                reporting += 1;
+                for b in &out.biases {
+                    biases.entry(b.prn).or_default().push(*b);
+                }
+                single = out.biases;
+            }
+        }
+        if reporting == 1 {
+            for b in &single {
+                sink.common_bias(b);
+            }
+        } else {
+            for list in biases.values() {
+                if let Some(b) = combine_common_bias(list) {
+                    sink.common_bias(&b);
+                }
+            }
+        }
+        self.last_time = Some(epoch.time);
+        Ok(())
+    }
+
+    fn method(&self) -> &'static str {
+        self.method
+    }
+}
