@@ -426,3 +426,193 @@ impl Estimator for Grouped {
         self.method
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::estimate::synthetic::{generate, Scenario, ScenarioParams};
+    use crate::estimate::VehicleEstimate;
+
+    fn t(s: f64) -> GpsTime {
+        GpsTime::new(2300, 1000.0 + s)
+    }
+
+    fn at(list: &[(&str, [f64; 2])]) -> BTreeMap<String, [f64; 2]> {
+        list.iter().map(|(id, xy)| (id.to_string(), *xy)).collect()
+    }
+
+    #[test]
+    fn newcomers_join_the_nearest_group_with_room_within_the_radius() {
+        let mut g = Grouping::new(2, 100.0);
+        // a starts group 0; b (50 m from a) joins it; c finds group 0 full and starts 1.
+        let created = g.place(
+            &at(&[("a", [0.0, 0.0]), ("b", [50.0, 0.0]), ("c", [60.0, 0.0])]),
+            t(0.0),
+        );
+        assert_eq!(created, vec![0, 1]);
+        assert_eq!(g.group_of("a"), Some(0));
+        assert_eq!(g.group_of("b"), Some(0));
+        assert_eq!(g.group_of("c"), Some(1));
+        // d is 150 m from c: beyond the radius, so a new group although group 1 has room.
+        assert_eq!(g.place(&at(&[("d", [210.0, 0.0])]), t(0.1)), vec![2]);
+        // e is within 100 m of c (group 1) and d (group 2): the nearer member wins.
+        g.place(&at(&[("e", [140.0, 0.0])]), t(0.2));
+        assert_eq!(g.group_of("e"), Some(2));
+        // A vehicle already placed is ignored.
+        assert!(g.place(&at(&[("a", [900.0, 0.0])]), t(0.3)).is_empty());
+        assert_eq!(g.group_of("a"), Some(0));
+    }
+
+    #[test]
+    fn membership_is_stable_until_a_vehicle_leaves_and_empty_groups_are_dropped() {
+        let mut g = Grouping::new(4, 100.0);
+        g.place(&at(&[("a", [0.0, 0.0]), ("b", [10.0, 0.0])]), t(0.0));
+        // Members drive apart: they stay in their group.
+        g.moved("a", [5000.0, 0.0]);
+        for k in 1..=40 {
+            g.seen("a", t(0.1 * k as f64));
+        }
+        assert!(g.expire(t(4.0), FORGET_AFTER_S).is_empty());
+        assert_eq!(g.groups()[&0], vec!["a".to_string(), "b".to_string()]);
+        // b has not been seen for more than 5 s: it leaves; a stays.
+        assert!(g.expire(t(5.5), FORGET_AFTER_S).is_empty());
+        assert_eq!(g.group_of("b"), None);
+        assert_eq!(g.groups()[&0], vec!["a".to_string()]);
+        // a leaves too: the group is dropped, and its number is never reused.
+        assert_eq!(g.expire(t(20.0), FORGET_AFTER_S), vec![0]);
+        assert!(g.groups().is_empty());
+        assert_eq!(g.place(&at(&[("b", [0.0, 0.0])]), t(21.0)), vec![1]);
+    }
+
+    #[test]
+    fn grouping_off_puts_everyone_in_one_group_whatever_the_distance() {
+        let mut g = Grouping::new(usize::MAX, 1.0);
+        let far: Vec<(String, [f64; 2])> = (0..50)
+            .map(|i| (format!("v{i:02}"), [1000.0 * i as f64, 0.0]))
+            .collect();
+        let created = g.place(&far.into_iter().collect(), t(0.0));
+        assert_eq!(created, vec![0]);
+        assert_eq!(g.groups()[&0].len(), 50);
+    }
+
+    #[test]
+    fn the_cap_holds_and_placement_depends_only_on_the_ids() {
+        // Same newcomers, listed in different orders: identical groups (BTreeMap order).
+        let pts: Vec<(String, [f64; 2])> = (0..23)
+            .map(|i| (format!("v{i:02}"), [(i * 37 % 11) as f64 * 20.0, i as f64]))
+            .collect();
+        let mut g1 = Grouping::new(4, 500.0);
+        g1.place(&pts.iter().cloned().collect(), t(0.0));
+        let mut g2 = Grouping::new(4, 500.0);
+        g2.place(&pts.iter().rev().cloned().collect(), t(0.0));
+        assert_eq!(g1, g2);
+        assert_eq!(g1.groups().len(), 6);
+        assert!(g1.groups().values().all(|m| m.len() <= 4));
+    }
+
+    #[test]
+    fn common_bias_combines_by_inverse_variance() {
+        let e = |b: f64, s: f64| CommonBiasEstimate {
+            time: t(0.0),
+            prn: 7,
+            bias_m: b,
+            sigma_m: s,
+        };
+        // Weights 1/1 and 1/4: (1 * 1 + 3 * 0.25) / 1.25 = 1.4; sigma = sqrt(1 / 1.25).
+        let c = combine_common_bias(&[e(1.0, 1.0), e(3.0, 2.0)]).unwrap();
+        assert!((c.bias_m - 1.4).abs() < 1e-12, "{c:?}");
+        assert!((c.sigma_m - (0.8f64).sqrt()).abs() < 1e-12);
+        assert_eq!(c.prn, 7);
+        // One estimate passes through bit for bit; a collapsed set does not make NaN.
+        assert_eq!(combine_common_bias(&[e(2.5, 0.3)]), Some(e(2.5, 0.3)));
+        let c = combine_common_bias(&[e(1.0, 0.0), e(2.0, 0.0)]).unwrap();
+        assert!((c.bias_m - 1.5).abs() < 1e-12 && c.sigma_m.is_finite());
+        assert_eq!(combine_common_bias(&[]), None);
+    }
+
+    #[test]
+    fn group_seeds_are_the_config_seed_for_group_zero_and_distinct_otherwise() {
+        assert_eq!(group_seed(42, 0), 42);
+        let s: std::collections::BTreeSet<u64> = (0..100).map(|g| group_seed(42, g)).collect();
+        assert_eq!(s.len(), 100);
+        assert_eq!(group_seed(42, 5), group_seed(42, 5));
+        assert_ne!(group_seed(42, 5), group_seed(43, 5));
+    }
+
+    fn scenario() -> Scenario {
+        generate(&ScenarioParams {
+            seed: 4,
+            epochs: 80,
+            multipath_prob: 0.25,
+            ..Default::default()
+        })
+    }
+
+    #[derive(Default, PartialEq, Debug)]
+    struct All {
+        v: Vec<VehicleEstimate>,
+        c: Vec<CommonBiasEstimate>,
+    }
+
+    impl Sink for All {
+        fn vehicle(&mut self, estimate: &VehicleEstimate) {
+            self.v.push(estimate.clone());
+        }
+        fn common_bias(&mut self, estimate: &CommonBiasEstimate) {
+            self.c.push(*estimate);
+        }
+    }
+
+    fn run(s: &Scenario, est: &mut dyn Estimator) -> All {
+        let mut out = All::default();
+        for e in &s.epochs {
+            est.step(e, &mut out).unwrap();
+        }
+        out
+    }
+
+    fn ctx(s: &Scenario) -> Context {
+        let proj = NetProjection::from_location(&s.location, None).unwrap();
+        Context::new(proj, &s.map, s.ground_height_m)
+    }
+
+    #[test]
+    fn one_group_reproduces_the_ungrouped_filter_bit_for_bit() {
+        let s = scenario();
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        let mut plain = Rbpf::new(ctx(&s), cfg.clone(), None, "rbpf").unwrap();
+        let mut grouped = Grouped::new(ctx(&s), cfg, None, "rbpf").unwrap();
+        let a = run(&s, &mut plain);
+        let b = run(&s, &mut grouped);
+        assert_eq!(grouped.groups().len(), 1);
+        assert!(!a.v.is_empty() && !a.c.is_empty());
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn grouped_output_is_identical_for_any_thread_count() {
+        let s = scenario();
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.groups.max_vehicles = 1;
+        cfg.rbpf.particles = 64;
+        let mut outs = Vec::new();
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut g = Grouped::new(ctx(&s), cfg.clone(), None, "rbpf").unwrap();
+            let out = pool.install(|| run(&s, &mut g));
+            assert_eq!(g.groups().len(), 4, "{:?}", g.groups());
+            outs.push(out);
+        }
+        assert!(outs[0].v.iter().all(|e| e.pos_m.iter().all(|x| x.is_finite())));
+        // Four groups report every satellite: one combined estimate per PRN and epoch.
+        let per_epoch = outs[0].c.iter().filter(|c| c.time == s.epochs[10].time).count();
+        assert_eq!(per_epoch, s.epochs[10].vehicles[0].meas.len());
+        assert_eq!(outs[0], outs[1]);
+        assert_eq!(outs[0], outs[2]);
+    }
+}
