@@ -1,9 +1,11 @@
 //! One RBPF epoch on the synthetic paper scenario (4 vehicles, 6 satellites): the paper's
 //! configuration (200 particles, Monte Carlo map weight with N_m = 100) and coopnav's default
-//! (exact lane probability), on one thread and on two; plus particle-count scaling.
+//! (exact lane probability), on one thread and on two; particle-count scaling (50-400); and
+//! vehicle-count scaling (4-40 vehicles: the scenario's four repeated, in groups of at most 4
+//! as by default, and as one group with `groups.max_vehicles = 0`).
 //! Run: `cargo bench --bench rbpf`.
 use coopnav::estimate::synthetic::{generate, Scenario, ScenarioParams};
-use coopnav::estimate::{build, Context, Estimator, EstimatorConfig};
+use coopnav::estimate::{build, Context, Estimator, EstimatorConfig, GroupEpoch};
 use coopnav::frames::NetProjection;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::time::{Duration, Instant};
@@ -13,6 +15,7 @@ const WARMUP_EPOCHS: usize = 20;
 
 struct Runner {
     s: Scenario,
+    epochs: Vec<GroupEpoch>,
     method: &'static str,
     cfg: EstimatorConfig,
     est: Box<dyn Estimator>,
@@ -21,15 +24,39 @@ struct Runner {
 
 impl Runner {
     fn new(method: &'static str, cfg: EstimatorConfig) -> Runner {
+        Self::with_copies(method, cfg, 1)
+    }
+
+    /// The scenario's four vehicles `copies` times (ids `car#k`; copy 0 keeps the ids).
+    fn with_copies(method: &'static str, cfg: EstimatorConfig, copies: usize) -> Runner {
         let s = generate(&ScenarioParams {
             seed: 3,
             epochs: 1200,
             multipath_prob: 0.25,
             ..Default::default()
         });
+        let epochs = s
+            .epochs
+            .iter()
+            .map(|e| GroupEpoch {
+                time: e.time,
+                vehicles: (0..copies)
+                    .flat_map(|k| {
+                        e.vehicles.iter().map(move |v| {
+                            let mut v = v.clone();
+                            if k > 0 {
+                                v.id = format!("{}#{k}", v.id);
+                            }
+                            v
+                        })
+                    })
+                    .collect(),
+            })
+            .collect();
         let est = Self::fresh(&s, method, &cfg);
         let mut r = Runner {
             s,
+            epochs,
             method,
             cfg,
             est,
@@ -48,7 +75,7 @@ impl Runner {
     fn restart(&mut self) {
         self.est = Self::fresh(&self.s, self.method, &self.cfg);
         for k in 0..WARMUP_EPOCHS {
-            self.est.step(&self.s.epochs[k], &mut ()).unwrap();
+            self.est.step(&self.epochs[k], &mut ()).unwrap();
         }
         self.next = WARMUP_EPOCHS;
     }
@@ -56,11 +83,11 @@ impl Runner {
     fn timed(&mut self, iters: u64) -> Duration {
         let mut total = Duration::ZERO;
         for _ in 0..iters {
-            if self.next >= self.s.epochs.len() {
+            if self.next >= self.epochs.len() {
                 self.restart();
             }
             let t = Instant::now();
-            self.est.step(&self.s.epochs[self.next], &mut ()).unwrap();
+            self.est.step(&self.epochs[self.next], &mut ()).unwrap();
             total += t.elapsed();
             self.next += 1;
         }
@@ -91,14 +118,38 @@ fn bench(c: &mut Criterion) {
         .num_threads(1)
         .build()
         .unwrap();
-    for particles in [100usize, 400, 800] {
-        let mut cfg = exact.clone();
-        cfg.rbpf.particles = particles;
-        let mut r = Runner::new("rbpf", cfg);
-        c.bench_function(
-            &format!("rbpf_epoch/default_exact/4veh_{particles}p_6sat/1thr"),
-            |b| b.iter_custom(|iters| pool.install(|| r.timed(iters))),
-        );
+    for particles in [50usize, 100, 200, 400] {
+        for vehicles in [4usize, 16] {
+            let mut cfg = exact.clone();
+            cfg.rbpf.particles = particles;
+            let mut r = Runner::with_copies("rbpf", cfg, vehicles / 4);
+            c.bench_function(
+                &format!("rbpf_epoch/default_exact/{vehicles}veh_{particles}p_6sat/1thr"),
+                |b| b.iter_custom(|iters| pool.install(|| r.timed(iters))),
+            );
+        }
+    }
+    // Vehicle-count scaling, 200 particles per group: groups of at most 4 (default) against
+    // one group of every vehicle.
+    let pool2 = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    for vehicles in [4usize, 8, 16, 40] {
+        for (name, max_vehicles) in [("groups4", 4usize), ("onegroup", 0)] {
+            if vehicles == 4 && max_vehicles == 0 {
+                continue;
+            }
+            let mut cfg = exact.clone();
+            cfg.groups.max_vehicles = max_vehicles;
+            for (threads, p) in [(1usize, &pool), (2, &pool2)] {
+                let mut r = Runner::with_copies("rbpf", cfg.clone(), vehicles / 4);
+                c.bench_function(
+                    &format!("rbpf_epoch/{name}/{vehicles}veh_200p_6sat/{threads}thr"),
+                    |b| b.iter_custom(|iters| p.install(|| r.timed(iters))),
+                );
+            }
+        }
     }
 }
 

@@ -467,3 +467,63 @@ mod stress {
         assert!(r <= RECOVERED_RMS_M, "rms {r}");
     }
 }
+
+// The grid scenario (maps/grid.net.xml + traces/grid.fcd.xml.gz, SUMO traffic that turns and
+// yields), the first 20 s (up to 14 vehicles), `realistic` preset, emulator seed 1: the grouped
+// rbpf (groups of at most 4) must stay finite and within a few metres. Numbers from
+// `cargo run --release --example grid_speed -- rbpf 20 2 --config FILE` with GRID_CONFIG.
+mod grid {
+    use coopnav::estimate::emulated::EmulatedScenario;
+    use coopnav::estimate::EstimatorConfig;
+    use std::collections::{BTreeMap, BTreeSet};
+    use std::path::Path;
+
+    /// The configuration the grid needs beyond the defaults: lateral acceleration variance 4
+    /// m^2/s^4 (turning traffic: the default 0.01 cannot follow a turn, the gate then rejects
+    /// the pseudo-ranges and the estimate leaves the road) and no roughening (along a straight
+    /// street the common offset is unobservable from the map and roughening lets it random-walk
+    /// without bound: measured 56 m RMS with the defaults on this slice).
+    const GRID_CONFIG: &str = "[motion]\nsigma_ay2_m2s4 = 4.0\n[rbpf]\nroughening_factor = 0.0\n";
+    /// Horizontal RMS budget (m): measured 2.20 m on this slice (ekf with the same motion model
+    /// 1.29 m, smoothed_static 1.42 m), so 3.5 m fails a diverging group (tens of metres)
+    /// while allowing seed noise. Lane level is not reached here: reported in the note.
+    const GRID_RBPF_RMS_M: f64 = 3.5;
+    /// Scoring warm-up (s).
+    const WARMUP_S: f64 = 5.0;
+
+    #[test]
+    fn grouped_rbpf_on_a_grid_slice_stays_finite_and_within_budget() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let map = coopnav::sumo::read_net(&root.join("maps/grid.net.xml")).unwrap();
+        let traj = coopnav::sumo::read_fcd(&root.join("traces/grid.fcd.xml.gz")).unwrap();
+        let sc = EmulatedScenario::new(&map, &traj, "realistic", 1, Some(20.0)).unwrap();
+        let cfg = EstimatorConfig::from_toml_str(GRID_CONFIG, "GRID_CONFIG").unwrap();
+        assert_eq!(cfg.groups.max_vehicles, 4);
+        let most = sc.epochs.iter().map(|e| e.vehicles.len()).max().unwrap();
+        assert!(most > 8, "the slice must need several groups: {most} vehicles");
+        let est = sc.run("rbpf", &cfg).unwrap();
+        for e in &est {
+            assert!(
+                e.pos_m
+                    .iter()
+                    .chain(&e.cov_xy_m2)
+                    .chain(&e.vel_mps)
+                    .all(|v| v.is_finite()),
+                "non-finite {e:?}"
+            );
+        }
+        // Every vehicle observed for more than a second gets estimates.
+        let seen: BTreeSet<&str> = est.iter().map(|e| e.vehicle.as_str()).collect();
+        let mut epochs_of: BTreeMap<&str, usize> = BTreeMap::new();
+        for v in sc.epochs.iter().flat_map(|e| &e.vehicles) {
+            *epochs_of.entry(v.id.as_str()).or_default() += 1;
+        }
+        for (id, n) in epochs_of {
+            assert!(n <= 10 || seen.contains(id), "no estimate for {id} ({n} epochs)");
+        }
+        let met = sc.score("rbpf", &est, WARMUP_S).unwrap();
+        let rms = met.horizontal.unwrap().rms_m;
+        eprintln!("grid rbpf: rms {rms:.2} m, c95 {:?}", met.consistency_95);
+        assert!(rms <= GRID_RBPF_RMS_M, "grid rbpf rms {rms}");
+    }
+}
