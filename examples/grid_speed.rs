@@ -24,7 +24,9 @@ fn main() {
         .filter(|(s, _)| !s)
         .map(|(_, x)| x)
         .collect();
-    let method = pos.first().map_or_else(|| "rbpf".to_string(), |s| s.to_string());
+    let method = pos
+        .first()
+        .map_or_else(|| "rbpf".to_string(), |s| s.to_string());
     let secs: f64 = pos.get(1).and_then(|s| s.parse().ok()).unwrap_or(20.0);
     let threads: usize = pos.get(2).and_then(|s| s.parse().ok()).unwrap_or(2);
     let cfg = match opt("--config") {
@@ -34,7 +36,9 @@ fn main() {
         }
         None => EstimatorConfig::default(),
     };
-    let worst: usize = opt("--per-vehicle").and_then(|s| s.parse().ok()).unwrap_or(0);
+    let worst: usize = opt("--per-vehicle")
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let map = coopnav::sumo::read_net(&root.join("maps/grid.net.xml")).expect("net");
     let traj = coopnav::sumo::read_fcd(&root.join("traces/grid.fcd.xml.gz")).expect("fcd");
@@ -96,7 +100,10 @@ fn main() {
             .collect();
         v.sort_by(|x, y| y.0.total_cmp(&x.0));
         for (rms, c95, id) in v.iter().take(worst) {
-            println!("  {id}: rms {rms:.2} m, in 95 % ellipse {:.1} %", 100.0 * c95);
+            println!(
+                "  {id}: rms {rms:.2} m, in 95 % ellipse {:.1} %",
+                100.0 * c95
+            );
         }
     }
 }

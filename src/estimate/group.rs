@@ -396,7 +396,8 @@ impl Estimator for Grouped {
         for (_, r) in results {
             let out = r?;
             for est in &out.vehicles {
-                self.grouping.moved(&est.vehicle, [est.pos_m[0], est.pos_m[1]]);
+                self.grouping
+                    .moved(&est.vehicle, [est.pos_m[0], est.pos_m[1]]);
                 sink.vehicle(est);
             }
             if !out.biases.is_empty() {
@@ -579,15 +580,18 @@ mod tests {
     #[test]
     fn one_group_reproduces_the_ungrouped_filter_bit_for_bit() {
         let s = scenario();
-        let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
-        let mut plain = Rbpf::new(ctx(&s), cfg.clone(), None, "rbpf").unwrap();
-        let mut grouped = Grouped::new(ctx(&s), cfg, None, "rbpf").unwrap();
-        let a = run(&s, &mut plain);
-        let b = run(&s, &mut grouped);
-        assert_eq!(grouped.groups().len(), 1);
-        assert!(!a.v.is_empty() && !a.c.is_empty());
-        assert_eq!(a, b);
+        let mut base = EstimatorConfig::default();
+        base.map.ground_height_m = s.ground_height_m;
+        let truth = Some(s.initial_common_bias.clone());
+        for (cfg, method) in [(base.clone(), "rbpf"), (base.paper_preset(), "rbpf_paper")] {
+            let mut plain = Rbpf::new(ctx(&s), cfg.clone(), truth.clone(), method).unwrap();
+            let mut grouped = Grouped::new(ctx(&s), cfg, truth.clone(), method).unwrap();
+            let a = run(&s, &mut plain);
+            let b = run(&s, &mut grouped);
+            assert_eq!(grouped.groups().len(), 1, "{method}");
+            assert!(!a.v.is_empty() && !a.c.is_empty(), "{method}");
+            assert!(a == b, "{method}: grouped output differs");
+        }
     }
 
     #[test]
@@ -608,9 +612,16 @@ mod tests {
             assert_eq!(g.groups().len(), 4, "{:?}", g.groups());
             outs.push(out);
         }
-        assert!(outs[0].v.iter().all(|e| e.pos_m.iter().all(|x| x.is_finite())));
+        assert!(outs[0]
+            .v
+            .iter()
+            .all(|e| e.pos_m.iter().all(|x| x.is_finite())));
         // Four groups report every satellite: one combined estimate per PRN and epoch.
-        let per_epoch = outs[0].c.iter().filter(|c| c.time == s.epochs[10].time).count();
+        let per_epoch = outs[0]
+            .c
+            .iter()
+            .filter(|c| c.time == s.epochs[10].time)
+            .count();
         assert_eq!(per_epoch, s.epochs[10].vehicles[0].meas.len());
         assert_eq!(outs[0], outs[1]);
         assert_eq!(outs[0], outs[2]);

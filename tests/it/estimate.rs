@@ -500,7 +500,10 @@ mod grid {
         let cfg = EstimatorConfig::from_toml_str(GRID_CONFIG, "GRID_CONFIG").unwrap();
         assert_eq!(cfg.groups.max_vehicles, 4);
         let most = sc.epochs.iter().map(|e| e.vehicles.len()).max().unwrap();
-        assert!(most > 8, "the slice must need several groups: {most} vehicles");
+        assert!(
+            most > 8,
+            "the slice must need several groups: {most} vehicles"
+        );
         let est = sc.run("rbpf", &cfg).unwrap();
         for e in &est {
             assert!(
@@ -519,7 +522,10 @@ mod grid {
             *epochs_of.entry(v.id.as_str()).or_default() += 1;
         }
         for (id, n) in epochs_of {
-            assert!(n <= 10 || seen.contains(id), "no estimate for {id} ({n} epochs)");
+            assert!(
+                n <= 10 || seen.contains(id),
+                "no estimate for {id} ({n} epochs)"
+            );
         }
         let met = sc.score("rbpf", &est, WARMUP_S).unwrap();
         let rms = met.horizontal.unwrap().rms_m;
