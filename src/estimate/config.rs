@@ -524,6 +524,12 @@ pub struct GroupConfig {
     /// vehicle-to-vehicle radio range, and wide enough that the shipped intersection's four
     /// vehicles (566 m apart on their arms at the start) form one group.
     pub radius_m: f64,
+    /// Lost-vehicle guard (m): a vehicle whose estimate is farther than this from its
+    /// single-receiver fix is taken out of its group and placed again with a fresh filter; 0
+    /// turns the guard off. 50 m: far beyond a fix's error on the shipped presets (the
+    /// per-vehicle ekf measured 4 m RMS on the grid), so only a filter that lost its vehicle
+    /// trips it.
+    pub lost_after_m: f64,
 }
 
 impl Default for GroupConfig {
@@ -531,6 +537,7 @@ impl Default for GroupConfig {
         GroupConfig {
             max_vehicles: 4,
             radius_m: 1000.0,
+            lost_after_m: 50.0,
         }
     }
 }
@@ -543,6 +550,13 @@ impl GroupConfig {
                 field: "groups.radius_m",
                 value: self.radius_m.to_string(),
                 expected: "a finite distance > 0 m",
+            });
+        }
+        if !(self.lost_after_m.is_finite() && self.lost_after_m >= 0.0) {
+            return Err(ConfigError::Invalid {
+                field: "groups.lost_after_m",
+                value: self.lost_after_m.to_string(),
+                expected: "a finite distance >= 0 m (0 = off)",
             });
         }
         Ok(())

@@ -17,6 +17,10 @@
 //!   it has not been seen for the time after which the particle filter forgets a vehicle
 //!   (5 s); a vehicle seen again later is a newcomer. A group without members is dropped.
 //!   Groups are never split or merged: that would throw away a group's particles.
+//! - Lost vehicles: with `groups.lost_after_m > 0`, a member whose latest estimate is farther
+//!   than that from its single-receiver fix of this epoch (a filter that lost the vehicle, e.g.
+//!   at a turn) leaves its group and is placed again like a newcomer, never into the group it
+//!   left (whose filter still holds the lost state until it forgets the vehicle).
 //! - `groups.max_vehicles = 0` turns grouping off: one group of every vehicle, exactly the
 //!   ungrouped filter.
 //!
@@ -104,6 +108,7 @@ pub struct Grouping {
     radius_m: f64,
     groups: BTreeMap<u64, BTreeMap<String, Member>>,
     member_of: BTreeMap<String, u64>,
+    barred: BTreeMap<String, u64>,
     next: u64,
 }
 
@@ -158,9 +163,10 @@ impl Grouping {
                 continue;
             }
             let unlimited = self.cap == usize::MAX;
+            let barred = self.barred.remove(id);
             let mut best: Option<(f64, u64)> = None;
             for (&g, members) in &self.groups {
-                if members.len() >= self.cap {
+                if members.len() >= self.cap || barred == Some(g) {
                     continue;
                 }
                 let d = members
@@ -191,6 +197,28 @@ impl Grouping {
             self.member_of.insert(id.clone(), g);
         }
         created
+    }
+
+    /// Takes `vehicle` out of its group, and bars it from that group at its next placement
+    /// (its filter there still holds the vehicle's lost state). Returns the group number and
+    /// whether the group became empty (and was dropped).
+    pub fn evict(&mut self, vehicle: &str) -> Option<(u64, bool)> {
+        let g = self.member_of.remove(vehicle)?;
+        let members = self.groups.get_mut(&g)?;
+        members.remove(vehicle);
+        let empty = members.is_empty();
+        if empty {
+            self.groups.remove(&g);
+        } else {
+            self.barred.insert(vehicle.to_string(), g);
+        }
+        Some((g, empty))
+    }
+
+    /// The latest position of a member (net m).
+    pub fn position(&self, vehicle: &str) -> Option<[f64; 2]> {
+        let g = self.member_of.get(vehicle)?;
+        self.groups.get(g)?.get(vehicle).map(|m| m.xy)
     }
 
     /// Removes members unseen for more than `forget_after_s` at `now`; returns the group
@@ -263,6 +291,7 @@ pub struct Grouped {
     grouping: Grouping,
     groups: BTreeMap<u64, Rbpf>,
     last_time: Option<GpsTime>,
+    evictions: u64,
 }
 
 impl Grouped {
@@ -300,6 +329,7 @@ impl Grouped {
             method,
             groups: BTreeMap::new(),
             last_time: None,
+            evictions: 0,
         };
         g.filter(0)?;
         Ok(g)
@@ -325,6 +355,12 @@ impl Grouped {
         self.grouping.groups()
     }
 
+    /// How many times a vehicle was found lost (its estimate farther than
+    /// `groups.lost_after_m` from its fix) and placed again.
+    pub fn evictions(&self) -> u64 {
+        self.evictions
+    }
+
     /// Total re-seeds of every current group's particle set.
     pub fn reseeds(&self) -> u64 {
         self.groups.values().map(Rbpf::reseeds).sum()
@@ -345,18 +381,39 @@ impl Estimator for Grouped {
         for g in self.grouping.expire(epoch.time, FORGET_AFTER_S) {
             self.groups.remove(&g);
         }
-        // Newcomers with a fix (fixes in parallel; placement in id order).
-        let fresh: Vec<&super::VehicleEpoch> = epoch
+        // Single-receiver fixes (in parallel) of the newcomers, and of every vehicle when the
+        // lost-vehicle guard is on.
+        let guard_m = self.cfg.groups.lost_after_m;
+        let need: Vec<&super::VehicleEpoch> = epoch
             .vehicles
             .iter()
-            .filter(|v| self.grouping.group_of(&v.id).is_none())
+            .filter(|v| guard_m > 0.0 || self.grouping.group_of(&v.id).is_none())
             .collect();
         let (ctx, cfg) = (&self.fix_ctx, &self.cfg);
-        let newcomers: BTreeMap<String, [f64; 2]> = fresh
+        let fixes: BTreeMap<String, [f64; 2]> = need
             .par_iter()
             .filter_map(|v| fix(ctx, cfg, v, None).ok().map(|f| (v.id.clone(), f.xy)))
             .collect::<Vec<_>>()
             .into_iter()
+            .collect();
+        // A member whose latest estimate is farther than the guard from its fix is lost: it
+        // leaves its group and is placed again (never in the same group) with a fresh filter.
+        if guard_m > 0.0 {
+            for (id, xy) in &fixes {
+                let Some(p) = self.grouping.position(id) else {
+                    continue;
+                };
+                if (p[0] - xy[0]).hypot(p[1] - xy[1]) > guard_m {
+                    self.evictions += 1;
+                    if let Some((g, true)) = self.grouping.evict(id) {
+                        self.groups.remove(&g);
+                    }
+                }
+            }
+        }
+        let newcomers: BTreeMap<String, [f64; 2]> = fixes
+            .into_iter()
+            .filter(|(id, _)| self.grouping.group_of(id).is_none())
             .collect();
         for g in self.grouping.place(&newcomers, epoch.time) {
             let filter = self.filter(g)?;
@@ -486,6 +543,21 @@ mod tests {
     }
 
     #[test]
+    fn an_evicted_vehicle_is_placed_again_but_never_into_the_group_it_left() {
+        let mut g = Grouping::new(4, 100.0);
+        g.place(&at(&[("a", [0.0, 0.0]), ("b", [10.0, 0.0])]), t(0.0));
+        assert_eq!(g.evict("a"), Some((0, false)));
+        assert_eq!(g.group_of("a"), None);
+        // Group 0 is nearest and has room, but a may not return to it.
+        assert_eq!(g.place(&at(&[("a", [1.0, 0.0])]), t(0.1)), vec![1]);
+        assert_eq!(g.group_of("a"), Some(1));
+        // The bar lasts for one placement only; evicting the last member drops the group.
+        assert_eq!(g.evict("a"), Some((1, true)));
+        assert!(!g.groups().contains_key(&1));
+        assert_eq!(g.evict("nobody"), None);
+    }
+
+    #[test]
     fn grouping_off_puts_everyone_in_one_group_whatever_the_distance() {
         let mut g = Grouping::new(usize::MAX, 1.0);
         let far: Vec<(String, [f64; 2])> = (0..50)
@@ -592,6 +664,29 @@ mod tests {
             assert!(!a.v.is_empty() && !a.c.is_empty(), "{method}");
             assert!(a == b, "{method}: grouped output differs");
         }
+    }
+
+    #[test]
+    fn a_tripped_guard_moves_the_vehicle_to_a_fresh_filter_and_stays_finite() {
+        let s = scenario();
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.rbpf.particles = 32;
+        // A guard far below a fix's error trips for every vehicle at every epoch.
+        cfg.groups.lost_after_m = 1e-3;
+        let mut g = Grouped::new(ctx(&s), cfg, None, "rbpf").unwrap();
+        let mut out = All::default();
+        for e in &s.epochs[..20] {
+            g.step(e, &mut out).unwrap();
+            let placed: usize = g.groups().values().map(Vec::len).sum();
+            assert_eq!(placed, e.vehicles.len(), "{:?}", g.groups());
+        }
+        assert!(g.evictions() >= 4 * 18, "{}", g.evictions());
+        assert!(out.v.len() >= 4 * 19);
+        assert!(out
+            .v
+            .iter()
+            .all(|e| e.pos_m.iter().chain(&e.cov_xy_m2).all(|x| x.is_finite())));
     }
 
     #[test]
