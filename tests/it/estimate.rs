@@ -482,7 +482,8 @@ mod grid {
     /// m^2/s^4 (turning traffic: the default 0.01 cannot follow a turn, the gate then rejects
     /// the pseudo-ranges and the estimate leaves the road) and no roughening (along a straight
     /// street the common offset is unobservable from the map and roughening lets it random-walk
-    /// without bound: measured 56 m RMS with the defaults on this slice).
+    /// without bound: measured 11.6 m RMS with the defaults on this slice, 56 m without the
+    /// lost-vehicle guard).
     const GRID_CONFIG: &str = "[motion]\nsigma_ay2_m2s4 = 4.0\n[rbpf]\nroughening_factor = 0.0\n";
     /// Horizontal RMS budget (m): measured 2.20 m on this slice (ekf with the same motion model
     /// 1.29 m, smoothed_static 1.42 m), so 3.5 m fails a diverging group (tens of metres)
