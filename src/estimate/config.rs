@@ -75,6 +75,17 @@ pub enum BiasInit {
     Map,
 }
 
+/// Shape of the RBPF's roughening of the common offset after resampling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RougheningMode {
+    /// The same standard deviation in every direction: factor x the set's spread.
+    Isotropic,
+    /// Along each principal direction of the weighted spread, at most the spread the map
+    /// weight removed in that direction this epoch.
+    Observed,
+}
+
 /// Motion model of the per-vehicle EKFs (paper eq. for R_t).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -271,6 +282,14 @@ pub struct RbpfConfig {
     pub roughening_factor: f64,
     /// Smallest roughening standard deviation (m) while roughening is on.
     pub roughening_min_m: f64,
+    /// Shape of the roughening: `isotropic` (factor x the set's common-offset spread in every
+    /// direction) or `observed` (per principal direction, no more than the spread the map
+    /// weight removed there this epoch, so an offset the map cannot see is not inflated).
+    /// Default `isotropic` (best on the shipped intersection, whose four arms let the map see
+    /// the offset in every direction). `observed` suits networks where a group often shares
+    /// one straight street: on the grid scenario's first 60 s it measured 4.18 m RMS against
+    /// 6.56 m, on the intersection 0.51 / 0.87 m against 0.45 / 0.84 m over 20 seeds.
+    pub roughening_mode: RougheningMode,
     /// Map initialisation: the group's epochs of the last `init_window_s` seconds (the current
     /// one included) feed the robust per-satellite residual mean and the map search of the
     /// common offset, so that one epoch's noise and multipath do not set the biases. 0 = the
@@ -306,6 +325,7 @@ impl Default for RbpfConfig {
             init_spread_m: 1.0,
             roughening_factor: 1.0,
             roughening_min_m: 0.01,
+            roughening_mode: RougheningMode::Isotropic,
             init_window_s: 2.0,
             lock_window_s: 2.0,
             lock_max_rejected: 0.4,

@@ -39,7 +39,9 @@
 //! whose weights all vanish is re-seeded and the estimates say so.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
-use super::config::{BiasInit, EstimatorConfig, LaneProbability, Resample, WeightForm};
+use super::config::{
+    BiasInit, EstimatorConfig, LaneProbability, Resample, RougheningMode, WeightForm,
+};
 use super::ekf::{self, Ekf, ProcessNoise};
 use super::geom::{Fix, VehicleGeometry};
 use super::resample::{effective_sample_size, normalise_log_weights, stream, systematic};
@@ -852,6 +854,17 @@ impl Rbpf {
         if !due {
             return;
         }
+        // The common offset of each particle before resampling (mean over vehicles of its
+        // position relative to the set's mean position of that vehicle), for the spread the
+        // map weight removed this epoch (observed-direction roughening).
+        let before = if self.cfg.rbpf.roughening_factor > 0.0
+            && self.cfg.rbpf.roughening_mode == RougheningMode::Observed
+        {
+            let o = Self::common_offsets(&self.parts, self.vehs.len());
+            Some((offset_cov(&o, None), offset_cov(&o, Some(w))))
+        } else {
+            None
+        };
         let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 31);
         let idx = systematic(w, n, rng.random::<f64>());
         // Copy into the spare set, reusing its allocations, then swap.
@@ -864,46 +877,38 @@ impl Rbpf {
         }
         std::mem::swap(&mut self.parts, &mut self.spare);
         self.logw = vec![-(n as f64).ln(); n];
-        if self.cfg.rbpf.roughening_factor <= 0.0 {
+        let f = self.cfg.rbpf.roughening_factor;
+        if f <= 0.0 {
             return;
         }
-        // Spread of the common offset: mean over vehicles of each particle's position relative
-        // to the set's mean position of that vehicle.
-        let nv = self.vehs.len();
-        let mut mean = vec![[0.0; 2]; nv];
-        let mut cnt = vec![0usize; nv];
-        for p in &self.parts {
-            for (i, v) in p.veh.iter().enumerate() {
-                if let Some(vf) = v {
-                    mean[i][0] += vf.ekf.x[ekf::IX];
-                    mean[i][1] += vf.ekf.x[ekf::IY];
-                    cnt[i] += 1;
+        let min_sd = self.cfg.rbpf.roughening_min_m;
+        // Roughening directions and standard deviations (2 x 2: columns are directions).
+        let (dirs, sds) = match before {
+            None => {
+                // Isotropic: factor x the spread of the resampled set's common offset.
+                let o = Self::common_offsets(&self.parts, self.vehs.len());
+                let c = offset_cov(&o, None);
+                let sd = (0.5 * (c[(0, 0)] + c[(1, 1)])).max(0.0).sqrt();
+                let sr = (f * sd).max(min_sd);
+                (nalgebra::Matrix2::identity(), [sr, sr])
+            }
+            Some((unweighted, weighted)) => {
+                // Along each principal direction of the weighted spread: factor x that spread,
+                // but no more than the spread the map weight removed there this epoch, so a
+                // direction the map does not observe (a group on one straight street) is not
+                // inflated epoch after epoch.
+                let e = nalgebra::SymmetricEigen::new(weighted);
+                let mut sds = [0.0; 2];
+                for i in 0..2 {
+                    let d = e.eigenvectors.column(i);
+                    let lw = e.eigenvalues[i].max(0.0);
+                    let lu = (d.transpose() * unweighted * d)[(0, 0)];
+                    let jv = lw.min((lu - lw).max(0.0));
+                    sds[i] = (f * jv.sqrt()).max(min_sd);
                 }
+                (e.eigenvectors, sds)
             }
-        }
-        for i in 0..nv {
-            if cnt[i] > 0 {
-                mean[i][0] /= cnt[i] as f64;
-                mean[i][1] /= cnt[i] as f64;
-            }
-        }
-        let mut var = 0.0;
-        for p in &self.parts {
-            let mut o = [0.0; 2];
-            let mut k = 0;
-            for (i, v) in p.veh.iter().enumerate() {
-                if let Some(vf) = v {
-                    o[0] += vf.ekf.x[ekf::IX] - mean[i][0];
-                    o[1] += vf.ekf.x[ekf::IY] - mean[i][1];
-                    k += 1;
-                }
-            }
-            if k > 0 {
-                var += (o[0] * o[0] + o[1] * o[1]) / (k * k) as f64 / 2.0;
-            }
-        }
-        let sd = (var / n as f64).sqrt();
-        let sr = (self.cfg.rbpf.roughening_factor * sd).max(self.cfg.rbpf.roughening_min_m);
+        };
         // Mean range gradient per satellite slot over this epoch's vehicles.
         let ns = self.sats.len();
         let mut g = vec![[0.0; 2]; ns];
@@ -929,7 +934,11 @@ impl Rbpf {
             let mut r = stream(seed, ei, k as u64, 41);
             let z0: f64 = StandardNormal.sample(&mut r);
             let z1: f64 = StandardNormal.sample(&mut r);
-            let eta = [sr * z0, sr * z1];
+            let a = [sds[0] * z0, sds[1] * z1];
+            let eta = [
+                dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1],
+                dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1],
+            ];
             for v in p.veh.iter_mut().flatten() {
                 v.ekf.x[ekf::IX] += eta[0];
                 v.ekf.x[ekf::IY] += eta[1];
@@ -939,6 +948,66 @@ impl Rbpf {
             }
         }
     }
+}
+
+impl Rbpf {
+    /// Each particle's common offset: the mean over its vehicles of the vehicle's position
+    /// relative to the set's (unweighted) mean position of that vehicle.
+    fn common_offsets(parts: &[Particle], nv: usize) -> Vec<[f64; 2]> {
+        let mut mean = vec![[0.0; 2]; nv];
+        let mut cnt = vec![0usize; nv];
+        for p in parts {
+            for (i, v) in p.veh.iter().enumerate() {
+                if let Some(vf) = v {
+                    mean[i][0] += vf.ekf.x[ekf::IX];
+                    mean[i][1] += vf.ekf.x[ekf::IY];
+                    cnt[i] += 1;
+                }
+            }
+        }
+        for i in 0..nv {
+            if cnt[i] > 0 {
+                mean[i][0] /= cnt[i] as f64;
+                mean[i][1] /= cnt[i] as f64;
+            }
+        }
+        parts
+            .iter()
+            .map(|p| {
+                let mut o = [0.0; 2];
+                let mut k = 0;
+                for (i, v) in p.veh.iter().enumerate() {
+                    if let Some(vf) = v {
+                        o[0] += vf.ekf.x[ekf::IX] - mean[i][0];
+                        o[1] += vf.ekf.x[ekf::IY] - mean[i][1];
+                        k += 1;
+                    }
+                }
+                if k > 0 {
+                    [o[0] / k as f64, o[1] / k as f64]
+                } else {
+                    o
+                }
+            })
+            .collect()
+    }
+}
+
+/// Covariance of 2-D points, unweighted (`None`) or with normalised weights.
+fn offset_cov(o: &[[f64; 2]], w: Option<&[f64]>) -> nalgebra::Matrix2<f64> {
+    let n = o.len().max(1) as f64;
+    let wt = |k: usize| w.map_or(1.0 / n, |w| w[k]);
+    let mut m = [0.0; 2];
+    for (k, p) in o.iter().enumerate() {
+        m[0] += wt(k) * p[0];
+        m[1] += wt(k) * p[1];
+    }
+    let mut c = nalgebra::Matrix2::zeros();
+    for (k, p) in o.iter().enumerate() {
+        let d = nalgebra::Vector2::new(p[0] - m[0], p[1] - m[1]);
+        c += d * d.transpose() * wt(k);
+    }
+    c
 }
 
 impl Estimator for Rbpf {
@@ -1352,6 +1421,46 @@ mod tests {
         assert_eq!(robust_mean(&mut [2.0]), 2.0);
         let mut v = [1.0, 1.2, 0.8, 1.1, 0.9, 9.0];
         assert!((robust_mean(&mut v) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn observed_roughening_leaves_an_unweighted_offset_alone() {
+        use crate::estimate::synthetic::{generate, ScenarioParams};
+        let s = generate(&ScenarioParams {
+            seed: 4,
+            epochs: 40,
+            ..Default::default()
+        });
+        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+        // Spread of the common offset after one resampling with uniform weights (systematic
+        // resampling then keeps every particle once, and the map removed no spread).
+        let spread_growth = |mode: RougheningMode| {
+            let ctx = Context::new(proj.clone(), &s.map, s.ground_height_m);
+            let mut cfg = EstimatorConfig::default();
+            cfg.map.ground_height_m = s.ground_height_m;
+            cfg.rbpf.roughening_mode = mode;
+            cfg.rbpf.resample = Resample::Always;
+            let mut f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+            let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+            for e in &s.epochs[..30] {
+                f.step(e, &mut out).unwrap();
+            }
+            let trace = |f: &Rbpf| {
+                let c = offset_cov(&Rbpf::common_offsets(&f.parts, f.vehs.len()), None);
+                c[(0, 0)] + c[(1, 1)]
+            };
+            let before = trace(&f);
+            let n = f.parts.len();
+            let work = f.make_work(&s.epochs[30], &[]);
+            f.resample_and_roughen(&vec![1.0 / n as f64; n], &work);
+            (before, trace(&f))
+        };
+        let (b, a) = spread_growth(RougheningMode::Observed);
+        // Only the floor's jitter (0.01 m per axis) is added: 2e-4 m^2 expected.
+        assert!((a - b).abs() < 1e-3 && b > 1e-3, "{b} -> {a}");
+        let (b, a) = spread_growth(RougheningMode::Isotropic);
+        // Isotropic: factor 1 x the spread, the variance about doubles.
+        assert!(a > 1.5 * b, "{b} -> {a}");
     }
 
     #[test]
