@@ -223,6 +223,65 @@ fn message_panel<DB: DrawingBackend>(
         .map_err(|e| format!("{e:?}"))
 }
 
+/// The legend box every chart uses, at `position`, with labels of `font_px`.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    font_px: u32,
+    position: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", font_px))
+        .position(position)
+        .draw()
+        .map_err(|x| format!("{x:?}"))
+}
+
+/// A time series chart's content: the grey warm-up band from `t.0` over `y`, one line per
+/// method (only its positive points when `positive_only`, for a log axis) and the legend.
+fn draw_time_lines<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
+    lines: &[Line],
+    (t0, t1): (f64, f64),
+    (lo, hi): (f64, f64),
+    warmup_s: f64,
+    positive_only: bool,
+) -> Result<(), String> {
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
+    if warmup_s > 0.0 {
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(t0, lo), (t0 + warmup_s.min(t1 - t0), hi)],
+                RGBColor(230, 230, 230).filled(),
+            )))
+            .map_err(e)?
+            .label("warm-up (not scored)")
+            .legend(|(x, y)| {
+                Rectangle::new(
+                    [(x, y - 7), (x + 24, y + 7)],
+                    RGBColor(210, 210, 210).filled(),
+                )
+            });
+    }
+    for l in lines {
+        let c = method_color(&l.method);
+        chart
+            .draw_series(LineSeries::new(
+                l.points
+                    .iter()
+                    .copied()
+                    .filter(|p| !positive_only || p.1 > 0.0),
+                c.stroke_width(2),
+            ))
+            .map_err(e)?
+            .label(l.method.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+    }
+    draw_legend(chart, LABEL_PX, SeriesLabelPosition::UpperRight)
+}
+
 fn time_series<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
@@ -258,42 +317,7 @@ fn time_series<DB: DrawingBackend>(
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(e)?;
-        if warmup_s > 0.0 {
-            chart
-                .draw_series(std::iter::once(Rectangle::new(
-                    [(t0, lo), (t0 + warmup_s.min(t1 - t0), hi)],
-                    RGBColor(230, 230, 230).filled(),
-                )))
-                .map_err(e)?
-                .label("warm-up (not scored)")
-                .legend(|(x, y)| {
-                    Rectangle::new(
-                        [(x, y - 7), (x + 24, y + 7)],
-                        RGBColor(210, 210, 210).filled(),
-                    )
-                });
-        }
-        for l in lines {
-            let c = method_color(&l.method);
-            chart
-                .draw_series(LineSeries::new(
-                    l.points.iter().copied().filter(|p| p.1 > 0.0),
-                    c.stroke_width(2),
-                ))
-                .map_err(e)?
-                .label(l.method.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", LABEL_PX))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(e)?;
+        draw_time_lines(&mut chart, lines, (t0, t1), (lo, hi), warmup_s, true)?;
     } else {
         let (_, hi) = span(ys).unwrap_or((0.0, 1.0));
         let hi = (hi * 1.08).max(0.1);
@@ -314,39 +338,7 @@ fn time_series<DB: DrawingBackend>(
             .y_label_formatter(&|v| tick(*v))
             .draw()
             .map_err(e)?;
-        if warmup_s > 0.0 {
-            chart
-                .draw_series(std::iter::once(Rectangle::new(
-                    [(t0, 0.0), (t0 + warmup_s.min(t1 - t0), hi)],
-                    RGBColor(230, 230, 230).filled(),
-                )))
-                .map_err(e)?
-                .label("warm-up (not scored)")
-                .legend(|(x, y)| {
-                    Rectangle::new(
-                        [(x, y - 7), (x + 24, y + 7)],
-                        RGBColor(210, 210, 210).filled(),
-                    )
-                });
-        }
-        for l in lines {
-            let c = method_color(&l.method);
-            chart
-                .draw_series(LineSeries::new(l.points.iter().copied(), c.stroke_width(2)))
-                .map_err(e)?
-                .label(l.method.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", LABEL_PX))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(e)?;
+        draw_time_lines(&mut chart, lines, (t0, t1), (0.0, hi), warmup_s, false)?;
     }
     Ok(())
 }
@@ -402,14 +394,7 @@ fn cdf_plot<DB: DrawingBackend>(
             .label(format!("{method} ({n} epochs)"))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", LABEL_PX))
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(e)?;
+    draw_legend(&mut chart, LABEL_PX, SeriesLabelPosition::LowerRight)?;
     Ok(())
 }
 
@@ -493,14 +478,7 @@ fn bias_plot<DB: DrawingBackend>(
                 BLACK.mix(0.6),
             )))
             .map_err(e)?;
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", TICK_PX))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(e)?;
+        draw_legend(&mut chart, TICK_PX, SeriesLabelPosition::UpperRight)?;
     }
     Ok(())
 }
@@ -593,14 +571,7 @@ fn map_plot<DB: DrawingBackend>(
         .map_err(e)?
         .label("truth")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(3)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", LABEL_PX))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(e)?;
+    draw_legend(&mut chart, LABEL_PX, SeriesLabelPosition::UpperLeft)?;
     Ok(())
 }
 
