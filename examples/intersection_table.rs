@@ -79,6 +79,7 @@ fn main() {
             let (mut rms, mut c95, mut per) = (Vec::new(), Vec::new(), Vec::new());
             let mut reseeds = 0usize;
             let mut sd = Vec::new();
+            let (mut along, mut cross) = (Vec::new(), Vec::new());
             for sc in &scen {
                 let cfg = EstimatorConfig {
                     seed: est_seed.unwrap_or(sc.seed),
@@ -100,6 +101,8 @@ fn main() {
                 let met = sc.score(m, &est, 5.0).expect("score");
                 let h = met.horizontal.as_ref().map_or(f64::NAN, |h| h.rms_m);
                 rms.push(h);
+                along.push(met.along_track_rms_m.unwrap_or(f64::NAN));
+                cross.push(met.cross_track_rms_m.unwrap_or(f64::NAN));
                 c95.push(met.consistency_95.unwrap_or(f64::NAN));
                 per.push((h * 100.0).round() / 100.0);
                 if args.iter().any(|a| a == "--per-vehicle") {
@@ -137,10 +140,12 @@ fn main() {
                 format!("{:.2}", if pi == 0 { p.0 } else { p.1 })
             });
             println!(
-                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   mean sqrt(trace P) {:.2} m, re-seeded epochs {reseeds}, seeds {per:?}",
+                "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   mean sqrt(trace P) {:.2} m, along / cross {:.2} / {:.2} m, re-seeded epochs {reseeds}, seeds {per:?}",
                 100.0 * cm,
                 100.0 * cs,
-                mean_std(&sd).0
+                mean_std(&sd).0,
+                mean_std(&along).0,
+                mean_std(&cross).0
             );
         }
     }

@@ -51,6 +51,10 @@ pub enum LaneProbability {
     Exact,
     /// The paper's Monte Carlo with `map.mc_samples` samples.
     MonteCarlo,
+    /// Not the share on the lane but how well the Gaussian sits on a lane's centre line when
+    /// drivers keep within `map.lateral_sigma_m` of it (coopnav option): the expectation of
+    /// `exp(-n^2 / (2 sigma^2))` over the position, n the distance across the centre line.
+    CentreLine,
 }
 
 /// Form of the particle weight from the pseudo-ranges.
@@ -109,6 +113,20 @@ pub struct MotionConfig {
     pub adaptive: bool,
     /// Largest inflation factor of the adaptive process noise.
     pub adaptive_max_scale: f64,
+    /// Two motion modes per vehicle in every RBPF particle (coopnav default; the paper has one
+    /// mode; `ekf` and the smoother always use the single mode):
+    /// *cruise* with the `cruise_*` variances and *manoeuvre* with `sigma_ax2_m2s4` /
+    /// `sigma_ay2_m2s4`. Each particle's vehicle switches mode at random (`mode_switch_per_s`)
+    /// and the particle weights pick the mode the pseudo-ranges support, so a vehicle driving
+    /// steadily is smoothed with the small variance and a braking one is still tracked.
+    pub modes: bool,
+    /// sigma_ax^2 of the cruise mode (m^2/s^4).
+    pub cruise_sigma_ax2_m2s4: f64,
+    /// sigma_ay^2 of the cruise mode (m^2/s^4).
+    pub cruise_sigma_ay2_m2s4: f64,
+    /// Rate of switching between the modes (1/s); the probability over a step dt is
+    /// 1 - exp(-rate dt).
+    pub mode_switch_per_s: f64,
 }
 
 impl Default for MotionConfig {
@@ -121,6 +139,10 @@ impl Default for MotionConfig {
             min_heading_speed_mps: 0.5,
             adaptive: false,
             adaptive_max_scale: 20.0,
+            modes: true,
+            cruise_sigma_ax2_m2s4: 0.3,
+            cruise_sigma_ay2_m2s4: 0.01,
+            mode_switch_per_s: 0.2,
         }
     }
 }
@@ -170,7 +192,8 @@ impl Default for InitConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MapConfig {
-    /// How the on-lane probability is computed. coopnav default `exact`; paper `monte_carlo`.
+    /// How the map weight is computed. coopnav default `centre_line`; `exact` is the paper's
+    /// on-lane probability without sampling noise; paper `monte_carlo`.
     pub lane_probability: LaneProbability,
     /// N_m: Monte Carlo samples per vehicle and particle. Paper 100.
     pub mc_samples: usize,
@@ -185,18 +208,23 @@ pub struct MapConfig {
     pub min_lane_probability: f64,
     /// Height (m, ellipsoidal) used where the map's lanes carry no z.
     pub ground_height_m: f64,
+    /// Lateral standard deviation of a vehicle about its lane's centre line for
+    /// `lane_probability = "centre_line"` (m). 0.3 m: the lateral spread of human drivers in
+    /// naturalistic driving studies (about 0.2-0.4 m), the emulator's lateral wander.
+    pub lateral_sigma_m: f64,
 }
 
 impl Default for MapConfig {
     fn default() -> Self {
         MapConfig {
-            lane_probability: LaneProbability::Exact,
+            lane_probability: LaneProbability::CentreLine,
             mc_samples: 100,
             use_direction: true,
             max_heading_diff_deg: 60.0,
             min_direction_speed_mps: 1.0,
             min_lane_probability: 1e-6,
             ground_height_m: 260.0,
+            lateral_sigma_m: 0.3,
         }
     }
 }
@@ -388,6 +416,7 @@ impl EstimatorConfig {
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
             adaptive: false,
+            modes: false,
             ..self.motion.clone()
         };
         c.measurement.sigma_z2_m2 = 1.0;
@@ -503,6 +532,15 @@ impl EstimatorConfig {
             "motion.min_heading_speed_mps",
             self.motion.min_heading_speed_mps,
         )?;
+        pos(
+            "motion.cruise_sigma_ax2_m2s4",
+            self.motion.cruise_sigma_ax2_m2s4,
+        )?;
+        pos(
+            "motion.cruise_sigma_ay2_m2s4",
+            self.motion.cruise_sigma_ay2_m2s4,
+        )?;
+        nonneg("motion.mode_switch_per_s", self.motion.mode_switch_per_s)?;
         if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
             return Err(ConfigError::Invalid {
                 field: "motion.adaptive_max_scale",
@@ -511,6 +549,7 @@ impl EstimatorConfig {
             });
         }
         pos("measurement.sigma_z2_m2", self.measurement.sigma_z2_m2)?;
+        pos("map.lateral_sigma_m", self.map.lateral_sigma_m)?;
         if !(-90.0..90.0).contains(&self.measurement.elevation_mask_deg) {
             return Err(ConfigError::Invalid {
                 field: "measurement.elevation_mask_deg",

@@ -51,7 +51,8 @@ use super::single::{
 use super::{CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink};
 use crate::frames::GpsTime;
 use crate::map::prob::{
-    on_lane_probability_exact, on_lane_probability_mc_with, DirectionFilter, Gaussian2,
+    on_centre_line_weight, on_lane_probability_exact, on_lane_probability_mc_with, DirectionFilter,
+    Gaussian2,
 };
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -199,6 +200,8 @@ impl Gate {
 struct VehFilter {
     ekf: Ekf,
     adapt: f64,
+    /// Motion mode (with `motion.modes`): false cruise, true manoeuvre.
+    manoeuvre: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -234,7 +237,7 @@ struct VehWork {
 struct ParticleOut {
     dlogw: f64,
     rejected: Vec<u32>,
-    /// Log map weight of this epoch (sum over vehicles).
+    /// Per vehicle, the log of this epoch's map fit (the loss-of-lock test's number).
     log_map: Vec<f64>,
 }
 
@@ -245,7 +248,9 @@ pub struct Rbpf {
     method: &'static str,
     truth: Option<BTreeMap<u8, f64>>,
     gate: Gate,
-    q: ProcessNoise,
+    /// Process noise of the cruise and manoeuvre modes (the second is the one mode without
+    /// `motion.modes`).
+    q: [ProcessNoise; 2],
     sats: Vec<SatSlot>,
     vehs: Vec<VehSlot>,
     parts: Vec<Particle>,
@@ -280,6 +285,12 @@ impl Rbpf {
         }
         let gate = Gate::new(cfg.rbpf.alpha1, cfg.rbpf.alpha2, cfg.rbpf.alpha3);
         let q = process_noise(&cfg);
+        let cruise = ProcessNoise {
+            sigma_ax2_m2s4: cfg.motion.cruise_sigma_ax2_m2s4,
+            sigma_ay2_m2s4: cfg.motion.cruise_sigma_ay2_m2s4,
+            ..q
+        };
+        let q = [cruise, q];
         Ok(Rbpf {
             ctx,
             cfg,
@@ -527,6 +538,7 @@ impl Rbpf {
                         Some(VehFilter {
                             ekf: super::single::ekf_from_fix(&self.cfg, f, &Self::fix_shift(f, &c)),
                             adapt: 1.0,
+                            manoeuvre: true,
                         })
                     })
                     .collect();
@@ -560,6 +572,7 @@ impl Rbpf {
                 p.veh.push(Some(VehFilter {
                     ekf: super::single::ekf_from_fix(&self.cfg, &f, &Self::fix_shift(&f, &c)),
                     adapt: 1.0,
+                    manoeuvre: true,
                 }));
             }
             fresh.push(vslot);
@@ -664,7 +677,7 @@ impl Rbpf {
         cfg: &EstimatorConfig,
         ctx: &Context,
         gate: &Gate,
-        q: &ProcessNoise,
+        q: &[ProcessNoise; 2],
         p: &mut Particle,
         work: &[VehWork],
         mc_z: &[Vec<[f64; 2]>],
@@ -681,7 +694,16 @@ impl Rbpf {
                 continue;
             };
             if !w.fresh {
-                vf.ekf = ekf::predict(&vf.ekf, q, w.dt_s, vf.adapt);
+                let qm = if cfg.motion.modes {
+                    let u: f64 = rng.random();
+                    if u < -(-cfg.motion.mode_switch_per_s * w.dt_s).exp_m1() {
+                        vf.manoeuvre = !vf.manoeuvre;
+                    }
+                    &q[vf.manoeuvre as usize]
+                } else {
+                    &q[1]
+                };
+                vf.ekf = ekf::predict(&vf.ekf, qm, w.dt_s, vf.adapt);
                 let x0 = vf.ekf.x;
                 let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
                 let ns = w.geom.sats.len();
@@ -741,21 +763,35 @@ impl Rbpf {
                 ],
             };
             let dir = Self::direction_of(cfg, e);
-            let pm = match cfg.map.lane_probability {
+            // Map weight, and the fit the loss-of-lock test reads (the same number except for
+            // the centre-line weight, whose fit leaves out what a wide Gaussian pays).
+            let (pm, fit) = match cfg.map.lane_probability {
                 LaneProbability::Exact => {
-                    on_lane_probability_exact(ctx.lanes.as_ref(), &g, dir.as_ref(), scratch)
+                    let p =
+                        on_lane_probability_exact(ctx.lanes.as_ref(), &g, dir.as_ref(), scratch);
+                    (p, p)
                 }
-                LaneProbability::MonteCarlo => on_lane_probability_mc_with(
+                LaneProbability::CentreLine => on_centre_line_weight(
                     ctx.lanes.as_ref(),
                     &g,
                     dir.as_ref(),
-                    &mc_z[wi],
+                    cfg.map.lateral_sigma_m,
                     scratch,
                 ),
+                LaneProbability::MonteCarlo => {
+                    let p = on_lane_probability_mc_with(
+                        ctx.lanes.as_ref(),
+                        &g,
+                        dir.as_ref(),
+                        &mc_z[wi],
+                        scratch,
+                    );
+                    (p, p)
+                }
             };
-            let lm = pm.max(cfg.map.min_lane_probability).ln();
-            dlogw += lm;
-            log_map[wi] = lm;
+            let floor = cfg.map.min_lane_probability;
+            dlogw += pm.max(floor).ln();
+            log_map[wi] = fit.max(floor).ln();
         }
         if !dlogw.is_finite() {
             dlogw = f64::NEG_INFINITY;
@@ -1245,6 +1281,7 @@ impl Rbpf {
                 p.veh[slot] = Some(VehFilter {
                     ekf: super::single::ekf_from_fix(&self.cfg, &f, &Self::fix_shift(&f, &c)),
                     adapt: 1.0,
+                    manoeuvre: true,
                 });
             }
             self.vehs[slot].lock.clear();

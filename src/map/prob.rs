@@ -413,6 +413,66 @@ pub fn on_lane_probability_exact(
     p.min(1.0)
 }
 
+/// Centre-line weight of one straight segment: the expectation under the Gaussian of
+/// `exp(-n^2 / (2 sigma^2))` (n the distance across the centre line) over the segment's
+/// along-track extent [0, L] of the centre line. In [0, 1]; 1 for a point on the centre line.
+///
+/// The kernel times the Gaussian is Gaussian again: the mass is
+/// `sqrt(sigma^2 / (v_n + sigma^2)) exp(-m_n^2 / (2 (v_n + sigma^2)))` and the along-track
+/// coordinate given the kernel has mean `m_t - c_tn m_n / (v_n + sigma^2)` and variance
+/// `v_t - c_tn^2 / (v_n + sigma^2)`, whose normal CDF over [0, L] is the share on this segment.
+/// Consecutive segments of a lane meet where their mitred cut crosses the centre line, so they
+/// share the centre line's along-track extent without overlap.
+///
+/// Returns (weight, fit): the weight, and the same without the factor
+/// `sqrt(sigma^2 / (v_n + sigma^2))` that a wide Gaussian pays even when it is centred on the
+/// lane — how far the mean sits from the centre line in its own standard deviations, 1 on it.
+pub fn segment_centre_weight(seg: &LaneSegment, g: &Gaussian2, sigma_m: f64) -> (f64, f64) {
+    let (mt, mn) = seg.local(g.mean);
+    let (u, nv) = (seg.u, [-seg.u[1], seg.u[0]]);
+    let c = &g.cov;
+    let quad = |a: [f64; 2], b: [f64; 2]| {
+        a[0] * (c[0][0] * b[0] + c[0][1] * b[1]) + a[1] * (c[1][0] * b[0] + c[1][1] * b[1])
+    };
+    let vt = quad(u, u).max(1e-18);
+    let vn = quad(nv, nv).max(0.0);
+    let ctn = quad(u, nv);
+    let s2 = vn + sigma_m * sigma_m;
+    let fit = (-0.5 * mn * mn / s2).exp();
+    let tm = mt - ctn / s2 * mn;
+    let ts = (vt - ctn * ctn / s2).max(1e-18).sqrt();
+    let along = (normal_cdf((seg.len_m - tm) / ts) - normal_cdf(-tm / ts)).max(0.0);
+    let fit = (fit * along).clamp(0.0, 1.0);
+    ((sigma_m * sigma_m / s2).sqrt() * fit, fit)
+}
+
+/// Centre-line weight over the admitted lanes (sum over segments, each of weight and fit
+/// clamped to 1): how well the Gaussian sits on a lane's centre line when drivers keep within
+/// about `sigma_m` of it. Returns (weight, fit) as [`segment_centre_weight`] does.
+pub fn on_centre_line_weight(
+    src: &dyn SegmentSource,
+    g: &Gaussian2,
+    dir: Option<&DirectionFilter>,
+    sigma_m: f64,
+    scratch: &mut Vec<u32>,
+) -> (f64, f64) {
+    scratch.clear();
+    let r = TAIL_SIGMAS * (g.max_sigma() + sigma_m);
+    src.segments_near(g.mean, r, scratch);
+    let segs = src.segments();
+    let (mut w, mut fit) = (0.0, 0.0);
+    for &i in scratch.iter() {
+        let s = &segs[i as usize];
+        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
+            continue;
+        }
+        let (sw, sf) = segment_centre_weight(s, g, sigma_m);
+        w += sw;
+        fit += sf;
+    }
+    (w.min(1.0), fit.min(1.0))
+}
+
 /// Monte Carlo estimate with `n` samples (the paper's N_m): the share of samples that fall on
 /// any admitted lane.
 pub fn on_lane_probability_mc<R: Rng + ?Sized>(
