@@ -1,6 +1,7 @@
 //! One RBPF epoch on the synthetic paper scenario (4 vehicles, 6 satellites): the paper's
-//! configuration (200 particles, Monte Carlo map weight with N_m = 100) and coopnav's default
-//! (exact lane probability), on one thread and on two; particle-count scaling (50-400); and
+//! configuration (200 particles, Monte Carlo map weight with N_m = 100), the exact-lane
+//! configuration (coopnav's defaults with `map.lane_probability = "exact"`) and coopnav's
+//! defaults (centre-line map weight, two motion modes), on one thread and on two; particle-count scaling (50-400); and
 //! vehicle-count scaling (4-40 vehicles: the scenario's four repeated, in groups of at most 4
 //! as by default, and as one group with `groups.max_vehicles = 0`).
 //! Run: `cargo bench --bench rbpf`.
@@ -97,7 +98,9 @@ impl Runner {
 
 fn bench(c: &mut Criterion) {
     let paper = EstimatorConfig::default().paper_preset();
-    let exact = EstimatorConfig::default();
+    let default = EstimatorConfig::default();
+    let mut exact = default.clone();
+    exact.map.lane_probability = coopnav::estimate::config::LaneProbability::Exact;
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -105,7 +108,8 @@ fn bench(c: &mut Criterion) {
             .unwrap();
         for (name, method, cfg) in [
             ("paper_mc100", "rbpf_paper", &paper),
-            ("default_exact", "rbpf", &exact),
+            ("exact", "rbpf", &exact),
+            ("default", "rbpf", &default),
         ] {
             let mut r = Runner::new(method, cfg.clone());
             c.bench_function(
@@ -120,11 +124,11 @@ fn bench(c: &mut Criterion) {
         .unwrap();
     for particles in [50usize, 100, 200, 400] {
         for vehicles in [4usize, 16] {
-            let mut cfg = exact.clone();
+            let mut cfg = default.clone();
             cfg.rbpf.particles = particles;
             let mut r = Runner::with_copies("rbpf", cfg, vehicles / 4);
             c.bench_function(
-                &format!("rbpf_epoch/default_exact/{vehicles}veh_{particles}p_6sat/1thr"),
+                &format!("rbpf_epoch/default/{vehicles}veh_{particles}p_6sat/1thr"),
                 |b| b.iter_custom(|iters| pool.install(|| r.timed(iters))),
             );
         }
@@ -140,7 +144,7 @@ fn bench(c: &mut Criterion) {
             if vehicles == 4 && max_vehicles == 0 {
                 continue;
             }
-            let mut cfg = exact.clone();
+            let mut cfg = default.clone();
             cfg.groups.max_vehicles = max_vehicles;
             for (threads, p) in [(1usize, &pool), (2, &pool2)] {
                 let mut r = Runner::with_copies("rbpf", cfg.clone(), vehicles / 4);

@@ -61,11 +61,13 @@ fn main() {
     let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).expect("fcd");
     println!("| preset | method | RMS m (mean +- std) | in 95 % ellipse | paper RMS |");
     println!("| --- | --- | --- | --- | --- |");
-    for (pi, preset) in ["paper-multipath-free", "paper-multipath"]
+    // The paper's two presets, and `realistic` (lateral wander, elevation-dependent multipath,
+    // every satellite) when asked for with `--preset realistic`.
+    for (pi, preset) in ["paper-multipath-free", "paper-multipath", "realistic"]
         .iter()
         .enumerate()
     {
-        if only_preset.as_deref().is_some_and(|o| o != *preset) {
+        if only_preset.as_deref().map_or(pi == 2, |o| o != *preset) {
             continue;
         }
         let scen: Vec<EmulatedScenario> = seed_list
@@ -137,7 +139,11 @@ fn main() {
             let (rm, rs) = mean_std(&rms);
             let (cm, cs) = mean_std(&c95);
             let p = paper(m).map_or("-".to_string(), |p| {
-                format!("{:.2}", if pi == 0 { p.0 } else { p.1 })
+                match pi {
+                    0 => format!("{:.2}", p.0),
+                    1 => format!("{:.2}", p.1),
+                    _ => "-".to_string(),
+                }
             });
             println!(
                 "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   mean sqrt(trace P) {:.2} m, along / cross {:.2} / {:.2} m, re-seeded epochs {reseeds}, seeds {per:?}",

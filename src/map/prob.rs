@@ -756,6 +756,103 @@ mod tests {
         assert!((e - m).abs() < 0.0045, "exact {e} vs MC {m}");
     }
 
+    /// Monte Carlo of the centre-line kernel over one segment's centre-line extent.
+    fn centre_mc(seg: &LaneSegment, g: &Gaussian2, sigma_m: f64, n: usize) -> (f64, f64) {
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(9);
+        let c = &g.cov;
+        let l11 = c[0][0].sqrt();
+        let l21 = c[1][0] / l11;
+        let l22 = (c[1][1] - l21 * l21).sqrt();
+        let (mut acc, mut acc2) = (0.0, 0.0);
+        for _ in 0..n {
+            let z0: f64 = StandardNormal.sample(&mut rng);
+            let z1: f64 = StandardNormal.sample(&mut rng);
+            let p = [g.mean[0] + l11 * z0, g.mean[1] + l21 * z0 + l22 * z1];
+            let (t, nn) = seg.local(p);
+            let k = if (0.0..=seg.len_m).contains(&t) {
+                (-0.5 * nn * nn / (sigma_m * sigma_m)).exp()
+            } else {
+                0.0
+            };
+            acc += k;
+            acc2 += k * k;
+        }
+        let m = acc / n as f64;
+        (m, ((acc2 / n as f64 - m * m) / n as f64).sqrt())
+    }
+
+    #[test]
+    fn centre_line_weight_is_the_kernel_expectation() {
+        let set = LaneSet::from_map(&map());
+        let east = &set.segments()[0];
+        // Inside a long lane, uncorrelated: the closed form by hand. n = y + 1.75 ~
+        // N(0.5, 0.16), kernel sigma 0.3: sqrt(0.09 / 0.25) exp(-0.25 / 0.5).
+        let g = Gaussian2 {
+            mean: [0.0, -1.25],
+            cov: [[1.0, 0.0], [0.0, 0.16]],
+        };
+        let (w, fit) = segment_centre_weight(east, &g, 0.3);
+        let want = 0.6 * (-0.5f64).exp();
+        assert!((w - want).abs() < 1e-12, "{w} vs {want}");
+        assert!((fit - (-0.5f64).exp()).abs() < 1e-12);
+        // A point on the centre line weighs 1; far across, nothing.
+        let on = Gaussian2 {
+            mean: [0.0, -1.75],
+            cov: [[1e-12, 0.0], [0.0, 1e-12]],
+        };
+        assert!((segment_centre_weight(east, &on, 0.3).0 - 1.0).abs() < 1e-9);
+        let off = Gaussian2 {
+            mean: [0.0, 5.0],
+            ..on
+        };
+        assert!(segment_centre_weight(east, &off, 0.3).0 < 1e-12);
+        // Correlated and straddling the lane's end: against a large Monte Carlo.
+        for g in [
+            Gaussian2 {
+                mean: [99.0, -1.0],
+                cov: [[2.0, 0.6], [0.6, 1.0]],
+            },
+            Gaussian2 {
+                mean: [-99.5, -2.2],
+                cov: [[0.8, -0.3], [-0.3, 0.5]],
+            },
+        ] {
+            let (w, _) = segment_centre_weight(east, &g, 0.3);
+            let (m, sd) = centre_mc(east, &g, 0.3, 400_000);
+            assert!((w - m).abs() < 4.0 * sd + 1e-4, "closed form {w} vs MC {m} +- {sd}");
+        }
+    }
+
+    #[test]
+    fn centre_line_weight_does_not_count_a_joint_twice() {
+        // One straight lane, and the same lane cut into two collinear segments.
+        let one = RoadMap {
+            lanes: vec![lane("a", vec![[0.0, 0.0], [100.0, 0.0]])],
+            ..Default::default()
+        };
+        let two = RoadMap {
+            lanes: vec![lane("a", vec![[0.0, 0.0], [50.0, 0.0], [100.0, 0.0]])],
+            ..Default::default()
+        };
+        let g = Gaussian2 {
+            mean: [50.2, 0.4],
+            cov: [[4.0, 0.5], [0.5, 0.3]],
+        };
+        let (s1, s2) = (LaneSet::from_map(&one), LaneSet::from_map(&two));
+        let a = on_centre_line_weight(&s1, &g, None, 0.3, &mut Vec::new());
+        let b = on_centre_line_weight(&s2, &g, None, 0.3, &mut Vec::new());
+        assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12, "{a:?} vs {b:?}");
+        // The direction filter removes a lane driven the other way.
+        let west = DirectionFilter {
+            heading: [-1.0, 0.0],
+            min_cos: 0.5,
+        };
+        assert_eq!(
+            on_centre_line_weight(&s1, &g, Some(&west), 0.3, &mut Vec::new()),
+            (0.0, 0.0)
+        );
+    }
+
     #[test]
     fn height_comes_from_lane_z_or_default() {
         let mut m = map();
