@@ -88,6 +88,20 @@ pub enum RougheningMode {
     /// Along each principal direction of the weighted spread, at most the spread the map
     /// weight removed in that direction this epoch.
     Observed,
+    /// Liu and West's kernel shrinkage: each particle's common offset o moves to
+    /// a o + (1 - a) mean + h L z with h = `rbpf.roughening_factor` (at most 1),
+    /// a = sqrt(1 - h^2) and L L^T the resampled set's common-offset covariance: the cloud's
+    /// mean and covariance are kept in every direction, so roughening adds spread nowhere
+    /// (in particular not along a street the map cannot see the offset on).
+    Shrink,
+    /// Moment-matched resampling: each particle's common offset o moves to
+    /// m_w + a (o - m_r) + J^1/2 z, where m_w and C_w are the weighted mean and covariance of
+    /// the offsets before resampling, m_r and C_r those of the resampled set,
+    /// a = sqrt(1 - h^2) with h = `rbpf.roughening_factor` (at most 1) and J the positive part
+    /// of C_w - a^2 C_r. Resampling then changes neither the mean nor the covariance of the
+    /// offset: where the weights say nothing (an offset along a street) the cloud neither
+    /// drifts (genetic drift of a low effective sample size) nor collapses nor inflates.
+    Moments,
 }
 
 /// Motion model of the per-vehicle EKFs (paper eq. for R_t).
@@ -127,6 +141,22 @@ pub struct MotionConfig {
     /// Rate of switching between the modes (1/s); the probability over a step dt is
     /// 1 - exp(-rate dt).
     pub mode_switch_per_s: f64,
+    /// Across-track acceleration variance where the lane geometry turns (m^2/s^4; RBPF only,
+    /// coopnav option; 0 = off): a vehicle whose predicted position (the particles' mean) is
+    /// within `turn_radius_m` of a junction-internal lane that turns by more than
+    /// `turn_min_deg` gets at least this sigma_ay^2 in every mode, so a 90 degree turn
+    /// (centripetal acceleration v^2 / r, about 2-4 m/s^2 at urban speeds) is followed while
+    /// straight driving keeps the small across-track variance.
+    pub turn_sigma_ay2_m2s4: f64,
+    /// Distance from a turning junction-internal lane within which `turn_sigma_ay2_m2s4`
+    /// applies (m).
+    pub turn_radius_m: f64,
+    /// Smallest heading change between a junction-internal lane's first and last piece for it
+    /// to count as a turn (deg).
+    pub turn_min_deg: f64,
+    /// With `modes`, apply `turn_sigma_ay2_m2s4` in the manoeuvre mode only (the particle
+    /// weights then pick whether a vehicle near a turn is turning); otherwise in both modes.
+    pub turn_manoeuvre_only: bool,
 }
 
 impl Default for MotionConfig {
@@ -143,6 +173,10 @@ impl Default for MotionConfig {
             cruise_sigma_ax2_m2s4: 0.3,
             cruise_sigma_ay2_m2s4: 0.01,
             mode_switch_per_s: 0.2,
+            turn_sigma_ay2_m2s4: 0.0,
+            turn_radius_m: 5.0,
+            turn_min_deg: 30.0,
+            turn_manoeuvre_only: false,
         }
     }
 }
@@ -279,6 +313,17 @@ pub struct RbpfConfig {
     pub particles: usize,
     /// sigma_c^2: common-bias random walk (m^2/s^2). Paper 0.01.
     pub sigma_c2_m2s2: f64,
+    /// Anchor of the common biases to the broadcast models' error budget (coopnav option;
+    /// 0 = off, the paper's random walk): with a correlation time > 0 every common bias is a
+    /// first-order Gauss-Markov process b' = phi b + w, phi = exp(-dt / tau),
+    /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + sigma_c^2 dt^2, which reverts toward 0
+    /// (the broadcast models are unbiased) and keeps the prior sd as the process's
+    /// stationary spread. The prior enters through the dynamics, never as a per-epoch weight,
+    /// so it is not counted again each epoch. Correlation time tau (s).
+    pub bias_correlation_s: f64,
+    /// Stationary standard deviation of a common bias under the Gauss-Markov anchor (m): the
+    /// broadcast models' residual budget per satellite.
+    pub bias_prior_sigma_m: f64,
     /// alpha_1: below F^-1(alpha_1) a pseudo-range is accepted with certainty. Paper 0.95.
     pub alpha1: f64,
     /// alpha_2: above F^-1(alpha_2) rejected with certainty; 1 means never certain. Paper 1.
@@ -340,6 +385,8 @@ impl Default for RbpfConfig {
         RbpfConfig {
             particles: 200,
             sigma_c2_m2s2: 0.01,
+            bias_correlation_s: 0.0,
+            bias_prior_sigma_m: 3.0,
             alpha1: 0.95,
             alpha2: 1.0,
             alpha3: 0.99,
@@ -433,6 +480,7 @@ impl EstimatorConfig {
             resample: Resample::Always,
             init: BiasInit::Truth,
             truth_sigma_n2_m2: 0.25,
+            bias_correlation_s: 0.0,
             roughening_factor: 0.0,
             lock_window_s: 0.0,
             ..self.rbpf.clone()
@@ -541,6 +589,18 @@ impl EstimatorConfig {
             self.motion.cruise_sigma_ay2_m2s4,
         )?;
         nonneg("motion.mode_switch_per_s", self.motion.mode_switch_per_s)?;
+        nonneg(
+            "motion.turn_sigma_ay2_m2s4",
+            self.motion.turn_sigma_ay2_m2s4,
+        )?;
+        nonneg("motion.turn_radius_m", self.motion.turn_radius_m)?;
+        if !(self.motion.turn_min_deg >= 0.0 && self.motion.turn_min_deg < 180.0) {
+            return Err(ConfigError::Invalid {
+                field: "motion.turn_min_deg",
+                value: self.motion.turn_min_deg.to_string(),
+                expected: "an angle in [0, 180) degrees",
+            });
+        }
         if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
             return Err(ConfigError::Invalid {
                 field: "motion.adaptive_max_scale",
@@ -594,6 +654,8 @@ impl EstimatorConfig {
         )?;
         count("rbpf.particles", self.rbpf.particles)?;
         nonneg("rbpf.sigma_c2_m2s2", self.rbpf.sigma_c2_m2s2)?;
+        nonneg("rbpf.bias_correlation_s", self.rbpf.bias_correlation_s)?;
+        pos("rbpf.bias_prior_sigma_m", self.rbpf.bias_prior_sigma_m)?;
         unit_open("rbpf.alpha1", self.rbpf.alpha1)?;
         if !(self.rbpf.alpha2 > self.rbpf.alpha1 && self.rbpf.alpha2 <= 1.0) {
             return Err(ConfigError::Invalid {
@@ -609,6 +671,18 @@ impl EstimatorConfig {
         pos("rbpf.init_spread_factor", self.rbpf.init_spread_factor)?;
         nonneg("rbpf.init_spread_m", self.rbpf.init_spread_m)?;
         nonneg("rbpf.roughening_factor", self.rbpf.roughening_factor)?;
+        if matches!(
+            self.rbpf.roughening_mode,
+            RougheningMode::Shrink | RougheningMode::Moments
+        ) && self.rbpf.roughening_factor > 1.0
+        {
+            return Err(ConfigError::Invalid {
+                field: "rbpf.roughening_factor",
+                value: self.rbpf.roughening_factor.to_string(),
+                expected:
+                    "a number in [0, 1] with rbpf.roughening_mode = \"shrink\" or \"moments\"",
+            });
+        }
         nonneg("rbpf.roughening_min_m", self.rbpf.roughening_min_m)?;
         nonneg("rbpf.init_window_s", self.rbpf.init_window_s)?;
         nonneg("rbpf.lock_window_s", self.rbpf.lock_window_s)?;

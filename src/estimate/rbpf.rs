@@ -52,7 +52,7 @@ use super::{CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, 
 use crate::frames::GpsTime;
 use crate::map::prob::{
     on_centre_line_weight, on_lane_probability_exact, on_lane_probability_mc_with, DirectionFilter,
-    Gaussian2,
+    Gaussian2, SegmentSource,
 };
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -110,6 +110,43 @@ fn median_sorted(v: &[f64]) -> f64 {
     } else {
         0.5 * (v[n / 2 - 1] + v[n / 2])
     }
+}
+
+/// The common biases' transition over `dt_s`: b' = phi b + sd z. The paper's random walk
+/// (phi = 1, sd = sigma_c dt) or, with `rbpf.bias_correlation_s` > 0, the Gauss-Markov anchor
+/// (phi = exp(-dt / tau), sd^2 = sigma_p^2 (1 - phi^2) + sigma_c^2 dt^2).
+fn bias_transition(cfg: &EstimatorConfig, dt_s: f64) -> (f64, f64) {
+    let rw = cfg.rbpf.sigma_c2_m2s2 * dt_s * dt_s;
+    let tau = cfg.rbpf.bias_correlation_s;
+    if tau > 0.0 {
+        let phi = (-dt_s / tau).exp();
+        let sp2 = cfg.rbpf.bias_prior_sigma_m.powi(2);
+        // 1 - phi^2 without cancellation for dt << tau.
+        let one_m_phi2 = -(-2.0 * dt_s / tau).exp_m1();
+        (phi, (sp2 * one_m_phi2 + rw).sqrt())
+    } else {
+        (1.0, rw.sqrt())
+    }
+}
+
+/// Per segment of `lanes`: whether it belongs to a junction-internal lane (id starting with
+/// ':') whose heading turns by more than `min_deg` between its first and last piece.
+fn turning_segments(lanes: &dyn SegmentSource, min_deg: f64) -> Vec<bool> {
+    let segs = lanes.segments();
+    // Per lane: first and last piece's direction.
+    let mut ends: BTreeMap<usize, ([f64; 2], [f64; 2])> = BTreeMap::new();
+    for sg in segs {
+        ends.entry(sg.lane)
+            .and_modify(|e| e.1 = sg.u)
+            .or_insert((sg.u, sg.u));
+    }
+    let min_cos = min_deg.to_radians().cos();
+    segs.iter()
+        .map(|sg| {
+            let (a, b) = ends[&sg.lane];
+            lanes.lane_id(sg.lane).starts_with(':') && a[0] * b[0] + a[1] * b[1] < min_cos
+        })
+        .collect()
 }
 
 /// Pushes one epoch's (rejected share, log on-lane probability) into a lock window and, once
@@ -231,6 +268,8 @@ struct VehWork {
     sat_slot: Vec<usize>,
     dt_s: f64,
     fresh: bool,
+    /// Near a turning junction-internal lane (`motion.turn_sigma_ay2_m2s4` applies).
+    turn: bool,
 }
 
 /// What one particle reports back from its update.
@@ -251,6 +290,8 @@ pub struct Rbpf {
     /// Process noise of the cruise and manoeuvre modes (the second is the one mode without
     /// `motion.modes`).
     q: [ProcessNoise; 2],
+    /// Per lane segment of the context: part of a turning junction-internal lane.
+    turn_segs: Vec<bool>,
     sats: Vec<SatSlot>,
     vehs: Vec<VehSlot>,
     parts: Vec<Particle>,
@@ -291,7 +332,9 @@ impl Rbpf {
             ..q
         };
         let q = [cruise, q];
+        let turn_segs = turning_segments(ctx.lanes.as_ref(), cfg.motion.turn_min_deg);
         Ok(Rbpf {
+            turn_segs,
             ctx,
             cfg,
             method,
@@ -703,6 +746,18 @@ impl Rbpf {
                 } else {
                     &q[1]
                 };
+                let qt;
+                let qm = if w.turn
+                    && (vf.manoeuvre || !cfg.motion.modes || !cfg.motion.turn_manoeuvre_only)
+                {
+                    qt = ProcessNoise {
+                        sigma_ay2_m2s4: qm.sigma_ay2_m2s4.max(cfg.motion.turn_sigma_ay2_m2s4),
+                        ..*qm
+                    };
+                    &qt
+                } else {
+                    qm
+                };
                 vf.ekf = ekf::predict(&vf.ekf, qm, w.dt_s, vf.adapt);
                 let x0 = vf.ekf.x;
                 let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
@@ -901,6 +956,19 @@ impl Rbpf {
         } else {
             None
         };
+        // Moment-matched roughening: the offsets and their weighted mean and covariance before
+        // resampling (the moments resampling must not change).
+        let pre = (self.cfg.rbpf.roughening_factor > 0.0
+            && self.cfg.rbpf.roughening_mode == RougheningMode::Moments)
+            .then(|| {
+                let o = Self::common_offsets(&self.parts, self.vehs.len());
+                let m = o
+                    .iter()
+                    .zip(w)
+                    .fold([0.0; 2], |m, (p, &pw)| [m[0] + pw * p[0], m[1] + pw * p[1]]);
+                let c = offset_cov(&o, Some(w));
+                (o, m, c)
+            });
         let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 31);
         let idx = systematic(w, n, rng.random::<f64>());
         // Copy into the spare set, reusing its allocations, then swap.
@@ -919,7 +987,54 @@ impl Rbpf {
         }
         let min_sd = self.cfg.rbpf.roughening_min_m;
         // Roughening directions and standard deviations (2 x 2: columns are directions).
+        let mode = self.cfg.rbpf.roughening_mode;
+        // Liu-West shrinkage: per particle, the offset's pull toward the mean (a - 1)(o - mean).
+        let mut pull: Vec<[f64; 2]> = Vec::new();
         let (dirs, sds) = match before {
+            None if mode == RougheningMode::Moments => {
+                let (o, mw, cw) = pre.expect("computed for this mode");
+                let h = f.min(1.0);
+                let a = (1.0 - h * h).sqrt();
+                let or: Vec<[f64; 2]> = idx.iter().map(|&i| o[i]).collect();
+                let mr = or.iter().fold([0.0; 2], |m, p| [m[0] + p[0], m[1] + p[1]]);
+                let mr = [mr[0] / n as f64, mr[1] / n as f64];
+                let cr = offset_cov(&or, None);
+                // o' = m_w + a (o - m_r) + J^1/2 z with J = C_w - a^2 C_r (its positive part):
+                // mean m_w and covariance C_w whatever resampling kept of the spread.
+                pull = or
+                    .iter()
+                    .map(|p| {
+                        [
+                            mw[0] - mr[0] + (a - 1.0) * (p[0] - mr[0]),
+                            mw[1] - mr[1] + (a - 1.0) * (p[1] - mr[1]),
+                        ]
+                    })
+                    .collect();
+                let e = nalgebra::SymmetricEigen::new(cw - cr * (a * a));
+                let mut sds = [0.0; 2];
+                for i in 0..2 {
+                    sds[i] = e.eigenvalues[i].max(0.0).sqrt().max(min_sd);
+                }
+                (e.eigenvectors, sds)
+            }
+            None if mode == RougheningMode::Shrink => {
+                let h = f.min(1.0);
+                let a = (1.0 - h * h).sqrt();
+                let o = Self::common_offsets(&self.parts, self.vehs.len());
+                let c = offset_cov(&o, None);
+                let m = o.iter().fold([0.0; 2], |m, p| [m[0] + p[0], m[1] + p[1]]);
+                let m = [m[0] / n as f64, m[1] / n as f64];
+                pull = o
+                    .iter()
+                    .map(|p| [(a - 1.0) * (p[0] - m[0]), (a - 1.0) * (p[1] - m[1])])
+                    .collect();
+                let e = nalgebra::SymmetricEigen::new(c);
+                let mut sds = [0.0; 2];
+                for i in 0..2 {
+                    sds[i] = (h * e.eigenvalues[i].max(0.0).sqrt()).max(min_sd);
+                }
+                (e.eigenvectors, sds)
+            }
             None => {
                 // Isotropic: factor x the spread of the resampled set's common offset.
                 let o = Self::common_offsets(&self.parts, self.vehs.len());
@@ -971,9 +1086,10 @@ impl Rbpf {
             let z0: f64 = StandardNormal.sample(&mut r);
             let z1: f64 = StandardNormal.sample(&mut r);
             let a = [sds[0] * z0, sds[1] * z1];
+            let pl = pull.get(k).copied().unwrap_or([0.0; 2]);
             let eta = [
-                dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1],
-                dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1],
+                dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1] + pl[0],
+                dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1] + pl[1],
             ];
             for v in p.veh.iter_mut().flatten() {
                 v.ekf.x[ekf::IX] += eta[0];
@@ -1077,13 +1193,13 @@ impl Estimator for Rbpf {
             let dt = self
                 .last_time
                 .map_or(self.cfg.dt_s, |t| epoch.time.diff_s(&t));
-            let sc = self.cfg.rbpf.sigma_c2_m2s2.sqrt() * dt;
+            let (phi, sc) = bias_transition(&self.cfg, dt);
             let (seed, ei) = (self.cfg.seed, self.epoch_index);
             for (k, p) in self.parts.iter_mut().enumerate() {
                 let mut r = stream(seed, ei, k as u64, 51);
                 for b in p.bias.iter_mut() {
                     let z: f64 = StandardNormal.sample(&mut r);
-                    *b += sc * z;
+                    *b = phi * *b + sc * z;
                 }
             }
         }
@@ -1288,6 +1404,20 @@ impl Rbpf {
         }
     }
 
+    /// Whether `xy` is within `motion.turn_radius_m` of a turning junction-internal lane (false
+    /// while the turn noise is off).
+    fn near_turn(&self, xy: [f64; 2]) -> bool {
+        if self.cfg.motion.turn_sigma_ay2_m2s4 <= 0.0 {
+            return false;
+        }
+        let r = self.cfg.motion.turn_radius_m;
+        let mut near = Vec::new();
+        self.ctx.lanes.segments_near(xy, r, &mut near);
+        let segs = self.ctx.lanes.segments();
+        near.iter()
+            .any(|&i| self.turn_segs[i as usize] && segs[i as usize].distance_m(xy) <= r)
+    }
+
     fn make_work(&self, epoch: &GroupEpoch, fresh: &[usize]) -> Vec<VehWork> {
         let mut work = Vec::new();
         for ve in &epoch.vehicles {
@@ -1327,6 +1457,7 @@ impl Rbpf {
                 sat_slot: Vec::new(),
                 dt_s: dt,
                 fresh: is_fresh,
+                turn: self.near_turn(xy),
             });
         }
         work
