@@ -146,7 +146,11 @@ pub struct MotionConfig {
     /// within `turn_radius_m` of a junction-internal lane that turns by more than
     /// `turn_min_deg` gets at least this sigma_ay^2 in every mode, so a 90 degree turn
     /// (centripetal acceleration v^2 / r, about 2-4 m/s^2 at urban speeds) is followed while
-    /// straight driving keeps the small across-track variance.
+    /// straight driving keeps the small across-track variance. Default 4 (with
+    /// `turn_manoeuvre_only`): on the grid scenario (first 60 s, 3 estimator seeds) with
+    /// `groups.max_vehicles = 12` it measured 1.86 m RMS against 2.72 m without; on the
+    /// intersection (20 seeds) 0.39 / 0.85 m against 0.38 / 0.86 m (multipath-free /
+    /// multipath). 8 measured the same on the grid over 300 s (1.89 against 1.92 m).
     pub turn_sigma_ay2_m2s4: f64,
     /// Distance from a turning junction-internal lane within which `turn_sigma_ay2_m2s4`
     /// applies (m).
@@ -156,6 +160,7 @@ pub struct MotionConfig {
     pub turn_min_deg: f64,
     /// With `modes`, apply `turn_sigma_ay2_m2s4` in the manoeuvre mode only (the particle
     /// weights then pick whether a vehicle near a turn is turning); otherwise in both modes.
+    /// Default true: in both modes it cost 0.05 m RMS on the intersection with multipath.
     pub turn_manoeuvre_only: bool,
 }
 
@@ -173,10 +178,10 @@ impl Default for MotionConfig {
             cruise_sigma_ax2_m2s4: 0.3,
             cruise_sigma_ay2_m2s4: 0.01,
             mode_switch_per_s: 0.2,
-            turn_sigma_ay2_m2s4: 0.0,
+            turn_sigma_ay2_m2s4: 4.0,
             turn_radius_m: 5.0,
             turn_min_deg: 30.0,
-            turn_manoeuvre_only: false,
+            turn_manoeuvre_only: true,
         }
     }
 }
@@ -189,6 +194,12 @@ pub struct MeasurementConfig {
     pub sigma_z2_m2: f64,
     /// Satellites below this elevation are not used (deg).
     pub elevation_mask_deg: f64,
+    /// Elevation-dependent part of the pseudo-range error for the RBPF (coopnav option; 0 =
+    /// off, the paper): the variance is sigma_z^2 + (s0 exp(-el / scale))^2, the usual
+    /// exponential model of multipath and residual atmosphere at low elevation. s0 (m).
+    pub elevation_sigma0_m: f64,
+    /// Elevation scale of that model (deg).
+    pub elevation_scale_deg: f64,
 }
 
 impl Default for MeasurementConfig {
@@ -196,6 +207,8 @@ impl Default for MeasurementConfig {
         MeasurementConfig {
             sigma_z2_m2: 1.0,
             elevation_mask_deg: 5.0,
+            elevation_sigma0_m: 0.0,
+            elevation_scale_deg: 15.0,
         }
     }
 }
@@ -453,7 +466,8 @@ impl Default for EstimatorConfig {
 impl EstimatorConfig {
     /// The paper's configuration (Table 1; Monte Carlo map weight with N_m = 100; the paper's
     /// weight form; resampling every epoch; truth-seeded biases; no lane direction; no
-    /// adaptive noise; no roughening). Keeps `seed`, heights and the static-method settings.
+    /// adaptive noise; no roughening; no turn noise; groups of 4). Keeps `seed`, heights and
+    /// the static-method settings.
     pub fn paper_preset(&self) -> EstimatorConfig {
         let mut c = self.clone();
         c.dt_s = 0.1;
@@ -464,9 +478,13 @@ impl EstimatorConfig {
             sigma_d2_m2s4: 1.0,
             adaptive: false,
             modes: false,
+            turn_sigma_ay2_m2s4: 0.0,
             ..self.motion.clone()
         };
+        // The paper's group size.
+        c.groups.max_vehicles = 4;
         c.measurement.sigma_z2_m2 = 1.0;
+        c.measurement.elevation_sigma0_m = 0.0;
         c.map.lane_probability = LaneProbability::MonteCarlo;
         c.map.mc_samples = 100;
         c.map.use_direction = false;
@@ -609,6 +627,14 @@ impl EstimatorConfig {
             });
         }
         pos("measurement.sigma_z2_m2", self.measurement.sigma_z2_m2)?;
+        nonneg(
+            "measurement.elevation_sigma0_m",
+            self.measurement.elevation_sigma0_m,
+        )?;
+        pos(
+            "measurement.elevation_scale_deg",
+            self.measurement.elevation_scale_deg,
+        )?;
         pos("map.lateral_sigma_m", self.map.lateral_sigma_m)?;
         if !(-90.0..90.0).contains(&self.measurement.elevation_mask_deg) {
             return Err(ConfigError::Invalid {
@@ -703,8 +729,12 @@ impl EstimatorConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GroupConfig {
-    /// Largest number of vehicles in one group. The paper's groups are 4 vehicles. 0 turns
-    /// grouping off: every vehicle in view is in one group (and `radius_m` is ignored).
+    /// Largest number of vehicles in one group. The paper's groups are 4 vehicles; coopnav's
+    /// default 12: a group then spans streets of both directions of a grid, so the map sees
+    /// its common offset across and along (grid scenario, first 60 s, 3 estimator seeds, with
+    /// the turn noise: 4 vehicles 3.0 m RMS, 8 2.7 m, 12 1.9 m, 16 2.0 m; over 300 s 1.9 m
+    /// against 6.6 m for 4 without the turn noise). 0 turns grouping off: every vehicle in
+    /// view is in one group (and `radius_m` is ignored).
     pub max_vehicles: usize,
     /// A newcomer joins a group only if its first single-receiver fix is within this distance
     /// of one of the group's vehicles (m); otherwise it starts a new group. 1000 m: a
@@ -722,7 +752,7 @@ pub struct GroupConfig {
 impl Default for GroupConfig {
     fn default() -> Self {
         GroupConfig {
-            max_vehicles: 4,
+            max_vehicles: 12,
             radius_m: 1000.0,
             lost_after_m: 50.0,
         }
@@ -792,6 +822,44 @@ mod tests {
             EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
         assert!(e.to_string().contains("sigma_z2_m2"), "{e}");
         assert!(EstimatorConfig::from_toml_str("seed = 7\n[map]\nmc_samples = 50\n", "x").is_ok());
+    }
+
+    #[test]
+    fn new_options_are_checked() {
+        let e = EstimatorConfig::from_toml_str(
+            "[rbpf]\nroughening_mode = \"moments\"\nroughening_factor = 1.5\n",
+            "x",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("rbpf.roughening_factor"), "{e}");
+        assert!(EstimatorConfig::from_toml_str(
+            "[rbpf]\nroughening_mode = \"shrink\"\nroughening_factor = 0.5\n",
+            "x"
+        )
+        .is_ok());
+        let e = EstimatorConfig::from_toml_str("[motion]\nturn_min_deg = 180\n", "x").unwrap_err();
+        assert!(e.to_string().contains("motion.turn_min_deg"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[motion]\nturn_sigma_ay2_m2s4 = -1\n", "x")
+            .unwrap_err();
+        assert!(e.to_string().contains("turn_sigma_ay2_m2s4"), "{e}");
+        let e =
+            EstimatorConfig::from_toml_str("[rbpf]\nbias_prior_sigma_m = 0\n", "x").unwrap_err();
+        assert!(e.to_string().contains("rbpf.bias_prior_sigma_m"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[measurement]\nelevation_scale_deg = 0\n", "x")
+            .unwrap_err();
+        assert!(e.to_string().contains("elevation_scale_deg"), "{e}");
+        let text = EstimatorConfig::default().to_toml_string();
+        for k in [
+            "turn_sigma_ay2_m2s4",
+            "turn_manoeuvre_only",
+            "bias_correlation_s",
+            "elevation_sigma0_m",
+        ] {
+            assert!(
+                text.contains(k),
+                "{k} missing from the printed configuration"
+            );
+        }
     }
 
     #[test]

@@ -129,6 +129,19 @@ fn bias_transition(cfg: &EstimatorConfig, dt_s: f64) -> (f64, f64) {
     }
 }
 
+/// A pseudo-range's variance at elevation `el_rad` (m^2): sigma_z^2 plus, with
+/// `measurement.elevation_sigma0_m` > 0, the elevation term (s0 exp(-el / scale))^2.
+fn pseudorange_variance_m2(cfg: &EstimatorConfig, el_rad: f64) -> f64 {
+    let m = &cfg.measurement;
+    let s0 = m.elevation_sigma0_m;
+    if s0 > 0.0 {
+        let e = s0 * (-el_rad.to_degrees().max(0.0) / m.elevation_scale_deg).exp();
+        m.sigma_z2_m2 + e * e
+    } else {
+        m.sigma_z2_m2
+    }
+}
+
 /// Per segment of `lanes`: whether it belongs to a junction-internal lane (id starting with
 /// ':') whose heading turns by more than `min_deg` between its first and last piece.
 fn turning_segments(lanes: &dyn SegmentSource, min_deg: f64) -> Vec<bool> {
@@ -270,6 +283,8 @@ struct VehWork {
     fresh: bool,
     /// Near a turning junction-internal lane (`motion.turn_sigma_ay2_m2s4` applies).
     turn: bool,
+    /// Pseudo-range variance per satellite of `geom` (m^2).
+    r_m2: Vec<f64>,
 }
 
 /// What one particle reports back from its update.
@@ -727,7 +742,6 @@ impl Rbpf {
         rng: &mut rand::rngs::Xoshiro256PlusPlus,
         scratch: &mut Vec<u32>,
     ) -> ParticleOut {
-        let r = cfg.measurement.sigma_z2_m2;
         let ln2pi = (2.0 * std::f64::consts::PI).ln();
         let mut dlogw = 0.0;
         let mut rejected = vec![0u32; work.len()];
@@ -767,7 +781,7 @@ impl Rbpf {
                 for k in 0..ns.min(MAX_SATS) {
                     let (rg, gx, gy) = w.geom.range_and_grad(k, &pos);
                     let nu = w.geom.sats[k].rho_m - (rg + p.bias[w.sat_slot[k]] + x0[ekf::IB]);
-                    let pv = ekf::innovation_variance(&vf.ekf.p, gx, gy, r);
+                    let pv = ekf::innovation_variance(&vf.ekf.p, gx, gy, w.r_m2[k]);
                     rows[k] = (gx, gy, nu, pv);
                     d2s[k] = nu * nu / pv;
                 }
@@ -795,7 +809,7 @@ impl Rbpf {
                         + gy * (x[ekf::IY] - x0[ekf::IY])
                         + (x[ekf::IB] - x0[ekf::IB]);
                     let nu_s = nu - lin;
-                    let s = ekf::scalar_update_fast(&mut vf.ekf, gx, gy, nu_s, r);
+                    let s = ekf::scalar_update_fast(&mut vf.ekf, gx, gy, nu_s, w.r_m2[k]);
                     if cfg.rbpf.weight == WeightForm::Exact {
                         dlogw += -0.5 * (ln2pi + s.ln()) - 0.5 * nu_s * nu_s / s;
                     }
@@ -1453,11 +1467,21 @@ impl Rbpf {
             }
             work.push(VehWork {
                 slot,
-                geom,
                 sat_slot: Vec::new(),
                 dt_s: dt,
                 fresh: is_fresh,
                 turn: self.near_turn(xy),
+                r_m2: geom
+                    .sats
+                    .iter()
+                    .map(|s| {
+                        pseudorange_variance_m2(
+                            &self.cfg,
+                            super::input::elevation_rad(&geom.p0, &s.sat_m),
+                        )
+                    })
+                    .collect(),
+                geom,
             });
         }
         work
@@ -1629,6 +1653,153 @@ mod tests {
         let (b, a) = spread_growth(RougheningMode::Isotropic);
         // Isotropic: factor 1 x the spread, the variance about doubles.
         assert!(a > 1.5 * b, "{b} -> {a}");
+    }
+
+    #[test]
+    fn gauss_markov_anchor_keeps_the_prior_spread_and_the_random_walk_is_the_default() {
+        let mut cfg = EstimatorConfig::default();
+        let (phi, sd) = bias_transition(&cfg, 0.1);
+        assert_eq!(phi, 1.0);
+        assert!((sd - 0.1 * cfg.rbpf.sigma_c2_m2s2.sqrt()).abs() < 1e-15);
+        cfg.rbpf.bias_correlation_s = 300.0;
+        cfg.rbpf.bias_prior_sigma_m = 2.0;
+        cfg.rbpf.sigma_c2_m2s2 = 0.0;
+        let (phi, sd) = bias_transition(&cfg, 0.1);
+        assert!((phi - (-0.1f64 / 300.0).exp()).abs() < 1e-15);
+        // Stationary: a bias with variance sigma_p^2 keeps it.
+        let v = phi * phi * 4.0 + sd * sd;
+        assert!((v - 4.0).abs() < 1e-12, "{v}");
+        // Mean reversion: after tau the mean is down to 1/e.
+        assert!((phi.powi(3000) - (-1.0f64).exp()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn elevation_model_adds_variance_at_low_elevation_only_when_on() {
+        let mut cfg = EstimatorConfig::default();
+        assert_eq!(pseudorange_variance_m2(&cfg, 0.1), 1.0);
+        cfg.measurement.elevation_sigma0_m = 3.0;
+        cfg.measurement.elevation_scale_deg = 15.0;
+        assert!((pseudorange_variance_m2(&cfg, 0.0) - 10.0).abs() < 1e-12);
+        let at30 = pseudorange_variance_m2(&cfg, 30f64.to_radians());
+        assert!((at30 - (1.0 + (3.0 * (-2.0f64).exp()).powi(2))).abs() < 1e-12);
+        assert!(pseudorange_variance_m2(&cfg, 90f64.to_radians()) < 1.001);
+    }
+
+    #[test]
+    fn only_turning_junction_lanes_are_turn_segments() {
+        use crate::map::{EdgeFunction, Lane, RoadMap};
+        let lane = |id: &str, f: EdgeFunction, shape: Vec<[f64; 2]>| Lane {
+            id: id.into(),
+            edge_id: id.into(),
+            function: f,
+            index: 0,
+            width_m: 3.2,
+            speed_mps: 13.9,
+            length_m: 0.0,
+            shape,
+            z_m: vec![],
+            allows_vehicles: true,
+        };
+        let map = RoadMap {
+            lanes: vec![
+                // A normal lane with a bend: not a junction lane.
+                lane(
+                    "a_0",
+                    EdgeFunction::Normal,
+                    vec![[-100.0, 0.0], [0.0, 0.0], [0.0, 100.0]],
+                ),
+                // Right turn through a junction (90 degrees in three pieces).
+                lane(
+                    ":j_0_0",
+                    EdgeFunction::Internal,
+                    vec![[200.0, 0.0], [205.0, -1.0], [209.0, -5.0], [210.0, -10.0]],
+                ),
+                // Straight through the junction.
+                lane(
+                    ":j_1_0",
+                    EdgeFunction::Internal,
+                    vec![[200.0, 3.0], [215.0, 3.0]],
+                ),
+            ],
+            ..Default::default()
+        };
+        let set = crate::map::prob::LaneSet::from_map(&map);
+        let t = turning_segments(&set, 30.0);
+        let segs = set.segments();
+        assert_eq!(t.len(), segs.len());
+        for (sg, &flag) in segs.iter().zip(&t) {
+            assert_eq!(flag, sg.lane == 1, "lane {}", sg.lane);
+        }
+        // A 90 degree turn is no turn for a 100 degree threshold.
+        assert!(turning_segments(&set, 100.0).iter().all(|&f| !f));
+    }
+
+    #[test]
+    fn moment_matched_roughening_keeps_the_weighted_mean_and_spread() {
+        use crate::estimate::synthetic::{generate, ScenarioParams};
+        let s = generate(&ScenarioParams {
+            seed: 4,
+            epochs: 40,
+            ..Default::default()
+        });
+        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+        let ctx = Context::new(proj, &s.map, s.ground_height_m);
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.rbpf.roughening_mode = RougheningMode::Moments;
+        cfg.rbpf.roughening_factor = 0.5;
+        cfg.rbpf.resample = Resample::Always;
+        let mut f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+        let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+        for e in &s.epochs[..30] {
+            f.step(e, &mut out).unwrap();
+        }
+        // Each particle's mean position over its vehicles (every particle holds every vehicle
+        // here, so these differ from the common offsets by one constant).
+        let centroids = |f: &Rbpf| -> Vec<[f64; 2]> {
+            f.parts
+                .iter()
+                .map(|p| {
+                    let v: Vec<&VehFilter> = p.veh.iter().flatten().collect();
+                    let k = v.len() as f64;
+                    [
+                        v.iter().map(|x| x.ekf.x[ekf::IX]).sum::<f64>() / k,
+                        v.iter().map(|x| x.ekf.x[ekf::IY]).sum::<f64>() / k,
+                    ]
+                })
+                .collect()
+        };
+        let c = centroids(&f);
+        let n = c.len();
+        // Uneven weights: the particles furthest east weigh the most.
+        let mut lw: Vec<f64> = c.iter().map(|p| (p[0] - c[0][0]) / 0.2).collect();
+        let w = normalise_log_weights(&mut lw).unwrap();
+        let mw = c
+            .iter()
+            .zip(&w)
+            .fold([0.0; 2], |m, (p, &pw)| [m[0] + pw * p[0], m[1] + pw * p[1]]);
+        let cw = offset_cov(&c, Some(&w));
+        let tr = |m: &nalgebra::Matrix2<f64>| m[(0, 0)] + m[(1, 1)];
+        assert!(tr(&cw) > 1e-4, "{cw}");
+        let work = f.make_work(&s.epochs[30], &[]);
+        f.resample_and_roughen(&w, &work);
+        let c2 = centroids(&f);
+        assert_eq!(c2.len(), n);
+        let m2 = c2.iter().fold([0.0; 2], |m, p| {
+            [m[0] + p[0] / n as f64, m[1] + p[1] / n as f64]
+        });
+        let cr = offset_cov(&c2, None);
+        // Mean: exact up to the jitter's sampling noise (sd / sqrt(n)).
+        let tol = 4.0 * (tr(&cw) / n as f64).sqrt();
+        let d = ((m2[0] - mw[0]).powi(2) + (m2[1] - mw[1]).powi(2)).sqrt();
+        assert!(d < tol, "mean moved {d} m (tolerance {tol})");
+        // Spread: the weighted one, up to sampling noise.
+        assert!(
+            (tr(&cr) / tr(&cw) - 1.0).abs() < 0.3,
+            "{} vs {}",
+            tr(&cr),
+            tr(&cw)
+        );
     }
 
     #[test]
