@@ -88,6 +88,20 @@ pub enum RougheningMode {
     /// Along each principal direction of the weighted spread, at most the spread the map
     /// weight removed in that direction this epoch.
     Observed,
+    /// Liu and West's kernel shrinkage: each particle's common offset o moves to
+    /// a o + (1 - a) mean + h L z with h = `rbpf.roughening_factor` (at most 1),
+    /// a = sqrt(1 - h^2) and L L^T the resampled set's common-offset covariance: the cloud's
+    /// mean and covariance are kept in every direction, so roughening adds spread nowhere
+    /// (in particular not along a street the map cannot see the offset on).
+    Shrink,
+    /// Moment-matched resampling: each particle's common offset o moves to
+    /// m_w + a (o - m_r) + J^1/2 z, where m_w and C_w are the weighted mean and covariance of
+    /// the offsets before resampling, m_r and C_r those of the resampled set,
+    /// a = sqrt(1 - h^2) with h = `rbpf.roughening_factor` (at most 1) and J the positive part
+    /// of C_w - a^2 C_r. Resampling then changes neither the mean nor the covariance of the
+    /// offset: where the weights say nothing (an offset along a street) the cloud neither
+    /// drifts (genetic drift of a low effective sample size) nor collapses nor inflates.
+    Moments,
 }
 
 /// Motion model of the per-vehicle EKFs (paper eq. for R_t).
@@ -127,6 +141,27 @@ pub struct MotionConfig {
     /// Rate of switching between the modes (1/s); the probability over a step dt is
     /// 1 - exp(-rate dt).
     pub mode_switch_per_s: f64,
+    /// Across-track acceleration variance where the lane geometry turns (m^2/s^4; RBPF only,
+    /// coopnav option; 0 = off): a vehicle whose predicted position (the particles' mean) is
+    /// within `turn_radius_m` of a junction-internal lane that turns by more than
+    /// `turn_min_deg` gets at least this sigma_ay^2 in every mode, so a 90 degree turn
+    /// (centripetal acceleration v^2 / r, about 2-4 m/s^2 at urban speeds) is followed while
+    /// straight driving keeps the small across-track variance. Default 4 (with
+    /// `turn_manoeuvre_only`): on the grid scenario (first 60 s, 3 estimator seeds) with
+    /// `groups.max_vehicles = 12` it measured 1.86 m RMS against 2.72 m without; on the
+    /// intersection (20 seeds) 0.39 / 0.85 m against 0.38 / 0.86 m (multipath-free /
+    /// multipath). 8 measured the same on the grid over 300 s (1.89 against 1.92 m).
+    pub turn_sigma_ay2_m2s4: f64,
+    /// Distance from a turning junction-internal lane within which `turn_sigma_ay2_m2s4`
+    /// applies (m).
+    pub turn_radius_m: f64,
+    /// Smallest heading change between a junction-internal lane's first and last piece for it
+    /// to count as a turn (deg).
+    pub turn_min_deg: f64,
+    /// With `modes`, apply `turn_sigma_ay2_m2s4` in the manoeuvre mode only (the particle
+    /// weights then pick whether a vehicle near a turn is turning); otherwise in both modes.
+    /// Default true: in both modes it cost 0.05 m RMS on the intersection with multipath.
+    pub turn_manoeuvre_only: bool,
 }
 
 impl Default for MotionConfig {
@@ -143,6 +178,10 @@ impl Default for MotionConfig {
             cruise_sigma_ax2_m2s4: 0.3,
             cruise_sigma_ay2_m2s4: 0.01,
             mode_switch_per_s: 0.2,
+            turn_sigma_ay2_m2s4: 4.0,
+            turn_radius_m: 5.0,
+            turn_min_deg: 30.0,
+            turn_manoeuvre_only: true,
         }
     }
 }
@@ -155,6 +194,12 @@ pub struct MeasurementConfig {
     pub sigma_z2_m2: f64,
     /// Satellites below this elevation are not used (deg).
     pub elevation_mask_deg: f64,
+    /// Elevation-dependent part of the pseudo-range error for the RBPF (coopnav option; 0 =
+    /// off, the paper): the variance is sigma_z^2 + (s0 exp(-el / scale))^2, the usual
+    /// exponential model of multipath and residual atmosphere at low elevation. s0 (m).
+    pub elevation_sigma0_m: f64,
+    /// Elevation scale of that model (deg).
+    pub elevation_scale_deg: f64,
 }
 
 impl Default for MeasurementConfig {
@@ -162,6 +207,8 @@ impl Default for MeasurementConfig {
         MeasurementConfig {
             sigma_z2_m2: 1.0,
             elevation_mask_deg: 5.0,
+            elevation_sigma0_m: 0.0,
+            elevation_scale_deg: 15.0,
         }
     }
 }
@@ -279,6 +326,17 @@ pub struct RbpfConfig {
     pub particles: usize,
     /// sigma_c^2: common-bias random walk (m^2/s^2). Paper 0.01.
     pub sigma_c2_m2s2: f64,
+    /// Anchor of the common biases to the broadcast models' error budget (coopnav option;
+    /// 0 = off, the paper's random walk): with a correlation time > 0 every common bias is a
+    /// first-order Gauss-Markov process b' = phi b + w, phi = exp(-dt / tau),
+    /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + sigma_c^2 dt^2, which reverts toward 0
+    /// (the broadcast models are unbiased) and keeps the prior sd as the process's
+    /// stationary spread. The prior enters through the dynamics, never as a per-epoch weight,
+    /// so it is not counted again each epoch. Correlation time tau (s).
+    pub bias_correlation_s: f64,
+    /// Stationary standard deviation of a common bias under the Gauss-Markov anchor (m): the
+    /// broadcast models' residual budget per satellite.
+    pub bias_prior_sigma_m: f64,
     /// alpha_1: below F^-1(alpha_1) a pseudo-range is accepted with certainty. Paper 0.95.
     pub alpha1: f64,
     /// alpha_2: above F^-1(alpha_2) rejected with certainty; 1 means never certain. Paper 1.
@@ -340,6 +398,8 @@ impl Default for RbpfConfig {
         RbpfConfig {
             particles: 200,
             sigma_c2_m2s2: 0.01,
+            bias_correlation_s: 0.0,
+            bias_prior_sigma_m: 3.0,
             alpha1: 0.95,
             alpha2: 1.0,
             alpha3: 0.99,
@@ -406,7 +466,8 @@ impl Default for EstimatorConfig {
 impl EstimatorConfig {
     /// The paper's configuration (Table 1; Monte Carlo map weight with N_m = 100; the paper's
     /// weight form; resampling every epoch; truth-seeded biases; no lane direction; no
-    /// adaptive noise; no roughening). Keeps `seed`, heights and the static-method settings.
+    /// adaptive noise; no roughening; no turn noise; groups of 4). Keeps `seed`, heights and
+    /// the static-method settings.
     pub fn paper_preset(&self) -> EstimatorConfig {
         let mut c = self.clone();
         c.dt_s = 0.1;
@@ -417,9 +478,13 @@ impl EstimatorConfig {
             sigma_d2_m2s4: 1.0,
             adaptive: false,
             modes: false,
+            turn_sigma_ay2_m2s4: 0.0,
             ..self.motion.clone()
         };
+        // The paper's group size.
+        c.groups.max_vehicles = 4;
         c.measurement.sigma_z2_m2 = 1.0;
+        c.measurement.elevation_sigma0_m = 0.0;
         c.map.lane_probability = LaneProbability::MonteCarlo;
         c.map.mc_samples = 100;
         c.map.use_direction = false;
@@ -433,6 +498,7 @@ impl EstimatorConfig {
             resample: Resample::Always,
             init: BiasInit::Truth,
             truth_sigma_n2_m2: 0.25,
+            bias_correlation_s: 0.0,
             roughening_factor: 0.0,
             lock_window_s: 0.0,
             ..self.rbpf.clone()
@@ -541,6 +607,18 @@ impl EstimatorConfig {
             self.motion.cruise_sigma_ay2_m2s4,
         )?;
         nonneg("motion.mode_switch_per_s", self.motion.mode_switch_per_s)?;
+        nonneg(
+            "motion.turn_sigma_ay2_m2s4",
+            self.motion.turn_sigma_ay2_m2s4,
+        )?;
+        nonneg("motion.turn_radius_m", self.motion.turn_radius_m)?;
+        if !(self.motion.turn_min_deg >= 0.0 && self.motion.turn_min_deg < 180.0) {
+            return Err(ConfigError::Invalid {
+                field: "motion.turn_min_deg",
+                value: self.motion.turn_min_deg.to_string(),
+                expected: "an angle in [0, 180) degrees",
+            });
+        }
         if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
             return Err(ConfigError::Invalid {
                 field: "motion.adaptive_max_scale",
@@ -549,6 +627,14 @@ impl EstimatorConfig {
             });
         }
         pos("measurement.sigma_z2_m2", self.measurement.sigma_z2_m2)?;
+        nonneg(
+            "measurement.elevation_sigma0_m",
+            self.measurement.elevation_sigma0_m,
+        )?;
+        pos(
+            "measurement.elevation_scale_deg",
+            self.measurement.elevation_scale_deg,
+        )?;
         pos("map.lateral_sigma_m", self.map.lateral_sigma_m)?;
         if !(-90.0..90.0).contains(&self.measurement.elevation_mask_deg) {
             return Err(ConfigError::Invalid {
@@ -594,6 +680,8 @@ impl EstimatorConfig {
         )?;
         count("rbpf.particles", self.rbpf.particles)?;
         nonneg("rbpf.sigma_c2_m2s2", self.rbpf.sigma_c2_m2s2)?;
+        nonneg("rbpf.bias_correlation_s", self.rbpf.bias_correlation_s)?;
+        pos("rbpf.bias_prior_sigma_m", self.rbpf.bias_prior_sigma_m)?;
         unit_open("rbpf.alpha1", self.rbpf.alpha1)?;
         if !(self.rbpf.alpha2 > self.rbpf.alpha1 && self.rbpf.alpha2 <= 1.0) {
             return Err(ConfigError::Invalid {
@@ -609,6 +697,18 @@ impl EstimatorConfig {
         pos("rbpf.init_spread_factor", self.rbpf.init_spread_factor)?;
         nonneg("rbpf.init_spread_m", self.rbpf.init_spread_m)?;
         nonneg("rbpf.roughening_factor", self.rbpf.roughening_factor)?;
+        if matches!(
+            self.rbpf.roughening_mode,
+            RougheningMode::Shrink | RougheningMode::Moments
+        ) && self.rbpf.roughening_factor > 1.0
+        {
+            return Err(ConfigError::Invalid {
+                field: "rbpf.roughening_factor",
+                value: self.rbpf.roughening_factor.to_string(),
+                expected:
+                    "a number in [0, 1] with rbpf.roughening_mode = \"shrink\" or \"moments\"",
+            });
+        }
         nonneg("rbpf.roughening_min_m", self.rbpf.roughening_min_m)?;
         nonneg("rbpf.init_window_s", self.rbpf.init_window_s)?;
         nonneg("rbpf.lock_window_s", self.rbpf.lock_window_s)?;
@@ -629,8 +729,12 @@ impl EstimatorConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GroupConfig {
-    /// Largest number of vehicles in one group. The paper's groups are 4 vehicles. 0 turns
-    /// grouping off: every vehicle in view is in one group (and `radius_m` is ignored).
+    /// Largest number of vehicles in one group. The paper's groups are 4 vehicles; coopnav's
+    /// default 12: a group then spans streets of both directions of a grid, so the map sees
+    /// its common offset across and along (grid scenario, first 60 s, 3 estimator seeds, with
+    /// the turn noise: 4 vehicles 3.0 m RMS, 8 2.7 m, 12 1.9 m, 16 2.0 m; over 300 s 1.9 m
+    /// against 6.6 m for 4 without the turn noise). 0 turns grouping off: every vehicle in
+    /// view is in one group (and `radius_m` is ignored).
     pub max_vehicles: usize,
     /// A newcomer joins a group only if its first single-receiver fix is within this distance
     /// of one of the group's vehicles (m); otherwise it starts a new group. 1000 m: a
@@ -648,7 +752,7 @@ pub struct GroupConfig {
 impl Default for GroupConfig {
     fn default() -> Self {
         GroupConfig {
-            max_vehicles: 4,
+            max_vehicles: 12,
             radius_m: 1000.0,
             lost_after_m: 50.0,
         }
@@ -718,6 +822,44 @@ mod tests {
             EstimatorConfig::from_toml_str("[measurement]\nsigma_z2_m2 = -1\n", "x").unwrap_err();
         assert!(e.to_string().contains("sigma_z2_m2"), "{e}");
         assert!(EstimatorConfig::from_toml_str("seed = 7\n[map]\nmc_samples = 50\n", "x").is_ok());
+    }
+
+    #[test]
+    fn new_options_are_checked() {
+        let e = EstimatorConfig::from_toml_str(
+            "[rbpf]\nroughening_mode = \"moments\"\nroughening_factor = 1.5\n",
+            "x",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("rbpf.roughening_factor"), "{e}");
+        assert!(EstimatorConfig::from_toml_str(
+            "[rbpf]\nroughening_mode = \"shrink\"\nroughening_factor = 0.5\n",
+            "x"
+        )
+        .is_ok());
+        let e = EstimatorConfig::from_toml_str("[motion]\nturn_min_deg = 180\n", "x").unwrap_err();
+        assert!(e.to_string().contains("motion.turn_min_deg"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[motion]\nturn_sigma_ay2_m2s4 = -1\n", "x")
+            .unwrap_err();
+        assert!(e.to_string().contains("turn_sigma_ay2_m2s4"), "{e}");
+        let e =
+            EstimatorConfig::from_toml_str("[rbpf]\nbias_prior_sigma_m = 0\n", "x").unwrap_err();
+        assert!(e.to_string().contains("rbpf.bias_prior_sigma_m"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[measurement]\nelevation_scale_deg = 0\n", "x")
+            .unwrap_err();
+        assert!(e.to_string().contains("elevation_scale_deg"), "{e}");
+        let text = EstimatorConfig::default().to_toml_string();
+        for k in [
+            "turn_sigma_ay2_m2s4",
+            "turn_manoeuvre_only",
+            "bias_correlation_s",
+            "elevation_sigma0_m",
+        ] {
+            assert!(
+                text.contains(k),
+                "{k} missing from the printed configuration"
+            );
+        }
     }
 
     #[test]
