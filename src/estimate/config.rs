@@ -175,7 +175,7 @@ impl Default for MotionConfig {
             adaptive: false,
             adaptive_max_scale: 20.0,
             modes: true,
-            cruise_sigma_ax2_m2s4: 0.3,
+            cruise_sigma_ax2_m2s4: 0.1,
             cruise_sigma_ay2_m2s4: 0.01,
             mode_switch_per_s: 0.2,
             turn_sigma_ay2_m2s4: 4.0,

@@ -819,7 +819,10 @@ mod tests {
         ] {
             let (w, _) = segment_centre_weight(east, &g, 0.3);
             let (m, sd) = centre_mc(east, &g, 0.3, 400_000);
-            assert!((w - m).abs() < 4.0 * sd + 1e-4, "closed form {w} vs MC {m} +- {sd}");
+            assert!(
+                (w - m).abs() < 4.0 * sd + 1e-4,
+                "closed form {w} vs MC {m} +- {sd}"
+            );
         }
     }
 
@@ -841,7 +844,10 @@ mod tests {
         let (s1, s2) = (LaneSet::from_map(&one), LaneSet::from_map(&two));
         let a = on_centre_line_weight(&s1, &g, None, 0.3, &mut Vec::new());
         let b = on_centre_line_weight(&s2, &g, None, 0.3, &mut Vec::new());
-        assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12, "{a:?} vs {b:?}");
+        assert!(
+            (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12,
+            "{a:?} vs {b:?}"
+        );
         // The direction filter removes a lane driven the other way.
         let west = DirectionFilter {
             heading: [-1.0, 0.0],

@@ -230,22 +230,27 @@ mod intersection {
 
     /// Scoring warm-up (s): the filters' first seconds are not scored.
     const WARMUP_S: f64 = 5.0;
-    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.45 m on
-    /// seed 1 (0.45-0.48 m over 5 seeds, so the paper's 0.40 is missed by ~0.06 m).
-    const RBPF_RMS_M: f64 = 0.55;
-    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.70 m on seed 1 (0.68-1.03 m
-    /// over 5 seeds; 0.66 m on seed 1 before the windowed initialisation, which moved it).
-    const RBPF_MP_RMS_M: f64 = 0.8;
+    /// rbpf (no truth), multipath-free: paper's truth-seeded RBPF 0.40 m; measured 0.37 m on
+    /// seed 1 (0.34-0.41 m over 20 seeds; 0.45 m before the motion modes and the centre-line
+    /// weight), so 0.45 m fails a return to the old filter.
+    const RBPF_RMS_M: f64 = 0.45;
+    /// rbpf (no truth) with multipath: paper 0.68 m; measured 0.59 m on seed 1 (0.55-1.28 m
+    /// over 20 seeds, mean 0.79 m: the paper's figure is beaten on this seed, not on average).
+    const RBPF_MP_RMS_M: f64 = 0.7;
     /// smoothed_static: paper 0.80 / 1.11 m; measured 0.82 / 1.05 m on seed 1.
     const SMOOTHED_RMS_M: [f64; 2] = [1.0, 1.3];
     /// static: paper 2.37 / 4.09 m; measured 1.45 / 2.34 m on seed 1.
     const STATIC_RMS_M: [f64; 2] = [1.8, 2.9];
-    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 100 % / 97.8 % over seeds
-    /// 1-5 (under-confident rather than over-confident), so 90 % fails an over-confident filter.
+    /// The rbpf's truth inside its 95 % ellipse: aim 95 %; measured 99.0 % / 95.5 % on seed 1
+    /// (98.3 % / 92.5 % over 20 seeds), so 90 % fails an over-confident filter ...
     const RBPF_CONSISTENCY_FLOOR: f64 = 0.9;
+    /// ... and 99.5 % an under-confident one: with the in-lane map weight the particles' common
+    /// offsets spread over the lane's width and 100 % of epochs were inside (covariance about
+    /// three times the error).
+    const RBPF_CONSISTENCY_CEILING: f64 = 0.995;
 
-    /// rbpf on any seed: the worst of 20 emulator seeds x both presets measures 1.31 m (with
-    /// the loss-of-lock re-seeding); before it, multipath seed 11 locked onto wrong biases
+    /// rbpf on any seed: the worst of 20 emulator seeds x both presets measures 1.28 m (with
+    /// the loss-of-lock re-seeding; 1.31 m before the motion modes); before it, multipath seed 11 locked onto wrong biases
     /// from its first epoch and diverged to 343 m.
     const RBPF_ANY_SEED_RMS_M: f64 = 2.0;
 
@@ -304,6 +309,7 @@ mod intersection {
         assert!(rms("smoothed_static") <= SMOOTHED_RMS_M[k], "{t:?}");
         assert!(rms("static") <= STATIC_RMS_M[k], "{t:?}");
         assert!(t["rbpf"].1 >= RBPF_CONSISTENCY_FLOOR, "{t:?}");
+        assert!(t["rbpf"].1 <= RBPF_CONSISTENCY_CEILING, "{t:?}");
     }
 
     #[test]
@@ -495,26 +501,21 @@ mod stress {
 }
 
 // The grid scenario (maps/grid.net.xml + traces/grid.fcd.xml.gz, SUMO traffic that turns and
-// yields), the first 20 s (up to 14 vehicles), `realistic` preset, emulator seed 1: the grouped
-// rbpf (groups of at most 4) must stay finite and within a few metres. Numbers from
-// `cargo run --release --example grid_speed -- rbpf 20 2 --config FILE` with GRID_CONFIG.
+// yields on two lanes per direction), the first 60 s (up to 40 vehicles), `realistic` preset,
+// emulator seed 1: the grouped rbpf with its defaults must stay finite and within a few metres.
+// Numbers from `cargo run --release --example grid_speed -- rbpf 60 2`.
 mod grid {
     use coopnav::estimate::emulated::EmulatedScenario;
     use coopnav::estimate::EstimatorConfig;
     use std::collections::{BTreeMap, BTreeSet};
     use std::path::Path;
 
-    /// The configuration the grid needs beyond the defaults: lateral acceleration variance 4
-    /// m^2/s^4 (turning traffic: the default 0.01 cannot follow a turn, the gate then rejects
-    /// the pseudo-ranges and the estimate leaves the road) and no roughening (along a straight
-    /// street the common offset is unobservable from the map and roughening lets it random-walk
-    /// without bound: measured 11.6 m RMS with the defaults on this slice, 56 m without the
-    /// lost-vehicle guard).
-    const GRID_CONFIG: &str = "[motion]\nsigma_ay2_m2s4 = 4.0\n[rbpf]\nroughening_factor = 0.0\n";
-    /// Horizontal RMS budget (m): measured 2.20 m on this slice (ekf with the same motion model
-    /// 1.29 m, smoothed_static 1.42 m), so 3.5 m fails a diverging group (tens of metres)
-    /// while allowing seed noise. Lane level is not reached here: reported in the note.
-    const GRID_RBPF_RMS_M: f64 = 3.5;
+    /// Horizontal RMS budget (m) of the defaults on this slice: measured 2.19 m (smoothed_static
+    /// about 1.9 m). Before the turn noise near junctions and the groups of 12 the defaults
+    /// measured 4.66 m here (one-lane and along-street offsets of whole groups) and 6.56 m
+    /// before the centre-line weight, so 3.0 m fails those while allowing seed noise (±0.3 m
+    /// over estimator seeds). Lane level (about 1.6 m) is not reached: reported in the note.
+    const GRID_RBPF_RMS_M: f64 = 3.0;
     /// Scoring warm-up (s).
     const WARMUP_S: f64 = 5.0;
 
@@ -523,12 +524,11 @@ mod grid {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let map = coopnav::sumo::read_net(&root.join("maps/grid.net.xml")).unwrap();
         let traj = coopnav::sumo::read_fcd(&root.join("traces/grid.fcd.xml.gz")).unwrap();
-        let sc = EmulatedScenario::new(&map, &traj, "realistic", 1, Some(20.0)).unwrap();
-        let cfg = EstimatorConfig::from_toml_str(GRID_CONFIG, "GRID_CONFIG").unwrap();
-        assert_eq!(cfg.groups.max_vehicles, 4);
+        let sc = EmulatedScenario::new(&map, &traj, "realistic", 1, Some(60.0)).unwrap();
+        let cfg = EstimatorConfig::default();
         let most = sc.epochs.iter().map(|e| e.vehicles.len()).max().unwrap();
         assert!(
-            most > 8,
+            most > 2 * cfg.groups.max_vehicles,
             "the slice must need several groups: {most} vehicles"
         );
         let est = sc.run("rbpf", &cfg).unwrap();
