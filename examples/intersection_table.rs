@@ -138,12 +138,10 @@ fn main() {
             }
             let (rm, rs) = mean_std(&rms);
             let (cm, cs) = mean_std(&c95);
-            let p = paper(m).map_or("-".to_string(), |p| {
-                match pi {
-                    0 => format!("{:.2}", p.0),
-                    1 => format!("{:.2}", p.1),
-                    _ => "-".to_string(),
-                }
+            let p = paper(m).map_or("-".to_string(), |p| match pi {
+                0 => format!("{:.2}", p.0),
+                1 => format!("{:.2}", p.1),
+                _ => "-".to_string(),
             });
             println!(
                 "| {preset} | {m} | {rm:.2} +- {rs:.2} | {:.1} +- {:.1} % | {p} |   mean sqrt(trace P) {:.2} m, along / cross {:.2} / {:.2} m, re-seeded epochs {reseeds}, seeds {per:?}",
