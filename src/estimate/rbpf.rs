@@ -1494,17 +1494,7 @@ mod tests {
 
     #[test]
     fn underflowed_weights_reseed_the_group_and_say_so() {
-        use crate::estimate::synthetic::{generate, ScenarioParams};
-        let s = generate(&ScenarioParams {
-            seed: 2,
-            epochs: 60,
-            ..Default::default()
-        });
-        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
-        let ctx = Context::new(proj, &s.map, s.ground_height_m);
-        let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
-        let mut f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+        let (s, mut f) = synthetic_filter_with(2, 60, |_| {});
         let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
         for e in &s.epochs[..30] {
             f.step(e, &mut out).unwrap();
@@ -1533,16 +1523,27 @@ mod tests {
     }
 
     fn synthetic_filter(seed: u64) -> (crate::estimate::synthetic::Scenario, Rbpf) {
+        synthetic_filter_with(seed, 150, |_| {})
+    }
+
+    /// The synthetic scenario of `seed` with `epochs` epochs and an `rbpf` on it with the
+    /// defaults changed by `tweak`.
+    fn synthetic_filter_with(
+        seed: u64,
+        epochs: usize,
+        tweak: impl FnOnce(&mut EstimatorConfig),
+    ) -> (crate::estimate::synthetic::Scenario, Rbpf) {
         use crate::estimate::synthetic::{generate, ScenarioParams};
         let s = generate(&ScenarioParams {
             seed,
-            epochs: 150,
+            epochs,
             ..Default::default()
         });
         let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
         let ctx = Context::new(proj, &s.map, s.ground_height_m);
         let mut cfg = EstimatorConfig::default();
         cfg.map.ground_height_m = s.ground_height_m;
+        tweak(&mut cfg);
         let f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
         (s, f)
     }
@@ -1617,22 +1618,13 @@ mod tests {
 
     #[test]
     fn observed_roughening_leaves_an_unweighted_offset_alone() {
-        use crate::estimate::synthetic::{generate, ScenarioParams};
-        let s = generate(&ScenarioParams {
-            seed: 4,
-            epochs: 40,
-            ..Default::default()
-        });
-        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
         // Spread of the common offset after one resampling with uniform weights (systematic
         // resampling then keeps every particle once, and the map removed no spread).
         let spread_growth = |mode: RougheningMode| {
-            let ctx = Context::new(proj.clone(), &s.map, s.ground_height_m);
-            let mut cfg = EstimatorConfig::default();
-            cfg.map.ground_height_m = s.ground_height_m;
-            cfg.rbpf.roughening_mode = mode;
-            cfg.rbpf.resample = Resample::Always;
-            let mut f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+            let (s, mut f) = synthetic_filter_with(4, 40, |cfg| {
+                cfg.rbpf.roughening_mode = mode;
+                cfg.rbpf.resample = Resample::Always;
+            });
             let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
             for e in &s.epochs[..30] {
                 f.step(e, &mut out).unwrap();
@@ -1736,20 +1728,11 @@ mod tests {
 
     #[test]
     fn moment_matched_roughening_keeps_the_weighted_mean_and_spread() {
-        use crate::estimate::synthetic::{generate, ScenarioParams};
-        let s = generate(&ScenarioParams {
-            seed: 4,
-            epochs: 40,
-            ..Default::default()
+        let (s, mut f) = synthetic_filter_with(4, 40, |cfg| {
+            cfg.rbpf.roughening_mode = RougheningMode::Moments;
+            cfg.rbpf.roughening_factor = 0.5;
+            cfg.rbpf.resample = Resample::Always;
         });
-        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
-        let ctx = Context::new(proj, &s.map, s.ground_height_m);
-        let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
-        cfg.rbpf.roughening_mode = RougheningMode::Moments;
-        cfg.rbpf.roughening_factor = 0.5;
-        cfg.rbpf.resample = Resample::Always;
-        let mut f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
         let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
         for e in &s.epochs[..30] {
             f.step(e, &mut out).unwrap();

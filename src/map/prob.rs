@@ -59,6 +59,19 @@ impl LaneSegment {
         )
     }
 
+    /// A Gaussian in along (t) / across (n) coordinates: mean (t, n), variances v_t, v_n and
+    /// covariance c_tn.
+    #[inline]
+    fn local_gaussian(&self, g: &Gaussian2) -> (f64, f64, f64, f64, f64) {
+        let (mt, mn) = self.local(g.mean);
+        let (u, nv) = (self.u, [-self.u[1], self.u[0]]);
+        let c = &g.cov;
+        let quad = |a: [f64; 2], b: [f64; 2]| {
+            a[0] * (c[0][0] * b[0] + c[0][1] * b[1]) + a[1] * (c[1][0] * b[0] + c[1][1] * b[1])
+        };
+        (mt, mn, quad(u, u), quad(nv, nv), quad(u, nv))
+    }
+
     /// Whether a point lies on the segment (its mitred quadrilateral).
     #[inline]
     pub fn contains(&self, p: [f64; 2]) -> bool {
@@ -334,15 +347,8 @@ const TAIL_SIGMAS: f64 = 8.0;
 
 /// Exact probability that the Gaussian lies on one straight segment.
 pub fn segment_probability(seg: &LaneSegment, g: &Gaussian2) -> f64 {
-    let (mt, mn) = seg.local(g.mean);
-    let (u, nv) = (seg.u, [-seg.u[1], seg.u[0]]);
-    let c = &g.cov;
-    let quad = |a: [f64; 2], b: [f64; 2]| {
-        a[0] * (c[0][0] * b[0] + c[0][1] * b[1]) + a[1] * (c[1][0] * b[0] + c[1][1] * b[1])
-    };
-    let vt = quad(u, u).max(1e-18);
-    let vn = quad(nv, nv).max(1e-18);
-    let ctn = quad(u, nv);
+    let (mt, mn, vt, vn, ctn) = seg.local_gaussian(g);
+    let (vt, vn) = (vt.max(1e-18), vn.max(1e-18));
     let st = vt.sqrt();
     let hw = seg.half_width_m;
     let (tmin, free0, free1, tmax) = seg.t_extents();
@@ -398,19 +404,40 @@ pub fn on_lane_probability_exact(
     dir: Option<&DirectionFilter>,
     scratch: &mut Vec<u32>,
 ) -> f64 {
-    scratch.clear();
-    let r = TAIL_SIGMAS * g.max_sigma();
-    src.segments_near(g.mean, r, scratch);
-    let segs = src.segments();
     let mut p = 0.0;
+    for_each_admitted(
+        src,
+        g.mean,
+        TAIL_SIGMAS * g.max_sigma(),
+        dir,
+        scratch,
+        |s| {
+            p += segment_probability(s, g);
+        },
+    );
+    p.min(1.0)
+}
+
+/// Calls `f` on every segment within `r_m` of `p` that the direction filter admits (`scratch`
+/// holds the candidates).
+fn for_each_admitted(
+    src: &dyn SegmentSource,
+    p: [f64; 2],
+    r_m: f64,
+    dir: Option<&DirectionFilter>,
+    scratch: &mut Vec<u32>,
+    mut f: impl FnMut(&LaneSegment),
+) {
+    scratch.clear();
+    src.segments_near(p, r_m, scratch);
+    let segs = src.segments();
     for &i in scratch.iter() {
         let s = &segs[i as usize];
-        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
+        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(p) > r_m {
             continue;
         }
-        p += segment_probability(s, g);
+        f(s);
     }
-    p.min(1.0)
 }
 
 /// Centre-line weight of one straight segment: the expectation under the Gaussian of
@@ -428,15 +455,8 @@ pub fn on_lane_probability_exact(
 /// `sqrt(sigma^2 / (v_n + sigma^2))` that a wide Gaussian pays even when it is centred on the
 /// lane — how far the mean sits from the centre line in its own standard deviations, 1 on it.
 pub fn segment_centre_weight(seg: &LaneSegment, g: &Gaussian2, sigma_m: f64) -> (f64, f64) {
-    let (mt, mn) = seg.local(g.mean);
-    let (u, nv) = (seg.u, [-seg.u[1], seg.u[0]]);
-    let c = &g.cov;
-    let quad = |a: [f64; 2], b: [f64; 2]| {
-        a[0] * (c[0][0] * b[0] + c[0][1] * b[1]) + a[1] * (c[1][0] * b[0] + c[1][1] * b[1])
-    };
-    let vt = quad(u, u).max(1e-18);
-    let vn = quad(nv, nv).max(0.0);
-    let ctn = quad(u, nv);
+    let (mt, mn, vt, vn, ctn) = seg.local_gaussian(g);
+    let (vt, vn) = (vt.max(1e-18), vn.max(0.0));
     let s2 = vn + sigma_m * sigma_m;
     let fit = (-0.5 * mn * mn / s2).exp();
     let tm = mt - ctn / s2 * mn;
@@ -456,20 +476,13 @@ pub fn on_centre_line_weight(
     sigma_m: f64,
     scratch: &mut Vec<u32>,
 ) -> (f64, f64) {
-    scratch.clear();
     let r = TAIL_SIGMAS * (g.max_sigma() + sigma_m);
-    src.segments_near(g.mean, r, scratch);
-    let segs = src.segments();
     let (mut w, mut fit) = (0.0, 0.0);
-    for &i in scratch.iter() {
-        let s = &segs[i as usize];
-        if dir.is_some_and(|d| !d.admits(s)) || s.distance_m(g.mean) > r {
-            continue;
-        }
+    for_each_admitted(src, g.mean, r, dir, scratch, |s| {
         let (sw, sf) = segment_centre_weight(s, g, sigma_m);
         w += sw;
         fit += sf;
-    }
+    });
     (w.min(1.0), fit.min(1.0))
 }
 
