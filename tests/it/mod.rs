@@ -5,6 +5,7 @@ mod emulate;
 mod emulate_cli;
 mod estimate;
 mod gnss;
+mod golden;
 mod map;
 mod output;
 mod pipeline;
