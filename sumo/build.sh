@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Rebuilds the shipped scenarios with real SUMO: OUTDIR/maps/NAME.net.xml and
-# OUTDIR/traces/NAME.fcd.xml (grid: traces/grid.fcd.xml.gz) for NAME in intersection, grid,
-# curved. OUTDIR defaults to the crate root (the committed files).
+# OUTDIR/traces/NAME.fcd.xml[.gz] for NAME in intersection, grid, curved, multilane, skewed,
+# motorway and city (traces of more than a megabyte are gzipped). OUTDIR defaults to the crate
+# root (the committed files). motorway and city start from OSM-derived networks that ship with
+# eclipse-sumo itself (tools/game/A10KW and tools/game/fkk_in).
 #
 #   bash sumo/build.sh [OUTDIR]
 #
@@ -36,7 +38,10 @@ py="$venv/bin/python"
 # name no directory of this machine), then moved into OUTDIR at the end.
 stage="$(mktemp -d)"
 trap 'rm -rf "$stage"' EXIT
-cp "$here"/intersection/* "$here"/grid/* "$here"/curved/* "$stage"/
+for name in intersection grid curved multilane skewed motorway city; do
+  cp "$here/$name"/* "$stage"/
+done
+game="$SUMO_HOME/tools/game"
 cd "$stage"
 
 run() {
@@ -67,11 +72,46 @@ echo "sumo/build.sh: curved"
 run netconvert -c curved.netccfg -o curved.net.xml
 run sumo -c curved.sumocfg
 
+echo "sumo/build.sh: multilane"
+run netconvert -c multilane.netccfg -o multilane.net.xml
+run sumo -c multilane.sumocfg
+gzip -n -9 multilane.fcd.xml
+
+echo "sumo/build.sh: skewed"
+run netconvert -c skewed.netccfg -o skewed.net.xml
+run sumo -c skewed.sumocfg
+gzip -n -9 skewed.fcd.xml
+
+echo "sumo/build.sh: motorway"
+cp "$game/A10KW/osm.net.xml" a10kw.osm.net.xml
+run netconvert -c motorway.netccfg -s a10kw.osm.net.xml -o motorway.net.xml
+# Trips from the network's fringe (where the motorway leaves the map), one every 2.5 s over
+# 0-120 s, at least 800 m apart, routed and validated by duarouter; fixed seed.
+run "$py" "$SUMO_HOME/tools/randomTrips.py" -n motorway.net.xml -o motorway.trips.xml \
+  -r motorway.rou.xml --seed 42 --begin 0 --end 120 --period 2.5 --fringe-factor max \
+  --min-distance 800 --validate --additional-files motorway.vtype.xml \
+  --trip-attributes 'type="car" departLane="best" departSpeed="max"'
+run sumo -c motorway.sumocfg
+gzip -n -9 motorway.fcd.xml
+
+echo "sumo/build.sh: city"
+cp "$game/fkk_in/ingolstadt.net.xml.gz" ingolstadt.net.xml.gz
+run netconvert -c city.netccfg -s ingolstadt.net.xml.gz -o city.net.xml
+# Passenger-car trips, mostly from the fringe (factor 10), one every 2.5 s over 0-150 s, at
+# least 200 m apart, routed and validated by duarouter; fixed seed.
+run "$py" "$SUMO_HOME/tools/randomTrips.py" -n city.net.xml -o city.trips.xml -r city.rou.xml \
+  --seed 42 --begin 0 --end 150 --period 2.5 --fringe-factor 10 --min-distance 200 --validate \
+  --vclass passenger --additional-files city.vtype.xml \
+  --trip-attributes 'type="car" departLane="best" departSpeed="max"'
+run sumo -c city.sumocfg
+gzip -n -9 city.fcd.xml
+
 mkdir -p "$outdir/maps" "$outdir/traces"
-for f in intersection.net.xml grid.net.xml curved.net.xml; do
-  mv -f "$f" "$outdir/maps/$f"
+for name in intersection grid curved multilane skewed motorway city; do
+  mv -f "$name.net.xml" "$outdir/maps/$name.net.xml"
 done
-for f in intersection.fcd.xml grid.fcd.xml.gz curved.fcd.xml; do
+for f in intersection.fcd.xml grid.fcd.xml.gz curved.fcd.xml multilane.fcd.xml.gz \
+  skewed.fcd.xml.gz motorway.fcd.xml.gz city.fcd.xml.gz; do
   mv -f "$f" "$outdir/traces/$f"
 done
 echo "sumo/build.sh: wrote $outdir/maps and $outdir/traces with SUMO $have"

@@ -1,0 +1,6 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The city's one vehicle type: a passenger car with SUMO's default driver imperfection
+     (sigma 0.5) and a 10 % speed factor spread, drawn from the run's fixed seed. -->
+<additional xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/additional_file.xsd">
+    <vType id="car" vClass="passenger" length="4.5" width="1.8" speedFactor="1" speedDev="0.1"/>
+</additional>
