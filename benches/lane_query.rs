@@ -1,214 +1,154 @@
-//! Lane map queries on the grid scenario (maps/grid.net.xml): ns per query for each query type
-//! of `coopnav::map::LaneIndex`, point queries at three grid cell sizes, beside an R-tree
-//! (rstar 0.14) over the same segments doing the same work (`rstar/...`).
+//! Lane map queries, ns per query: on the grid scenario (maps/grid.net.xml) the index's radius
+//! query at four radii, `lane_at` without and with the direction filter and the exact on-lane
+//! probability of a particle-sized Gaussian; and the same queries near the intersection
+//! (maps/intersection.net.xml) with 100 to 50,000 plain lanes added 20 km away, which a query
+//! near the vehicles should not feel (`lane_query/far/...`).
 //!
 //! Query points imitate a filter's particles: a random point along the vehicle lanes, moved
-//! sideways by a Gaussian of 2 m (so some fall between or beside lanes), fixed seed; the
-//! `junctions/` cases use points of which most lie in junctions (see `particles`).
+//! sideways by a Gaussian of 2 m (so some fall between or beside lanes), fixed seed.
 //!
 //!     cargo bench --bench lane_query
-use coopnav::map::{LaneIndex, LaneIndexParams, LaneSegment};
-use criterion::{criterion_group, criterion_main, Criterion};
+use coopnav::map::prob::{lane_at, on_lane_probability_exact, DirectionFilter, Gaussian2};
+use coopnav::map::{EdgeFunction, Lane, LaneIndex, RoadMap};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use rand::{rngs::StdRng, RngExt, SeedableRng};
 use rand_distr::{Distribution, Normal};
-use rstar::primitives::{GeomWithData, Line, Rectangle};
-use rstar::{RTree, AABB};
 use std::hint::black_box;
 use std::path::Path;
 
-/// Query points: (x, y, heading of the lane they were drawn from + N(0, 0.1 rad)), at a
-/// uniform random distance along all lanes (`by_length`, like vehicles spread over the road)
-/// or on a uniformly chosen segment (`!by_length`: junction-heavy, since the many short
-/// internal-lane segments of the junctions are most of the segments).
-fn particles(index: &LaneIndex, n: usize, by_length: bool) -> Vec<(f64, f64, f64)> {
+/// Query points: (x, y, unit heading of the lane they were drawn from), at a uniform random
+/// distance along all lanes.
+fn particles(index: &LaneIndex, n: usize) -> Vec<([f64; 2], [f64; 2])> {
     let mut rng = StdRng::seed_from_u64(2026);
     let side = Normal::new(0.0, 2.0).unwrap();
-    let turn = Normal::new(0.0, 0.1).unwrap();
     let segs = index.segments();
     let cum: Vec<f64> = segs
         .iter()
         .scan(0.0, |acc, s| {
-            *acc += s.length_m;
+            *acc += s.len_m;
             Some(*acc)
         })
         .collect();
     let total = *cum.last().unwrap();
     (0..n)
         .map(|_| {
-            let k = if by_length {
-                let u = rng.random_range(0.0..total);
-                cum.partition_point(|&c| c <= u).min(segs.len() - 1)
-            } else {
-                rng.random_range(0..segs.len())
-            };
-            let s = &segs[k];
-            let t = rng.random_range(0.0..s.length_m);
+            let u = rng.random_range(0.0..total);
+            let s = &segs[cum.partition_point(|&c| c <= u).min(segs.len() - 1)];
+            let t = rng.random_range(0.0..s.len_m);
             let d: f64 = side.sample(&mut rng);
-            let x = s.a[0] + t * s.dir[0] - d * s.dir[1];
-            let y = s.a[1] + t * s.dir[1] + d * s.dir[0];
-            (x, y, s.heading_rad + turn.sample(&mut rng))
+            (
+                [
+                    s.a[0] + t * s.u[0] - d * s.u[1],
+                    s.a[1] + t * s.u[1] + d * s.u[0],
+                ],
+                s.u,
+            )
         })
         .collect()
 }
 
-type SegBox = GeomWithData<Rectangle<[f64; 2]>, u32>;
-type SegLine = GeomWithData<Line<[f64; 2]>, u32>;
+/// `base` plus `n` straight 100 m lanes in rows 20 km east of the net.
+fn with_far_lanes(base: &RoadMap, n: usize) -> RoadMap {
+    let mut map = base.clone();
+    let x_max = (base.lanes.iter())
+        .flat_map(|l| l.shape.iter().map(|p| p[0]))
+        .fold(f64::NEG_INFINITY, f64::max);
+    for i in 0..n {
+        let (x0, y) = (
+            x_max + 20_000.0 + 110.0 * (i % 100) as f64,
+            4.0 * (i / 100) as f64,
+        );
+        map.lanes.push(Lane {
+            id: format!("far{i}_0"),
+            edge_id: format!("far{i}"),
+            function: EdgeFunction::Normal,
+            index: 0,
+            width_m: 3.2,
+            speed_mps: 13.9,
+            length_m: 100.0,
+            shape: vec![[x0, y], [x0 + 100.0, y]],
+            z_m: vec![],
+            allows_vehicles: true,
+        });
+    }
+    map
+}
+
+/// The queries on one index, points cycled.
+fn queries(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    idx: &LaneIndex,
+    pts: &[([f64; 2], [f64; 2])],
+    label: &str,
+) {
+    let mut buf = Vec::new();
+    for radius in [0.0, 5.0, 20.0, 100.0] {
+        g.bench_function(
+            BenchmarkId::new(format!("segments_near_r{radius}"), label),
+            |b| {
+                let mut i = 0;
+                b.iter(|| {
+                    i = (i + 1) % pts.len();
+                    idx.segments_near(black_box(pts[i].0), radius, &mut buf);
+                    buf.len()
+                })
+            },
+        );
+    }
+    g.bench_function(BenchmarkId::new("lane_at", label), |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % pts.len();
+            lane_at(idx, black_box(pts[i].0), None, &mut buf).map(|s| s.id)
+        })
+    });
+    g.bench_function(BenchmarkId::new("lane_at_direction", label), |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % pts.len();
+            let dir = DirectionFilter {
+                heading: pts[i].1,
+                min_cos: 0.5,
+            };
+            lane_at(idx, black_box(pts[i].0), Some(&dir), &mut buf).map(|s| s.id)
+        })
+    });
+    g.bench_function(BenchmarkId::new("on_lane_probability_exact", label), |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % pts.len();
+            let g = Gaussian2 {
+                mean: pts[i].0,
+                cov: [[2.0, 0.3], [0.3, 1.0]],
+            };
+            on_lane_probability_exact(idx, black_box(&g), None, &mut buf)
+        })
+    });
+}
 
 fn bench(c: &mut Criterion) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/grid.net.xml");
-    let map = coopnav::sumo::read_net(&path).expect("maps/grid.net.xml");
-    let index = LaneIndex::new(&map);
-    let pts = particles(&index, 4096, true);
-    let junction_pts = particles(&index, 4096, false);
-    let mut g = c.benchmark_group("lane_query/grid");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let grid = coopnav::sumo::read_net(&root.join("maps/grid.net.xml")).expect("grid net");
+    let index = LaneIndex::from_map(&grid);
+    let pts = particles(&index, 4096);
     eprintln!(
-        "grid map: {} lanes, {} indexed segments, cell {} m",
-        map.lanes.len(),
-        index.segments().len(),
-        index.cell_size_m()
+        "grid map: {} lanes, {} indexed segments",
+        grid.lanes.len(),
+        index.segments().len()
     );
+    let mut g = c.benchmark_group("lane_query/grid");
+    g.bench_function("build", |b| {
+        b.iter(|| LaneIndex::from_map(black_box(&grid)))
+    });
+    queries(&mut g, &index, &pts, "grid");
+    g.finish();
 
-    g.bench_function("build_index", |b| {
-        b.iter(|| LaneIndex::new(black_box(&map)))
-    });
-
-    for cell_m in [4.0, 8.0, 16.0] {
-        let idx = LaneIndex::with_params(&map, LaneIndexParams::default().cell_size_m(cell_m));
-        let mut i = 0;
-        let mut next = || {
-            i = (i + 1) % pts.len();
-            pts[i]
-        };
-        let mut lanes = Vec::new();
-        g.bench_function(format!("lanes_containing_into/cell{cell_m}"), |b| {
-            b.iter(|| {
-                let (x, y, _) = next();
-                idx.lanes_containing_into(x, y, &mut lanes);
-                black_box(lanes.len())
-            })
-        });
-        g.bench_function(format!("nearest_lane/cell{cell_m}"), |b| {
-            b.iter(|| {
-                let (x, y, _) = next();
-                black_box(idx.nearest_lane(x, y))
-            })
-        });
-        g.bench_function(format!("nearest_lane_with_heading/cell{cell_m}"), |b| {
-            b.iter(|| {
-                let (x, y, h) = next();
-                black_box(idx.nearest_lane_with_heading(x, y, h, 0.5))
-            })
-        });
-        g.bench_function(format!("lane_at/cell{cell_m}"), |b| {
-            b.iter(|| {
-                let (x, y, _) = next();
-                black_box(idx.lane_at(x, y))
-            })
-        });
-    }
-    // The default index on the junction-heavy points.
-    let mut i = 0;
-    let mut lanes = Vec::new();
-    g.bench_function("junctions/lanes_containing_into", |b| {
-        b.iter(|| {
-            i = (i + 1) % junction_pts.len();
-            let (x, y, _) = junction_pts[i];
-            index.lanes_containing_into(x, y, &mut lanes);
-            black_box(lanes.len())
-        })
-    });
-    g.bench_function("junctions/nearest_lane_with_heading", |b| {
-        b.iter(|| {
-            i = (i + 1) % junction_pts.len();
-            let (x, y, h) = junction_pts[i];
-            black_box(index.nearest_lane_with_heading(x, y, h, 0.5))
-        })
-    });
-    let mut buf: Vec<LaneSegment> = Vec::new();
-    g.bench_function("junctions/segments_near_r5", |b| {
-        b.iter(|| {
-            i = (i + 1) % junction_pts.len();
-            let (x, y, _) = junction_pts[i];
-            index.segments_near(x, y, 5.0, &mut buf);
-            black_box(buf.len())
-        })
-    });
-    // Radius queries go to the index's R-tree (the cell size does not matter).
-    for radius in [5.0, 15.0] {
-        g.bench_function(format!("segments_near_r{radius}"), |b| {
-            b.iter(|| {
-                i = (i + 1) % pts.len();
-                let (x, y, _) = pts[i];
-                index.segments_near(x, y, radius, &mut buf);
-                black_box(buf.len())
-            })
-        });
-    }
-
-    // The same work with an R-tree over the same segments.
-    let segs = index.segments();
-    let boxes: Vec<SegBox> = segs
-        .iter()
-        .map(|s| {
-            let hw = 0.5 * s.width_m;
-            let lo = [s.a[0].min(s.b[0]) - hw, s.a[1].min(s.b[1]) - hw];
-            let hi = [s.a[0].max(s.b[0]) + hw, s.a[1].max(s.b[1]) + hw];
-            GeomWithData::new(Rectangle::from_corners(lo, hi), s.id)
-        })
-        .collect();
-    let lines: Vec<SegLine> = segs
-        .iter()
-        .map(|s| GeomWithData::new(Line::new(s.a, s.b), s.id))
-        .collect();
-    let box_tree = RTree::bulk_load(boxes.clone());
-    let line_tree = RTree::bulk_load(lines.clone());
-    let mut i = 0;
-    let mut next = || {
-        i = (i + 1) % pts.len();
-        pts[i]
-    };
-    g.bench_function("rstar/build_box_tree", |b| {
-        b.iter(|| RTree::bulk_load(black_box(boxes.clone())))
-    });
-    let mut lanes = Vec::new();
-    g.bench_function("rstar/lanes_containing", |b| {
-        b.iter(|| {
-            let (x, y, _) = next();
-            lanes.clear();
-            for hit in box_tree.locate_all_at_point([x, y]) {
-                let s = &segs[hit.data as usize];
-                if s.contains(x, y) {
-                    lanes.push(s.lane as usize);
-                }
-            }
-            lanes.sort_unstable();
-            lanes.dedup();
-            black_box(lanes.len())
-        })
-    });
-    g.bench_function("rstar/nearest_lane", |b| {
-        b.iter(|| {
-            let (x, y, _) = next();
-            let hit = line_tree.nearest_neighbor([x, y]).unwrap();
-            black_box(segs[hit.data as usize].project(x, y))
-        })
-    });
-    let mut near: Vec<LaneSegment> = Vec::new();
-    for radius in [5.0, 15.0] {
-        g.bench_function(format!("rstar/segments_near_r{radius}"), |b| {
-            b.iter(|| {
-                let (x, y, _) = next();
-                near.clear();
-                let env = AABB::from_corners([x - radius, y - radius], [x + radius, y + radius]);
-                for hit in box_tree.locate_in_envelope_intersecting(env) {
-                    let s = &segs[hit.data as usize];
-                    if s.project(x, y).distance_m <= radius + 0.5 * s.width_m {
-                        near.push(*s);
-                    }
-                }
-                black_box(near.len())
-            })
-        });
+    let base = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).expect("net");
+    let pts = particles(&LaneIndex::from_map(&base), 4096);
+    let mut g = c.benchmark_group("lane_query/far");
+    for n in [0usize, 100, 1_000, 12_000, 50_000] {
+        let idx = LaneIndex::from_map(&with_far_lanes(&base, n));
+        queries(&mut g, &idx, &pts, &n.to_string());
     }
     g.finish();
 }

@@ -148,7 +148,9 @@ impl<'a> Runner<'a> {
                 self.restart();
             }
             let t = Instant::now();
-            self.est.step(&self.input.epochs[self.next], &mut ()).unwrap();
+            self.est
+                .step(&self.input.epochs[self.next], &mut ())
+                .unwrap();
             total += t.elapsed();
             self.next += 1;
         }

@@ -26,7 +26,8 @@ pub use config::{ConfigError, EstimatorConfig};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};
 
 use crate::frames::{GpsTime, NetProjection};
-use crate::map::prob::{LaneSet, SegmentSource};
+use crate::map::prob::SegmentSource;
+use crate::map::LaneIndex;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -87,7 +88,7 @@ pub enum EstimateError {
 pub struct Context {
     /// Net coordinates <-> ECEF.
     pub proj: NetProjection,
-    /// The lanes (brute-force source now; a spatial index later).
+    /// The lanes: the map's spatial index.
     pub lanes: Box<dyn SegmentSource + Send + Sync>,
     /// Default height where the map has none (m).
     pub ground_height_m: f64,
@@ -98,7 +99,7 @@ pub struct Context {
 impl Context {
     /// A context from a road map.
     pub fn new(proj: NetProjection, map: &crate::map::RoadMap, ground_height_m: f64) -> Context {
-        let set = LaneSet::from_map(map);
+        let set = LaneIndex::from_map(map);
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         for s in set.segments() {

@@ -1,18 +1,18 @@
 //! The road map: lanes as centre polylines with width and direction of travel, and the
-//! queries the filters need (spatial index, point-in-lane, nearest lane, probability that a
-//! Gaussian lies on a lane).
+//! queries on them: one lane geometry ([`LaneSegment`], mitred straight pieces), one spatial
+//! index behind every query ([`LaneIndex`]), and the probability that a Gaussian lies on a
+//! lane ([`prob`]).
 //!
 //! Knows nothing of XML: [`crate::sumo`] builds a [`RoadMap`] from a `.net.xml` file.
+pub mod index;
 pub mod prob;
+pub mod segment;
 
 use crate::frames::NetLocation;
 use serde::{Deserialize, Serialize};
 
-pub mod index;
-
-pub use index::{
-    heading_difference_rad, LaneIndex, LaneIndexParams, LaneMatch, LaneSegment, SegmentProjection,
-};
+pub use index::LaneIndex;
+pub use segment::{LaneSegment, SegmentProjection};
 
 /// What an edge is for, from SUMO's `function` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -16,128 +16,17 @@
 //! twice, which the direction filter largely removes. Monte Carlo with N_m samples (the
 //! paper's eq.) is selectable and counts a sample once however many lanes contain it.
 //!
-//! Candidate segments come from a [`SegmentSource`]: [`LaneSet`] is brute force over the map
-//! with a bounding-box test, the seam where a spatial index plugs in.
+//! Candidate segments come from a [`SegmentSource`], the [`super::LaneIndex`]: only the segments near
+//! the Gaussian, in ascending segment id, so every sum over candidates runs in one fixed
+//! order.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
+pub use super::segment::LaneSegment;
+#[cfg(test)]
 use super::RoadMap;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 use std::sync::OnceLock;
-
-/// One straight piece of a lane.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LaneSegment {
-    /// Index of the lane in [`RoadMap::lanes`].
-    pub lane: usize,
-    /// Start of the centre line (net m).
-    pub a: [f64; 2],
-    /// Unit direction of travel.
-    pub u: [f64; 2],
-    /// Length (m).
-    pub len_m: f64,
-    /// Half the lane width (m).
-    pub half_width_m: f64,
-    /// Height at the start and end where the net gives them (m).
-    pub z_m: [Option<f64>; 2],
-    /// Start cut in local (t, n): points with `c[0] t + c[1] n >= 0` belong to the segment.
-    /// (1, 0) for a lane's first segment; the bisector of the joint otherwise (mitred joints:
-    /// consecutive segments neither overlap nor leave a gap).
-    pub cut0: [f64; 2],
-    /// End cut in local (t, n): points with `c[0] (t - len) + c[1] n <= 0` belong.
-    pub cut1: [f64; 2],
-}
-
-impl LaneSegment {
-    /// Along / across coordinates of a point.
-    #[inline]
-    pub fn local(&self, p: [f64; 2]) -> (f64, f64) {
-        let d = [p[0] - self.a[0], p[1] - self.a[1]];
-        (
-            d[0] * self.u[0] + d[1] * self.u[1],
-            -d[0] * self.u[1] + d[1] * self.u[0],
-        )
-    }
-
-    /// A Gaussian in along (t) / across (n) coordinates: mean (t, n), variances v_t, v_n and
-    /// covariance c_tn.
-    #[inline]
-    fn local_gaussian(&self, g: &Gaussian2) -> (f64, f64, f64, f64, f64) {
-        let (mt, mn) = self.local(g.mean);
-        let (u, nv) = (self.u, [-self.u[1], self.u[0]]);
-        let c = &g.cov;
-        let quad = |a: [f64; 2], b: [f64; 2]| {
-            a[0] * (c[0][0] * b[0] + c[0][1] * b[1]) + a[1] * (c[1][0] * b[0] + c[1][1] * b[1])
-        };
-        (mt, mn, quad(u, u), quad(nv, nv), quad(u, nv))
-    }
-
-    /// Whether a point lies on the segment (its mitred quadrilateral).
-    #[inline]
-    pub fn contains(&self, p: [f64; 2]) -> bool {
-        let (t, n) = self.local(p);
-        n.abs() <= self.half_width_m
-            && self.cut0[0] * t + self.cut0[1] * n >= 0.0
-            && self.cut1[0] * (t - self.len_m) + self.cut1[1] * n <= 0.0
-    }
-
-    /// The admitted across-track interval at along-track position t: [lo, hi] (empty when
-    /// lo > hi).
-    #[inline]
-    fn n_range(&self, t: f64) -> (f64, f64) {
-        let hw = self.half_width_m;
-        let (mut lo, mut hi) = (-hw, hw);
-        // cut0: c0 t + c1 n >= 0.
-        let (c0, c1) = (self.cut0[0], self.cut0[1]);
-        if c1.abs() < 1e-12 {
-            if c0 * t < 0.0 {
-                return (1.0, -1.0);
-            }
-        } else if c1 > 0.0 {
-            lo = lo.max(-c0 * t / c1);
-        } else {
-            hi = hi.min(-c0 * t / c1);
-        }
-        // cut1: d0 (t - L) + d1 n <= 0.
-        let (d0, d1) = (self.cut1[0], self.cut1[1]);
-        let tl = t - self.len_m;
-        if d1.abs() < 1e-12 {
-            if d0 * tl > 0.0 {
-                return (1.0, -1.0);
-            }
-        } else if d1 > 0.0 {
-            hi = hi.min(-d0 * tl / d1);
-        } else {
-            lo = lo.max(-d0 * tl / d1);
-        }
-        (lo, hi)
-    }
-
-    /// Along-track extent of the quadrilateral and the interval where the cuts do not bind.
-    fn t_extents(&self) -> (f64, f64, f64, f64) {
-        let hw = self.half_width_m;
-        let a = self.cut0[1].abs() * hw / self.cut0[0];
-        let b = self.cut1[1].abs() * hw / self.cut1[0];
-        (-a, a, self.len_m - b, self.len_m + b)
-    }
-
-    /// Distance from a point to the rectangle (0 inside).
-    pub fn distance_m(&self, p: [f64; 2]) -> f64 {
-        if self.contains(p) {
-            return 0.0;
-        }
-        let (t, n) = self.local(p);
-        let dt = if t < 0.0 {
-            -t
-        } else if t > self.len_m {
-            t - self.len_m
-        } else {
-            0.0
-        };
-        let dn = (n.abs() - self.half_width_m).max(0.0);
-        (dt * dt + dn * dn).sqrt()
-    }
-}
 
 /// A horizontal Gaussian: mean (net m) and covariance (m^2).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -175,133 +64,40 @@ impl DirectionFilter {
     }
 }
 
-/// Source of candidate lane segments near a point.
+/// Source of candidate lane segments near a point: the [`super::LaneIndex`] (the estimators hold it
+/// behind this trait so that a group of filters can share one).
 pub trait SegmentSource {
     /// All segments.
     fn segments(&self) -> &[LaneSegment];
-    /// Appends to `out` the indices of segments whose rectangle may be within `radius_m` of
-    /// `p` (a superset is fine).
+    /// Fills `out` (cleared first) with the indices, ascending, of the segments whose
+    /// lane-area box comes within `radius_m` of `p` ([`super::LaneIndex::segments_near`]): a
+    /// superset of those whose lane area does.
     fn segments_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>);
     /// The id of lane `lane` (a [`LaneSegment::lane`]).
     fn lane_id(&self, lane: usize) -> &str;
 
-    /// Height at a point from the nearest segment with z within 20 m, else `default_m`.
+    /// Height at a point from the nearest segment with a height within 20 m
+    /// ([`LaneSegment::height_at_m`]), else `default_m`.
     fn height_at(&self, p: [f64; 2], default_m: f64) -> f64 {
         let mut best: Option<(f64, f64)> = None;
         let mut near = Vec::new();
         self.segments_near(p, 20.0, &mut near);
         for &i in &near {
             let s = &self.segments()[i as usize];
-            let (Some(z0), Some(z1)) = (s.z_m[0], s.z_m[1]) else {
-                continue;
-            };
             let d = s.distance_m(p);
-            if d <= 20.0 && best.is_none_or(|(bd, _)| d < bd) {
-                let (t, _) = s.local(p);
-                let f = (t / s.len_m).clamp(0.0, 1.0);
-                best = Some((d, z0 + f * (z1 - z0)));
+            if d > 20.0 || best.is_some_and(|(bd, _)| d >= bd) {
+                continue;
+            }
+            if let Some(z) = s.height_at_m(s.local(p).0) {
+                best = Some((d, z));
             }
         }
         best.map_or(default_m, |(_, z)| z)
     }
 }
 
-/// The map's vehicle lanes as segments, queried by brute force.
-#[derive(Debug, Clone, Default)]
-pub struct LaneSet {
-    segs: Vec<LaneSegment>,
-    /// Per segment: xmin, ymin, xmax, ymax of the rectangle.
-    bbox: Vec<[f64; 4]>,
-    lane_ids: Vec<String>,
-}
-
-impl LaneSet {
-    /// Segments of every lane that allows vehicles.
-    pub fn from_map(map: &RoadMap) -> LaneSet {
-        let mut set = LaneSet {
-            lane_ids: map.lanes.iter().map(|l| l.id.clone()).collect(),
-            ..Default::default()
-        };
-        for (li, lane) in map.lanes.iter().enumerate() {
-            if !lane.allows_vehicles || lane.shape.len() < 2 {
-                continue;
-            }
-            // Non-degenerate pieces first, then the mitred cuts between neighbours.
-            let z = |i: usize| lane.z_m.get(i).copied().flatten();
-            let mut pieces: Vec<LaneSegment> = Vec::new();
-            for k in 0..lane.shape.len() - 1 {
-                let (a, b) = (lane.shape[k], lane.shape[k + 1]);
-                let d = [b[0] - a[0], b[1] - a[1]];
-                let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
-                if len.is_nan() || len <= 1e-6 {
-                    continue;
-                }
-                pieces.push(LaneSegment {
-                    lane: li,
-                    a,
-                    u: [d[0] / len, d[1] / len],
-                    len_m: len,
-                    half_width_m: 0.5 * lane.width_m,
-                    z_m: [z(k), z(k + 1)],
-                    cut0: [1.0, 0.0],
-                    cut1: [1.0, 0.0],
-                });
-            }
-            for k in 1..pieces.len() {
-                let (u0, u1) = (pieces[k - 1].u, pieces[k].u);
-                let m = [u0[0] + u1[0], u0[1] + u1[1]];
-                let ml = (m[0] * m[0] + m[1] * m[1]).sqrt();
-                // A joint turning by more than ~150 degrees keeps square ends.
-                if ml < 0.5 {
-                    continue;
-                }
-                let m = [m[0] / ml, m[1] / ml];
-                let local = |u: [f64; 2]| [m[0] * u[0] + m[1] * u[1], -m[0] * u[1] + m[1] * u[0]];
-                pieces[k - 1].cut1 = local(u0);
-                pieces[k].cut0 = local(u1);
-            }
-            for p in pieces {
-                set.push(p);
-            }
-        }
-        set
-    }
-
-    fn push(&mut self, s: LaneSegment) {
-        let b = [s.a[0] + s.u[0] * s.len_m, s.a[1] + s.u[1] * s.len_m];
-        let (t0, _, _, t1) = s.t_extents();
-        let w = s.half_width_m + (-t0).max(t1 - s.len_m).max(0.0);
-        self.bbox.push([
-            s.a[0].min(b[0]) - w,
-            s.a[1].min(b[1]) - w,
-            s.a[0].max(b[0]) + w,
-            s.a[1].max(b[1]) + w,
-        ]);
-        self.segs.push(s);
-    }
-}
-
-impl SegmentSource for LaneSet {
-    fn segments(&self) -> &[LaneSegment] {
-        &self.segs
-    }
-
-    fn lane_id(&self, lane: usize) -> &str {
-        &self.lane_ids[lane]
-    }
-
-    fn segments_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>) {
-        for (i, b) in self.bbox.iter().enumerate() {
-            if p[0] >= b[0] - radius_m
-                && p[0] <= b[2] + radius_m
-                && p[1] >= b[1] - radius_m
-                && p[1] <= b[3] + radius_m
-            {
-                out.push(i as u32);
-            }
-        }
-    }
-}
+/// The estimators' name for the lane index.
+pub use super::index::LaneIndex as LaneSet;
 
 /// Standard normal CDF.
 #[inline]
@@ -418,9 +214,9 @@ pub fn on_lane_probability_exact(
     p.min(1.0)
 }
 
-/// Calls `f` on every segment within `r_m` of `p` that the direction filter admits (`scratch`
-/// holds the candidates).
-fn for_each_admitted(
+/// Calls `f` on every segment within `r_m` of `p` that the direction filter admits, in
+/// ascending segment id (`scratch` holds the candidates).
+pub fn for_each_admitted(
     src: &dyn SegmentSource,
     p: [f64; 2],
     r_m: f64,

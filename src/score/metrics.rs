@@ -23,7 +23,7 @@
 use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::GpsTime;
 use crate::gnss::truth::{Truth, TruthCommonBias, TruthSample};
-use crate::map::{Lane, RoadMap};
+use crate::map::{LaneIndex, RoadMap};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 
@@ -362,26 +362,6 @@ fn nearest<'a, T>(
     best.map(|(x, _)| x)
 }
 
-/// Direction (rad, counter-clockwise from east) of the lane segment nearest to `p`.
-fn lane_direction(lane: &Lane, p: [f64; 2]) -> Option<f64> {
-    let mut best: Option<(f64, f64)> = None;
-    for w in lane.shape.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let d = [b[0] - a[0], b[1] - a[1]];
-        let len2 = d[0] * d[0] + d[1] * d[1];
-        if len2 <= 0.0 {
-            continue;
-        }
-        let s = (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0);
-        let q = [a[0] + s * d[0] - p[0], a[1] + s * d[1] - p[1]];
-        let dist2 = q[0] * q[0] + q[1] * q[1];
-        if best.is_none_or(|(bd, _)| dist2 < bd) {
-            best = Some((dist2, d[1].atan2(d[0])));
-        }
-    }
-    best.map(|(_, h)| h)
-}
-
 fn check_finite(run: &str, e: &VehicleEstimate) -> Result<(), ScoreError> {
     let bad = |what| ScoreError::NonFinite {
         run: run.to_string(),
@@ -429,7 +409,10 @@ pub fn score_run(
     for v in truth_by_vehicle.values_mut() {
         v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
     }
-    let lanes: HashMap<&str, &Lane> = input.map.lanes.iter().map(|l| (l.id.as_str(), l)).collect();
+    let index = LaneIndex::all_lanes(input.map);
+    let lanes: HashMap<&str, usize> = (input.map.lanes.iter().enumerate())
+        .map(|(i, l)| (l.id.as_str(), i))
+        .collect();
     // Estimates by vehicle (sorted by id for a fixed order), each time-sorted.
     let mut by_vehicle: BTreeMap<&str, Vec<&VehicleEstimate>> = BTreeMap::new();
     for e in input.estimates {
@@ -470,7 +453,7 @@ pub fn score_run(
                 s.lane
                     .as_deref()
                     .and_then(|id| lanes.get(id))
-                    .and_then(|l| lane_direction(l, [s.pos_m[0], s.pos_m[1]]))
+                    .and_then(|&l| index.lane_heading_at(l, [s.pos_m[0], s.pos_m[1]]))
                     .or(heading)
             };
             heading = h;

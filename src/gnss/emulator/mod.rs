@@ -55,7 +55,7 @@ use super::{
     OMEGA_E_DOT_RAD_S,
 };
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
-use crate::map::{Lane, RoadMap};
+use crate::map::{LaneIndex, RoadMap};
 use crate::sumo::{Trajectories, VehicleTrack, NO_LANE};
 use models::{std_normal, stream_rng, GaussMarkov, ReceiverClock, SecondOrderGaussMarkov, Stream};
 use nalgebra::Vector3;
@@ -242,40 +242,6 @@ struct BaseEpoch {
     lane: u32,
 }
 
-/// Height of a lane's centre line at the point nearest (x, y), where the lane has z.
-fn lane_z(lane: &Lane, x: f64, y: f64) -> Option<f64> {
-    if lane.z_m.len() != lane.shape.len() || lane.z_m.iter().all(|z| z.is_none()) {
-        return None;
-    }
-    if lane.shape.len() == 1 {
-        return lane.z_m[0];
-    }
-    let mut best: Option<(f64, f64)> = None;
-    for i in 0..lane.shape.len() - 1 {
-        let (a, b) = (lane.shape[i], lane.shape[i + 1]);
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let l2 = dx * dx + dy * dy;
-        let t = if l2 > 0.0 {
-            (((x - a[0]) * dx + (y - a[1]) * dy) / l2).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let (px, py) = (a[0] + t * dx, a[1] + t * dy);
-        let d2 = (x - px).powi(2) + (y - py).powi(2);
-        let z = match (lane.z_m[i], lane.z_m[i + 1]) {
-            (Some(za), Some(zb)) => Some(za + t * (zb - za)),
-            (Some(z), None) | (None, Some(z)) => Some(z),
-            (None, None) => None,
-        };
-        if let Some(z) = z {
-            if best.is_none_or(|(bd, _)| d2 < bd) {
-                best = Some((d2, z));
-            }
-        }
-    }
-    best.map(|(_, z)| z)
-}
-
 fn lerp_angle_deg(a: f64, b: f64, t: f64) -> f64 {
     let d = (b - a + 540.0).rem_euclid(360.0) - 180.0;
     a + t * d
@@ -284,7 +250,7 @@ fn lerp_angle_deg(a: f64, b: f64, t: f64) -> f64 {
 /// The epochs of one vehicle on the global grid k / rate (SUMO seconds), interpolated.
 fn base_track(
     v: &VehicleTrack,
-    lanes_z: &[Option<&Lane>],
+    lane_z: &(dyn Fn(u32, [f64; 2]) -> Option<f64> + Sync),
     cfg: &EmulatorConfig,
 ) -> Result<Vec<BaseEpoch>, EmulateError> {
     for s in &v.samples {
@@ -360,11 +326,7 @@ fn base_track(
         let hd = ang.to_radians();
         let (s, c) = hd.sin_cos();
         let (x, y) = (sx - back * s, sy - back * c);
-        let z_rel = lanes_z
-            .get(lane as usize)
-            .copied()
-            .flatten()
-            .and_then(|l| lane_z(l, x, y))
+        let z_rel = lane_z(lane, [x, y])
             .or(if v.has_z { Some(sz) } else { None })
             .unwrap_or(0.0);
         out.push(BaseEpoch {
@@ -448,23 +410,23 @@ pub fn emulate_with_progress(
     let alpha = nav.iono_alpha.expect("set above");
     let beta = nav.iono_beta.expect("set above");
 
-    // Lanes with elevation, by the trace's lane index.
-    let by_id: HashMap<&str, &Lane> = map
-        .lanes
-        .iter()
-        .filter(|l| l.z_m.iter().any(|z| z.is_some()))
-        .map(|l| (l.id.as_str(), l))
+    // Height of the trace's lane (by the trace's lane index) nearest a point.
+    let index = LaneIndex::all_lanes(map);
+    let by_id: HashMap<&str, usize> = (map.lanes.iter().enumerate())
+        .map(|(i, l)| (l.id.as_str(), i))
         .collect();
-    let lanes_z: Vec<Option<&Lane>> = traj
-        .lane_ids
-        .iter()
+    let trace_lanes: Vec<Option<usize>> = (traj.lane_ids.iter())
         .map(|id| by_id.get(id.as_str()).copied())
         .collect();
+    let lane_z = |lane: u32, p: [f64; 2]| {
+        let l = trace_lanes.get(lane as usize).copied().flatten()?;
+        index.lane_height_at(l, p)
+    };
 
     let tracks: Vec<Vec<BaseEpoch>> = traj
         .vehicles
         .par_iter()
-        .map(|v| base_track(v, &lanes_z, cfg))
+        .map(|v| base_track(v, &lane_z, cfg))
         .collect::<Result<_, _>>()?;
     let k_min = tracks.iter().filter_map(|t| t.first()).map(|e| e.k).min();
     let k_max = tracks.iter().filter_map(|t| t.last()).map(|e| e.k).max();

@@ -1,7 +1,7 @@
 //! Unit tests of the emulator: geometry conventions, satellite selection, determinism.
 use super::*;
 use crate::frames::NetLocation;
-use crate::map::EdgeFunction;
+use crate::map::{EdgeFunction, Lane};
 use crate::sumo::FcdSample;
 
 /// `n` vehicles driving east at 10 m/s on a straight lane along y = 0, 20 m apart, sampled at
