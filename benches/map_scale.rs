@@ -6,7 +6,11 @@
 //! vehicles runs at the same speed on every net.
 //!
 //! Criterion reports epochs/s (elements/s); the ratio of a method's rate on the intersection
-//! net to its rate with N far lanes is the cost of the network's size. One iteration is one
+//! net to its rate with N far lanes is the cost of the network's size. Because criterion
+//! measures one net after the other, a busy machine can move the ratio; the bench therefore
+//! first prints, per method, the rates on the intersection net and with 12,000 and 50,000 far
+//! lanes measured interleaved (chunks of epochs taken in turn on each net), whose ratios any
+//! load slows alike. One iteration is one
 //! group epoch of a filter in steady state (the filter is rebuilt, untimed, at the end of the
 //! run); the epochs are grouped once, from the intersection net's centre, so every net sees the
 //! same input.
@@ -158,6 +162,39 @@ impl<'a> Runner<'a> {
     }
 }
 
+/// Epochs per chunk of the interleaved measurement.
+const CHUNK_EPOCHS: u64 = 10;
+/// Wall time of the interleaved measurement per method (s).
+const INTERLEAVED_S: f64 = 3.0;
+
+/// Per method, epochs/s on each of `maps` measured in turn, chunk by chunk, and their ratios
+/// to the first.
+fn interleaved(input: &Input, maps: &[(usize, RoadMap)], pool: &rayon::ThreadPool) {
+    eprintln!("interleaved epochs/s (ratio to the intersection net alone):");
+    for method in METHODS {
+        let mut runners: Vec<Runner> = maps
+            .iter()
+            .map(|(_, m)| pool.install(|| Runner::new(input, m.clone(), method)))
+            .collect();
+        let mut spent = vec![Duration::ZERO; runners.len()];
+        let mut done = vec![0u64; runners.len()];
+        let t0 = Instant::now();
+        while t0.elapsed().as_secs_f64() < INTERLEAVED_S {
+            for (k, r) in runners.iter_mut().enumerate() {
+                spent[k] += pool.install(|| r.run(CHUNK_EPOCHS));
+                done[k] += CHUNK_EPOCHS;
+            }
+        }
+        let rate: Vec<f64> = (0..runners.len())
+            .map(|k| done[k] as f64 / spent[k].as_secs_f64())
+            .collect();
+        let cells: Vec<String> = (maps.iter().zip(&rate))
+            .map(|((n, _), r)| format!("+{n}: {r:.0} ({:.2}x)", rate[0] / r))
+            .collect();
+        eprintln!("  {method:>16}  {}", cells.join("  "));
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let input = input();
     let pool = rayon::ThreadPoolBuilder::new()
@@ -173,6 +210,8 @@ fn bench(c: &mut Criterion) {
         .iter()
         .map(|&n| (n, with_far_lanes(&input.base, n)))
         .collect();
+    let pick = |n: usize| maps.iter().find(|(k, _)| *k == n).unwrap().clone();
+    interleaved(&input, &[pick(0), pick(12_000), pick(50_000)], &pool);
     for method in METHODS {
         let mut g = c.benchmark_group(format!("map_scale/{method}"));
         g.throughput(Throughput::Elements(1))

@@ -30,15 +30,9 @@ use std::collections::BTreeMap;
 /// Search radius for the distance to the nearest lane (m); farther counts as this far.
 const MAX_LANE_DISTANCE_M: f64 = 100.0;
 
-/// Distance from a point to the nearest lane (0 inside one).
+/// Distance from a point to the nearest lane (0 inside one), at most [`MAX_LANE_DISTANCE_M`].
 pub fn distance_to_lanes(src: &dyn SegmentSource, p: [f64; 2], scratch: &mut Vec<u32>) -> f64 {
-    scratch.clear();
-    src.segments_near(p, MAX_LANE_DISTANCE_M, scratch);
-    let segs = src.segments();
-    scratch
-        .iter()
-        .map(|&i| segs[i as usize].distance_m(p))
-        .fold(MAX_LANE_DISTANCE_M, f64::min)
+    src.distance_to_lanes_m(p, MAX_LANE_DISTANCE_M, scratch)
 }
 
 /// One vehicle's input to the search: position and its covariance.

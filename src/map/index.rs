@@ -140,6 +140,25 @@ impl LaneIndex {
         out.sort_unstable();
     }
 
+    /// Distance from `p` to the nearest segment ([`LaneSegment::distance_m`], 0 on one), at
+    /// most `max_m`: the boxes in order of their distance from `p` until a box is farther than
+    /// the nearest segment found (a segment lies inside its box, so none beyond is nearer).
+    /// `max_m` for a non-finite point.
+    pub fn distance_to_lanes_m(&self, p: [f64; 2], max_m: f64) -> f64 {
+        if !(p[0].is_finite() && p[1].is_finite()) {
+            return max_m;
+        }
+        let mut best = max_m;
+        for (hit, d2) in self.tree.nearest_neighbor_iter_with_distance_2(p) {
+            // The margin covers rounding between the box and the segment distance.
+            if d2.sqrt() > best + 1e-9 {
+                break;
+            }
+            best = best.min(self.segments[hit.data as usize].distance_m(p));
+        }
+        best
+    }
+
     /// The segment of lane `lane` whose centre line is nearest `p`, among those `accept`
     /// admits (ties: the earlier segment), with where `p` lies relative to it.
     pub fn nearest_on_lane(
@@ -187,6 +206,10 @@ impl SegmentSource for LaneIndex {
 
     fn lane_id(&self, lane: usize) -> &str {
         LaneIndex::lane_id(self, lane)
+    }
+
+    fn distance_to_lanes_m(&self, p: [f64; 2], max_m: f64, _scratch: &mut Vec<u32>) -> f64 {
+        LaneIndex::distance_to_lanes_m(self, p, max_m)
     }
 }
 
@@ -250,7 +273,7 @@ mod tests {
             assert!(n <= 1, "{p:?} on {n} segments");
         }
         let segs = idx.segments();
-        assert!((segs[1].station_m - 30.0).abs() < EXACT);
+        assert!((segs[1].a[0] - 30.0).abs() < EXACT && (segs[1].len_m - 40.0).abs() < EXACT);
         assert!((segs[1].heading_rad - 0.5 * PI).abs() < EXACT);
         assert_eq!(idx.lane_segments(0).len(), 2);
     }
@@ -364,6 +387,11 @@ mod tests {
                     .map(|s| s.id)
                     .collect();
                 assert_eq!(buf, want, "round {round} q {q}");
+                // The nearest-box search gives the radius scan's distance exactly.
+                let scan = (idx.segments().iter())
+                    .map(|s| s.distance_m(p))
+                    .fold(r, f64::min);
+                assert_eq!(idx.distance_to_lanes_m(p, r), scan, "round {round} q {q}");
                 // Every segment whose lane area is within r is a candidate.
                 for s in idx.segments() {
                     if s.distance_m(p) <= r || s.contains(p) {

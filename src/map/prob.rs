@@ -76,6 +76,18 @@ pub trait SegmentSource {
     /// The id of lane `lane` (a [`LaneSegment::lane`]).
     fn lane_id(&self, lane: usize) -> &str;
 
+    /// Distance from `p` to the nearest segment ([`LaneSegment::distance_m`], 0 on one), at
+    /// most `max_m` (`scratch` holds candidates). The index answers it from its tree
+    /// ([`super::LaneIndex::distance_to_lanes_m`]) with the same value.
+    fn distance_to_lanes_m(&self, p: [f64; 2], max_m: f64, scratch: &mut Vec<u32>) -> f64 {
+        self.segments_near(p, max_m, scratch);
+        let segs = self.segments();
+        scratch
+            .iter()
+            .map(|&i| segs[i as usize].distance_m(p))
+            .fold(max_m, f64::min)
+    }
+
     /// Height at a point from the nearest segment with a height within 20 m
     /// ([`LaneSegment::height_at_m`]), else `default_m`.
     fn height_at(&self, p: [f64; 2], default_m: f64) -> f64 {

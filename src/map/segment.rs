@@ -28,8 +28,6 @@ pub struct LaneSegment {
     pub lane: usize,
     /// Start of the centre line (net m).
     pub a: [f64; 2],
-    /// End of the centre line (net m): the lane's next shape point.
-    pub b: [f64; 2],
     /// Unit direction of travel.
     pub u: [f64; 2],
     /// Direction of travel (rad, 0 = east, counter-clockwise), `atan2` of `b - a`.
@@ -38,8 +36,6 @@ pub struct LaneSegment {
     pub len_m: f64,
     /// Half the lane width (m).
     pub half_width_m: f64,
-    /// Distance along the lane's centre polyline from its first point to `a` (m).
-    pub station_m: f64,
     /// Height at the start and end where the net gives them (m).
     pub z_m: [Option<f64>; 2],
     /// Start cut in local (t, n): points with `c[0] t + c[1] n >= 0` belong to the segment.
@@ -211,7 +207,6 @@ pub(super) fn lane_segments(
         }
         let first = segs.len();
         let z = |i: usize| lane.z_m.get(i).copied().flatten();
-        let mut station_m = 0.0;
         for k in 0..lane.shape.len().saturating_sub(1) {
             let (a, b) = (lane.shape[k], lane.shape[k + 1]);
             let d = [b[0] - a[0], b[1] - a[1]];
@@ -223,17 +218,14 @@ pub(super) fn lane_segments(
                 id: segs.len() as u32,
                 lane: li,
                 a,
-                b,
                 u: [d[0] / len, d[1] / len],
                 heading_rad: d[1].atan2(d[0]),
                 len_m: len,
                 half_width_m: 0.5 * lane.width_m,
-                station_m,
                 z_m: [z(k), z(k + 1)],
                 cut0: [1.0, 0.0],
                 cut1: [1.0, 0.0],
             });
-            station_m += len;
         }
         // Mitred cuts between neighbours.
         for k in first + 1..segs.len() {

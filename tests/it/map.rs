@@ -186,7 +186,10 @@ fn curved_lane_widths_bound_containment() {
             continue;
         }
         widths.push(lane.width_m);
-        let mid = [0.5 * (s.a[0] + s.b[0]), 0.5 * (s.a[1] + s.b[1])];
+        let mid = [
+            s.a[0] + 0.5 * s.len_m * s.u[0],
+            s.a[1] + 0.5 * s.len_m * s.u[1],
+        ];
         let left = [-s.u[1], s.u[0]];
         for side in [-1.0, 1.0] {
             for (frac, inside) in [(0.95, true), (1.05, false)] {
