@@ -2,6 +2,10 @@
 //! R-tree of their lane-area boxes, so that a query costs what the neighbourhood of the point
 //! holds, not what the network holds.
 //!
+//! The distance to the nearest lane, which the static methods ask for every particle, comes
+//! from a uniform grid of the same boxes ([`LaneIndex::distance_to_lanes_m`]): a ring search
+//! that stops near the point, where walking the tree cost more with every level.
+//!
 //! One query path: [`LaneIndex::segments_near`] lists the segments whose box comes within a
 //! radius of a point, in ascending segment id (the order the segments were made in, so sums
 //! over candidates do not depend on the tree's layout). The estimators' lane probability,
@@ -24,6 +28,7 @@
 //! assert!((s.project([30.0, 1.0]).lateral_m - 1.0).abs() < 1e-12); // 1 m left of travel
 //! assert!(lane_at(&index, [30.0, 2.0], None, &mut scratch).is_none()); // beyond 1.75 m
 //! ```
+use super::grid::Grid;
 use super::prob::SegmentSource;
 use super::segment::{lane_segments, LaneSegment, SegmentProjection};
 use super::RoadMap;
@@ -45,6 +50,8 @@ pub struct LaneIndex {
     lane_start: Vec<u32>,
     lane_ids: Vec<String>,
     tree: RTree<SegmentBox>,
+    /// Uniform grid of the same boxes, for the distance to the nearest lane.
+    grid: Grid,
 }
 
 impl LaneIndex {
@@ -75,6 +82,7 @@ impl LaneIndex {
                 .collect(),
         );
         LaneIndex {
+            grid: Grid::new(&boxes),
             segments,
             boxes,
             lane_start,
@@ -141,22 +149,12 @@ impl LaneIndex {
     }
 
     /// Distance from `p` to the nearest segment ([`LaneSegment::distance_m`], 0 on one), at
-    /// most `max_m`: the boxes in order of their distance from `p` until a box is farther than
-    /// the nearest segment found (a segment lies inside its box, so none beyond is nearer).
-    /// `max_m` for a non-finite point.
+    /// most `max_m`, from a ring search over the grid; `max_m` for a non-finite point.
     pub fn distance_to_lanes_m(&self, p: [f64; 2], max_m: f64) -> f64 {
         if !(p[0].is_finite() && p[1].is_finite()) {
             return max_m;
         }
-        let mut best = max_m;
-        for (hit, d2) in self.tree.nearest_neighbor_iter_with_distance_2(p) {
-            // The margin covers rounding between the box and the segment distance.
-            if d2.sqrt() > best + 1e-9 {
-                break;
-            }
-            best = best.min(self.segments[hit.data as usize].distance_m(p));
-        }
-        best
+        self.grid.distance_m(&self.segments, p, max_m)
     }
 
     /// The segment of lane `lane` whose centre line is nearest `p`, among those `accept`
@@ -387,11 +385,15 @@ mod tests {
                     .map(|s| s.id)
                     .collect();
                 assert_eq!(buf, want, "round {round} q {q}");
-                // The nearest-box search gives the radius scan's distance exactly.
+                // The grid's ring search gives the radius scan's distance exactly.
                 let scan = (idx.segments().iter())
                     .map(|s| s.distance_m(p))
                     .fold(r, f64::min);
                 assert_eq!(idx.distance_to_lanes_m(p, r), scan, "round {round} q {q}");
+                let all = (idx.segments().iter())
+                    .map(|s| s.distance_m(p))
+                    .fold(1e4, f64::min);
+                assert_eq!(idx.distance_to_lanes_m(p, 1e4), all, "round {round} q {q}");
                 // Every segment whose lane area is within r is a candidate.
                 for s in idx.segments() {
                     if s.distance_m(p) <= r || s.contains(p) {
