@@ -202,7 +202,7 @@ pub(super) fn lane_segments(
     let mut starts = Vec::with_capacity(map.lanes.len() + 1);
     for (li, lane) in map.lanes.iter().enumerate() {
         starts.push(segs.len() as u32);
-        if !keep(lane) || !(lane.width_m.is_finite() && lane.width_m > 0.0) {
+        if !(keep(lane) && lane.width_m.is_finite() && lane.width_m > 0.0) {
             continue;
         }
         let first = segs.len();
