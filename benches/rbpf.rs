@@ -70,7 +70,13 @@ impl Runner {
     fn fresh(s: &Scenario, method: &str, cfg: &EstimatorConfig) -> Box<dyn Estimator> {
         let proj = NetProjection::from_location(&s.location, None).unwrap();
         let ctx = Context::new(proj, &s.map, s.ground_height_m);
-        build(method, ctx, cfg, Some(s.initial_common_bias.clone())).unwrap()
+        build(
+            method.parse().unwrap(),
+            ctx,
+            cfg,
+            Some(s.initial_common_bias.clone()),
+        )
+        .unwrap()
     }
 
     fn restart(&mut self) {

@@ -1,7 +1,8 @@
 //! `coopnav batch --runs DIR --net NET --methods LIST --out DIR [--shard K/N]`: chosen
 //! methods over a directory of stored runs, in parallel, resuming where an interrupted batch
 //! stopped.
-use super::progress_bar;
+use super::{plural, progress_bar};
+use coopnav::estimate::Method;
 use coopnav::pipeline::{batch, BatchOptions, MapInput, Shard};
 use std::path::PathBuf;
 
@@ -14,9 +15,9 @@ pub struct BatchArgs {
     /// SUMO network of the runs.
     #[arg(long)]
     pub net: PathBuf,
-    /// Comma-separated methods.
+    /// Comma-separated methods (hyphens or underscores).
     #[arg(long, value_delimiter = ',', required = true)]
-    pub methods: Vec<String>,
+    pub methods: Vec<Method>,
     /// Results root: OUT/RUN/METHOD/. Resume: (run, method) pairs already complete there
     /// (their run.json exists) are skipped, so rerunning an interrupted batch, or running its
     /// other shards into the same OUT, needs no flag. OUT must be absent, empty or such a
@@ -62,20 +63,20 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
     };
     let bar = progress_bar(
         args.quiet,
-        "batch {bar:40} {pos}/{len} jobs, {elapsed} elapsed, ETA {eta}",
+        "batch {bar:40} {percent:>3}% of the work, {elapsed} elapsed, ETA {eta}",
     );
     let s = batch(&opts, &map, &bar)?;
     bar.finish_and_clear();
     let epochs: usize = s.computed.iter().map(|c| c.epochs).sum();
     let secs: f64 = s.computed.iter().map(|c| c.run_time_s).sum();
     println!(
-        "{} of {} runs{}: {} jobs computed, {} already complete; {} epochs at {:.0} epochs/s -> {}",
+        "{} of {}{}: {} computed, {} already complete; {} epochs at {:.0} epochs/s -> {}",
         s.runs_selected,
-        s.runs_found,
+        plural(s.runs_found, "run"),
         args.shard
             .map(|sh| format!(" (shard {}/{})", sh.k, sh.n))
             .unwrap_or_default(),
-        s.computed.len(),
+        plural(s.computed.len(), "job"),
         s.skipped,
         epochs,
         epochs as f64 / secs.max(1e-9),

@@ -2,14 +2,10 @@
 //! emulates the GNSS logs of every vehicle of a SUMO trace and writes a run directory (one
 //! RINEX 3.04 OBS file per vehicle, a RINEX 3 NAV file, ground truth CSV, manifest.json).
 use anyhow::Context;
-use coopnav::frames::{Geodetic, NetProjection};
-use coopnav::gnss::emulator::{
-    emulate_with_progress, synthetic_nav_for, EmulatorConfig, Manifest, PRESET_NAMES,
-};
-use coopnav::gnss::rinex::{read_nav, write_nav, write_obs, ObsWriteOptions};
-use coopnav::gnss::{NavData, ObsLog};
-use coopnav::pipeline::write_run_dir_atomic;
-use std::io::Write;
+use coopnav::frames::Geodetic;
+use coopnav::gnss::emulator::{EmulatorConfig, PRESET_NAMES};
+use coopnav::gnss::rinex::read_nav;
+use coopnav::pipeline::{emulate_run, load_trace_on_net, preset_name, EmulateSpec};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `coopnav emulate`.
@@ -21,9 +17,10 @@ pub struct EmulateArgs {
     /// SUMO FCD trace (.xml[.gz]) driven on that network.
     #[arg(long)]
     pub fcd: PathBuf,
-    /// Error model preset; `--config` changes individual values on top of it.
-    #[arg(long, default_value = "realistic", value_parser = PRESET_NAMES)]
-    pub preset: String,
+    /// Error model preset: paper-multipath-free, paper-multipath or realistic (hyphens or
+    /// underscores); `--config` changes individual values on top of it.
+    #[arg(long, default_value = "realistic", value_parser = preset_name)]
+    pub preset: &'static str,
     /// Seed of every random process (same inputs and seed give identical files).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -145,68 +142,35 @@ fn scenario_name(fcd: &Path) -> String {
 /// Runs `coopnav emulate`.
 pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
     coopnav::pipeline::check_output_dir(&args.out, args.force)?;
-    let cfg = resolve_config(&args.preset, args.config.as_deref())?;
+    let cfg = resolve_config(args.preset, args.config.as_deref())?;
     let origin = args.origin.as_deref().map(parse_origin).transpose()?;
-    let map = coopnav::sumo::read_net(&args.net)?;
-    let proj = NetProjection::from_location(&map.location, origin)
-        .with_context(|| format!("{}: the network's <location>", args.net.display()))?;
-    let traj = coopnav::sumo::read_fcd(&args.fcd)?;
-    let nav: NavData = match &args.nav {
-        Some(p) => read_nav(p)?,
-        None => synthetic_nav_for(&traj, &cfg),
+    let (map, traj) = load_trace_on_net(&args.net, &args.fcd, origin)?;
+    let nav = match &args.nav {
+        Some(p) => Some(read_nav(p)?),
+        None => None,
     };
-    let bar = if args.quiet {
-        indicatif::ProgressBar::hidden()
-    } else {
-        let b = indicatif::ProgressBar::new(traj.vehicles.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "emulating {bar:40} {pos}/{len} vehicles, {elapsed} elapsed, ETA {eta}",
-            )
-            .expect("valid template"),
-        );
-        b
-    };
-    let run = emulate_with_progress(&traj, &map, &proj, &nav, &cfg, args.seed, &|| bar.inc(1))
-        .with_context(|| format!("emulating {}", args.fcd.display()))?;
-    bar.finish_and_clear();
-
-    let manifest = Manifest {
-        scenario: args
-            .scenario
-            .clone()
-            .unwrap_or_else(|| scenario_name(&args.fcd)),
-        net_path: args.net.display().to_string(),
-        fcd_path: args.fcd.display().to_string(),
-        nav_path: args.nav.as_ref().map(|p| p.display().to_string()),
-        preset: args.preset.clone(),
-        config_path: args.config.as_ref().map(|p| p.display().to_string()),
+    let bar = super::progress_bar(
+        args.quiet,
+        "emulating {bar:40} {pos}/{len} vehicles, {elapsed} elapsed, ETA {eta}",
+    );
+    bar.set_length(traj.vehicles.len() as u64);
+    let scenario = args
+        .scenario
+        .clone()
+        .unwrap_or_else(|| scenario_name(&args.fcd));
+    let spec = EmulateSpec {
+        traj: &traj,
+        map: &map,
+        fcd_path: &args.fcd,
+        scenario: &scenario,
+        preset: args.preset,
+        cfg: &cfg,
+        config_path: args.config.as_deref(),
+        nav: args.nav.as_deref().zip(nav.as_ref()),
         seed: args.seed,
-        config: cfg,
-        coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
-        vehicles: run.logs.len(),
-        vehicle_epochs: run.truth.samples.len(),
-        obs_files: Default::default(),
     };
-    let opts = ObsWriteOptions {
-        comments: vec![
-            format!(
-                "coopnav emulate, preset {}, seed {}",
-                args.preset, args.seed
-            ),
-            "antenna: vehicle centre, half a length behind SUMO's bumper".into(),
-        ],
-        ..ObsWriteOptions::default()
-    };
-    let obs = |w: &mut dyn Write, log: &ObsLog| {
-        let mut w = w;
-        write_obs(&mut w, log, &opts)
-    };
-    let navw = |w: &mut dyn Write, n: &NavData| {
-        let mut w = w;
-        write_nav(&mut w, n)
-    };
-    let m = write_run_dir_atomic(&args.out, &run, &manifest, &obs, &navw)?;
+    let m = emulate_run(&spec, &args.out, &|| bar.inc(1))?;
+    bar.finish_and_clear();
     println!(
         "emulated {} vehicles, {} vehicle-epochs ({} preset, seed {}) -> {}",
         m.vehicles,

@@ -52,6 +52,29 @@ fn progress_bar(quiet: bool, template: &str) -> indicatif::ProgressBar {
     b
 }
 
+/// `n` and the noun, plural unless `n` is 1: `1 run`, `2 runs`.
+fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("{n} {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// The error and its causes as one line, each cause once: errors that already print their
+/// cause (`PATH: CAUSE`) do not get it appended a second time.
+fn error_line(e: &anyhow::Error) -> String {
+    let mut line = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !line.contains(&c) {
+            line.push_str(": ");
+            line.push_str(&c);
+        }
+    }
+    line
+}
+
 /// Runs the command line and returns the process exit code.
 pub fn main() -> i32 {
     let cli = match Cli::try_parse() {
@@ -64,7 +87,7 @@ pub fn main() -> i32 {
     match run(cli) {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("coopnav: error: {e:#}");
+            eprintln!("coopnav: error: {}", error_line(&e));
             2
         }
     }

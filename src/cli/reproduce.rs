@@ -1,7 +1,8 @@
 //! `coopnav reproduce`: the paper's experiment from the shipped maps and traces (emulate both
 //! paper presets for N seeds, run every method, score), and the paper's Table 2 beside
 //! coopnav's numbers.
-use super::progress_bar;
+use super::{plural, progress_bar};
+use coopnav::estimate::Method;
 use coopnav::pipeline::{reproduce, ReproduceOptions, DEFAULT_SEEDS, PAPER_PRESETS};
 use coopnav::score::{Report, PAPER_TABLE2};
 use std::fmt::Write as _;
@@ -22,13 +23,13 @@ pub struct ReproduceArgs {
     /// Monte-Carlo seeds per noise model (1..=N).
     #[arg(long, default_value_t = DEFAULT_SEEDS)]
     pub seeds: u64,
-    /// Comma-separated methods.
+    /// Comma-separated methods (hyphens or underscores).
     #[arg(
         long,
         value_delimiter = ',',
         default_value = "spp,ekf,static,smoothed_static,rbpf,rbpf_paper"
     )]
-    pub methods: Vec<String>,
+    pub methods: Vec<Method>,
     /// Estimator configuration (TOML).
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -38,7 +39,8 @@ pub struct ReproduceArgs {
     /// Output directory.
     #[arg(long, default_value = "out/reproduce")]
     pub out: PathBuf,
-    /// Replace the outputs of an earlier reproduce in --out.
+    /// Start again: remove the outputs of an earlier reproduce in --out (logs/, results/,
+    /// plots/, the reports, reproduce.json) instead of resuming it.
     #[arg(long)]
     pub force: bool,
     /// No progress bar.
@@ -68,64 +70,128 @@ fn shipped(name: &str) -> anyhow::Result<(PathBuf, PathBuf)> {
     )
 }
 
-/// The paper's Table 2 beside coopnav's horizontal RMS (mean ± std over runs), and each
-/// method's consistency, as text for the terminal.
-pub fn table2(r: &Report) -> String {
+/// The scenario of the paper's experiment, the only one its figures may stand beside.
+pub const PAPER_SCENARIO: &str = "intersection";
+
+/// How a method's row is labelled: what it is configured as.
+fn row_label(m: &str) -> &'static str {
+    match m.parse::<Method>() {
+        Ok(Method::Rbpf) => "coopnav defaults",
+        Ok(Method::RbpfPaper) => "paper-faithful",
+        Ok(_) => "baseline",
+        Err(_) => "",
+    }
+}
+
+/// The paper's figure for a method's row: the paper's RBPF stands beside `rbpf_paper`, the
+/// method configured as the paper's (and truth-seeded like it), not beside `rbpf`.
+fn paper_figure(noise_model: &str, m: &str) -> Option<f64> {
+    let paper_name = match m.parse::<Method>() {
+        Ok(Method::RbpfPaper) => "rbpf",
+        Ok(Method::Rbpf) => return None,
+        _ => m,
+    };
+    PAPER_TABLE2
+        .iter()
+        .find(|(n, mm, _)| *n == noise_model && *mm == paper_name)
+        .map(|(_, _, v)| *v)
+}
+
+/// coopnav's horizontal RMS per (noise model, method), with the paper's Table 2 beside it when
+/// `paper` (the paper's scenario), and each method's consistency, as text for the terminal.
+/// Over several seeds a cell is mean ± std; over one it is the one value.
+pub fn table2(r: &Report, paper: bool) -> String {
     let mut s = String::new();
     let cell = |nm: &str, m: &str| {
         r.results
             .iter()
             .find(|x| x.noise_model == nm && x.method == m)
     };
+    let seeds = r.seeds.len();
+    let over = if seeds == 1 {
+        "one seed".to_string()
+    } else {
+        format!("mean ± std over {seeds} seeds")
+    };
+    let title = if paper {
+        format!("the paper's Table 2 beside coopnav ({over})")
+    } else {
+        format!("coopnav ({over})")
+    };
+    let _ = writeln!(s, "Horizontal RMS error (m) on {}: {title}", r.scenario);
+    let (pw, ow) = (if paper { 7 } else { 0 }, if seeds == 1 { 7 } else { 13 });
+    let block = pw + usize::from(paper) + ow + 1 + 7;
+    let head = |paper_h: &str| {
+        let p = if paper {
+            format!("{paper_h:>pw$} ")
+        } else {
+            String::new()
+        };
+        format!("{p}{:>ow$} {:>7}", "coopnav", "in 95%")
+    };
     let _ = writeln!(
         s,
-        "Horizontal RMS error (m): the paper's Table 2 beside coopnav (mean ± std over {} seeds)",
-        r.seeds.len()
+        "{:<16} {:<16} | {} | {}",
+        "",
+        "",
+        head("paper"),
+        head("paper")
     );
     let _ = writeln!(
         s,
-        "{:<16} | {:>7} {:>15} {:>7} | {:>7} {:>15} {:>7}",
-        "", "paper", "coopnav", "in 95%", "paper", "coopnav", "in 95%"
+        "{:<16} {:<16} | {:^block$} | {:^block$}",
+        "method", "configured as", "multipath free", "multipath included"
     );
-    let _ = writeln!(
-        s,
-        "{:<16} | {:^31} | {:^31}",
-        "method", "multipath free", "multipath included"
-    );
-    let _ = writeln!(s, "{}", "-".repeat(16 + 3 + 31 + 3 + 31));
+    let _ = writeln!(s, "{}", "-".repeat(16 + 1 + 16 + 3 + block + 3 + block));
     let mut methods: Vec<&str> = r.results.iter().map(|x| x.method.as_str()).collect();
     methods.sort_by_key(|m| coopnav::score::method_rank(m));
     methods.dedup();
     for m in methods {
-        let mut line = format!("{m:<16}");
+        let mut line = format!("{m:<16} {:<16}", row_label(m));
         for nm in PAPER_PRESETS {
-            let paper = PAPER_TABLE2
-                .iter()
-                .find(|(n, mm, _)| *n == nm && *mm == m)
-                .map_or("–".to_string(), |(_, _, v)| format!("{v:.2}"));
             let row = cell(nm, m);
             let ours = row
                 .and_then(|x| x.horizontal_rms_m)
                 .map_or("–".to_string(), |v| {
-                    format!("{:.2} ± {:.2}", v.mean, v.std)
+                    if seeds == 1 {
+                        format!("{:.2}", v.mean)
+                    } else {
+                        format!("{:.2} ± {:.2}", v.mean, v.std)
+                    }
                 });
             let cons = row
                 .and_then(|x| x.consistency_95)
                 .map_or("–".to_string(), |v| format!("{:.0}%", 100.0 * v.mean));
-            let _ = write!(line, " | {paper:>7} {ours:>15} {cons:>7}");
+            let p = if paper {
+                let v = paper_figure(nm, m).map_or("–".to_string(), |v| format!("{v:.2}"));
+                format!("{v:>pw$} ")
+            } else {
+                String::new()
+            };
+            let _ = write!(line, " | {p}{ours:>ow$} {cons:>7}");
         }
         let _ = writeln!(s, "{line}");
     }
+    if paper {
+        let _ = writeln!(
+            s,
+            "(paper: Shen, Zhao, Sun, Table 2; its RBPF is truth-seeded and configured as \
+             rbpf_paper, so its figure stands on that row; the paper's vehicles drove at a \
+             constant 2 m/s, these brake to yield at the junction, which the paper's \
+             sigma_ax^2 = 1 m^2/s^4 cannot follow: see the README)"
+        );
+    }
     let _ = writeln!(
         s,
-        "(paper: Shen, Zhao, Sun, Table 2; its RBPF is truth-seeded like rbpf_paper; \
-         'in 95%': share of epochs with the truth inside the 95 % ellipse)"
+        "('in 95%': share of epochs with the truth inside the 95 % ellipse; 'coopnav defaults': \
+         `coopnav config --print`; 'paper-faithful': `coopnav config --paper`)"
     );
     s
 }
 
 /// Runs `coopnav reproduce`.
 pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
+    let shipped_scenario = args.net.is_none();
     let (scenario, net, fcd) = match (args.net, args.fcd) {
         (Some(n), Some(f)) => {
             let name = n
@@ -165,15 +231,28 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
     };
     let bar = progress_bar(
         args.quiet,
-        "{msg} {bar:40} {pos}/{len} tasks, {elapsed} elapsed, ETA {eta}",
+        "{msg} {bar:40} {percent:>3}% of the work, {elapsed} elapsed, ETA {eta}",
     );
     let t = std::time::Instant::now();
-    let report = reproduce(&opts, &bar)?;
+    let s = reproduce(&opts, &bar)?;
     bar.finish_and_clear();
-    print!("{}", table2(&report));
+    let paper = shipped_scenario && opts.scenario == PAPER_SCENARIO;
+    print!("{}", table2(&s.report, paper));
+    if s.runs_reused + s.jobs_reused > 0 {
+        println!(
+            "resumed: reused {} of {} and {} of {} from an earlier reproduce in {}",
+            s.runs_reused,
+            plural(s.runs, "emulated run"),
+            s.jobs_reused,
+            plural(s.jobs, "(run, method) job"),
+            args.out.display()
+        );
+    }
     println!(
-        "{} runs in {:.1} s -> {} (report.json, report.md, plots/, logs/, results/)",
-        report.runs.len(),
+        "{} x {} = {} in {:.1} s -> {} (report.json, report.md, plots/, logs/, results/)",
+        plural(s.runs, "run"),
+        plural(opts.methods.len(), "method"),
+        plural(s.jobs, "job"),
         t.elapsed().as_secs_f64(),
         args.out.display()
     );

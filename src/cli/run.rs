@@ -1,6 +1,8 @@
 //! `coopnav run --logs DIR --net NET --method ID [--config FILE] --out DIR`: one estimator over
 //! a stored run (an emulate output or a user's RINEX set), written as a results directory.
 use super::progress_bar;
+use anyhow::Context as _;
+use coopnav::estimate::Method;
 use coopnav::pipeline::{run_loaded, MapInput, RunLogs};
 use std::path::PathBuf;
 
@@ -13,10 +15,10 @@ pub struct RunArgs {
     /// SUMO network (.net.xml[.gz]) the vehicles drive on.
     #[arg(long)]
     pub net: PathBuf,
-    /// Method: spp, ekf, static, smoothed_static, rbpf or rbpf_paper (reads the truth's
-    /// common biases at the first epoch from DIR/truth).
-    #[arg(long, value_parser = coopnav::estimate::METHODS)]
-    pub method: String,
+    /// Method: spp, ekf, static, smoothed_static, rbpf or rbpf_paper (hyphens or underscores;
+    /// rbpf_paper reads the truth's common biases at the first epoch from DIR/truth).
+    #[arg(long)]
+    pub method: Method,
     /// Estimator configuration (TOML; `coopnav config --print` shows the defaults).
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -47,7 +49,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         .map(super::emulate::parse_origin)
         .transpose()?;
     let map = MapInput::load(&args.net, origin)?;
-    let logs = RunLogs::load(&args.logs)?;
+    let logs = RunLogs::load(&args.logs).context("--logs")?;
     let nav_path = ["nav.rnx", "nav.rnx.gz"]
         .iter()
         .map(|n| args.logs.join(n))
@@ -61,8 +63,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         &nav_path,
     )?;
     let bar = progress_bar(args.quiet, "{msg} {bar:40} {pos}/{len} epochs, ETA {eta}");
-    bar.set_message(args.method.clone());
-    let s = run_loaded(&logs, &map, &args.method, &config, &args.out, &bar)?;
+    bar.set_message(args.method.to_string());
+    let s = run_loaded(&logs, &map, args.method, &config, &args.out, &bar)?;
     bar.finish_and_clear();
     println!(
         "{}: {} epochs, {} vehicle estimates in {:.2} s ({:.0} epochs/s) -> {}",

@@ -1,6 +1,7 @@
 //! `coopnav score --logs DIR --results DIR --out DIR [--warmup-s S]` scores results against
 //! the truth; `coopnav score --merge REPORT.json... --out DIR` merges the reports of shards.
-use coopnav::pipeline::{merge_reports, score, MapInput};
+use super::plural;
+use coopnav::pipeline::{check_output_dir, merge_reports, net_of_runs, score, MapInput};
 use coopnav::score::ScoreParams;
 use std::path::PathBuf;
 
@@ -14,7 +15,7 @@ pub struct ScoreArgs {
     #[arg(long, required_unless_present = "merge", conflicts_with = "merge")]
     pub results: Option<PathBuf>,
     /// SUMO network of the runs (lane directions for along/cross-track errors, map plot);
-    /// default: the net_path recorded in the first run's manifest.json.
+    /// default: the net_path the runs' manifest.json records, relative to its folder.
     #[arg(long)]
     pub net: Option<PathBuf>,
     /// Geodetic origin LAT,LON,HEIGHT of a network without a projection.
@@ -26,35 +27,25 @@ pub struct ScoreArgs {
     /// Merge these report.json files (e.g. the shards of a batch) instead of scoring.
     #[arg(long, num_args = 1.., value_name = "REPORT.json")]
     pub merge: Vec<PathBuf>,
-    /// Output directory: report.json, report.md, plots/.
+    /// Output directory: report.json, report.md, plots/. One with contents is refused unless
+    /// --force.
     #[arg(long)]
     pub out: PathBuf,
-}
-
-/// The network recorded in the manifest of the first run under `logs`.
-fn net_from_manifest(logs: &std::path::Path) -> anyhow::Result<PathBuf> {
-    for d in coopnav::pipeline::find_runs(logs)? {
-        let p = d.join("manifest.json");
-        if let Ok(bytes) = std::fs::read(&p) {
-            let m: coopnav::gnss::emulator::Manifest = serde_json::from_slice(&bytes)
-                .map_err(|e| anyhow::anyhow!("{}: not a coopnav manifest: {e}", p.display()))?;
-            return Ok(PathBuf::from(m.net_path));
-        }
-    }
-    anyhow::bail!(
-        "{}: no manifest.json names the network: pass --net",
-        logs.display()
-    )
+    /// Write into an output directory with contents (the report's files are replaced, other
+    /// files stay).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Runs `coopnav score`.
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
+    check_output_dir(&args.out, args.force)?;
     if !args.merge.is_empty() {
         let r = merge_reports(&args.merge, &args.out)?;
         println!(
-            "merged {} reports: {} runs -> {}",
-            args.merge.len(),
-            r.runs.len(),
+            "merged {}: {} -> {}",
+            plural(args.merge.len(), "report"),
+            plural(r.runs.len(), "run"),
             args.out.join("report.json").display()
         );
         return Ok(());
@@ -62,10 +53,7 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     let (Some(logs), Some(results)) = (args.logs, args.results) else {
         anyhow::bail!("--logs and --results are required (or --merge)");
     };
-    let net = match args.net {
-        Some(n) => n,
-        None => net_from_manifest(&logs)?,
-    };
+    let net = net_of_runs(&logs, args.net.as_deref())?;
     let origin = args
         .origin
         .as_deref()
@@ -78,8 +66,8 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     };
     let r = score(&logs, &results, &map, params, &args.out)?;
     println!(
-        "scored {} runs -> {}",
-        r.runs.len(),
+        "scored {} -> {}",
+        plural(r.runs.len(), "run"),
         args.out.join("report.json").display()
     );
     Ok(())

@@ -154,7 +154,7 @@ impl EmulatedScenario {
         let mut cfg = config.clone();
         cfg.map.ground_height_m = self.ground_height_m;
         let mut est = build(
-            method,
+            method.parse()?,
             self.context(),
             &cfg,
             Some(self.initial_common_bias.clone()),

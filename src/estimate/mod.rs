@@ -1,7 +1,7 @@
 //! Estimators behind one small trait: an epoch of the group's pseudo-ranges in, one estimate
 //! per vehicle out, pushed to a [`Sink`].
 //!
-//! Methods by id ([`METHODS`]): `spp` (single receiver per epoch), `ekf` (one EKF per vehicle,
+//! Methods ([`Method`], names in [`METHODS`]): `spp` (single receiver per epoch), `ekf` (one EKF per vehicle,
 //! no map), `static` and `smoothed_static` (Rohani et al.'s cooperative map matching as the
 //! paper describes it), `rbpf` (the paper's Rao-Blackwellized particle filter, coopnav's
 //! configuration) and `rbpf_paper` (configured exactly as the paper, truth-seeded).
@@ -17,6 +17,7 @@ pub mod emulated;
 pub mod geom;
 pub mod group;
 pub mod input;
+pub mod method;
 pub mod rbpf;
 pub mod resample;
 mod single;
@@ -24,20 +25,21 @@ pub mod synthetic;
 
 pub use config::{ConfigError, EstimatorConfig};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};
+pub use method::Method;
 
 use crate::frames::{GpsTime, NetProjection};
 use crate::map::prob::{LaneSet, SegmentSource};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-/// Every method id, in the order of the paper's comparison.
+/// Every method's name ([`Method::as_str`]), in the order of the paper's comparison.
 pub const METHODS: [&str; 6] = [
-    "spp",
-    "ekf",
-    "static",
-    "smoothed_static",
-    "rbpf",
-    "rbpf_paper",
+    Method::ALL[0].as_str(),
+    Method::ALL[1].as_str(),
+    Method::ALL[2].as_str(),
+    Method::ALL[3].as_str(),
+    Method::ALL[4].as_str(),
+    Method::ALL[5].as_str(),
 ];
 
 /// Errors of the estimators.
@@ -45,7 +47,8 @@ pub const METHODS: [&str; 6] = [
 pub enum EstimateError {
     /// A method id that does not exist.
     #[error(
-        "unknown method {0:?}: expected one of spp, ekf, static, smoothed_static, rbpf, rbpf_paper"
+        "unknown method {0:?}: expected one of spp, ekf, static, smoothed_static, rbpf, \
+         rbpf_paper (hyphens or underscores)"
     )]
     UnknownMethod(String),
     /// Too few satellites for a fix.
@@ -135,34 +138,29 @@ pub trait Estimator: Send {
     fn method(&self) -> &'static str;
 }
 
-/// Builds the estimator `method` (one of [`METHODS`]). `truth_common_bias` (PRN -> m) is
-/// used only by `rbpf_paper` (and `rbpf` configured with `init = "truth"`), whose outputs say
-/// `diag.uses_truth = true`.
+/// Builds the estimator `method`. `truth_common_bias` (PRN -> m) is used only by
+/// `rbpf_paper` (and `rbpf` configured with `init = "truth"`), whose outputs say
+/// `diag.uses_truth = true`; `rbpf_paper` runs with the paper's preset of `config`
+/// ([`Method::effective_config`]).
 pub fn build(
-    method: &str,
+    method: Method,
     ctx: Context,
     config: &EstimatorConfig,
     truth_common_bias: Option<BTreeMap<u8, f64>>,
 ) -> Result<Box<dyn Estimator>, EstimateError> {
     config.validate()?;
+    let config = method.effective_config(config);
     Ok(match method {
-        "spp" => Box::new(single::Spp::new(ctx, config.clone())),
-        "ekf" => Box::new(single::EkfEstimator::new(ctx, config.clone())),
-        "static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), false)),
-        "smoothed_static" => Box::new(cmm::StaticCmm::new(ctx, config.clone(), true)),
-        "rbpf" => Box::new(group::Grouped::new(
+        Method::Spp => Box::new(single::Spp::new(ctx, config)),
+        Method::Ekf => Box::new(single::EkfEstimator::new(ctx, config)),
+        Method::Static => Box::new(cmm::StaticCmm::new(ctx, config, false)),
+        Method::SmoothedStatic => Box::new(cmm::StaticCmm::new(ctx, config, true)),
+        Method::Rbpf | Method::RbpfPaper => Box::new(group::Grouped::new(
             ctx,
-            config.clone(),
+            config,
             truth_common_bias,
-            "rbpf",
+            method.as_str(),
         )?),
-        "rbpf_paper" => Box::new(group::Grouped::new(
-            ctx,
-            config.paper_preset(),
-            truth_common_bias,
-            "rbpf_paper",
-        )?),
-        other => return Err(EstimateError::UnknownMethod(other.to_string())),
     })
 }
 

@@ -328,7 +328,12 @@ pub fn run_method(
     let ctx = super::Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = config.clone();
     cfg.map.ground_height_m = s.ground_height_m;
-    let mut est = super::build(method, ctx, &cfg, Some(s.initial_common_bias.clone()))?;
+    let mut est = super::build(
+        method.parse()?,
+        ctx,
+        &cfg,
+        Some(s.initial_common_bias.clone()),
+    )?;
     let mut out: Vec<super::VehicleEstimate> = Vec::new();
     for e in &s.epochs {
         est.step(e, &mut out)?;

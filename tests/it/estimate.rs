@@ -112,14 +112,17 @@ fn rbpf_paper_needs_and_reports_the_truth() {
     let s = scenario(false);
     let proj = coopnav::frames::NetProjection::from_location(&s.location, None).unwrap();
     let ctx = coopnav::estimate::Context::new(proj, &s.map, s.ground_height_m);
-    let e = coopnav::estimate::build("rbpf_paper", ctx, &EstimatorConfig::default(), None);
+    let e = coopnav::estimate::build(
+        coopnav::estimate::Method::RbpfPaper,
+        ctx,
+        &EstimatorConfig::default(),
+        None,
+    );
     assert!(matches!(e, Err(EstimateError::NeedsTruth { .. })));
     let (_, est) = score(&s, "rbpf_paper");
     assert!(est.iter().all(|e| e.diag.uses_truth));
-    let proj = coopnav::frames::NetProjection::from_location(&s.location, None).unwrap();
-    let ctx = coopnav::estimate::Context::new(proj, &s.map, s.ground_height_m);
     assert!(matches!(
-        coopnav::estimate::build("kalman", ctx, &EstimatorConfig::default(), None),
+        "kalman".parse::<coopnav::estimate::Method>(),
         Err(EstimateError::UnknownMethod(_))
     ));
 }

@@ -228,8 +228,29 @@ fn reproduce_is_byte_identical_for_any_thread_count() {
         let out = tmp.path().join(format!("t{threads}"));
         let stdout = reproduce(&out, threads);
         assert!(stdout.contains("Table 2"), "{stdout}");
-        let rbpf = stdout.lines().find(|l| l.starts_with("rbpf ")).unwrap();
-        assert!(rbpf.contains("0.40") && rbpf.contains("0.68"), "{rbpf}");
+        // Rows say what each method is configured as; the paper's RBPF figures stand beside
+        // rbpf_paper (not run here), not beside rbpf; the static baseline has the paper's.
+        let row = |m: &str| {
+            stdout
+                .lines()
+                .find(|l| l.starts_with(&format!("{m} ")))
+                .unwrap_or_else(|| panic!("no {m} row: {stdout}"))
+        };
+        assert!(row("rbpf").contains("coopnav defaults"), "{stdout}");
+        assert!(
+            !row("rbpf").contains("0.40") && !row("rbpf").contains("0.68"),
+            "{stdout}"
+        );
+        assert!(
+            row("static").contains("2.37") && row("static").contains("4.09"),
+            "{stdout}"
+        );
+        // One seed: one value per cell, no "± 0.00".
+        assert!(
+            stdout.contains("(one seed)") && !stdout.contains('±'),
+            "{stdout}"
+        );
+        assert!(stdout.contains("2 runs x 2 methods = 4 jobs"), "{stdout}");
         let f = files(&out);
         for want in [
             "report.json",
@@ -490,7 +511,7 @@ fn batch_resumes_and_shards_cover_every_run_once() {
     std::fs::remove_file(full.join("mp3/ekf/run.json")).unwrap();
     std::fs::remove_file(full.join("mp3/ekf/estimates.csv")).unwrap();
     let s = batch(&runs, &full, None);
-    assert!(s.contains("1 jobs computed, 9 already complete"), "{s}");
+    assert!(s.contains("1 job computed, 9 already complete"), "{s}");
     let after = files(&full);
     assert_eq!(
         before.keys().collect::<Vec<_>>(),
