@@ -1381,15 +1381,17 @@ impl ReproduceRecord {
     }
 }
 
-/// Rough relative CPU cost of one run of each stage on the same run (emulation: `None`), so
-/// that a progress bar over stages of very different length shows a truthful ETA. From the
-/// estimator wall times (`run_time_s`) of the shipped scenarios, rounded.
+/// Rough relative CPU cost of each stage on the same run (emulation: `None`), so that a
+/// progress bar over stages of very different length shows a truthful ETA. In proportion to
+/// the estimator wall times (`run_time_s`) of `coopnav reproduce` on the shipped intersection,
+/// rounded; the emulation costs about half an `spp` run.
 fn stage_cost(stage: Option<Method>) -> u64 {
     match stage {
         None => 1,
         Some(Method::Spp | Method::Ekf) => 2,
-        Some(Method::Static | Method::SmoothedStatic) => 9,
-        Some(Method::Rbpf | Method::RbpfPaper) => 30,
+        Some(Method::Static | Method::SmoothedStatic) => 14,
+        Some(Method::Rbpf) => 54,
+        Some(Method::RbpfPaper) => 78,
     }
 }
 

@@ -120,14 +120,15 @@ pub fn table2(r: &Report, paper: bool) -> String {
     };
     let _ = writeln!(s, "Horizontal RMS error (m) on {}: {title}", r.scenario);
     let (pw, ow) = (if paper { 7 } else { 0 }, if seeds == 1 { 7 } else { 13 });
-    let block = pw + usize::from(paper) + ow + 1 + 7;
+    let cells = pw + usize::from(paper) + ow + 1 + 7;
+    let block = cells.max("multipath included".len());
     let head = |paper_h: &str| {
         let p = if paper {
             format!("{paper_h:>pw$} ")
         } else {
             String::new()
         };
-        format!("{p}{:>ow$} {:>7}", "coopnav", "in 95%")
+        format!("{:>block$}", format!("{p}{:>ow$} {:>7}", "coopnav", "in 95%"))
     };
     let _ = writeln!(
         s,
@@ -168,7 +169,7 @@ pub fn table2(r: &Report, paper: bool) -> String {
             } else {
                 String::new()
             };
-            let _ = write!(line, " | {p}{ours:>ow$} {cons:>7}");
+            let _ = write!(line, " | {:>block$}", format!("{p}{ours:>ow$} {cons:>7}"));
         }
         let _ = writeln!(s, "{line}");
     }

@@ -595,3 +595,337 @@ fn batch_resumes_and_shards_cover_every_run_once() {
         10
     );
 }
+
+/// Runs the binary in `dir`; returns (exit code, stdout, stderr).
+fn run_in<S: AsRef<std::ffi::OsStr>>(dir: &Path, args: &[S]) -> (i32, String, String) {
+    common::run(common::coopnav().current_dir(dir).args(args))
+}
+
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            copy_tree(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+#[test]
+fn run_directories_travel_with_their_network_and_a_lost_one_is_explained() {
+    let tmp = tempfile::tempdir().unwrap();
+    let a = tmp.path().join("a");
+    for (sub, f) in [("maps", net()), ("traces", fcd())] {
+        std::fs::create_dir_all(a.join(sub)).unwrap();
+        std::fs::copy(&f, a.join(sub).join(f.file_name().unwrap())).unwrap();
+    }
+    // Underscores and hyphens both spell presets and methods; outputs keep today's names.
+    let (code, _, err) = run_in(
+        &a,
+        &[
+            "emulate",
+            "--net",
+            "./maps/intersection.net.xml",
+            "--fcd",
+            "./traces/intersection.fcd.xml",
+            "--preset",
+            "paper_multipath_free",
+            "--out",
+            "logs/mf1",
+            "--quiet",
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    let m = read_json(&a.join("logs/mf1/manifest.json"));
+    assert_eq!(m["net_path"], "../../maps/intersection.net.xml");
+    assert_eq!(m["fcd_path"], "../../traces/intersection.fcd.xml");
+    assert_eq!(m["preset"], "paper-multipath-free");
+    let (code, _, err) = run_in(
+        &a,
+        &[
+            "run",
+            "--logs",
+            "logs/mf1",
+            "--net",
+            "maps/intersection.net.xml",
+            "--method",
+            "smoothed-static",
+            "--out",
+            "results/mf1/smoothed_static",
+            "--quiet",
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    let info = read_json(&a.join("results/mf1/smoothed_static/run.json"));
+    assert_eq!(info["method"], "smoothed_static");
+
+    // The whole tree moved, scored from elsewhere without --net: the manifest's path is
+    // resolved against its own folder.
+    let b = tmp.path().join("b");
+    copy_tree(&a, &b);
+    std::fs::remove_dir_all(&a).unwrap();
+    let (code, out, err) = run_in(
+        tmp.path(),
+        &[
+            "score",
+            "--logs",
+            "b/logs",
+            "--results",
+            "b/results",
+            "--out",
+            "b/report",
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("scored 1 run ->"), "{out}");
+    // An existing report is not overwritten without --force.
+    let again = ["score", "--logs", "b/logs", "--results", "b/results"];
+    let (code, _, err) = run_in(tmp.path(), &[&again[..], &["--out", "b/report"]].concat());
+    assert_eq!(code, 2);
+    assert_refused(&err, Path::new("b/report"));
+    let (code, _, err) = run_in(
+        tmp.path(),
+        &[&again[..], &["--out", "b/report", "--force"]].concat(),
+    );
+    assert_eq!(code, 0, "{err}");
+
+    // The runs copied without the network: the error names the manifest, the path it records
+    // and the remedy; --net then works.
+    let c = tmp.path().join("c");
+    copy_tree(&b.join("logs"), &c.join("logs"));
+    copy_tree(&b.join("results"), &c.join("results"));
+    let args = ["score", "--logs", "c/logs", "--results", "c/results"];
+    let (code, _, err) = run_in(tmp.path(), &[&args[..], &["--out", "c/r1"]].concat());
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    for want in [
+        "c/logs/mf1/manifest.json",
+        "\"../../maps/intersection.net.xml\"",
+        "its own folder",
+        "c/logs/mf1/../../maps/intersection.net.xml does not exist",
+        "pass --net",
+    ] {
+        assert!(err.contains(want), "{want:?} not in {err}");
+    }
+    let (code, _, err) = run_in(
+        tmp.path(),
+        &[
+            &args[..],
+            &["--out", "c/r2", "--net", net().to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert_eq!(code, 0, "{err}");
+}
+
+#[test]
+fn a_trace_or_network_of_another_scenario_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let curved_net = root().join("maps/curved.net.xml");
+    let curved_fcd = root().join("traces/curved.fcd.xml");
+    // emulate: the curved trace on the intersection's network matches none of its lanes.
+    let out = tmp.path().join("bad");
+    let err = fails(&[
+        "emulate",
+        "--net",
+        net().to_str().unwrap(),
+        "--fcd",
+        curved_fcd.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("the trace does not match the network")
+            && err.contains("0.0 % of its")
+            && err.contains("at least 95 %"),
+        "{err}"
+    );
+    assert!(!out.exists());
+
+    // run: the network must be the one the run's truth lies on.
+    let logs = tmp.path().join("logs");
+    emulate("paper-multipath", 1, &logs.join("i1"));
+    let err = fails(&[
+        "run",
+        "--logs",
+        logs.join("i1").to_str().unwrap(),
+        "--net",
+        curved_net.to_str().unwrap(),
+        "--method",
+        "spp",
+        "--out",
+        tmp.path().join("r").to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(err.contains("the network does not match this run"), "{err}");
+    assert!(!tmp.path().join("r/run.json").exists());
+
+    // score: runs of two scenarios under one --logs are refused, not titled after one.
+    ok(&[
+        "emulate",
+        "--net",
+        curved_net.to_str().unwrap(),
+        "--fcd",
+        curved_fcd.to_str().unwrap(),
+        "--out",
+        logs.join("c1").to_str().unwrap(),
+        "--quiet",
+    ]);
+    std::fs::create_dir_all(tmp.path().join("results")).unwrap();
+    let err = fails(&[
+        "score",
+        "--logs",
+        logs.to_str().unwrap(),
+        "--results",
+        tmp.path().join("results").to_str().unwrap(),
+        "--out",
+        tmp.path().join("report").to_str().unwrap(),
+    ]);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("holds runs of 2 scenarios")
+            && err.contains("curved (network curved.net.xml): 1 run")
+            && err.contains("intersection (network intersection.net.xml): 1 run"),
+        "{err}"
+    );
+    assert!(!tmp.path().join("report").exists());
+}
+
+#[test]
+fn run_errors_say_what_logs_wants_and_name_each_path_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let logs = tmp.path().join("logs");
+    emulate("paper-multipath", 1, &logs.join("mp1"));
+    let run = |logs: &Path, net: &Path| {
+        fails(&[
+            "run",
+            "--logs",
+            logs.to_str().unwrap(),
+            "--net",
+            net.to_str().unwrap(),
+            "--method",
+            "spp",
+            "--out",
+            tmp.path().join("r").to_str().unwrap(),
+        ])
+    };
+    // An observation file given as --logs.
+    let obs = logs.join("mp1/obs/east.obs");
+    let err = run(&obs, &net());
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("--logs")
+            && err.contains("is a file, not a directory")
+            && err.contains("run directory holding obs/")
+            && err.contains("nav.rnx"),
+        "{err}"
+    );
+    assert!(!err.contains("east.obs/obs"), "{err}");
+    // A folder of runs given as --logs: batch is suggested.
+    let err = run(&logs, &net());
+    assert!(
+        err.contains("holds 1 run directory") && err.contains("coopnav batch --runs"),
+        "{err}"
+    );
+    // A missing network: its path once, the cause once.
+    let nope = tmp.path().join("nope.net.xml");
+    let err = run(&logs.join("mp1"), &nope);
+    assert_eq!(err.matches("nope.net.xml").count(), 1, "{err}");
+    assert_eq!(err.matches("No such file").count(), 1, "{err}");
+}
+
+fn reproduce_args(out: &Path, seeds: &str, methods: &str, force: bool) -> Vec<String> {
+    let mut a: Vec<String> = [
+        "reproduce",
+        "--seeds",
+        seeds,
+        "--methods",
+        methods,
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]
+    .map(String::from)
+    .to_vec();
+    if force {
+        a.push("--force".into());
+    }
+    a
+}
+
+#[test]
+fn reproduce_resumes_and_refuses_another_configuration() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let s = ok(&reproduce_args(&out, "1", "spp,ekf", false));
+    assert!(!s.contains("resumed"), "{s}");
+    let before = files(&out);
+    // An interrupted job: its run.json (written last) is missing.
+    std::fs::remove_file(out.join("results/paper-multipath-s0001/ekf/run.json")).unwrap();
+    let s = ok(&reproduce_args(&out, "1", "spp,ekf", false));
+    assert!(
+        s.contains("resumed: reused 2 of 2 emulated runs and 3 of 4 (run, method) jobs"),
+        "{s}"
+    );
+    let after = files(&out);
+    assert_eq!(
+        before.keys().collect::<Vec<_>>(),
+        after.keys().collect::<Vec<_>>()
+    );
+    for (name, bytes) in &before {
+        if name.starts_with("results/") && name.ends_with("run.json") {
+            // run.json holds the wall time: the same bytes mean the job was reused.
+            let redone = name.contains("paper-multipath-s0001/ekf/");
+            assert_eq!(after[name] != *bytes, redone, "{name}");
+        } else if name.starts_with("logs/") {
+            assert!(after[name] == *bytes, "{name} was rewritten");
+        }
+    }
+    assert_eq!(
+        without_timings(&before["report.json"]),
+        without_timings(&after["report.json"])
+    );
+    // Another configuration than the one on disk is refused, naming what differs.
+    for (seeds, methods, want) in [
+        ("1", "spp", "methods: [\"spp\",\"ekf\"] on disk, [\"spp\"] now"),
+        ("2", "spp,ekf", "seeds: 1 on disk, 2 now"),
+    ] {
+        let err = fails(&reproduce_args(&out, seeds, methods, false));
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(want) && err.contains("--force"), "{err}");
+    }
+    // --force starts again with the new configuration.
+    ok(&reproduce_args(&out, "1", "spp", true));
+    assert!(!out.join("results/paper-multipath-s0001/ekf").exists());
+    assert!(out.join("results/paper-multipath-s0001/spp/run.json").is_file());
+}
+
+#[test]
+fn reproduce_shows_the_papers_figures_only_for_the_papers_scenario() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("curved");
+    let s = ok(&[
+        "reproduce",
+        "--net",
+        root().join("maps/curved.net.xml").to_str().unwrap(),
+        "--fcd",
+        root().join("traces/curved.fcd.xml").to_str().unwrap(),
+        "--seeds",
+        "1",
+        "--methods",
+        "spp",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(s.contains("Horizontal RMS error (m) on curved: coopnav (one seed)"), "{s}");
+    // The table (the lines before its notes) has no paper column.
+    let table: Vec<&str> = s.lines().take_while(|l| !l.starts_with('(')).collect();
+    assert!(table.len() >= 5, "{s}");
+    assert!(table.iter().all(|l| !l.contains("paper")), "{s}");
+    assert!(!s.contains("Table 2") && !s.contains('±'), "{s}");
+}
