@@ -128,7 +128,10 @@ pub fn table2(r: &Report, paper: bool) -> String {
         } else {
             String::new()
         };
-        format!("{:>block$}", format!("{p}{:>ow$} {:>7}", "coopnav", "in 95%"))
+        format!(
+            "{:>block$}",
+            format!("{p}{:>ow$} {:>7}", "coopnav", "in 95%")
+        )
     };
     let _ = writeln!(
         s,

@@ -891,7 +891,11 @@ fn reproduce_resumes_and_refuses_another_configuration() {
     );
     // Another configuration than the one on disk is refused, naming what differs.
     for (seeds, methods, want) in [
-        ("1", "spp", "methods: [\"spp\",\"ekf\"] on disk, [\"spp\"] now"),
+        (
+            "1",
+            "spp",
+            "methods: [\"spp\",\"ekf\"] on disk, [\"spp\"] now",
+        ),
         ("2", "spp,ekf", "seeds: 1 on disk, 2 now"),
     ] {
         let err = fails(&reproduce_args(&out, seeds, methods, false));
@@ -901,7 +905,9 @@ fn reproduce_resumes_and_refuses_another_configuration() {
     // --force starts again with the new configuration.
     ok(&reproduce_args(&out, "1", "spp", true));
     assert!(!out.join("results/paper-multipath-s0001/ekf").exists());
-    assert!(out.join("results/paper-multipath-s0001/spp/run.json").is_file());
+    assert!(out
+        .join("results/paper-multipath-s0001/spp/run.json")
+        .is_file());
 }
 
 #[test]
@@ -922,7 +928,10 @@ fn reproduce_shows_the_papers_figures_only_for_the_papers_scenario() {
         out.to_str().unwrap(),
         "--quiet",
     ]);
-    assert!(s.contains("Horizontal RMS error (m) on curved: coopnav (one seed)"), "{s}");
+    assert!(
+        s.contains("Horizontal RMS error (m) on curved: coopnav (one seed)"),
+        "{s}"
+    );
     // The table (the lines before its notes) has no paper column.
     let table: Vec<&str> = s.lines().take_while(|l| !l.starts_with('(')).collect();
     assert!(table.len() >= 5, "{s}");
