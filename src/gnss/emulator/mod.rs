@@ -84,9 +84,10 @@ pub struct EmulatedRun {
 pub struct Manifest {
     /// Scenario name (the FCD file's stem unless given).
     pub scenario: String,
-    /// The network file, as given.
+    /// The network file, relative to the manifest's folder (absolute when they share no
+    /// directory): see `pipeline::emulate_run`.
     pub net_path: String,
-    /// The FCD trace, as given.
+    /// The FCD trace, relative to the manifest's folder likewise.
     pub fcd_path: String,
     /// The NAV file given instead of the synthetic constellation, if any.
     pub nav_path: Option<String>,
