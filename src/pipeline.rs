@@ -490,9 +490,41 @@ pub fn run_loaded(
     progress.set_total(epochs.len() as u64);
     let mut sink = Collector::default();
     let t = Instant::now();
+    // Consecutive epochs at which every estimate was re-seeded: a filter that re-initialises
+    // every epoch is not filtering (and may spin); it stops and says so.
+    let mut reseed_streak = 0usize;
     for e in &epochs {
+        let before = sink.estimates.len();
         est.step(e, &mut sink).map_err(est_err)?;
+        let new = &sink.estimates[before..];
+        if !new.is_empty() && new.iter().all(|v| v.diag.reseeded) {
+            reseed_streak += 1;
+        } else if !new.is_empty() {
+            reseed_streak = 0;
+        }
+        if reseed_streak >= MAX_RESEEDED_EPOCHS {
+            return Err(input_err(
+                &logs.dir,
+                format!(
+                    "method {method} re-initialised its filter at every one of {reseed_streak} \
+                     consecutive epochs (up to GPS week {} {:.1} s): it cannot follow these \
+                     pseudo-ranges with this configuration; nothing written",
+                    e.time.week, e.time.tow_s
+                ),
+            ));
+        }
         progress.inc(1);
+    }
+    if sink.estimates.is_empty() {
+        return Err(input_err(
+            &logs.dir,
+            format!(
+                "method {method} produced no estimate in {} epochs (no vehicle had a usable \
+                 fix: check the elevation mask, the map's height and the configuration); \
+                 nothing written",
+                epochs.len()
+            ),
+        ));
     }
     let run_time_s = t.elapsed().as_secs_f64();
     let info = RunInfo {
@@ -513,15 +545,32 @@ pub fn run_loaded(
     }
     // Temporary files of a killed earlier run in this directory go.
     crate::util::remove_stale_temps(out_dir).map_err(io_err(out_dir))?;
+    // Written beside `out_dir` and moved into place complete: a writer that fails half-way
+    // (e.g. a non-finite common bias) leaves nothing new in `out_dir`.
+    let staging = crate::util::AtomicDir::create(out_dir).map_err(io_err(out_dir))?;
     let files = write_method_results(
-        out_dir,
+        staging.path(),
         &info,
         &sink.estimates,
         &sink.common_bias,
         &map.map,
         &map.proj,
         logs.truth.as_ref(),
-    )?;
+    )
+    .map_err(|e| {
+        // Name the results directory, not its temporary twin.
+        let (tmp, out) = (staging.path().display(), out_dir.display());
+        let m = e.to_string().replace(&tmp.to_string(), &out.to_string());
+        let m = [format!("{out}:0: "), format!("{out}: ")]
+            .iter()
+            .find_map(|p| m.strip_prefix(p.as_str()))
+            .map_or(m.clone(), str::to_string);
+        input_err(out_dir, m)
+    })?
+    .iter()
+    .filter_map(|p| p.file_name().map(|n| out_dir.join(n)))
+    .collect();
+    staging.commit().map_err(io_err(out_dir))?;
     Ok(RunSummary {
         run: logs.id.clone(),
         method: method.to_string(),
@@ -531,6 +580,10 @@ pub fn run_loaded(
         files,
     })
 }
+
+/// Consecutive epochs at which every estimate may be re-seeded before a run stops (10 s at the
+/// paper's 10 Hz): a filter that re-initialises all the time is not filtering.
+const MAX_RESEEDED_EPOCHS: usize = 100;
 
 /// Every run directory under `root`: `root` itself if it is one, else its subdirectories (to
 /// three levels; a run directory is not searched further), sorted by path. Run ids (directory

@@ -68,7 +68,7 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let epochs: usize = s.computed.iter().map(|c| c.epochs).sum();
     let secs: f64 = s.computed.iter().map(|c| c.run_time_s).sum();
-    println!(
+    outln!(
         "{} of {} runs{}: {} jobs computed, {} already complete; {} epochs at {:.0} epochs/s -> {}",
         s.runs_selected,
         s.runs_found,
@@ -80,6 +80,6 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
         epochs,
         epochs as f64 / secs.max(1e-9),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

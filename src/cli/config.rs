@@ -5,7 +5,8 @@ use std::path::PathBuf;
 /// Arguments of `coopnav config`.
 #[derive(Debug, clap::Args)]
 pub struct ConfigArgs {
-    /// Print the configuration as TOML: the defaults, or FILE merged over them.
+    /// Print the configuration as TOML: the defaults, or FILE merged over them, each numeric
+    /// key with its allowed range as a comment.
     #[arg(long)]
     pub print: bool,
     /// Print the paper's preset (what `--method rbpf_paper` uses) instead of coopnav's defaults.
@@ -31,15 +32,15 @@ pub fn run(args: ConfigArgs) -> anyhow::Result<()> {
         cfg = cfg.paper_preset();
     }
     if args.print || args.config.is_none() {
-        print!("{}", cfg.to_toml_string());
+        out!("{}", cfg.to_annotated_toml_string())?;
     } else {
-        println!(
+        outln!(
             "configuration {} is valid",
             args.config
                 .as_ref()
                 .map(|p| p.display().to_string())
                 .unwrap_or_default()
-        );
+        )?;
     }
     Ok(())
 }

@@ -207,14 +207,14 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
         write_nav(&mut w, n)
     };
     let m = write_run_dir_atomic(&args.out, &run, &manifest, &obs, &navw)?;
-    println!(
+    outln!(
         "emulated {} vehicles, {} vehicle-epochs ({} preset, seed {}) -> {}",
         m.vehicles,
         m.vehicle_epochs,
         m.preset,
         m.seed,
         args.out.display()
-    );
+    )?;
     Ok(())
 }
 

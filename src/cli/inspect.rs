@@ -20,7 +20,7 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
     match kind {
         sumo::FileKind::Net => {
             let map = sumo::read_net(path)?;
-            print!("{}", sumo::NetSummary::of(&map, None));
+            out!("{}", sumo::NetSummary::of(&map, None))?;
         }
         sumo::FileKind::Fcd => {
             let size = std::fs::metadata(path)
@@ -32,7 +32,7 @@ pub fn run(args: &InspectArgs) -> anyhow::Result<()> {
             let mut s = sumo::TraceSummary::of(&traj);
             s.file_size_bytes = Some(size);
             s.import_s = Some(dt);
-            print!("{s}");
+            out!("{s}")?;
         }
     }
     Ok(())

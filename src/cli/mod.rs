@@ -2,6 +2,21 @@
 //! every error is printed as one line and exits with code 2.
 use clap::{Parser, Subcommand};
 
+/// `print!` to standard output, returning the write error instead of panicking: a closed pipe
+/// (`coopnav ... | head -1`) then ends the command quietly in [`main`], as ripgrep does.
+macro_rules! out {
+    ($($t:tt)*) => {
+        $crate::cli::write_stdout(format_args!($($t)*))
+    };
+}
+
+/// `println!` with the error returned, as [`out!`].
+macro_rules! outln {
+    ($($t:tt)*) => {
+        $crate::cli::write_stdout(format_args!("{}\n", format_args!($($t)*)))
+    };
+}
+
 mod batch;
 mod config;
 mod emulate;
@@ -63,18 +78,51 @@ pub fn main() -> i32 {
     };
     match run(cli) {
         Ok(()) => 0,
+        // The reader of our standard output has gone (`| head`): nothing more is wanted, and
+        // that is not a failure.
+        Err(e) if is_broken_pipe(&e) => 0,
         Err(e) => {
-            eprintln!("coopnav: error: {e:#}");
+            eprintln!("coopnav: error: {}", escape_control(&format!("{e:#}")));
             2
         }
     }
 }
 
+/// Writes formatted text to standard output (see [`out!`]).
+pub(crate) fn write_stdout(args: std::fmt::Arguments) -> anyhow::Result<()> {
+    use std::io::Write;
+    std::io::stdout()
+        .lock()
+        .write_fmt(args)
+        .map_err(|e| anyhow::Error::new(e).context("writing to standard output"))
+}
+
+/// Whether an error is, at its root, a write to a closed pipe.
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
+/// A message with every control character escaped (`\r`, `\u{1b}`, ...), so that text
+/// echoed from an input file can neither split the one-line message nor drive the terminal.
+pub(crate) fn escape_control(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Version => {
-            println!("coopnav {}", env!("CARGO_PKG_VERSION"));
-            Ok(())
+            outln!("coopnav {}", env!("CARGO_PKG_VERSION"))
         }
         Command::Emulate(args) => emulate::run(args),
         Command::Inspect(a) => inspect::run(&a),

@@ -170,12 +170,12 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
     let t = std::time::Instant::now();
     let report = reproduce(&opts, &bar)?;
     bar.finish_and_clear();
-    print!("{}", table2(&report));
-    println!(
+    out!("{}", table2(&report))?;
+    outln!(
         "{} runs in {:.1} s -> {} (report.json, report.md, plots/, logs/, results/)",
         report.runs.len(),
         t.elapsed().as_secs_f64(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

@@ -64,7 +64,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     bar.set_message(args.method.clone());
     let s = run_loaded(&logs, &map, &args.method, &config, &args.out, &bar)?;
     bar.finish_and_clear();
-    println!(
+    outln!(
         "{}: {} epochs, {} vehicle estimates in {:.2} s ({:.0} epochs/s) -> {}",
         s.method,
         s.epochs,
@@ -72,6 +72,6 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         s.run_time_s,
         s.epochs_per_s(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

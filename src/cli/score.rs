@@ -51,12 +51,12 @@ fn net_from_manifest(logs: &std::path::Path) -> anyhow::Result<PathBuf> {
 pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     if !args.merge.is_empty() {
         let r = merge_reports(&args.merge, &args.out)?;
-        println!(
+        outln!(
             "merged {} reports: {} runs -> {}",
             args.merge.len(),
             r.runs.len(),
             args.out.join("report.json").display()
-        );
+        )?;
         return Ok(());
     }
     let (Some(logs), Some(results)) = (args.logs, args.results) else {
@@ -77,10 +77,10 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         ..ScoreParams::default()
     };
     let r = score(&logs, &results, &map, params, &args.out)?;
-    println!(
+    outln!(
         "scored {} runs -> {}",
         r.runs.len(),
         args.out.join("report.json").display()
-    );
+    )?;
     Ok(())
 }

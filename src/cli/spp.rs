@@ -32,7 +32,9 @@ pub struct SppArgs {
 }
 
 /// The CSV header `coopnav spp` writes (other tools read these names).
-pub const CSV_HEADER: &str = "gps_week,gps_tow_s,x_ecef_m,y_ecef_m,z_ecef_m,lat_deg,lon_deg,height_m,clock_bias_m,num_sats,gdop,pdop,hdop,vdop";
+/// `excluded` lists the satellites fault detection left out of the epoch (`G05 G12`; empty
+/// when none).
+pub const CSV_HEADER: &str = "gps_week,gps_tow_s,x_ecef_m,y_ecef_m,z_ecef_m,lat_deg,lon_deg,height_m,clock_bias_m,num_sats,gdop,pdop,hdop,vdop,excluded";
 
 fn config(args: &SppArgs) -> anyhow::Result<SppConfig> {
     if !(args.elevation_mask.is_finite() && (-10.0..90.0).contains(&args.elevation_mask)) {
@@ -74,14 +76,19 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
     csv.push('\n');
     let mut prior = None;
     let mut solved = 0usize;
+    let (mut exclusions, mut epochs_with_exclusions) = (0usize, 0usize);
     let mut failures: std::collections::BTreeMap<&'static str, usize> = Default::default();
     for ep in &obs.epochs {
         match solve_epoch(ep, &nav, &cfg, prior) {
             Ok(fix) => {
                 let g = ecef_to_geodetic(&fix.pos_ecef_m);
                 let p = fix.pos_ecef_m;
+                let excluded: Vec<String> =
+                    fix.excluded_prns.iter().map(|p| format!("G{p:02}")).collect();
+                exclusions += excluded.len();
+                epochs_with_exclusions += usize::from(!excluded.is_empty());
                 csv += &format!(
-                    "{},{:.3},{:.4},{:.4},{:.4},{:.9},{:.9},{:.4},{:.4},{},{:.3},{:.3},{:.3},{:.3}\n",
+                    "{},{:.3},{:.4},{:.4},{:.4},{:.9},{:.9},{:.4},{:.4},{},{:.3},{:.3},{:.3},{:.3},{}\n",
                     ep.time.week,
                     ep.time.tow_s,
                     p.x,
@@ -95,7 +102,8 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
                     fix.dop.gdop,
                     fix.dop.pdop,
                     fix.dop.hdop,
-                    fix.dop.vdop
+                    fix.dop.vdop,
+                    excluded.join(" ")
                 );
                 prior = Some(fix.pos_ecef_m);
                 solved += 1;
@@ -113,9 +121,17 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
     }
     let why: Vec<String> = failures.iter().map(|(k, n)| format!("{n} {k}")).collect();
     eprintln!(
-        "coopnav spp: {solved} of {} epochs solved ({}){}",
+        "coopnav spp: {solved} of {} epochs solved ({}){}{}",
         obs.epochs.len(),
         args.obs.display(),
+        if exclusions == 0 {
+            String::new()
+        } else {
+            format!(
+                "; fault exclusion left out {exclusions} satellites in {epochs_with_exclusions} \
+                 epochs (column excluded)"
+            )
+        },
         if why.is_empty() {
             String::new()
         } else {
@@ -175,6 +191,14 @@ pub fn check_ephemerides(
              nothing solved, nothing written",
             nav_path.display(),
             cov.observed,
+            obs_path.display()
+        );
+    }
+    if cov.unusable_pseudoranges > 0 {
+        eprintln!(
+            "coopnav {command}: warning: {} GPS pseudo-ranges in {} are negative or below \
+             1000 km and not used",
+            cov.unusable_pseudoranges,
             obs_path.display()
         );
     }

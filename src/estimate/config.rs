@@ -39,7 +39,7 @@ pub enum ConfigError {
         /// The value found.
         value: String,
         /// What is expected instead.
-        expected: &'static str,
+        expected: String,
     },
 }
 
@@ -543,160 +543,121 @@ impl EstimatorConfig {
         toml::to_string(self).unwrap_or_default()
     }
 
-    /// Checks every value for possibility.
+    /// Every numeric key with its value, by dotted name (counts as `f64`, exactly): what
+    /// [`RANGES`] bounds and `config --print` annotates.
+    pub fn numeric_values(&self) -> Vec<(&'static str, f64)> {
+        let (m, me, i, mp, s, r, g) = (
+            &self.motion,
+            &self.measurement,
+            &self.init,
+            &self.map,
+            &self.static_cmm,
+            &self.rbpf,
+            &self.groups,
+        );
+        vec![
+            ("dt_s", self.dt_s),
+            ("motion.sigma_ax2_m2s4", m.sigma_ax2_m2s4),
+            ("motion.sigma_ay2_m2s4", m.sigma_ay2_m2s4),
+            ("motion.sigma_b2_m2s2", m.sigma_b2_m2s2),
+            ("motion.sigma_d2_m2s4", m.sigma_d2_m2s4),
+            ("motion.min_heading_speed_mps", m.min_heading_speed_mps),
+            ("motion.adaptive_max_scale", m.adaptive_max_scale),
+            ("motion.cruise_sigma_ax2_m2s4", m.cruise_sigma_ax2_m2s4),
+            ("motion.cruise_sigma_ay2_m2s4", m.cruise_sigma_ay2_m2s4),
+            ("motion.mode_switch_per_s", m.mode_switch_per_s),
+            ("motion.turn_sigma_ay2_m2s4", m.turn_sigma_ay2_m2s4),
+            ("motion.turn_radius_m", m.turn_radius_m),
+            ("motion.turn_min_deg", m.turn_min_deg),
+            ("measurement.sigma_z2_m2", me.sigma_z2_m2),
+            ("measurement.elevation_mask_deg", me.elevation_mask_deg),
+            ("measurement.elevation_sigma0_m", me.elevation_sigma0_m),
+            ("measurement.elevation_scale_deg", me.elevation_scale_deg),
+            ("init.sigma_vel_mps", i.sigma_vel_mps),
+            ("init.sigma_clock_drift_mps", i.sigma_clock_drift_mps),
+            ("init.min_sigma_pos_m", i.min_sigma_pos_m),
+            ("map.mc_samples", mp.mc_samples as f64),
+            ("map.max_heading_diff_deg", mp.max_heading_diff_deg),
+            ("map.min_direction_speed_mps", mp.min_direction_speed_mps),
+            ("map.min_lane_probability", mp.min_lane_probability),
+            ("map.ground_height_m", mp.ground_height_m),
+            ("map.lateral_sigma_m", mp.lateral_sigma_m),
+            ("static.particles", s.particles as f64),
+            ("static.spread_factor", s.spread_factor),
+            ("static.jitter_m", s.jitter_m),
+            ("static.d0_m", s.d0_m),
+            ("static.blur_m2", s.blur_m2),
+            ("static.smoother_sigma_a2_m2s4", s.smoother_sigma_a2_m2s4),
+            ("rbpf.particles", r.particles as f64),
+            ("rbpf.sigma_c2_m2s2", r.sigma_c2_m2s2),
+            ("rbpf.bias_correlation_s", r.bias_correlation_s),
+            ("rbpf.bias_prior_sigma_m", r.bias_prior_sigma_m),
+            ("rbpf.alpha1", r.alpha1),
+            ("rbpf.alpha2", r.alpha2),
+            ("rbpf.alpha3", r.alpha3),
+            ("rbpf.ess_threshold", r.ess_threshold),
+            ("rbpf.truth_sigma_n2_m2", r.truth_sigma_n2_m2),
+            ("rbpf.new_sat_sigma_m", r.new_sat_sigma_m),
+            ("rbpf.init_spread_factor", r.init_spread_factor),
+            ("rbpf.init_spread_m", r.init_spread_m),
+            ("rbpf.roughening_factor", r.roughening_factor),
+            ("rbpf.roughening_min_m", r.roughening_min_m),
+            ("rbpf.init_window_s", r.init_window_s),
+            ("rbpf.lock_window_s", r.lock_window_s),
+            ("rbpf.lock_max_rejected", r.lock_max_rejected),
+            ("rbpf.lock_min_lane_probability", r.lock_min_lane_probability),
+            ("groups.max_vehicles", g.max_vehicles as f64),
+            ("groups.radius_m", g.radius_m),
+            ("groups.lost_after_m", g.lost_after_m),
+        ]
+    }
+
+    /// The configuration as TOML with every numeric key's range as a comment after it (what
+    /// `coopnav config --print` shows; comments do not change what the text parses to).
+    pub fn to_annotated_toml_string(&self) -> String {
+        let mut section = String::new();
+        let mut out = String::new();
+        for line in self.to_toml_string().lines() {
+            out += line;
+            let t = line.trim();
+            if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
+                section = name.to_string();
+            } else if let Some((key, _)) = t.split_once(" = ") {
+                let dotted = if section.is_empty() {
+                    key.to_string()
+                } else {
+                    format!("{section}.{key}")
+                };
+                if let Some(r) = range_of(&dotted) {
+                    out += &format!("  # {}: {}", r.interval(), r.meaning);
+                } else if dotted == "seed" {
+                    out += "  # any integer in [0, 2^64 - 1]";
+                }
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Checks every value against its key's range ([`RANGES`]) and the keys against each other.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        fn pos(field: &'static str, v: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ConfigError::Invalid {
-                    field,
+        for (key, v) in self.numeric_values() {
+            let r = range_of(key).expect("every numeric key has a range");
+            if !r.contains(v) {
+                return Err(ConfigError::Invalid {
+                    field: r.key,
                     value: v.to_string(),
-                    expected: "a finite number > 0",
-                })
+                    expected: format!("outside its range {} ({})", r.interval(), r.meaning),
+                });
             }
         }
-        fn nonneg(field: &'static str, v: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(ConfigError::Invalid {
-                    field,
-                    value: v.to_string(),
-                    expected: "a finite number >= 0",
-                })
-            }
-        }
-        fn count(field: &'static str, v: usize) -> Result<(), ConfigError> {
-            if (1..=1_000_000).contains(&v) {
-                Ok(())
-            } else {
-                Err(ConfigError::Invalid {
-                    field,
-                    value: v.to_string(),
-                    expected: "an integer in 1..=1000000",
-                })
-            }
-        }
-        fn unit_open(field: &'static str, v: f64) -> Result<(), ConfigError> {
-            if v > 0.0 && v < 1.0 {
-                Ok(())
-            } else {
-                Err(ConfigError::Invalid {
-                    field,
-                    value: v.to_string(),
-                    expected: "a probability strictly between 0 and 1",
-                })
-            }
-        }
-        pos("dt_s", self.dt_s)?;
-        pos("motion.sigma_ax2_m2s4", self.motion.sigma_ax2_m2s4)?;
-        pos("motion.sigma_ay2_m2s4", self.motion.sigma_ay2_m2s4)?;
-        nonneg("motion.sigma_b2_m2s2", self.motion.sigma_b2_m2s2)?;
-        nonneg("motion.sigma_d2_m2s4", self.motion.sigma_d2_m2s4)?;
-        nonneg(
-            "motion.min_heading_speed_mps",
-            self.motion.min_heading_speed_mps,
-        )?;
-        pos(
-            "motion.cruise_sigma_ax2_m2s4",
-            self.motion.cruise_sigma_ax2_m2s4,
-        )?;
-        pos(
-            "motion.cruise_sigma_ay2_m2s4",
-            self.motion.cruise_sigma_ay2_m2s4,
-        )?;
-        nonneg("motion.mode_switch_per_s", self.motion.mode_switch_per_s)?;
-        nonneg(
-            "motion.turn_sigma_ay2_m2s4",
-            self.motion.turn_sigma_ay2_m2s4,
-        )?;
-        nonneg("motion.turn_radius_m", self.motion.turn_radius_m)?;
-        if !(self.motion.turn_min_deg >= 0.0 && self.motion.turn_min_deg < 180.0) {
-            return Err(ConfigError::Invalid {
-                field: "motion.turn_min_deg",
-                value: self.motion.turn_min_deg.to_string(),
-                expected: "an angle in [0, 180) degrees",
-            });
-        }
-        if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
-            return Err(ConfigError::Invalid {
-                field: "motion.adaptive_max_scale",
-                value: self.motion.adaptive_max_scale.to_string(),
-                expected: "a finite number >= 1",
-            });
-        }
-        pos("measurement.sigma_z2_m2", self.measurement.sigma_z2_m2)?;
-        nonneg(
-            "measurement.elevation_sigma0_m",
-            self.measurement.elevation_sigma0_m,
-        )?;
-        pos(
-            "measurement.elevation_scale_deg",
-            self.measurement.elevation_scale_deg,
-        )?;
-        pos("map.lateral_sigma_m", self.map.lateral_sigma_m)?;
-        if !(-90.0..90.0).contains(&self.measurement.elevation_mask_deg) {
-            return Err(ConfigError::Invalid {
-                field: "measurement.elevation_mask_deg",
-                value: self.measurement.elevation_mask_deg.to_string(),
-                expected: "an angle in [-90, 90) degrees",
-            });
-        }
-        pos("init.sigma_vel_mps", self.init.sigma_vel_mps)?;
-        pos(
-            "init.sigma_clock_drift_mps",
-            self.init.sigma_clock_drift_mps,
-        )?;
-        pos("init.min_sigma_pos_m", self.init.min_sigma_pos_m)?;
-        count("map.mc_samples", self.map.mc_samples)?;
-        if !(self.map.max_heading_diff_deg > 0.0 && self.map.max_heading_diff_deg <= 180.0) {
-            return Err(ConfigError::Invalid {
-                field: "map.max_heading_diff_deg",
-                value: self.map.max_heading_diff_deg.to_string(),
-                expected: "an angle in (0, 180] degrees",
-            });
-        }
-        nonneg(
-            "map.min_direction_speed_mps",
-            self.map.min_direction_speed_mps,
-        )?;
-        unit_open("map.min_lane_probability", self.map.min_lane_probability)?;
-        if !self.map.ground_height_m.is_finite() {
-            return Err(ConfigError::Invalid {
-                field: "map.ground_height_m",
-                value: self.map.ground_height_m.to_string(),
-                expected: "a finite height in metres",
-            });
-        }
-        count("static.particles", self.static_cmm.particles)?;
-        pos("static.spread_factor", self.static_cmm.spread_factor)?;
-        nonneg("static.jitter_m", self.static_cmm.jitter_m)?;
-        nonneg("static.d0_m", self.static_cmm.d0_m)?;
-        pos("static.blur_m2", self.static_cmm.blur_m2)?;
-        pos(
-            "static.smoother_sigma_a2_m2s4",
-            self.static_cmm.smoother_sigma_a2_m2s4,
-        )?;
-        count("rbpf.particles", self.rbpf.particles)?;
-        nonneg("rbpf.sigma_c2_m2s2", self.rbpf.sigma_c2_m2s2)?;
-        nonneg("rbpf.bias_correlation_s", self.rbpf.bias_correlation_s)?;
-        pos("rbpf.bias_prior_sigma_m", self.rbpf.bias_prior_sigma_m)?;
-        unit_open("rbpf.alpha1", self.rbpf.alpha1)?;
-        if !(self.rbpf.alpha2 > self.rbpf.alpha1 && self.rbpf.alpha2 <= 1.0) {
+        if self.rbpf.alpha2 <= self.rbpf.alpha1 {
             return Err(ConfigError::Invalid {
                 field: "rbpf.alpha2",
                 value: self.rbpf.alpha2.to_string(),
-                expected: "a probability > rbpf.alpha1 and <= 1",
+                expected: "a probability > rbpf.alpha1 and <= 1".into(),
             });
         }
-        unit_open("rbpf.alpha3", self.rbpf.alpha3)?;
-        unit_open("rbpf.ess_threshold", self.rbpf.ess_threshold)?;
-        pos("rbpf.truth_sigma_n2_m2", self.rbpf.truth_sigma_n2_m2)?;
-        pos("rbpf.new_sat_sigma_m", self.rbpf.new_sat_sigma_m)?;
-        pos("rbpf.init_spread_factor", self.rbpf.init_spread_factor)?;
-        nonneg("rbpf.init_spread_m", self.rbpf.init_spread_m)?;
-        nonneg("rbpf.roughening_factor", self.rbpf.roughening_factor)?;
         if matches!(
             self.rbpf.roughening_mode,
             RougheningMode::Shrink | RougheningMode::Moments
@@ -706,20 +667,136 @@ impl EstimatorConfig {
                 field: "rbpf.roughening_factor",
                 value: self.rbpf.roughening_factor.to_string(),
                 expected:
-                    "a number in [0, 1] with rbpf.roughening_mode = \"shrink\" or \"moments\"",
+                    "a number in [0, 1] with rbpf.roughening_mode = \"shrink\" or \"moments\""
+                        .into(),
             });
         }
-        nonneg("rbpf.roughening_min_m", self.rbpf.roughening_min_m)?;
-        nonneg("rbpf.init_window_s", self.rbpf.init_window_s)?;
-        nonneg("rbpf.lock_window_s", self.rbpf.lock_window_s)?;
-        unit_open("rbpf.lock_max_rejected", self.rbpf.lock_max_rejected)?;
-        unit_open(
-            "rbpf.lock_min_lane_probability",
-            self.rbpf.lock_min_lane_probability,
-        )?;
-        self.groups.validate()?;
         Ok(())
     }
+}
+
+/// The physically meaningful range of one numeric configuration key (both ends included).
+/// A value outside it is refused by name before anything runs: inside it every method runs to
+/// completion with finite output (`tests/it/config_ranges.rs` draws each end and just beyond).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KeyRange {
+    /// Dotted key, e.g. `rbpf.particles`.
+    pub key: &'static str,
+    /// Smallest value allowed.
+    pub min: f64,
+    /// Largest value allowed.
+    pub max: f64,
+    /// Whether the key is an integer (a count).
+    pub integer: bool,
+    /// What the ends mean physically (shown by `config --print`).
+    pub meaning: &'static str,
+}
+
+impl KeyRange {
+    /// Whether `v` lies in the range (NaN never does).
+    pub fn contains(&self, v: f64) -> bool {
+        v >= self.min && v <= self.max
+    }
+
+    /// The range as text, e.g. `[1e-6, 1e4]`.
+    pub fn interval(&self) -> String {
+        format!("[{}, {}]", short(self.min), short(self.max))
+    }
+}
+
+/// A number as briefly as it reads unambiguously (`1e-6`, `0.5`, `10000`).
+fn short(v: f64) -> String {
+    if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e5) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
+const fn kr(key: &'static str, min: f64, max: f64, meaning: &'static str) -> KeyRange {
+    KeyRange {
+        key,
+        min,
+        max,
+        integer: false,
+        meaning,
+    }
+}
+
+const fn count(key: &'static str, min: f64, max: f64, meaning: &'static str) -> KeyRange {
+    KeyRange {
+        key,
+        min,
+        max,
+        integer: true,
+        meaning,
+    }
+}
+
+/// The range of every numeric key. Variances of accelerations end at 1e4 m^2/s^4 (a standard
+/// deviation of 100 m/s^2, ten times what tyres can transmit); speeds at 100 m/s (360 km/h);
+/// heights between the Dead Sea shore and above the highest road (-500 to 9,000 m); distances
+/// of the map search at tens of metres (lanes are 3-4 m wide); particle and sample counts at
+/// 10,000 (fifty times the paper's 200, the largest a run finishes with in minutes).
+pub const RANGES: &[KeyRange] = &[
+    kr("dt_s", 1e-3, 10.0, "s; receivers log at 1 ms to 10 s"),
+    kr("motion.sigma_ax2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
+    kr("motion.sigma_ay2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
+    kr("motion.sigma_b2_m2s2", 0.0, 1e4, "m^2/s^2; clock random walk up to 100 m per sqrt(s)"),
+    kr("motion.sigma_d2_m2s4", 0.0, 1e4, "m^2/s^4; clock drift random walk up to 100 m/s per sqrt(s)"),
+    kr("motion.min_heading_speed_mps", 0.0, 100.0, "m/s; road speeds"),
+    kr("motion.adaptive_max_scale", 1.0, 1e3, "factor on sigma_ax^2"),
+    kr("motion.cruise_sigma_ax2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
+    kr("motion.cruise_sigma_ay2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
+    kr("motion.mode_switch_per_s", 0.0, 100.0, "1/s; 0 = never, 100 = every 10 ms"),
+    kr("motion.turn_sigma_ay2_m2s4", 0.0, 1e4, "m^2/s^4; 0 = off, sd up to 100 m/s^2"),
+    kr("motion.turn_radius_m", 0.0, 1e3, "m; a junction's reach"),
+    kr("motion.turn_min_deg", 0.0, 179.0, "deg; heading change of a turn"),
+    kr("measurement.sigma_z2_m2", 1e-4, 1e4, "m^2; pseudo-range noise sd 1 cm to 100 m"),
+    kr("measurement.elevation_mask_deg", -10.0, 60.0, "deg; above 60 too few GPS satellites remain for a fix"),
+    kr("measurement.elevation_sigma0_m", 0.0, 100.0, "m; 0 = off, multipath up to 100 m"),
+    kr("measurement.elevation_scale_deg", 0.1, 90.0, "deg; elevation scale of the multipath model"),
+    kr("init.sigma_vel_mps", 1e-3, 100.0, "m/s; road speeds"),
+    kr("init.sigma_clock_drift_mps", 1e-3, 1e3, "m/s; a TCXO drifts up to about 1e-6 s/s = 300 m/s"),
+    kr("init.min_sigma_pos_m", 1e-3, 1e3, "m; 1 mm to a kilometre"),
+    count("map.mc_samples", 1.0, 1e4, "samples per vehicle and particle; paper 100"),
+    kr("map.max_heading_diff_deg", 1.0, 180.0, "deg; 180 = any direction"),
+    kr("map.min_direction_speed_mps", 0.0, 100.0, "m/s; road speeds"),
+    kr("map.min_lane_probability", 1e-12, 0.5, "probability floor; above 1/2 the map says nothing"),
+    kr("map.ground_height_m", -500.0, 9000.0, "m; Dead Sea shore to above the highest road"),
+    kr("map.lateral_sigma_m", 0.01, 10.0, "m; drivers keep within a lane (3-4 m)"),
+    count("static.particles", 1.0, 1e4, "offsets per epoch; authors' code 200"),
+    kr("static.spread_factor", 1e-3, 1e3, "factor on (H^T H)^-1; authors' code 9"),
+    kr("static.jitter_m", 0.0, 100.0, "m; authors' code 0.2"),
+    kr("static.d0_m", 0.0, 10.0, "m; within a few lane widths"),
+    kr("static.blur_m2", 1e-6, 100.0, "m^2; authors' code 0.01"),
+    kr("static.smoother_sigma_a2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
+    count("rbpf.particles", 1.0, 1e4, "particles; paper 200"),
+    kr("rbpf.sigma_c2_m2s2", 0.0, 100.0, "m^2/s^2; common-bias random walk up to 10 m per sqrt(s)"),
+    kr("rbpf.bias_correlation_s", 0.0, 1e6, "s; 0 = off, up to 11 days"),
+    kr("rbpf.bias_prior_sigma_m", 0.01, 100.0, "m; broadcast model errors"),
+    kr("rbpf.alpha1", 0.5, 0.9999, "probability; below the median no gate is meaningful"),
+    kr("rbpf.alpha2", 0.5, 1.0, "probability > alpha1; 1 = never certain"),
+    kr("rbpf.alpha3", 0.5, 0.9999, "probability"),
+    kr("rbpf.ess_threshold", 0.01, 0.99, "fraction of the particles"),
+    kr("rbpf.truth_sigma_n2_m2", 1e-6, 100.0, "m^2; paper 0.25"),
+    kr("rbpf.new_sat_sigma_m", 0.01, 100.0, "m; broadcast model errors"),
+    kr("rbpf.init_spread_factor", 1e-3, 1e3, "factor on (H^T H)^-1 sigma_z^2"),
+    kr("rbpf.init_spread_m", 0.0, 100.0, "m"),
+    kr("rbpf.roughening_factor", 0.0, 10.0, "factor on the spread; at most 1 for shrink and moments"),
+    kr("rbpf.roughening_min_m", 0.0, 10.0, "m"),
+    kr("rbpf.init_window_s", 0.0, 60.0, "s; 0 = this epoch only"),
+    kr("rbpf.lock_window_s", 0.0, 600.0, "s; 0 = off"),
+    kr("rbpf.lock_max_rejected", 0.01, 0.99, "share of pseudo-ranges"),
+    kr("rbpf.lock_min_lane_probability", 1e-6, 0.99, "probability"),
+    count("groups.max_vehicles", 0.0, 1e4, "vehicles; 0 = one group of all"),
+    kr("groups.radius_m", 1.0, 1e5, "m; radio range"),
+    kr("groups.lost_after_m", 0.0, 1e5, "m; 0 = off"),
+];
+
+/// The range of a dotted key, if it is numeric.
+pub fn range_of(key: &str) -> Option<&'static KeyRange> {
+    RANGES.iter().find(|r| r.key == key)
 }
 
 /// Local cooperative groups: `rbpf` and `rbpf_paper` run one independent particle filter per
@@ -760,25 +837,6 @@ impl Default for GroupConfig {
 }
 
 impl GroupConfig {
-    /// Checks every value for possibility.
-    pub fn validate(&self) -> Result<(), ConfigError> {
-        if !(self.radius_m.is_finite() && self.radius_m > 0.0) {
-            return Err(ConfigError::Invalid {
-                field: "groups.radius_m",
-                value: self.radius_m.to_string(),
-                expected: "a finite distance > 0 m",
-            });
-        }
-        if !(self.lost_after_m.is_finite() && self.lost_after_m >= 0.0) {
-            return Err(ConfigError::Invalid {
-                field: "groups.lost_after_m",
-                value: self.lost_after_m.to_string(),
-                expected: "a finite distance >= 0 m (0 = off)",
-            });
-        }
-        Ok(())
-    }
-
     /// The cap on a group's vehicles: `max_vehicles`, or unlimited for 0.
     pub fn cap(&self) -> usize {
         if self.max_vehicles == 0 {

@@ -99,6 +99,9 @@ pub struct Fix {
     pub residuals_m: Vec<f64>,
     /// The geometry at the fix.
     pub geom: VehicleGeometry,
+    /// PRNs that fault detection left out ([`crate::estimate::single::fix`]), in the order
+    /// excluded; empty for a plain fix.
+    pub excluded_prns: Vec<u8>,
 }
 
 /// Least-squares fix of (x, y, clock) with the height from `height(x, y)`, starting at `xy0`.
@@ -169,5 +172,6 @@ pub fn solve_fix(
         cofactor: inv,
         residuals_m,
         geom: g,
+        excluded_prns: Vec::new(),
     })
 }

@@ -61,7 +61,20 @@ pub(crate) fn mask_rad(cfg: &EstimatorConfig) -> f64 {
     cfg.measurement.elevation_mask_deg.to_radians()
 }
 
-/// A fix starting from `start` (or the map centre), with the height from the map.
+/// Standard deviation (m) beyond which a pseudo-range residual of a single-receiver fix counts
+/// as a fault rather than an error the estimators model: a healthy GPS L1 pseudo-range after
+/// the broadcast corrections is off by a few metres (URA 2.4 m, ionosphere and troposphere
+/// residuals, multipath), by some tens in the worst urban multipath. A gross pseudo-range or a
+/// corrupted ephemeris (hundreds of metres to thousands of kilometres) fails the test at
+/// once; the common biases and multipath the estimators model never do.
+pub(crate) const FAULT_SIGMA_M: f64 = 30.0;
+
+/// A fix starting from `start` (or the map centre), with the height from the map, with fault
+/// detection and exclusion: when the fix fails (no convergence, singular) or its residuals fail
+/// a chi-square test at 99.9 % with variance `sigma_z^2 + FAULT_SIGMA_M^2`, one satellite at a
+/// time is left out (the consistent fix with the smallest residual RMS wins; if none is
+/// consistent, the least inconsistent exclusion stays out and the search goes on) while one
+/// redundant satellite remains. The exclusions are in [`Fix::excluded_prns`].
 pub(crate) fn fix(
     ctx: &Context,
     cfg: &EstimatorConfig,
@@ -69,14 +82,85 @@ pub(crate) fn fix(
     start: Option<[f64; 2]>,
 ) -> Result<Fix, EstimateError> {
     let h = |xy: [f64; 2]| ctx.height_at(xy);
-    solve_fix(
-        &ctx.proj,
-        ve,
-        start.unwrap_or(ctx.start_xy),
-        &h,
-        mask_rad(cfg),
-        &|_| 0.0,
-    )
+    let solve = |ve: &super::VehicleEpoch| {
+        solve_fix(
+            &ctx.proj,
+            ve,
+            start.unwrap_or(ctx.start_xy),
+            &h,
+            mask_rad(cfg),
+            &|_| 0.0,
+        )
+    };
+    let var_m2 = cfg.measurement.sigma_z2_m2 + FAULT_SIGMA_M * FAULT_SIGMA_M;
+    // chi2 / threshold (> 1: a fault), with the degrees of freedom of the fix.
+    let inconsistency = |f: &Fix| {
+        let dof = f.residuals_m.len().saturating_sub(3);
+        if dof == 0 {
+            return 0.0;
+        }
+        let chi2: f64 = f.residuals_m.iter().map(|v| v * v).sum::<f64>() / var_m2;
+        if chi2.is_finite() {
+            chi2 / crate::gnss::spp::chi2_threshold(dof)
+        } else {
+            f64::INFINITY
+        }
+    };
+    let first = solve(ve);
+    let mut err = match first {
+        Ok(f) if inconsistency(&f) <= 1.0 => return Ok(f),
+        Ok(f) => Ok(f),
+        Err(e) => Err(e),
+    };
+    let mut excluded: Vec<u8> = Vec::new();
+    let mut sub = ve.clone();
+    loop {
+        let candidates: Vec<u8> = ve
+            .meas
+            .iter()
+            .filter(|m| m.elevation_rad >= mask_rad(cfg) && !excluded.contains(&m.prn))
+            .map(|m| m.prn)
+            .collect();
+        // One more out must leave a redundant satellite (3 unknowns with the map's height).
+        if candidates.len() < 5 {
+            return err;
+        }
+        let mut best_ok: Option<(f64, u8, Fix)> = None;
+        let mut best_bad: Option<(f64, u8, Fix)> = None;
+        for &prn in &candidates {
+            sub.meas.clear();
+            sub.meas.extend(
+                ve.meas
+                    .iter()
+                    .filter(|m| m.prn != prn && !excluded.contains(&m.prn))
+                    .cloned(),
+            );
+            let Ok(f) = solve(&sub) else { continue };
+            let r = inconsistency(&f);
+            if r <= 1.0 {
+                let n = f.residuals_m.len().max(1) as f64;
+                let rms = (f.residuals_m.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+                if best_ok.as_ref().is_none_or(|b| rms < b.0) {
+                    best_ok = Some((rms, prn, f));
+                }
+            } else if best_bad.as_ref().is_none_or(|b| r < b.0) {
+                best_bad = Some((r, prn, f));
+            }
+        }
+        if let Some((_, prn, mut f)) = best_ok {
+            excluded.push(prn);
+            f.excluded_prns = excluded;
+            return Ok(f);
+        }
+        match best_bad {
+            Some((_, prn, mut f)) => {
+                excluded.push(prn);
+                f.excluded_prns = excluded.clone();
+                err = Ok(f);
+            }
+            None => return err,
+        }
+    }
 }
 
 /// `spp`: the single-receiver fix of every vehicle, each epoch alone.
@@ -117,6 +201,8 @@ impl Estimator for Spp {
                 lane: lane_of(&self.ctx, &self.cfg, f.xy, [0.0, 0.0]),
                 diag: Diagnostics {
                     used_sats: f.geom.sats.len() as u32,
+                    // The satellites fault detection left out of this epoch's fix.
+                    rejected_sats: f.excluded_prns.len() as f64,
                     ..Default::default()
                 },
             };

@@ -41,6 +41,10 @@ pub struct NetLocation {
     pub proj_parameter: String,
 }
 
+/// Largest absolute net coordinate or offset (m), the bound of SUMO's readers: net coordinates
+/// are a local projection (UTM northings reach 1e7 m).
+pub const MAX_NET_COORD_M: f64 = 1.0e8;
+
 /// Errors building or evaluating a projection.
 #[derive(Debug, thiserror::Error)]
 pub enum ProjectionError {
@@ -51,6 +55,23 @@ pub enum ProjectionError {
         proj: String,
         /// Why.
         message: String,
+    },
+    /// The location's offset is not finite or beyond +-[`MAX_NET_COORD_M`] (a file's
+    /// `netOffset` is refused by the reader first; this guards locations built in code).
+    #[error("netOffset {offset:?}: coordinates within +-1e8 m expected")]
+    Offset {
+        /// The offset (m).
+        offset: [f64; 2],
+    },
+    /// The origin of a network without projection is not a finite geodetic position.
+    #[error("origin latitude {lat_deg} deg, longitude {lon_deg} deg, height {height_m} m: a finite position on the Earth expected")]
+    Origin {
+        /// Latitude (deg).
+        lat_deg: f64,
+        /// Longitude (deg).
+        lon_deg: f64,
+        /// Height (m).
+        height_m: f64,
     },
     /// A point could not be converted (outside the projection's domain).
     #[error("projection {proj:?} failed at {point:?}: {message}")]
@@ -115,6 +136,26 @@ impl NetProjection {
         loc: &NetLocation,
         origin: Option<Geodetic>,
     ) -> Result<Self, ProjectionError> {
+        if !loc
+            .net_offset_m
+            .iter()
+            .all(|v| v.abs() <= MAX_NET_COORD_M)
+        {
+            return Err(ProjectionError::Offset {
+                offset: loc.net_offset_m,
+            });
+        }
+        if let Some(o) = origin.filter(|o| {
+            !(o.lat_rad.abs() <= std::f64::consts::FRAC_PI_2
+                && o.lon_rad.abs() <= 2.0 * std::f64::consts::PI
+                && o.height_m.abs() <= MAX_NET_COORD_M)
+        }) {
+            return Err(ProjectionError::Origin {
+                lat_deg: o.lat_deg(),
+                lon_deg: o.lon_deg(),
+                height_m: o.height_m,
+            });
+        }
         let p = loc.proj_parameter.trim();
         if p.is_empty() || p == "!" {
             return Ok(NetProjection {

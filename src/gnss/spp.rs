@@ -68,6 +68,13 @@ pub struct SppConfig {
     /// Reject fixes whose weighted residuals fail a chi-square test at 0.1 % (RTKLIB's
     /// validation). Default true.
     pub chi2_test: bool,
+    /// Fault detection and exclusion (RTKLIB's RAIM FDE, `pos2-raimfde`, carried further):
+    /// when an epoch has no valid fix, leave out one satellite at a time; the valid fix with
+    /// the smallest residual RMS wins; if none is valid, the exclusion with the smallest
+    /// chi-square stays out and the search goes on, while at least one redundant satellite
+    /// remains. Default true (a gross pseudo-range or a corrupted ephemeris then costs one
+    /// satellite, not the epoch).
+    pub fde: bool,
 }
 
 impl Default for SppConfig {
@@ -86,6 +93,7 @@ impl Default for SppConfig {
             convergence_m: 1e-4,
             max_gdop: 30.0,
             chi2_test: true,
+            fde: true,
         }
     }
 }
@@ -122,6 +130,9 @@ pub struct SppFix {
     pub used_prns: Vec<u8>,
     /// Least-squares iterations taken.
     pub iterations: usize,
+    /// PRNs left out by fault detection and exclusion ([`SppConfig::fde`]), in the order
+    /// they were excluded; empty when the epoch was valid with every satellite.
+    pub excluded_prns: Vec<u8>,
 }
 
 /// Why an epoch has no fix.
@@ -219,7 +230,9 @@ fn prepare(eph: &GpsEphemeris, t_rx: &crate::frames::GpsTime, pr_m: f64) -> Prep
     }
 }
 
-fn chi2_threshold(dof: usize) -> f64 {
+/// The 99.9 % quantile of the chi-square distribution with `dof` degrees of freedom (RTKLIB's
+/// validation level); infinite beyond the table.
+pub(crate) fn chi2_threshold(dof: usize) -> f64 {
     static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
     let t = TABLE.get_or_init(|| {
         (1..=MAX_SATS)
@@ -241,8 +254,92 @@ fn chi2_threshold(dof: usize) -> f64 {
 /// Satellites without a valid healthy ephemeris, without a pseudo-range or below the mask
 /// are left out. The mask and the atmosphere corrections use the current iterate; while the
 /// iterate is far below the surface (the first step from the Earth's centre) every satellite
-/// is kept and no correction applied.
+/// is kept and no correction applied. With [`SppConfig::fde`] an epoch without a valid fix is
+/// tried again without its faulty satellites ([`SppFix::excluded_prns`]).
 pub fn solve_epoch(
+    epoch: &ObsEpoch,
+    nav: &NavData,
+    cfg: &SppConfig,
+    prior: Option<Vector3<f64>>,
+) -> Result<SppFix, SppError> {
+    let first = solve_all(epoch, nav, cfg, prior);
+    if !cfg.fde || first.is_ok() {
+        return first;
+    }
+    let needed = if cfg.height_constraint.is_some() {
+        3
+    } else {
+        4
+    };
+    let mut err = first;
+    let mut excluded: Vec<u8> = Vec::new();
+    let mut sub = epoch.clone();
+    loop {
+        // Satellites that take part: a pseudo-range the solver accepts and an ephemeris.
+        let candidates: Vec<u8> = epoch
+            .sats
+            .iter()
+            .filter(|s| usable_pseudorange(s.pseudorange_m) && !excluded.contains(&s.prn))
+            .filter(|s| select_ephemeris(&nav.ephemerides, s.prn, &epoch.time).is_some())
+            .map(|s| s.prn)
+            .collect();
+        // One more out must leave a redundant satellite for the chi-square test to judge.
+        if candidates.len() < needed + 2 {
+            return err;
+        }
+        // (residual RMS, prn, fix) of the best valid fix; (chi2 / threshold, prn, error) of
+        // the least inconsistent invalid one.
+        let mut best_ok: Option<(f64, u8, SppFix)> = None;
+        let mut best_chi2: Option<(f64, u8, SppError)> = None;
+        for &prn in &candidates {
+            sub.sats.clear();
+            sub.sats.extend(
+                epoch
+                    .sats
+                    .iter()
+                    .filter(|s| s.prn != prn && !excluded.contains(&s.prn))
+                    .cloned(),
+            );
+            match solve_all(&sub, nav, cfg, prior) {
+                Ok(fix) => {
+                    let n = fix.residuals.len().max(1) as f64;
+                    let rms = (fix.residuals.iter().map(|(_, v)| v * v).sum::<f64>() / n).sqrt();
+                    if best_ok.as_ref().is_none_or(|b| rms < b.0) {
+                        best_ok = Some((rms, prn, fix));
+                    }
+                }
+                Err(e @ SppError::Chi2 { chi2, threshold, .. }) => {
+                    let r = chi2 / threshold;
+                    if best_chi2.as_ref().is_none_or(|b| r < b.0) {
+                        best_chi2 = Some((r, prn, e));
+                    }
+                }
+                Err(_) => {}
+            }
+        }
+        if let Some((_, prn, mut fix)) = best_ok {
+            excluded.push(prn);
+            fix.excluded_prns = excluded;
+            return Ok(fix);
+        }
+        match best_chi2 {
+            Some((_, prn, e)) => {
+                excluded.push(prn);
+                err = Err(e);
+            }
+            None => return err,
+        }
+    }
+}
+
+/// Whether the solver takes a pseudo-range at all: finite and above 1,000 km (every GNSS
+/// satellite is farther; zero and negative values are missing or corrupt).
+pub fn usable_pseudorange(pr_m: f64) -> bool {
+    pr_m.is_finite() && pr_m > 1e6
+}
+
+/// [`solve_epoch`] with every satellite of the epoch, no exclusion.
+fn solve_all(
     epoch: &ObsEpoch,
     nav: &NavData,
     cfg: &SppConfig,
@@ -251,7 +348,7 @@ pub fn solve_epoch(
     let mut prepared = [None::<Prepared>; MAX_SATS];
     let mut n_prep = 0;
     for s in &epoch.sats {
-        if n_prep >= MAX_SATS || !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1e6) {
+        if n_prep >= MAX_SATS || !usable_pseudorange(s.pseudorange_m) {
             continue;
         }
         if let Some(eph) = select_ephemeris(&nav.ephemerides, s.prn, &epoch.time) {
@@ -458,6 +555,7 @@ pub fn solve_epoch(
                 residuals,
                 used_prns,
                 iterations: iter + 1,
+                excluded_prns: Vec::new(),
             });
         }
         if !x.iter().all(|v| v.is_finite()) {
@@ -512,6 +610,10 @@ pub struct EphemerisCoverage {
     pub observed: usize,
     /// Those without an ephemeris usable at any of their epochs, by PRN.
     pub missing: Vec<MissingEphemeris>,
+    /// GPS pseudo-ranges present in the logs that the solver drops (negative, or below
+    /// 1,000 km: no satellite is that near; see [`usable_pseudorange`]), so that a reader can
+    /// say how many rather than drop them silently.
+    pub unusable_pseudoranges: usize,
 }
 
 impl EphemerisCoverage {
@@ -520,10 +622,12 @@ impl EphemerisCoverage {
     pub fn of<'a>(logs: impl IntoIterator<Item = &'a ObsLog>, nav: &NavData) -> Self {
         // Per PRN: epochs observed, and whether an ephemeris was usable at one of them.
         let mut seen: std::collections::BTreeMap<u8, (usize, bool)> = Default::default();
+        let mut unusable = 0;
         for log in logs {
             for ep in &log.epochs {
                 for s in &ep.sats {
-                    if !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1e6) {
+                    if !usable_pseudorange(s.pseudorange_m) {
+                        unusable += 1;
                         continue;
                     }
                     let e = seen.entry(s.prn).or_default();
@@ -545,6 +649,7 @@ impl EphemerisCoverage {
                     in_nav: nav.ephemerides.iter().any(|e| e.prn == prn),
                 })
                 .collect(),
+            unusable_pseudoranges: unusable,
         }
     }
 

@@ -367,6 +367,13 @@ fn vehicle<R: BufRead>(
             "pos" => {
                 v.pos_m = Some(el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?)
             }
+            // Not used, but a NaN or an impossible value there means a broken file.
+            "slope" => {
+                el.f64_in(&a, -90.0, 90.0, "a slope within +-90 degrees")?;
+            }
+            "acceleration" | "odometer" | "posLat" | "speedLat" | "distance" => {
+                el.f64(&a)?;
+            }
             _ => {}
         }
     }

@@ -29,6 +29,7 @@ const SPEED_RANGE: &str = "a speed > 0 and <= 1000 m/s";
 // SUMO writes at least 0.10 m (POSITION_EPS) even for a lane whose shape is one point twice.
 const LENGTH_RANGE: &str = "a length > 0 and <= 1e8 m";
 const WIDTH_RANGE: &str = "a width > 0 and <= 100 m";
+const COORD_RANGE: &str = "a coordinate within +-1e8 m";
 
 /// One `<lane>` as written in the file.
 #[derive(Debug, Clone, PartialEq)]
@@ -144,14 +145,11 @@ pub fn parse_net_file<R: BufRead>(reader: R, source_name: &str) -> Result<NetFil
                         net.edges.push(ne);
                     }
                 } else if depth == 1 && name == "junction" {
-                    let mut internal = false;
-                    for a in attributes(&xml, e) {
-                        let a = a?;
-                        internal |= a.key == "type" && a.value == "internal";
-                    }
-                    if !internal {
+                    if !read_junction(&xml, e)? {
                         net.junction_count += 1;
                     }
+                } else if depth == 1 && name == "connection" {
+                    check_connection(&xml, e)?;
                 } else if name == "lane" {
                     if let Some((ne, _)) = edge.as_mut() {
                         let lane = read_lane(&xml, e)?;
@@ -232,6 +230,47 @@ fn read_net_attrs<R: BufRead>(
     Ok(())
 }
 
+/// Checks a `<junction>`'s geometry (its position and outline must be finite coordinates within
+/// the bound of lane shapes, though coopnav uses neither); returns whether it is internal.
+fn read_junction<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<bool, SumoError> {
+    let el = Elem {
+        xml,
+        content: e.as_bytes(),
+        name: "junction",
+    };
+    let mut internal = false;
+    for a in attributes(xml, e) {
+        let a = a?;
+        match a.key {
+            "type" => internal |= a.value == "internal",
+            "x" | "y" | "z" => {
+                el.f64_in(&a, -MAX_ABS_COORD_M, MAX_ABS_COORD_M, COORD_RANGE)?;
+            }
+            "shape" => {
+                el.shape(&a, 0)?;
+            }
+            _ => {}
+        }
+    }
+    Ok(internal)
+}
+
+/// Checks a `<connection>`'s lane indices (non-negative integers; coopnav does not use them).
+fn check_connection<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Result<(), SumoError> {
+    let el = Elem {
+        xml,
+        content: e.as_bytes(),
+        name: "connection",
+    };
+    for a in attributes(xml, e) {
+        let a = a?;
+        if matches!(a.key, "fromLane" | "toLane") {
+            el.u32(&a)?;
+        }
+    }
+    Ok(())
+}
+
 fn read_location<R: BufRead>(
     xml: &XmlReader<R>,
     e: &BytesStart<'_>,
@@ -250,10 +289,10 @@ fn read_location<R: BufRead>(
         let a = a?;
         match a.key {
             "netOffset" => {
-                loc.net_offset_m = el.numbers::<2>(&a)?;
+                loc.net_offset_m = el.coordinates::<2>(&a)?;
                 have_offset = true;
             }
-            "convBoundary" => loc.conv_boundary = el.numbers::<4>(&a)?,
+            "convBoundary" => loc.conv_boundary = el.coordinates::<4>(&a)?,
             "origBoundary" => loc.orig_boundary = el.numbers::<4>(&a)?,
             "projParameter" => loc.proj_parameter = a.value.trim().to_string(),
             _ => {}

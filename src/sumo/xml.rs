@@ -269,6 +269,24 @@ impl<R: BufRead> Elem<'_, '_, R> {
         Ok(out)
     }
 
+    /// [`Elem::numbers`] that are net coordinates: each within +-[`MAX_ABS_COORD_M`], as lane
+    /// shapes are (a `netOffset` of 1e308 m would otherwise put the whole map nowhere).
+    pub fn coordinates<const N: usize>(&self, a: &Attr<'_>) -> Result<[f64; N], SumoError> {
+        let v = self.numbers::<N>(a)?;
+        if v.iter().all(|c| c.abs() <= MAX_ABS_COORD_M) {
+            Ok(v)
+        } else {
+            Err(self.xml.error_at(
+                self.at(a),
+                format!(
+                    "coordinates within +-{MAX_ABS_COORD_M:e} m in attribute {} of <{}>",
+                    a.key, self.name
+                ),
+                format!("{:?}", a.value),
+            ))
+        }
+    }
+
     fn bad_list<const N: usize>(&self, a: &Attr<'_>) -> SumoError {
         self.xml.error_at(
             self.at(a),
@@ -353,7 +371,7 @@ impl<R: BufRead> Elem<'_, '_, R> {
 /// Largest absolute coordinate (m) a SUMO file may hold: net coordinates are a local projection
 /// (UTM northings reach 1e7), so anything beyond 1e8 m is an error in the file, and refusing it
 /// keeps lengths computed from shapes finite.
-pub(crate) const MAX_ABS_COORD_M: f64 = 1.0e8;
+pub(crate) const MAX_ABS_COORD_M: f64 = crate::frames::projection::MAX_NET_COORD_M;
 
 /// Parses a finite decimal number (SUMO writes plain decimals; NaN and infinities are refused).
 pub(crate) fn parse_f64(s: &str) -> Option<f64> {
