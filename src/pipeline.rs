@@ -490,25 +490,27 @@ pub fn run_loaded(
     progress.set_total(epochs.len() as u64);
     let mut sink = Collector::default();
     let t = Instant::now();
-    // Consecutive epochs at which every estimate was re-seeded: a filter that re-initialises
-    // every epoch is not filtering (and may spin); it stops and says so.
-    let mut reseed_streak = 0usize;
+    // Of the last epochs with estimates, whether every estimate was re-seeded: a filter that
+    // re-initialises all the time is not filtering (and may spin); it stops and says so.
+    let mut reseeds = std::collections::VecDeque::with_capacity(RESEED_WINDOW_EPOCHS);
     for e in &epochs {
         let before = sink.estimates.len();
         est.step(e, &mut sink).map_err(est_err)?;
         let new = &sink.estimates[before..];
-        if !new.is_empty() && new.iter().all(|v| v.diag.reseeded) {
-            reseed_streak += 1;
-        } else if !new.is_empty() {
-            reseed_streak = 0;
+        if !new.is_empty() {
+            if reseeds.len() == RESEED_WINDOW_EPOCHS {
+                reseeds.pop_front();
+            }
+            reseeds.push_back(new.iter().all(|v| v.diag.reseeded));
         }
-        if reseed_streak >= MAX_RESEEDED_EPOCHS {
+        let n = reseeds.iter().filter(|&&r| r).count();
+        if reseeds.len() == RESEED_WINDOW_EPOCHS && 4 * n >= RESEED_WINDOW_EPOCHS {
             return Err(input_err(
                 &logs.dir,
                 format!(
-                    "method {method} re-initialised its filter at every one of {reseed_streak} \
-                     consecutive epochs (up to GPS week {} {:.1} s): it cannot follow these \
-                     pseudo-ranges with this configuration; nothing written",
+                    "method {method} re-initialised its filter at {n} of the last \
+                     {RESEED_WINDOW_EPOCHS} epochs (up to GPS week {} {:.1} s): it cannot \
+                     follow these pseudo-ranges with this configuration; nothing written",
                     e.time.week, e.time.tow_s
                 ),
             ));
@@ -581,9 +583,10 @@ pub fn run_loaded(
     })
 }
 
-/// Consecutive epochs at which every estimate may be re-seeded before a run stops (10 s at the
-/// paper's 10 Hz): a filter that re-initialises all the time is not filtering.
-const MAX_RESEEDED_EPOCHS: usize = 100;
+/// Window (epochs with estimates; 10 s at the paper's 10 Hz) in which a run stops when at a
+/// quarter of them or more every estimate was re-seeded: a filter that re-initialises that
+/// often is not filtering (the shipped presets re-seed a handful of times per run).
+const RESEED_WINDOW_EPOCHS: usize = 100;
 
 /// Every run directory under `root`: `root` itself if it is one, else its subdirectories (to
 /// three levels; a run directory is not searched further), sorted by path. Run ids (directory

@@ -83,8 +83,11 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
             Ok(fix) => {
                 let g = ecef_to_geodetic(&fix.pos_ecef_m);
                 let p = fix.pos_ecef_m;
-                let excluded: Vec<String> =
-                    fix.excluded_prns.iter().map(|p| format!("G{p:02}")).collect();
+                let excluded: Vec<String> = fix
+                    .excluded_prns
+                    .iter()
+                    .map(|p| format!("G{p:02}"))
+                    .collect();
                 exclusions += excluded.len();
                 epochs_with_exclusions += usize::from(!excluded.is_empty());
                 csv += &format!(

@@ -605,7 +605,10 @@ impl EstimatorConfig {
             ("rbpf.init_window_s", r.init_window_s),
             ("rbpf.lock_window_s", r.lock_window_s),
             ("rbpf.lock_max_rejected", r.lock_max_rejected),
-            ("rbpf.lock_min_lane_probability", r.lock_min_lane_probability),
+            (
+                "rbpf.lock_min_lane_probability",
+                r.lock_min_lane_probability,
+            ),
             ("groups.max_vehicles", g.max_vehicles as f64),
             ("groups.radius_m", g.radius_m),
             ("groups.lost_after_m", g.lost_after_m),
@@ -646,7 +649,7 @@ impl EstimatorConfig {
             if !r.contains(v) {
                 return Err(ConfigError::Invalid {
                     field: r.key,
-                    value: v.to_string(),
+                    value: short(v),
                     expected: format!("outside its range {} ({})", r.interval(), r.meaning),
                 });
             }
@@ -677,7 +680,7 @@ impl EstimatorConfig {
 
 /// The physically meaningful range of one numeric configuration key (both ends included).
 /// A value outside it is refused by name before anything runs: inside it every method runs to
-/// completion with finite output (`tests/it/config_ranges.rs` draws each end and just beyond).
+/// completion with finite output (`tests/it/corpus.rs` draws each end and just beyond).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KeyRange {
     /// Dotted key, e.g. `rbpf.particles`.
@@ -740,56 +743,236 @@ const fn count(key: &'static str, min: f64, max: f64, meaning: &'static str) -> 
 /// 10,000 (fifty times the paper's 200, the largest a run finishes with in minutes).
 pub const RANGES: &[KeyRange] = &[
     kr("dt_s", 1e-3, 10.0, "s; receivers log at 1 ms to 10 s"),
-    kr("motion.sigma_ax2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
-    kr("motion.sigma_ay2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
-    kr("motion.sigma_b2_m2s2", 0.0, 1e4, "m^2/s^2; clock random walk up to 100 m per sqrt(s)"),
-    kr("motion.sigma_d2_m2s4", 0.0, 1e4, "m^2/s^4; clock drift random walk up to 100 m/s per sqrt(s)"),
-    kr("motion.min_heading_speed_mps", 0.0, 100.0, "m/s; road speeds"),
-    kr("motion.adaptive_max_scale", 1.0, 1e3, "factor on sigma_ax^2"),
-    kr("motion.cruise_sigma_ax2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
-    kr("motion.cruise_sigma_ay2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
-    kr("motion.mode_switch_per_s", 0.0, 100.0, "1/s; 0 = never, 100 = every 10 ms"),
-    kr("motion.turn_sigma_ay2_m2s4", 0.0, 1e4, "m^2/s^4; 0 = off, sd up to 100 m/s^2"),
+    kr(
+        "motion.sigma_ax2_m2s4",
+        1e-6,
+        1e4,
+        "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
+    ),
+    kr(
+        "motion.sigma_ay2_m2s4",
+        1e-6,
+        1e4,
+        "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
+    ),
+    kr(
+        "motion.sigma_b2_m2s2",
+        0.0,
+        1e4,
+        "m^2/s^2; clock random walk up to 100 m per sqrt(s)",
+    ),
+    kr(
+        "motion.sigma_d2_m2s4",
+        0.0,
+        1e4,
+        "m^2/s^4; clock drift random walk up to 100 m/s per sqrt(s)",
+    ),
+    kr(
+        "motion.min_heading_speed_mps",
+        0.0,
+        100.0,
+        "m/s; road speeds",
+    ),
+    kr(
+        "motion.adaptive_max_scale",
+        1.0,
+        1e3,
+        "factor on sigma_ax^2",
+    ),
+    kr(
+        "motion.cruise_sigma_ax2_m2s4",
+        1e-6,
+        1e4,
+        "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
+    ),
+    kr(
+        "motion.cruise_sigma_ay2_m2s4",
+        1e-6,
+        1e4,
+        "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
+    ),
+    kr(
+        "motion.mode_switch_per_s",
+        0.0,
+        100.0,
+        "1/s; 0 = never, 100 = every 10 ms",
+    ),
+    kr(
+        "motion.turn_sigma_ay2_m2s4",
+        0.0,
+        1e4,
+        "m^2/s^4; 0 = off, sd up to 100 m/s^2",
+    ),
     kr("motion.turn_radius_m", 0.0, 1e3, "m; a junction's reach"),
-    kr("motion.turn_min_deg", 0.0, 179.0, "deg; heading change of a turn"),
-    kr("measurement.sigma_z2_m2", 1e-4, 1e4, "m^2; pseudo-range noise sd 1 cm to 100 m"),
-    kr("measurement.elevation_mask_deg", -10.0, 60.0, "deg; above 60 too few GPS satellites remain for a fix"),
-    kr("measurement.elevation_sigma0_m", 0.0, 100.0, "m; 0 = off, multipath up to 100 m"),
-    kr("measurement.elevation_scale_deg", 0.1, 90.0, "deg; elevation scale of the multipath model"),
+    kr(
+        "motion.turn_min_deg",
+        0.0,
+        179.0,
+        "deg; heading change of a turn",
+    ),
+    kr(
+        "measurement.sigma_z2_m2",
+        1e-4,
+        1e4,
+        "m^2; pseudo-range noise sd 1 cm to 100 m",
+    ),
+    kr(
+        "measurement.elevation_mask_deg",
+        -10.0,
+        30.0,
+        "deg; receivers use 5-15, above 30 too few satellites remain",
+    ),
+    kr(
+        "measurement.elevation_sigma0_m",
+        0.0,
+        100.0,
+        "m; 0 = off, multipath up to 100 m",
+    ),
+    kr(
+        "measurement.elevation_scale_deg",
+        0.1,
+        90.0,
+        "deg; elevation scale of the multipath model",
+    ),
     kr("init.sigma_vel_mps", 1e-3, 100.0, "m/s; road speeds"),
-    kr("init.sigma_clock_drift_mps", 1e-3, 1e3, "m/s; a TCXO drifts up to about 1e-6 s/s = 300 m/s"),
+    kr(
+        "init.sigma_clock_drift_mps",
+        1e-3,
+        1e3,
+        "m/s; a TCXO drifts up to about 1e-6 s/s = 300 m/s",
+    ),
     kr("init.min_sigma_pos_m", 1e-3, 1e3, "m; 1 mm to a kilometre"),
-    count("map.mc_samples", 1.0, 1e4, "samples per vehicle and particle; paper 100"),
-    kr("map.max_heading_diff_deg", 1.0, 180.0, "deg; 180 = any direction"),
-    kr("map.min_direction_speed_mps", 0.0, 100.0, "m/s; road speeds"),
-    kr("map.min_lane_probability", 1e-12, 0.5, "probability floor; above 1/2 the map says nothing"),
-    kr("map.ground_height_m", -500.0, 9000.0, "m; Dead Sea shore to above the highest road"),
-    kr("map.lateral_sigma_m", 0.01, 10.0, "m; drivers keep within a lane (3-4 m)"),
-    count("static.particles", 1.0, 1e4, "offsets per epoch; authors' code 200"),
-    kr("static.spread_factor", 1e-3, 1e3, "factor on (H^T H)^-1; authors' code 9"),
+    count(
+        "map.mc_samples",
+        1.0,
+        1e4,
+        "samples per vehicle and particle; paper 100",
+    ),
+    kr(
+        "map.max_heading_diff_deg",
+        1.0,
+        180.0,
+        "deg; 180 = any direction",
+    ),
+    kr(
+        "map.min_direction_speed_mps",
+        0.0,
+        100.0,
+        "m/s; road speeds",
+    ),
+    kr(
+        "map.min_lane_probability",
+        1e-12,
+        0.5,
+        "probability floor; above 1/2 the map says nothing",
+    ),
+    kr(
+        "map.ground_height_m",
+        -500.0,
+        9000.0,
+        "m; Dead Sea shore to above the highest road",
+    ),
+    kr(
+        "map.lateral_sigma_m",
+        0.01,
+        10.0,
+        "m; drivers keep within a lane (3-4 m)",
+    ),
+    count(
+        "static.particles",
+        1.0,
+        1e4,
+        "offsets per epoch; authors' code 200",
+    ),
+    kr(
+        "static.spread_factor",
+        1e-3,
+        1e3,
+        "factor on (H^T H)^-1; authors' code 9",
+    ),
     kr("static.jitter_m", 0.0, 100.0, "m; authors' code 0.2"),
     kr("static.d0_m", 0.0, 10.0, "m; within a few lane widths"),
     kr("static.blur_m2", 1e-6, 100.0, "m^2; authors' code 0.01"),
-    kr("static.smoother_sigma_a2_m2s4", 1e-6, 1e4, "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2"),
+    kr(
+        "static.smoother_sigma_a2_m2s4",
+        1e-6,
+        1e4,
+        "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
+    ),
     count("rbpf.particles", 1.0, 1e4, "particles; paper 200"),
-    kr("rbpf.sigma_c2_m2s2", 0.0, 100.0, "m^2/s^2; common-bias random walk up to 10 m per sqrt(s)"),
-    kr("rbpf.bias_correlation_s", 0.0, 1e6, "s; 0 = off, up to 11 days"),
-    kr("rbpf.bias_prior_sigma_m", 0.01, 100.0, "m; broadcast model errors"),
-    kr("rbpf.alpha1", 0.5, 0.9999, "probability; below the median no gate is meaningful"),
-    kr("rbpf.alpha2", 0.5, 1.0, "probability > alpha1; 1 = never certain"),
+    kr(
+        "rbpf.sigma_c2_m2s2",
+        0.0,
+        100.0,
+        "m^2/s^2; common-bias random walk up to 10 m per sqrt(s)",
+    ),
+    kr(
+        "rbpf.bias_correlation_s",
+        0.0,
+        1e6,
+        "s; 0 = off, up to 11 days",
+    ),
+    kr(
+        "rbpf.bias_prior_sigma_m",
+        0.01,
+        100.0,
+        "m; broadcast model errors",
+    ),
+    kr(
+        "rbpf.alpha1",
+        0.5,
+        0.9999,
+        "probability; below the median no gate is meaningful",
+    ),
+    kr(
+        "rbpf.alpha2",
+        0.5,
+        1.0,
+        "probability > alpha1; 1 = never certain",
+    ),
     kr("rbpf.alpha3", 0.5, 0.9999, "probability"),
-    kr("rbpf.ess_threshold", 0.01, 0.99, "fraction of the particles"),
+    kr(
+        "rbpf.ess_threshold",
+        0.01,
+        0.99,
+        "fraction of the particles",
+    ),
     kr("rbpf.truth_sigma_n2_m2", 1e-6, 100.0, "m^2; paper 0.25"),
-    kr("rbpf.new_sat_sigma_m", 0.01, 100.0, "m; broadcast model errors"),
-    kr("rbpf.init_spread_factor", 1e-3, 1e3, "factor on (H^T H)^-1 sigma_z^2"),
+    kr(
+        "rbpf.new_sat_sigma_m",
+        0.01,
+        100.0,
+        "m; broadcast model errors",
+    ),
+    kr(
+        "rbpf.init_spread_factor",
+        1e-3,
+        1e3,
+        "factor on (H^T H)^-1 sigma_z^2",
+    ),
     kr("rbpf.init_spread_m", 0.0, 100.0, "m"),
-    kr("rbpf.roughening_factor", 0.0, 10.0, "factor on the spread; at most 1 for shrink and moments"),
+    kr(
+        "rbpf.roughening_factor",
+        0.0,
+        10.0,
+        "factor on the spread; at most 1 for shrink and moments",
+    ),
     kr("rbpf.roughening_min_m", 0.0, 10.0, "m"),
     kr("rbpf.init_window_s", 0.0, 60.0, "s; 0 = this epoch only"),
     kr("rbpf.lock_window_s", 0.0, 600.0, "s; 0 = off"),
-    kr("rbpf.lock_max_rejected", 0.01, 0.99, "share of pseudo-ranges"),
+    kr(
+        "rbpf.lock_max_rejected",
+        0.01,
+        0.99,
+        "share of pseudo-ranges",
+    ),
     kr("rbpf.lock_min_lane_probability", 1e-6, 0.99, "probability"),
-    count("groups.max_vehicles", 0.0, 1e4, "vehicles; 0 = one group of all"),
+    count(
+        "groups.max_vehicles",
+        0.0,
+        1e4,
+        "vehicles; 0 = one group of all",
+    ),
     kr("groups.radius_m", 1.0, 1e5, "m; radio range"),
     kr("groups.lost_after_m", 0.0, 1e5, "m; 0 = off"),
 ];
@@ -918,6 +1101,43 @@ mod tests {
                 "{k} missing from the printed configuration"
             );
         }
+    }
+
+    /// Every numeric key of the TOML form has a range and a value in `numeric_values`, so a
+    /// new key cannot be added without bounds; the defaults and the paper preset lie inside.
+    #[test]
+    fn every_numeric_key_has_a_range() {
+        let c = EstimatorConfig::default();
+        let table: toml::Table = toml::from_str(&c.to_toml_string()).unwrap();
+        let mut keys = Vec::new();
+        for (k, v) in &table {
+            match v {
+                toml::Value::Table(t) => {
+                    for (k2, v2) in t {
+                        if v2.is_integer() || v2.is_float() {
+                            keys.push(format!("{k}.{k2}"));
+                        }
+                    }
+                }
+                v if (v.is_integer() || v.is_float()) && k != "seed" => keys.push(k.clone()),
+                _ => {}
+            }
+        }
+        let values: Vec<&str> = c.numeric_values().iter().map(|(k, _)| *k).collect();
+        for k in &keys {
+            assert!(range_of(k).is_some(), "{k} has no range");
+            assert!(values.contains(&k.as_str()), "{k} is not in numeric_values");
+        }
+        assert_eq!(keys.len(), RANGES.len());
+        assert_eq!(values.len(), RANGES.len());
+        c.validate().unwrap();
+        c.paper_preset().validate().unwrap();
+        let e = EstimatorConfig::from_toml_str("[static]\njitter_m = 1e308\n", "x").unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("static.jitter_m = 1e308: outside its range [0, 100]"),
+            "{e}"
+        );
     }
 
     #[test]

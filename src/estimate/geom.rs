@@ -99,9 +99,33 @@ pub struct Fix {
     pub residuals_m: Vec<f64>,
     /// The geometry at the fix.
     pub geom: VehicleGeometry,
-    /// PRNs that fault detection left out ([`crate::estimate::single::fix`]), in the order
-    /// excluded; empty for a plain fix.
+    /// PRNs that fault detection left out of the solution ([`crate::estimate::single::fix`]),
+    /// in the order excluded; empty for a plain fix. `geom` and `residuals_m` still hold every
+    /// satellite above the mask (an excluded one with its large residual), as the filters
+    /// seeded from the fix expect.
     pub excluded_prns: Vec<u8>,
+}
+
+/// The geometry of `ve` at net point `xy` (height from `height`, satellites above the mask)
+/// and the residual of each of its satellites for receiver clock `clock_m`, `common_m(prn)`
+/// subtracted first.
+pub fn geometry_at(
+    proj: &NetProjection,
+    ve: &VehicleEpoch,
+    xy: [f64; 2],
+    height: &dyn Fn([f64; 2]) -> f64,
+    elevation_mask_rad: f64,
+    clock_m: f64,
+    common_m: &dyn Fn(u8) -> f64,
+) -> (VehicleGeometry, Vec<f64>) {
+    let g = VehicleGeometry::new(proj, xy, height(xy), ve, elevation_mask_rad);
+    let residuals_m = (0..g.sats.len())
+        .map(|k| {
+            let (r, _, _) = g.range_and_grad(k, &g.p0);
+            g.sats[k].rho_m - common_m(g.sats[k].prn) - (r + clock_m)
+        })
+        .collect();
+    (g, residuals_m)
 }
 
 /// Least-squares fix of (x, y, clock) with the height from `height(x, y)`, starting at `xy0`.
@@ -154,13 +178,7 @@ pub fn solve_fix(
         }
     }
     let (inv, _) = last.expect("at least one iteration");
-    let g = VehicleGeometry::new(proj, xy, height(xy), ve, elevation_mask_rad);
-    let residuals_m = (0..g.sats.len())
-        .map(|k| {
-            let (r, _, _) = g.range_and_grad(k, &g.p0);
-            g.sats[k].rho_m - common_m(g.sats[k].prn) - (r + clock)
-        })
-        .collect();
+    let (g, residuals_m) = geometry_at(proj, ve, xy, height, elevation_mask_rad, clock, common_m);
     if !(xy[0].is_finite() && xy[1].is_finite() && clock.is_finite()) {
         return Err(EstimateError::BadGeometry {
             vehicle: ve.id.clone(),

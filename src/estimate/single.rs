@@ -2,7 +2,7 @@
 //! helpers the other methods share.
 use super::config::EstimatorConfig;
 use super::ekf::{self, Ekf, ProcessNoise};
-use super::geom::{solve_fix, Fix, VehicleGeometry};
+use super::geom::{geometry_at, solve_fix, Fix, VehicleGeometry};
 use super::{Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate};
 use crate::frames::GpsTime;
 use crate::map::prob::{lane_at, DirectionFilter};
@@ -147,16 +147,21 @@ pub(crate) fn fix(
                 best_bad = Some((r, prn, f));
             }
         }
-        if let Some((_, prn, mut f)) = best_ok {
+        // The solution without the excluded satellites; the geometry and residuals of all.
+        let with_all = |mut f: Fix, excluded: &[u8]| {
+            (f.geom, f.residuals_m) =
+                geometry_at(&ctx.proj, ve, f.xy, &h, mask_rad(cfg), f.clock_m, &|_| 0.0);
+            f.excluded_prns = excluded.to_vec();
+            f
+        };
+        if let Some((_, prn, f)) = best_ok {
             excluded.push(prn);
-            f.excluded_prns = excluded;
-            return Ok(f);
+            return Ok(with_all(f, &excluded));
         }
         match best_bad {
-            Some((_, prn, mut f)) => {
+            Some((_, prn, f)) => {
                 excluded.push(prn);
-                f.excluded_prns = excluded.clone();
-                err = Ok(f);
+                err = Ok(with_all(f, &excluded));
             }
             None => return err,
         }
@@ -200,7 +205,7 @@ impl Estimator for Spp {
                 cov_xy_m2: [c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]],
                 lane: lane_of(&self.ctx, &self.cfg, f.xy, [0.0, 0.0]),
                 diag: Diagnostics {
-                    used_sats: f.geom.sats.len() as u32,
+                    used_sats: f.geom.sats.len().saturating_sub(f.excluded_prns.len()) as u32,
                     // The satellites fault detection left out of this epoch's fix.
                     rejected_sats: f.excluded_prns.len() as f64,
                     ..Default::default()
@@ -378,5 +383,43 @@ impl Estimator for EkfEstimator {
 
     fn method(&self) -> &'static str {
         "ekf"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::estimate::synthetic::{generate, run_method, ScenarioParams};
+    use crate::estimate::EstimatorConfig;
+
+    /// One gross pseudo-range (+10 km on one satellite of one vehicle, every epoch) costs that
+    /// satellite, not the fix: `spp` stays within metres of the truth and says it left one out.
+    #[test]
+    fn a_gross_pseudo_range_is_excluded_from_the_fix() {
+        let mut s = generate(&ScenarioParams {
+            epochs: 20,
+            satellites: 8,
+            ..Default::default()
+        });
+        let victim = s.epochs[0].vehicles[0].id.clone();
+        for e in &mut s.epochs {
+            for v in &mut e.vehicles {
+                if v.id == victim {
+                    v.meas[0].pseudorange_m += 1.0e4;
+                }
+            }
+        }
+        let est = run_method(&s, "spp", &EstimatorConfig::default()).unwrap();
+        let mut checked = 0;
+        for (k, e) in s.epochs.iter().enumerate() {
+            for x in est.iter().filter(|x| x.time == e.time) {
+                let t = s.truth_xy[k][&x.vehicle];
+                let err = ((x.pos_m[0] - t[0]).powi(2) + (x.pos_m[1] - t[1]).powi(2)).sqrt();
+                assert!(err < 20.0, "{} at epoch {k}: {err:.1} m", x.vehicle);
+                let expect = if x.vehicle == victim { 1.0 } else { 0.0 };
+                assert_eq!(x.diag.rejected_sats, expect, "{}", x.vehicle);
+                checked += usize::from(x.vehicle == victim);
+            }
+        }
+        assert_eq!(checked, 20);
     }
 }

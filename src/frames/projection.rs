@@ -136,11 +136,7 @@ impl NetProjection {
         loc: &NetLocation,
         origin: Option<Geodetic>,
     ) -> Result<Self, ProjectionError> {
-        if !loc
-            .net_offset_m
-            .iter()
-            .all(|v| v.abs() <= MAX_NET_COORD_M)
-        {
+        if !loc.net_offset_m.iter().all(|v| v.abs() <= MAX_NET_COORD_M) {
             return Err(ProjectionError::Offset {
                 offset: loc.net_offset_m,
             });

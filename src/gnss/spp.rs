@@ -308,7 +308,11 @@ pub fn solve_epoch(
                         best_ok = Some((rms, prn, fix));
                     }
                 }
-                Err(e @ SppError::Chi2 { chi2, threshold, .. }) => {
+                Err(
+                    e @ SppError::Chi2 {
+                        chi2, threshold, ..
+                    },
+                ) => {
                     let r = chi2 / threshold;
                     if best_chi2.as_ref().is_none_or(|b| r < b.0) {
                         best_chi2 = Some((r, prn, e));
@@ -780,6 +784,42 @@ mod tests {
         let h = ecef_to_geodetic(&f.pos_ecef_m).height_m;
         assert!((h - 520.0).abs() < 0.02, "{h}");
         assert!(solve_epoch(&ep, &nav, &free, None).is_ok());
+    }
+
+    /// A gross pseudo-range (1e9 m) made the epoch fail; fault detection and exclusion leaves
+    /// that satellite out and recovers the receiver (RTKLIB's RAIM FDE does the same).
+    #[test]
+    fn a_gross_pseudo_range_is_excluded() {
+        let t = GpsTime::new(2300, 345_600.0);
+        let nav = constellation(t);
+        let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
+        let cfg = SppConfig {
+            use_iono: false,
+            use_tropo: false,
+            elevation_mask_deg: 0.0,
+            weighting: Weighting::Equal { sigma_m: 1.0 },
+            ..Default::default()
+        };
+        let mut ep = epoch(&nav, &rx, t, 100.0);
+        assert!(ep.sats.len() >= 6, "{} satellites", ep.sats.len());
+        let victim = ep.sats[2].prn;
+        ep.sats[2].pseudorange_m += 1e9;
+        assert!(solve_epoch(&ep, &nav, &SppConfig { fde: false, ..cfg }, None).is_err());
+        let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
+        assert_eq!(fix.excluded_prns, [victim]);
+        assert!(!fix.used_prns.contains(&victim));
+        assert!((fix.pos_ecef_m - rx).norm() < 1e-3);
+        // Two faults: both go, one after the other, while a redundant satellite remains.
+        if ep.sats.len() >= 7 {
+            let second = ep.sats[4].prn;
+            ep.sats[4].pseudorange_m -= 5e3;
+            let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
+            let mut ex = fix.excluded_prns.clone();
+            ex.sort_unstable();
+            let mut want = vec![victim, second];
+            want.sort_unstable();
+            assert_eq!(ex, want);
+        }
     }
 
     #[test]

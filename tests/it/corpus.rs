@@ -4,6 +4,7 @@
 //! (`--out`) left behind, never a hang (each run has a time limit). `tests/data/bad/README.md`
 //! says what each file holds.
 use super::common;
+use std::collections::BTreeMap;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -271,6 +272,37 @@ const CASES: &[Case] = &[
         "BROADCAST ORBIT - 5",
     ),
     case("nav_week_overflow.rnx", SppNav, Some(12), "a GPS week"),
+    // Issue 16: coordinates beyond +-1e8 m and non-finite numbers wherever they are read.
+    case(
+        "net_huge_offset.net.xml",
+        Inspect,
+        Some(3),
+        "coordinates within +-1e8 m in attribute netOffset of <location>, found \"1e308,0.00\"",
+    ),
+    case(
+        "net_nan_junction.net.xml",
+        Inspect,
+        Some(7),
+        "attribute x of <junction>, found \"NaN\"",
+    ),
+    case(
+        "net_inf_junction_shape.net.xml",
+        Inspect,
+        Some(8),
+        "attribute shape of <junction>, found \"inf,-3.20\" as point 2",
+    ),
+    case(
+        "net_nan_connection_lane.net.xml",
+        Inspect,
+        Some(10),
+        "attribute fromLane of <connection>, found \"NaN\"",
+    ),
+    case(
+        "fcd_nan_slope.fcd.xml",
+        Inspect,
+        Some(4),
+        "attribute slope of <vehicle>, found \"NaN\"",
+    ),
     // Well-formed, but no observed satellite has an ephemeris valid at the observation time.
     case(
         "nav_out_of_validity.rnx",
@@ -349,7 +381,16 @@ fn check_message(c: &Case, path: &Path, code: Option<i32>, stderr: &str) -> Vec<
             broken.push(format!("stderr contains {bad:?}"));
         }
     }
+    if has_raw_control(msg) {
+        broken.push("a raw control character in the message".into());
+    }
     broken
+}
+
+/// Whether a message line holds a control character (a raw carriage return would make it
+/// print over itself; input text must be echoed escaped).
+fn has_raw_control(msg: &str) -> bool {
+    msg.chars().any(char::is_control)
 }
 
 #[test]
@@ -457,6 +498,39 @@ const CONFIG_CASES: &[(&str, &str, Option<u32>)] = &[
         "rbpf.alpha1 = 1.5",
         None,
     ),
+    // Issue 16: valid types, absurd values; each key has a physical range now.
+    (
+        "config_huge_accel_variance.toml",
+        "motion.sigma_ax2_m2s4 = 1e308: outside its range [1e-6, 10000]",
+        None,
+    ),
+    (
+        "config_huge_clock_drift_sigma.toml",
+        "init.sigma_clock_drift_mps = 1e200: outside its range [0.001, 1000]",
+        None,
+    ),
+    (
+        "config_huge_spread_factor.toml",
+        "static.spread_factor = 1e308: outside its range",
+        None,
+    ),
+    (
+        "config_huge_ground_height.toml",
+        "map.ground_height_m = 1e200: outside its range [-500, 9000]",
+        None,
+    ),
+    (
+        "config_huge_velocity_sigma.toml",
+        "init.sigma_vel_mps = 1e200: outside its range",
+        None,
+    ),
+    (
+        "config_huge_jitter.toml",
+        "static.jitter_m = 1e308: outside its range [0, 100]",
+        None,
+    ),
+    // A raw carriage return in the file is echoed escaped.
+    ("config_carriage_return.toml", "particles = 1\\r0", Some(2)),
 ];
 
 #[test]
@@ -497,6 +571,9 @@ fn bad_configurations_are_refused_in_one_line() {
             }
             if msg.lines().count() != 1 {
                 broken.push("not one line".to_string());
+            }
+            if has_raw_control(msg) {
+                broken.push("a raw control character".to_string());
             }
             // Every message starts with the file: `configuration FILE: ...`.
             if !msg.starts_with(&format!("coopnav: error: configuration {origin}: ")) {
@@ -731,7 +808,14 @@ fn run_checks_the_ephemerides_of_the_observed_satellites() {
 }
 
 /// Odd files the readers must accept (found by fuzzing), with what they must make of them.
-const ACCEPTED: &[&str] = &["ok_net_point_lane_no_length.net.xml"];
+const ACCEPTED: &[&str] = &[
+    "ok_net_point_lane_no_length.net.xml",
+    "ok_obs_fde.rnx",
+    "ok_nav_fde.rnx",
+    "obs_gross_pseudorange.rnx",
+    "obs_negative_pseudorange.rnx",
+    "nav_corrupt_crs.rnx",
+];
 
 /// `ok_net_point_lane_no_length.net.xml` (fuzz_net crash 1): a lane whose shape is one point
 /// twice and that has no `length` got length 0; it must get SUMO's POSITION_EPS, 0.1 m, as SUMO
@@ -746,4 +830,458 @@ fn point_lane_without_length_gets_sumo_minimum() {
     let l = map.lanes.iter().find(|l| l.id == ":j_0_0").unwrap();
     assert_eq!(l.length_m, 0.1);
     assert!(map.lanes.iter().all(|l| l.length_m > 0.0));
+}
+
+// ---------------------------------------------------------------------------------------
+// Issue 16: one bad satellite, dropped pseudo-ranges, failed runs, closed pipes, and the
+// ranges of the configuration keys.
+
+/// `coopnav spp OBS NAV` to standard output: (exit code, CSV rows split at commas, stderr).
+fn spp_rows(obs: &Path, nav: &Path) -> (i32, Vec<Vec<String>>, String) {
+    let (code, out, err) = common::run(common::coopnav().arg("spp").arg(obs).arg(nav));
+    let rows = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (code, rows, err)
+}
+
+/// One gross pseudo-range (+1e9 m: G08 in epochs 3-5; +300 m: G12 in epochs 8-9) or one
+/// corrupted ephemeris (G11's Crs = 10 km) cost that satellite, not the epoch: every epoch is
+/// solved, and the `excluded` column and the summary line say which satellite was left out.
+/// Before fault detection and exclusion those epochs were unsolved ("chi-square test failed").
+#[test]
+fn one_bad_satellite_is_excluded_not_the_epoch() {
+    let (code, rows, err) = spp_rows(&bad("obs_gross_pseudorange.rnx"), &bad("ok_nav_fde.rnx"));
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(rows.len(), 10, "{err}");
+    let excluded: Vec<&str> = rows.iter().map(|r| r[14].as_str()).collect();
+    assert_eq!(
+        excluded,
+        ["", "", "G08", "G08", "G08", "", "", "G12", "G12", ""],
+        "{err}"
+    );
+    assert!(
+        err.contains("10 of 10 epochs solved")
+            && err.contains("fault exclusion left out 5 satellites in 5 epochs"),
+        "{err}"
+    );
+    let (code, rows, err) = spp_rows(&bad("ok_obs_fde.rnx"), &bad("nav_corrupt_crs.rnx"));
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(rows.len(), 10, "{err}");
+    assert!(rows.iter().all(|r| r[14] == "G11" && r[9] == "5"), "{err}");
+    // The clean files: nothing excluded, every satellite used.
+    let (code, rows, err) = spp_rows(&bad("ok_obs_fde.rnx"), &bad("ok_nav_fde.rnx"));
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        rows.iter().all(|r| r[14].is_empty() && r[9] == "6"),
+        "{err}"
+    );
+    assert_eq!(err.lines().count(), 1, "{err}");
+}
+
+/// Negative pseudo-ranges (G04 in epochs 2 and 6) are not used, and a warning says how many.
+#[test]
+fn dropped_pseudo_ranges_are_counted_in_a_warning() {
+    let obs = bad("obs_negative_pseudorange.rnx");
+    let (code, rows, err) = spp_rows(&obs, &bad("ok_nav_fde.rnx"));
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(rows.len(), 10);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 2, "{err}");
+    assert_eq!(
+        lines[0],
+        format!(
+            "coopnav spp: warning: 2 GPS pseudo-ranges in {} are negative or below 1000 km and \
+             not used",
+            obs.display()
+        )
+    );
+    assert_eq!(rows[1][9], "5");
+    assert_eq!(rows[5][9], "5");
+}
+
+/// How closely coopnav's fault exclusion must reproduce RTKLIB's RAIM FDE (m): with one faulty
+/// satellite both leave out the same one and solve with the same models, so only RTKLIB's
+/// output rounding (0.1 mm) and iteration stopping separate them, as without exclusion.
+const FDE_VS_RTKLIB_BUDGET_M: f64 = 0.02;
+
+/// RTKLIB's RAIM FDE (in Debian's 2.4.3 b34 the option is `pos1-posopt5`) excludes one
+/// satellite when the validation fails and six or more are in view, keeping the exclusion
+/// whose residuals have the smallest RMS: on files with one faulty satellite per epoch it
+/// must give coopnav's fixes; without FDE RTKLIB leaves the faulty epochs unsolved.
+#[test]
+fn fault_exclusion_matches_rtklib_raim_fde() {
+    if !common::rnx2rtkp_available() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let rtklib = |obs: &Path, nav: &Path, fde: bool| -> BTreeMap<String, [f64; 3]> {
+        let conf = dir.path().join("fde.conf");
+        std::fs::write(
+            &conf,
+            format!(
+                "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
+                 pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=15\npos1-posopt5={}\n\
+                 out-solformat=xyz\nout-timesys=gpst\nout-timeform=tow\n",
+                if fde { "on" } else { "off" }
+            ),
+        )
+        .unwrap();
+        let pos = dir.path().join("out.pos");
+        let (code, _, err) = common::run(
+            Command::new("rnx2rtkp")
+                .arg("-k")
+                .arg(&conf)
+                .arg("-o")
+                .arg(&pos)
+                .arg(obs)
+                .arg(nav),
+        );
+        assert_eq!(code, 0, "rnx2rtkp failed: {err}");
+        std::fs::read_to_string(&pos)
+            .unwrap()
+            .lines()
+            .filter(|l| !l.starts_with('%') && !l.trim().is_empty())
+            .map(|l| {
+                let f: Vec<&str> = l.split_whitespace().collect();
+                let x = |i: usize| f[i].parse::<f64>().unwrap();
+                (format!("{:.3}", x(1)), [x(2), x(3), x(4)])
+            })
+            .collect()
+    };
+    for (obs, nav, faulty) in [
+        ("obs_gross_pseudorange.rnx", "ok_nav_fde.rnx", 5),
+        ("ok_obs_fde.rnx", "nav_corrupt_crs.rnx", 10),
+    ] {
+        let (obs, nav) = (bad(obs), bad(nav));
+        let theirs = rtklib(&obs, &nav, true);
+        let without = rtklib(&obs, &nav, false);
+        assert_eq!(theirs.len(), 10, "RTKLIB with FDE solved {}", theirs.len());
+        assert_eq!(without.len(), 10 - faulty, "RTKLIB without FDE");
+        let (code, rows, err) = spp_rows(&obs, &nav);
+        assert_eq!(code, 0, "{err}");
+        assert_eq!(rows.len(), 10);
+        for r in &rows {
+            let t = format!("{:.3}", r[1].parse::<f64>().unwrap());
+            let p = theirs[&t];
+            let d = (0..3)
+                .map(|k| (r[2 + k].parse::<f64>().unwrap() - p[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            assert!(
+                d < FDE_VS_RTKLIB_BUDGET_M,
+                "{}: epoch {t}: {d:.4} m from RTKLIB",
+                obs.display()
+            );
+        }
+    }
+}
+
+/// An emulated run of the shipped intersection's first `seconds` (10 Hz) in `dir/logs`.
+fn short_run(dir: &Path, seconds: usize, preset: &str) -> PathBuf {
+    let root = common::root();
+    let text = std::fs::read_to_string(root.join("traces/intersection.fcd.xml")).unwrap();
+    let parts: Vec<&str> = text.split("<timestep").collect();
+    assert!(parts.len() > 10 * seconds, "the trace is too short");
+    let fcd = dir.join("short.fcd.xml");
+    std::fs::write(
+        &fcd,
+        format!(
+            "{}</fcd-export>\n",
+            parts[..=10 * seconds].join("<timestep")
+        ),
+    )
+    .unwrap();
+    let logs = dir.join("logs");
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .args(["emulate", "--quiet", "--preset", preset, "--net"])
+            .arg(root.join("maps/intersection.net.xml"))
+            .arg("--fcd")
+            .arg(&fcd)
+            .arg("--out")
+            .arg(&logs),
+    );
+    assert_eq!(code, 0, "{err}");
+    logs
+}
+
+fn run_method(logs: &Path, method: &str, out: &Path, extra: &[&str]) -> (i32, String, String) {
+    common::run(
+        common::coopnav()
+            .args(["run", "--quiet", "--method", method, "--net"])
+            .arg(common::root().join("maps/intersection.net.xml"))
+            .arg("--logs")
+            .arg(logs)
+            .arg("--out")
+            .arg(out)
+            .args(extra),
+    )
+}
+
+/// A run whose writing fails half-way (two vehicle ids that make the same file name: the
+/// error comes after estimates.csv and common_bias.csv were written) leaves nothing new in
+/// `--out`: no directory when there was none, only the user's own file when there was one.
+#[test]
+fn a_failed_run_leaves_nothing_in_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let logs = short_run(dir.path(), 2, "paper-multipath");
+    for (file, name) in [("east.obs", "a b"), ("west.obs", "a_b")] {
+        let p = logs.join("obs").join(file);
+        let text = std::fs::read_to_string(&p).unwrap();
+        let old = text
+            .lines()
+            .find(|l| l.ends_with("MARKER NAME"))
+            .unwrap()
+            .to_string();
+        std::fs::write(&p, text.replace(&old, &format!("{name:<60}MARKER NAME"))).unwrap();
+    }
+    let out = dir.path().join("res");
+    let (code, _, err) = run_method(&logs, "spp", &out, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("map to the same file name") && err.contains(&*out.to_string_lossy()),
+        "{err}"
+    );
+    assert!(
+        !err.contains(".tmp-"),
+        "the message names the temporary directory: {err}"
+    );
+    assert!(
+        !out.exists(),
+        "{:?}",
+        std::fs::read_dir(&out).unwrap().count()
+    );
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let (code, _, err) = run_method(&logs, "spp", &out, &["--force"]);
+    assert_eq!(code, 2, "{err}");
+    let left: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, ["notes.txt"], "{err}");
+}
+
+/// A run in which no vehicle ever has a fix (two satellites per epoch) is an error saying so,
+/// with nothing written, not a success with a header-only estimates.csv.
+#[test]
+fn a_run_without_any_estimate_is_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let logs = short_run(dir.path(), 1, "paper-multipath");
+    for e in std::fs::read_dir(logs.join("obs")).unwrap() {
+        let p = e.unwrap().path();
+        let mut log = coopnav::gnss::rinex::read_obs(&p).unwrap();
+        for ep in &mut log.epochs {
+            ep.sats.truncate(2);
+        }
+        let mut bytes = Vec::new();
+        coopnav::gnss::rinex::write_obs(
+            &mut bytes,
+            &log,
+            &coopnav::gnss::rinex::ObsWriteOptions::default(),
+        )
+        .unwrap();
+        std::fs::write(&p, bytes).unwrap();
+    }
+    let out = dir.path().join("res");
+    for method in coopnav::estimate::METHODS {
+        let (code, _, err) = run_method(&logs, method, &out, &[]);
+        assert_eq!(code, 2, "{method}: {err}");
+        assert_eq!(err.lines().count(), 1, "{method}: {err}");
+        assert!(
+            err.contains(&format!(
+                "method {method} produced no estimate in 10 epochs"
+            )),
+            "{method}: {err}"
+        );
+        assert!(!out.exists(), "{method}");
+    }
+}
+
+/// A reader that closes the pipe (`coopnav ... | head -1`) ends every command that writes to
+/// standard output quietly, exit 0 and nothing on stderr, as ripgrep does (it panicked with
+/// exit 101). The pipe is closed before the program gets to write (it has not even started
+/// its `main` when the handle is dropped), and each command runs a few times.
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    let root = common::root();
+    let net = root.join("maps/intersection.net.xml");
+    let fcd = root.join("traces/intersection.fcd.xml");
+    let cases: Vec<Vec<std::ffi::OsString>> = vec![
+        vec!["config".into(), "--print".into()],
+        vec!["version".into()],
+        vec!["inspect".into(), net.into()],
+        vec!["inspect".into(), fcd.into()],
+        vec![
+            "spp".into(),
+            bad("ok_obs_fde.rnx").into(),
+            bad("ok_nav_fde.rnx").into(),
+        ],
+    ];
+    for args in &cases {
+        for _ in 0..3 {
+            let mut child = common::coopnav()
+                .args(args)
+                .stdin(Stdio::null())
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            drop(child.stdout.take());
+            let out = child.wait_with_output().unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
+            assert!(
+                !err.contains("panicked") && !err.contains("error"),
+                "{args:?}: {err}"
+            );
+        }
+    }
+}
+
+/// `config --print` shows every numeric key's range as a comment, and the printed text is
+/// itself a valid configuration.
+#[test]
+fn config_print_shows_every_range() {
+    let (code, out, err) = common::run(common::coopnav().args(["config", "--print"]));
+    assert_eq!(code, 0, "{err}");
+    for r in coopnav::estimate::config::RANGES {
+        let key = r.key.rsplit('.').next().unwrap();
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("{key} = ")))
+            .unwrap_or_else(|| panic!("{} not printed", r.key));
+        assert!(
+            line.contains(&format!("# {}: ", r.interval())),
+            "{}: {line}",
+            r.key
+        );
+    }
+    coopnav::estimate::EstimatorConfig::from_toml_str(&out, "printed").unwrap();
+}
+
+/// How long one method may take on the 5 s synthetic run with any in-range value before it
+/// counts as a hang (the largest counts, 10,000 particles or samples, take seconds).
+const HANG_LIMIT: Duration = Duration::from_secs(300);
+
+/// Every numeric configuration key at both ends of its range and just outside: outside is
+/// refused up front naming the key; an end is either refused up front (another key's bound,
+/// e.g. `rbpf.alpha2` below `rbpf.alpha1`) or every method runs to completion on a short
+/// synthetic run (the shipped intersection's first 5 s, the realistic preset) with estimates,
+/// all finite. The time limit only catches hangs.
+#[test]
+fn every_numeric_key_at_its_ends_runs_or_is_refused() {
+    use coopnav::estimate::config::RANGES;
+    use coopnav::estimate::EstimatorConfig;
+    let dir = tempfile::tempdir().unwrap();
+    let logs_dir = short_run(dir.path(), 5, "realistic");
+    let logs = std::sync::Arc::new(coopnav::pipeline::RunLogs::load(&logs_dir).unwrap());
+    let map = std::sync::Arc::new(
+        coopnav::pipeline::MapInput::load(&common::root().join("maps/intersection.net.xml"), None)
+            .unwrap(),
+    );
+    let toml_of = |key: &str, v: f64, integer: bool| {
+        let value = if integer {
+            format!("{}", v as i64)
+        } else {
+            format!("{v:?}")
+        };
+        match key.split_once('.') {
+            Some((section, k)) => format!("[{section}]\n{k} = {value}\n"),
+            None => format!("{key} = {value}\n"),
+        }
+    };
+    let mut failures = Vec::new();
+    let mut runs = 0;
+    for r in RANGES {
+        let step = |v: f64| {
+            if r.integer {
+                1.0
+            } else {
+                v.abs().max(1.0) * 1e-6
+            }
+        };
+        for v in [r.min - step(r.min), r.max + step(r.max)] {
+            match EstimatorConfig::from_toml_str(&toml_of(r.key, v, r.integer), "x") {
+                Ok(_) => failures.push(format!("{} = {v}: accepted outside its range", r.key)),
+                Err(e) if !e.to_string().contains(r.key.rsplit('.').next().unwrap()) => {
+                    failures.push(format!("{} = {v}: refused without naming it: {e}", r.key))
+                }
+                Err(_) => {}
+            }
+        }
+        for v in [r.min, r.max] {
+            let Ok(cfg) = EstimatorConfig::from_toml_str(&toml_of(r.key, v, r.integer), "x") else {
+                continue;
+            };
+            for method in coopnav::estimate::METHODS {
+                runs += 1;
+                let out = dir.path().join("res");
+                let (logs, map, cfg, out2) = (logs.clone(), map.clone(), cfg.clone(), out.clone());
+                let (tx, rx) = std::sync::mpsc::channel();
+                std::thread::spawn(move || {
+                    let _ = tx.send(
+                        coopnav::pipeline::run_loaded(&logs, &map, method, &cfg, &out2, &())
+                            .map_err(|e| e.to_string()),
+                    );
+                });
+                let what = format!("{} = {v} with {method}", r.key);
+                match rx.recv_timeout(HANG_LIMIT) {
+                    Err(_) => {
+                        // The thread cannot be stopped: report and give up.
+                        failures.push(format!("{what}: no result within {HANG_LIMIT:?}"));
+                        panic!("{}", failures.join("\n"));
+                    }
+                    Ok(Err(e)) => failures.push(format!("{what}: {e}")),
+                    Ok(Ok(s)) => {
+                        let csv = std::fs::read_to_string(out.join("estimates.csv")).unwrap();
+                        let bad_number = csv
+                            .split([',', '\n'])
+                            .any(|f| matches!(f.trim(), "NaN" | "inf" | "-inf"));
+                        if s.vehicle_estimates == 0 || bad_number {
+                            failures.push(format!(
+                                "{what}: {} estimates, non-finite number: {bad_number}",
+                                s.vehicle_estimates
+                            ));
+                        }
+                    }
+                }
+                let _ = std::fs::remove_dir_all(&out);
+            }
+        }
+    }
+    eprintln!("{runs} runs at the ends of {} key ranges", RANGES.len());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A filter that re-initialises all the time stops and says so (exit 2, nothing written)
+/// instead of spinning: a loss-of-lock test over one epoch that asks for an on-lane
+/// probability of 0.99 (each value in its range, together absurd) re-seeds the group at every
+/// other epoch.
+#[test]
+fn a_filter_reseeded_at_every_epoch_stops_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let logs = short_run(dir.path(), 12, "paper-multipath");
+    let cfg = dir.path().join("lock.toml");
+    std::fs::write(
+        &cfg,
+        "[rbpf]\nlock_window_s = 0.1\nlock_min_lane_probability = 0.99\n",
+    )
+    .unwrap();
+    let out = dir.path().join("res");
+    let (code, _, err) = run_method(&logs, "rbpf", &out, &["--config", cfg.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("method rbpf re-initialised its filter at ")
+            && err.contains(" of the last 100 epochs"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    // The default loss-of-lock test never fires the guard on the same run.
+    let (code, _, err) = run_method(&logs, "rbpf", &out, &[]);
+    assert_eq!(code, 0, "{err}");
 }

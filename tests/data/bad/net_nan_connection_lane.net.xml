@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.20">
+    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,100.00,10.00" origBoundary="0,0,100,10" projParameter="!"/>
+    <edge id="e" from="a" to="b">
+        <lane id="e_0" index="0" speed="13.89" length="100.00" shape="0.00,-1.60 100.00,-1.60"/>
+    </edge>
+    <edge id="f" from="b" to="a">
+        <lane id="f_0" index="0" speed="13.89" length="100.00" shape="100.00,1.60 0.00,1.60"/>
+    </edge>
+    <connection from="e" to="f" fromLane="NaN" toLane="0" dir="t" state="M"/>
+</net>
