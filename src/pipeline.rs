@@ -517,9 +517,43 @@ pub fn run_loaded(
     progress.set_total(epochs.len() as u64);
     let mut sink = Collector::default();
     let t = Instant::now();
+    // Of the last epochs with estimates, whether every estimate was re-seeded: a filter that
+    // re-initialises all the time is not filtering (and may spin); it stops and says so.
+    let mut reseeds = std::collections::VecDeque::with_capacity(RESEED_WINDOW_EPOCHS);
     for e in &epochs {
+        let before = sink.estimates.len();
         est.step(e, &mut sink).map_err(est_err)?;
+        let new = &sink.estimates[before..];
+        if !new.is_empty() {
+            if reseeds.len() == RESEED_WINDOW_EPOCHS {
+                reseeds.pop_front();
+            }
+            reseeds.push_back(new.iter().all(|v| v.diag.reseeded));
+        }
+        let n = reseeds.iter().filter(|&&r| r).count();
+        if reseeds.len() == RESEED_WINDOW_EPOCHS && 4 * n >= RESEED_WINDOW_EPOCHS {
+            return Err(input_err(
+                &logs.dir,
+                format!(
+                    "method {method} re-initialised its filter at {n} of the last \
+                     {RESEED_WINDOW_EPOCHS} epochs (up to GPS week {} {:.1} s): it cannot \
+                     follow these pseudo-ranges with this configuration; nothing written",
+                    e.time.week, e.time.tow_s
+                ),
+            ));
+        }
         progress.inc(1);
+    }
+    if sink.estimates.is_empty() {
+        return Err(input_err(
+            &logs.dir,
+            format!(
+                "method {method} produced no estimate in {} epochs (no vehicle had a usable \
+                 fix: check the elevation mask, the map's height and the configuration); \
+                 nothing written",
+                epochs.len()
+            ),
+        ));
     }
     let run_time_s = t.elapsed().as_secs_f64();
     let info = RunInfo {
@@ -540,15 +574,32 @@ pub fn run_loaded(
     }
     // Temporary files of a killed earlier run in this directory go.
     crate::util::remove_stale_temps(out_dir).map_err(io_err(out_dir))?;
+    // Written beside `out_dir` and moved into place complete: a writer that fails half-way
+    // (e.g. a non-finite common bias) leaves nothing new in `out_dir`.
+    let staging = crate::util::AtomicDir::create(out_dir).map_err(io_err(out_dir))?;
     let files = write_method_results(
-        out_dir,
+        staging.path(),
         &info,
         &sink.estimates,
         &sink.common_bias,
         &map.map,
         &map.proj,
         logs.truth.as_ref(),
-    )?;
+    )
+    .map_err(|e| {
+        // Name the results directory, not its temporary twin.
+        let (tmp, out) = (staging.path().display(), out_dir.display());
+        let m = e.to_string().replace(&tmp.to_string(), &out.to_string());
+        let m = [format!("{out}:0: "), format!("{out}: ")]
+            .iter()
+            .find_map(|p| m.strip_prefix(p.as_str()))
+            .map_or(m.clone(), str::to_string);
+        input_err(out_dir, m)
+    })?
+    .iter()
+    .filter_map(|p| p.file_name().map(|n| out_dir.join(n)))
+    .collect();
+    staging.commit().map_err(io_err(out_dir))?;
     Ok(RunSummary {
         run: logs.id.clone(),
         method,
@@ -558,6 +609,11 @@ pub fn run_loaded(
         files,
     })
 }
+
+/// Window (epochs with estimates; 10 s at the paper's 10 Hz) in which a run stops when at a
+/// quarter of them or more every estimate was re-seeded: a filter that re-initialises that
+/// often is not filtering (the shipped presets re-seed a handful of times per run).
+const RESEED_WINDOW_EPOCHS: usize = 100;
 
 /// Every run directory under `root`: `root` itself if it is one, else its subdirectories (to
 /// three levels; a run directory is not searched further), sorted by path. Run ids (directory
@@ -1045,23 +1101,23 @@ pub fn lane_match(traj: &crate::sumo::Trajectories, map: &RoadMap) -> LaneMatch 
         .iter()
         .map(|id| by_id.get(id.as_str()).copied())
         .collect();
-    let index = crate::map::index::LaneIndex::with_params(
-        map,
-        crate::map::index::LaneIndexParams::default().include_non_vehicle(true),
-    );
+    let index = crate::map::index::LaneIndex::all_lanes(map);
     traj.vehicles
         .par_iter()
         .map(|v| {
             let mut m = LaneMatch::default();
+            let mut near = Vec::new();
             for s in v.samples.iter().filter(|s| s.lane != crate::sumo::NO_LANE) {
                 m.samples += 1;
                 let Some(lane) = lanes.get(s.lane as usize).copied().flatten() else {
                     continue;
                 };
                 m.lane_known += 1;
-                let mut on = false;
-                index.for_each_segment_near(s.x_m, s.y_m, LANE_MATCH_TOLERANCE_M, |seg| {
-                    on |= seg.lane == lane;
+                let p = [s.x_m, s.y_m];
+                index.segments_near(p, LANE_MATCH_TOLERANCE_M, &mut near);
+                let on = near.iter().any(|&id| {
+                    let seg = &index.segments()[id as usize];
+                    seg.lane == lane as usize && seg.distance_m(p) <= LANE_MATCH_TOLERANCE_M
                 });
                 m.on_lane += usize::from(on);
             }

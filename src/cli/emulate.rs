@@ -171,14 +171,14 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
     };
     let m = emulate_run(&spec, &args.out, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    println!(
+    outln!(
         "emulated {} vehicles, {} vehicle-epochs ({} preset, seed {}) -> {}",
         m.vehicles,
         m.vehicle_epochs,
         m.preset,
         m.seed,
         args.out.display()
-    );
+    )?;
     Ok(())
 }
 

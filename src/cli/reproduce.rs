@@ -241,24 +241,24 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
     let s = reproduce(&opts, &bar)?;
     bar.finish_and_clear();
     let paper = shipped_scenario && opts.scenario == PAPER_SCENARIO;
-    print!("{}", table2(&s.report, paper));
+    out!("{}", table2(&s.report, paper))?;
     if s.runs_reused + s.jobs_reused > 0 {
-        println!(
+        outln!(
             "resumed: reused {} of {} and {} of {} from an earlier reproduce in {}",
             s.runs_reused,
             plural(s.runs, "emulated run"),
             s.jobs_reused,
             plural(s.jobs, "(run, method) job"),
             args.out.display()
-        );
+        )?;
     }
-    println!(
+    outln!(
         "{} x {} = {} in {:.1} s -> {} (report.json, report.md, plots/, logs/, results/)",
         plural(s.runs, "run"),
         plural(opts.methods.len(), "method"),
         plural(s.jobs, "job"),
         t.elapsed().as_secs_f64(),
         args.out.display()
-    );
+    )?;
     Ok(())
 }

@@ -42,12 +42,12 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
     check_output_dir(&args.out, args.force)?;
     if !args.merge.is_empty() {
         let r = merge_reports(&args.merge, &args.out)?;
-        println!(
+        outln!(
             "merged {}: {} -> {}",
             plural(args.merge.len(), "report"),
             plural(r.runs.len(), "run"),
             args.out.join("report.json").display()
-        );
+        )?;
         return Ok(());
     }
     let (Some(logs), Some(results)) = (args.logs, args.results) else {
@@ -65,10 +65,10 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         ..ScoreParams::default()
     };
     let r = score(&logs, &results, &map, params, &args.out)?;
-    println!(
+    outln!(
         "scored {} -> {}",
         plural(r.runs.len(), "run"),
         args.out.join("report.json").display()
-    );
+    )?;
     Ok(())
 }

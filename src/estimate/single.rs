@@ -2,7 +2,7 @@
 //! helpers the other methods share.
 use super::config::EstimatorConfig;
 use super::ekf::{self, Ekf, ProcessNoise};
-use super::geom::{solve_fix, Fix, VehicleGeometry};
+use super::geom::{geometry_at, solve_fix, Fix, VehicleGeometry};
 use super::{Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate};
 use crate::frames::GpsTime;
 use crate::map::prob::{lane_at, DirectionFilter};
@@ -61,7 +61,20 @@ pub(crate) fn mask_rad(cfg: &EstimatorConfig) -> f64 {
     cfg.measurement.elevation_mask_deg.to_radians()
 }
 
-/// A fix starting from `start` (or the map centre), with the height from the map.
+/// Standard deviation (m) beyond which a pseudo-range residual of a single-receiver fix counts
+/// as a fault rather than an error the estimators model: a healthy GPS L1 pseudo-range after
+/// the broadcast corrections is off by a few metres (URA 2.4 m, ionosphere and troposphere
+/// residuals, multipath), by some tens in the worst urban multipath. A gross pseudo-range or a
+/// corrupted ephemeris (hundreds of metres to thousands of kilometres) fails the test at
+/// once; the common biases and multipath the estimators model never do.
+pub(crate) const FAULT_SIGMA_M: f64 = 30.0;
+
+/// A fix starting from `start` (or the map centre), with the height from the map, with fault
+/// detection and exclusion: when the fix fails (no convergence, singular) or its residuals fail
+/// a chi-square test at 99.9 % with variance `sigma_z^2 + FAULT_SIGMA_M^2`, one satellite at a
+/// time is left out (the consistent fix with the smallest residual RMS wins; if none is
+/// consistent, the least inconsistent exclusion stays out and the search goes on) while one
+/// redundant satellite remains. The exclusions are in [`Fix::excluded_prns`].
 pub(crate) fn fix(
     ctx: &Context,
     cfg: &EstimatorConfig,
@@ -69,14 +82,90 @@ pub(crate) fn fix(
     start: Option<[f64; 2]>,
 ) -> Result<Fix, EstimateError> {
     let h = |xy: [f64; 2]| ctx.height_at(xy);
-    solve_fix(
-        &ctx.proj,
-        ve,
-        start.unwrap_or(ctx.start_xy),
-        &h,
-        mask_rad(cfg),
-        &|_| 0.0,
-    )
+    let solve = |ve: &super::VehicleEpoch| {
+        solve_fix(
+            &ctx.proj,
+            ve,
+            start.unwrap_or(ctx.start_xy),
+            &h,
+            mask_rad(cfg),
+            &|_| 0.0,
+        )
+    };
+    let var_m2 = cfg.measurement.sigma_z2_m2 + FAULT_SIGMA_M * FAULT_SIGMA_M;
+    // chi2 / threshold (> 1: a fault), with the degrees of freedom of the fix.
+    let inconsistency = |f: &Fix| {
+        let dof = f.residuals_m.len().saturating_sub(3);
+        if dof == 0 {
+            return 0.0;
+        }
+        let chi2: f64 = f.residuals_m.iter().map(|v| v * v).sum::<f64>() / var_m2;
+        if chi2.is_finite() {
+            chi2 / crate::gnss::spp::chi2_threshold(dof)
+        } else {
+            f64::INFINITY
+        }
+    };
+    let first = solve(ve);
+    let mut err = match first {
+        Ok(f) if inconsistency(&f) <= 1.0 => return Ok(f),
+        Ok(f) => Ok(f),
+        Err(e) => Err(e),
+    };
+    let mut excluded: Vec<u8> = Vec::new();
+    let mut sub = ve.clone();
+    loop {
+        let candidates: Vec<u8> = ve
+            .meas
+            .iter()
+            .filter(|m| m.elevation_rad >= mask_rad(cfg) && !excluded.contains(&m.prn))
+            .map(|m| m.prn)
+            .collect();
+        // One more out must leave a redundant satellite (3 unknowns with the map's height).
+        if candidates.len() < 5 {
+            return err;
+        }
+        let mut best_ok: Option<(f64, u8, Fix)> = None;
+        let mut best_bad: Option<(f64, u8, Fix)> = None;
+        for &prn in &candidates {
+            sub.meas.clear();
+            sub.meas.extend(
+                ve.meas
+                    .iter()
+                    .filter(|m| m.prn != prn && !excluded.contains(&m.prn))
+                    .cloned(),
+            );
+            let Ok(f) = solve(&sub) else { continue };
+            let r = inconsistency(&f);
+            if r <= 1.0 {
+                let n = f.residuals_m.len().max(1) as f64;
+                let rms = (f.residuals_m.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+                if best_ok.as_ref().is_none_or(|b| rms < b.0) {
+                    best_ok = Some((rms, prn, f));
+                }
+            } else if best_bad.as_ref().is_none_or(|b| r < b.0) {
+                best_bad = Some((r, prn, f));
+            }
+        }
+        // The solution without the excluded satellites; the geometry and residuals of all.
+        let with_all = |mut f: Fix, excluded: &[u8]| {
+            (f.geom, f.residuals_m) =
+                geometry_at(&ctx.proj, ve, f.xy, &h, mask_rad(cfg), f.clock_m, &|_| 0.0);
+            f.excluded_prns = excluded.to_vec();
+            f
+        };
+        if let Some((_, prn, f)) = best_ok {
+            excluded.push(prn);
+            return Ok(with_all(f, &excluded));
+        }
+        match best_bad {
+            Some((_, prn, f)) => {
+                excluded.push(prn);
+                err = Ok(with_all(f, &excluded));
+            }
+            None => return err,
+        }
+    }
 }
 
 /// `spp`: the single-receiver fix of every vehicle, each epoch alone.
@@ -116,7 +205,9 @@ impl Estimator for Spp {
                 cov_xy_m2: [c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]],
                 lane: lane_of(&self.ctx, &self.cfg, f.xy, [0.0, 0.0]),
                 diag: Diagnostics {
-                    used_sats: f.geom.sats.len() as u32,
+                    used_sats: f.geom.sats.len().saturating_sub(f.excluded_prns.len()) as u32,
+                    // The satellites fault detection left out of this epoch's fix.
+                    rejected_sats: f.excluded_prns.len() as f64,
                     ..Default::default()
                 },
             };
@@ -292,5 +383,43 @@ impl Estimator for EkfEstimator {
 
     fn method(&self) -> &'static str {
         "ekf"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::estimate::synthetic::{generate, run_method, ScenarioParams};
+    use crate::estimate::EstimatorConfig;
+
+    /// One gross pseudo-range (+10 km on one satellite of one vehicle, every epoch) costs that
+    /// satellite, not the fix: `spp` stays within metres of the truth and says it left one out.
+    #[test]
+    fn a_gross_pseudo_range_is_excluded_from_the_fix() {
+        let mut s = generate(&ScenarioParams {
+            epochs: 20,
+            satellites: 8,
+            ..Default::default()
+        });
+        let victim = s.epochs[0].vehicles[0].id.clone();
+        for e in &mut s.epochs {
+            for v in &mut e.vehicles {
+                if v.id == victim {
+                    v.meas[0].pseudorange_m += 1.0e4;
+                }
+            }
+        }
+        let est = run_method(&s, "spp", &EstimatorConfig::default()).unwrap();
+        let mut checked = 0;
+        for (k, e) in s.epochs.iter().enumerate() {
+            for x in est.iter().filter(|x| x.time == e.time) {
+                let t = s.truth_xy[k][&x.vehicle];
+                let err = ((x.pos_m[0] - t[0]).powi(2) + (x.pos_m[1] - t[1]).powi(2)).sqrt();
+                assert!(err < 20.0, "{} at epoch {k}: {err:.1} m", x.vehicle);
+                let expect = if x.vehicle == victim { 1.0 } else { 0.0 };
+                assert_eq!(x.diag.rejected_sats, expect, "{}", x.vehicle);
+                checked += usize::from(x.vehicle == victim);
+            }
+        }
+        assert_eq!(checked, 20);
     }
 }
