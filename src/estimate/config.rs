@@ -88,20 +88,6 @@ pub enum RougheningMode {
     /// Along each principal direction of the weighted spread, at most the spread the map
     /// weight removed in that direction this epoch.
     Observed,
-    /// Liu and West's kernel shrinkage: each particle's common offset o moves to
-    /// a o + (1 - a) mean + h L z with h = `rbpf.roughening_factor` (at most 1),
-    /// a = sqrt(1 - h^2) and L L^T the resampled set's common-offset covariance: the cloud's
-    /// mean and covariance are kept in every direction, so roughening adds spread nowhere
-    /// (in particular not along a street the map cannot see the offset on).
-    Shrink,
-    /// Moment-matched resampling: each particle's common offset o moves to
-    /// m_w + a (o - m_r) + J^1/2 z, where m_w and C_w are the weighted mean and covariance of
-    /// the offsets before resampling, m_r and C_r those of the resampled set,
-    /// a = sqrt(1 - h^2) with h = `rbpf.roughening_factor` (at most 1) and J the positive part
-    /// of C_w - a^2 C_r. Resampling then changes neither the mean nor the covariance of the
-    /// offset: where the weights say nothing (an offset along a street) the cloud neither
-    /// drifts (genetic drift of a low effective sample size) nor collapses nor inflates.
-    Moments,
 }
 
 /// Motion model of the per-vehicle EKFs (paper eq. for R_t).
@@ -120,13 +106,6 @@ pub struct MotionConfig {
     /// Below this speed the heading is unknown and the process noise is isotropic with the
     /// along-track variance (m/s).
     pub min_heading_speed_mps: f64,
-    /// Adaptive process noise: inflate the along-track acceleration variance by the running
-    /// median of a vehicle's normalised innovations (coopnav option; off in the paper). Off by
-    /// default: on the synthetic scenario with 25 % multipath it cost 0.15-0.3 m RMS, and
-    /// sigma_ax^2 = 10 already tracks a vehicle braking at 3 m/s^2.
-    pub adaptive: bool,
-    /// Largest inflation factor of the adaptive process noise.
-    pub adaptive_max_scale: f64,
     /// Two motion modes per vehicle in every RBPF particle (coopnav default; the paper has one
     /// mode; `ekf` and the smoother always use the single mode):
     /// *cruise* with the `cruise_*` variances and *manoeuvre* with `sigma_ax2_m2s4` /
@@ -172,8 +151,6 @@ impl Default for MotionConfig {
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
-            adaptive: false,
-            adaptive_max_scale: 20.0,
             modes: true,
             cruise_sigma_ax2_m2s4: 0.1,
             cruise_sigma_ay2_m2s4: 0.01,
@@ -466,7 +443,7 @@ impl Default for EstimatorConfig {
 impl EstimatorConfig {
     /// The paper's configuration (Table 1; Monte Carlo map weight with N_m = 100; the paper's
     /// weight form; resampling every epoch; truth-seeded biases; no lane direction; no
-    /// adaptive noise; no roughening; no turn noise; groups of 4). Keeps `seed`, heights and
+    /// roughening; no turn noise; groups of 4). Keeps `seed`, heights and
     /// the static-method settings.
     pub fn paper_preset(&self) -> EstimatorConfig {
         let mut c = self.clone();
@@ -476,7 +453,6 @@ impl EstimatorConfig {
             sigma_ay2_m2s4: 0.01,
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
-            adaptive: false,
             modes: false,
             turn_sigma_ay2_m2s4: 0.0,
             ..self.motion.clone()
@@ -619,13 +595,6 @@ impl EstimatorConfig {
                 expected: "an angle in [0, 180) degrees",
             });
         }
-        if !(self.motion.adaptive_max_scale >= 1.0 && self.motion.adaptive_max_scale.is_finite()) {
-            return Err(ConfigError::Invalid {
-                field: "motion.adaptive_max_scale",
-                value: self.motion.adaptive_max_scale.to_string(),
-                expected: "a finite number >= 1",
-            });
-        }
         pos("measurement.sigma_z2_m2", self.measurement.sigma_z2_m2)?;
         nonneg(
             "measurement.elevation_sigma0_m",
@@ -697,18 +666,6 @@ impl EstimatorConfig {
         pos("rbpf.init_spread_factor", self.rbpf.init_spread_factor)?;
         nonneg("rbpf.init_spread_m", self.rbpf.init_spread_m)?;
         nonneg("rbpf.roughening_factor", self.rbpf.roughening_factor)?;
-        if matches!(
-            self.rbpf.roughening_mode,
-            RougheningMode::Shrink | RougheningMode::Moments
-        ) && self.rbpf.roughening_factor > 1.0
-        {
-            return Err(ConfigError::Invalid {
-                field: "rbpf.roughening_factor",
-                value: self.rbpf.roughening_factor.to_string(),
-                expected:
-                    "a number in [0, 1] with rbpf.roughening_mode = \"shrink\" or \"moments\"",
-            });
-        }
         nonneg("rbpf.roughening_min_m", self.rbpf.roughening_min_m)?;
         nonneg("rbpf.init_window_s", self.rbpf.init_window_s)?;
         nonneg("rbpf.lock_window_s", self.rbpf.lock_window_s)?;
@@ -826,17 +783,17 @@ mod tests {
 
     #[test]
     fn new_options_are_checked() {
-        let e = EstimatorConfig::from_toml_str(
-            "[rbpf]\nroughening_mode = \"moments\"\nroughening_factor = 1.5\n",
-            "x",
-        )
-        .unwrap_err();
-        assert!(e.to_string().contains("rbpf.roughening_factor"), "{e}");
-        assert!(EstimatorConfig::from_toml_str(
-            "[rbpf]\nroughening_mode = \"shrink\"\nroughening_factor = 0.5\n",
-            "x"
-        )
-        .is_ok());
+        for removed in [
+            "[motion]\nadaptive = true\n",
+            "[motion]\nadaptive_max_scale = 20\n",
+            "[rbpf]\nroughening_mode = \"shrink\"\n",
+            "[rbpf]\nroughening_mode = \"moments\"\n",
+        ] {
+            assert!(
+                EstimatorConfig::from_toml_str(removed, "x").is_err(),
+                "{removed}"
+            );
+        }
         let e = EstimatorConfig::from_toml_str("[motion]\nturn_min_deg = 180\n", "x").unwrap_err();
         assert!(e.to_string().contains("motion.turn_min_deg"), "{e}");
         let e = EstimatorConfig::from_toml_str("[motion]\nturn_sigma_ay2_m2s4 = -1\n", "x")

@@ -53,11 +53,10 @@ pub struct ProcessNoise {
     pub min_heading_speed_mps: f64,
 }
 
-/// The paper's R_t for heading taken from velocity (vx, vy), over `dt_s`, with the along-track
-/// variance multiplied by `along_scale` (1 = the paper).
-pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64, along_scale: f64) -> Cov {
+/// The paper's R_t (eq. 5) for heading taken from velocity (vx, vy), over `dt_s`.
+pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64) -> Cov {
     let sp = (vx * vx + vy * vy).sqrt();
-    let sa = q.sigma_ax2_m2s4 * along_scale;
+    let sa = q.sigma_ax2_m2s4;
     // 2x2 acceleration covariance in (x, y).
     let (axx, axy, ayy) = if sp < q.min_heading_speed_mps || !sp.is_finite() {
         (sa, 0.0, sa)
@@ -93,7 +92,7 @@ pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64, along_scale:
 }
 
 /// Prediction: X = A X, Sigma = A Sigma A^T + R_t (A applied blockwise, no matrix product).
-pub fn predict(s: &Ekf, q: &ProcessNoise, dt_s: f64, along_scale: f64) -> Ekf {
+pub fn predict(s: &Ekf, q: &ProcessNoise, dt_s: f64) -> Ekf {
     let mut x = s.x;
     for k in [IX, IY, IB] {
         x[k] += dt_s * s.x[k + 1];
@@ -110,7 +109,7 @@ pub fn predict(s: &Ekf, q: &ProcessNoise, dt_s: f64, along_scale: f64) -> Ekf {
             p[(r, k)] += dt_s * p[(r, k + 1)];
         }
     }
-    p += process_noise(q, s.x[IVX], s.x[IVY], dt_s, along_scale);
+    p += process_noise(q, s.x[IVX], s.x[IVY], dt_s);
     Ekf { x, p }
 }
 
@@ -218,7 +217,7 @@ mod tests {
         // Heading along +x (vx = 2, vy = -1 is not axis aligned: use vy = 0 for the hand case).
         let mut s0 = s;
         s0.x[IVY] = 0.0;
-        let n = predict(&s0, &q(), dt, 1.0);
+        let n = predict(&s0, &q(), dt);
         assert!((n.x[IX] - 1.2).abs() < 1e-12 && (n.x[IB] - 10.05).abs() < 1e-12);
         // P_xx = 1 + dt^2 + sigma_ax^2 dt^4/4; P_x,vx = dt + sigma_ax^2 dt^3/2.
         assert!((n.p[(IX, IX)] - (1.0 + 0.01 + 0.0001 / 4.0)).abs() < 1e-12);
@@ -227,11 +226,11 @@ mod tests {
         // Clock: 1 + dt^2 + sigma_d^2 dt^4/4 + sigma_b^2 dt^2.
         assert!((n.p[(IB, IB)] - (1.0 + 0.01 + 0.0001 / 4.0 + 0.01)).abs() < 1e-12);
         // Cross-heading noise: heading along +y swaps the roles of x and y.
-        let r = process_noise(&q(), 0.0, 3.0, dt, 1.0);
+        let r = process_noise(&q(), 0.0, 3.0, dt);
         assert!((r[(IX, IX)] - 0.01 * 0.0001 / 4.0).abs() < 1e-15);
         assert!((r[(IY, IY)] - 0.0001 / 4.0).abs() < 1e-15);
         // 45 degrees: off-diagonal (sax - say)/2 * dt^4/4.
-        let r = process_noise(&q(), 1.0, 1.0, dt, 1.0);
+        let r = process_noise(&q(), 1.0, 1.0, dt);
         assert!((r[(IX, IY)] - 0.99 / 2.0 * 0.0001 / 4.0).abs() < 1e-15);
     }
 

@@ -73,10 +73,6 @@ const INIT_MAP_EPOCHS: usize = 5;
 const ROBUST_K: f64 = 3.0;
 /// Jitter of the map-initialisation offsets after resampling (m).
 const INIT_JITTER_M: f64 = 0.1;
-/// Median of the chi-square(1) distribution (adaptive process noise).
-const CHI2_1_MEDIAN: f64 = 0.454_936_423_119_572_7;
-/// EWMA gain of the adaptive process-noise ratio.
-const ADAPT_GAIN: f64 = 0.3;
 
 /// Mean of `v` without the values further than [`ROBUST_K`] robust sigmas from the median
 /// (0 for an empty slice). Reorders `v`.
@@ -249,7 +245,6 @@ impl Gate {
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct VehFilter {
     ekf: Ekf,
-    adapt: f64,
     /// Motion mode (with `motion.modes`): false cruise, true manoeuvre.
     manoeuvre: bool,
 }
@@ -595,7 +590,6 @@ impl Rbpf {
                             .collect();
                         Some(VehFilter {
                             ekf: super::single::ekf_from_fix(&self.cfg, f, &Self::fix_shift(f, &c)),
-                            adapt: 1.0,
                             manoeuvre: true,
                         })
                     })
@@ -629,7 +623,6 @@ impl Rbpf {
                 let c: Vec<f64> = slots.iter().map(|s| s.map_or(0.0, |j| p.bias[j])).collect();
                 p.veh.push(Some(VehFilter {
                     ekf: super::single::ekf_from_fix(&self.cfg, &f, &Self::fix_shift(&f, &c)),
-                    adapt: 1.0,
                     manoeuvre: true,
                 }));
             }
@@ -772,7 +765,7 @@ impl Rbpf {
                 } else {
                     qm
                 };
-                vf.ekf = ekf::predict(&vf.ekf, qm, w.dt_s, vf.adapt);
+                vf.ekf = ekf::predict(&vf.ekf, qm, w.dt_s);
                 let x0 = vf.ekf.x;
                 let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
                 let ns = w.geom.sats.len();
@@ -813,13 +806,6 @@ impl Rbpf {
                     if cfg.rbpf.weight == WeightForm::Exact {
                         dlogw += -0.5 * (ln2pi + s.ln()) - 0.5 * nu_s * nu_s / s;
                     }
-                }
-                if cfg.motion.adaptive && ns > 0 {
-                    let mut v = d2s;
-                    v[..ns].sort_by(f64::total_cmp);
-                    let med = v[ns / 2] / CHI2_1_MEDIAN;
-                    let a = (1.0 - ADAPT_GAIN) * vf.adapt + ADAPT_GAIN * med;
-                    vf.adapt = a.clamp(1.0, cfg.motion.adaptive_max_scale);
                 }
             }
             // Map weight.
@@ -970,19 +956,6 @@ impl Rbpf {
         } else {
             None
         };
-        // Moment-matched roughening: the offsets and their weighted mean and covariance before
-        // resampling (the moments resampling must not change).
-        let pre = (self.cfg.rbpf.roughening_factor > 0.0
-            && self.cfg.rbpf.roughening_mode == RougheningMode::Moments)
-            .then(|| {
-                let o = Self::common_offsets(&self.parts, self.vehs.len());
-                let m = o
-                    .iter()
-                    .zip(w)
-                    .fold([0.0; 2], |m, (p, &pw)| [m[0] + pw * p[0], m[1] + pw * p[1]]);
-                let c = offset_cov(&o, Some(w));
-                (o, m, c)
-            });
         let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, 31);
         let idx = systematic(w, n, rng.random::<f64>());
         // Copy into the spare set, reusing its allocations, then swap.
@@ -1001,54 +974,7 @@ impl Rbpf {
         }
         let min_sd = self.cfg.rbpf.roughening_min_m;
         // Roughening directions and standard deviations (2 x 2: columns are directions).
-        let mode = self.cfg.rbpf.roughening_mode;
-        // Liu-West shrinkage: per particle, the offset's pull toward the mean (a - 1)(o - mean).
-        let mut pull: Vec<[f64; 2]> = Vec::new();
         let (dirs, sds) = match before {
-            None if mode == RougheningMode::Moments => {
-                let (o, mw, cw) = pre.expect("computed for this mode");
-                let h = f.min(1.0);
-                let a = (1.0 - h * h).sqrt();
-                let or: Vec<[f64; 2]> = idx.iter().map(|&i| o[i]).collect();
-                let mr = or.iter().fold([0.0; 2], |m, p| [m[0] + p[0], m[1] + p[1]]);
-                let mr = [mr[0] / n as f64, mr[1] / n as f64];
-                let cr = offset_cov(&or, None);
-                // o' = m_w + a (o - m_r) + J^1/2 z with J = C_w - a^2 C_r (its positive part):
-                // mean m_w and covariance C_w whatever resampling kept of the spread.
-                pull = or
-                    .iter()
-                    .map(|p| {
-                        [
-                            mw[0] - mr[0] + (a - 1.0) * (p[0] - mr[0]),
-                            mw[1] - mr[1] + (a - 1.0) * (p[1] - mr[1]),
-                        ]
-                    })
-                    .collect();
-                let e = nalgebra::SymmetricEigen::new(cw - cr * (a * a));
-                let mut sds = [0.0; 2];
-                for i in 0..2 {
-                    sds[i] = e.eigenvalues[i].max(0.0).sqrt().max(min_sd);
-                }
-                (e.eigenvectors, sds)
-            }
-            None if mode == RougheningMode::Shrink => {
-                let h = f.min(1.0);
-                let a = (1.0 - h * h).sqrt();
-                let o = Self::common_offsets(&self.parts, self.vehs.len());
-                let c = offset_cov(&o, None);
-                let m = o.iter().fold([0.0; 2], |m, p| [m[0] + p[0], m[1] + p[1]]);
-                let m = [m[0] / n as f64, m[1] / n as f64];
-                pull = o
-                    .iter()
-                    .map(|p| [(a - 1.0) * (p[0] - m[0]), (a - 1.0) * (p[1] - m[1])])
-                    .collect();
-                let e = nalgebra::SymmetricEigen::new(c);
-                let mut sds = [0.0; 2];
-                for i in 0..2 {
-                    sds[i] = (h * e.eigenvalues[i].max(0.0).sqrt()).max(min_sd);
-                }
-                (e.eigenvectors, sds)
-            }
             None => {
                 // Isotropic: factor x the spread of the resampled set's common offset.
                 let o = Self::common_offsets(&self.parts, self.vehs.len());
@@ -1100,10 +1026,9 @@ impl Rbpf {
             let z0: f64 = StandardNormal.sample(&mut r);
             let z1: f64 = StandardNormal.sample(&mut r);
             let a = [sds[0] * z0, sds[1] * z1];
-            let pl = pull.get(k).copied().unwrap_or([0.0; 2]);
             let eta = [
-                dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1] + pl[0],
-                dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1] + pl[1],
+                dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1],
+                dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1],
             ];
             for v in p.veh.iter_mut().flatten() {
                 v.ekf.x[ekf::IX] += eta[0];
@@ -1410,7 +1335,6 @@ impl Rbpf {
                 let c: Vec<f64> = slots.iter().map(|s| s.map_or(0.0, |j| p.bias[j])).collect();
                 p.veh[slot] = Some(VehFilter {
                     ekf: super::single::ekf_from_fix(&self.cfg, &f, &Self::fix_shift(&f, &c)),
-                    adapt: 1.0,
                     manoeuvre: true,
                 });
             }
@@ -1724,65 +1648,6 @@ mod tests {
         }
         // A 90 degree turn is no turn for a 100 degree threshold.
         assert!(turning_segments(&set, 100.0).iter().all(|&f| !f));
-    }
-
-    #[test]
-    fn moment_matched_roughening_keeps_the_weighted_mean_and_spread() {
-        let (s, mut f) = synthetic_filter_with(4, 40, |cfg| {
-            cfg.rbpf.roughening_mode = RougheningMode::Moments;
-            cfg.rbpf.roughening_factor = 0.5;
-            cfg.rbpf.resample = Resample::Always;
-        });
-        let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
-        for e in &s.epochs[..30] {
-            f.step(e, &mut out).unwrap();
-        }
-        // Each particle's mean position over its vehicles (every particle holds every vehicle
-        // here, so these differ from the common offsets by one constant).
-        let centroids = |f: &Rbpf| -> Vec<[f64; 2]> {
-            f.parts
-                .iter()
-                .map(|p| {
-                    let v: Vec<&VehFilter> = p.veh.iter().flatten().collect();
-                    let k = v.len() as f64;
-                    [
-                        v.iter().map(|x| x.ekf.x[ekf::IX]).sum::<f64>() / k,
-                        v.iter().map(|x| x.ekf.x[ekf::IY]).sum::<f64>() / k,
-                    ]
-                })
-                .collect()
-        };
-        let c = centroids(&f);
-        let n = c.len();
-        // Uneven weights: the particles furthest east weigh the most.
-        let mut lw: Vec<f64> = c.iter().map(|p| (p[0] - c[0][0]) / 0.2).collect();
-        let w = normalise_log_weights(&mut lw).unwrap();
-        let mw = c
-            .iter()
-            .zip(&w)
-            .fold([0.0; 2], |m, (p, &pw)| [m[0] + pw * p[0], m[1] + pw * p[1]]);
-        let cw = offset_cov(&c, Some(&w));
-        let tr = |m: &nalgebra::Matrix2<f64>| m[(0, 0)] + m[(1, 1)];
-        assert!(tr(&cw) > 1e-4, "{cw}");
-        let work = f.make_work(&s.epochs[30], &[]);
-        f.resample_and_roughen(&w, &work);
-        let c2 = centroids(&f);
-        assert_eq!(c2.len(), n);
-        let m2 = c2.iter().fold([0.0; 2], |m, p| {
-            [m[0] + p[0] / n as f64, m[1] + p[1] / n as f64]
-        });
-        let cr = offset_cov(&c2, None);
-        // Mean: exact up to the jitter's sampling noise (sd / sqrt(n)).
-        let tol = 4.0 * (tr(&cw) / n as f64).sqrt();
-        let d = ((m2[0] - mw[0]).powi(2) + (m2[1] - mw[1]).powi(2)).sqrt();
-        assert!(d < tol, "mean moved {d} m (tolerance {tol})");
-        // Spread: the weighted one, up to sampling noise.
-        assert!(
-            (tr(&cr) / tr(&cw) - 1.0).abs() < 0.3,
-            "{} vs {}",
-            tr(&cr),
-            tr(&cw)
-        );
     }
 
     #[test]

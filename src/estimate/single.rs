@@ -229,7 +229,7 @@ impl Estimator for EkfEstimator {
                     if dt > FORGET_AFTER_S {
                         None
                     } else {
-                        Some(ekf::predict(&t.ekf, &q, dt, 1.0))
+                        Some(ekf::predict(&t.ekf, &q, dt))
                     }
                 }
                 None => None,
