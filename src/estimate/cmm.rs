@@ -15,7 +15,7 @@
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
 use super::config::EstimatorConfig;
-use super::resample::{normalise_log_weights, stream};
+use super::resample::{normalise_log_weights, stream, Stream};
 use super::single::{finite_estimate, fix, lane_of, FORGET_AFTER_S};
 use super::{
     CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
@@ -228,7 +228,7 @@ impl Estimator for StaticCmm {
             }
         }
         let sc = &self.cfg.static_cmm;
-        let mut rng = stream(self.cfg.seed, self.epoch_index, 0, 11);
+        let mut rng = stream(self.cfg.seed, self.epoch_index, 0, Stream::StaticCmm);
         let corr = search_correction(
             self.ctx.lanes.as_ref(),
             &priors,

@@ -125,11 +125,7 @@ pub struct MotionConfig {
     /// within `turn_radius_m` of a junction-internal lane that turns by more than
     /// `turn_min_deg` gets at least this sigma_ay^2 in every mode, so a 90 degree turn
     /// (centripetal acceleration v^2 / r, about 2-4 m/s^2 at urban speeds) is followed while
-    /// straight driving keeps the small across-track variance. Default 4 (with
-    /// `turn_manoeuvre_only`): on the grid scenario (first 60 s, 3 estimator seeds) with
-    /// `groups.max_vehicles = 12` it measured 1.86 m RMS against 2.72 m without; on the
-    /// intersection (20 seeds) 0.39 / 0.85 m against 0.38 / 0.86 m (multipath-free /
-    /// multipath). 8 measured the same on the grid over 300 s (1.89 against 1.92 m).
+    /// straight driving keeps the small across-track variance.
     pub turn_sigma_ay2_m2s4: f64,
     /// Distance from a turning junction-internal lane within which `turn_sigma_ay2_m2s4`
     /// applies (m).
@@ -139,7 +135,6 @@ pub struct MotionConfig {
     pub turn_min_deg: f64,
     /// With `modes`, apply `turn_sigma_ay2_m2s4` in the manoeuvre mode only (the particle
     /// weights then pick whether a vehicle near a turn is turning); otherwise in both modes.
-    /// Default true: in both modes it cost 0.05 m RMS on the intersection with multipath.
     pub turn_manoeuvre_only: bool,
 }
 
@@ -340,18 +335,16 @@ pub struct RbpfConfig {
     pub init_spread_m: f64,
     /// Roughening after resampling: joint move of a particle's common offset and all its
     /// vehicles, standard deviation = factor x the particles' spread of the common offset
-    /// (coopnav; 0 = off, the paper). 1.0 measured best on the synthetic scenario (0.5: 0.05 m
-    /// worse; 2.0: unstable with multipath).
+    /// (coopnav; 0 = off, the paper), so that the map keeps exploring the offset after
+    /// resampling collapsed the set.
     pub roughening_factor: f64,
     /// Smallest roughening standard deviation (m) while roughening is on.
     pub roughening_min_m: f64,
     /// Shape of the roughening: `isotropic` (factor x the set's common-offset spread in every
     /// direction) or `observed` (per principal direction, no more than the spread the map
     /// weight removed there this epoch, so an offset the map cannot see is not inflated).
-    /// Default `isotropic` (best on the shipped intersection, whose four arms let the map see
-    /// the offset in every direction). `observed` suits networks where a group often shares
-    /// one straight street: on the grid scenario's first 60 s it measured 4.18 m RMS against
-    /// 6.56 m, on the intersection 0.51 / 0.87 m against 0.45 / 0.84 m over 20 seeds.
+    /// Default `isotropic`, for a group whose streets let the map see the offset in every
+    /// direction; `observed` is for groups that often share one straight street.
     pub roughening_mode: RougheningMode,
     /// Map initialisation: the group's epochs of the last `init_window_s` seconds (the current
     /// one included) feed the robust per-satellite residual mean and the map search of the

@@ -1,5 +1,6 @@
-//! Particle-set utilities: log-space normalisation, effective sample size, systematic
-//! resampling, weighted mixture moments, and the per-particle random streams.
+//! Particle-set utilities shared by the static map matching and the RBPF: log-space
+//! normalisation, effective sample size, systematic resampling, weighted mixture moments, and
+//! the named random streams.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
 use rand::SeedableRng;
@@ -92,16 +93,53 @@ pub fn mixture_moments(
     (m, c)
 }
 
-/// The random stream of one particle at one epoch for one purpose: identical for any thread
-/// count because it depends only on these numbers.
-pub fn stream(
-    seed: u64,
-    epoch: u64,
-    particle: u64,
-    purpose: u64,
-) -> rand::rngs::Xoshiro256PlusPlus {
+/// The purpose of a random stream. Every purpose has its own streams: no two purposes (nor
+/// two payloads of one) share a key.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stream {
+    /// RBPF, per particle and epoch: the motion-mode switches, then the gate's uniform draws.
+    Particle,
+    /// Static map matching, per epoch: the candidate offsets.
+    StaticCmm,
+    /// RBPF seeding of a particle set; the payload counts the filter's re-seeds.
+    Seed(u64),
+    /// RBPF systematic resampling, per epoch.
+    Resample,
+    /// RBPF roughening, per particle and epoch.
+    Roughen,
+    /// RBPF common-bias transition, per particle and epoch.
+    BiasWalk,
+    /// RBPF Monte Carlo map weight, per vehicle slot and epoch.
+    MapSamples,
+    /// The seed of an RBPF group from the configuration seed, per group.
+    GroupSeed,
+    /// RBPF seeding of a rising satellite's bias (the PRN), per particle and epoch.
+    NewSatellite(u8),
+}
+
+impl Stream {
+    /// The stream's key.
+    pub fn key(self) -> u64 {
+        match self {
+            Stream::Particle => 1,
+            Stream::StaticCmm => 11,
+            Stream::Seed(n) => 21 + n,
+            Stream::Resample => 31,
+            Stream::Roughen => 41,
+            Stream::BiasWalk => 51,
+            Stream::MapSamples => 61,
+            Stream::GroupSeed => 71,
+            Stream::NewSatellite(prn) => 1000 + prn as u64,
+        }
+    }
+}
+
+/// The random stream of one item (a particle, a vehicle slot, a group; `u64::MAX` for the
+/// set) at one epoch for one purpose: identical for any thread count because it depends only
+/// on these numbers.
+pub fn stream(seed: u64, epoch: u64, item: u64, purpose: Stream) -> rand::rngs::Xoshiro256PlusPlus {
     let mut z = seed ^ 0x9E37_79B9_7F4A_7C15;
-    for v in [epoch, particle, purpose] {
+    for v in [epoch, item, purpose.key()] {
         z = splitmix(z ^ splitmix(v.wrapping_add(0x632B_E59B_D9B4_E019)));
     }
     rand::rngs::Xoshiro256PlusPlus::seed_from_u64(z)

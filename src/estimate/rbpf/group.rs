@@ -40,11 +40,11 @@
 //! and epoch is reported, in PRN order; when a single group reports at an epoch its
 //! estimates pass through unchanged. The combined sigma is optimistic where groups share a
 //! multipath-free error, and it is not used by any filter.
-use super::config::EstimatorConfig;
-use super::rbpf::Rbpf;
-use super::resample::stream;
-use super::single::{fix, FORGET_AFTER_S};
-use super::{
+use super::Rbpf;
+use crate::estimate::config::EstimatorConfig;
+use crate::estimate::resample::{stream, Stream};
+use crate::estimate::single::{fix, FORGET_AFTER_S};
+use crate::estimate::{
     CommonBiasEstimate, Context, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate,
 };
 use crate::frames::{GpsTime, NetProjection};
@@ -274,7 +274,7 @@ pub fn group_seed(seed: u64, group: u64) -> u64 {
     if group == 0 {
         seed
     } else {
-        stream(seed, u64::MAX - 1, group, 71).random::<u64>()
+        stream(seed, u64::MAX - 1, group, Stream::GroupSeed).random::<u64>()
     }
 }
 
@@ -384,7 +384,7 @@ impl Estimator for Grouped {
         // Single-receiver fixes (in parallel) of the newcomers, and of every vehicle when the
         // lost-vehicle guard is on.
         let guard_m = self.cfg.groups.lost_after_m;
-        let need: Vec<&super::VehicleEpoch> = epoch
+        let need: Vec<&crate::estimate::VehicleEpoch> = epoch
             .vehicles
             .iter()
             .filter(|v| guard_m > 0.0 || self.grouping.group_of(&v.id).is_none())

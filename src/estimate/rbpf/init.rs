@@ -1,0 +1,449 @@
+//! Seeding a particle set, and the vehicles and satellites that join a running one (outside
+//! the paper's five steps).
+//!
+//! Two seedings, chosen once ([`Seeding::new`]):
+//! - truth (the paper, `rbpf_paper`): every common bias is the true one plus
+//!   N(0, sigma_n^2) (`rbpf.truth_sigma_n2_m2`); a satellite without a true bias starts at the
+//!   group's mean residual with `rbpf.new_sat_sigma_m`;
+//! - map (coopnav, `rbpf`, no truth): the part of the common biases orthogonal to the
+//!   position/clock geometry is the group's robust mean single-receiver residual over the last
+//!   `rbpf.init_window_s` seconds of epochs (median, values beyond [`ROBUST_K`] robust sigmas
+//!   left out); the part that moves every fix by one common offset e (C = r + g e) is drawn
+//!   from a wide prior, weighted by the map (eq. 17 with the exact on-lane probability, over
+//!   the fixes of up to [`INIT_MAP_EPOCHS`] epochs of that window) over
+//!   [`INIT_CANDIDATES_PER_PARTICLE`] candidates per particle and resampled to the particle
+//!   count.
+//!
+//! Each vehicle's EKF in a particle starts from its single-receiver fix corrected by that
+//! particle's biases, (H^T H)^-1 H^T C.
+use super::super::geom::Fix;
+use super::super::resample::{normalise_log_weights, stream, systematic, Stream};
+use super::super::single::{ekf_from_fix, fix};
+use super::super::{ekf, EstimateError, GroupEpoch};
+use super::{Particle, Rbpf, SatSlot, VehFilter, VehSlot, VehWork};
+use crate::estimate::config::{BiasInit, EstimatorConfig};
+use crate::map::prob::{on_lane_probability_exact, Gaussian2};
+use rand::RngExt;
+use rand_distr::{Distribution, StandardNormal};
+use std::collections::{BTreeMap, VecDeque};
+
+/// Map-initialisation candidates per particle.
+const INIT_CANDIDATES_PER_PARTICLE: usize = 10;
+/// Epochs of the initialisation window used in the map search of the common offset.
+const INIT_MAP_EPOCHS: usize = 5;
+/// Robust mean: residuals further than this many robust sigmas (1.4826 MAD) from the median
+/// are left out.
+const ROBUST_K: f64 = 3.0;
+/// Jitter of the map-initialisation offsets after resampling (m).
+const INIT_JITTER_M: f64 = 0.1;
+
+/// How a particle set's common biases are seeded.
+pub(super) enum Seeding {
+    /// The paper: the truth (PRN -> true common bias, m) plus N(0, sigma_n^2).
+    Truth(BTreeMap<u8, f64>),
+    /// coopnav: the group's residuals and a map search of the common offset.
+    Map,
+}
+
+impl Seeding {
+    /// The seeding of `cfg`; the truth is required for `rbpf.init = "truth"`.
+    pub(super) fn new(
+        cfg: &EstimatorConfig,
+        truth: Option<BTreeMap<u8, f64>>,
+        method: &str,
+    ) -> Result<Seeding, EstimateError> {
+        match (cfg.rbpf.init, truth) {
+            (BiasInit::Truth, Some(t)) => Ok(Seeding::Truth(t)),
+            (BiasInit::Truth, None) => Err(EstimateError::NeedsTruth {
+                method: method.to_string(),
+            }),
+            (BiasInit::Map, _) => Ok(Seeding::Map),
+        }
+    }
+
+    /// Whether the estimates are labelled as having read the truth.
+    pub(super) fn uses_truth(&self) -> bool {
+        matches!(self, Seeding::Truth(_))
+    }
+}
+
+/// The group's satellites at a seeding and what the window says of their biases.
+struct BiasPrior {
+    /// The satellites (sorted).
+    prns: Vec<u8>,
+    /// Robust mean residual per satellite (m).
+    rbar: Vec<f64>,
+    /// Mean range gradient (x, y) per satellite over the current fixes.
+    gbar: Vec<[f64; 2]>,
+}
+
+/// Mean of `v` without the values further than [`ROBUST_K`] robust sigmas from the median
+/// (0 for an empty slice). Reorders `v`.
+pub(super) fn robust_mean(v: &mut [f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    v.sort_by(f64::total_cmp);
+    let med = median_sorted(v);
+    let mut dev: Vec<f64> = v.iter().map(|x| (x - med).abs()).collect();
+    dev.sort_by(f64::total_cmp);
+    let lim = ROBUST_K * 1.4826 * median_sorted(&dev);
+    let (mut sum, mut n) = (0.0, 0usize);
+    for &x in v.iter() {
+        if (x - med).abs() <= lim {
+            sum += x;
+            n += 1;
+        }
+    }
+    if n == 0 {
+        med
+    } else {
+        sum / n as f64
+    }
+}
+
+fn median_sorted(v: &[f64]) -> f64 {
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Per-particle state correction of a vehicle's fix for biases `c` (over the fix's
+/// satellites): Delta = (H^T H)^-1 H^T c, to be subtracted.
+fn fix_shift(f: &Fix, c: &[f64]) -> [f64; 3] {
+    let g = &f.geom;
+    let mut htc = nalgebra::Vector3::zeros();
+    for k in 0..g.sats.len() {
+        let (_, gx, gy) = g.range_and_grad(k, &g.p0);
+        htc += nalgebra::Vector3::new(gx, gy, 1.0) * c[k];
+    }
+    let d = f.cofactor * htc;
+    [-d[0], -d[1], -d[2]]
+}
+
+/// A vehicle's filter in a particle: its fix corrected by the particle's biases `c` over the
+/// fix's satellites.
+pub(super) fn filter_from_fix(cfg: &EstimatorConfig, f: &Fix, c: &[f64]) -> VehFilter {
+    VehFilter::new(ekf_from_fix(cfg, f, &fix_shift(f, c)))
+}
+
+/// The biases of `prns` of one particle, over a fix's satellites (0 where it has none).
+fn biases_over(f: &Fix, bias_of: impl Fn(u8) -> Option<f64>) -> Vec<f64> {
+    f.geom
+        .sats
+        .iter()
+        .map(|s| bias_of(s.prn).unwrap_or(0.0))
+        .collect()
+}
+
+impl BiasPrior {
+    /// The satellites of `fixes` (the current epoch's) and their robust mean residual over
+    /// `window` (every epoch's fixes, the current one included).
+    fn new(fixes: &[(String, Fix)], window: &[Vec<Fix>]) -> BiasPrior {
+        let mut prns: Vec<u8> = fixes
+            .iter()
+            .flat_map(|(_, f)| f.geom.sats.iter().map(|s| s.prn))
+            .collect();
+        prns.sort_unstable();
+        prns.dedup();
+        let ns = prns.len();
+        let mut res: Vec<Vec<f64>> = vec![Vec::new(); ns];
+        for f in window.iter().flatten() {
+            for (k, s) in f.geom.sats.iter().enumerate() {
+                if let Ok(j) = prns.binary_search(&s.prn) {
+                    res[j].push(f.residuals_m[k]);
+                }
+            }
+        }
+        let rbar: Vec<f64> = res.iter_mut().map(|v| robust_mean(v)).collect();
+        let mut gbar = vec![[0.0; 2]; ns];
+        let mut cnt = vec![0usize; ns];
+        for (_, f) in fixes {
+            for (k, s) in f.geom.sats.iter().enumerate() {
+                let j = prns.binary_search(&s.prn).expect("slot");
+                let (_, gx, gy) = f.geom.range_and_grad(k, &f.geom.p0);
+                gbar[j][0] += gx;
+                gbar[j][1] += gy;
+                cnt[j] += 1;
+            }
+        }
+        for j in 0..ns {
+            let c = cnt[j].max(1) as f64;
+            gbar[j][0] /= c;
+            gbar[j][1] /= c;
+        }
+        BiasPrior { prns, rbar, gbar }
+    }
+
+    fn slot(&self, prn: u8) -> Option<usize> {
+        self.prns.binary_search(&prn).ok()
+    }
+}
+
+/// The window's epochs that weigh the offset candidates: up to [`INIT_MAP_EPOCHS`] of `nw`
+/// spread evenly, the current (last) one included.
+fn map_epochs(nw: usize) -> Vec<usize> {
+    if nw <= INIT_MAP_EPOCHS {
+        (0..nw).collect()
+    } else {
+        let mut v: Vec<usize> = (0..INIT_MAP_EPOCHS)
+            .map(|i| (nw - 1) - i * (nw - 1) / (INIT_MAP_EPOCHS - 1))
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+}
+
+impl Rbpf {
+    /// (Re-)seeds the whole group from this epoch and its window, forgetting the lock windows.
+    /// Returns false if no vehicle had a fix (the set stays empty).
+    pub(super) fn seed(&mut self, epoch: &GroupEpoch) -> bool {
+        self.parts.clear();
+        self.lock.clear();
+        let n = self.cfg.rbpf.particles;
+        let fixes: Vec<(String, Fix)> = epoch
+            .vehicles
+            .iter()
+            .filter_map(|ve| {
+                fix(&self.ctx, &self.cfg, ve, None)
+                    .ok()
+                    .map(|f| (ve.id.clone(), f))
+            })
+            .collect();
+        if fixes.is_empty() {
+            return false;
+        }
+        // The window's fixes (older epochs first, the current one last).
+        let mut window: Vec<Vec<Fix>> = self
+            .history
+            .iter()
+            .filter(|e| e.time != epoch.time)
+            .map(|e| {
+                e.vehicles
+                    .iter()
+                    .filter_map(|ve| fix(&self.ctx, &self.cfg, ve, None).ok())
+                    .collect()
+            })
+            .collect();
+        window.push(fixes.iter().map(|(_, f)| f.clone()).collect());
+        let prior = BiasPrior::new(&fixes, &window);
+        self.sats = prior
+            .prns
+            .iter()
+            .map(|&prn| SatSlot {
+                prn,
+                last_seen: epoch.time,
+            })
+            .collect();
+        self.vehs = fixes
+            .iter()
+            .map(|(id, _)| VehSlot {
+                id: id.clone(),
+                last: epoch.time,
+                lock: VecDeque::new(),
+            })
+            .collect();
+        let mut rng = stream(
+            self.cfg.seed,
+            self.epoch_index,
+            u64::MAX,
+            Stream::Seed(self.reseeds),
+        );
+        let biases = match &self.models.seeding {
+            Seeding::Truth(truth) => self.truth_biases(truth, &prior, &mut rng),
+            Seeding::Map => self.map_biases(&fixes, &window, &prior, &mut rng),
+        };
+        self.parts = biases
+            .into_iter()
+            .map(|bias| {
+                let veh = fixes
+                    .iter()
+                    .map(|(_, f)| {
+                        let c = biases_over(f, |prn| prior.slot(prn).map(|j| bias[j]));
+                        Some(filter_from_fix(&self.cfg, f, &c))
+                    })
+                    .collect();
+                Particle { bias, veh }
+            })
+            .collect();
+        self.logw = vec![-(n as f64).ln(); n];
+        true
+    }
+
+    /// The paper's seeding: per particle, the truth plus N(0, sigma_n^2) per satellite.
+    fn truth_biases(
+        &self,
+        truth: &BTreeMap<u8, f64>,
+        prior: &BiasPrior,
+        rng: &mut rand::rngs::Xoshiro256PlusPlus,
+    ) -> Vec<Vec<f64>> {
+        let sn = self.cfg.rbpf.truth_sigma_n2_m2.sqrt();
+        (0..self.cfg.rbpf.particles)
+            .map(|_| {
+                prior
+                    .prns
+                    .iter()
+                    .enumerate()
+                    .map(|(j, prn)| {
+                        let z: f64 = StandardNormal.sample(rng);
+                        match truth.get(prn) {
+                            Some(t) => t + sn * z,
+                            None => prior.rbar[j] + self.cfg.rbpf.new_sat_sigma_m * z,
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// coopnav's seeding: candidate common offsets e from a wide prior, weighted by the map
+    /// over the window, resampled and jittered; each particle's biases are r + g e.
+    fn map_biases(
+        &self,
+        fixes: &[(String, Fix)],
+        window: &[Vec<Fix>],
+        prior: &BiasPrior,
+        rng: &mut rand::rngs::Xoshiro256PlusPlus,
+    ) -> Vec<Vec<f64>> {
+        let n = self.cfg.rbpf.particles;
+        let s2 = self.cfg.measurement.sigma_z2_m2;
+        let mut cof = nalgebra::Matrix2::zeros();
+        for (_, f) in fixes {
+            cof += f.cofactor.fixed_view::<2, 2>(0, 0) / fixes.len() as f64;
+        }
+        let sp = self.cfg.rbpf.init_spread_m;
+        let spread = cof * (self.cfg.rbpf.init_spread_factor * s2)
+            + nalgebra::Matrix2::identity() * sp * sp;
+        let l = spread
+            .cholesky()
+            .map(|c| c.l())
+            .unwrap_or_else(|| nalgebra::Matrix2::identity() * 3.0);
+        let epochs = map_epochs(window.len());
+        let m = n * INIT_CANDIDATES_PER_PARTICLE;
+        let mut cand = Vec::with_capacity(m);
+        let mut lw = Vec::with_capacity(m);
+        let mut scratch = Vec::new();
+        for _ in 0..m {
+            let z = nalgebra::Vector2::new(StandardNormal.sample(rng), StandardNormal.sample(rng));
+            let e = l * z;
+            let mut w = 0.0;
+            for f in epochs.iter().flat_map(|&i| &window[i]) {
+                let c = f.cofactor * s2;
+                let g = Gaussian2 {
+                    mean: [f.xy[0] - e[0], f.xy[1] - e[1]],
+                    cov: [[c[(0, 0)], c[(0, 1)]], [c[(1, 0)], c[(1, 1)]]],
+                };
+                let p = on_lane_probability_exact(self.ctx.lanes.as_ref(), &g, None, &mut scratch);
+                w += p.max(self.cfg.map.min_lane_probability).ln();
+            }
+            cand.push(e);
+            lw.push(w);
+        }
+        let w = normalise_log_weights(&mut lw).unwrap_or_else(|| vec![1.0 / m as f64; m]);
+        let idx = systematic(&w, n, rng.random::<f64>());
+        idx.iter()
+            .map(|&i| {
+                let e = cand[i]
+                    + nalgebra::Vector2::new(StandardNormal.sample(rng), StandardNormal.sample(rng))
+                        * INIT_JITTER_M;
+                (0..prior.prns.len())
+                    .map(|j| prior.rbar[j] + prior.gbar[j][0] * e[0] + prior.gbar[j][1] * e[1])
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Adds vehicles seen for the first time (or after being forgotten) to every particle;
+    /// returns their slots.
+    pub(super) fn join_vehicles(&mut self, epoch: &GroupEpoch) -> Vec<usize> {
+        let mut fresh = Vec::new();
+        for ve in &epoch.vehicles {
+            if self.veh_slot(&ve.id).is_some() {
+                continue;
+            }
+            let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
+                continue;
+            };
+            self.vehs.push(VehSlot {
+                id: ve.id.clone(),
+                last: epoch.time,
+                lock: VecDeque::new(),
+            });
+            self.place_vehicle(&f, None);
+            fresh.push(self.vehs.len() - 1);
+        }
+        fresh
+    }
+
+    /// Puts a vehicle's filter from its fix `f` into every particle: appended (`slot` `None`)
+    /// or replacing vehicle slot `slot`.
+    pub(super) fn place_vehicle(&mut self, f: &Fix, slot: Option<usize>) {
+        let slots: Vec<Option<usize>> = f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
+        for p in &mut self.parts {
+            let c: Vec<f64> = slots.iter().map(|s| s.map_or(0.0, |j| p.bias[j])).collect();
+            let vf = Some(filter_from_fix(&self.cfg, f, &c));
+            match slot {
+                Some(i) => p.veh[i] = vf,
+                None => p.veh.push(vf),
+            }
+        }
+    }
+
+    /// Seeds satellites seen for the first time in every particle from the group's residuals
+    /// given that particle's vehicles.
+    pub(super) fn seed_new_sats(&mut self, epoch: &GroupEpoch, work: &[VehWork]) {
+        let mut new_prns: Vec<u8> = work
+            .iter()
+            .flat_map(|w| w.geom.sats.iter().map(|s| s.prn))
+            .filter(|&prn| self.sat_slot(prn).is_none())
+            .collect();
+        new_prns.sort_unstable();
+        new_prns.dedup();
+        for prn in new_prns {
+            self.sats.push(SatSlot {
+                prn,
+                last_seen: epoch.time,
+            });
+            let sz = self.cfg.measurement.sigma_z2_m2.sqrt();
+            let seen: Vec<(usize, usize)> = work
+                .iter()
+                .enumerate()
+                .filter_map(|(wi, w)| {
+                    w.geom
+                        .sats
+                        .iter()
+                        .position(|s| s.prn == prn)
+                        .map(|k| (wi, k))
+                })
+                .collect();
+            let seed = self.cfg.seed;
+            let ei = self.epoch_index;
+            for (pk, p) in self.parts.iter_mut().enumerate() {
+                let mut acc = 0.0;
+                let mut n = 0usize;
+                for &(wi, k) in &seen {
+                    let w = &work[wi];
+                    if let Some(vf) = &p.veh[w.slot] {
+                        let x = &vf.ekf.x;
+                        let pos = w.geom.ecef(x[ekf::IX], x[ekf::IY]);
+                        let (r, _, _) = w.geom.range_and_grad(k, &pos);
+                        acc += w.geom.sats[k].rho_m - r - x[ekf::IB];
+                        n += 1;
+                    }
+                }
+                let mut rng = stream(seed, ei, pk as u64, Stream::NewSatellite(prn));
+                let z: f64 = StandardNormal.sample(&mut rng);
+                let b = if n > 0 {
+                    acc / n as f64 + z * sz / (n as f64).sqrt()
+                } else {
+                    z * self.cfg.rbpf.new_sat_sigma_m
+                };
+                p.bias.push(b);
+            }
+        }
+    }
+}

@@ -1,0 +1,256 @@
+//! Step 5: systematic resampling ([`crate::estimate::resample::systematic`]), every epoch (the
+//! paper) or when the effective sample size falls below `rbpf.ess_threshold` times the
+//! particle count, then coopnav's optional roughening.
+//!
+//! Roughening moves a particle's common offset and all its vehicles together (x += eta,
+//! C -= g eta with g the mean range gradient per satellite), which keeps the pseudo-range fit
+//! and lets the map keep exploring the offset after resampling collapsed it. Kernels (chosen
+//! once, [`Resampler::new`]): *isotropic*, factor x the resampled set's common-offset spread
+//! in every direction; *observed*, along each principal direction of the weighted spread at
+//! most the spread the map weight removed there this epoch, so an offset the map cannot see
+//! (a group on one straight street) is not inflated epoch after epoch.
+use super::super::ekf;
+use super::super::resample::{effective_sample_size, stream, systematic, Stream};
+use super::{Particle, Rbpf, VehWork};
+use crate::estimate::config::{RbpfConfig, Resample, RougheningMode};
+use nalgebra::Matrix2;
+use rand::RngExt;
+use rand_distr::{Distribution, StandardNormal};
+
+/// The roughening kernel: directions (columns) and standard deviations (m) along them.
+type Kernel = (Matrix2<f64>, [f64; 2]);
+
+/// A roughening kernel's shape.
+trait Roughening: Send + Sync {
+    /// What the kernel needs of the weighted set before resampling (`w` its weights).
+    fn observe(&self, _offsets: &[[f64; 2]], _w: &[f64]) -> Option<[Matrix2<f64>; 2]> {
+        None
+    }
+    /// The kernel from the resampled set (`nv` vehicle slots) and [`Roughening::observe`]'s
+    /// result.
+    fn kernel(&self, parts: &[Particle], nv: usize, before: Option<[Matrix2<f64>; 2]>)
+        -> Kernel;
+}
+
+/// The same standard deviation in every direction: factor x the set's spread.
+struct Isotropic {
+    factor: f64,
+    min_sd_m: f64,
+}
+
+impl Roughening for Isotropic {
+    fn kernel(
+        &self,
+        parts: &[Particle],
+        nv: usize,
+        _before: Option<[Matrix2<f64>; 2]>,
+    ) -> Kernel {
+        let c = offset_cov(&common_offsets(parts, nv), None);
+        let sd = (0.5 * (c[(0, 0)] + c[(1, 1)])).max(0.0).sqrt();
+        let sr = (self.factor * sd).max(self.min_sd_m);
+        (Matrix2::identity(), [sr, sr])
+    }
+}
+
+/// Per principal direction of the weighted spread: at most what the map weight removed.
+struct Observed {
+    factor: f64,
+    min_sd_m: f64,
+}
+
+impl Roughening for Observed {
+    fn observe(&self, offsets: &[[f64; 2]], w: &[f64]) -> Option<[Matrix2<f64>; 2]> {
+        Some([offset_cov(offsets, None), offset_cov(offsets, Some(w))])
+    }
+
+    fn kernel(
+        &self,
+        _parts: &[Particle],
+        _nv: usize,
+        before: Option<[Matrix2<f64>; 2]>,
+    ) -> Kernel {
+        let [unweighted, weighted] = before.expect("observed before resampling");
+        let e = nalgebra::SymmetricEigen::new(weighted);
+        let mut sds = [0.0; 2];
+        for i in 0..2 {
+            let d = e.eigenvectors.column(i);
+            let lw = e.eigenvalues[i].max(0.0);
+            let lu = (d.transpose() * unweighted * d)[(0, 0)];
+            let jv = lw.min((lu - lw).max(0.0));
+            sds[i] = (self.factor * jv.sqrt()).max(self.min_sd_m);
+        }
+        (e.eigenvectors, sds)
+    }
+}
+
+/// The resampling policy and roughening kernel of the configuration.
+pub(super) struct Resampler {
+    particles: usize,
+    /// Resample when the ESS is below this (particles); `None`: every epoch.
+    min_ess: Option<f64>,
+    /// `None`: no roughening (the paper).
+    roughening: Option<Box<dyn Roughening>>,
+}
+
+impl Resampler {
+    pub(super) fn new(cfg: &RbpfConfig) -> Resampler {
+        let (factor, min_sd_m) = (cfg.roughening_factor, cfg.roughening_min_m);
+        let roughening: Option<Box<dyn Roughening>> = if factor <= 0.0 {
+            None
+        } else {
+            match cfg.roughening_mode {
+                RougheningMode::Isotropic => Some(Box::new(Isotropic { factor, min_sd_m })),
+                RougheningMode::Observed => Some(Box::new(Observed { factor, min_sd_m })),
+            }
+        };
+        Resampler {
+            particles: cfg.particles,
+            min_ess: match cfg.resample {
+                Resample::Always => None,
+                Resample::Ess => Some(cfg.ess_threshold * cfg.particles as f64),
+            },
+            roughening,
+        }
+    }
+
+    pub(super) fn due(&self, w: &[f64]) -> bool {
+        self.min_ess
+            .is_none_or(|min| effective_sample_size(w) < min)
+    }
+}
+
+impl Rbpf {
+    /// Step 5: resampling when due, then roughening.
+    pub(super) fn resample(&mut self, w: &[f64], work: &[VehWork]) {
+        let rs = &self.models.resample;
+        if !rs.due(w) {
+            return;
+        }
+        let n = rs.particles;
+        let nv = self.vehs.len();
+        let before = rs
+            .roughening
+            .as_ref()
+            .and_then(|r| r.observe(&common_offsets(&self.parts, nv), w));
+        let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, Stream::Resample);
+        let idx = systematic(w, n, rng.random::<f64>());
+        // Copy into the spare set, reusing its allocations, then swap.
+        self.spare.resize_with(n, || Particle {
+            bias: Vec::new(),
+            veh: Vec::new(),
+        });
+        for (dst, &i) in self.spare.iter_mut().zip(&idx) {
+            dst.clone_from(&self.parts[i]);
+        }
+        std::mem::swap(&mut self.parts, &mut self.spare);
+        self.logw = vec![-(n as f64).ln(); n];
+        let Some(r) = self.models.resample.roughening.as_ref() else {
+            return;
+        };
+        let kernel = r.kernel(&self.parts, nv, before);
+        let g = mean_gradients(self.sats.len(), work);
+        self.roughen(&kernel, &g);
+    }
+
+    /// Moves each particle's vehicles by eta drawn from the kernel and its biases by -g eta.
+    fn roughen(&mut self, (dirs, sds): &Kernel, g: &[[f64; 2]]) {
+        let (seed, ei) = (self.cfg.seed, self.epoch_index);
+        for (k, p) in self.parts.iter_mut().enumerate() {
+            let mut r = stream(seed, ei, k as u64, Stream::Roughen);
+            let z0: f64 = StandardNormal.sample(&mut r);
+            let z1: f64 = StandardNormal.sample(&mut r);
+            let a = [sds[0] * z0, sds[1] * z1];
+            let eta = [
+                dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1],
+                dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1],
+            ];
+            for v in p.veh.iter_mut().flatten() {
+                v.ekf.x[ekf::IX] += eta[0];
+                v.ekf.x[ekf::IY] += eta[1];
+            }
+            for j in 0..g.len() {
+                p.bias[j] -= g[j][0] * eta[0] + g[j][1] * eta[1];
+            }
+        }
+    }
+}
+
+/// Mean range gradient per satellite slot (of `ns`) over this epoch's vehicles.
+fn mean_gradients(ns: usize, work: &[VehWork]) -> Vec<[f64; 2]> {
+    let mut g = vec![[0.0; 2]; ns];
+    let mut gc = vec![0usize; ns];
+    for wk in work {
+        let p0 = wk.geom.p0;
+        for (k, &j) in wk.sat_slot.iter().enumerate() {
+            let (_, gx, gy) = wk.geom.range_and_grad(k, &p0);
+            g[j][0] += gx;
+            g[j][1] += gy;
+            gc[j] += 1;
+        }
+    }
+    for j in 0..ns {
+        if gc[j] > 0 {
+            g[j][0] /= gc[j] as f64;
+            g[j][1] /= gc[j] as f64;
+        }
+    }
+    g
+}
+
+/// Each particle's common offset: the mean over its vehicles of the vehicle's position
+/// relative to the set's (unweighted) mean position of that vehicle (`nv` vehicle slots).
+pub(super) fn common_offsets(parts: &[Particle], nv: usize) -> Vec<[f64; 2]> {
+    let mut mean = vec![[0.0; 2]; nv];
+    let mut cnt = vec![0usize; nv];
+    for p in parts {
+        for (i, v) in p.veh.iter().enumerate() {
+            if let Some(vf) = v {
+                mean[i][0] += vf.ekf.x[ekf::IX];
+                mean[i][1] += vf.ekf.x[ekf::IY];
+                cnt[i] += 1;
+            }
+        }
+    }
+    for i in 0..nv {
+        if cnt[i] > 0 {
+            mean[i][0] /= cnt[i] as f64;
+            mean[i][1] /= cnt[i] as f64;
+        }
+    }
+    parts
+        .iter()
+        .map(|p| {
+            let mut o = [0.0; 2];
+            let mut k = 0;
+            for (i, v) in p.veh.iter().enumerate() {
+                if let Some(vf) = v {
+                    o[0] += vf.ekf.x[ekf::IX] - mean[i][0];
+                    o[1] += vf.ekf.x[ekf::IY] - mean[i][1];
+                    k += 1;
+                }
+            }
+            if k > 0 {
+                [o[0] / k as f64, o[1] / k as f64]
+            } else {
+                o
+            }
+        })
+        .collect()
+}
+
+/// Covariance of 2-D points, unweighted (`None`) or with normalised weights.
+pub(super) fn offset_cov(o: &[[f64; 2]], w: Option<&[f64]>) -> Matrix2<f64> {
+    let n = o.len().max(1) as f64;
+    let wt = |k: usize| w.map_or(1.0 / n, |w| w[k]);
+    let mut m = [0.0; 2];
+    for (k, p) in o.iter().enumerate() {
+        m[0] += wt(k) * p[0];
+        m[1] += wt(k) * p[1];
+    }
+    let mut c = Matrix2::zeros();
+    for (k, p) in o.iter().enumerate() {
+        let d = nalgebra::Vector2::new(p[0] - m[0], p[1] - m[1]);
+        c += d * d.transpose() * wt(k);
+    }
+    c
+}
