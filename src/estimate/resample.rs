@@ -101,8 +101,8 @@ pub enum Stream {
     Particle,
     /// Static map matching, per epoch: the candidate offsets.
     StaticCmm,
-    /// RBPF seeding of a particle set; the payload counts the filter's re-seeds.
-    Seed(u64),
+    /// RBPF seeding of a particle set, per re-seed count (the item) and epoch.
+    Seed,
     /// RBPF systematic resampling, per epoch.
     Resample,
     /// RBPF roughening, per particle and epoch.
@@ -123,7 +123,7 @@ impl Stream {
         match self {
             Stream::Particle => 1,
             Stream::StaticCmm => 11,
-            Stream::Seed(n) => 21 + n,
+            Stream::Seed => 21,
             Stream::Resample => 31,
             Stream::Roughen => 41,
             Stream::BiasWalk => 51,
@@ -155,6 +155,28 @@ fn splitmix(mut z: u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_purpose_has_its_own_key() {
+        let mut keys: Vec<u64> = [
+            Stream::Particle,
+            Stream::StaticCmm,
+            Stream::Seed,
+            Stream::Resample,
+            Stream::Roughen,
+            Stream::BiasWalk,
+            Stream::MapSamples,
+            Stream::GroupSeed,
+        ]
+        .iter()
+        .map(|s| s.key())
+        .chain((0..=u8::MAX).map(|prn| Stream::NewSatellite(prn).key()))
+        .collect();
+        let n = keys.len();
+        keys.sort_unstable();
+        keys.dedup();
+        assert_eq!(keys.len(), n);
+    }
 
     #[test]
     fn log_sum_exp_survives_huge_negative_logs() {

@@ -199,6 +199,12 @@ fn map_epochs(nw: usize) -> Vec<usize> {
 }
 
 impl Rbpf {
+    /// The random stream of a seeding at this epoch: one per re-seed count of the filter,
+    /// none shared with another purpose.
+    pub(super) fn seeding_stream(&self) -> rand::rngs::Xoshiro256PlusPlus {
+        stream(self.cfg.seed, self.epoch_index, self.reseeds, Stream::Seed)
+    }
+
     /// (Re-)seeds the whole group from this epoch and its window, forgetting the lock windows.
     /// Returns false if no vehicle had a fix (the set stays empty).
     pub(super) fn seed(&mut self, epoch: &GroupEpoch) -> bool {
@@ -247,12 +253,7 @@ impl Rbpf {
                 lock: VecDeque::new(),
             })
             .collect();
-        let mut rng = stream(
-            self.cfg.seed,
-            self.epoch_index,
-            u64::MAX,
-            Stream::Seed(self.reseeds),
-        );
+        let mut rng = self.seeding_stream();
         let biases = match &self.models.seeding {
             Seeding::Truth(truth) => self.truth_biases(truth, &prior, &mut rng),
             Seeding::Map => self.map_biases(&fixes, &window, &prior, &mut rng),

@@ -120,6 +120,11 @@ impl Resampler {
 }
 
 impl Rbpf {
+    /// The random stream of this epoch's resampling.
+    pub(super) fn resampling_stream(&self) -> rand::rngs::Xoshiro256PlusPlus {
+        stream(self.cfg.seed, self.epoch_index, u64::MAX, Stream::Resample)
+    }
+
     /// Step 5: resampling when due, then roughening.
     pub(super) fn resample(&mut self, w: &[f64], work: &[VehWork]) {
         let rs = &self.models.resample;
@@ -132,7 +137,7 @@ impl Rbpf {
             .roughening
             .as_ref()
             .and_then(|r| r.observe(&common_offsets(&self.parts, nv), w));
-        let mut rng = stream(self.cfg.seed, self.epoch_index, u64::MAX, Stream::Resample);
+        let mut rng = self.resampling_stream();
         let idx = systematic(w, n, rng.random::<f64>());
         // Copy into the spare set, reusing its allocations, then swap.
         self.spare.resize_with(n, || Particle {

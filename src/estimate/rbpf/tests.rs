@@ -409,3 +409,18 @@ fn the_map_weights_agree_on_a_vehicle_centred_on_a_lane() {
     let c = weigh(&cfg, &[], &mut scratch);
     assert!(c.0 > 0.5 && c.0 <= c.1, "{c:?}");
 }
+
+#[test]
+fn seeding_and_resampling_never_share_a_stream() {
+    use rand::RngExt;
+    let (_, mut f) = synthetic_filter_with(1, 2, |_| {});
+    for n in 0..64 {
+        f.reseeds = n;
+        assert_ne!(
+            f.seeding_stream().random::<u64>(),
+            f.resampling_stream().random::<u64>(),
+            "re-seed {n}"
+        );
+    }
+}
+
