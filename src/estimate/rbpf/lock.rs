@@ -154,6 +154,7 @@ impl Rbpf {
                 .outs
                 .iter()
                 .zip(input.w)
+                .filter(|(_, pw)| **pw > 0.0)
                 .map(|(o, &pw)| pw * o.log_map[wi])
                 .sum();
             n_pr += n;

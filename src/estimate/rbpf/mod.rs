@@ -317,14 +317,18 @@ impl Rbpf {
     }
 
     /// Pushes each vehicle's estimate (the particle mixture's mean and covariance) and each
-    /// satellite's common-bias estimate.
+    /// satellite's common-bias estimate. A particle of weight 0 is left out rather than
+    /// multiplied by 0: its state may be NaN (a vanished particle), and 0 x NaN would blank
+    /// the estimate.
     fn emit(&self, epoch: &GroupEpoch, wt: &Weighted, work: &[VehWork], sink: &mut dyn Sink) {
         let w = &wt.w;
         let ess = effective_sample_size(w);
+        // The particles that carry weight.
+        let live = || self.parts.iter().zip(w).filter(|(_, pw)| **pw > 0.0);
         for (wi, wk) in work.iter().enumerate() {
             let mut m = ekf::State::zeros();
             let mut tot = 0.0;
-            for (p, &pw) in self.parts.iter().zip(w) {
+            for (p, &pw) in live() {
                 if let Some(vf) = &p.veh[wk.slot] {
                     m += vf.ekf.x * pw;
                     tot += pw;
@@ -335,7 +339,7 @@ impl Rbpf {
             }
             m /= tot;
             let mut c = ekf::Cov::zeros();
-            for (p, &pw) in self.parts.iter().zip(w) {
+            for (p, &pw) in live() {
                 if let Some(vf) = &p.veh[wk.slot] {
                     let d = vf.ekf.x - m;
                     c += (vf.ekf.p + d * d.transpose()) * (pw / tot);
@@ -365,18 +369,8 @@ impl Rbpf {
             if s.last_seen != epoch.time {
                 continue;
             }
-            let m: f64 = self
-                .parts
-                .iter()
-                .zip(w)
-                .map(|(p, &pw)| p.bias[j] * pw)
-                .sum();
-            let v: f64 = self
-                .parts
-                .iter()
-                .zip(w)
-                .map(|(p, &pw)| (p.bias[j] - m).powi(2) * pw)
-                .sum();
+            let m: f64 = live().map(|(p, &pw)| p.bias[j] * pw).sum();
+            let v: f64 = live().map(|(p, &pw)| (p.bias[j] - m).powi(2) * pw).sum();
             if m.is_finite() && v.is_finite() {
                 sink.common_bias(&CommonBiasEstimate {
                     time: epoch.time,

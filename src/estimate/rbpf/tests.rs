@@ -424,3 +424,23 @@ fn seeding_and_resampling_never_share_a_stream() {
     }
 }
 
+
+#[test]
+fn a_vanished_particle_with_a_nan_state_does_not_blank_the_estimate() {
+    let (s, mut f) = synthetic_filter_with(2, 40, |_| {});
+    for e in &s.epochs[..30] {
+        f.step(e, &mut ()).unwrap();
+    }
+    // Particle 0 vanishes (weight 0) holding NaN states for every vehicle.
+    f.logw[0] = f64::NEG_INFINITY;
+    for v in f.parts[0].veh.iter_mut().flatten() {
+        v.ekf.x[ekf::IX] = f64::NAN;
+    }
+    let n = f.vehs.len();
+    let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+    f.step(&s.epochs[30], &mut out).unwrap();
+    assert_eq!(out.len(), n, "{out:?}");
+    assert!(out
+        .iter()
+        .all(|e| e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
+}
