@@ -450,8 +450,9 @@ impl EstimatorConfig {
             turn_sigma_ay2_m2s4: 0.0,
             ..self.motion.clone()
         };
-        // The paper's group size.
+        // The paper's group size, and no lost-vehicle guard (the paper has none).
         c.groups.max_vehicles = 4;
+        c.groups.lost_after_m = 0.0;
         c.measurement.sigma_z2_m2 = 1.0;
         c.measurement.elevation_sigma0_m = 0.0;
         c.map.lane_probability = LaneProbability::MonteCarlo;

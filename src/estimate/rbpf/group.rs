@@ -344,10 +344,16 @@ impl Grouped {
         }
     }
 
+    /// Group `group`'s filter. A truth-seeded method (`rbpf_paper`) reads the truth only in
+    /// the groups formed at the first epoch; a group formed later seeds from the map.
     fn filter(&self, group: u64) -> Result<Rbpf, EstimateError> {
         let mut cfg = self.cfg.clone();
         cfg.seed = group_seed(self.cfg.seed, group);
-        Rbpf::new(self.context(), cfg, self.truth.clone(), self.method)
+        let mut f = Rbpf::new(self.context(), cfg, self.truth.clone(), self.method)?;
+        if self.last_time.is_some() {
+            f.spend_truth();
+        }
+        Ok(f)
     }
 
     /// Every current group: number -> member ids (sorted).
@@ -487,6 +493,7 @@ impl Estimator for Grouped {
 
 #[cfg(test)]
 mod tests {
+    use super::super::init::Seeding;
     use super::*;
     use crate::estimate::synthetic::{generate, Scenario, ScenarioParams};
     use crate::estimate::VehicleEstimate;
@@ -664,6 +671,25 @@ mod tests {
             assert!(!a.v.is_empty() && !a.c.is_empty(), "{method}");
             assert!(a == b, "{method}: grouped output differs");
         }
+    }
+
+    #[test]
+    fn rbpf_paper_reads_the_truth_only_at_the_first_epoch_and_runs_no_guard() {
+        let s = scenario();
+        let mut base = EstimatorConfig::default();
+        base.map.ground_height_m = s.ground_height_m;
+        let cfg = base.paper_preset();
+        assert_eq!(cfg.groups.lost_after_m, 0.0);
+        let truth = Some(s.initial_common_bias.clone());
+        let mut g = Grouped::new(ctx(&s), cfg, truth, "rbpf_paper").unwrap();
+        assert!(matches!(g.filter(5).unwrap().models.seeding, Seeding::Truth(_)));
+        g.step(&s.epochs[0], &mut ()).unwrap();
+        let later = g.filter(5).unwrap();
+        assert!(matches!(
+            later.models.seeding,
+            Seeding::Map { read_truth: true }
+        ));
+        assert!(later.models.seeding.uses_truth());
     }
 
     #[test]

@@ -2,9 +2,11 @@
 //! the paper's five steps).
 //!
 //! Two seedings, chosen once ([`Seeding::new`]):
-//! - truth (the paper, `rbpf_paper`): every common bias is the true one plus
-//!   N(0, sigma_n^2) (`rbpf.truth_sigma_n2_m2`); a satellite without a true bias starts at the
-//!   group's mean residual with `rbpf.new_sat_sigma_m`;
+//! - truth (the paper, `rbpf_paper`), at the filter's first seeding only: every common bias is
+//!   the true one plus N(0, sigma_n^2) (`rbpf.truth_sigma_n2_m2`); a satellite without a true
+//!   bias starts at the group's mean residual with `rbpf.new_sat_sigma_m`. The truth is read
+//!   once, at the run's first epoch: a later re-seed (every weight vanished) and a group formed
+//!   later seed from the map as below, and their estimates still say `uses_truth`;
 //! - map (coopnav, `rbpf`, no truth): the part of the common biases orthogonal to the
 //!   position/clock geometry is the group's robust mean single-receiver residual over the last
 //!   `rbpf.init_window_s` seconds of epochs (median, values beyond [`ROBUST_K`] robust sigmas
@@ -39,10 +41,14 @@ const INIT_JITTER_M: f64 = 0.1;
 
 /// How a particle set's common biases are seeded.
 pub(super) enum Seeding {
-    /// The paper: the truth (PRN -> true common bias, m) plus N(0, sigma_n^2).
+    /// The paper's first seeding: the truth (PRN -> true common bias, m) plus N(0, sigma_n^2).
     Truth(BTreeMap<u8, f64>),
-    /// coopnav: the group's residuals and a map search of the common offset.
-    Map,
+    /// coopnav: the group's residuals and a map search of the common offset. `read_truth`: the
+    /// method read the truth once (`rbpf_paper` after its first seeding).
+    Map {
+        /// The estimates are labelled as having read the truth.
+        read_truth: bool,
+    },
 }
 
 impl Seeding {
@@ -57,13 +63,21 @@ impl Seeding {
             (BiasInit::Truth, None) => Err(EstimateError::NeedsTruth {
                 method: method.to_string(),
             }),
-            (BiasInit::Map, _) => Ok(Seeding::Map),
+            (BiasInit::Map, _) => Ok(Seeding::Map { read_truth: false }),
         }
     }
 
     /// Whether the estimates are labelled as having read the truth.
     pub(super) fn uses_truth(&self) -> bool {
-        matches!(self, Seeding::Truth(_))
+        matches!(self, Seeding::Truth(_) | Seeding::Map { read_truth: true })
+    }
+
+    /// After the truth was read (or when it may no longer be: a group formed after the first
+    /// epoch), every seeding is from the map.
+    pub(super) fn spend_truth(&mut self) {
+        if let Seeding::Truth(_) = self {
+            *self = Seeding::Map { read_truth: true };
+        }
     }
 }
 
@@ -256,8 +270,9 @@ impl Rbpf {
         let mut rng = self.seeding_stream();
         let biases = match &self.models.seeding {
             Seeding::Truth(truth) => self.truth_biases(truth, &prior, &mut rng),
-            Seeding::Map => self.map_biases(&fixes, &window, &prior, &mut rng),
+            Seeding::Map { .. } => self.map_biases(&fixes, &window, &prior, &mut rng),
         };
+        self.models.seeding.spend_truth();
         self.parts = biases
             .into_iter()
             .map(|bias| {

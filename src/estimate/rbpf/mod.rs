@@ -221,6 +221,11 @@ impl Rbpf {
         self.rejoins
     }
 
+    /// From now on the filter seeds from the map only (its truth, if any, is not read again).
+    pub(super) fn spend_truth(&mut self) {
+        self.models.seeding.spend_truth();
+    }
+
     fn sat_slot(&self, prn: u8) -> Option<usize> {
         self.sats.iter().position(|s| s.prn == prn)
     }

@@ -424,7 +424,6 @@ fn seeding_and_resampling_never_share_a_stream() {
     }
 }
 
-
 #[test]
 fn a_vanished_particle_with_a_nan_state_does_not_blank_the_estimate() {
     let (s, mut f) = synthetic_filter_with(2, 40, |_| {});
@@ -443,4 +442,47 @@ fn a_vanished_particle_with_a_nan_state_does_not_blank_the_estimate() {
     assert!(out
         .iter()
         .all(|e| e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
+}
+
+#[test]
+fn the_paper_reads_the_truth_at_its_first_seeding_only() {
+    use crate::estimate::synthetic::{generate, ScenarioParams};
+    let s = generate(&ScenarioParams {
+        seed: 2,
+        epochs: 40,
+        ..Default::default()
+    });
+    let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+    let ctx = Context::new(proj, &s.map, s.ground_height_m);
+    let mut cfg = EstimatorConfig::default().paper_preset();
+    cfg.map.ground_height_m = s.ground_height_m;
+    // A truth 30 m off every common bias: a seeding that reads it puts the biases there.
+    let truth: BTreeMap<u8, f64> = s
+        .initial_common_bias
+        .iter()
+        .map(|(&prn, &b)| (prn, b + 30.0))
+        .collect();
+    let mut f = Rbpf::new(ctx, cfg, Some(truth.clone()), "rbpf_paper").unwrap();
+    let off_truth = |f: &Rbpf| {
+        let mut d = Vec::new();
+        for p in &f.parts {
+            for (j, sat) in f.sats.iter().enumerate() {
+                if let Some(t) = truth.get(&sat.prn) {
+                    d.push((p.bias[j] - t).abs());
+                }
+            }
+        }
+        d.iter().sum::<f64>() / d.len() as f64
+    };
+    f.step(&s.epochs[0], &mut ()).unwrap();
+    assert!(off_truth(&f) < 2.0, "{}", off_truth(&f));
+    // Every weight vanishes: the re-seed is from the map, not the truth.
+    for w in f.logw.iter_mut() {
+        *w = f64::NEG_INFINITY;
+    }
+    let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+    f.step(&s.epochs[1], &mut out).unwrap();
+    assert_eq!(f.reseeds(), 1);
+    assert!(off_truth(&f) > 10.0, "{}", off_truth(&f));
+    assert!(!out.is_empty() && out.iter().all(|e| e.diag.uses_truth));
 }
