@@ -410,7 +410,8 @@ impl Rbpf {
     }
 
     /// Seeds satellites seen for the first time in every particle from the group's residuals
-    /// given that particle's vehicles.
+    /// given that particle's vehicles at this epoch: their states predicted to it (the mean of
+    /// eq. 4; this runs before the particles' prediction), not the previous epoch's.
     pub(super) fn seed_new_sats(&mut self, epoch: &GroupEpoch, work: &[VehWork]) {
         let mut new_prns: Vec<u8> = work
             .iter()
@@ -445,9 +446,13 @@ impl Rbpf {
                     let w = &work[wi];
                     if let Some(vf) = &p.veh[w.slot] {
                         let x = &vf.ekf.x;
-                        let pos = w.geom.ecef(x[ekf::IX], x[ekf::IY]);
+                        let dt = if w.fresh { 0.0 } else { w.dt_s };
+                        let pos = w.geom.ecef(
+                            x[ekf::IX] + dt * x[ekf::IVX],
+                            x[ekf::IY] + dt * x[ekf::IVY],
+                        );
                         let (r, _, _) = w.geom.range_and_grad(k, &pos);
-                        acc += w.geom.sats[k].rho_m - r - x[ekf::IB];
+                        acc += w.geom.sats[k].rho_m - r - (x[ekf::IB] + dt * x[ekf::ID]);
                         n += 1;
                     }
                 }

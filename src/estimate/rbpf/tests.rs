@@ -486,3 +486,42 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
     assert!(off_truth(&f) > 10.0, "{}", off_truth(&f));
     assert!(!out.is_empty() && out.iter().all(|e| e.diag.uses_truth));
 }
+
+#[test]
+fn a_rising_satellite_is_seeded_from_the_predicted_states() {
+    use rand_distr::{Distribution, StandardNormal};
+    let (s, mut f) = synthetic_filter_with(4, 12, |_| {});
+    for e in &s.epochs[..10] {
+        f.step(e, &mut ()).unwrap();
+    }
+    // Forget the last satellite slot, as if it rose at the next epoch.
+    let prn = f.sats.pop().unwrap().prn;
+    for p in f.parts.iter_mut() {
+        p.bias.pop();
+    }
+    let epoch = &s.epochs[10];
+    let work = f.make_work(epoch, &[]);
+    f.seed_new_sats(epoch, &work);
+    assert_eq!(f.sats.last().unwrap().prn, prn);
+    // Particle 0: the mean residual over the vehicles that see it, each predicted by its
+    // motion model (eq. 4), plus the stream's noise.
+    let q = super::super::single::process_noise(&f.cfg);
+    let p = &f.parts[0];
+    let (mut acc, mut n) = (0.0, 0usize);
+    for w in &work {
+        let Some(k) = w.geom.sats.iter().position(|sat| sat.prn == prn) else {
+            continue;
+        };
+        let x = ekf::predict(&p.veh[w.slot].unwrap().ekf, &q, w.dt_s).x;
+        let (r, _, _) = w.geom.range_and_grad(k, &w.geom.ecef(x[ekf::IX], x[ekf::IY]));
+        acc += w.geom.sats[k].rho_m - r - x[ekf::IB];
+        n += 1;
+    }
+    assert!(n > 0);
+    let mut rng = stream(f.cfg.seed, f.epoch_index, 0, Stream::NewSatellite(prn));
+    let z: f64 = StandardNormal.sample(&mut rng);
+    let sz = f.cfg.measurement.sigma_z2_m2.sqrt();
+    let want = acc / n as f64 + z * sz / (n as f64).sqrt();
+    let got = *p.bias.last().unwrap();
+    assert!((got - want).abs() < 1e-6, "{got} vs {want}");
+}
