@@ -682,7 +682,10 @@ mod tests {
         assert_eq!(cfg.groups.lost_after_m, 0.0);
         let truth = Some(s.initial_common_bias.clone());
         let mut g = Grouped::new(ctx(&s), cfg, truth, "rbpf_paper").unwrap();
-        assert!(matches!(g.filter(5).unwrap().models.seeding, Seeding::Truth(_)));
+        assert!(matches!(
+            g.filter(5).unwrap().models.seeding,
+            Seeding::Truth(_)
+        ));
         g.step(&s.epochs[0], &mut ()).unwrap();
         let later = g.filter(5).unwrap();
         assert!(matches!(

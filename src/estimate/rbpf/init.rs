@@ -332,8 +332,8 @@ impl Rbpf {
             cof += f.cofactor.fixed_view::<2, 2>(0, 0) / fixes.len() as f64;
         }
         let sp = self.cfg.rbpf.init_spread_m;
-        let spread = cof * (self.cfg.rbpf.init_spread_factor * s2)
-            + nalgebra::Matrix2::identity() * sp * sp;
+        let spread =
+            cof * (self.cfg.rbpf.init_spread_factor * s2) + nalgebra::Matrix2::identity() * sp * sp;
         let l = spread
             .cholesky()
             .map(|c| c.l())
@@ -364,8 +364,10 @@ impl Rbpf {
         idx.iter()
             .map(|&i| {
                 let e = cand[i]
-                    + nalgebra::Vector2::new(StandardNormal.sample(rng), StandardNormal.sample(rng))
-                        * INIT_JITTER_M;
+                    + nalgebra::Vector2::new(
+                        StandardNormal.sample(rng),
+                        StandardNormal.sample(rng),
+                    ) * INIT_JITTER_M;
                 (0..prior.prns.len())
                     .map(|j| prior.rbar[j] + prior.gbar[j][0] * e[0] + prior.gbar[j][1] * e[1])
                     .collect()
@@ -447,10 +449,9 @@ impl Rbpf {
                     if let Some(vf) = &p.veh[w.slot] {
                         let x = &vf.ekf.x;
                         let dt = if w.fresh { 0.0 } else { w.dt_s };
-                        let pos = w.geom.ecef(
-                            x[ekf::IX] + dt * x[ekf::IVX],
-                            x[ekf::IY] + dt * x[ekf::IVY],
-                        );
+                        let pos = w
+                            .geom
+                            .ecef(x[ekf::IX] + dt * x[ekf::IVX], x[ekf::IY] + dt * x[ekf::IVY]);
                         let (r, _, _) = w.geom.range_and_grad(k, &pos);
                         acc += w.geom.sats[k].rho_m - r - (x[ekf::IB] + dt * x[ekf::ID]);
                         n += 1;

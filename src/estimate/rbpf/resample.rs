@@ -28,8 +28,7 @@ trait Roughening: Send + Sync {
     }
     /// The kernel from the resampled set (`nv` vehicle slots) and [`Roughening::observe`]'s
     /// result.
-    fn kernel(&self, parts: &[Particle], nv: usize, before: Option<[Matrix2<f64>; 2]>)
-        -> Kernel;
+    fn kernel(&self, parts: &[Particle], nv: usize, before: Option<[Matrix2<f64>; 2]>) -> Kernel;
 }
 
 /// The same standard deviation in every direction: factor x the set's spread.
@@ -39,12 +38,7 @@ struct Isotropic {
 }
 
 impl Roughening for Isotropic {
-    fn kernel(
-        &self,
-        parts: &[Particle],
-        nv: usize,
-        _before: Option<[Matrix2<f64>; 2]>,
-    ) -> Kernel {
+    fn kernel(&self, parts: &[Particle], nv: usize, _before: Option<[Matrix2<f64>; 2]>) -> Kernel {
         let c = offset_cov(&common_offsets(parts, nv), None);
         let sd = (0.5 * (c[(0, 0)] + c[(1, 1)])).max(0.0).sqrt();
         let sr = (self.factor * sd).max(self.min_sd_m);
@@ -63,12 +57,7 @@ impl Roughening for Observed {
         Some([offset_cov(offsets, None), offset_cov(offsets, Some(w))])
     }
 
-    fn kernel(
-        &self,
-        _parts: &[Particle],
-        _nv: usize,
-        before: Option<[Matrix2<f64>; 2]>,
-    ) -> Kernel {
+    fn kernel(&self, _parts: &[Particle], _nv: usize, before: Option<[Matrix2<f64>; 2]>) -> Kernel {
         let [unweighted, weighted] = before.expect("observed before resampling");
         let e = nalgebra::SymmetricEigen::new(weighted);
         let mut sds = [0.0; 2];

@@ -29,11 +29,9 @@ fn underflowed_weights_reseed_the_group_and_say_so() {
     for e in &s.epochs[31..] {
         f.step(e, &mut out).unwrap();
     }
-    assert!(
-        out.iter()
-            .all(|e| !e.diag.reseeded
-                && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite()))
-    );
+    assert!(out
+        .iter()
+        .all(|e| !e.diag.reseeded && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
 }
 
 fn synthetic_filter(seed: u64) -> (crate::estimate::synthetic::Scenario, Rbpf) {
@@ -88,11 +86,9 @@ fn wrong_biases_in_every_particle_are_detected_and_the_group_reseeded() {
         f.step(e, &mut out).unwrap();
     }
     assert_eq!(f.lock_reseeds(), 1);
-    assert!(
-        out.iter()
-            .all(|e| !e.diag.reseeded
-                && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite()))
-    );
+    assert!(out
+        .iter()
+        .all(|e| !e.diag.reseeded && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
 }
 
 #[test]
@@ -398,13 +394,18 @@ fn the_map_weights_agree_on_a_vehicle_centred_on_a_lane() {
     };
     let exact = weigh(&cfg, &[], &mut scratch);
     assert!(exact.0 > 0.9 && exact.0 == exact.1, "{exact:?}");
-    assert!(map_weight(&cfg).draws(1, 0, std::slice::from_ref(&w)).is_empty());
+    assert!(map_weight(&cfg)
+        .draws(1, 0, std::slice::from_ref(&w))
+        .is_empty());
     cfg.lane_probability = LaneProbability::MonteCarlo;
     cfg.mc_samples = 4000;
     let draws = map_weight(&cfg).draws(1, 0, std::slice::from_ref(&w));
     assert_eq!((draws.len(), draws[0].len()), (1, 4000));
     let mc = weigh(&cfg, &draws[0], &mut scratch);
-    assert!((mc.0 - exact.0).abs() < 0.03 && mc.0 == mc.1, "{mc:?} vs {exact:?}");
+    assert!(
+        (mc.0 - exact.0).abs() < 0.03 && mc.0 == mc.1,
+        "{mc:?} vs {exact:?}"
+    );
     cfg.lane_probability = LaneProbability::CentreLine;
     let c = weigh(&cfg, &[], &mut scratch);
     assert!(c.0 > 0.5 && c.0 <= c.1, "{c:?}");
@@ -513,7 +514,9 @@ fn a_rising_satellite_is_seeded_from_the_predicted_states() {
             continue;
         };
         let x = ekf::predict(&p.veh[w.slot].unwrap().ekf, &q, w.dt_s).x;
-        let (r, _, _) = w.geom.range_and_grad(k, &w.geom.ecef(x[ekf::IX], x[ekf::IY]));
+        let (r, _, _) = w
+            .geom
+            .range_and_grad(k, &w.geom.ecef(x[ekf::IX], x[ekf::IY]));
         acc += w.geom.sats[k].rho_m - r - x[ekf::IB];
         n += 1;
     }
