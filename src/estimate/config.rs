@@ -88,20 +88,6 @@ pub enum RougheningMode {
     /// Along each principal direction of the weighted spread, at most the spread the map
     /// weight removed in that direction this epoch.
     Observed,
-    /// Liu and West's kernel shrinkage: each particle's common offset o moves to
-    /// a o + (1 - a) mean + h L z with h = `rbpf.roughening_factor` (at most 1),
-    /// a = sqrt(1 - h^2) and L L^T the resampled set's common-offset covariance: the cloud's
-    /// mean and covariance are kept in every direction, so roughening adds spread nowhere
-    /// (in particular not along a street the map cannot see the offset on).
-    Shrink,
-    /// Moment-matched resampling: each particle's common offset o moves to
-    /// m_w + a (o - m_r) + J^1/2 z, where m_w and C_w are the weighted mean and covariance of
-    /// the offsets before resampling, m_r and C_r those of the resampled set,
-    /// a = sqrt(1 - h^2) with h = `rbpf.roughening_factor` (at most 1) and J the positive part
-    /// of C_w - a^2 C_r. Resampling then changes neither the mean nor the covariance of the
-    /// offset: where the weights say nothing (an offset along a street) the cloud neither
-    /// drifts (genetic drift of a low effective sample size) nor collapses nor inflates.
-    Moments,
 }
 
 /// Motion model of the per-vehicle EKFs (paper eq. for R_t).
@@ -120,13 +106,6 @@ pub struct MotionConfig {
     /// Below this speed the heading is unknown and the process noise is isotropic with the
     /// along-track variance (m/s).
     pub min_heading_speed_mps: f64,
-    /// Adaptive process noise: inflate the along-track acceleration variance by the running
-    /// median of a vehicle's normalised innovations (coopnav option; off in the paper). Off by
-    /// default: on the synthetic scenario with 25 % multipath it cost 0.15-0.3 m RMS, and
-    /// sigma_ax^2 = 10 already tracks a vehicle braking at 3 m/s^2.
-    pub adaptive: bool,
-    /// Largest inflation factor of the adaptive process noise.
-    pub adaptive_max_scale: f64,
     /// Two motion modes per vehicle in every RBPF particle (coopnav default; the paper has one
     /// mode; `ekf` and the smoother always use the single mode):
     /// *cruise* with the `cruise_*` variances and *manoeuvre* with `sigma_ax2_m2s4` /
@@ -146,11 +125,7 @@ pub struct MotionConfig {
     /// within `turn_radius_m` of a junction-internal lane that turns by more than
     /// `turn_min_deg` gets at least this sigma_ay^2 in every mode, so a 90 degree turn
     /// (centripetal acceleration v^2 / r, about 2-4 m/s^2 at urban speeds) is followed while
-    /// straight driving keeps the small across-track variance. Default 4 (with
-    /// `turn_manoeuvre_only`): on the grid scenario (first 60 s, 3 estimator seeds) with
-    /// `groups.max_vehicles = 12` it measured 1.86 m RMS against 2.72 m without; on the
-    /// intersection (20 seeds) 0.39 / 0.85 m against 0.38 / 0.86 m (multipath-free /
-    /// multipath). 8 measured the same on the grid over 300 s (1.89 against 1.92 m).
+    /// straight driving keeps the small across-track variance.
     pub turn_sigma_ay2_m2s4: f64,
     /// Distance from a turning junction-internal lane within which `turn_sigma_ay2_m2s4`
     /// applies (m).
@@ -160,7 +135,6 @@ pub struct MotionConfig {
     pub turn_min_deg: f64,
     /// With `modes`, apply `turn_sigma_ay2_m2s4` in the manoeuvre mode only (the particle
     /// weights then pick whether a vehicle near a turn is turning); otherwise in both modes.
-    /// Default true: in both modes it cost 0.05 m RMS on the intersection with multipath.
     pub turn_manoeuvre_only: bool,
 }
 
@@ -172,8 +146,6 @@ impl Default for MotionConfig {
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
-            adaptive: false,
-            adaptive_max_scale: 20.0,
             modes: true,
             cruise_sigma_ax2_m2s4: 0.1,
             cruise_sigma_ay2_m2s4: 0.01,
@@ -363,18 +335,16 @@ pub struct RbpfConfig {
     pub init_spread_m: f64,
     /// Roughening after resampling: joint move of a particle's common offset and all its
     /// vehicles, standard deviation = factor x the particles' spread of the common offset
-    /// (coopnav; 0 = off, the paper). 1.0 measured best on the synthetic scenario (0.5: 0.05 m
-    /// worse; 2.0: unstable with multipath).
+    /// (coopnav; 0 = off, the paper), so that the map keeps exploring the offset after
+    /// resampling collapsed the set.
     pub roughening_factor: f64,
     /// Smallest roughening standard deviation (m) while roughening is on.
     pub roughening_min_m: f64,
     /// Shape of the roughening: `isotropic` (factor x the set's common-offset spread in every
     /// direction) or `observed` (per principal direction, no more than the spread the map
     /// weight removed there this epoch, so an offset the map cannot see is not inflated).
-    /// Default `isotropic` (best on the shipped intersection, whose four arms let the map see
-    /// the offset in every direction). `observed` suits networks where a group often shares
-    /// one straight street: on the grid scenario's first 60 s it measured 4.18 m RMS against
-    /// 6.56 m, on the intersection 0.51 / 0.87 m against 0.45 / 0.84 m over 20 seeds.
+    /// Default `isotropic`, for a group whose streets let the map see the offset in every
+    /// direction; `observed` is for groups that often share one straight street.
     pub roughening_mode: RougheningMode,
     /// Map initialisation: the group's epochs of the last `init_window_s` seconds (the current
     /// one included) feed the robust per-satellite residual mean and the map search of the
@@ -466,7 +436,7 @@ impl Default for EstimatorConfig {
 impl EstimatorConfig {
     /// The paper's configuration (Table 1; Monte Carlo map weight with N_m = 100; the paper's
     /// weight form; resampling every epoch; truth-seeded biases; no lane direction; no
-    /// adaptive noise; no roughening; no turn noise; groups of 4). Keeps `seed`, heights and
+    /// roughening; no turn noise; groups of 4). Keeps `seed`, heights and
     /// the static-method settings.
     pub fn paper_preset(&self) -> EstimatorConfig {
         let mut c = self.clone();
@@ -476,13 +446,13 @@ impl EstimatorConfig {
             sigma_ay2_m2s4: 0.01,
             sigma_b2_m2s2: 1.0,
             sigma_d2_m2s4: 1.0,
-            adaptive: false,
             modes: false,
             turn_sigma_ay2_m2s4: 0.0,
             ..self.motion.clone()
         };
-        // The paper's group size.
+        // The paper's group size, and no lost-vehicle guard (the paper has none).
         c.groups.max_vehicles = 4;
+        c.groups.lost_after_m = 0.0;
         c.measurement.sigma_z2_m2 = 1.0;
         c.measurement.elevation_sigma0_m = 0.0;
         c.map.lane_probability = LaneProbability::MonteCarlo;
@@ -562,7 +532,6 @@ impl EstimatorConfig {
             ("motion.sigma_b2_m2s2", m.sigma_b2_m2s2),
             ("motion.sigma_d2_m2s4", m.sigma_d2_m2s4),
             ("motion.min_heading_speed_mps", m.min_heading_speed_mps),
-            ("motion.adaptive_max_scale", m.adaptive_max_scale),
             ("motion.cruise_sigma_ax2_m2s4", m.cruise_sigma_ax2_m2s4),
             ("motion.cruise_sigma_ay2_m2s4", m.cruise_sigma_ay2_m2s4),
             ("motion.mode_switch_per_s", m.mode_switch_per_s),
@@ -659,19 +628,6 @@ impl EstimatorConfig {
                 field: "rbpf.alpha2",
                 value: self.rbpf.alpha2.to_string(),
                 expected: "a probability > rbpf.alpha1 and <= 1".into(),
-            });
-        }
-        if matches!(
-            self.rbpf.roughening_mode,
-            RougheningMode::Shrink | RougheningMode::Moments
-        ) && self.rbpf.roughening_factor > 1.0
-        {
-            return Err(ConfigError::Invalid {
-                field: "rbpf.roughening_factor",
-                value: self.rbpf.roughening_factor.to_string(),
-                expected:
-                    "a number in [0, 1] with rbpf.roughening_mode = \"shrink\" or \"moments\""
-                        .into(),
             });
         }
         Ok(())
@@ -772,12 +728,6 @@ pub const RANGES: &[KeyRange] = &[
         0.0,
         100.0,
         "m/s; road speeds",
-    ),
-    kr(
-        "motion.adaptive_max_scale",
-        1.0,
-        1e3,
-        "factor on sigma_ax^2",
     ),
     kr(
         "motion.cruise_sigma_ax2_m2s4",
@@ -1067,17 +1017,17 @@ mod tests {
 
     #[test]
     fn new_options_are_checked() {
-        let e = EstimatorConfig::from_toml_str(
-            "[rbpf]\nroughening_mode = \"moments\"\nroughening_factor = 1.5\n",
-            "x",
-        )
-        .unwrap_err();
-        assert!(e.to_string().contains("rbpf.roughening_factor"), "{e}");
-        assert!(EstimatorConfig::from_toml_str(
-            "[rbpf]\nroughening_mode = \"shrink\"\nroughening_factor = 0.5\n",
-            "x"
-        )
-        .is_ok());
+        for removed in [
+            "[motion]\nadaptive = true\n",
+            "[motion]\nadaptive_max_scale = 20\n",
+            "[rbpf]\nroughening_mode = \"shrink\"\n",
+            "[rbpf]\nroughening_mode = \"moments\"\n",
+        ] {
+            assert!(
+                EstimatorConfig::from_toml_str(removed, "x").is_err(),
+                "{removed}"
+            );
+        }
         let e = EstimatorConfig::from_toml_str("[motion]\nturn_min_deg = 180\n", "x").unwrap_err();
         assert!(e.to_string().contains("motion.turn_min_deg"), "{e}");
         let e = EstimatorConfig::from_toml_str("[motion]\nturn_sigma_ay2_m2s4 = -1\n", "x")
