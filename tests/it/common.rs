@@ -8,51 +8,70 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `../shared/testdata` beside the checkout, or `None` (with a note) where it is absent.
-/// In CI (`CI` set) its absence is a failure, not a skip.
-pub fn testdata() -> Option<PathBuf> {
+// Tests that need an outside input carry an attribute set by `build.rs` when the input was
+// missing at build time, so cargo's summary counts them as ignored and gives the reason:
+//
+//     #[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+//     #[cfg_attr(coopnav_no_venv, ignore = "needs the virtualenv (.ci/install.sh)")]
+//     #[cfg_attr(coopnav_no_rnx2rtkp, ignore = "needs RTKLIB's rnx2rtkp (.ci/install.sh)")]
+//
+// Under CI (`CI` set) build.rs sets none of them, so the helpers below fail the test instead.
+
+/// Fails the test: `what` is missing. Reached under CI, or when the input went away after the
+/// tests were built (build.rs then reruns at the next build).
+fn missing(what: &str) -> ! {
+    if std::env::var_os("CI").is_some() {
+        panic!("{what} is missing in CI (.ci/install.sh provides it)");
+    }
+    panic!("{what} is missing; rebuild the tests so that the tests needing it are ignored");
+}
+
+/// `../shared/testdata` beside the checkout (tests using it carry
+/// `cfg_attr(coopnav_no_testdata, ignore = ...)`).
+pub fn testdata() -> PathBuf {
     let p = root().join("../shared/testdata");
-    if p.is_dir() {
-        Some(p)
-    } else if std::env::var_os("CI").is_some() {
-        panic!("../shared/testdata is missing in CI");
-    } else {
-        eprintln!("note: ../shared/testdata not found beside the checkout: test skipped");
-        None
+    if !p.is_dir() {
+        missing("../shared/testdata");
     }
+    p
 }
 
-/// The Python virtualenv with SUMO and the check tools (`$COOPNAV_VENV`, else `.venv` in the
-/// crate root), or `None` (with a note) where it is absent. In CI its absence is a failure.
-pub fn venv() -> Option<PathBuf> {
-    let p = std::env::var_os("COOPNAV_VENV")
+/// Where the Python virtualenv with SUMO and the check tools is: `$COOPNAV_VENV`, else `.venv`
+/// in the crate root (build.rs looks in the same place).
+fn venv_path() -> PathBuf {
+    std::env::var_os("COOPNAV_VENV")
         .map(PathBuf::from)
-        .unwrap_or_else(|| root().join(".venv"));
-    if p.join("bin/python").exists() {
-        Some(p)
-    } else if std::env::var_os("CI").is_some() {
-        panic!(
-            "Python virtualenv {} missing in CI (.ci/install.sh makes it)",
-            p.display()
-        );
-    } else {
-        eprintln!(
-            "note: no virtualenv at {} (run .ci/install.sh): test skipped",
-            p.display()
-        );
-        None
-    }
+        .unwrap_or_else(|| root().join(".venv"))
 }
 
-/// Whether RTKLIB's `rnx2rtkp` can be run; where it cannot, says so (the test is skipped).
-/// In CI (`CI` set) its absence is a failure, not a skip.
-pub fn rnx2rtkp_available() -> bool {
-    if Command::new("rnx2rtkp").arg("-?").output().is_ok() {
-        return true;
+/// The Python virtualenv (tests using it carry `cfg_attr(coopnav_no_venv, ignore = ...)`).
+pub fn venv() -> PathBuf {
+    let p = venv_path();
+    if !p.join("bin/python").exists() {
+        missing(&format!("the Python virtualenv {}", p.display()));
     }
-    assert!(std::env::var_os("CI").is_none(), "rnx2rtkp missing in CI");
-    eprintln!("note: rnx2rtkp not installed: test skipped");
-    false
+    p
+}
+
+/// The virtualenv for an extra check inside a test that does more than that check: `None`
+/// when build.rs found none (the check is left out, with a note), else as [`venv`].
+pub fn venv_for_extra_check() -> Option<PathBuf> {
+    if cfg!(coopnav_no_venv) {
+        eprintln!(
+            "note: no virtualenv at {} when the tests were built: extra check left out",
+            venv_path().display()
+        );
+        return None;
+    }
+    Some(venv())
+}
+
+/// Fails the test unless RTKLIB's `rnx2rtkp` can be run (tests using it carry
+/// `cfg_attr(coopnav_no_rnx2rtkp, ignore = ...)`).
+pub fn require_rnx2rtkp() {
+    if Command::new("rnx2rtkp").arg("-?").output().is_err() {
+        missing("RTKLIB's rnx2rtkp");
+    }
 }
 
 /// The `coopnav` binary under test.

@@ -530,8 +530,9 @@ fn bad_configurations_are_refused_in_one_line() {
 /// fewer satellites. Real files, read
 /// in place; the reduced navigation file is written to a temporary directory.
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn satellite_without_ephemeris_is_skipped() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let obs = td.join("rinex/rtklib_0759/07590920.05o");
     let nav = td.join("rinex/rtklib_0759/07590920.05n");
     let text = std::fs::read_to_string(&nav).unwrap();
@@ -618,8 +619,9 @@ fn satellite_without_ephemeris_is_skipped() {
 /// so nothing can be solved: exit 2, one line naming the navigation file and why (with both
 /// time spans), and no CSV.
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn ephemerides_out_of_validity_are_an_error_naming_the_nav_file() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let obs = td.join("rinex/rtklib_0759/07590920.05o");
     let nav = td.join("rinex/nya1_2024124/NYA100NOR_S_20241240000_01D_GN.rnx");
     let dir = tempfile::tempdir().unwrap();

@@ -174,10 +174,9 @@ const HORIZONTAL_RMS_BUDGET_M: f64 = 5.0;
 const HORIZONTAL_MEAN_BUDGET_M: f64 = 3.0;
 
 #[test]
+#[cfg_attr(coopnav_no_rnx2rtkp, ignore = "needs RTKLIB's rnx2rtkp (.ci/install.sh)")]
 fn rtklib_solves_an_emulated_log_within_the_error_budget() {
-    if !common::rnx2rtkp_available() {
-        return;
-    }
+    common::require_rnx2rtkp();
     let tmp = tempfile::tempdir().unwrap();
     let (net, fcd) = scenario(tmp.path(), 2, 60);
     let out = tmp.path().join("run");
@@ -273,11 +272,13 @@ const SPP_VS_RTKLIB_BUDGET_M: f64 = 0.02;
 /// programs: RTKLIB's rnx2rtkp and coopnav `spp` must give the same fixes, and georinex must
 /// read the same pseudo-ranges and ephemerides as coopnav's reader.
 #[test]
+#[cfg_attr(
+    any(coopnav_no_rnx2rtkp, coopnav_no_venv),
+    ignore = "needs RTKLIB's rnx2rtkp and the Python virtualenv (.ci/install.sh)"
+)]
 fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
-    if !common::rnx2rtkp_available() {
-        return;
-    }
-    let Some(venv) = common::venv() else { return };
+    common::require_rnx2rtkp();
+    let venv = common::venv();
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("run");
     let root = common::root();

@@ -197,8 +197,9 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
 }
 
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn spp_agrees_with_rtklib_on_real_rinex2_file() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let r = td.join("rinex");
     let (d, ours, theirs) = compare_real(
         &r.join("rtklib_0759/07590920.05o"),
@@ -215,8 +216,9 @@ fn spp_agrees_with_rtklib_on_real_rinex2_file() {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn spp_agrees_with_rtklib_on_real_rinex3_mixed_file() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let r = td.join("rinex/nya1_2024124");
     let (d, ours, theirs) = compare_real(
         &r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx"),
@@ -233,8 +235,9 @@ fn spp_agrees_with_rtklib_on_real_rinex3_mixed_file() {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn real_files_read_as_rinex_says() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let r = td.join("rinex");
     let o2 = read_obs(r.join("rtklib_0759/07590920.05o")).unwrap();
     assert_eq!(o2.epochs.len(), 120);
@@ -469,8 +472,9 @@ fn rtklib_solves_our_rinex_like_coopnav_and_the_truth() {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn georinex_reads_our_rinex_to_the_same_values() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let dir = tempfile::tempdir().unwrap();
     let (obs, nav, log, navdata) = write_synthetic(dir.path());
     let out = dir.path().join("georinex.json");
@@ -754,8 +758,9 @@ const MAX_SATPOS_VS_RTKLIB_M: f64 = 0.005;
 const MAX_SATCLOCK_VS_RTKLIB_NS: f64 = 0.002;
 
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn orbits_and_clocks_match_rtklib_on_a_real_nav_file() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let nav = read_nav(td.join("rinex/rtklib_0759/07590920.05n")).unwrap();
     for &(prn, tow, pos, dts_ns) in RTKLIB_SATPOS_0759 {
         let t = GpsTime::new(1316, tow);
@@ -780,8 +785,9 @@ const MAX_CONSTRAINED_HEIGHT_DEVIATION_M: f64 = 0.1;
 const MAX_CONSTRAINED_MEAN_HORIZONTAL_VS_HEADER_M: f64 = 0.3;
 
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn spp_height_constraint_holds_the_maps_height_on_a_real_file() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let r = td.join("rinex/nya1_2024124");
     let obs = r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx");
     let header = Vector3::from(read_obs(&obs).unwrap().header.approx_position_m.unwrap());

@@ -229,7 +229,7 @@ fn out_dir(name: &str) -> (Option<tempfile::TempDir>, PathBuf) {
 }
 
 #[test]
-fn mcap_files_pass_the_independent_python_checks_and_are_deterministic() {
+fn mcap_files_are_deterministic() {
     let map = map();
     let truth = truth();
     let est = estimates(&truth, 0.4, 0.4, 7);
@@ -246,7 +246,21 @@ fn mcap_files_pass_the_independent_python_checks_and_are_deterministic() {
             y.display()
         );
     }
-    let Some(venv) = common::venv() else { return };
+}
+
+#[test]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
+fn mcap_files_pass_the_independent_python_checks() {
+    let venv = common::venv();
+    let map = map();
+    let truth = truth();
+    let est = estimates(&truth, 0.4, 0.4, 7);
+    let bias = common_bias(&truth, 0.2, 8);
+    let (_keep, dir) = out_dir("mcap_checked");
+    let a = write_mcaps(&dir, &map, &truth, &est, &bias);
     let mut cmd = std::process::Command::new(venv.join("bin/python"));
     cmd.arg(common::root().join("tests/py/check_mcap.py"))
         .args([
@@ -268,7 +282,12 @@ fn mcap_files_pass_the_independent_python_checks_and_are_deterministic() {
 }
 
 #[test]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn broken_mcap_is_caught_by_the_python_checks() {
+    let venv = common::venv();
     // The checker must be able to fail: flip one byte inside the compressed data.
     let map = map();
     let truth = truth();
@@ -279,7 +298,6 @@ fn broken_mcap_is_caught_by_the_python_checks() {
     let mid = bytes.len() / 2;
     bytes[mid] ^= 0xff;
     std::fs::write(&files[0], &bytes).unwrap();
-    let Some(venv) = common::venv() else { return };
     let mut cmd = std::process::Command::new(venv.join("bin/python"));
     cmd.arg(common::root().join("tests/py/check_mcap.py"))
         .arg(&files[0]);

@@ -105,7 +105,7 @@ fn run_and_score_an_emulated_run_and_a_users_rinex_set() {
         assert_eq!(info["epochs"], 700);
         // The files `coopnav run` writes pass the independent MCAP checks (CRCs, every message
         // against its embedded JSON schema, pymcap-cli doctor).
-        if let Some(venv) = common::venv() {
+        if let Some(venv) = common::venv_for_extra_check() {
             let files: Vec<_> = ["east", "west", "north", "south"]
                 .iter()
                 .map(|v| out.join(format!("{v}.mcap")))

@@ -124,8 +124,9 @@ fn inspect_ok(path: &Path) -> String {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 fn shared_testdata_networks_import() {
-    let Some(td) = common::testdata() else { return };
+    let td = common::testdata();
     let dir = td.join("sumo-nets");
     let mut n = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
@@ -150,8 +151,9 @@ fn shared_testdata_networks_import() {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn sumo_package_city_networks_import_in_place() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let game = sumo_home(&venv).join("tools/game");
     let mut nets = Vec::new();
     let mut stack = vec![game.clone()];
@@ -227,8 +229,9 @@ fn netgenerate(venv: &Path, name: &str, args: &[&str]) -> Generated {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn netgenerate_modes_import() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let cases: &[(&str, &[&str])] = &[
         (
             "grid",
@@ -321,8 +324,9 @@ fn netgenerate_modes_import() {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn netconvert_variants_import() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let base = netgenerate(
         &venv,
         "base",
@@ -422,8 +426,9 @@ fn netconvert_variants_import() {
 }
 
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let dir = tempfile::tempdir().unwrap();
     let nod = dir.path().join("z.nod.xml");
     let edg = dir.path().join("z.edg.xml");
@@ -473,8 +478,9 @@ fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
 /// Known points: SUMO (through the PROJ library) projects lon/lat nodes with a UTM proj string;
 /// coopnav must put the same geodetic points at the same net coordinates.
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn utm_and_tmerc_match_sumo_projection() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let dir = tempfile::tempdir().unwrap();
     let nodes = [
         ("a", 10.5268, 52.2689),
@@ -599,8 +605,9 @@ fn entity_declarations_are_not_expanded() {
 
 /// A real SUMO run: every sample of the trace is checked against the network it ran on.
 #[test]
+#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
 fn sumo_trace_imports_and_matches_its_network() {
-    let Some(venv) = common::venv() else { return };
+    let venv = common::venv();
     let g = netgenerate(
         &venv,
         "grid",
