@@ -6,6 +6,7 @@
 //! | `coopnav_no_testdata` | `../shared/testdata` is not a directory beside the checkout |
 //! | `coopnav_no_venv` | `$COOPNAV_VENV` (else `.venv`) has no `bin/python` |
 //! | `coopnav_no_rnx2rtkp` | no executable `rnx2rtkp` on `PATH` |
+//! | `coopnav_no_chromium` | no executable `chromium` on `PATH` (Debian's package) |
 //!
 //! Under CI (`CI` set) none is set: there a missing input fails the tests that need it.
 //!
@@ -19,7 +20,12 @@ fn main() {
     for var in ["CI", "COOPNAV_VENV", "PATH"] {
         println!("cargo::rerun-if-env-changed={var}");
     }
-    for cfg in ["coopnav_no_testdata", "coopnav_no_venv", "coopnav_no_rnx2rtkp"] {
+    for cfg in [
+        "coopnav_no_testdata",
+        "coopnav_no_venv",
+        "coopnav_no_rnx2rtkp",
+        "coopnav_no_chromium",
+    ] {
         println!("cargo::rustc-check-cfg=cfg({cfg})");
     }
     let root = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("set by cargo"));
@@ -29,15 +35,21 @@ fn main() {
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join(".venv"))
         .join("bin/python");
-    let rnx2rtkp = std::env::var_os("PATH").and_then(|paths| {
-        std::env::split_paths(&paths)
-            .map(|d| d.join("rnx2rtkp"))
-            .find(|p| is_executable(p))
-    });
-    let inputs: [(&str, Option<PathBuf>); 3] = [
+    let on_path = |name: &str| {
+        std::env::var_os("PATH").and_then(|paths| {
+            std::env::split_paths(&paths)
+                .map(|d| d.join(name))
+                .find(|p| is_executable(p))
+        })
+    };
+    let inputs: [(&str, Option<PathBuf>); 4] = [
         ("coopnav_no_testdata", testdata.is_dir().then_some(testdata)),
-        ("coopnav_no_venv", venv_python.exists().then_some(venv_python)),
-        ("coopnav_no_rnx2rtkp", rnx2rtkp),
+        (
+            "coopnav_no_venv",
+            venv_python.exists().then_some(venv_python),
+        ),
+        ("coopnav_no_rnx2rtkp", on_path("rnx2rtkp")),
+        ("coopnav_no_chromium", on_path("chromium")),
     ];
     for (cfg, found) in inputs {
         match found {

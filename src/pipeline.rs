@@ -822,21 +822,24 @@ pub fn score(
     Ok(report)
 }
 
-/// Writes `report.json` and `report.md` into `out`, and the plots when the scorer is given.
+/// Writes `report.json` and `report.md` into `out`, and the plots when the scorer is given,
+/// then `report.html` (with the plots inline).
 fn write_outputs(
     out: &Path,
     report: &Report,
     plots: Option<(&score::Scorer, &RoadMap)>,
 ) -> Result<(), PipelineError> {
     score::write_report(out, report)?;
+    let mut files = Vec::new();
     if let Some((scorer, map)) = plots {
-        score::render_all(
+        files = score::render_all(
             &out.join("plots"),
             scorer.plot_data(),
             map,
             &scorer.plot_options(),
         )?;
     }
+    score::write_html(out, report, &files)?;
     Ok(())
 }
 

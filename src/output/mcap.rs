@@ -6,16 +6,19 @@
 //! | --- | --- | --- |
 //! | `/estimate/fix` | `foxglove.LocationFix` | estimated latitude, longitude, altitude; ENU covariance, type KNOWN |
 //! | `/truth/fix` | `foxglove.LocationFix` | ground truth (covariance zero, type UNKNOWN) |
-//! | `/estimate/pose` | `foxglove.PoseInFrame` | estimate in frame `map` (net x, y, height), heading from velocity |
+//! | `/estimate/pose` | `foxglove.PoseInFrame` | estimate in frame `map` (net x, y, height), yaw by [`super::PoseYaw`] (velocity, else held, else the lane's) |
 //! | `/tf` | `foxglove.FrameTransform` | `map` -> vehicle id, per estimate |
 //! | `/map/lanes` | `foxglove.SceneUpdate` | lane centre lines in `map`, once, at the first epoch |
 //! | `/estimate/state` | `coopnav.VehicleState` | velocity, clock, lane, covariance, diagnostics |
 //! | `/estimate/common_bias` | `coopnav.CommonBias` | per-satellite common-bias estimates with sigma |
+//! | `/estimate/error` | `coopnav.EstimateError` | estimate minus truth (east, north, horizontal), only where the run has truth at the epoch |
+//!
+//! Beside each file, [`write_foxglove_layout`] writes a Foxglove layout naming these topics.
 //!
 //! Log and publish times are nanoseconds of UTC (GPS time minus the leap seconds). The file is
 //! written under a temporary name and renamed by [`VehicleMcapWriter::finish`]; zstd runs on one
 //! thread so that the bytes do not depend on the machine.
-use super::{heading_from_velocity, yaw_quaternion, OutputError, HEADING_MIN_SPEED_MPS};
+use super::{yaw_quaternion, OutputError, PoseYaw};
 use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::{GpsTime, NetProjection, GPS_LEAP_SECONDS_2017};
 use crate::gnss::truth::TruthSample;
@@ -49,6 +52,11 @@ pub const TOPIC_MAP_LANES: &str = "/map/lanes";
 pub const TOPIC_ESTIMATE_STATE: &str = "/estimate/state";
 /// Topic of the common-bias estimates.
 pub const TOPIC_COMMON_BIAS: &str = "/estimate/common_bias";
+/// Topic of the error of the estimate against the truth (written only where there is truth).
+pub const TOPIC_ESTIMATE_ERROR: &str = "/estimate/error";
+
+/// Estimate and truth count as the same epoch when their times differ by less than this (s).
+const SAME_EPOCH_S: f64 = 1e-6;
 
 #[derive(Clone, Copy)]
 enum Ch {
@@ -59,8 +67,9 @@ enum Ch {
     Lanes,
     State,
     Bias,
+    Error,
 }
-const CHANNELS: usize = 7;
+const CHANNELS: usize = 8;
 
 struct LaneLine {
     points: Vec<[f64; 2]>,
@@ -90,7 +99,8 @@ pub struct VehicleMcapWriter {
     writer: ::mcap::Writer<AtomicFile>,
     channel_ids: [u16; CHANNELS],
     sequence: [u32; CHANNELS],
-    yaw_rad: f64,
+    yaw: PoseYaw,
+    last_truth: Option<(GpsTime, [f64; 2])>,
     metadata: BTreeMap<String, String>,
     buf: Vec<u8>,
 }
@@ -121,15 +131,16 @@ impl VehicleMcapWriter {
             .library(concat!("coopnav ", env!("CARGO_PKG_VERSION")))
             .create(file)
             .map_err(mcap_err)?;
-        let schemas: [(&str, Value); 6] = [
+        let schemas: [(&str, Value); 7] = [
             ("foxglove.LocationFix", super::schemas::location_fix()),
             ("foxglove.PoseInFrame", super::schemas::pose_in_frame()),
             ("foxglove.FrameTransform", super::schemas::frame_transform()),
             ("foxglove.SceneUpdate", super::schemas::scene_update()),
             ("coopnav.VehicleState", super::schemas::vehicle_state()),
             ("coopnav.CommonBias", super::schemas::common_bias()),
+            ("coopnav.EstimateError", super::schemas::estimate_error()),
         ];
-        let mut schema_ids = [0u16; 6];
+        let mut schema_ids = [0u16; 7];
         for (i, (name, schema)) in schemas.iter().enumerate() {
             let bytes = serde_json::to_vec(schema).expect("schema serialises");
             schema_ids[i] = writer
@@ -144,6 +155,7 @@ impl VehicleMcapWriter {
             (TOPIC_MAP_LANES, 3),
             (TOPIC_ESTIMATE_STATE, 4),
             (TOPIC_COMMON_BIAS, 5),
+            (TOPIC_ESTIMATE_ERROR, 6),
         ];
         let mut channel_ids = [0u16; CHANNELS];
         for (i, (topic, schema)) in topics.iter().enumerate() {
@@ -184,7 +196,8 @@ impl VehicleMcapWriter {
             writer,
             channel_ids,
             sequence: [0; CHANNELS],
-            yaw_rad: 0.0,
+            yaw: PoseYaw::new(map),
+            last_truth: None,
             metadata: meta,
             buf: Vec::new(),
         })
@@ -344,9 +357,9 @@ impl VehicleMcapWriter {
         let ts = timestamp(t);
         let g = self.proj.net_to_geodetic(e.pos_m);
         let cov = self.enu_covariance(e.pos_m, e.cov_xy_m2);
-        self.yaw_rad = heading_from_velocity(e.vel_mps, self.yaw_rad, HEADING_MIN_SPEED_MPS);
-        let q = yaw_quaternion(self.yaw_rad);
-        let heading_cw_from_north = wrap_2pi(std::f64::consts::FRAC_PI_2 - self.yaw_rad);
+        let yaw_rad = self.yaw.next(e.pos_m, e.vel_mps, e.lane.as_deref());
+        let q = yaw_quaternion(yaw_rad);
+        let heading_cw_from_north = wrap_2pi(std::f64::consts::FRAC_PI_2 - yaw_rad);
         let fix = LocationFix {
             timestamp: ts,
             frame_id: &self.vehicle,
@@ -425,10 +438,27 @@ impl VehicleMcapWriter {
                 },
             },
         );
-        self.put_bytes(Ch::State, t, state)
+        self.put_bytes(Ch::State, t, state)?;
+        if let Some((time, xy)) = self.last_truth {
+            if time.diff_s(&e.time).abs() < SAME_EPOCH_S {
+                let (east_m, north_m) = (e.pos_m[0] - xy[0], e.pos_m[1] - xy[1]);
+                let err = encode(
+                    &mut self.buf,
+                    &EstimateError {
+                        timestamp: ts,
+                        east_m,
+                        north_m,
+                        horizontal_m: east_m.hypot(north_m),
+                    },
+                );
+                self.put_bytes(Ch::Error, t, err)?;
+            }
+        }
+        Ok(())
     }
 
-    /// Writes one true sample to `/truth/fix`.
+    /// Writes one true sample to `/truth/fix`; an estimate of the same epoch written after it
+    /// also gets `/estimate/error`.
     pub fn write_truth(&mut self, s: &TruthSample) -> Result<(), OutputError> {
         self.check_vehicle(&s.vehicle)?;
         if !s
@@ -441,6 +471,7 @@ impl VehicleMcapWriter {
         }
         let t = s.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
         self.ensure_lanes(t, s.pos_m[2])?;
+        self.last_truth = Some((s.time, [s.pos_m[0], s.pos_m[1]]));
         let frame_id = format!("{}/truth", self.vehicle);
         let fix = encode(
             &mut self.buf,
@@ -510,6 +541,110 @@ impl VehicleMcapWriter {
         Ok(())
     }
 
+    /// A Foxglove layout for this file (write it with [`write_foxglove_layout`] beside the file):
+    /// a Map panel with `/estimate/fix` and `/truth/fix`, a 3D panel with `/map/lanes` and
+    /// `/estimate/pose` following the vehicle's frame (from `/tf`), and Plot panels of
+    /// `/estimate/error` (horizontal error) and of the effective sample size in
+    /// `/estimate/state`. It names only topics that have messages so far: call it after the
+    /// last message, before [`finish`](Self::finish).
+    pub fn foxglove_layout(&self) -> Value {
+        let has = |ch: Ch| self.sequence[ch as usize] > 0;
+        let mut map_topics = vec![TOPIC_ESTIMATE_FIX];
+        if has(Ch::TruthFix) {
+            map_topics.push(TOPIC_TRUTH_FIX);
+        }
+        let colours: serde_json::Map<String, Value> = map_topics
+            .iter()
+            .zip(["#1f77b4", "#2ca02c"])
+            .map(|(t, c)| (t.to_string(), json!(c)))
+            .collect();
+        let plot = |title: &str, path: String, label: &str| {
+            json!({
+                "title": title,
+                "paths": [{"value": path, "enabled": true, "timestampMethod": "receiveTime", "label": label}],
+                "showLegend": true,
+                "legendDisplay": "floating",
+                "showXAxisLabels": true,
+                "showYAxisLabels": true,
+                "isSynced": true,
+                "xAxisVal": "timestamp"
+            })
+        };
+        let mut config = serde_json::Map::new();
+        config.insert(
+            "map!coopnav".into(),
+            json!({
+                "layer": "map",
+                "zoomLevel": 19,
+                "followTopic": TOPIC_ESTIMATE_FIX,
+                "disabledTopics": [],
+                "topicColors": colours
+            }),
+        );
+        config.insert(
+            "3D!coopnav".into(),
+            json!({
+                "followTf": self.vehicle,
+                "followMode": "follow-pose",
+                "scene": {},
+                "transforms": {},
+                "topics": {
+                    TOPIC_MAP_LANES: {"visible": true},
+                    TOPIC_ESTIMATE_POSE: {"visible": true}
+                },
+                "layers": {
+                    "grid": {"layerId": "foxglove.Grid", "visible": true, "frameLocked": true, "label": "Grid", "instanceId": "grid", "frameId": MAP_FRAME, "size": 200, "divisions": 40}
+                },
+                "cameraState": {"distance": 60, "perspective": true, "phi": 45, "thetaOffset": 0, "target": [0, 0, 0], "targetOffset": [0, 0, 0], "targetOrientation": [0, 0, 0, 1], "fovy": 45, "near": 0.5, "far": 5000}
+            }),
+        );
+        let mut plots: Vec<&str> = Vec::new();
+        if has(Ch::Error) {
+            config.insert(
+                "Plot!error".into(),
+                plot(
+                    "Horizontal error against truth (m)",
+                    format!("{TOPIC_ESTIMATE_ERROR}.horizontal_m"),
+                    "horizontal error (m)",
+                ),
+            );
+            plots.push("Plot!error");
+        }
+        config.insert(
+            "Plot!ess".into(),
+            plot(
+                "Effective sample size (particle filters)",
+                format!("{TOPIC_ESTIMATE_STATE}.diagnostics.effective_sample_size"),
+                "effective sample size",
+            ),
+        );
+        plots.push("Plot!ess");
+        let plots = match plots.as_slice() {
+            [a, b] => {
+                json!({"direction": "column", "first": a, "second": b, "splitPercentage": 50})
+            }
+            _ => json!(plots[0]),
+        };
+        json!({
+            "configById": config,
+            "globalVariables": {},
+            "userNodes": {},
+            "linkedGlobalVariables": [],
+            "playbackConfig": {"speed": 1},
+            "layout": {
+                "direction": "row",
+                "first": "map!coopnav",
+                "second": {
+                    "direction": "column",
+                    "first": "3D!coopnav",
+                    "second": plots,
+                    "splitPercentage": 55
+                },
+                "splitPercentage": 40
+            }
+        })
+    }
+
     /// Finishes the file (summary, indexes) and renames it into place. The lanes are written
     /// (at log time 0) if no message came.
     pub fn finish(mut self) -> Result<PathBuf, OutputError> {
@@ -530,6 +665,24 @@ impl VehicleMcapWriter {
         })?;
         Ok(path)
     }
+}
+
+/// The file name of the Foxglove layout beside the MCAP file `stem.mcap`.
+pub fn foxglove_layout_name(stem: &str) -> String {
+    format!("{stem}.foxglove-layout.json")
+}
+
+/// Writes a layout from [`VehicleMcapWriter::foxglove_layout`] to `path` (pretty JSON,
+/// atomically). In Foxglove: open the MCAP file, then Layouts, "Import from file...".
+pub fn write_foxglove_layout(path: &Path, layout: &Value) -> Result<PathBuf, OutputError> {
+    let mut json = serde_json::to_vec_pretty(layout).expect("layout serialises");
+    json.push(b'\n');
+    super::ensure_parent(path)?;
+    crate::util::write_atomic(path, &json).map_err(|source| OutputError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(path.to_path_buf())
 }
 
 fn wrap_2pi(a: f64) -> f64 {
@@ -680,6 +833,14 @@ struct SatelliteBias {
 }
 
 #[derive(Serialize)]
+struct EstimateError {
+    timestamp: Time,
+    east_m: f64,
+    north_m: f64,
+    horizontal_m: f64,
+}
+
+#[derive(Serialize)]
 struct CommonBiasMessage {
     timestamp: Time,
     gps_week: i32,
@@ -769,6 +930,71 @@ mod tests {
             topics.insert(m.channel.topic.clone());
         }
         assert_eq!(topics.len(), 5);
+    }
+
+    #[test]
+    fn standing_start_takes_the_lanes_yaw_and_truth_gives_the_error_topic() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.mcap");
+        let (mut map, proj) = sample_map();
+        map.lanes[0].shape = vec![[0.0, 0.0], [0.0, 100.0]]; // northbound
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        for k in 0..3 {
+            let mut e = estimate(k);
+            e.vel_mps = [0.0, 0.0];
+            let s = TruthSample {
+                vehicle: "veh0".into(),
+                time: e.time,
+                pos_m: [e.pos_m[0] - 3.0, e.pos_m[1] - 4.0, e.pos_m[2]],
+                lat_lon_h: [48.0, 11.0, 500.0],
+                vel_mps: [0.0, 0.0],
+                lane: Some("e_0".into()),
+                clock_bias_m: 0.0,
+                clock_drift_mps: 0.0,
+            };
+            w.write_truth(&s).unwrap();
+            w.write_estimate(&e).unwrap();
+        }
+        let layout = w.foxglove_layout();
+        w.finish().unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        let (mut poses, mut errors) = (0, 0);
+        for m in ::mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            let v: Value = serde_json::from_slice(&m.data).unwrap();
+            if m.channel.topic == TOPIC_ESTIMATE_POSE {
+                let q = &v["pose"]["orientation"];
+                let h = 0.5f64.sqrt();
+                assert!((q["z"].as_f64().unwrap() - h).abs() < 1e-12, "{q}");
+                assert!((q["w"].as_f64().unwrap() - h).abs() < 1e-12, "{q}");
+                poses += 1;
+            }
+            if m.channel.topic == TOPIC_ESTIMATE_ERROR {
+                assert_eq!(v["horizontal_m"], 5.0);
+                assert_eq!(
+                    (v["east_m"].clone(), v["north_m"].clone()),
+                    (json!(3.0), json!(4.0))
+                );
+                errors += 1;
+            }
+        }
+        assert_eq!((poses, errors), (3, 3));
+        assert!(layout["configById"]["Plot!error"]["paths"][0]["value"]
+            .as_str()
+            .unwrap()
+            .starts_with(TOPIC_ESTIMATE_ERROR));
+        assert_eq!(layout["configById"]["3D!coopnav"]["followTf"], "veh0");
+    }
+
+    #[test]
+    fn no_truth_no_error_topic_in_the_layout() {
+        let dir = tempfile::tempdir().unwrap();
+        let (map, proj) = sample_map();
+        let mut w =
+            VehicleMcapWriter::create(&dir.path().join("x.mcap"), "veh0", &map, &proj).unwrap();
+        w.write_estimate(&estimate(0)).unwrap();
+        let layout = w.foxglove_layout().to_string();
+        assert!(!layout.contains(TOPIC_ESTIMATE_ERROR) && !layout.contains(TOPIC_TRUTH_FIX));
     }
 
     #[test]

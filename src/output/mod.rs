@@ -92,17 +92,65 @@ pub(crate) fn ensure_parent(path: &std::path::Path) -> Result<(), OutputError> {
     }
 }
 
-/// Heading (rad, counter-clockwise from east) of a horizontal velocity, or `previous` when the
-/// speed is below `min_speed_mps` (a standing vehicle keeps its heading).
-pub fn heading_from_velocity(vel_mps: [f64; 2], previous: f64, min_speed_mps: f64) -> f64 {
-    if vel_mps[0].hypot(vel_mps[1]) >= min_speed_mps {
-        vel_mps[1].atan2(vel_mps[0])
-    } else {
-        previous
+/// The yaw of the poses of one vehicle (MCAP, TUM): the direction of the velocity when the speed
+/// is at least [`HEADING_MIN_SPEED_MPS`]; below it, the yaw held from before; and where there is
+/// none yet (a vehicle standing from its first epoch on), the direction of its lane at its
+/// position (the lane named, else the nearest vehicle lane), 0 only on a map without lanes.
+pub struct PoseYaw {
+    lanes: Vec<crate::map::Lane>,
+    by_id: std::collections::HashMap<String, usize>,
+    yaw_rad: Option<f64>,
+}
+
+impl PoseYaw {
+    /// For one vehicle on `map` (its vehicle lanes are used).
+    pub fn new(map: &crate::map::RoadMap) -> Self {
+        let lanes: Vec<crate::map::Lane> = map
+            .lanes
+            .iter()
+            .filter(|l| l.allows_vehicles && l.shape.len() >= 2)
+            .cloned()
+            .collect();
+        let by_id = lanes
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.id.clone(), i))
+            .collect();
+        PoseYaw {
+            lanes,
+            by_id,
+            yaw_rad: None,
+        }
+    }
+
+    /// The yaw (rad, counter-clockwise from east) of the next pose, at `pos_m` with velocity
+    /// `vel_mps` on `lane` (if known).
+    pub fn next(&mut self, pos_m: [f64; 3], vel_mps: [f64; 2], lane: Option<&str>) -> f64 {
+        let p = [pos_m[0], pos_m[1]];
+        let yaw = if vel_mps[0].hypot(vel_mps[1]) >= HEADING_MIN_SPEED_MPS {
+            vel_mps[1].atan2(vel_mps[0])
+        } else if let Some(y) = self.yaw_rad {
+            y
+        } else {
+            let named = lane
+                .and_then(|id| self.by_id.get(id))
+                .and_then(|&i| crate::score::metrics::lane_direction(&self.lanes[i], p));
+            named
+                .or_else(|| {
+                    self.lanes
+                        .iter()
+                        .filter_map(|l| crate::score::metrics::lane_distance_direction(l, p))
+                        .min_by(|a, b| a.0.total_cmp(&b.0))
+                        .map(|(_, h)| h)
+                })
+                .unwrap_or(0.0)
+        };
+        self.yaw_rad = Some(yaw);
+        yaw
     }
 }
 
-/// Speed (m/s) below which a velocity gives no heading for poses (MCAP, TUM).
+/// Speed (m/s) below which a velocity gives no heading for poses (MCAP, TUM: [`PoseYaw`]).
 pub const HEADING_MIN_SPEED_MPS: f64 = 0.2;
 
 /// Quaternion `[x, y, z, w]` of a rotation by `yaw_rad` about the up axis.

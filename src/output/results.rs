@@ -171,14 +171,19 @@ pub fn write_method_results(
         for s in &truths[ti..] {
             w.write_truth(s)?;
         }
+        let layout = w.foxglove_layout();
         written.push(w.finish()?);
+        written.push(super::mcap::write_foxglove_layout(
+            &dir.join(super::mcap::foxglove_layout_name(&stem)),
+            &layout,
+        )?);
 
         let p = dir.join(format!("{stem}.tum"));
-        write_tum(&p, &tum_from_estimates(ests.iter().copied()))?;
+        write_tum(&p, &tum_from_estimates(ests.iter().copied(), map))?;
         written.push(p);
         if !truths.is_empty() {
             let p = dir.join(format!("{stem}.truth.tum"));
-            write_tum(&p, &tum_from_truth(truths.iter().copied()))?;
+            write_tum(&p, &tum_from_truth(truths.iter().copied(), map))?;
             written.push(p);
         }
     }

@@ -329,3 +329,19 @@ pub fn common_bias() -> Value {
         "required": ["timestamp", "gps_week", "gps_tow_s", "satellites"]
     })
 }
+
+/// `coopnav.EstimateError`: the estimate minus the truth in the map plane at one epoch.
+pub fn estimate_error() -> Value {
+    json!({
+        "title": "coopnav.EstimateError",
+        "description": "Estimated minus true position in the map plane (net x east, y north) at one epoch",
+        "type": "object",
+        "properties": {
+            "timestamp": time("epoch (UTC)"),
+            "east_m": {"type": "number"},
+            "north_m": {"type": "number"},
+            "horizontal_m": {"type": "number", "minimum": 0}
+        },
+        "required": ["timestamp", "east_m", "north_m", "horizontal_m"]
+    })
+}

@@ -1,12 +1,14 @@
 //! TUM trajectory files for the `evo` tool: one line per pose,
 //! `timestamp tx ty tz qx qy qz qw`, with the timestamp in UTC seconds since 1970 (nanosecond
 //! digits), the position in the map's net frame (m) and the orientation a yaw about the up axis
-//! taken from the velocity (kept while the vehicle stands). Write one file per vehicle, for the
+//! ([`super::PoseYaw`]: from the velocity, kept while the vehicle stands, from the lane when it
+//! stands from the start). Write one file per vehicle, for the
 //! estimate and for the truth, then e.g. `evo_ape tum truth.tum estimate.tum`.
-use super::{heading_from_velocity, yaw_quaternion, OutputError, HEADING_MIN_SPEED_MPS};
+use super::{yaw_quaternion, OutputError, PoseYaw};
 use crate::estimate::VehicleEstimate;
 use crate::frames::GpsTime;
 use crate::gnss::truth::TruthSample;
+use crate::map::RoadMap;
 use std::io::Write;
 use std::path::Path;
 
@@ -22,29 +24,43 @@ pub struct TumPose {
 }
 
 fn poses<'a>(
-    items: impl Iterator<Item = (GpsTime, [f64; 3], [f64; 2])> + 'a,
+    items: impl Iterator<Item = (GpsTime, [f64; 3], [f64; 2], Option<&'a str>)> + 'a,
+    map: &RoadMap,
 ) -> impl Iterator<Item = TumPose> + 'a {
-    let mut yaw = 0.0;
-    items.map(move |(time, pos_m, vel)| {
-        yaw = heading_from_velocity(vel, yaw, HEADING_MIN_SPEED_MPS);
-        TumPose {
-            time,
-            pos_m,
-            yaw_rad: yaw,
-        }
+    let mut yaw = PoseYaw::new(map);
+    items.map(move |(time, pos_m, vel, lane)| TumPose {
+        time,
+        pos_m,
+        yaw_rad: yaw.next(pos_m, vel, lane),
     })
 }
 
-/// Poses of one vehicle's estimates (in the order given).
+/// Poses of one vehicle's estimates (in the order given) on `map`.
 pub fn tum_from_estimates<'a>(
     estimates: impl IntoIterator<Item = &'a VehicleEstimate>,
+    map: &RoadMap,
 ) -> Vec<TumPose> {
-    poses(estimates.into_iter().map(|e| (e.time, e.pos_m, e.vel_mps))).collect()
+    poses(
+        estimates
+            .into_iter()
+            .map(|e| (e.time, e.pos_m, e.vel_mps, e.lane.as_deref())),
+        map,
+    )
+    .collect()
 }
 
-/// Poses of one vehicle's true samples (in the order given).
-pub fn tum_from_truth<'a>(samples: impl IntoIterator<Item = &'a TruthSample>) -> Vec<TumPose> {
-    poses(samples.into_iter().map(|s| (s.time, s.pos_m, s.vel_mps))).collect()
+/// Poses of one vehicle's true samples (in the order given) on `map`.
+pub fn tum_from_truth<'a>(
+    samples: impl IntoIterator<Item = &'a TruthSample>,
+    map: &RoadMap,
+) -> Vec<TumPose> {
+    poses(
+        samples
+            .into_iter()
+            .map(|s| (s.time, s.pos_m, s.vel_mps, s.lane.as_deref())),
+        map,
+    )
+    .collect()
 }
 
 /// Formats poses as TUM lines into any writer.
@@ -108,7 +124,7 @@ mod tests {
             clock_drift_mps: 0.0,
         };
         let v = [s(0.0, 5.0, 0.0), s(0.0, 0.0, 1.0)];
-        let p = tum_from_truth(&v);
+        let p = tum_from_truth(&v, &RoadMap::default());
         assert!((p[0].yaw_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         assert_eq!(p[1].yaw_rad, p[0].yaw_rad);
         let mut out = Vec::new();
@@ -128,5 +144,51 @@ mod tests {
         );
         // GPS week 2312 + 100 s is 2024-04-28 00:01:40 GPS = 1714262482 s UTC (18 leap seconds).
         assert_eq!(text.split(' ').next().unwrap(), "1714262482.000000000");
+    }
+
+    #[test]
+    fn vehicle_standing_from_the_start_takes_its_lanes_heading() {
+        let lane = |id: &str, shape: Vec<[f64; 2]>| crate::map::Lane {
+            id: id.into(),
+            edge_id: id.into(),
+            function: crate::map::EdgeFunction::Normal,
+            index: 0,
+            width_m: 3.2,
+            speed_mps: 13.9,
+            length_m: 100.0,
+            shape,
+            z_m: vec![],
+            allows_vehicles: true,
+        };
+        let map = RoadMap {
+            lanes: vec![
+                lane("north_0", vec![[0.0, -50.0], [0.0, 50.0]]),
+                lane("west_0", vec![[50.0, 10.0], [-50.0, 10.0]]),
+            ],
+            ..Default::default()
+        };
+        let s = |lane: Option<&str>, k: f64, vy: f64| TruthSample {
+            vehicle: "v".into(),
+            time: GpsTime::new(2312, 100.0 + k),
+            pos_m: [0.5, 0.0, 1.0],
+            lat_lon_h: [0.0; 3],
+            vel_mps: [0.0, vy],
+            lane: lane.map(String::from),
+            clock_bias_m: 0.0,
+            clock_drift_mps: 0.0,
+        };
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        // Standing from the start on the northbound lane: heading pi/2, not the identity.
+        let p = tum_from_truth(&[s(Some("north_0"), 0.0, 0.0), s(None, 1.0, 0.0)], &map);
+        assert!((p[0].yaw_rad - half_pi).abs() < 1e-12, "{}", p[0].yaw_rad);
+        assert_eq!(p[1].yaw_rad, p[0].yaw_rad);
+        // The lane named wins over the nearest one; without a name the nearest lane is used.
+        let p = tum_from_truth(&[s(Some("west_0"), 0.0, 0.0)], &map);
+        assert!((p[0].yaw_rad - std::f64::consts::PI).abs() < 1e-12);
+        let p = tum_from_truth(&[s(None, 0.0, 0.0)], &map);
+        assert!((p[0].yaw_rad - half_pi).abs() < 1e-12);
+        // Moving: the velocity, even against the lane.
+        let p = tum_from_truth(&[s(Some("north_0"), 0.0, -5.0)], &map);
+        assert!((p[0].yaw_rad + half_pi).abs() < 1e-12);
     }
 }

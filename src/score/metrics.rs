@@ -363,7 +363,12 @@ fn nearest<'a, T>(
 }
 
 /// Direction (rad, counter-clockwise from east) of the lane segment nearest to `p`.
-fn lane_direction(lane: &Lane, p: [f64; 2]) -> Option<f64> {
+pub(crate) fn lane_direction(lane: &Lane, p: [f64; 2]) -> Option<f64> {
+    lane_distance_direction(lane, p).map(|(_, h)| h)
+}
+
+/// (squared distance (m^2) from `p`, direction (rad)) of the lane segment nearest to `p`.
+pub(crate) fn lane_distance_direction(lane: &Lane, p: [f64; 2]) -> Option<(f64, f64)> {
     let mut best: Option<(f64, f64)> = None;
     for w in lane.shape.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -379,7 +384,7 @@ fn lane_direction(lane: &Lane, p: [f64; 2]) -> Option<f64> {
             best = Some((dist2, d[1].atan2(d[0])));
         }
     }
-    best.map(|(_, h)| h)
+    best
 }
 
 fn check_finite(run: &str, e: &VehicleEstimate) -> Result<(), ScoreError> {

@@ -1,5 +1,5 @@
-//! Scoring against ground truth: metrics, Monte-Carlo aggregation, report.json / report.md,
-//! SVG/PNG plots.
+//! Scoring against ground truth: metrics, Monte-Carlo aggregation, report.json / report.md /
+//! report.html, SVG/PNG plots.
 //!
 //! A [`Scorer`] takes runs one at a time (each a (noise model, method, run) with its estimates
 //! and truth), keeps one summary row per run and what the plots need, and builds the
@@ -22,10 +22,12 @@
 //! plots::render_all("out/plots".as_ref(), scorer.plot_data(), map, &scorer.plot_options())?;
 //! # Ok(()) }
 //! ```
+pub mod html;
 pub mod metrics;
 pub mod plots;
 pub mod report;
 
+pub use html::{render_html, write_html, REPORT_HTML};
 pub use metrics::{
     percentile_sorted, score_run, BiasEpoch, EpochScore, ErrorStats, Metrics, RunInput, RunRow,
     RunSeries, SatBiasError, ScoreError, ScoreParams, CHI2_2_95,

@@ -8,12 +8,14 @@
 //! | --- | --- |
 //! | `NM_horizontal_error` | horizontal error over time of one vehicle, every method (paper Figs 3, 5) |
 //! | `NM_cov_det` | determinant of its 2-D covariance over time, log axis (Figs 4, 6) |
-//! | `NM_common_bias` | common-bias error of one satellite with 2-sigma bars, smoothed_static beside rbpf (Fig 7) |
+//! | `NM_common_bias` | common-bias error of every satellite with 2-sigma bands, one panel per satellite, the methods that estimate it overlaid (Fig 7) |
 //! | `NM_error_cdf` | distribution of the horizontal error, all runs and vehicles after warm-up |
-//! | `NM_map` | the vehicle's true path and every method's estimates over the lanes |
+//! | `NM_map` | the whole network, the vehicle's true path and every method's estimates |
+//! | `NM_map_junctions` | the same, zoomed on each junction the vehicle crosses (at most six, in the order crossed; without junctions in the map, the start, middle and end of its path), lanes drawn at their width |
 //!
-//! The time series come from one example run (the lowest seed) and one vehicle (the first id
-//! unless [`PlotOptions::vehicle`] names one).
+//! Legends sit in a column beside the plot areas, never over data. The time series come from
+//! one example run (the lowest seed) and one vehicle (the first id unless
+//! [`PlotOptions::vehicle`] names one).
 use super::metrics::{RunSeries, ScoreError};
 use super::report::method_rank;
 use crate::map::RoadMap;
@@ -27,6 +29,8 @@ pub static FONT_TTF: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 const W: u32 = 1200;
 const H: u32 = 700;
+/// Width of the legend column right of the plot areas (px).
+const LEGEND_PX: u32 = 300;
 const TITLE_PX: u32 = 30;
 const LABEL_PX: u32 = 22;
 const TICK_PX: u32 = 17;
@@ -52,8 +56,6 @@ pub fn register_bundled_font() -> Result<(), ScoreError> {
 pub struct PlotOptions {
     /// Vehicle of the time-series plots (default: the first vehicle id of the example run).
     pub vehicle: Option<String>,
-    /// Satellite of the common-bias plot (default: the one with the most estimates).
-    pub prn: Option<u8>,
     /// Warm-up interval shaded in the time series (s).
     pub warmup_s: f64,
 }
@@ -98,16 +100,18 @@ fn draw_err<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> ScoreError + '_ {
 type DrawFn<'a> = dyn Fn(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), String> + 'a;
 type DrawPng<'a> = dyn Fn(&DrawingArea<BitMapBackend<'_>, Shift>) -> Result<(), String> + 'a;
 
-/// Writes `stem.svg` and `stem.png` (atomically) with the same drawing code.
+/// Writes `stem.svg` and `stem.png` (atomically) of `w` x `h` pixels with the same drawing
+/// code.
 fn render_both(
     stem: &Path,
+    (w, h): (u32, u32),
     svg: &DrawFn<'_>,
     png: &DrawPng<'_>,
 ) -> Result<Vec<PathBuf>, ScoreError> {
     let svg_path = stem.with_extension("svg");
     let mut text = String::new();
     {
-        let area = SVGBackend::with_string(&mut text, (W, H)).into_drawing_area();
+        let area = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
         area.fill(&WHITE).map_err(draw_err(&svg_path))?;
         svg(&area).map_err(draw_err(&svg_path))?;
         area.present().map_err(draw_err(&svg_path))?;
@@ -117,14 +121,14 @@ fn render_both(
         message: e.to_string(),
     })?;
     let png_path = stem.with_extension("png");
-    let mut rgb = vec![0u8; (W * H * 3) as usize];
+    let mut rgb = vec![0u8; (w * h * 3) as usize];
     {
-        let area = BitMapBackend::with_buffer(&mut rgb, (W, H)).into_drawing_area();
+        let area = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
         area.fill(&WHITE).map_err(draw_err(&png_path))?;
         png(&area).map_err(draw_err(&png_path))?;
         area.present().map_err(draw_err(&png_path))?;
     }
-    let bytes = encode_png(&rgb, W, H);
+    let bytes = encode_png(&rgb, w, h);
     crate::util::write_atomic(&png_path, &bytes).map_err(|e| ScoreError::File {
         path: png_path.clone(),
         message: e.to_string(),
@@ -202,6 +206,120 @@ fn padded(lo: f64, hi: f64, frac: f64, min_width: f64) -> (f64, f64) {
     (c - 0.5 * w * (1.0 + frac), c + 0.5 * w * (1.0 + frac))
 }
 
+/// An axis-aligned window of the map plane (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Window {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+}
+
+impl Window {
+    fn contains(&self, p: (f64, f64)) -> bool {
+        p.0 >= self.x0 && p.0 <= self.x1 && p.1 >= self.y0 && p.1 <= self.y1
+    }
+
+    /// The part of segment a-b inside the window (Liang-Barsky), if any.
+    fn clip_segment(&self, a: (f64, f64), b: (f64, f64)) -> Option<((f64, f64), (f64, f64))> {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, q) in [
+            (-dx, a.0 - self.x0),
+            (dx, self.x1 - a.0),
+            (-dy, a.1 - self.y0),
+            (dy, self.y1 - a.1),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return None;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+        (t0 <= t1).then(|| {
+            (
+                (a.0 + t0 * dx, a.1 + t0 * dy),
+                (a.0 + t1 * dx, a.1 + t1 * dy),
+            )
+        })
+    }
+
+    /// A polyline cut to the window: the runs of it inside, each a polyline.
+    fn clip_polyline(&self, line: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+        let mut cur: Vec<(f64, f64)> = Vec::new();
+        for w in line.windows(2) {
+            match self.clip_segment(w[0], w[1]) {
+                Some((a, b)) => {
+                    if cur.last() != Some(&a) {
+                        if cur.len() >= 2 {
+                            out.push(std::mem::take(&mut cur));
+                        }
+                        cur.clear();
+                        cur.push(a);
+                    }
+                    cur.push(b);
+                }
+                None => {
+                    if cur.len() >= 2 {
+                        out.push(std::mem::take(&mut cur));
+                    }
+                    cur.clear();
+                }
+            }
+        }
+        if cur.len() >= 2 {
+            out.push(cur);
+        }
+        out
+    }
+
+    /// A convex polygon cut to the window (Sutherland-Hodgman).
+    fn clip_polygon(&self, poly: &[(f64, f64)]) -> Vec<(f64, f64)> {
+        fn lerp_x(x: f64, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+            (x, a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0))
+        }
+        fn lerp_y(y: f64, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+            (a.0 + (b.0 - a.0) * (y - a.1) / (b.1 - a.1), y)
+        }
+        type Inside = fn(&Window, (f64, f64)) -> bool;
+        type Cross = fn(&Window, (f64, f64), (f64, f64)) -> (f64, f64);
+        let edges: [(Inside, Cross); 4] = [
+            (|w, p| p.0 >= w.x0, |w, a, b| lerp_x(w.x0, a, b)),
+            (|w, p| p.0 <= w.x1, |w, a, b| lerp_x(w.x1, a, b)),
+            (|w, p| p.1 >= w.y0, |w, a, b| lerp_y(w.y0, a, b)),
+            (|w, p| p.1 <= w.y1, |w, a, b| lerp_y(w.y1, a, b)),
+        ];
+        let mut pts = poly.to_vec();
+        for (inside, cross) in edges {
+            if pts.is_empty() {
+                break;
+            }
+            let input = std::mem::take(&mut pts);
+            for i in 0..input.len() {
+                let (a, b) = (input[(i + input.len() - 1) % input.len()], input[i]);
+                match (inside(self, a), inside(self, b)) {
+                    (true, true) => pts.push(b),
+                    (true, false) => pts.push(cross(self, a, b)),
+                    (false, true) => {
+                        pts.push(cross(self, a, b));
+                        pts.push(b);
+                    }
+                    (false, false) => {}
+                }
+            }
+        }
+        pts
+    }
+}
+
 /// One method's (t, value) series of the example vehicle.
 struct Line {
     method: String,
@@ -223,24 +341,82 @@ fn message_panel<DB: DrawingBackend>(
         .map_err(|e| format!("{e:?}"))
 }
 
-/// The legend box every chart uses, at `position`, with labels of `font_px`.
-fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    font_px: u32,
-    position: SeriesLabelPosition,
+/// How a legend entry is drawn.
+#[derive(Clone, Copy)]
+enum Mark {
+    Line(RGBColor),
+    Dot(RGBColor),
+    Band(RGBColor, f64),
+}
+
+/// One legend entry.
+struct Entry {
+    label: String,
+    mark: Mark,
+}
+
+fn entry(label: impl Into<String>, mark: Mark) -> Entry {
+    Entry {
+        label: label.into(),
+        mark,
+    }
+}
+
+const WARMUP_GREY: RGBColor = RGBColor(230, 230, 230);
+const LANE_GREY: RGBColor = RGBColor(190, 190, 190);
+const LANE_FILL: RGBColor = RGBColor(225, 225, 225);
+
+/// Titles `area` and splits the rest into the plot area (left) and the legend column (right,
+/// [`LEGEND_PX`] wide).
+#[allow(clippy::type_complexity)]
+fn titled_with_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<(DrawingArea<DB, Shift>, DrawingArea<DB, Shift>), String> {
+    let area = area
+        .titled(title, ("sans-serif", TITLE_PX))
+        .map_err(|e| format!("{e:?}"))?;
+    let (w, _) = area.dim_in_pixel();
+    Ok(area.split_horizontally(w.saturating_sub(LEGEND_PX)))
+}
+
+/// Draws the legend entries top-down in their own column, outside every plot area.
+fn side_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
 ) -> Result<(), String> {
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", font_px))
-        .position(position)
-        .draw()
-        .map_err(|x| format!("{x:?}"))
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
+    let font_px = LABEL_PX - 3;
+    let style = ("sans-serif", font_px).into_text_style(area);
+    let row = font_px as i32 + 14;
+    let x = 8;
+    for (i, en) in entries.iter().enumerate() {
+        let y = 40 + i as i32 * row;
+        match en.mark {
+            Mark::Line(c) => area
+                .draw(&PathElement::new(
+                    vec![(x, y), (x + 28, y)],
+                    c.stroke_width(3),
+                ))
+                .map_err(e)?,
+            Mark::Dot(c) => area
+                .draw(&Circle::new((x + 14, y), 5, c.filled()))
+                .map_err(e)?,
+            Mark::Band(c, alpha) => area
+                .draw(&Rectangle::new(
+                    [(x, y - 8), (x + 28, y + 8)],
+                    c.mix(alpha).filled(),
+                ))
+                .map_err(e)?,
+        }
+        area.draw_text(&en.label, &style, (x + 38, y - font_px as i32 / 2))
+            .map_err(e)?;
+    }
+    Ok(())
 }
 
 /// A time series chart's content: the grey warm-up band from `t.0` over `y`, one line per
-/// method (only its positive points when `positive_only`, for a log axis) and the legend.
+/// method (only its positive points when `positive_only`, for a log axis); returns the legend.
 fn draw_time_lines<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
     lines: &[Line],
@@ -248,22 +424,17 @@ fn draw_time_lines<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64>>(
     (lo, hi): (f64, f64),
     warmup_s: f64,
     positive_only: bool,
-) -> Result<(), String> {
+) -> Result<Vec<Entry>, String> {
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
+    let mut legend = Vec::new();
     if warmup_s > 0.0 {
         chart
             .draw_series(std::iter::once(Rectangle::new(
                 [(t0, lo), (t0 + warmup_s.min(t1 - t0), hi)],
-                RGBColor(230, 230, 230).filled(),
+                WARMUP_GREY.filled(),
             )))
-            .map_err(e)?
-            .label("warm-up (not scored)")
-            .legend(|(x, y)| {
-                Rectangle::new(
-                    [(x, y - 7), (x + 24, y + 7)],
-                    RGBColor(210, 210, 210).filled(),
-                )
-            });
+            .map_err(e)?;
+        legend.push(entry("warm-up (not scored)", Mark::Band(WARMUP_GREY, 1.0)));
     }
     for l in lines {
         let c = method_color(&l.method);
@@ -275,11 +446,10 @@ fn draw_time_lines<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64>>(
                     .filter(|p| !positive_only || p.1 > 0.0),
                 c.stroke_width(2),
             ))
-            .map_err(e)?
-            .label(l.method.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            .map_err(e)?;
+        legend.push(entry(l.method.clone(), Mark::Line(c)));
     }
-    draw_legend(chart, LABEL_PX, SeriesLabelPosition::UpperRight)
+    Ok(legend)
 }
 
 fn time_series<DB: DrawingBackend>(
@@ -295,13 +465,13 @@ fn time_series<DB: DrawingBackend>(
         return message_panel(area, title, "no epochs to plot");
     };
     let ys = lines.iter().flat_map(|l| l.points.iter().map(|p| p.1));
-    if log_y {
+    let (plot, legend_area) = titled_with_legend(area, title)?;
+    let legend = if log_y {
         let Some((lo, hi)) = span(ys.filter(|v| *v > 0.0)) else {
             return message_panel(area, title, "no positive determinants to plot");
         };
         let (lo, hi) = (lo / 2.0, hi * 2.0);
-        let mut chart = ChartBuilder::on(area)
-            .caption(title, ("sans-serif", TITLE_PX))
+        let mut chart = ChartBuilder::on(&plot)
             .margin(20)
             .x_label_area_size(60)
             .y_label_area_size(100)
@@ -317,12 +487,11 @@ fn time_series<DB: DrawingBackend>(
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(e)?;
-        draw_time_lines(&mut chart, lines, (t0, t1), (lo, hi), warmup_s, true)?;
+        draw_time_lines(&mut chart, lines, (t0, t1), (lo, hi), warmup_s, true)?
     } else {
         let (_, hi) = span(ys).unwrap_or((0.0, 1.0));
-        let hi = (hi * 1.08).max(0.1);
-        let mut chart = ChartBuilder::on(area)
-            .caption(title, ("sans-serif", TITLE_PX))
+        let hi = (hi * 1.05).max(0.1);
+        let mut chart = ChartBuilder::on(&plot)
             .margin(20)
             .x_label_area_size(60)
             .y_label_area_size(80)
@@ -338,9 +507,9 @@ fn time_series<DB: DrawingBackend>(
             .y_label_formatter(&|v| tick(*v))
             .draw()
             .map_err(e)?;
-        draw_time_lines(&mut chart, lines, (t0, t1), (0.0, hi), warmup_s, false)?;
-    }
-    Ok(())
+        draw_time_lines(&mut chart, lines, (t0, t1), (0.0, hi), warmup_s, false)?
+    };
+    side_legend(&legend_area, &legend)
 }
 
 fn cdf_plot<DB: DrawingBackend>(
@@ -359,8 +528,8 @@ fn cdf_plot<DB: DrawingBackend>(
         return message_panel(area, title, "no scored epochs");
     }
     let x_hi = x_hi * 1.1;
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", TITLE_PX))
+    let (plot, legend_area) = titled_with_legend(area, title)?;
+    let mut chart = ChartBuilder::on(&plot)
         .margin(20)
         .x_label_area_size(60)
         .y_label_area_size(80)
@@ -376,6 +545,7 @@ fn cdf_plot<DB: DrawingBackend>(
         .y_label_formatter(&|v| tick(*v))
         .draw()
         .map_err(e)?;
+    let mut legend = Vec::new();
     for (method, v) in errors {
         if v.is_empty() {
             continue;
@@ -390,189 +560,379 @@ fn cdf_plot<DB: DrawingBackend>(
         let c = method_color(method);
         chart
             .draw_series(LineSeries::new(pts, c.stroke_width(3)))
-            .map_err(e)?
-            .label(format!("{method} ({n} epochs)"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+            .map_err(e)?;
+        legend.push(entry(format!("{method} ({n})"), Mark::Line(c)));
     }
-    draw_legend(&mut chart, LABEL_PX, SeriesLabelPosition::LowerRight)?;
-    Ok(())
+    legend.push(entry("(n: scored epochs)", Mark::Band(WHITE, 1.0)));
+    side_legend(&legend_area, &legend)
 }
 
-struct BiasPanel {
+/// One method's common-bias error of one satellite.
+struct BiasSeries {
     method: String,
-    /// (t, error, sigma)
-    points: Vec<(f64, f64, f64)>,
+    /// (t, error, sigma, warm-up)
+    points: Vec<(f64, f64, f64, bool)>,
 }
 
+/// Grid of `n` panels: (columns, rows).
+fn grid_of(n: usize, max_cols: usize) -> (usize, usize) {
+    let cols = n.clamp(1, max_cols);
+    (cols, n.div_ceil(cols).max(1))
+}
+
+/// Height (px) of the small multiples of the common-bias plot for `n` satellites.
+fn bias_size(n: usize) -> (u32, u32) {
+    let (_, rows) = grid_of(n, 4);
+    (1700, 60 + 320 * rows as u32)
+}
+
+/// Small multiples, one panel per satellite: every method's error with its 2-sigma band. Each
+/// panel's y axis fits its own errors and bands after warm-up.
 fn bias_plot<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
-    prn: Option<u8>,
-    panels: &[BiasPanel],
+    sats: &[(u8, Vec<BiasSeries>)],
+    warmup_s: f64,
 ) -> Result<(), String> {
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
-    let area = area.titled(title, ("sans-serif", TITLE_PX)).map_err(e)?;
-    let parts = area.split_evenly((1, panels.len().max(1)));
-    // A common y range so that the panels compare at a glance.
-    let (lo, hi) = span(panels.iter().flat_map(|p| {
-        p.points
-            .iter()
-            .flat_map(|q| [q.1 - 2.0 * q.2, q.1 + 2.0 * q.2])
-    }))
-    .map(|(lo, hi)| padded(lo, hi, 0.1, 0.5))
-    .unwrap_or((-1.0, 1.0));
-    for (p, part) in panels.iter().zip(parts.iter()) {
-        let sub = match prn {
-            Some(prn) => format!("{} — G{prn:02}", p.method),
-            None => p.method.clone(),
-        };
-        let Some((t0, t1)) = span(p.points.iter().map(|q| q.0)) else {
-            message_panel(part, &sub, "no common-bias estimates")?;
-            continue;
-        };
+    if sats
+        .iter()
+        .all(|(_, v)| v.iter().all(|s| s.points.is_empty()))
+    {
+        return message_panel(area, title, "no common-bias estimates");
+    }
+    let (plot, legend_area) = titled_with_legend(area, title)?;
+    let (cols, rows) = grid_of(sats.len(), 4);
+    let parts = plot.split_evenly((rows, cols));
+    let Some((t0, t1)) = span(
+        sats.iter()
+            .flat_map(|(_, v)| v.iter().flat_map(|s| s.points.iter().map(|p| p.0))),
+    ) else {
+        return Ok(());
+    };
+    let mut methods: Vec<&str> = Vec::new();
+    for ((prn, series), part) in sats.iter().zip(parts.iter()) {
+        let pts = || series.iter().flat_map(|s| s.points.iter());
+        // Fit the scored part (after warm-up): the first seconds, tens of metres off while the
+        // filters converge, are cut at the panel's edge rather than squashing the rest.
+        let scored = pts().any(|p| !p.3);
+        let (lo, hi) = span(
+            pts()
+                .filter(|p| !scored || !p.3)
+                .flat_map(|p| [p.1, p.1 - 2.0 * p.2, p.1 + 2.0 * p.2]),
+        )
+        .map(|(lo, hi)| padded(lo, hi, 0.1, 0.5))
+        .unwrap_or((-1.0, 1.0));
         let mut chart = ChartBuilder::on(part)
-            .caption(sub, ("sans-serif", LABEL_PX + 2))
-            .margin(15)
-            .x_label_area_size(55)
-            .y_label_area_size(75)
+            .caption(format!("G{prn:02}"), ("sans-serif", LABEL_PX))
+            .margin(8)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
             .build_cartesian_2d(t0..t1.max(t0 + 1.0), lo..hi)
             .map_err(e)?;
         chart
             .configure_mesh()
-            .x_desc("time since start of run (s)")
-            .y_desc("estimate − truth (m)")
-            .label_style(("sans-serif", TICK_PX))
-            .axis_desc_style(("sans-serif", LABEL_PX))
+            .x_labels(5)
+            .y_labels(5)
+            .label_style(("sans-serif", TICK_PX - 2))
             .x_label_formatter(&|v| tick(*v))
             .y_label_formatter(&|v| tick(*v))
             .draw()
             .map_err(e)?;
-        let c = method_color(&p.method);
-        let step = p.points.len().div_ceil(60).max(1);
-        chart
-            .draw_series(p.points.iter().step_by(step).map(|&(t, err, s)| {
-                PathElement::new(
-                    vec![(t, err - 2.0 * s), (t, err + 2.0 * s)],
-                    c.mix(0.45).stroke_width(2),
-                )
-            }))
-            .map_err(e)?
-            .label("±2σ")
-            .legend(move |(x, y)| {
-                PathElement::new(
-                    vec![(x + 12, y - 8), (x + 12, y + 8)],
-                    c.mix(0.45).stroke_width(2),
-                )
-            });
-        chart
-            .draw_series(LineSeries::new(
-                p.points.iter().map(|q| (q.0, q.1)),
-                c.stroke_width(2),
-            ))
-            .map_err(e)?
-            .label("error")
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+        let win = Window {
+            x0: t0,
+            x1: t1.max(t0 + 1.0),
+            y0: lo,
+            y1: hi,
+        };
+        if warmup_s > 0.0 {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(t0, lo), (t0 + warmup_s.min(t1 - t0), hi)],
+                    WARMUP_GREY.filled(),
+                )))
+                .map_err(e)?;
+        }
+        for s in series {
+            let c = method_color(&s.method);
+            if !methods.contains(&s.method.as_str()) {
+                methods.push(&s.method);
+            }
+            // The band: one vertical ±2σ bar per epoch, cut to the panel (bars, not polygons:
+            // the bitmap backend fills thin polygons beyond their edges).
+            let bars = s
+                .points
+                .iter()
+                .filter_map(|p| win.clip_segment((p.0, p.1 - 2.0 * p.2), (p.0, p.1 + 2.0 * p.2)));
+            chart
+                .draw_series(bars.map(|(a, b)| PathElement::new(vec![a, b], c.mix(0.12))))
+                .map_err(e)?;
+            let line: Vec<(f64, f64)> = s.points.iter().map(|p| (p.0, p.1)).collect();
+            for run in win.clip_polyline(&line) {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(run, c.stroke_width(2))))
+                    .map_err(e)?;
+            }
+        }
         chart
             .draw_series(std::iter::once(PathElement::new(
                 vec![(t0, 0.0), (t1, 0.0)],
                 BLACK.mix(0.6),
             )))
             .map_err(e)?;
-        draw_legend(&mut chart, TICK_PX, SeriesLabelPosition::UpperRight)?;
+    }
+    let mut legend: Vec<Entry> = Vec::new();
+    for m in methods {
+        let c = method_color(m);
+        legend.push(entry(format!("{m}: error"), Mark::Line(c)));
+        legend.push(entry(format!("{m}: ±2σ"), Mark::Band(c, 0.25)));
+    }
+    if warmup_s > 0.0 {
+        legend.push(entry("warm-up", Mark::Band(WARMUP_GREY, 1.0)));
+    }
+    legend.push(entry("x: time since start (s)", Mark::Band(WHITE, 1.0)));
+    legend.push(entry("y: estimate − truth (m)", Mark::Band(WHITE, 1.0)));
+    side_legend(&legend_area, &legend)
+}
+
+/// A lane to draw: centre line and width.
+struct MapLane {
+    centre: Vec<(f64, f64)>,
+    width_m: f64,
+}
+
+struct MapData {
+    lanes: Vec<MapLane>,
+    truth: Vec<(f64, f64)>,
+    estimates: Vec<(String, Vec<(f64, f64)>)>,
+    /// Zoom windows (label, window): the junctions the vehicle crosses.
+    zooms: Vec<(String, Window)>,
+}
+
+/// `win` widened so that metres are the same on both axes in a plot area of `pw` x `ph` px.
+fn equal_scale(win: Window, pw: f64, ph: f64) -> Window {
+    let scale = ((win.x1 - win.x0) / pw).max((win.y1 - win.y0) / ph);
+    let (cx, cy) = (0.5 * (win.x0 + win.x1), 0.5 * (win.y0 + win.y1));
+    Window {
+        x0: cx - 0.5 * scale * pw,
+        x1: cx + 0.5 * scale * pw,
+        y0: cy - 0.5 * scale * ph,
+        y1: cy + 0.5 * scale * ph,
+    }
+}
+
+/// One map panel in `area` over `win` (equal scale): lanes (at their width when `lane_areas`),
+/// estimates, truth.
+fn map_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: Option<&str>,
+    m: &MapData,
+    win: Window,
+    lane_areas: bool,
+    dot_px: u32,
+) -> Result<(), String> {
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
+    let (x_label, y_label, margin) = (45u32, 70u32, 10u32);
+    let (w, h) = area.dim_in_pixel();
+    let cap = if caption.is_some() { LABEL_PX + 14 } else { 0 };
+    let pw = w.saturating_sub(y_label + 2 * margin).max(10) as f64;
+    let ph = h.saturating_sub(x_label + 2 * margin + cap).max(10) as f64;
+    let win = equal_scale(win, pw, ph);
+    let mut b = ChartBuilder::on(area);
+    if let Some(c) = caption {
+        b.caption(c, ("sans-serif", LABEL_PX));
+    }
+    let mut chart = b
+        .margin(margin)
+        .x_label_area_size(x_label)
+        .y_label_area_size(y_label)
+        .build_cartesian_2d(win.x0..win.x1, win.y0..win.y1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_labels(6)
+        .y_labels(6)
+        .label_style(("sans-serif", TICK_PX))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .draw()
+        .map_err(e)?;
+    if lane_areas {
+        for l in &m.lanes {
+            let quads = l.centre.windows(2).filter_map(|s| {
+                let (a, b) = (s[0], s[1]);
+                let len = (b.0 - a.0).hypot(b.1 - a.1);
+                if len <= 0.0 {
+                    return None;
+                }
+                let (nx, ny) = (
+                    -(b.1 - a.1) / len * 0.5 * l.width_m,
+                    (b.0 - a.0) / len * 0.5 * l.width_m,
+                );
+                let q = win.clip_polygon(&[
+                    (a.0 + nx, a.1 + ny),
+                    (b.0 + nx, b.1 + ny),
+                    (b.0 - nx, b.1 - ny),
+                    (a.0 - nx, a.1 - ny),
+                ]);
+                (q.len() >= 3).then_some(q)
+            });
+            chart
+                .draw_series(quads.map(|q| Polygon::new(q, LANE_FILL.filled())))
+                .map_err(e)?;
+        }
+    }
+    for l in &m.lanes {
+        for run in win.clip_polyline(&l.centre) {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    run,
+                    LANE_GREY.stroke_width(if lane_areas { 1 } else { 2 }),
+                )))
+                .map_err(e)?;
+        }
+    }
+    for (method, v) in &m.estimates {
+        let c = method_color(method);
+        chart
+            .draw_series(
+                v.iter()
+                    .filter(|p| win.contains(**p))
+                    .map(|&p| Circle::new(p, dot_px, c.filled())),
+            )
+            .map_err(e)?;
+    }
+    // Thin where lanes are drawn at their width, so that estimates on the truth still show.
+    let truth_px = if lane_areas { 1 } else { 2 };
+    for run in win.clip_polyline(&m.truth) {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                run,
+                BLACK.stroke_width(truth_px),
+            )))
+            .map_err(e)?;
     }
     Ok(())
 }
 
-struct MapData {
-    lanes: Vec<Vec<(f64, f64)>>,
-    truth: Vec<(f64, f64)>,
-    estimates: Vec<(String, Vec<(f64, f64)>)>,
+fn map_legend(m: &MapData, lane_areas: bool) -> Vec<Entry> {
+    let mut legend = vec![entry("lane centre lines", Mark::Line(LANE_GREY))];
+    if lane_areas {
+        legend.push(entry("lanes at their width", Mark::Band(LANE_FILL, 1.0)));
+    }
+    legend.push(entry("truth", Mark::Line(BLACK)));
+    for (method, _) in &m.estimates {
+        legend.push(entry(method.clone(), Mark::Dot(method_color(method))));
+    }
+    legend
 }
 
+/// The whole network with the vehicle's path and estimates.
 fn map_plot<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     m: &MapData,
 ) -> Result<(), String> {
-    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
     let pts = || {
         m.truth
             .iter()
             .chain(m.estimates.iter().flat_map(|(_, v)| v.iter()))
+            .chain(m.lanes.iter().flat_map(|l| l.centre.iter()))
             .copied()
     };
     let (Some((x0, x1)), Some((y0, y1))) = (span(pts().map(|p| p.0)), span(pts().map(|p| p.1)))
     else {
         return message_panel(area, title, "no positions to plot");
     };
-    // Equal scale on both axes: widen the shorter range to the plot's aspect ratio.
-    let (pw, ph) = (W as f64 - 140.0, H as f64 - 140.0);
-    let (mut x0, mut x1) = padded(x0, x1, 0.08, 10.0);
-    let (mut y0, mut y1) = padded(y0, y1, 0.08, 10.0);
-    let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
-    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
-    x0 = cx - 0.5 * scale * pw;
-    x1 = cx + 0.5 * scale * pw;
-    y0 = cy - 0.5 * scale * ph;
-    y1 = cy + 0.5 * scale * ph;
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", TITLE_PX))
-        .margin(20)
-        .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("east, net x (m)")
-        .y_desc("north, net y (m)")
-        .label_style(("sans-serif", TICK_PX))
-        .axis_desc_style(("sans-serif", LABEL_PX))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .draw()
-        .map_err(e)?;
-    let grey = RGBColor(190, 190, 190);
-    let mut first = true;
-    let visible = |l: &Vec<(f64, f64)>| {
-        l.windows(2).any(|w| {
-            let (a, b) = (w[0], w[1]);
-            a.0.min(b.0) <= x1 && a.0.max(b.0) >= x0 && a.1.min(b.1) <= y1 && a.1.max(b.1) >= y0
-        })
-    };
-    for l in m.lanes.iter().filter(|l| visible(l)) {
-        let s = chart
-            .draw_series(std::iter::once(PathElement::new(
-                l.clone(),
-                grey.stroke_width(2),
-            )))
-            .map_err(e)?;
-        if first {
-            s.label("lane centre lines").legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], grey.stroke_width(3))
-            });
-            first = false;
+    let (x0, x1) = padded(x0, x1, 0.04, 10.0);
+    let (y0, y1) = padded(y0, y1, 0.04, 10.0);
+    let (plot, legend_area) = titled_with_legend(area, title)?;
+    map_panel(&plot, None, m, Window { x0, x1, y0, y1 }, false, 2)?;
+    side_legend(&legend_area, &map_legend(m, false))
+}
+
+/// Smallest width (m) of a zoomed map window: a 3.5 m lane is then about 30 px wide.
+const ZOOM_WIDTH_M: f64 = 50.0;
+
+/// Size (px) of the junction small multiples for `n` junctions.
+fn junctions_size(n: usize) -> (u32, u32) {
+    let (cols, rows) = grid_of(n, 3);
+    (
+        (LEGEND_PX + 520 * cols as u32).max(W),
+        60 + 520 * rows as u32,
+    )
+}
+
+/// Small multiples zoomed on the junctions the vehicle crosses (on a map without junction
+/// geometry: the start, middle and end of its path), lanes at their width.
+fn junctions_plot<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    m: &MapData,
+) -> Result<(), String> {
+    if m.zooms.is_empty() {
+        return message_panel(area, title, "no positions to plot");
+    }
+    let (plot, legend_area) = titled_with_legend(area, title)?;
+    let (cols, rows) = grid_of(m.zooms.len(), 3);
+    for ((label, win), part) in m.zooms.iter().zip(plot.split_evenly((rows, cols)).iter()) {
+        map_panel(part, Some(label), m, *win, true, 3)?;
+    }
+    side_legend(&legend_area, &map_legend(m, true))
+}
+
+/// The junctions a path crosses, in the order crossed (at most `max`): windows around the
+/// internal lanes of each junction (SUMO internal edges `:JUNCTION_N`), widened to at least
+/// `min_width_m` so that lanes of 3 to 4 m show as bands.
+fn crossed_junctions(
+    map: &RoadMap,
+    path: &[(f64, f64)],
+    max: usize,
+    min_width_m: f64,
+) -> Vec<(String, Window)> {
+    let mut boxes: BTreeMap<&str, Window> = BTreeMap::new();
+    for l in map
+        .lanes
+        .iter()
+        .filter(|l| l.allows_vehicles && l.function == crate::map::EdgeFunction::Internal)
+    {
+        let id = l.edge_id.trim_start_matches(':');
+        let junction = id.rsplit_once('_').map_or(id, |(j, _)| j);
+        let b = boxes.entry(junction).or_insert(Window {
+            x0: f64::INFINITY,
+            x1: f64::NEG_INFINITY,
+            y0: f64::INFINITY,
+            y1: f64::NEG_INFINITY,
+        });
+        for p in &l.shape {
+            b.x0 = b.x0.min(p[0]);
+            b.x1 = b.x1.max(p[0]);
+            b.y0 = b.y0.min(p[1]);
+            b.y1 = b.y1.max(p[1]);
         }
     }
-    for (method, v) in &m.estimates {
-        let c = method_color(method);
-        chart
-            .draw_series(v.iter().map(|&p| Circle::new(p, 2, c.filled())))
-            .map_err(e)?
-            .label(method.clone())
-            .legend(move |(x, y)| Circle::new((x + 12, y), 5, c.filled()));
-    }
-    chart
-        .draw_series(std::iter::once(PathElement::new(
-            m.truth.clone(),
-            BLACK.stroke_width(2),
-        )))
-        .map_err(e)?
-        .label("truth")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(3)));
-    draw_legend(&mut chart, LABEL_PX, SeriesLabelPosition::UpperLeft)?;
-    Ok(())
+    let mut crossed: Vec<(usize, String, Window)> = boxes
+        .into_iter()
+        .filter_map(|(j, b)| {
+            let (x0, x1) = padded(b.x0, b.x1, 0.0, min_width_m);
+            let (y0, y1) = padded(b.y0, b.y1, 0.0, min_width_m);
+            let inner = Window {
+                x0: b.x0,
+                x1: b.x1,
+                y0: b.y0,
+                y1: b.y1,
+            };
+            let first = path.iter().position(|p| inner.contains(*p))?;
+            Some((first, format!("junction {j}"), Window { x0, x1, y0, y1 }))
+        })
+        .collect();
+    crossed.sort_by(|a, b| a.0.cmp(&b.0).then_with(|| a.1.cmp(&b.1)));
+    crossed
+        .into_iter()
+        .take(max)
+        .map(|(_, l, w)| (l, w))
+        .collect()
 }
 
 /// Renders every plot for every noise model into `dir` (created if needed); returns the files
@@ -596,6 +956,15 @@ pub fn render_all(
         .collect();
     noise_models.sort_unstable();
     noise_models.dedup();
+    let lanes: Vec<MapLane> = map
+        .lanes
+        .iter()
+        .filter(|l| l.allows_vehicles)
+        .map(|l| MapLane {
+            centre: l.shape.iter().map(|p| (p[0], p[1])).collect(),
+            width_m: l.width_m,
+        })
+        .collect();
     let mut written = Vec::new();
     for nm in noise_models {
         let mut examples: Vec<&RunSeries> = data
@@ -636,104 +1005,50 @@ pub fn render_all(
             .collect();
         let title = format!("Horizontal error — {nm}, vehicle {vehicle_label}, {run_label}");
         let stem = dir.join(format!("{file_nm}_horizontal_error"));
+        let y = "horizontal error (m)";
         written.extend(render_both(
             &stem,
-            &|a| {
-                time_series(
-                    a,
-                    &title,
-                    "horizontal error (m)",
-                    &err_lines,
-                    false,
-                    opts.warmup_s,
-                )
-            },
-            &|a| {
-                time_series(
-                    a,
-                    &title,
-                    "horizontal error (m)",
-                    &err_lines,
-                    false,
-                    opts.warmup_s,
-                )
-            },
+            (W, H),
+            &|a| time_series(a, &title, y, &err_lines, false, opts.warmup_s),
+            &|a| time_series(a, &title, y, &err_lines, false, opts.warmup_s),
         )?);
         let title = format!("Covariance determinant — {nm}, vehicle {vehicle_label}, {run_label}");
         let stem = dir.join(format!("{file_nm}_cov_det"));
+        let y = "det of 2-D position covariance (m⁴)";
         written.extend(render_both(
             &stem,
-            &|a| {
-                time_series(
-                    a,
-                    &title,
-                    "det of 2-D position covariance (m⁴)",
-                    &det_lines,
-                    true,
-                    opts.warmup_s,
-                )
-            },
-            &|a| {
-                time_series(
-                    a,
-                    &title,
-                    "det of 2-D position covariance (m⁴)",
-                    &det_lines,
-                    true,
-                    opts.warmup_s,
-                )
-            },
+            (W, H),
+            &|a| time_series(a, &title, y, &det_lines, true, opts.warmup_s),
+            &|a| time_series(a, &title, y, &det_lines, true, opts.warmup_s),
         )?);
 
-        // Common bias: smoothed_static beside rbpf (and rbpf_paper when present).
-        let bias_methods: Vec<&RunSeries> = examples
-            .iter()
-            .copied()
-            .filter(|s| {
-                ["smoothed_static", "rbpf", "rbpf_paper"].contains(&s.method.as_str())
-                    || !s.bias.is_empty()
-            })
-            .filter(|s| s.method != "spp" && s.method != "ekf")
-            .collect();
-        let prn = opts.prn.or_else(|| {
-            let mut counts: BTreeMap<u8, usize> = BTreeMap::new();
-            for s in &bias_methods {
-                for b in &s.bias {
-                    *counts.entry(b.prn).or_default() += 1;
-                }
+        // Common bias: every satellite, the methods that estimate it overlaid.
+        let mut sats: BTreeMap<u8, Vec<BiasSeries>> = BTreeMap::new();
+        for s in examples.iter().filter(|s| !s.bias.is_empty()) {
+            let mut by_prn: BTreeMap<u8, Vec<(f64, f64, f64, bool)>> = BTreeMap::new();
+            for b in &s.bias {
+                by_prn
+                    .entry(b.prn)
+                    .or_default()
+                    .push((b.t_s, b.error_m, b.sigma_m, b.warmup));
             }
-            counts
-                .iter()
-                .max_by_key(|(p, n)| (**n, std::cmp::Reverse(**p)))
-                .map(|(p, _)| *p)
-        });
-        let mut panels: Vec<BiasPanel> = bias_methods
-            .iter()
-            .map(|s| BiasPanel {
-                method: s.method.clone(),
-                points: s
-                    .bias
-                    .iter()
-                    .filter(|b| Some(b.prn) == prn)
-                    .map(|b| (b.t_s, b.error_m, b.sigma_m))
-                    .collect(),
-            })
-            .collect();
-        if panels.is_empty() {
-            panels = ["smoothed_static", "rbpf"]
-                .iter()
-                .map(|m| BiasPanel {
-                    method: m.to_string(),
-                    points: vec![],
-                })
-                .collect();
+            for (prn, points) in by_prn {
+                sats.entry(prn).or_default().push(BiasSeries {
+                    method: s.method.clone(),
+                    points,
+                });
+            }
         }
-        let title = format!("Common-bias estimation error with 2σ bars — {nm}, {run_label}");
+        let sats: Vec<(u8, Vec<BiasSeries>)> = sats.into_iter().collect();
+        let title = format!(
+            "Common-bias estimation error with 2σ bands, per satellite — {nm}, {run_label}"
+        );
         let stem = dir.join(format!("{file_nm}_common_bias"));
         written.extend(render_both(
             &stem,
-            &|a| bias_plot(a, &title, prn, &panels),
-            &|a| bias_plot(a, &title, prn, &panels),
+            bias_size(sats.len()),
+            &|a| bias_plot(a, &title, &sats, opts.warmup_s),
+            &|a| bias_plot(a, &title, &sats, opts.warmup_s),
         )?);
 
         // CDF over all runs.
@@ -751,11 +1066,14 @@ pub fn render_all(
         let title =
             format!("Horizontal error distribution — {nm}, all runs and vehicles after warm-up");
         let stem = dir.join(format!("{file_nm}_error_cdf"));
-        written.extend(render_both(&stem, &|a| cdf_plot(a, &title, &cdf), &|a| {
-            cdf_plot(a, &title, &cdf)
-        })?);
+        written.extend(render_both(
+            &stem,
+            (W, H),
+            &|a| cdf_plot(a, &title, &cdf),
+            &|a| cdf_plot(a, &title, &cdf),
+        )?);
 
-        // Map view.
+        // Map views: the whole network, then the junctions crossed.
         let truth: Vec<(f64, f64)> = examples
             .first()
             .map(|s| {
@@ -766,12 +1084,35 @@ pub fn render_all(
                     .collect()
             })
             .unwrap_or_default();
+        let mut zooms = crossed_junctions(map, &truth, 6, ZOOM_WIDTH_M);
+        if zooms.is_empty() && !truth.is_empty() {
+            // A map without junction geometry: the start, middle and end of the path.
+            let n = truth.len();
+            for (label, i) in [
+                ("start of path", 0),
+                ("middle of path", n / 2),
+                ("end of path", n - 1),
+            ] {
+                let (x, y) = truth[i];
+                let h = 0.5 * ZOOM_WIDTH_M;
+                zooms.push((
+                    label.to_string(),
+                    Window {
+                        x0: x - h,
+                        x1: x + h,
+                        y0: y - h,
+                        y1: y + h,
+                    },
+                ));
+            }
+        }
         let md = MapData {
-            lanes: map
-                .lanes
+            lanes: lanes
                 .iter()
-                .filter(|l| l.allows_vehicles)
-                .map(|l| l.shape.iter().map(|p| (p[0], p[1])).collect())
+                .map(|l| MapLane {
+                    centre: l.centre.clone(),
+                    width_m: l.width_m,
+                })
                 .collect(),
             truth,
             estimates: examples
@@ -787,12 +1128,26 @@ pub fn render_all(
                     )
                 })
                 .collect(),
+            zooms,
         };
         let title = format!("Map view — {nm}, vehicle {vehicle_label}, {run_label}");
         let stem = dir.join(format!("{file_nm}_map"));
-        written.extend(render_both(&stem, &|a| map_plot(a, &title, &md), &|a| {
-            map_plot(a, &title, &md)
-        })?);
+        written.extend(render_both(
+            &stem,
+            (W + 200, H + 200),
+            &|a| map_plot(a, &title, &md),
+            &|a| map_plot(a, &title, &md),
+        )?);
+        let title = format!(
+            "Junctions crossed, lanes at their width — {nm}, vehicle {vehicle_label}, {run_label}"
+        );
+        let stem = dir.join(format!("{file_nm}_map_junctions"));
+        written.extend(render_both(
+            &stem,
+            junctions_size(md.zooms.len()),
+            &|a| junctions_plot(a, &title, &md),
+            &|a| junctions_plot(a, &title, &md),
+        )?);
     }
     Ok(written)
 }
@@ -825,7 +1180,7 @@ mod tests {
             &PlotOptions::default(),
         )
         .unwrap();
-        assert_eq!(files.len(), 10);
+        assert_eq!(files.len(), 12);
         assert!(files
             .iter()
             .all(|f| f.file_name().unwrap().to_str().unwrap().starts_with("a_b_")));

@@ -14,6 +14,7 @@ pub fn root() -> PathBuf {
 //     #[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
 //     #[cfg_attr(coopnav_no_venv, ignore = "needs the virtualenv (.ci/install.sh)")]
 //     #[cfg_attr(coopnav_no_rnx2rtkp, ignore = "needs RTKLIB's rnx2rtkp (.ci/install.sh)")]
+//     #[cfg_attr(coopnav_no_chromium, ignore = "needs chromium (.ci/install.sh)")]
 //
 // Under CI (`CI` set) build.rs sets none of them, so the helpers below fail the test instead.
 
@@ -71,6 +72,14 @@ pub fn venv_for_extra_check() -> Option<PathBuf> {
 pub fn require_rnx2rtkp() {
     if Command::new("rnx2rtkp").arg("-?").output().is_err() {
         missing("RTKLIB's rnx2rtkp");
+    }
+}
+
+/// Fails the test unless Debian's `chromium` can be run (tests using it carry
+/// `cfg_attr(coopnav_no_chromium, ignore = ...)`).
+pub fn require_chromium() {
+    if Command::new("chromium").arg("--version").output().is_err() {
+        missing("chromium");
     }
 }
 

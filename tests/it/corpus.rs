@@ -530,7 +530,10 @@ fn bad_configurations_are_refused_in_one_line() {
 /// fewer satellites. Real files, read
 /// in place; the reduced navigation file is written to a temporary directory.
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn satellite_without_ephemeris_is_skipped() {
     let td = common::testdata();
     let obs = td.join("rinex/rtklib_0759/07590920.05o");
@@ -619,7 +622,10 @@ fn satellite_without_ephemeris_is_skipped() {
 /// so nothing can be solved: exit 2, one line naming the navigation file and why (with both
 /// time spans), and no CSV.
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn ephemerides_out_of_validity_are_an_error_naming_the_nav_file() {
     let td = common::testdata();
     let obs = td.join("rinex/rtklib_0759/07590920.05o");

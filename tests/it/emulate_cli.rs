@@ -174,7 +174,10 @@ const HORIZONTAL_RMS_BUDGET_M: f64 = 5.0;
 const HORIZONTAL_MEAN_BUDGET_M: f64 = 3.0;
 
 #[test]
-#[cfg_attr(coopnav_no_rnx2rtkp, ignore = "needs RTKLIB's rnx2rtkp (.ci/install.sh)")]
+#[cfg_attr(
+    coopnav_no_rnx2rtkp,
+    ignore = "needs RTKLIB's rnx2rtkp (.ci/install.sh)"
+)]
 fn rtklib_solves_an_emulated_log_within_the_error_budget() {
     common::require_rnx2rtkp();
     let tmp = tempfile::tempdir().unwrap();

@@ -197,7 +197,10 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
 }
 
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn spp_agrees_with_rtklib_on_real_rinex2_file() {
     let td = common::testdata();
     let r = td.join("rinex");
@@ -216,7 +219,10 @@ fn spp_agrees_with_rtklib_on_real_rinex2_file() {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn spp_agrees_with_rtklib_on_real_rinex3_mixed_file() {
     let td = common::testdata();
     let r = td.join("rinex/nya1_2024124");
@@ -235,7 +241,10 @@ fn spp_agrees_with_rtklib_on_real_rinex3_mixed_file() {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn real_files_read_as_rinex_says() {
     let td = common::testdata();
     let r = td.join("rinex");
@@ -472,7 +481,10 @@ fn rtklib_solves_our_rinex_like_coopnav_and_the_truth() {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn georinex_reads_our_rinex_to_the_same_values() {
     let venv = common::venv();
     let dir = tempfile::tempdir().unwrap();
@@ -758,7 +770,10 @@ const MAX_SATPOS_VS_RTKLIB_M: f64 = 0.005;
 const MAX_SATCLOCK_VS_RTKLIB_NS: f64 = 0.002;
 
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn orbits_and_clocks_match_rtklib_on_a_real_nav_file() {
     let td = common::testdata();
     let nav = read_nav(td.join("rinex/rtklib_0759/07590920.05n")).unwrap();
@@ -785,7 +800,10 @@ const MAX_CONSTRAINED_HEIGHT_DEVIATION_M: f64 = 0.1;
 const MAX_CONSTRAINED_MEAN_HORIZONTAL_VS_HEADER_M: f64 = 0.3;
 
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn spp_height_constraint_holds_the_maps_height_on_a_real_file() {
     let td = common::testdata();
     let r = td.join("rinex/nya1_2024124");

@@ -268,6 +268,8 @@ fn mcap_files_pass_the_independent_python_checks() {
             "/truth/fix",
             "--require",
             "/estimate/common_bias",
+            "--require",
+            "/estimate/error",
         ])
         .args(&a);
     let (code, stdout, stderr) = common::run(&mut cmd);
@@ -277,8 +279,8 @@ fn mcap_files_pass_the_independent_python_checks() {
         4,
         "{stdout}"
     );
-    // Per file: 300 epochs x (fix, pose, tf, state, truth fix, common bias) + the lane scene.
-    assert!(stdout.contains(": 1801 messages"), "{stdout}");
+    // Per file: 300 epochs x (fix, pose, tf, state, truth fix, error, common bias) + the lanes.
+    assert!(stdout.contains(": 2101 messages"), "{stdout}");
 }
 
 #[test]
@@ -316,7 +318,11 @@ fn csv_and_tum_exports_round_trip() {
     assert_eq!(output::read_estimates_csv(&csv).unwrap(), est);
     let veh0: Vec<_> = est.iter().filter(|e| e.vehicle == "veh0").collect();
     let tum = dir.join("veh0.tum");
-    output::write_tum(&tum, &output::tum_from_estimates(veh0.iter().copied())).unwrap();
+    output::write_tum(
+        &tum,
+        &output::tum_from_estimates(veh0.iter().copied(), &map()),
+    )
+    .unwrap();
     let text = std::fs::read_to_string(&tum).unwrap();
     assert_eq!(text.lines().count(), EPOCHS);
     for l in text.lines() {
@@ -332,10 +338,9 @@ fn csv_and_tum_exports_round_trip() {
 /// standard error is about 1/sqrt(2*1000) = 2 %).
 const RMS_RELATIVE_BUDGET: f64 = 0.05;
 
-#[test]
-fn scoring_recovers_known_noise_and_writes_report_and_plots() {
-    let map = map();
-    let truth = truth();
+/// Scores the synthetic runs (2 noise models x 2 seeds x 3 methods), checking each run's RMS
+/// and consistency against the noise put in.
+fn synthetic_scorer(map: &RoadMap, truth: &Truth) -> (Scorer, score::Report) {
     let methods = [
         ("static", 2.4, 1.0),
         ("smoothed_static", 0.8, 0.8),
@@ -350,11 +355,11 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
                 } else {
                     1.0
                 };
-                let est = estimates(&truth, sigma * scale, *reported, seed * 10 + i as u64);
+                let est = estimates(truth, sigma * scale, *reported, seed * 10 + i as u64);
                 let bias = if *method == "static" {
                     vec![]
                 } else {
-                    common_bias(&truth, sigma * 0.5, seed)
+                    common_bias(truth, sigma * 0.5, seed)
                 };
                 let run = format!("seed-{seed}");
                 let row = scorer
@@ -365,8 +370,8 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
                         seed: Some(seed),
                         estimates: &est,
                         common_bias: &bias,
-                        truth: &truth,
-                        map: &map,
+                        truth,
+                        map,
                         run_time_s: Some(0.5),
                     })
                     .unwrap();
@@ -388,16 +393,37 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
         scenario: "synthetic-intersection".into(),
         configuration: serde_json::json!({"synthetic": true}),
     });
-    let (_keep, dir) = out_dir("score");
-    score::write_report(&dir, &report).unwrap();
+    (scorer, report)
+}
+
+/// Writes report.json, report.md, the plots and report.html of the synthetic runs into `dir`;
+/// returns the plot files.
+fn write_synthetic_report(
+    dir: &Path,
+    map: &RoadMap,
+    scorer: &Scorer,
+    report: &score::Report,
+) -> Vec<PathBuf> {
+    score::write_report(dir, report).unwrap();
     let files = score::render_all(
         &dir.join("plots"),
         scorer.plot_data(),
-        &map,
+        map,
         &scorer.plot_options(),
     )
     .unwrap();
-    assert_eq!(files.len(), 2 * 5 * 2);
+    score::write_html(dir, report, &files).unwrap();
+    files
+}
+
+#[test]
+fn scoring_recovers_known_noise_and_writes_report_and_plots() {
+    let map = map();
+    let truth = truth();
+    let (scorer, report) = synthetic_scorer(&map, &truth);
+    let (_keep, dir) = out_dir("score");
+    let files = write_synthetic_report(&dir, &map, &scorer, &report);
+    assert_eq!(files.len(), 2 * 6 * 2);
     for f in &files {
         let len = std::fs::metadata(f).unwrap().len();
         assert!(len > 5_000, "{} is only {len} bytes", f.display());
@@ -425,6 +451,368 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
         ),
         report
     );
+}
+
+/// Every `data-field` / `data-mean` cell of an HTML page: (attribute name, value, cell text).
+fn number_cells(html: &str) -> Vec<(String, String, String)> {
+    let mut out = Vec::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<td data-") {
+        rest = &rest[i + 9..];
+        let (name, after) = rest.split_once("=\"").unwrap();
+        let (value, after) = after.split_once('"').unwrap();
+        let text_start = after.find('>').unwrap() + 1;
+        let text_end = after.find("</td>").unwrap();
+        out.push((
+            name.to_string(),
+            value.to_string(),
+            after[text_start..text_end].to_string(),
+        ));
+        rest = &after[text_end..];
+    }
+    out
+}
+
+/// The numbers in a cell's text ("0.42 ± 0.01", "93.0 %", "1.20e-3 ± 4.0e-4").
+fn numbers(text: &str) -> Vec<String> {
+    text.split(|c: char| c == '±' || c == '%' || c.is_whitespace())
+        .filter(|t| !t.is_empty())
+        .map(String::from)
+        .collect()
+}
+
+/// Whether `shown` is `value` rounded as shown (decimals, or three significant digits in
+/// scientific notation).
+fn shown_as(shown: &str, value: f64) -> bool {
+    let parsed: f64 = shown.parse().unwrap_or(f64::NAN);
+    match shown.split_once('e') {
+        Some((mantissa, exp)) => {
+            let digits = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+            let exp: i32 = exp.parse().unwrap();
+            (parsed - value).abs() <= 0.5 * 10f64.powi(exp - digits) * 1.001
+        }
+        None => {
+            let digits = shown.split_once('.').map_or(0, |(_, d)| d.len());
+            format!("{value:.digits$}") == shown
+                || (parsed - value).abs() <= 0.5 * 10f64.powi(-(digits as i32)) + 1e-12
+        }
+    }
+}
+
+/// Decodes an 8-bit RGB or RGBA PNG (what Chromium's screenshots are) into RGB pixels.
+fn decode_png(bytes: &[u8]) -> (usize, usize, Vec<[u8; 3]>) {
+    use std::io::Read;
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
+    let (mut w, mut h, mut channels) = (0usize, 0usize, 0usize);
+    let mut idat = Vec::new();
+    let mut i = 8;
+    while i + 8 <= bytes.len() {
+        let len = u32::from_be_bytes(bytes[i..i + 4].try_into().unwrap()) as usize;
+        let kind = &bytes[i + 4..i + 8];
+        let data = &bytes[i + 8..i + 8 + len];
+        match kind {
+            b"IHDR" => {
+                w = u32::from_be_bytes(data[0..4].try_into().unwrap()) as usize;
+                h = u32::from_be_bytes(data[4..8].try_into().unwrap()) as usize;
+                assert_eq!(data[8], 8, "bit depth");
+                assert_eq!(data[12], 0, "interlaced");
+                channels = match data[9] {
+                    2 => 3,
+                    6 => 4,
+                    t => panic!("PNG colour type {t}"),
+                };
+            }
+            b"IDAT" => idat.extend_from_slice(data),
+            _ => {}
+        }
+        i += 12 + len;
+    }
+    let mut raw = Vec::new();
+    flate2::read::ZlibDecoder::new(&idat[..])
+        .read_to_end(&mut raw)
+        .unwrap();
+    let stride = w * channels;
+    let mut prev = vec![0u8; stride];
+    let mut px = Vec::with_capacity(w * h);
+    for row in raw.chunks(stride + 1).take(h) {
+        let (filter, line) = (row[0], &row[1..]);
+        let mut cur = vec![0u8; stride];
+        for x in 0..stride {
+            let a = if x >= channels {
+                cur[x - channels] as i32
+            } else {
+                0
+            };
+            let b = prev[x] as i32;
+            let c = if x >= channels {
+                prev[x - channels] as i32
+            } else {
+                0
+            };
+            let pred = match filter {
+                0 => 0,
+                1 => a,
+                2 => b,
+                3 => (a + b) / 2,
+                4 => {
+                    let p = a + b - c;
+                    let (pa, pb, pc) = ((p - a).abs(), (p - b).abs(), (p - c).abs());
+                    if pa <= pb && pa <= pc {
+                        a
+                    } else if pb <= pc {
+                        b
+                    } else {
+                        c
+                    }
+                }
+                f => panic!("PNG filter {f}"),
+            };
+            cur[x] = (line[x] as i32 + pred) as u8;
+        }
+        px.extend(cur.chunks(channels).map(|p| [p[0], p[1], p[2]]));
+        prev = cur;
+    }
+    (w, h, px)
+}
+
+/// Runs headless Chromium (the flags this machine needs, a new empty profile) with `args`.
+fn chromium(profile: &Path, args: &[&str]) -> (i32, String, String) {
+    let mut cmd = std::process::Command::new("chromium");
+    cmd.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--hide-scrollbars",
+    ])
+    .arg(format!("--user-data-dir={}", profile.display()))
+    .args(args);
+    common::run(&mut cmd)
+}
+
+#[test]
+#[cfg_attr(coopnav_no_chromium, ignore = "needs chromium (.ci/install.sh)")]
+fn report_html_opens_in_chromium_with_every_image_and_the_numbers_of_report_json() {
+    common::require_chromium();
+    let map = map();
+    let truth = truth();
+    let (scorer, report) = synthetic_scorer(&map, &truth);
+    let (_keep, dir) = out_dir("html");
+    let files = write_synthetic_report(&dir, &map, &scorer, &report);
+    let pngs = files
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "png"))
+        .count();
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    // Self-contained: no address outside the page.
+    for bad in [
+        "src=\"http",
+        "href=\"http",
+        "url(http",
+        "src=\"file",
+        "src=\"plots/",
+    ] {
+        assert!(
+            !html.contains(bad),
+            "report.html refers outside itself: {bad}"
+        );
+    }
+    // Rendered: every image loaded (checked by a script added to a copy of the page).
+    let check = html.replace(
+        "</body>",
+        "<script>window.addEventListener('load', function () {\
+         var i = Array.from(document.images);\
+         var ok = i.filter(function (x) { return x.complete && x.naturalWidth > 0; }).length;\
+         document.body.setAttribute('data-check', 'images ' + ok + '/' + i.length +\
+         ' text ' + document.body.innerText.length);});</script></body>",
+    );
+    let check_path = dir.join("check.html");
+    std::fs::write(&check_path, check).unwrap();
+    let url = |p: &Path| format!("file://{}", p.canonicalize().unwrap().display());
+    let profile = tempfile::tempdir().unwrap();
+    let (code, dom, err) = chromium(profile.path(), &["--dump-dom", &url(&check_path)]);
+    assert_eq!(code, 0, "chromium --dump-dom failed:\n{err}");
+    let attr = dom
+        .split("data-check=\"")
+        .nth(1)
+        .and_then(|r| r.split('"').next())
+        .unwrap_or_else(|| {
+            panic!(
+                "the check script did not run:\n{}",
+                &dom[..dom.len().min(2000)]
+            )
+        });
+    let f: Vec<&str> = attr.split(' ').collect();
+    assert_eq!(f[1], format!("{pngs}/{pngs}"), "images loaded: {attr}");
+    assert!(f[3].parse::<usize>().unwrap() > 2000, "page text: {attr}");
+    // The numbers shown (in the rendered DOM) equal report.json.
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap();
+    let cells = number_cells(&dom);
+    assert!(cells.len() > 100, "only {} number cells", cells.len());
+    for (kind, value, text) in &cells {
+        let scale: f64 = if text.contains('%') { 100.0 } else { 1.0 };
+        let shown = numbers(text);
+        let at = |p: &str| {
+            json.pointer(p)
+                .unwrap_or_else(|| panic!("{p} is not in report.json"))
+                .clone()
+        };
+        match kind.as_str() {
+            "field" => {
+                let v = at(value);
+                if let Some(n) = v.as_f64() {
+                    assert!(
+                        shown_as(&shown[0], n * scale),
+                        "{value}: shown {text}, json {n}"
+                    );
+                } else {
+                    let (m, s) = (v["mean"].as_f64().unwrap(), v["std"].as_f64().unwrap());
+                    assert!(
+                        shown_as(&shown[0], m * scale),
+                        "{value}: shown {text}, mean {m}"
+                    );
+                    assert!(
+                        shown_as(&shown[1], s * scale),
+                        "{value}: shown {text}, std {s}"
+                    );
+                }
+            }
+            "mean" => {
+                let vals: Vec<f64> = value.split(' ').map(|p| at(p).as_f64().unwrap()).collect();
+                let m = vals.iter().sum::<f64>() / vals.len() as f64;
+                assert!(
+                    shown_as(&shown[0], m * scale),
+                    "{value}: shown {text}, mean {m}"
+                );
+            }
+            k => panic!("unknown cell attribute data-{k}"),
+        }
+    }
+    // Every result row of report.json is on the page.
+    for i in 0..json["results"].as_array().unwrap().len() {
+        let p = format!("/results/{i}/horizontal_rms_m");
+        assert!(cells.iter().any(|c| c.1 == p), "{p} not shown");
+    }
+    // A screenshot that is not blank.
+    let shot = dir.join("report_screenshot.png");
+    let (code, _, err) = chromium(
+        profile.path(),
+        &[
+            &format!("--screenshot={}", shot.display()),
+            "--window-size=1400,2400",
+            &url(&dir.join("report.html")),
+        ],
+    );
+    assert_eq!(code, 0, "chromium --screenshot failed:\n{err}");
+    let (w, h, px) = decode_png(&std::fs::read(&shot).unwrap());
+    assert_eq!((w, h), (1400, 2400));
+    let ink = px.iter().filter(|p| p.iter().any(|&c| c < 200)).count();
+    let colours: std::collections::BTreeSet<[u8; 3]> = px.iter().copied().collect();
+    assert!(
+        ink * 100 > px.len(),
+        "screenshot nearly blank: {ink} dark pixels of {}",
+        px.len()
+    );
+    assert!(
+        colours.len() > 20,
+        "screenshot has {} colours",
+        colours.len()
+    );
+}
+
+#[test]
+fn foxglove_layouts_name_only_topics_and_frames_in_their_mcap() {
+    let map = map();
+    let truth = truth();
+    let est = estimates(&truth, 0.4, 0.4, 7);
+    let (_keep, dir) = out_dir("layout");
+    let mcaps = write_mcaps(&dir, &map, &truth, &est, &[]);
+    assert_eq!(mcaps.len(), 4);
+    for mcap in &mcaps {
+        let stem = mcap.file_stem().unwrap().to_str().unwrap();
+        let path = dir.join(format!("{stem}.foxglove-layout.json"));
+        let layout: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap())
+            .unwrap_or_else(|e| panic!("{}: not JSON: {e}", path.display()));
+        let bytes = std::fs::read(mcap).unwrap();
+        let mut topics = std::collections::BTreeSet::new();
+        let mut frames = std::collections::BTreeSet::new();
+        let mut ess = 0usize;
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+            if m.channel.topic == "/tf" {
+                frames.insert(v["child_frame_id"].as_str().unwrap().to_string());
+            }
+            if m.channel.topic == "/estimate/state" {
+                ess += v["diagnostics"]["effective_sample_size"].is_number() as usize;
+            }
+            topics.insert(m.channel.topic.clone());
+        }
+        let c = &layout["configById"];
+        let mut named: Vec<String> = Vec::new();
+        let map_panel = &c["map!coopnav"];
+        named.push(map_panel["followTopic"].as_str().unwrap().into());
+        named.extend(
+            map_panel["topicColors"]
+                .as_object()
+                .unwrap()
+                .keys()
+                .cloned(),
+        );
+        let three_d = &c["3D!coopnav"];
+        named.extend(three_d["topics"].as_object().unwrap().keys().cloned());
+        let mut plotted = Vec::new();
+        for (id, panel) in c.as_object().unwrap() {
+            if id.starts_with("Plot!") {
+                for p in panel["paths"].as_array().unwrap() {
+                    let path = p["value"].as_str().unwrap();
+                    plotted.push(path.to_string());
+                    named.push(path.split('.').next().unwrap().into());
+                }
+            }
+        }
+        for t in [
+            "/estimate/fix",
+            "/truth/fix",
+            "/map/lanes",
+            "/estimate/pose",
+        ] {
+            assert!(
+                named.iter().any(|n| n == t),
+                "{stem}: layout does not show {t}"
+            );
+        }
+        assert!(
+            plotted.contains(&"/estimate/error.horizontal_m".to_string()),
+            "{plotted:?}"
+        );
+        assert!(
+            plotted.contains(&"/estimate/state.diagnostics.effective_sample_size".to_string()),
+            "{plotted:?}"
+        );
+        for t in &named {
+            assert!(
+                topics.contains(t),
+                "{stem}: layout names {t}, not in the MCAP {topics:?}"
+            );
+        }
+        let follow = three_d["followTf"].as_str().unwrap();
+        assert!(
+            frames.contains(follow),
+            "{stem}: 3D panel follows {follow}, /tf has {frames:?}"
+        );
+        // The layout's panels are all placed.
+        let placed = layout["layout"].to_string();
+        for id in c.as_object().unwrap().keys() {
+            assert!(placed.contains(id.as_str()), "{id} not in the layout tree");
+        }
+        assert!(ess > 0, "{stem}: no effective sample size to plot");
+    }
 }
 
 #[test]

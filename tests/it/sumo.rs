@@ -124,7 +124,10 @@ fn inspect_ok(path: &Path) -> String {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_testdata, ignore = "needs ../shared/testdata beside the checkout")]
+#[cfg_attr(
+    coopnav_no_testdata,
+    ignore = "needs ../shared/testdata beside the checkout"
+)]
 fn shared_testdata_networks_import() {
     let td = common::testdata();
     let dir = td.join("sumo-nets");
@@ -151,7 +154,10 @@ fn shared_testdata_networks_import() {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn sumo_package_city_networks_import_in_place() {
     let venv = common::venv();
     let game = sumo_home(&venv).join("tools/game");
@@ -229,7 +235,10 @@ fn netgenerate(venv: &Path, name: &str, args: &[&str]) -> Generated {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn netgenerate_modes_import() {
     let venv = common::venv();
     let cases: &[(&str, &[&str])] = &[
@@ -324,7 +333,10 @@ fn netgenerate_modes_import() {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn netconvert_variants_import() {
     let venv = common::venv();
     let base = netgenerate(
@@ -426,7 +438,10 @@ fn netconvert_variants_import() {
 }
 
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
     let venv = common::venv();
     let dir = tempfile::tempdir().unwrap();
@@ -478,7 +493,10 @@ fn netconvert_elevation_gives_mixed_2d_3d_shapes() {
 /// Known points: SUMO (through the PROJ library) projects lon/lat nodes with a UTM proj string;
 /// coopnav must put the same geodetic points at the same net coordinates.
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn utm_and_tmerc_match_sumo_projection() {
     let venv = common::venv();
     let dir = tempfile::tempdir().unwrap();
@@ -605,7 +623,10 @@ fn entity_declarations_are_not_expanded() {
 
 /// A real SUMO run: every sample of the trace is checked against the network it ran on.
 #[test]
-#[cfg_attr(coopnav_no_venv, ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)")]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
 fn sumo_trace_imports_and_matches_its_network() {
     let venv = common::venv();
     let g = netgenerate(

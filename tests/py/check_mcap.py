@@ -30,6 +30,7 @@ EXPECTED_SCHEMA = {
     "/map/lanes": "foxglove.SceneUpdate",
     "/estimate/state": "coopnav.VehicleState",
     "/estimate/common_bias": "coopnav.CommonBias",
+    "/estimate/error": "coopnav.EstimateError",
 }
 
 
