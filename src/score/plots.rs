@@ -668,9 +668,11 @@ fn bias_plot<DB: DrawingBackend>(
                 .draw_series(bars.map(|(a, b)| PathElement::new(vec![a, b], c.mix(0.12))))
                 .map_err(e)?;
             let line: Vec<(f64, f64)> = s.points.iter().map(|p| (p.0, p.1)).collect();
+            // One pixel wide: the bitmap backend draws wider lines as polygons, and steep
+            // segments of those spill beyond the panel.
             for run in win.clip_polyline(&line) {
                 chart
-                    .draw_series(std::iter::once(PathElement::new(run, c.stroke_width(2))))
+                    .draw_series(std::iter::once(PathElement::new(run, c.stroke_width(1))))
                     .map_err(e)?;
             }
         }
