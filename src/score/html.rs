@@ -281,8 +281,8 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
     let _ = writeln!(s, "</table>");
 
     // Common biases per satellite.
-    let mut sats: BTreeMap<((usize, String), (usize, String), u8), Vec<(usize, usize)>> =
-        BTreeMap::new();
+    type SatKey = ((usize, String), (usize, String), u8);
+    let mut sats: BTreeMap<SatKey, Vec<(usize, usize)>> = BTreeMap::new();
     for (i, run) in r.runs.iter().enumerate() {
         for (k, b) in run.common_bias.iter().enumerate() {
             sats.entry((
