@@ -5,9 +5,9 @@
 //! vehicle-count scaling (4-40 vehicles: the scenario's four repeated, in groups of at most 4
 //! as by default, and as one group with `groups.max_vehicles = 0`).
 //! Run: `cargo bench --bench rbpf`.
-use coopnav::estimate::synthetic::{generate, Scenario, ScenarioParams};
 use coopnav::estimate::{build, Context, Estimator, EstimatorConfig, GroupEpoch};
 use coopnav::frames::NetProjection;
+use coopnav::testkit::synthetic::{generate, Scenario, ScenarioParams};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::time::{Duration, Instant};
 

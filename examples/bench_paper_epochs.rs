@@ -1,8 +1,8 @@
 //! Runs the paper-configured RBPF over the synthetic scenario on one thread and prints epochs
 //! per second (a profiling target; the criterion bench `rbpf` is the measurement of record):
 //! `cargo run --release --example bench_paper_epochs -- [rbpf|rbpf_paper] [epochs]`.
-use coopnav::estimate::synthetic::{generate, run_method, ScenarioParams};
 use coopnav::estimate::EstimatorConfig;
+use coopnav::testkit::synthetic::{generate, run_method, ScenarioParams};
 
 fn main() {
     let method = std::env::args()

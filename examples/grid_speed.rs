@@ -2,8 +2,8 @@
 //! traces/grid.fcd.xml.gz, `realistic` preset, emulated in memory):
 //! `cargo run --release --example grid_speed -- [method] [seconds] [threads] [--config FILE]
 //! [--per-vehicle N]` (N: print the N worst vehicles' RMS and consistency).
-use coopnav::estimate::emulated::EmulatedScenario;
 use coopnav::estimate::EstimatorConfig;
+use coopnav::testkit::emulated::EmulatedScenario;
 use std::path::Path;
 
 fn main() {

@@ -5,8 +5,8 @@
 //! [--config FILE] [--per-vehicle] [--seed-list 3,11,17] [--est-seed N] [--preset NAME]`.
 //! `--seed-list` replaces 1..=seeds by the listed emulator seeds; `--est-seed` fixes the
 //! estimator seed (default: the emulator seed; `coopnav reproduce` uses the config's seed, 1).
-use coopnav::estimate::emulated::EmulatedScenario;
 use coopnav::estimate::{EstimatorConfig, METHODS};
+use coopnav::testkit::emulated::EmulatedScenario;
 use std::path::Path;
 
 /// Paper Table 2 (multipath-free, multipath) horizontal RMS (m).

@@ -2,8 +2,8 @@
 //! several seeds and both of the paper's noise models:
 //! `cargo run --release --example synthetic_table -- [seeds] [epochs] [--braking] [--only METHOD]
 //! [--config FILE]`.
-use coopnav::estimate::synthetic::{evaluate, generate, run_method, ScenarioParams};
 use coopnav::estimate::{EstimatorConfig, METHODS};
+use coopnav::testkit::synthetic::{evaluate, generate, run_method, ScenarioParams};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

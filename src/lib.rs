@@ -17,4 +17,7 @@ pub mod output;
 pub mod pipeline;
 pub mod score;
 pub mod sumo;
+#[cfg(any(test, feature = "testkit"))]
+pub mod testkit;
+pub mod trajectory;
 pub mod util;

@@ -9,6 +9,7 @@
 use super::input::{Measurement, VehicleEpoch};
 use super::EstimateError;
 use crate::frames::NetProjection;
+use crate::gnss::observation;
 use nalgebra::{Matrix3, Matrix3x2, Vector3};
 
 /// One satellite as one vehicle sees it at one epoch.
@@ -16,7 +17,7 @@ use nalgebra::{Matrix3, Matrix3x2, Vector3};
 pub struct SatGeom {
     /// PRN.
     pub prn: u8,
-    /// Satellite position (ECEF, receive frame) (m).
+    /// Satellite position (ECEF of the transmission time) (m).
     pub sat_m: Vector3<f64>,
     /// Corrected pseudo-range (m): range + receiver clock + C^j + noise.
     pub rho_m: f64,
@@ -75,14 +76,16 @@ impl VehicleGeometry {
         self.p0 + self.jac * nalgebra::Vector2::new(x - self.xy0[0], y - self.xy0[1])
     }
 
-    /// Geometric range to satellite `k` and its derivatives d/dx, d/dy.
+    /// Geometric range to satellite `k` (Sagnac included, [`observation::range_m`]) and its
+    /// derivatives d/dx, d/dy.
     #[inline]
     pub fn range_and_grad(&self, k: usize, p: &Vector3<f64>) -> (f64, f64, f64) {
-        let d = p - self.sats[k].sat_m;
+        let s = &self.sats[k].sat_m;
+        let d = p - s;
         let r = d.norm();
-        let u = d / r;
+        let u = d / r + observation::sagnac_gradient(s);
         let g = u.transpose() * self.jac;
-        (r, g[0], g[1])
+        (r + observation::sagnac_m(s, p), g[0], g[1])
     }
 }
 

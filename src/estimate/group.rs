@@ -488,8 +488,8 @@ impl Estimator for Grouped {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::estimate::synthetic::{generate, Scenario, ScenarioParams};
     use crate::estimate::VehicleEstimate;
+    use crate::testkit::synthetic::{generate, Scenario, ScenarioParams};
 
     fn t(s: f64) -> GpsTime {
         GpsTime::new(2300, 1000.0 + s)

@@ -3,9 +3,8 @@
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
 use crate::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
-use crate::gnss::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
-use crate::gnss::orbit::{sat_state, select_ephemeris};
-use crate::gnss::{NavData, ObsEpoch, C_MPS, OMEGA_E_DOT_RAD_S};
+use crate::gnss::observation::{self, az_el_rad, enu_rows, Atmosphere};
+use crate::gnss::{NavData, ObsEpoch, C_MPS};
 use nalgebra::Vector3;
 
 /// One pseudo-range with the satellite's state and the broadcast corrections.
@@ -15,8 +14,9 @@ pub struct Measurement {
     pub prn: u8,
     /// Measured pseudo-range (m).
     pub pseudorange_m: f64,
-    /// Satellite position at transmission time, expressed in the ECEF frame of the reception
-    /// time (Earth rotation during the signal's flight applied) (m).
+    /// Satellite position at transmission time, in the ECEF frame of the transmission time
+    /// (m). The range to a receiver is [`Measurement::range_m`]: the Earth's rotation during
+    /// the signal's flight enters as the Sagnac term ([`observation::range_m`]).
     pub sat_pos_ecef_m: Vector3<f64>,
     /// Satellite clock offset (s), relativity and TGD included: add `c * sat_clock_s`.
     pub sat_clock_s: f64,
@@ -33,6 +33,11 @@ impl Measurement {
     /// clock + common bias C^j + noise.
     pub fn corrected_m(&self) -> f64 {
         self.pseudorange_m + C_MPS * self.sat_clock_s - self.iono_m - self.tropo_m
+    }
+
+    /// Geometric range (m) from a receiver at `rx_ecef_m` to the satellite, Sagnac included.
+    pub fn range_m(&self, rx_ecef_m: &Vector3<f64>) -> f64 {
+        observation::range_m(&self.sat_pos_ecef_m, rx_ecef_m)
     }
 }
 
@@ -54,61 +59,28 @@ pub struct GroupEpoch {
     pub vehicles: Vec<VehicleEpoch>,
 }
 
-/// Builds one vehicle's measurements from a RINEX observation epoch and the navigation data.
+/// Builds one vehicle's measurements from a RINEX observation epoch and the navigation data,
+/// with the shared observation model ([`observation`]).
 ///
 /// `approx` is the receiver's approximate position (e.g. the map centre), used for the
 /// elevation and the atmosphere models. Satellites without a valid ephemeris, with a zero
 /// (missing) pseudo-range or below the horizon are left out.
 pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic) -> VehicleEpoch {
-    let frame = LocalFrame::new(*approx);
     let rx = approx.to_ecef();
+    let enu = enu_rows(approx);
+    let atmosphere = Atmosphere::new(nav, true, true);
     let mut meas = Vec::with_capacity(obs.sats.len());
-    for s in &obs.sats {
-        if !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1.0e6) {
-            continue;
-        }
-        let Some(eph) = select_ephemeris(&nav.ephemerides, s.prn, &obs.time) else {
-            continue;
-        };
-        // Transmission time = reception time - pseudo-range / c - satellite clock (twice, so
-        // the clock is evaluated at the right time).
-        let mut t_tx = obs.time.add_s(-s.pseudorange_m / C_MPS);
-        let clk0 = sat_state(eph, &t_tx).clock_s;
-        t_tx = t_tx.add_s(-clk0);
-        let st = sat_state(eph, &t_tx);
-        // Earth rotation during the flight time: rotate the satellite into the receive frame.
-        let tau = (st.pos_m - rx).norm() / C_MPS;
-        let a = OMEGA_E_DOT_RAD_S * tau;
-        let (sa, ca) = a.sin_cos();
-        let p = Vector3::new(
-            ca * st.pos_m.x + sa * st.pos_m.y,
-            -sa * st.pos_m.x + ca * st.pos_m.y,
-            st.pos_m.z,
-        );
-        let enu = frame.ecef_to_enu(&p);
-        let el = (enu.z / enu.norm()).asin();
+    for s in observation::epoch_satellites(obs, nav) {
+        let (az, el) = az_el_rad(&enu, &(s.pos_ecef_m - rx).normalize());
         if el <= 0.0 {
             continue;
         }
-        let az = enu.x.atan2(enu.y);
-        let iono = match (nav.iono_alpha, nav.iono_beta) {
-            (Some(al), Some(be)) => klobuchar_delay_m(
-                &al,
-                &be,
-                approx.lat_rad,
-                approx.lon_rad,
-                az,
-                el,
-                obs.time.tow_s,
-            ),
-            _ => 0.0,
-        };
-        let tropo = saastamoinen_delay_m(approx.lat_rad, approx.height_m, el);
+        let (iono, tropo) = atmosphere.delays_m(approx, az, el, obs.time.tow_s);
         meas.push(Measurement {
-            prn: s.prn,
+            prn: s.eph.prn,
             pseudorange_m: s.pseudorange_m,
-            sat_pos_ecef_m: p,
-            sat_clock_s: st.clock_s,
+            sat_pos_ecef_m: s.pos_ecef_m,
+            sat_clock_s: s.clock_s,
             iono_m: iono,
             tropo_m: tropo,
             elevation_rad: el,
@@ -169,43 +141,28 @@ pub fn group_epochs(
 mod tests {
     use super::*;
     use crate::frames::DEFAULT_ORIGIN;
+    use crate::gnss::observation::light_time_geometry;
     use crate::gnss::{ObsHeader, ObsLog, SatObs};
 
     #[test]
     fn builder_undoes_light_time_earth_rotation_and_satellite_clock() {
-        let ephs = crate::estimate::synthetic::constellation(2300);
-        let rx = DEFAULT_ORIGIN.to_ecef();
         let t_rx = GpsTime::new(2300, 30_000.0);
-        let nav = NavData {
-            ephemerides: ephs.clone(),
-            ..Default::default()
-        };
+        let nav = crate::testkit::constellation(t_rx);
+        let rx = DEFAULT_ORIGIN.to_ecef();
         let mut sats = Vec::new();
         let mut expect = Vec::new();
-        for e in &ephs {
-            let mut tau = 0.07;
-            let mut p = Vector3::zeros();
-            for _ in 0..10 {
-                let s = sat_state(e, &t_rx.add_s(-tau));
-                let a = OMEGA_E_DOT_RAD_S * tau;
-                p = Vector3::new(
-                    a.cos() * s.pos_m.x + a.sin() * s.pos_m.y,
-                    -a.sin() * s.pos_m.x + a.cos() * s.pos_m.y,
-                    s.pos_m.z,
-                );
-                tau = (p - rx).norm() / C_MPS;
-            }
-            if elevation_rad(&rx, &p) <= 0.0 {
+        for e in nav.ephemerides.iter().filter(|e| e.toe_s == 28_800.0) {
+            let (s, rho, _) = light_time_geometry(e, &t_rx, &rx);
+            if elevation_rad(&rx, &s.pos_m) <= 0.0 {
                 continue;
             }
-            let clk = sat_state(e, &t_rx.add_s(-tau)).clock_s;
             sats.push(SatObs {
                 prn: e.prn,
-                pseudorange_m: C_MPS * tau - C_MPS * clk,
+                pseudorange_m: rho - C_MPS * s.clock_s,
                 doppler_hz: None,
                 snr_dbhz: None,
             });
-            expect.push((e.prn, (p - rx).norm()));
+            expect.push((e.prn, rho));
         }
         assert!(sats.len() >= 4);
         let log = ObsLog {
@@ -225,11 +182,7 @@ mod tests {
         for m in &g[0].vehicles[0].meas {
             let want = expect.iter().find(|(p, _)| *p == m.prn).unwrap().1;
             let got = m.corrected_m() + m.iono_m + m.tropo_m;
-            assert!(
-                (got - (m.sat_pos_ecef_m - rx).norm()).abs() < 1e-3,
-                "prn {}",
-                m.prn
-            );
+            assert!((got - m.range_m(&rx)).abs() < 1e-3, "prn {}", m.prn);
             assert!((got - want).abs() < 1e-3, "prn {}: {got} vs {want}", m.prn);
         }
     }

@@ -13,14 +13,12 @@
 pub mod cmm;
 pub mod config;
 pub mod ekf;
-pub mod emulated;
 pub mod geom;
 pub mod group;
 pub mod input;
 pub mod rbpf;
 pub mod resample;
 mod single;
-pub mod synthetic;
 
 pub use config::{ConfigError, EstimatorConfig};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};

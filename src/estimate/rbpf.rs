@@ -1522,7 +1522,7 @@ mod tests {
         );
     }
 
-    fn synthetic_filter(seed: u64) -> (crate::estimate::synthetic::Scenario, Rbpf) {
+    fn synthetic_filter(seed: u64) -> (crate::testkit::synthetic::Scenario, Rbpf) {
         synthetic_filter_with(seed, 150, |_| {})
     }
 
@@ -1532,8 +1532,8 @@ mod tests {
         seed: u64,
         epochs: usize,
         tweak: impl FnOnce(&mut EstimatorConfig),
-    ) -> (crate::estimate::synthetic::Scenario, Rbpf) {
-        use crate::estimate::synthetic::{generate, ScenarioParams};
+    ) -> (crate::testkit::synthetic::Scenario, Rbpf) {
+        use crate::testkit::synthetic::{generate, ScenarioParams};
         let s = generate(&ScenarioParams {
             seed,
             epochs,

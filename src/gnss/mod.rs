@@ -6,6 +6,7 @@
 //! (emulator/, truth).
 pub mod atmosphere;
 pub mod emulator;
+pub mod observation;
 pub mod orbit;
 pub mod rinex;
 pub mod spp;

@@ -12,9 +12,9 @@
 //! # References
 //! - IS-GPS-200: user range, clock and ephemeris algorithms.
 //! - T. Takasu, RTKLIB ver. 2.4.2 Manual, Appendix E.6 (code positioning, error model).
-use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
-use super::orbit::{sat_state, select_ephemeris};
-use super::{GpsEphemeris, NavData, ObsEpoch, ObsLog, C_MPS, OMEGA_E_DOT_RAD_S};
+use super::observation::{self, az_el_rad, enu_rows, Atmosphere};
+use super::orbit::select_ephemeris;
+use super::{NavData, ObsEpoch, ObsLog, C_MPS};
 use crate::frames::{ecef_to_geodetic, Geodetic};
 use nalgebra::{Matrix4, Vector3, Vector4};
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -196,29 +196,6 @@ fn ura_m(sv_accuracy_m: f64) -> f64 {
         .unwrap_or(6144.0)
 }
 
-/// Satellite position and clock at the transmission time of a pseudo-range received at
-/// `t_rx`: transmission time from the pseudo-range and the clock polynomial (as RTKLIB).
-fn prepare(eph: &GpsEphemeris, t_rx: &crate::frames::GpsTime, pr_m: f64) -> Prepared {
-    let t0 = t_rx.add_s(-pr_m / C_MPS);
-    // Clock polynomial iterated for the transmission time (relativity and TGD left to the
-    // state below).
-    let ts = t0.diff_s(&eph.toc);
-    let mut t = ts;
-    for _ in 0..2 {
-        t = ts - (eph.af0_s + eph.af1 * t + eph.af2 * t * t);
-    }
-    let dts = eph.af0_s + eph.af1 * t + eph.af2 * t * t;
-    let tx = t0.add_s(-dts);
-    let s = sat_state(eph, &tx);
-    Prepared {
-        prn: eph.prn,
-        pr_m,
-        pos_m: s.pos_m,
-        clock_s: s.clock_s,
-        ura_m: ura_m(eph.sv_accuracy_m),
-    }
-}
-
 fn chi2_threshold(dof: usize) -> f64 {
     static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
     let t = TABLE.get_or_init(|| {
@@ -250,25 +227,19 @@ pub fn solve_epoch(
 ) -> Result<SppFix, SppError> {
     let mut prepared = [None::<Prepared>; MAX_SATS];
     let mut n_prep = 0;
-    for s in &epoch.sats {
-        if n_prep >= MAX_SATS || !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1e6) {
-            continue;
-        }
-        if let Some(eph) = select_ephemeris(&nav.ephemerides, s.prn, &epoch.time) {
-            let p = prepare(eph, &epoch.time, s.pseudorange_m);
-            // A degenerate ephemeris (e.g. zero semi-major axis) must not poison the fix.
-            if p.pos_m.iter().all(|v| v.is_finite()) && p.clock_s.is_finite() {
-                prepared[n_prep] = Some(p);
-                n_prep += 1;
-            }
-        }
+    for s in observation::epoch_satellites(epoch, nav).take(MAX_SATS) {
+        prepared[n_prep] = Some(Prepared {
+            prn: s.eph.prn,
+            pr_m: s.pseudorange_m,
+            pos_m: s.pos_ecef_m,
+            clock_s: s.clock_s,
+            ura_m: ura_m(s.eph.sv_accuracy_m),
+        });
+        n_prep += 1;
     }
     let sats = &prepared[..n_prep];
     let mask_rad = cfg.elevation_mask_deg.to_radians();
-    let iono = match (cfg.use_iono, nav.iono_alpha, nav.iono_beta) {
-        (true, Some(a), Some(b)) => Some((a, b)),
-        _ => None,
-    };
+    let atmosphere = Atmosphere::new(nav, cfg.use_iono, cfg.use_tropo);
     let mut x = Vector4::zeros();
     if let Some(p) = prior.filter(|p| p.iter().all(|v| v.is_finite())) {
         x.fixed_rows_mut::<3>(0).copy_from(&p);
@@ -308,8 +279,7 @@ pub fn solve_epoch(
             }
             let e = d / r;
             let (az, el) = if meaningful {
-                let l = Vector3::new(enu[0].dot(&e), enu[1].dot(&e), enu[2].dot(&e));
-                (l.x.atan2(l.y), l.z.clamp(-1.0, 1.0).asin())
+                az_el_rad(&enu, &e)
             } else {
                 (0.0, std::f64::consts::FRAC_PI_2)
             };
@@ -317,28 +287,9 @@ pub fn solve_epoch(
                 continue;
             }
             // Sagnac: Earth rotation during the signal's travel.
-            let rho = r + OMEGA_E_DOT_RAD_S * (s.pos_m.x * rr.y - s.pos_m.y * rr.x) / C_MPS;
+            let rho = r + observation::sagnac_m(&s.pos_m, &rr);
             let (di, dt) = if meaningful {
-                let di = iono
-                    .filter(|_| geo.height_m >= -1e3)
-                    .map(|(a, b)| {
-                        klobuchar_delay_m(
-                            &a,
-                            &b,
-                            geo.lat_rad,
-                            geo.lon_rad,
-                            az,
-                            el,
-                            epoch.time.tow_s,
-                        )
-                    })
-                    .unwrap_or(0.0);
-                let dt = if cfg.use_tropo {
-                    saastamoinen_delay_m(geo.lat_rad, geo.height_m, el)
-                } else {
-                    0.0
-                };
-                (di, dt)
+                atmosphere.delays_m(&geo, az, el, epoch.time.tow_s)
             } else {
                 (0.0, 0.0)
             };
@@ -354,10 +305,10 @@ pub fn solve_epoch(
                     let mut var = a_m * a_m + b_m * b_m / sin_el;
                     if model_terms {
                         var += s.ura_m * s.ura_m + 0.3 * 0.3;
-                        if iono.is_some() {
+                        if atmosphere.has_iono() {
                             var += (0.5 * di) * (0.5 * di);
                         }
-                        if cfg.use_tropo {
+                        if atmosphere.has_tropo() {
                             let t = 0.3 / (el.sin() + 0.1);
                             var += t * t;
                         }
@@ -470,17 +421,6 @@ pub fn solve_epoch(
     })
 }
 
-/// East, north and up unit vectors (ECEF) at a geodetic position.
-fn enu_rows(g: &Geodetic) -> [Vector3<f64>; 3] {
-    let (sl, cl) = g.lat_rad.sin_cos();
-    let (so, co) = g.lon_rad.sin_cos();
-    [
-        Vector3::new(-so, co, 0.0),
-        Vector3::new(-sl * co, -sl * so, cl),
-        Vector3::new(cl * co, cl * so, sl),
-    ]
-}
-
 /// A satellite observed in a log for which the navigation data have no ephemeris usable at
 /// any of its observation times (what a reader warns about, once per satellite).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -523,7 +463,7 @@ impl EphemerisCoverage {
         for log in logs {
             for ep in &log.epochs {
                 for s in &ep.sats {
-                    if !(s.pseudorange_m.is_finite() && s.pseudorange_m > 1e6) {
+                    if !observation::is_pseudorange(s.pseudorange_m) {
                         continue;
                     }
                     let e = seen.entry(s.prn).or_default();
@@ -560,58 +500,21 @@ mod tests {
     use crate::frames::GpsTime;
     use crate::gnss::SatObs;
 
-    /// 24 satellites on circular orbits in 6 planes at 55 degrees.
-    fn constellation(t: GpsTime) -> NavData {
-        let ephemerides = (0..24)
-            .map(|k| GpsEphemeris {
-                prn: k as u8 + 1,
-                toc: t,
-                toe_s: t.tow_s,
-                week: t.week,
-                sqrt_a: 26_560_000f64.sqrt(),
-                i0_rad: 55f64.to_radians(),
-                omega0_rad: ((k / 4) as f64 * 60.0).to_radians(),
-                m0_rad: ((k % 4) as f64 * 90.0 + (k / 4) as f64 * 15.0).to_radians(),
-                af0_s: 1e-5 * (k as f64 - 11.5),
-                fit_interval_h: 4.0,
-                ..Default::default()
-            })
-            .collect();
-        NavData {
-            ephemerides,
-            ..Default::default()
-        }
-    }
-
-    /// Pseudo-ranges for a static receiver, modelled exactly: light time solved by
-    /// iteration, Earth rotation during the travel applied to the satellite position. As in a
-    /// real receiver, the time tag `t` carries the clock error: the signal arrives at the true
-    /// time `t - clock_m / c`.
+    /// Pseudo-ranges for a static receiver from the exact forward model
+    /// ([`observation::light_time_geometry`]). As in a real receiver, the time tag `t` carries
+    /// the clock error: the signal arrives at the true time `t - clock_m / c`.
     fn epoch(nav: &NavData, rx: &Vector3<f64>, t: GpsTime, clock_m: f64) -> ObsEpoch {
         let t_true = t.add_s(-clock_m / C_MPS);
+        let up = enu_rows(&ecef_to_geodetic(rx))[2];
         let mut sats = Vec::new();
         for e in &nav.ephemerides {
-            let mut tau = 0.075;
-            let mut s = sat_state(e, &t);
-            for _ in 0..10 {
-                s = sat_state(e, &t_true.add_s(-tau));
-                let a = OMEGA_E_DOT_RAD_S * tau;
-                let p = Vector3::new(
-                    s.pos_m.x * a.cos() + s.pos_m.y * a.sin(),
-                    -s.pos_m.x * a.sin() + s.pos_m.y * a.cos(),
-                    s.pos_m.z,
-                );
-                tau = (p - rx).norm() / C_MPS;
-            }
-            let g = ecef_to_geodetic(rx);
-            let d = (s.pos_m - rx).normalize();
-            let up = enu_rows(&g)[2];
-            if up.dot(&d) < 0.3 {
+            let (s, rho, _) = observation::light_time_geometry(e, &t_true, rx);
+            if up.dot(&(s.pos_m - rx).normalize()) < 0.3 {
                 continue;
             }
             sats.push(SatObs {
                 prn: e.prn,
-                pseudorange_m: tau * C_MPS + clock_m - C_MPS * s.clock_s,
+                pseudorange_m: rho + clock_m - C_MPS * s.clock_s,
                 doppler_hz: None,
                 snr_dbhz: None,
             });
@@ -626,7 +529,7 @@ mod tests {
     #[test]
     fn recovers_a_static_receiver_from_exact_pseudo_ranges() {
         let t = GpsTime::new(2300, 345_600.0);
-        let nav = constellation(t);
+        let nav = crate::testkit::constellation(t);
         let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
         let cfg = SppConfig {
             use_iono: false,
@@ -652,7 +555,7 @@ mod tests {
     #[test]
     fn height_constraint_pulls_height_to_the_given_value() {
         let t = GpsTime::new(2300, 345_600.0);
-        let nav = constellation(t);
+        let nav = crate::testkit::constellation(t);
         let g = Geodetic::from_degrees(48.1, 11.6, 520.0);
         let rx = g.to_ecef();
         let mut ep = epoch(&nav, &rx, t, 0.0);
@@ -680,7 +583,7 @@ mod tests {
     #[test]
     fn too_few_satellites_is_an_error_not_a_panic() {
         let t = GpsTime::new(2300, 345_600.0);
-        let nav = constellation(t);
+        let nav = crate::testkit::constellation(t);
         let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
         let mut ep = epoch(&nav, &rx, t, 0.0);
         ep.sats.truncate(3);

@@ -5,10 +5,10 @@
 //! Budgets come from `cargo run --release --example synthetic_table -- 5 600` (5 seeds, 60 s):
 //! each is the worst seed measured there plus a margin, so that a regression fails while seed
 //! noise does not. The paper's Table 2 is quoted beside each for comparison.
-use coopnav::estimate::synthetic::{
+use coopnav::estimate::{EstimateError, EstimatorConfig, VehicleEstimate};
+use coopnav::testkit::synthetic::{
     evaluate, generate, run_method, Metrics, Scenario, ScenarioParams,
 };
-use coopnav::estimate::{EstimateError, EstimatorConfig, VehicleEstimate};
 
 /// Epochs skipped before scoring (the first second, while filters converge).
 const SKIP_EPOCHS: usize = 10;
@@ -223,8 +223,8 @@ fn config_with_impossible_value_is_one_line_error_naming_file() {
 // first column): each is seed 1's value plus a margin, so a regression fails.
 
 mod intersection {
-    use coopnav::estimate::emulated::EmulatedScenario;
     use coopnav::estimate::{EstimatorConfig, METHODS};
+    use coopnav::testkit::emulated::EmulatedScenario;
     use std::collections::BTreeMap;
     use std::path::Path;
 
@@ -346,8 +346,8 @@ mod intersection {
 // last 20 s stays within RECOVERED_RMS_M.
 
 mod stress {
-    use coopnav::estimate::synthetic::{evaluate, generate, run_method, Scenario, ScenarioParams};
     use coopnav::estimate::{EstimatorConfig, VehicleEstimate};
+    use coopnav::testkit::synthetic::{evaluate, generate, run_method, Scenario, ScenarioParams};
 
     /// The undamaged run measures 0.44-0.47 m (5 seeds, multipath-free); 1.0 m after the
     /// damage means the filter came back to lane level rather than staying lost.
@@ -461,8 +461,7 @@ mod stress {
             let q = proj.net_to_ecef([xy[0], xy[1] + 40.0, s.ground_height_m]);
             for v in s.epochs[k].vehicles.iter_mut().filter(|v| v.id == id) {
                 for m in &mut v.meas {
-                    m.pseudorange_m +=
-                        (q - m.sat_pos_ecef_m).norm() - (p - m.sat_pos_ecef_m).norm();
+                    m.pseudorange_m += m.range_m(&q) - m.range_m(&p);
                 }
             }
         }
@@ -505,8 +504,8 @@ mod stress {
 // emulator seed 1: the grouped rbpf with its defaults must stay finite and within a few metres.
 // Numbers from `cargo run --release --example grid_speed -- rbpf 60 2`.
 mod grid {
-    use coopnav::estimate::emulated::EmulatedScenario;
     use coopnav::estimate::EstimatorConfig;
+    use coopnav::testkit::emulated::EmulatedScenario;
     use std::collections::{BTreeMap, BTreeSet};
     use std::path::Path;
 

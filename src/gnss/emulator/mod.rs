@@ -48,15 +48,13 @@ pub use config::{
 };
 
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
-use super::orbit::{sat_state, select_ephemeris};
+pub use super::observation::{light_time_geometry, light_time_geometry_from};
+use super::orbit::select_ephemeris;
 use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthSample};
-use super::{
-    GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, SatState, C_MPS, L1_HZ,
-    OMEGA_E_DOT_RAD_S,
-};
+use super::{GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS, L1_HZ};
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
 use crate::map::{Lane, RoadMap};
-use crate::sumo::{Trajectories, VehicleTrack, NO_LANE};
+use crate::trajectory::{Trajectories, VehicleTrack, NO_LANE};
 use models::{std_normal, stream_rng, GaussMarkov, ReceiverClock, SecondOrderGaussMarkov, Stream};
 use nalgebra::Vector3;
 use rand::RngExt;
@@ -152,49 +150,6 @@ pub enum EmulateError {
 /// Klobuchar obliquity factor F = 1 + 16 (0.53 - E)^3, E the elevation in semicircles.
 pub fn klobuchar_obliquity(el_rad: f64) -> f64 {
     1.0 + 16.0 * (0.53 - el_rad / std::f64::consts::PI).powi(3)
-}
-
-/// Satellite seen from a receiver at true reception time `t_r`: the satellite state at the
-/// transmission time rotated into the ECEF frame of reception, the geometric range (m) and the
-/// light travel time (s), solved by fixed-point iteration to 1e-13 s.
-pub fn light_time_geometry(
-    eph: &GpsEphemeris,
-    t_r: &GpsTime,
-    rx_ecef_m: &Vector3<f64>,
-) -> (SatState, f64, f64) {
-    light_time_geometry_from(eph, t_r, rx_ecef_m, 0.075)
-}
-
-/// [`light_time_geometry`] starting the iteration from `tau0_s` (the previous epoch's light
-/// time saves an iteration).
-pub fn light_time_geometry_from(
-    eph: &GpsEphemeris,
-    t_r: &GpsTime,
-    rx_ecef_m: &Vector3<f64>,
-    tau0_s: f64,
-) -> (SatState, f64, f64) {
-    let mut tau = tau0_s;
-    let mut out = None;
-    for _ in 0..12 {
-        let s = sat_state(eph, &t_r.add_s(-tau));
-        let (sn, cs) = (OMEGA_E_DOT_RAD_S * tau).sin_cos();
-        let rot = |v: &Vector3<f64>| Vector3::new(cs * v.x + sn * v.y, -sn * v.x + cs * v.y, v.z);
-        let pos = rot(&s.pos_m);
-        let rho = (pos - rx_ecef_m).norm();
-        let st = SatState {
-            pos_m: pos,
-            vel_mps: rot(&s.vel_mps),
-            ..s
-        };
-        let new_tau = rho / C_MPS;
-        let done = (new_tau - tau).abs() < 1e-13;
-        out = Some((st, rho, tau));
-        tau = new_tau;
-        if done {
-            break;
-        }
-    }
-    out.expect("at least one iteration")
 }
 
 /// Elevation and azimuth (rad) of `sat` from a receiver with local frame `frame` at `rx`.

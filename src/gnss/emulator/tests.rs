@@ -1,8 +1,9 @@
 //! Unit tests of the emulator: geometry conventions, satellite selection, determinism.
 use super::*;
 use crate::frames::NetLocation;
+use crate::gnss::orbit::sat_state;
 use crate::map::EdgeFunction;
-use crate::sumo::FcdSample;
+use crate::trajectory::FcdSample;
 
 /// `n` vehicles driving east at 10 m/s on a straight lane along y = 0, 20 m apart, sampled at
 /// 1 s (SUMO's default step) for `secs` seconds.
@@ -183,8 +184,8 @@ fn earth_rotation_during_flight_is_tens_of_metres() {
     {
         let (st, rho, tau) = light_time_geometry(e, &cfg.start, &rx);
         let s0 = sat_state(e, &cfg.start.add_s(-tau));
-        let sagnac = OMEGA_E_DOT_RAD_S / C_MPS * (s0.pos_m.x * rx.y - s0.pos_m.y * rx.x);
-        let approx = (s0.pos_m - rx).norm() + sagnac;
+        let sagnac = crate::gnss::observation::sagnac_m(&s0.pos_m, &rx);
+        let approx = crate::gnss::observation::range_m(&s0.pos_m, &rx);
         assert!(
             (approx - rho).abs() < 2e-3,
             "prn {}: {approx} vs {rho}",

@@ -5,9 +5,11 @@
 //! pseudo-range with probability 0.25, independently each epoch) — the paper's two noise models.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
-use super::input::{GroupEpoch, Measurement, VehicleEpoch};
+use crate::estimate::input::{elevation_rad, GroupEpoch, Measurement, VehicleEpoch};
+use crate::estimate::{self, EstimateError, EstimatorConfig, VehicleEstimate};
 use crate::frames::{GpsTime, NetLocation, NetProjection, DEFAULT_ORIGIN};
-use crate::gnss::orbit::sat_state;
+use crate::gnss::observation;
+use crate::gnss::orbit::{sat_state, select_ephemeris};
 use crate::gnss::GpsEphemeris;
 use crate::map::{EdgeFunction, Lane, RoadMap};
 use rand::{RngExt, SeedableRng};
@@ -112,30 +114,6 @@ pub fn cross_map() -> RoadMap {
     }
 }
 
-/// A 24-satellite Walker constellation (6 planes, 55 degrees, circular).
-pub fn constellation(week: i32) -> Vec<GpsEphemeris> {
-    let mut v = Vec::new();
-    for plane in 0..6 {
-        for slot in 0..4 {
-            let prn = (plane * 4 + slot + 1) as u8;
-            v.push(GpsEphemeris {
-                prn,
-                toc: GpsTime::new(week, 0.0),
-                sqrt_a: 26_559_700f64.sqrt(),
-                e: 0.0,
-                i0_rad: 55f64.to_radians(),
-                omega0_rad: (60.0 * plane as f64).to_radians(),
-                m0_rad: (90.0 * slot as f64 + 15.0 * plane as f64).to_radians(),
-                toe_s: 0.0,
-                week,
-                af0_s: 1e-5 * (prn as f64 - 12.0) / 12.0,
-                ..Default::default()
-            });
-        }
-    }
-    v
-}
-
 /// Builds the scenario.
 pub fn generate(p: &ScenarioParams) -> Scenario {
     let map = cross_map();
@@ -143,12 +121,15 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
     let h = DEFAULT_ORIGIN.height_m;
     let week = 2300;
     let t0 = GpsTime::new(week, 30_000.0);
-    let ephs = constellation(week);
+    let nav = super::constellation(t0);
+    let ephs: Vec<&GpsEphemeris> = (1..=32)
+        .filter_map(|prn| select_ephemeris(&nav.ephemerides, prn, &t0))
+        .collect();
     // The satellites highest in the sky at the start (above 15 degrees).
     let here = proj.net_to_ecef([0.0, 0.0, h]);
     let frame = proj.local_frame_at([0.0, 0.0, h]);
     let mut els: Vec<(f64, &GpsEphemeris)> = ephs
-        .iter()
+        .into_iter()
         .map(|e| {
             let s = sat_state(e, &t0).pos_m;
             let enu = frame.ecef_to_enu(&s);
@@ -221,13 +202,15 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
             let mut meas = Vec::new();
             for e in &chosen {
                 let s = sat_state(e, &t);
-                let range = (s.pos_m - pos).norm();
+                // The state at the epoch stands for the state at transmission: the
+                // estimators' range model (Sagnac included) is what the data follow.
+                let range = observation::range_m(&s.pos_m, &pos);
                 let mp = if p.multipath_prob > 0.0 && u.random::<f64>() < p.multipath_prob {
                     p.multipath_m
                 } else {
                     0.0
                 };
-                let el = super::input::elevation_rad(&here, &s.pos_m);
+                let el = elevation_rad(&here, &s.pos_m);
                 let pr = range + clocks[i].0 + common[&e.prn] + p.sigma_z_m * n() + mp
                     - crate::gnss::C_MPS * s.clock_s;
                 meas.push(Measurement {
@@ -279,7 +262,7 @@ pub struct Metrics {
 pub const CHI2_2_95: f64 = 5.991_464_547_107_979;
 
 /// Scores estimates from epoch `skip` on.
-pub fn evaluate(s: &Scenario, est: &[super::VehicleEstimate], skip: usize) -> Metrics {
+pub fn evaluate(s: &Scenario, est: &[VehicleEstimate], skip: usize) -> Metrics {
     let t0 = s.epochs[0].time;
     let dt = if s.epochs.len() > 1 {
         s.epochs[1].time.diff_s(&t0)
@@ -322,14 +305,14 @@ pub fn evaluate(s: &Scenario, est: &[super::VehicleEstimate], skip: usize) -> Me
 pub fn run_method(
     s: &Scenario,
     method: &str,
-    config: &super::EstimatorConfig,
-) -> Result<Vec<super::VehicleEstimate>, super::EstimateError> {
+    config: &EstimatorConfig,
+) -> Result<Vec<VehicleEstimate>, EstimateError> {
     let proj = NetProjection::from_location(&s.location, None).expect("tangent plane");
-    let ctx = super::Context::new(proj, &s.map, s.ground_height_m);
+    let ctx = estimate::Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = config.clone();
     cfg.map.ground_height_m = s.ground_height_m;
-    let mut est = super::build(method, ctx, &cfg, Some(s.initial_common_bias.clone()))?;
-    let mut out: Vec<super::VehicleEstimate> = Vec::new();
+    let mut est = estimate::build(method, ctx, &cfg, Some(s.initial_common_bias.clone()))?;
+    let mut out: Vec<VehicleEstimate> = Vec::new();
     for e in &s.epochs {
         est.step(e, &mut out)?;
     }

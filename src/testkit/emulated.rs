@@ -2,14 +2,17 @@
 //! the RINEX writer and reader (so the epochs are exactly what a reader of the files would
 //! get), every method runs over the group epochs, and the scoring module measures them against
 //! the truth. Used by the `intersection_table` example, the integration tests and the benches.
-use super::{build, Context, EstimateError, EstimatorConfig, GroupEpoch, VehicleEstimate};
+use crate::estimate::input::group_epochs;
+use crate::estimate::{
+    build, Context, EstimateError, EstimatorConfig, GroupEpoch, VehicleEstimate,
+};
 use crate::frames::NetProjection;
 use crate::gnss::emulator::{emulate, synthetic_nav_for, EmulatorConfig};
 use crate::gnss::rinex::{parse_nav, parse_obs, write_nav, write_obs, ObsWriteOptions};
 use crate::gnss::truth::Truth;
 use crate::map::RoadMap;
 use crate::score::metrics::{score_run, Metrics, RunInput, ScoreParams};
-use crate::sumo::Trajectories;
+use crate::trajectory::Trajectories;
 use std::collections::BTreeMap;
 
 /// Errors preparing an emulated scenario.
@@ -120,7 +123,7 @@ impl EmulatedScenario {
             height_m: ground_height_m,
             ..approx
         };
-        let epochs = super::input::group_epochs(&logs, &nav, &approx);
+        let epochs = group_epochs(&logs, &nav, &approx);
         let mut initial_common_bias = BTreeMap::new();
         if let Some(first) = run.truth.common_bias.first() {
             let t0 = first.time;
