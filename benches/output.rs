@@ -17,25 +17,7 @@ fn data() -> (
     Vec<VehicleEstimate>,
     Vec<CommonBiasEstimate>,
 ) {
-    let map = RoadMap {
-        location: NetLocation {
-            proj_parameter: "!".into(),
-            ..Default::default()
-        },
-        lanes: vec![Lane {
-            id: "e_0".into(),
-            edge_id: "e".into(),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m: 1000.0,
-            shape: vec![[0.0, 0.0], [1000.0, 0.0]],
-            z_m: vec![],
-            allows_vehicles: true,
-        }],
-        ..Default::default()
-    };
+    let map = coopnav::testkit::one_lane_map(1000.0);
     let t0 = GpsTime::new(2312, 1000.0);
     let mut truth = Truth::default();
     let mut est = Vec::new();

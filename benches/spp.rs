@@ -3,34 +3,13 @@
 use coopnav::frames::{Geodetic, GpsTime};
 use coopnav::gnss::orbit::sat_state;
 use coopnav::gnss::spp::{solve_epoch, SppConfig};
-use coopnav::gnss::{GpsEphemeris, NavData, ObsEpoch, SatObs, C_MPS};
+use coopnav::gnss::{NavData, ObsEpoch, SatObs, C_MPS};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
 fn setup() -> (NavData, ObsEpoch, nalgebra::Vector3<f64>) {
     let t = GpsTime::new(2312, 432_000.0);
-    let ephemerides: Vec<GpsEphemeris> = (0..24)
-        .map(|k| GpsEphemeris {
-            prn: k as u8 + 1,
-            toc: t,
-            toe_s: t.tow_s,
-            week: t.week,
-            sqrt_a: 26_560_000f64.sqrt(),
-            i0_rad: 55f64.to_radians(),
-            omega0_rad: ((k / 4) as f64 * 60.0).to_radians(),
-            m0_rad: ((k % 4) as f64 * 90.0 + (k / 4) as f64 * 15.0).to_radians(),
-            af0_s: 1e-6 * (k as f64 - 11.5),
-            sv_accuracy_m: 2.0,
-            fit_interval_h: 4.0,
-            ..Default::default()
-        })
-        .collect();
-    let nav = NavData {
-        ephemerides,
-        iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
-        iono_beta: Some([1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04]),
-        leap_seconds: Some(18),
-    };
+    let nav = coopnav::testkit::constellation(t);
     let rx = Geodetic::from_degrees(52.52, 13.40, 45.0).to_ecef();
     let up = rx.normalize();
     let te = t.add_s(900.0);

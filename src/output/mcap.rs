@@ -691,28 +691,9 @@ struct CommonBiasMessage {
 mod tests {
     use super::*;
     use crate::estimate::Diagnostics;
-    use crate::frames::NetLocation;
 
     fn sample_map() -> (RoadMap, NetProjection) {
-        let map = RoadMap {
-            location: NetLocation {
-                proj_parameter: "!".into(),
-                ..Default::default()
-            },
-            lanes: vec![crate::map::Lane {
-                id: "e_0".into(),
-                edge_id: "e".into(),
-                function: crate::map::EdgeFunction::Normal,
-                index: 0,
-                width_m: 3.2,
-                speed_mps: 13.9,
-                length_m: 100.0,
-                shape: vec![[0.0, 0.0], [100.0, 0.0]],
-                z_m: vec![],
-                allows_vehicles: true,
-            }],
-            ..Default::default()
-        };
+        let map = crate::testkit::one_lane_map(100.0);
         let proj = NetProjection::from_location(&map.location, None).unwrap();
         (map, proj)
     }

@@ -615,22 +615,8 @@ mod tests {
     use super::*;
     use crate::estimate::Diagnostics;
 
-    pub(crate) fn straight_map() -> RoadMap {
-        RoadMap {
-            lanes: vec![crate::map::Lane {
-                id: "e_0".into(),
-                edge_id: "e".into(),
-                function: crate::map::EdgeFunction::Normal,
-                index: 0,
-                width_m: 3.2,
-                speed_mps: 13.9,
-                length_m: 1000.0,
-                shape: vec![[0.0, 0.0], [1000.0, 0.0]],
-                z_m: vec![],
-                allows_vehicles: true,
-            }],
-            ..Default::default()
-        }
+    fn straight_map() -> RoadMap {
+        crate::testkit::one_lane_map(1000.0)
     }
 
     fn truth_sample(k: usize, speed: f64) -> TruthSample {

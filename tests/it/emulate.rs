@@ -6,14 +6,14 @@
 //! proportion sqrt(p (1 - p) / N). [`Z`] of those standard errors make a false failure a
 //! one-in-a-million event, while a wrong model (a missing factor dt, a wrong sign of the Earth
 //! rotation term) misses by far more.
-use coopnav::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetLocation, NetProjection};
+use coopnav::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
 use coopnav::gnss::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 use coopnav::gnss::emulator::{
     emulate, synthetic_nav_for, EmulatedRun, EmulatorConfig, MultipathConfig,
 };
 use coopnav::gnss::orbit::{sat_state, select_ephemeris};
 use coopnav::gnss::{C_MPS, OMEGA_E_DOT_RAD_S};
-use coopnav::map::{EdgeFunction, Lane, RoadMap};
+use coopnav::map::RoadMap;
 use coopnav::sumo::{FcdSample, Trajectories, VehicleTrack};
 use std::collections::HashMap;
 
@@ -42,28 +42,10 @@ fn straight_road(n: usize, secs: usize) -> (Trajectories, RoadMap, NetProjection
         .collect();
     let traj = Trajectories {
         vehicles,
-        lane_ids: vec!["E0_0".into()],
+        lane_ids: vec![coopnav::testkit::ONE_LANE_ID.into()],
         timesteps: secs + 1,
     };
-    let map = RoadMap {
-        location: NetLocation {
-            proj_parameter: "!".into(),
-            ..Default::default()
-        },
-        lanes: vec![Lane {
-            id: "E0_0".into(),
-            edge_id: "E0".into(),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m: 100_000.0,
-            shape: vec![[0.0, 0.0], [100_000.0, 0.0]],
-            z_m: vec![],
-            allows_vehicles: true,
-        }],
-        ..Default::default()
-    };
+    let map = coopnav::testkit::one_lane_map(100_000.0);
     let proj = NetProjection::from_location(&map.location, None).unwrap();
     (traj, map, proj)
 }

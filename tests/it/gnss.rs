@@ -2,12 +2,11 @@
 //! against programs nobody here wrote: RTKLIB's rnx2rtkp and georinex.
 use super::common;
 use coopnav::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
-use coopnav::gnss::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
+use coopnav::gnss::observation::{light_time_geometry, Atmosphere};
 use coopnav::gnss::orbit::sat_state;
 use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};
-use coopnav::gnss::{
-    GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS, OMEGA_E_DOT_RAD_S,
-};
+use coopnav::gnss::{NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS};
+use coopnav::testkit::{KLOBUCHAR_ALPHA as ALPHA, KLOBUCHAR_BETA as BETA};
 use nalgebra::Vector3;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -278,44 +277,9 @@ const T0_WEEK: i32 = 2312;
 /// Epoch interval of the synthetic log (s).
 const SYNTHETIC_DT_S: f64 = 0.1;
 const T0_TOW_S: f64 = 432_000.0;
-const ALPHA: [f64; 4] = [1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07];
-const BETA: [f64; 4] = [1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04];
-
-/// 24 satellites in 6 planes at 55 degrees, circular orbits of radius 26,560 km, with small
-/// non-zero clock terms (RTKLIB mistreats all-zero clock terms).
+/// The test constellation at the start of the synthetic log.
 fn synthetic_nav() -> NavData {
-    let t0 = GpsTime::new(T0_WEEK, T0_TOW_S);
-    let mut ephemerides = Vec::new();
-    for plane in 0..6 {
-        for slot in 0..4 {
-            let prn = (plane * 4 + slot + 1) as u8;
-            ephemerides.push(GpsEphemeris {
-                prn,
-                toc: t0,
-                af0_s: 1e-6 * (prn as f64 - 12.5),
-                af1: 1e-12 * (prn as f64 % 5.0 - 2.0),
-                iode: prn as f64,
-                m0_rad: (slot as f64 * 90.0 + plane as f64 * 15.0).to_radians(),
-                sqrt_a: 26_560_000f64.sqrt(),
-                toe_s: T0_TOW_S,
-                omega0_rad: (plane as f64 * 60.0).to_radians(),
-                i0_rad: 55f64.to_radians(),
-                week: T0_WEEK,
-                sv_accuracy_m: 2.0,
-                tgd_s: -4.656612873077e-9,
-                iodc: prn as f64,
-                transmission_time_s: T0_TOW_S - 18.0,
-                fit_interval_h: 4.0,
-                ..Default::default()
-            });
-        }
-    }
-    NavData {
-        ephemerides,
-        iono_alpha: Some(ALPHA),
-        iono_beta: Some(BETA),
-        leap_seconds: Some(18),
-    }
+    coopnav::testkit::constellation(GpsTime::new(T0_WEEK, T0_TOW_S))
 }
 
 /// Exact pseudo-ranges of a static receiver whose clock is `clock_m` ahead: light time solved by
@@ -325,6 +289,7 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
     let rx_geo = receiver();
     let rx = rx_geo.to_ecef();
     let frame = LocalFrame::new(rx_geo);
+    let atmosphere = Atmosphere::new(nav, true, true);
     let mut epochs = Vec::new();
     for k in 0..n_epochs {
         let t = GpsTime::new(T0_WEEK, T0_TOW_S + 600.0 + dt_s * k as f64);
@@ -333,37 +298,15 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
         let t_true = t.add_s(-clock_m / C_MPS);
         let mut sats = Vec::new();
         for e in &nav.ephemerides {
-            let mut tau = 0.07;
-            let mut p = Vector3::zeros();
-            let mut clock_s = 0.0;
-            for _ in 0..8 {
-                let s = sat_state(e, &t_true.add_s(-tau));
-                let a = OMEGA_E_DOT_RAD_S * tau;
-                p = Vector3::new(
-                    s.pos_m.x * a.cos() + s.pos_m.y * a.sin(),
-                    -s.pos_m.x * a.sin() + s.pos_m.y * a.cos(),
-                    s.pos_m.z,
-                );
-                clock_s = s.clock_s;
-                tau = (p - rx).norm() / C_MPS;
-            }
-            let l = frame.rotate_to_enu(&(p - rx).normalize());
+            let (st, rho, _) = light_time_geometry(e, &t_true, &rx);
+            let l = frame.rotate_to_enu(&(st.pos_m - rx).normalize());
             let el = l.z.asin();
             let az = l.x.atan2(l.y);
             if el < 10f64.to_radians() {
                 continue;
             }
-            let iono = klobuchar_delay_m(
-                &ALPHA,
-                &BETA,
-                rx_geo.lat_rad,
-                rx_geo.lon_rad,
-                az,
-                el,
-                t.tow_s,
-            );
-            let tropo = saastamoinen_delay_m(rx_geo.lat_rad, rx_geo.height_m, el);
-            let pr = tau * C_MPS + clock_m - C_MPS * clock_s + iono + tropo;
+            let (iono, tropo) = atmosphere.delays_m(&rx_geo, az, el, t.tow_s);
+            let pr = rho + clock_m - C_MPS * st.clock_s + iono + tropo;
             sats.push(SatObs {
                 prn: e.prn,
                 pseudorange_m: (pr * 1000.0).round() / 1000.0,

@@ -1,8 +1,6 @@
 //! Unit tests of the emulator: geometry conventions, satellite selection, determinism.
 use super::*;
-use crate::frames::NetLocation;
 use crate::gnss::orbit::sat_state;
-use crate::map::EdgeFunction;
 use crate::trajectory::FcdSample;
 
 /// `n` vehicles driving east at 10 m/s on a straight lane along y = 0, 20 m apart, sampled at
@@ -27,31 +25,13 @@ pub(crate) fn straight_road(n: usize, secs: usize, lane_z: Option<f64>) -> (Traj
         .collect();
     let traj = Trajectories {
         vehicles,
-        lane_ids: vec!["E0_0".into()],
+        lane_ids: vec![crate::testkit::ONE_LANE_ID.into()],
         timesteps: secs + 1,
     };
-    let map = RoadMap {
-        location: NetLocation {
-            proj_parameter: "!".into(),
-            ..Default::default()
-        },
-        lanes: vec![Lane {
-            id: "E0_0".into(),
-            edge_id: "E0".into(),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m: 10_000.0,
-            shape: vec![[0.0, 0.0], [10_000.0, 0.0]],
-            z_m: match lane_z {
-                Some(z) => vec![Some(z), Some(z + 10.0)],
-                None => vec![],
-            },
-            allows_vehicles: true,
-        }],
-        ..Default::default()
-    };
+    let mut map = crate::testkit::one_lane_map(10_000.0);
+    if let Some(z) = lane_z {
+        map.lanes[0].z_m = vec![Some(z), Some(z + 10.0)];
+    }
     (traj, map)
 }
 
@@ -82,7 +62,7 @@ fn antenna_is_half_a_length_behind_the_bumper_and_height_comes_from_the_lane() {
     assert!((s.pos_m[2] - want_h).abs() < 1e-9, "{}", s.pos_m[2]);
     assert!((s.lat_lon_h[2] - want_h).abs() < 1e-3);
     assert!((s.vel_mps[0] - 10.0).abs() < 1e-9 && s.vel_mps[1].abs() < 1e-9);
-    assert_eq!(s.lane.as_deref(), Some("E0_0"));
+    assert_eq!(s.lane.as_deref(), Some(crate::testkit::ONE_LANE_ID));
     // Interpolated epoch between FCD samples.
     assert!((r.truth.samples[5].pos_m[0] - 102.5).abs() < 1e-9);
     // Without lane z and trace z: the configured ground height.
