@@ -11,8 +11,9 @@ use coopnav::gnss::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 use coopnav::gnss::emulator::{
     emulate, synthetic_nav_for, EmulatedRun, EmulatorConfig, MultipathConfig,
 };
+use coopnav::gnss::observation::range_m;
 use coopnav::gnss::orbit::{sat_state, select_ephemeris};
-use coopnav::gnss::{C_MPS, OMEGA_E_DOT_RAD_S};
+use coopnav::gnss::C_MPS;
 use coopnav::map::RoadMap;
 use coopnav::sumo::{FcdSample, Trajectories, VehicleTrack};
 use std::collections::HashMap;
@@ -110,7 +111,7 @@ fn residuals(run: &EmulatedRun, proj: &NetProjection) -> Vec<Residual> {
                 for _ in 0..10 {
                     sat = sat_state(eph, &t_r.add_s(-tau));
                     let p = sat.pos_m;
-                    rho = (p - rx).norm() + OMEGA_E_DOT_RAD_S / C_MPS * (p.x * rx.y - p.y * rx.x);
+                    rho = range_m(&p, &rx);
                     tau = rho / C_MPS;
                 }
                 let d = frame.rotate_to_enu(&(sat.pos_m - rx));
