@@ -21,7 +21,7 @@ use coopnav::estimate::input::group_epochs;
 use coopnav::estimate::{build, Context, Estimator, EstimatorConfig, GroupEpoch, METHODS};
 use coopnav::gnss::emulator::{emulate, synthetic_nav_for, EmulatorConfig};
 use coopnav::map::{EdgeFunction, Lane, RoadMap};
-use coopnav::pipeline::{needs_truth, truth_common_bias_at};
+use coopnav::pipeline::truth_common_bias_at;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -132,7 +132,8 @@ impl<'a> Runner<'a> {
         cfg: &EstimatorConfig,
     ) -> Box<dyn Estimator> {
         let ctx = Context::new(input.proj.clone(), map, input.ground_height_m);
-        let truth = needs_truth(method, cfg).then(|| input.truth_bias.clone());
+        let method: coopnav::estimate::Method = method.parse().unwrap();
+        let truth = method.needs_truth(cfg).then(|| input.truth_bias.clone());
         build(method, ctx, cfg, truth).unwrap()
     }
 

@@ -1,9 +1,9 @@
 //! Throughput of the output and scoring stages on a synthetic run (4 vehicles x 600 epochs at
 //! 10 Hz, 6 satellites): writing a method's results directory (CSV, MCAP, TUM) and scoring it.
 use coopnav::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
-use coopnav::frames::{GpsTime, NetLocation, NetProjection};
+use coopnav::frames::{GpsTime, NetProjection};
 use coopnav::gnss::truth::{Truth, TruthCommonBias, TruthSample};
-use coopnav::map::{EdgeFunction, Lane, RoadMap};
+use coopnav::map::RoadMap;
 use coopnav::output::{write_method_results, RunInfo};
 use coopnav::score::{score_run, RunInput, ScoreParams};
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -17,25 +17,7 @@ fn data() -> (
     Vec<VehicleEstimate>,
     Vec<CommonBiasEstimate>,
 ) {
-    let map = RoadMap {
-        location: NetLocation {
-            proj_parameter: "!".into(),
-            ..Default::default()
-        },
-        lanes: vec![Lane {
-            id: "e_0".into(),
-            edge_id: "e".into(),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m: 1000.0,
-            shape: vec![[0.0, 0.0], [1000.0, 0.0]],
-            z_m: vec![],
-            allows_vehicles: true,
-        }],
-        ..Default::default()
-    };
+    let map = coopnav::testkit::one_lane_map(1000.0);
     let t0 = GpsTime::new(2312, 1000.0);
     let mut truth = Truth::default();
     let mut est = Vec::new();

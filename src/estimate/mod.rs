@@ -13,7 +13,6 @@
 pub mod cmm;
 pub mod config;
 pub mod ekf;
-pub mod emulated;
 pub mod geom;
 pub mod input;
 pub mod method;
@@ -21,7 +20,6 @@ pub mod rbpf;
 pub use rbpf::group;
 pub mod resample;
 mod single;
-pub mod synthetic;
 
 pub use config::{ConfigError, EstimatorConfig};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};

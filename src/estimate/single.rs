@@ -388,8 +388,8 @@ impl Estimator for EkfEstimator {
 
 #[cfg(test)]
 mod tests {
-    use crate::estimate::synthetic::{generate, run_method, ScenarioParams};
     use crate::estimate::EstimatorConfig;
+    use crate::testkit::synthetic::{generate, run_method, ScenarioParams};
 
     /// One gross pseudo-range (+10 km on one satellite of one vehicle, every epoch) costs that
     /// satellite, not the fix: `spp` stays within metres of the truth and says it left one out.

@@ -140,7 +140,8 @@ impl PoseYaw {
             named
                 .or_else(|| {
                     // The nearest centre line (ties: the lower segment id).
-                    self.index.segments_near(p, YAW_LANE_SEARCH_M, &mut self.near);
+                    self.index
+                        .segments_near(p, YAW_LANE_SEARCH_M, &mut self.near);
                     let segs = self.index.segments();
                     self.near
                         .iter()

@@ -920,10 +920,12 @@ const FDE_VS_RTKLIB_BUDGET_M: f64 = 0.02;
 /// whose residuals have the smallest RMS: on files with one faulty satellite per epoch it
 /// must give coopnav's fixes; without FDE RTKLIB leaves the faulty epochs unsolved.
 #[test]
+#[cfg_attr(
+    coopnav_no_rnx2rtkp,
+    ignore = "needs RTKLIB's rnx2rtkp (Debian package rtklib)"
+)]
 fn fault_exclusion_matches_rtklib_raim_fde() {
-    if !common::rnx2rtkp_available() {
-        return;
-    }
+    common::require_rnx2rtkp();
     let dir = tempfile::tempdir().unwrap();
     let rtklib = |obs: &Path, nav: &Path, fde: bool| -> BTreeMap<String, [f64; 3]> {
         let conf = dir.path().join("fde.conf");
@@ -1095,8 +1097,8 @@ fn a_run_without_any_estimate_is_exit_2() {
         std::fs::write(&p, bytes).unwrap();
     }
     let out = dir.path().join("res");
-    for method in coopnav::estimate::METHODS {
-        let (code, _, err) = run_method(&logs, method, &out, &[]);
+    for method in coopnav::estimate::Method::ALL {
+        let (code, _, err) = run_method(&logs, method.as_str(), &out, &[]);
         assert_eq!(code, 2, "{method}: {err}");
         assert_eq!(err.lines().count(), 1, "{method}: {err}");
         assert!(
@@ -1225,7 +1227,7 @@ fn every_numeric_key_at_its_ends_runs_or_is_refused() {
             let Ok(cfg) = EstimatorConfig::from_toml_str(&toml_of(r.key, v, r.integer), "x") else {
                 continue;
             };
-            for method in coopnav::estimate::METHODS {
+            for method in coopnav::estimate::Method::ALL {
                 runs += 1;
                 let out = dir.path().join("res");
                 let (logs, map, cfg, out2) = (logs.clone(), map.clone(), cfg.clone(), out.clone());

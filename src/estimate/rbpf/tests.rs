@@ -5,7 +5,6 @@ use super::resample::{common_offsets, offset_cov};
 use super::update::pseudorange_variance_m2;
 use super::*;
 use crate::estimate::config::{Resample, RougheningMode};
-use crate::map::prob::SegmentSource;
 #[test]
 fn underflowed_weights_reseed_the_group_and_say_so() {
     let (s, mut f) = synthetic_filter_with(2, 60, |_| {});
@@ -34,7 +33,7 @@ fn underflowed_weights_reseed_the_group_and_say_so() {
         .all(|e| !e.diag.reseeded && e.pos_m.iter().chain(&e.cov_xy_m2).all(|v| v.is_finite())));
 }
 
-fn synthetic_filter(seed: u64) -> (crate::estimate::synthetic::Scenario, Rbpf) {
+fn synthetic_filter(seed: u64) -> (crate::testkit::synthetic::Scenario, Rbpf) {
     synthetic_filter_with(seed, 150, |_| {})
 }
 
@@ -44,8 +43,8 @@ fn synthetic_filter_with(
     seed: u64,
     epochs: usize,
     tweak: impl FnOnce(&mut EstimatorConfig),
-) -> (crate::estimate::synthetic::Scenario, Rbpf) {
-    use crate::estimate::synthetic::{generate, ScenarioParams};
+) -> (crate::testkit::synthetic::Scenario, Rbpf) {
+    use crate::testkit::synthetic::{generate, ScenarioParams};
     let s = generate(&ScenarioParams {
         seed,
         epochs,
@@ -447,7 +446,7 @@ fn a_vanished_particle_with_a_nan_state_does_not_blank_the_estimate() {
 
 #[test]
 fn the_paper_reads_the_truth_at_its_first_seeding_only() {
-    use crate::estimate::synthetic::{generate, ScenarioParams};
+    use crate::testkit::synthetic::{generate, ScenarioParams};
     let s = generate(&ScenarioParams {
         seed: 2,
         epochs: 40,
