@@ -36,8 +36,6 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Print the version (placeholder until subcommands land).
-    Version,
     /// Emulate the GNSS logs of a SUMO trace: RINEX OBS per vehicle, NAV, truth, manifest.
     Emulate(emulate::EmulateArgs),
     /// Summarise a SUMO network (.net.xml[.gz]) or FCD trace.
@@ -144,9 +142,6 @@ pub(crate) fn escape_control(s: &str) -> String {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Version => {
-            outln!("coopnav {}", env!("CARGO_PKG_VERSION"))
-        }
         Command::Emulate(args) => emulate::run(args),
         Command::Inspect(a) => inspect::run(&a),
         Command::Spp(args) => spp::run(args),

@@ -11,8 +11,9 @@ use std::path::PathBuf;
 /// Arguments of `coopnav reproduce`.
 #[derive(Debug, clap::Args)]
 pub struct ReproduceArgs {
-    /// Shipped scenario (maps/NAME.net.xml + traces/NAME.fcd.xml[.gz]).
-    #[arg(long, default_value = "intersection", value_parser = ["intersection", "grid", "curved"], conflicts_with_all = ["net", "fcd"])]
+    /// Shipped scenario (maps/NAME.net.xml + traces/NAME.fcd.xml[.gz]; sumo/README.md
+    /// describes each).
+    #[arg(long, default_value = "intersection", value_parser = SHIPPED_SCENARIOS, conflicts_with_all = ["net", "fcd"])]
     pub scenario: String,
     /// Your own SUMO network (with --fcd) instead of a shipped scenario.
     #[arg(long, requires = "fcd")]
@@ -70,8 +71,19 @@ fn shipped(name: &str) -> anyhow::Result<(PathBuf, PathBuf)> {
     )
 }
 
-/// The scenario of the paper's experiment, the only one its figures may stand beside.
-pub const PAPER_SCENARIO: &str = "intersection";
+/// The shipped scenarios (`sumo/` builds them): the tuning set `intersection` and `grid`, and
+/// the held-out rest.
+pub const SHIPPED_SCENARIOS: [&str; 7] = [
+    "intersection",
+    "grid",
+    "curved",
+    "multilane",
+    "skewed",
+    "motorway",
+    "city",
+];
+
+pub use coopnav::score::PAPER_SCENARIO;
 
 /// How a method's row is labelled: what it is configured as.
 fn row_label(m: &str) -> &'static str {

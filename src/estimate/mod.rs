@@ -8,8 +8,6 @@
 //! Build one with [`build`]; feed it [`GroupEpoch`]s; estimates arrive at a [`Sink`]. The
 //! RBPF methods run one filter per local group of at most `groups.max_vehicles` vehicles
 //! ([`group`]).
-//!
-//! OWNER: estimators helper.
 pub mod cmm;
 pub mod config;
 pub mod ekf;

@@ -1,9 +1,6 @@
 //! GNSS: GPS broadcast orbits and clocks, atmosphere models, RINEX 3.04 / 2.11 observation and
 //! navigation files (read and write), single-receiver positioning, and the emulator that turns
 //! SUMO trajectories into pseudo-range logs.
-//!
-//! OWNERS: gnss-core helper (ephemeris/orbit, rinex, atmosphere, spp); emulator helper
-//! (emulator/, truth).
 pub mod atmosphere;
 pub mod emulator;
 pub mod observation;

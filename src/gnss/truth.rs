@@ -18,8 +18,6 @@
 //!
 //! Numbers are written with fixed decimals (positions 0.1 mm, angles 1e-9 deg, times 0.1 us),
 //! so equal truth gives equal bytes.
-//!
-//! OWNER: emulator helper.
 use crate::frames::GpsTime;
 use crate::util::AtomicFile;
 use serde::{Deserialize, Serialize};

@@ -10,7 +10,8 @@
 //! figures (`epochs_per_s`) are left out so that the page depends on the inputs alone.
 use super::metrics::{Metrics, ScoreError};
 use super::report::{
-    method_rank, noise_rank, MeanStd, Report, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE, PAPER_TABLE2,
+    method_rank, noise_rank, MeanStd, Report, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
+    PAPER_SCENARIO, PAPER_TABLE2,
 };
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -64,9 +65,22 @@ fn pointer_segment(s: &str) -> String {
     s.replace('~', "~0").replace('/', "~1")
 }
 
-/// A table cell showing a `{mean, std}` of `report.json` at `pointer`.
-fn cell_ms(pointer: &str, v: Option<MeanStd>, digits: usize, scale: f64, unit: &str) -> String {
+/// A table cell showing a `{mean, std}` of `report.json` at `pointer`, over `runs` runs (one
+/// run: the value alone, its std being 0 by definition).
+fn cell_ms(
+    pointer: &str,
+    (v, runs): (Option<MeanStd>, usize),
+    digits: usize,
+    scale: f64,
+    unit: &str,
+) -> String {
     match v {
+        Some(m) if runs <= 1 => format!(
+            "<td data-field=\"{}\" data-scale=\"{scale}\">{:.*}{unit}</td>",
+            escape(pointer),
+            digits,
+            m.mean * scale
+        ),
         Some(m) => format!(
             "<td data-field=\"{}\" data-scale=\"{scale}\">{:.*} ± {:.*}{unit}</td>",
             escape(pointer),
@@ -79,9 +93,14 @@ fn cell_ms(pointer: &str, v: Option<MeanStd>, digits: usize, scale: f64, unit: &
     }
 }
 
-/// A cell of a `{mean, std}` in scientific notation.
-fn cell_sci(pointer: &str, v: Option<MeanStd>) -> String {
+/// A cell of a `{mean, std}` in scientific notation, over `runs` runs.
+fn cell_sci(pointer: &str, (v, runs): (Option<MeanStd>, usize)) -> String {
     match v {
+        Some(m) if runs <= 1 => format!(
+            "<td data-field=\"{}\" data-scale=\"1\">{:.2e}</td>",
+            escape(pointer),
+            m.mean
+        ),
         Some(m) => format!(
             "<td data-field=\"{}\" data-scale=\"1\">{:.2e} ± {:.1e}</td>",
             escape(pointer),
@@ -131,11 +150,12 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
     let _ =
         writeln!(
         s,
-        "<p>coopnav {}; {} runs; seeds {}; the first {} s of every vehicle excluded as warm-up; \
+        "<p>coopnav {}; {} run{}; seeds {}; the first {} s of every vehicle excluded as warm-up; \
          estimates matched to truth within {} s. Mean ± standard deviation over Monte-Carlo \
          runs.</p>",
         escape(&r.coopnav_version),
         r.runs.len(),
+        if r.runs.len() == 1 { "" } else { "s" },
         if seeds.is_empty() { "none recorded".to_string() } else { seeds.join(", ") },
         r.warmup_s,
         r.time_tolerance_s
@@ -146,52 +166,54 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
             .position(|x| x.noise_model == nm && x.method == m)
     };
 
-    // Table 2.
-    let _ = writeln!(
-        s,
-        "<h2 id=\"table2\">The paper's Table 2 beside coopnav</h2>\n<p>RMS of the horizontal \
+    // Table 2, for the paper's scenario only.
+    if r.scenario == PAPER_SCENARIO {
+        let _ = writeln!(
+            s,
+            "<h2 id=\"table2\">The paper's Table 2 beside coopnav</h2>\n<p>RMS of the horizontal \
          localization error (m). Paper: Shen, Zhao, Sun (RBPF cooperative map matching).</p>\n\
          <table id=\"table2-table\">\n<tr><th>noise model</th><th>static (paper)</th>\
          <th>static (coopnav)</th><th>smoothed static (paper)</th><th>smoothed static \
-         (coopnav)</th><th>RBPF (paper)</th><th>rbpf (coopnav)</th><th>rbpf_paper \
-         (coopnav)</th></tr>"
-    );
-    for (nm, label) in [
-        (PAPER_MULTIPATH_FREE, "multipath free"),
-        (PAPER_MULTIPATH, "multipath included"),
-    ] {
-        let paper = |m: &str| {
-            PAPER_TABLE2
-                .iter()
-                .find(|(n, mm, _)| *n == nm && *mm == m)
-                .map_or("<td>–</td>".into(), |(_, _, v)| {
-                    format!("<td class=\"paper\">{v:.2}</td>")
-                })
-        };
-        let ours = |m: &str| match row_index(nm, m) {
-            Some(i) => cell_ms(
-                &format!("/results/{i}/horizontal_rms_m"),
-                r.results[i].horizontal_rms_m,
-                2,
-                1.0,
-                "",
-            ),
-            None => "<td>–</td>".into(),
-        };
-        let _ = writeln!(
-            s,
-            "<tr><td class=\"l\">{label} (<code>{}</code>)</td>{}{}{}{}{}{}{}</tr>",
-            escape(nm),
-            paper("static"),
-            ours("static"),
-            paper("smoothed_static"),
-            ours("smoothed_static"),
-            paper("rbpf"),
-            ours("rbpf"),
-            ours("rbpf_paper")
+         (coopnav)</th><th>RBPF (paper, truth-seeded)</th><th>rbpf_paper (paper-faithful)</th>\
+         <th>rbpf (coopnav defaults)</th></tr>"
         );
+        for (nm, label) in [
+            (PAPER_MULTIPATH_FREE, "multipath free"),
+            (PAPER_MULTIPATH, "multipath included"),
+        ] {
+            let paper = |m: &str| {
+                PAPER_TABLE2
+                    .iter()
+                    .find(|(n, mm, _)| *n == nm && *mm == m)
+                    .map_or("<td>–</td>".into(), |(_, _, v)| {
+                        format!("<td class=\"paper\">{v:.2}</td>")
+                    })
+            };
+            let ours = |m: &str| match row_index(nm, m) {
+                Some(i) => cell_ms(
+                    &format!("/results/{i}/horizontal_rms_m"),
+                    (r.results[i].horizontal_rms_m, r.results[i].runs),
+                    2,
+                    1.0,
+                    "",
+                ),
+                None => "<td>–</td>".into(),
+            };
+            let _ = writeln!(
+                s,
+                "<tr><td class=\"l\">{label} (<code>{}</code>)</td>{}{}{}{}{}{}{}</tr>",
+                escape(nm),
+                paper("static"),
+                ours("static"),
+                paper("smoothed_static"),
+                ours("smoothed_static"),
+                paper("rbpf"),
+                ours("rbpf_paper"),
+                ours("rbpf")
+            );
+        }
+        let _ = writeln!(s, "</table>");
     }
-    let _ = writeln!(s, "</table>");
 
     // Results per noise model.
     let mut noise_models: Vec<&str> = r.results.iter().map(|x| x.noise_model.as_str()).collect();
@@ -220,16 +242,70 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
                 escape(&x.method),
                 p("runs"),
                 x.runs,
-                cell_ms(&p("horizontal_rms_m"), x.horizontal_rms_m, 2, 1.0, ""),
-                cell_ms(&p("horizontal_p95_m"), x.horizontal_p95_m, 2, 1.0, ""),
-                cell_ms(&p("horizontal_median_m"), x.horizontal_median_m, 2, 1.0, ""),
-                cell_ms(&p("horizontal_max_m"), x.horizontal_max_m, 2, 1.0, ""),
-                cell_ms(&p("along_track_rms_m"), x.along_track_rms_m, 2, 1.0, ""),
-                cell_ms(&p("cross_track_rms_m"), x.cross_track_rms_m, 2, 1.0, ""),
-                cell_ms(&p("lane_id_accuracy"), x.lane_id_accuracy, 1, 100.0, " %"),
-                cell_sci(&p("cov_det_median_m4"), x.cov_det_median_m4),
-                cell_ms(&p("consistency_95"), x.consistency_95, 1, 100.0, " %"),
-                cell_ms(&p("common_bias_rms_m"), x.common_bias_rms_m, 2, 1.0, ""),
+                cell_ms(
+                    &p("horizontal_rms_m"),
+                    (x.horizontal_rms_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
+                cell_ms(
+                    &p("horizontal_p95_m"),
+                    (x.horizontal_p95_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
+                cell_ms(
+                    &p("horizontal_median_m"),
+                    (x.horizontal_median_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
+                cell_ms(
+                    &p("horizontal_max_m"),
+                    (x.horizontal_max_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
+                cell_ms(
+                    &p("along_track_rms_m"),
+                    (x.along_track_rms_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
+                cell_ms(
+                    &p("cross_track_rms_m"),
+                    (x.cross_track_rms_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
+                cell_ms(
+                    &p("lane_id_accuracy"),
+                    (x.lane_id_accuracy, x.runs),
+                    1,
+                    100.0,
+                    " %"
+                ),
+                cell_sci(&p("cov_det_median_m4"), (x.cov_det_median_m4, x.runs)),
+                cell_ms(
+                    &p("consistency_95"),
+                    (x.consistency_95, x.runs),
+                    1,
+                    100.0,
+                    " %"
+                ),
+                cell_ms(
+                    &p("common_bias_rms_m"),
+                    (x.common_bias_rms_m, x.runs),
+                    2,
+                    1.0,
+                    ""
+                ),
             );
         }
         let _ = writeln!(s, "</table>");

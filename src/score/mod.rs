@@ -36,7 +36,7 @@ pub use plots::{render_all, PlotData, PlotOptions};
 pub use report::{
     aggregate, build_report, merge, method_rank, noise_rank, read_report, render_markdown,
     write_report, MeanStd, Report, ReportMeta, ResultRow, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
-    PAPER_TABLE2,
+    PAPER_SCENARIO, PAPER_TABLE2,
 };
 
 /// Every method results directory (one holding a `run.json`) at most three levels below

@@ -17,6 +17,10 @@ pub const PAPER_MULTIPATH_FREE: &str = "paper-multipath-free";
 /// Name of the paper's second noise model (plus multipath).
 pub const PAPER_MULTIPATH: &str = "paper-multipath";
 
+/// The scenario of the paper's experiment (the shipped intersection), the only one the paper's
+/// figures may stand beside.
+pub const PAPER_SCENARIO: &str = "intersection";
+
 /// The paper's Table 2: RMS of the localization errors (m) per (noise model, method).
 pub const PAPER_TABLE2: [(&str, &str, f64); 6] = [
     (PAPER_MULTIPATH_FREE, "static", 2.37),
@@ -348,22 +352,26 @@ pub fn read_report(path: &Path) -> Result<Report, ScoreError> {
     })
 }
 
-fn fmt_ms(v: Option<MeanStd>, digits: usize) -> String {
+/// A mean ± std over `runs` runs; over one run only the value (its std is 0 by definition).
+fn fmt_ms(v: Option<MeanStd>, digits: usize, runs: usize) -> String {
     match v {
+        Some(m) if runs <= 1 => format!("{:.*}", digits, m.mean),
         Some(m) => format!("{:.*} ± {:.*}", digits, m.mean, digits, m.std),
         None => "–".into(),
     }
 }
 
-fn fmt_pct(v: Option<MeanStd>) -> String {
+fn fmt_pct(v: Option<MeanStd>, runs: usize) -> String {
     match v {
+        Some(m) if runs <= 1 => format!("{:.1} %", 100.0 * m.mean),
         Some(m) => format!("{:.1} ± {:.1} %", 100.0 * m.mean, 100.0 * m.std),
         None => "–".into(),
     }
 }
 
-fn fmt_sci(v: Option<MeanStd>) -> String {
+fn fmt_sci(v: Option<MeanStd>, runs: usize) -> String {
     match v {
+        Some(m) if runs <= 1 => format!("{:.2e}", m.mean),
         Some(m) => format!("{:.2e} ± {:.1e}", m.mean, m.std),
         None => "–".into(),
     }
@@ -379,10 +387,11 @@ pub fn render_markdown(r: &Report) -> String {
     let _ = writeln!(s, "# coopnav report: {}\n", r.scenario);
     let _ = writeln!(
         s,
-        "coopnav {}; {} runs; seeds {}; the first {} s of every vehicle excluded as warm-up; \
+        "coopnav {}; {} run{}; seeds {}; the first {} s of every vehicle excluded as warm-up; \
          estimates matched to truth within {} s.\n",
         r.coopnav_version,
         r.runs.len(),
+        if r.runs.len() == 1 { "" } else { "s" },
         seed_list(&r.seeds),
         r.warmup_s,
         r.time_tolerance_s
@@ -393,45 +402,51 @@ pub fn render_markdown(r: &Report) -> String {
             .find(|x| x.noise_model == nm && x.method == m)
     };
 
-    // Table 2.
-    let _ = writeln!(s, "## The paper's Table 2 beside coopnav\n");
-    let _ = writeln!(
-        s,
-        "RMS of the horizontal localization error (m). Paper: Shen, Zhao, Sun (RBPF cooperative \
-         map matching); coopnav: mean ± standard deviation over Monte-Carlo runs, all vehicles.\n"
-    );
-    let _ = writeln!(
-        s,
-        "| noise model | static (paper) | static (coopnav) | smoothed static (paper) | smoothed static (coopnav) | RBPF (paper) | rbpf (coopnav) | rbpf_paper (coopnav) |"
-    );
-    let _ = writeln!(
-        s,
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
-    );
-    for (nm, label) in [
-        (PAPER_MULTIPATH_FREE, "multipath free"),
-        (PAPER_MULTIPATH, "multipath included"),
-    ] {
-        let paper = |m: &str| {
-            PAPER_TABLE2
-                .iter()
-                .find(|(n, mm, _)| *n == nm && *mm == m)
-                .map_or("–".into(), |(_, _, v)| format!("{v:.2}"))
-        };
-        let ours = |m: &str| fmt_ms(row(nm, m).and_then(|x| x.horizontal_rms_m), 2);
+    // Table 2, for the paper's scenario only.
+    if r.scenario == PAPER_SCENARIO {
+        let _ = writeln!(s, "## The paper's Table 2 beside coopnav\n");
         let _ = writeln!(
             s,
-            "| {label} (`{nm}`) | {} | {} | {} | {} | {} | {} | {} |",
-            paper("static"),
-            ours("static"),
-            paper("smoothed_static"),
-            ours("smoothed_static"),
-            paper("rbpf"),
-            ours("rbpf"),
-            ours("rbpf_paper")
+            "RMS of the horizontal localization error (m). Paper: Shen, Zhao, Sun (RBPF \
+             cooperative map matching; its RBPF is truth-seeded and configured as coopnav's \
+             paper-faithful `rbpf_paper`); coopnav: mean ± standard deviation over Monte-Carlo \
+             runs, all vehicles.\n"
         );
+        let _ = writeln!(
+            s,
+            "| noise model | static (paper) | static (coopnav) | smoothed static (paper) | smoothed static (coopnav) | RBPF (paper) | rbpf_paper (paper-faithful) | rbpf (coopnav defaults) |"
+        );
+        let _ = writeln!(
+            s,
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+        );
+        for (nm, label) in [
+            (PAPER_MULTIPATH_FREE, "multipath free"),
+            (PAPER_MULTIPATH, "multipath included"),
+        ] {
+            let paper = |m: &str| {
+                PAPER_TABLE2
+                    .iter()
+                    .find(|(n, mm, _)| *n == nm && *mm == m)
+                    .map_or("–".into(), |(_, _, v)| format!("{v:.2}"))
+            };
+            let ours = |m: &str| {
+                row(nm, m).map_or("–".into(), |x| fmt_ms(x.horizontal_rms_m, 2, x.runs))
+            };
+            let _ = writeln!(
+                s,
+                "| {label} (`{nm}`) | {} | {} | {} | {} | {} | {} | {} |",
+                paper("static"),
+                ours("static"),
+                paper("smoothed_static"),
+                ours("smoothed_static"),
+                paper("rbpf"),
+                ours("rbpf_paper"),
+                ours("rbpf")
+            );
+        }
+        let _ = writeln!(s);
     }
-    let _ = writeln!(s);
 
     // Results per noise model.
     let mut noise_models: Vec<&str> = r.results.iter().map(|x| x.noise_model.as_str()).collect();
@@ -453,17 +468,17 @@ pub fn render_markdown(r: &Report) -> String {
                 "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 x.method,
                 x.runs,
-                fmt_ms(x.horizontal_rms_m, 2),
-                fmt_ms(x.horizontal_p95_m, 2),
-                fmt_ms(x.horizontal_median_m, 2),
-                fmt_ms(x.horizontal_max_m, 2),
-                fmt_ms(x.along_track_rms_m, 2),
-                fmt_ms(x.cross_track_rms_m, 2),
-                fmt_pct(x.lane_id_accuracy),
-                fmt_sci(x.cov_det_median_m4),
-                fmt_pct(x.consistency_95),
-                fmt_ms(x.common_bias_rms_m, 2),
-                fmt_ms(x.epochs_per_s, 0)
+                fmt_ms(x.horizontal_rms_m, 2, x.runs),
+                fmt_ms(x.horizontal_p95_m, 2, x.runs),
+                fmt_ms(x.horizontal_median_m, 2, x.runs),
+                fmt_ms(x.horizontal_max_m, 2, x.runs),
+                fmt_ms(x.along_track_rms_m, 2, x.runs),
+                fmt_ms(x.cross_track_rms_m, 2, x.runs),
+                fmt_pct(x.lane_id_accuracy, x.runs),
+                fmt_sci(x.cov_det_median_m4, x.runs),
+                fmt_pct(x.consistency_95, x.runs),
+                fmt_ms(x.common_bias_rms_m, 2, x.runs),
+                fmt_ms(x.epochs_per_s, 0, x.runs)
             );
         }
         let _ = writeln!(s);
@@ -689,12 +704,35 @@ mod tests {
     }
 
     #[test]
-    fn markdown_has_table2_side_by_side() {
-        let runs = vec![run_row(PAPER_MULTIPATH_FREE, "rbpf", 1, 0.42)];
-        let r = build_report(runs, &ScoreParams::default(), &ReportMeta::default());
-        let md = render_markdown(&r);
-        assert!(md.contains("| multipath free (`paper-multipath-free`) | 2.37 | – | 0.80 | – | 0.40 | 0.42 ± 0.00 | – |"), "{md}");
-        assert!(md.contains("| 4.09 |"));
+    fn markdown_has_table2_side_by_side_on_the_papers_scenario_only() {
+        let meta = |scenario: &str| ReportMeta {
+            scenario: scenario.into(),
+            ..ReportMeta::default()
+        };
+        // One run: the value alone, no "± 0.00"; the paper's RBPF beside rbpf_paper.
+        let one = vec![run_row(PAPER_MULTIPATH_FREE, "rbpf_paper", 1, 0.42)];
+        let md = render_markdown(&build_report(
+            one.clone(),
+            &ScoreParams::default(),
+            &meta(PAPER_SCENARIO),
+        ));
+        assert!(md.contains("| multipath free (`paper-multipath-free`) | 2.37 | – | 0.80 | – | 0.40 | 0.42 | – |"), "{md}");
+        assert!(md.contains("| 4.09 |") && !md.contains("± 0.00"), "{md}");
+        assert!(md.contains("; 1 run; seeds 1;"), "{md}");
+        // Two runs: mean ± std.
+        let two = vec![
+            run_row(PAPER_MULTIPATH_FREE, "rbpf", 1, 0.4),
+            run_row(PAPER_MULTIPATH_FREE, "rbpf", 2, 0.6),
+        ];
+        let md = render_markdown(&build_report(
+            two,
+            &ScoreParams::default(),
+            &meta(PAPER_SCENARIO),
+        ));
+        assert!(md.contains("| – | 0.50 ± 0.14 |"), "{md}");
+        // Another scenario: no paper figures at all.
+        let md = render_markdown(&build_report(one, &ScoreParams::default(), &meta("grid")));
+        assert!(!md.contains("Table 2") && !md.contains("2.37"), "{md}");
     }
 
     #[test]

@@ -1122,7 +1122,7 @@ fn a_closed_stdout_ends_quietly() {
     let fcd = root.join("traces/intersection.fcd.xml");
     let cases: Vec<Vec<std::ffi::OsString>> = vec![
         vec!["config".into(), "--print".into()],
-        vec!["version".into()],
+        vec!["--version".into()],
         vec!["inspect".into(), net.into()],
         vec!["inspect".into(), fcd.into()],
         vec![

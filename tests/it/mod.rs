@@ -1,4 +1,4 @@
-//! Integration test modules, one per area (each owned by the work that built the area).
+//! Integration test modules, one per area.
 pub mod common;
 mod corpus;
 mod emulate;

@@ -390,7 +390,8 @@ fn synthetic_scorer(map: &RoadMap, truth: &Truth) -> (Scorer, score::Report) {
         }
     }
     let report = scorer.report(&ReportMeta {
-        scenario: "synthetic-intersection".into(),
+        // The paper's scenario, so the report has its Table 2.
+        scenario: "intersection".into(),
         configuration: serde_json::json!({"synthetic": true}),
     });
     (scorer, report)
@@ -445,7 +446,8 @@ fn scoring_recovers_known_noise_and_writes_report_and_plots() {
             rows,
             scorer.params(),
             &ReportMeta {
-                scenario: "synthetic-intersection".into(),
+                // The paper's scenario, so the report has its Table 2.
+                scenario: "intersection".into(),
                 configuration: serde_json::json!({"synthetic": true}),
             }
         ),
@@ -676,10 +678,13 @@ fn report_html_opens_in_chromium_with_every_image_and_the_numbers_of_report_json
                         shown_as(&shown[0], m * scale),
                         "{value}: shown {text}, mean {m}"
                     );
-                    assert!(
-                        shown_as(&shown[1], s * scale),
-                        "{value}: shown {text}, std {s}"
-                    );
+                    // One run shows the value alone: its std is 0 by definition.
+                    match shown.get(1) {
+                        Some(sd) => {
+                            assert!(shown_as(sd, s * scale), "{value}: shown {text}, std {s}")
+                        }
+                        None => assert_eq!(s, 0.0, "{value}: shown {text} without its std {s}"),
+                    }
                 }
             }
             "mean" => {

@@ -302,8 +302,9 @@ fn one_mode_never_switches_and_two_modes_switch_at_the_configured_rate() {
         }
         e
     });
-    // A huge rate switches at every step, a zero rate never.
-    for (rate, flips) in [(1e9, true), (0.0, false)] {
+    // The highest rate the configuration allows (100 /s: switch probability 1 - e^-10 per 0.1 s
+    // step) switches at every one of these steps, a zero rate never.
+    for (rate, flips) in [(100.0, true), (0.0, false)] {
         let (f, w, vf) = one_vehicle(|c| c.motion.mode_switch_per_s = rate);
         let m = motion_model(&f.cfg);
         let mut v = vf;
