@@ -9,7 +9,7 @@
 //!
 //!     cargo bench --bench lane_query
 use coopnav::map::prob::{lane_at, on_lane_probability_exact, DirectionFilter, Gaussian2};
-use coopnav::map::{EdgeFunction, Lane, LaneIndex, RoadMap};
+use coopnav::map::LaneIndex;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use rand::{rngs::StdRng, RngExt, SeedableRng};
 use rand_distr::{Distribution, Normal};
@@ -45,33 +45,6 @@ fn particles(index: &LaneIndex, n: usize) -> Vec<([f64; 2], [f64; 2])> {
             )
         })
         .collect()
-}
-
-/// `base` plus `n` straight 100 m lanes in rows 20 km east of the net.
-fn with_far_lanes(base: &RoadMap, n: usize) -> RoadMap {
-    let mut map = base.clone();
-    let x_max = (base.lanes.iter())
-        .flat_map(|l| l.shape.iter().map(|p| p[0]))
-        .fold(f64::NEG_INFINITY, f64::max);
-    for i in 0..n {
-        let (x0, y) = (
-            x_max + 20_000.0 + 110.0 * (i % 100) as f64,
-            4.0 * (i / 100) as f64,
-        );
-        map.lanes.push(Lane {
-            id: format!("far{i}_0"),
-            edge_id: format!("far{i}"),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m: 100.0,
-            shape: vec![[x0, y], [x0 + 100.0, y]],
-            z_m: vec![],
-            allows_vehicles: true,
-        });
-    }
-    map
 }
 
 /// The queries on one index, points cycled.
@@ -147,7 +120,7 @@ fn bench(c: &mut Criterion) {
     let pts = particles(&LaneIndex::from_map(&base), 4096);
     let mut g = c.benchmark_group("lane_query/far");
     for n in [0usize, 100, 1_000, 12_000, 50_000] {
-        let idx = LaneIndex::from_map(&with_far_lanes(&base, n));
+        let idx = LaneIndex::from_map(&coopnav::testkit::with_far_lanes(&base, n, 20_000.0));
         queries(&mut g, &idx, &pts, &n.to_string());
     }
     g.finish();

@@ -20,7 +20,7 @@
 use coopnav::estimate::input::group_epochs;
 use coopnav::estimate::{build, Context, Estimator, EstimatorConfig, GroupEpoch, METHODS};
 use coopnav::gnss::emulator::{emulate, synthetic_nav_for, EmulatorConfig};
-use coopnav::map::{EdgeFunction, Lane, RoadMap};
+use coopnav::map::RoadMap;
 use coopnav::pipeline::truth_common_bias_at;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::collections::BTreeMap;
@@ -33,40 +33,6 @@ const FAR_LANES: [usize; 5] = [0, 100, 1_000, 12_000, 50_000];
 const FAR_OFFSET_M: f64 = 20_000.0;
 /// Epochs run untimed after building a filter.
 const WARMUP_EPOCHS: usize = 20;
-
-/// `base` plus `n` straight 100 m lanes, 3.2 m wide, in rows 20 km east of the net's extent.
-fn with_far_lanes(base: &RoadMap, n: usize) -> RoadMap {
-    let mut map = base.clone();
-    let x_max = base
-        .lanes
-        .iter()
-        .flat_map(|l| l.shape.iter().map(|p| p[0]))
-        .fold(f64::NEG_INFINITY, f64::max);
-    let y_min = base
-        .lanes
-        .iter()
-        .flat_map(|l| l.shape.iter().map(|p| p[1]))
-        .fold(f64::INFINITY, f64::min);
-    let per_row = 100;
-    for i in 0..n {
-        let (row, col) = (i / per_row, i % per_row);
-        let x0 = x_max + FAR_OFFSET_M + 110.0 * col as f64;
-        let y = y_min + 4.0 * row as f64;
-        map.lanes.push(Lane {
-            id: format!("far{i}_0"),
-            edge_id: format!("far{i}"),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m: 100.0,
-            shape: vec![[x0, y], [x0 + 100.0, y]],
-            z_m: vec![],
-            allows_vehicles: true,
-        });
-    }
-    map
-}
 
 struct Input {
     base: RoadMap,
@@ -209,7 +175,12 @@ fn bench(c: &mut Criterion) {
     );
     let maps: Vec<(usize, RoadMap)> = FAR_LANES
         .iter()
-        .map(|&n| (n, with_far_lanes(&input.base, n)))
+        .map(|&n| {
+            (
+                n,
+                coopnav::testkit::with_far_lanes(&input.base, n, FAR_OFFSET_M),
+            )
+        })
         .collect();
     let pick = |n: usize| maps.iter().find(|(k, _)| *k == n).unwrap().clone();
     interleaved(&input, &[pick(0), pick(12_000), pick(50_000)], &pool);

@@ -41,18 +41,46 @@ pub fn one_lane_map(length_m: f64) -> RoadMap {
             proj_parameter: "!".into(),
             ..Default::default()
         },
-        lanes: vec![Lane {
-            id: ONE_LANE_ID.into(),
-            edge_id: "e".into(),
-            function: EdgeFunction::Normal,
-            index: 0,
-            width_m: 3.2,
-            speed_mps: 13.9,
-            length_m,
-            shape: vec![[0.0, 0.0], [length_m, 0.0]],
-            z_m: vec![],
-            allows_vehicles: true,
-        }],
+        lanes: vec![straight_lane(ONE_LANE_ID, [0.0, 0.0], [length_m, 0.0], 3.2)],
         ..Default::default()
     }
+}
+
+/// One straight lane `id` from `a` to `b` (net m), `width_m` wide, 13.9 m/s, open to cars: the
+/// first lane (index 0) of the edge named by `id` without its `_0`.
+pub fn straight_lane(id: &str, a: [f64; 2], b: [f64; 2], width_m: f64) -> Lane {
+    Lane {
+        id: id.into(),
+        edge_id: id.trim_end_matches("_0").into(),
+        function: EdgeFunction::Normal,
+        index: 0,
+        width_m,
+        speed_mps: 13.9,
+        length_m: ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt(),
+        shape: vec![a, b],
+        z_m: vec![],
+        allows_vehicles: true,
+    }
+}
+
+/// `base` plus `n` straight 100 m lanes, 3.2 m wide, in rows of 100 starting `offset_m` east
+/// of the net's extent (at its lowest y): lanes no vehicle of `base` comes near, for measuring
+/// how lane queries scale with the size of the net.
+pub fn with_far_lanes(base: &RoadMap, n: usize, offset_m: f64) -> RoadMap {
+    let mut map = base.clone();
+    let points = || base.lanes.iter().flat_map(|l| l.shape.iter());
+    let x_max = points().map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max);
+    let y_min = points().map(|p| p[1]).fold(f64::INFINITY, f64::min);
+    for i in 0..n {
+        let (row, col) = (i / 100, i % 100);
+        let x0 = x_max + offset_m + 110.0 * col as f64;
+        let y = y_min + 4.0 * row as f64;
+        map.lanes.push(straight_lane(
+            &format!("far{i}_0"),
+            [x0, y],
+            [x0 + 100.0, y],
+            3.2,
+        ));
+    }
+    map
 }

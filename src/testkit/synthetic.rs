@@ -5,13 +5,14 @@
 //! pseudo-range with probability 0.25, independently each epoch) — the paper's two noise models.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
+use super::straight_lane;
 use crate::estimate::input::{elevation_rad, GroupEpoch, Measurement, VehicleEpoch};
 use crate::estimate::{self, EstimateError, EstimatorConfig, VehicleEstimate};
 use crate::frames::{GpsTime, NetLocation, NetProjection, DEFAULT_ORIGIN};
 use crate::gnss::observation;
 use crate::gnss::orbit::{sat_state, select_ephemeris};
 use crate::gnss::GpsEphemeris;
-use crate::map::{EdgeFunction, Lane, RoadMap};
+use crate::map::RoadMap;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
 use std::collections::BTreeMap;
@@ -79,21 +80,6 @@ pub struct Scenario {
     pub initial_common_bias: BTreeMap<u8, f64>,
 }
 
-fn lane(id: &str, a: [f64; 2], b: [f64; 2]) -> Lane {
-    Lane {
-        id: id.into(),
-        edge_id: id.trim_end_matches("_0").into(),
-        function: EdgeFunction::Normal,
-        index: 0,
-        width_m: 3.5,
-        speed_mps: 13.9,
-        length_m: ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt(),
-        shape: vec![a, b],
-        z_m: vec![],
-        allows_vehicles: true,
-    }
-}
-
 /// The crossing roads: eastbound y = -1.75, westbound y = +1.75, northbound x = +1.75,
 /// southbound x = -1.75, 1 km long, crossing at the origin (right-hand traffic).
 pub fn cross_map() -> RoadMap {
@@ -103,10 +89,10 @@ pub fn cross_map() -> RoadMap {
             ..Default::default()
         },
         lanes: vec![
-            lane("eb_0", [-500.0, -1.75], [500.0, -1.75]),
-            lane("wb_0", [500.0, 1.75], [-500.0, 1.75]),
-            lane("nb_0", [1.75, -500.0], [1.75, 500.0]),
-            lane("sb_0", [-1.75, 500.0], [-1.75, -500.0]),
+            straight_lane("eb_0", [-500.0, -1.75], [500.0, -1.75], 3.5),
+            straight_lane("wb_0", [500.0, 1.75], [-500.0, 1.75], 3.5),
+            straight_lane("nb_0", [1.75, -500.0], [1.75, 500.0], 3.5),
+            straight_lane("sb_0", [-1.75, 500.0], [-1.75, -500.0], 3.5),
         ],
         edge_count: 4,
         junction_count: 1,

@@ -97,3 +97,22 @@ pub fn run(cmd: &mut Command) -> (i32, String, String) {
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
 }
+
+/// A JSON document with its wall-clock fields (`run_time_s`, `epochs_per_s`) removed, at any
+/// depth: what two runs of the same inputs must agree on.
+pub fn without_timings(bytes: &[u8]) -> serde_json::Value {
+    fn strip(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Object(m) => {
+                m.remove("run_time_s");
+                m.remove("epochs_per_s");
+                m.values_mut().for_each(strip);
+            }
+            serde_json::Value::Array(a) => a.iter_mut().for_each(strip),
+            _ => {}
+        }
+    }
+    let mut v: serde_json::Value = serde_json::from_slice(bytes).expect("a JSON document");
+    strip(&mut v);
+    v
+}

@@ -39,26 +39,10 @@ fn ok(dir: &Path, args: &[&str]) {
     assert_eq!(code, 0, "coopnav {args:?} failed:\n{err}");
 }
 
-/// Removes wall-clock fields from a JSON document, recursively.
-fn strip_timings(v: &mut serde_json::Value) {
-    match v {
-        serde_json::Value::Object(m) => {
-            m.remove("run_time_s");
-            m.remove("epochs_per_s");
-            m.values_mut().for_each(strip_timings);
-        }
-        serde_json::Value::Array(a) => a.iter_mut().for_each(strip_timings),
-        _ => {}
-    }
-}
-
 /// The bytes that are hashed: the file, with its wall-clock content removed.
 fn normalised(rel: &str, bytes: Vec<u8>) -> Vec<u8> {
     if rel.ends_with(".json") {
-        let mut v: serde_json::Value =
-            serde_json::from_slice(&bytes).unwrap_or_else(|e| panic!("{rel}: not JSON: {e}"));
-        strip_timings(&mut v);
-        return serde_json::to_vec_pretty(&v).unwrap();
+        return serde_json::to_vec_pretty(&common::without_timings(&bytes)).unwrap();
     }
     if rel.ends_with("report.md") {
         // Markdown tables: blank every cell of a column headed "epochs/s".

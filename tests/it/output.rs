@@ -9,9 +9,10 @@ use super::common;
 use coopnav::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
 use coopnav::frames::{GpsTime, NetLocation, NetProjection};
 use coopnav::gnss::truth::{Truth, TruthCommonBias, TruthSample};
-use coopnav::map::{EdgeFunction, Lane, RoadMap};
+use coopnav::map::RoadMap;
 use coopnav::output;
 use coopnav::score::{self, ReportMeta, RunInput, ScoreParams, Scorer};
+use coopnav::testkit::straight_lane;
 use rand::{rngs::StdRng, SeedableRng};
 use rand_distr::{Distribution, Normal};
 use std::path::{Path, PathBuf};
@@ -23,21 +24,6 @@ const START: GpsTime = GpsTime {
     tow_s: 432_000.0,
 };
 
-fn lane(id: &str, a: [f64; 2], b: [f64; 2]) -> Lane {
-    Lane {
-        id: id.into(),
-        edge_id: id.trim_end_matches("_0").into(),
-        function: EdgeFunction::Normal,
-        index: 0,
-        width_m: 3.2,
-        speed_mps: 13.9,
-        length_m: ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt(),
-        shape: vec![a, b],
-        z_m: vec![],
-        allows_vehicles: true,
-    }
-}
-
 fn map() -> RoadMap {
     RoadMap {
         location: NetLocation {
@@ -45,10 +31,10 @@ fn map() -> RoadMap {
             ..Default::default()
         },
         lanes: vec![
-            lane("eb_0", [-150.0, -1.6], [150.0, -1.6]),
-            lane("wb_0", [150.0, 1.6], [-150.0, 1.6]),
-            lane("nb_0", [1.6, -150.0], [1.6, 150.0]),
-            lane("sb_0", [-1.6, 150.0], [-1.6, -150.0]),
+            straight_lane("eb_0", [-150.0, -1.6], [150.0, -1.6], 3.2),
+            straight_lane("wb_0", [150.0, 1.6], [-150.0, 1.6], 3.2),
+            straight_lane("nb_0", [1.6, -150.0], [1.6, 150.0], 3.2),
+            straight_lane("sb_0", [-1.6, 150.0], [-1.6, -150.0], 3.2),
         ],
         ..Default::default()
     }

@@ -1,7 +1,7 @@
 //! The pipeline end to end through the real binary on the shipped intersection (4 vehicles,
 //! 70 s at 10 Hz): emulate -> run -> score, `reproduce` (determinism over thread counts, the
 //! existing-output guard), `batch` (resume, shards) and `score --merge`.
-use super::common::{self, root};
+use super::common::{self, root, without_timings};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -53,24 +53,6 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     let mut out = BTreeMap::new();
     walk(dir, dir, &mut out);
     out
-}
-
-/// A JSON file with the wall-time fields removed.
-fn without_timings(bytes: &[u8]) -> serde_json::Value {
-    fn strip(v: &mut serde_json::Value) {
-        match v {
-            serde_json::Value::Object(m) => {
-                m.remove("run_time_s");
-                m.remove("epochs_per_s");
-                m.values_mut().for_each(strip);
-            }
-            serde_json::Value::Array(a) => a.iter_mut().for_each(strip),
-            _ => {}
-        }
-    }
-    let mut v: serde_json::Value = serde_json::from_slice(bytes).unwrap();
-    strip(&mut v);
-    v
 }
 
 fn read_json(p: &Path) -> serde_json::Value {
