@@ -1,0 +1,331 @@
+//! Reading the inputs: run directories (RINEX OBS per vehicle, NAV, truth, manifest), the
+//! runs under a root, and the scenario a set of runs was emulated on.
+use super::{input_err, io_err, PipelineError};
+use crate::gnss::emulator::Manifest;
+use crate::gnss::rinex::{read_nav, read_obs};
+use crate::gnss::truth::{read_truth, Truth};
+use crate::gnss::{NavData, ObsLog};
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Whether `dir` looks like a run directory (`obs/` and `nav.rnx[.gz]`).
+pub fn is_run_dir(dir: &Path) -> bool {
+    dir.join("obs").is_dir() && nav_path(dir).is_some()
+}
+
+fn nav_path(dir: &Path) -> Option<PathBuf> {
+    ["nav.rnx", "nav.rnx.gz"]
+        .iter()
+        .map(|n| dir.join(n))
+        .find(|p| p.is_file())
+}
+
+/// Whether a file name in `obs/` is an observation file: `.obs`, `.rnx`, RINEX 2 `.YYo`,
+/// optionally `.gz`; hidden files (temporary files of an interrupted writer) are not.
+fn is_obs_name(name: &str) -> bool {
+    if name.starts_with('.') {
+        return false;
+    }
+    let n = name.to_ascii_lowercase();
+    let n = n.strip_suffix(".gz").unwrap_or(&n);
+    if n.ends_with(".obs") || n.ends_with(".rnx") {
+        return true;
+    }
+    let b = n.as_bytes();
+    b.len() > 4
+        && b[b.len() - 4] == b'.'
+        && b[b.len() - 3].is_ascii_digit()
+        && b[b.len() - 2].is_ascii_digit()
+        && b[b.len() - 1] == b'o'
+}
+
+/// One stored run, read into memory.
+#[derive(Debug, Clone)]
+pub struct RunLogs {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Run id: the directory's name.
+    pub id: String,
+    /// Observation logs, in file-name order.
+    pub logs: Vec<ObsLog>,
+    /// Navigation data.
+    pub nav: NavData,
+    /// Ground truth, when the run has a `truth/` directory.
+    pub truth: Option<Truth>,
+    /// `manifest.json`, when the run is an emulate output.
+    pub manifest: Option<Manifest>,
+}
+
+/// The id of a run directory: its name (`run` when it has none, e.g. `.`).
+pub fn run_id(dir: &Path) -> String {
+    dir.canonicalize()
+        .ok()
+        .as_deref()
+        .unwrap_or(dir)
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "run".into())
+}
+
+impl RunLogs {
+    /// Reads `dir/obs/*`, `dir/nav.rnx`, and `dir/truth/` and `dir/manifest.json` where present.
+    /// A `dir` that is not a run directory is an error that says what a run directory holds,
+    /// and names `coopnav batch` when `dir` holds run directories.
+    pub fn load(dir: &Path) -> Result<RunLogs, PipelineError> {
+        const WANT: &str = "expected a run directory holding obs/ (RINEX observation files) \
+                            and nav.rnx, such as an emulate output";
+        if !dir.exists() {
+            return Err(input_err(dir, format!("no such directory: {WANT}")));
+        }
+        if !dir.is_dir() {
+            return Err(input_err(
+                dir,
+                format!("is a file, not a directory: {WANT}"),
+            ));
+        }
+        if !is_run_dir(dir) {
+            let runs = find_runs(dir).map(|r| r.len()).unwrap_or(0);
+            let more = if runs > 0 {
+                format!(
+                    "; it holds {runs} run director{}: use `coopnav batch --runs {}` for a \
+                     folder of runs",
+                    if runs == 1 { "y" } else { "ies" },
+                    dir.display()
+                )
+            } else {
+                String::new()
+            };
+            let missing = match (dir.join("obs").is_dir(), nav_path(dir).is_some()) {
+                (false, false) => "has neither obs/ nor nav.rnx",
+                (false, true) => "has no obs/ directory",
+                _ => "has no nav.rnx",
+            };
+            return Err(input_err(dir, format!("{missing}: {WANT}{more}")));
+        }
+        let obs_dir = dir.join("obs");
+        let rd = std::fs::read_dir(&obs_dir).map_err(|e| {
+            input_err(
+                &obs_dir,
+                format!("{e}: expected a directory of RINEX observation files"),
+            )
+        })?;
+        let mut files: Vec<PathBuf> = rd
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                p.is_file()
+                    && p.file_name()
+                        .is_some_and(|n| is_obs_name(&n.to_string_lossy()))
+            })
+            .collect();
+        files.sort();
+        if files.is_empty() {
+            return Err(input_err(
+                &obs_dir,
+                "no observation file (*.obs, *.rnx, *.YYo, optionally .gz)",
+            ));
+        }
+        let logs: Vec<ObsLog> = files
+            .par_iter()
+            .map(|p| read_obs(p).map_err(|e| input_err(p, e.to_string())))
+            .collect::<Result<_, _>>()?;
+        let nav_file = nav_path(dir).ok_or_else(|| {
+            input_err(dir, "no nav.rnx: expected the run's RINEX navigation file")
+        })?;
+        let nav = read_nav(&nav_file).map_err(|e| input_err(&nav_file, e.to_string()))?;
+        let truth_dir = dir.join("truth");
+        let truth = if truth_dir.is_dir() {
+            Some(read_truth(&truth_dir).map_err(|e| input_err(&truth_dir, e.to_string()))?)
+        } else {
+            None
+        };
+        let mp = dir.join("manifest.json");
+        let manifest = if mp.is_file() {
+            let bytes = std::fs::read(&mp).map_err(io_err(&mp))?;
+            Some(
+                serde_json::from_slice::<Manifest>(&bytes)
+                    .map_err(|e| input_err(&mp, format!("not a coopnav manifest: {e}")))?,
+            )
+        } else {
+            None
+        };
+        Ok(RunLogs {
+            dir: dir.to_path_buf(),
+            id: run_id(dir),
+            logs,
+            nav,
+            truth,
+            manifest,
+        })
+    }
+}
+
+/// Every run directory under `root`: `root` itself if it is one, else its subdirectories (to
+/// three levels; a run directory is not searched further), sorted by path. Run ids (directory
+/// names) must be unique.
+pub fn find_runs(root: &Path) -> Result<Vec<PathBuf>, PipelineError> {
+    fn walk(dir: &Path, depth: usize, out: &mut Vec<PathBuf>) -> Result<(), PipelineError> {
+        if is_run_dir(dir) {
+            out.push(dir.to_path_buf());
+            return Ok(());
+        }
+        if depth == 0 {
+            return Ok(());
+        }
+        let rd = std::fs::read_dir(dir).map_err(io_err(dir))?;
+        let mut subdirs: Vec<PathBuf> = rd
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                p.is_dir()
+                    && !p
+                        .file_name()
+                        .is_some_and(|n| n.to_string_lossy().starts_with('.'))
+            })
+            .collect();
+        subdirs.sort();
+        for d in subdirs {
+            walk(&d, depth - 1, out)?;
+        }
+        Ok(())
+    }
+    if !root.is_dir() {
+        return Err(input_err(root, "not a directory"));
+    }
+    let mut out = Vec::new();
+    walk(root, 3, &mut out)?;
+    out.sort();
+    let mut seen: BTreeMap<String, &PathBuf> = BTreeMap::new();
+    for d in &out {
+        if let Some(prev) = seen.insert(run_id(d), d) {
+            return Err(input_err(
+                d,
+                format!(
+                    "run id {:?} is also the name of {}: run directory names must be unique",
+                    run_id(d),
+                    prev.display()
+                ),
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// The scenario a set of runs was emulated from, as their `manifest.json` files say.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunsScenario {
+    /// Scenario name.
+    pub scenario: String,
+    /// A manifest that names the network: its path.
+    pub manifest: PathBuf,
+    /// The network as that manifest records it (relative to its folder, or absolute).
+    pub net_recorded: String,
+}
+
+impl RunsScenario {
+    /// The network, resolved against the manifest's folder.
+    pub fn net(&self) -> PathBuf {
+        self.manifest
+            .parent()
+            .unwrap_or(Path::new("."))
+            .join(&self.net_recorded)
+    }
+}
+
+/// The one scenario of the runs under `logs` (see [`find_runs`]), from their manifests; `None`
+/// when no run has one (a user's RINEX sets). Runs of different scenarios (another scenario
+/// name or network file) are refused: one report over them would score every run against one
+/// network and title it after one scenario.
+pub fn runs_scenario(logs: &Path) -> Result<Option<RunsScenario>, PipelineError> {
+    // (scenario, network file name) -> (runs, first manifest, recorded net path).
+    let mut kinds: BTreeMap<(String, String), (usize, PathBuf, String)> = BTreeMap::new();
+    for d in find_runs(logs)? {
+        let mp = d.join("manifest.json");
+        if !mp.is_file() {
+            continue;
+        }
+        let bytes = std::fs::read(&mp).map_err(io_err(&mp))?;
+        let m: Manifest = serde_json::from_slice(&bytes)
+            .map_err(|e| input_err(&mp, format!("not a coopnav manifest: {e}")))?;
+        let net_name = Path::new(&m.net_path)
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let e = kinds
+            .entry((m.scenario, net_name))
+            .or_insert((0, mp, m.net_path));
+        e.0 += 1;
+    }
+    if kinds.len() > 1 {
+        let list: Vec<String> = kinds
+            .iter()
+            .map(|((sc, net), (n, mp, _))| {
+                format!(
+                    "{sc} (network {net}): {n} run{}, e.g. {}",
+                    if *n == 1 { "" } else { "s" },
+                    mp.parent().unwrap_or(Path::new(".")).display()
+                )
+            })
+            .collect();
+        return Err(input_err(
+            logs,
+            format!(
+                "holds runs of {} scenarios, which one report cannot mix: {}; score each \
+                 scenario's runs on their own (--logs and --results of that scenario only)",
+                kinds.len(),
+                list.join("; ")
+            ),
+        ));
+    }
+    Ok(kinds.into_iter().next().map(
+        |((scenario, _), (_, manifest, net_recorded))| RunsScenario {
+            scenario,
+            manifest,
+            net_recorded,
+        },
+    ))
+}
+
+/// The network to score the runs under `logs` on: `net` when given, else the one their
+/// manifests name, resolved against the manifest's own folder. A recorded network that is not
+/// there is an error naming the manifest, the path and the remedy (`--net`).
+pub fn net_of_runs(logs: &Path, net: Option<&Path>) -> Result<PathBuf, PipelineError> {
+    let sc = runs_scenario(logs)?;
+    if let Some(n) = net {
+        return Ok(n.to_path_buf());
+    }
+    let Some(sc) = sc else {
+        return Err(input_err(
+            logs,
+            "no run here has a manifest.json naming its network: pass --net NET",
+        ));
+    };
+    let p = sc.net();
+    if !p.is_file() {
+        return Err(input_err(
+            &sc.manifest,
+            format!(
+                "names the network {:?}, relative to its own folder: {} does not exist (the \
+                 runs were moved without it?); pass --net NET, the network the runs were \
+                 emulated on",
+                sc.net_recorded,
+                p.display()
+            ),
+        ));
+    }
+    Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn observation_file_names() {
+        for ok in ["veh0.obs", "a.rnx", "site0010.24o", "x.obs.gz", "Y.OBS"] {
+            assert!(is_obs_name(ok), "{ok}");
+        }
+        for no in [".veh0.obs.tmp-12", "nav.24n", "notes.txt", "veh.obs.tmp"] {
+            assert!(!is_obs_name(no), "{no}");
+        }
+    }
+}
