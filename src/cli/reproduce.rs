@@ -3,24 +3,32 @@
 //! coopnav's numbers.
 use super::{plural, progress_bar};
 use coopnav::estimate::Method;
-use coopnav::pipeline::{reproduce, ReproduceOptions, DEFAULT_SEEDS, PAPER_PRESETS};
-use coopnav::score::{Report, PAPER_TABLE2};
+use coopnav::pipeline::{reproduce, ReproduceOptions, ScenarioInput, DEFAULT_SEEDS, PAPER_PRESETS};
+use coopnav::score::{render_suite_text, Report, PAPER_TABLE2};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// Arguments of `coopnav reproduce`.
 #[derive(Debug, clap::Args)]
 pub struct ReproduceArgs {
-    /// Shipped scenario (maps/NAME.net.xml + traces/NAME.fcd.xml[.gz]; sumo/README.md
-    /// describes each).
-    #[arg(long, default_value = "intersection", value_parser = SHIPPED_SCENARIOS, conflicts_with_all = ["net", "fcd"])]
-    pub scenario: String,
+    /// Shipped scenarios, comma-separated, or `all` (maps/NAME.net.xml +
+    /// traces/NAME.fcd.xml[.gz]; sumo/README.md describes each). Several run as one job, each
+    /// into OUT/NAME/, with the scenario × preset × method matrix in OUT/report.json.
+    #[arg(long, value_delimiter = ',', default_value = "intersection", value_parser = scenario_name, conflicts_with_all = ["net", "fcd"])]
+    pub scenario: Vec<String>,
     /// Your own SUMO network (with --fcd) instead of a shipped scenario.
     #[arg(long, requires = "fcd")]
     pub net: Option<PathBuf>,
     /// Your own SUMO FCD trace on --net.
     #[arg(long, requires = "net")]
     pub fcd: Option<PathBuf>,
+    /// Emulator presets (noise models), comma-separated: `coopnav emulate --help` lists them.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "paper-multipath-free,paper-multipath"
+    )]
+    pub presets: Vec<String>,
     /// Monte-Carlo seeds per noise model (1..=N).
     #[arg(long, default_value_t = DEFAULT_SEEDS)]
     pub seeds: u64,
@@ -84,6 +92,18 @@ pub const SHIPPED_SCENARIOS: [&str; 7] = [
 ];
 
 pub use coopnav::score::PAPER_SCENARIO;
+
+/// A `--scenario` value: a shipped scenario's name or `all`.
+fn scenario_name(s: &str) -> Result<String, String> {
+    if s == "all" || SHIPPED_SCENARIOS.contains(&s) {
+        Ok(s.to_string())
+    } else {
+        Err(format!(
+            "not a shipped scenario (one of {}, or all)",
+            SHIPPED_SCENARIOS.join(", ")
+        ))
+    }
+}
 
 /// How a method's row is labelled: what it is configured as.
 fn row_label(m: &str) -> &'static str {
@@ -208,7 +228,7 @@ pub fn table2(r: &Report, paper: bool) -> String {
 /// Runs `coopnav reproduce`.
 pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
     let shipped_scenario = args.net.is_none();
-    let (scenario, net, fcd) = match (args.net, args.fcd) {
+    let scenarios = match (args.net, args.fcd) {
         (Some(n), Some(f)) => {
             let name = n
                 .file_name()
@@ -220,11 +240,28 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
                 .trim_end_matches(".xml")
                 .trim_end_matches(".net")
                 .to_string();
-            (name, n, f)
+            vec![ScenarioInput {
+                name,
+                net: n,
+                fcd: f,
+            }]
         }
         _ => {
-            let (n, f) = shipped(&args.scenario)?;
-            (args.scenario.clone(), n, f)
+            let names: Vec<&str> = if args.scenario.iter().any(|s| s == "all") {
+                SHIPPED_SCENARIOS.to_vec()
+            } else {
+                args.scenario.iter().map(String::as_str).collect()
+            };
+            let mut v = Vec::new();
+            for name in names {
+                let (net, fcd) = shipped(name)?;
+                v.push(ScenarioInput {
+                    name: name.to_string(),
+                    net,
+                    fcd,
+                });
+            }
+            v
         }
     };
     let config = super::config::load(args.config.as_ref())?;
@@ -234,12 +271,10 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
         .map(super::emulate::parse_origin)
         .transpose()?;
     let opts = ReproduceOptions {
-        scenario,
-        net,
-        fcd,
+        scenarios,
         origin,
         seeds: args.seeds,
-        presets: PAPER_PRESETS.iter().map(|s| s.to_string()).collect(),
+        presets: args.presets,
         methods: args.methods,
         config,
         out: args.out.clone(),
@@ -252,8 +287,14 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
     let t = std::time::Instant::now();
     let s = reproduce(&opts, &bar)?;
     bar.finish_and_clear();
-    let paper = shipped_scenario && opts.scenario == PAPER_SCENARIO;
-    out!("{}", table2(&s.report, paper))?;
+    let paper_presets = opts.presets.iter().map(String::as_str).eq(PAPER_PRESETS);
+    match s.reports.as_slice() {
+        [one] if paper_presets => {
+            let paper = shipped_scenario && one.scenario == PAPER_SCENARIO;
+            out!("{}", table2(one, paper))?;
+        }
+        _ => out!("{}", render_suite_text(&s.suite))?,
+    }
     if s.runs_reused + s.jobs_reused > 0 {
         outln!(
             "resumed: reused {} of {} and {} of {} from an earlier reproduce in {}",
@@ -264,8 +305,13 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
             args.out.display()
         )?;
     }
+    let layout = if s.reports.len() == 1 {
+        "report.json, report.md, plots/, logs/, results/"
+    } else {
+        "report.json and report.md of the suite; per scenario NAME/ with its report, plots, logs and results"
+    };
     outln!(
-        "{} x {} = {} in {:.1} s -> {} (report.json, report.md, plots/, logs/, results/)",
+        "{} x {} = {} in {:.1} s -> {} ({layout})",
         plural(s.runs, "run"),
         plural(opts.methods.len(), "method"),
         plural(s.jobs, "job"),

@@ -8,7 +8,7 @@ use super::{
 use crate::estimate::{EstimatorConfig, Method};
 use crate::frames::Geodetic;
 use crate::gnss::emulator::{EmulatorConfig, Manifest};
-use crate::score::{self, Report, ScoreParams};
+use crate::score::{self, Report, ScoreParams, SuiteReport};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -21,12 +21,9 @@ pub const DEFAULT_SEEDS: u64 = 20;
 /// What [`reproduce`] does.
 #[derive(Debug, Clone)]
 pub struct ReproduceOptions {
-    /// Scenario name (report title, run ids).
-    pub scenario: String,
-    /// SUMO network.
-    pub net: PathBuf,
-    /// SUMO FCD trace.
-    pub fcd: PathBuf,
+    /// The scenarios, run as one job; one scenario writes into `out`, several each into
+    /// `out/NAME` with the suite's report in `out`.
+    pub scenarios: Vec<ScenarioInput>,
     /// Geodetic origin for networks without a projection.
     pub origin: Option<Geodetic>,
     /// Seeds 1..=seeds per noise model.
@@ -46,8 +43,10 @@ pub struct ReproduceOptions {
 /// What a [`reproduce`] did.
 #[derive(Debug, Clone)]
 pub struct ReproduceSummary {
-    /// The scored report.
-    pub report: Report,
+    /// The scored report of each scenario, in the order given.
+    pub reports: Vec<Report>,
+    /// The scenario × preset × method matrix of those reports.
+    pub suite: SuiteReport,
     /// Emulated runs: (preset, seed) pairs.
     pub runs: usize,
     /// Of those, runs found complete in `OUT/logs/` and reused.
@@ -81,17 +80,21 @@ struct ReproduceRecord {
 }
 
 impl ReproduceRecord {
-    fn of(opts: &ReproduceOptions) -> Result<ReproduceRecord, PipelineError> {
+    fn of(
+        opts: &ReproduceOptions,
+        sc: &ScenarioInput,
+        dir: &Path,
+    ) -> Result<ReproduceRecord, PipelineError> {
         let file = |p: &Path| -> Result<(String, u64), PipelineError> {
             let len = std::fs::metadata(p).map_err(io_err(p))?.len();
-            Ok((relative_path(p, &opts.out).display().to_string(), len))
+            Ok((relative_path(p, dir).display().to_string(), len))
         };
         // Through text, as the file on disk is read, so that both numbers are parsed alike.
         let text = serde_json::to_string(&opts.config).expect("configuration serialises");
         Ok(ReproduceRecord {
-            scenario: opts.scenario.clone(),
-            net: file(&opts.net)?,
-            fcd: file(&opts.fcd)?,
+            scenario: sc.name.clone(),
+            net: file(&sc.net)?,
+            fcd: file(&sc.fcd)?,
             origin: opts.origin.map(|g| [g.lat_deg(), g.lon_deg(), g.height_m]),
             seeds: opts.seeds,
             presets: opts.presets.clone(),
@@ -141,10 +144,194 @@ fn remove_reproduce_outputs(out: &Path) -> Result<(), PipelineError> {
     Ok(())
 }
 
-/// The paper's experiment end to end: emulates every (preset, seed) into `OUT/logs/`, runs
-/// every method into `OUT/results/RUN/METHOD/`, scores them into `OUT/report.json`,
-/// `OUT/report.md` and `OUT/plots/`, and records what it was made from in
-/// `OUT/reproduce.json`.
+/// A scenario of a [`reproduce`]: a SUMO network and a trace driven on it.
+#[derive(Debug, Clone)]
+pub struct ScenarioInput {
+    /// Scenario name (report title, directory of a multi-scenario reproduce).
+    pub name: String,
+    /// SUMO network.
+    pub net: PathBuf,
+    /// SUMO FCD trace.
+    pub fcd: PathBuf,
+}
+
+/// The directory of scenario `i`'s outputs: `out` itself for a single scenario, `out/NAME`
+/// for a suite.
+fn scenario_dir(opts: &ReproduceOptions, i: usize) -> PathBuf {
+    if opts.scenarios.len() == 1 {
+        opts.out.clone()
+    } else {
+        opts.out.join(&opts.scenarios[i].name)
+    }
+}
+
+/// The emulated runs and (run, method) jobs of one scenario still to be done.
+struct RunPlan<'a> {
+    scenario: usize,
+    id: String,
+    preset: &'a str,
+    cfg: &'a EmulatorConfig,
+    seed: u64,
+    emulate: bool,
+    methods: Vec<Method>,
+}
+
+/// One scenario, checked and loaded, with its plan.
+struct Prepared<'a> {
+    map: super::MapInput,
+    traj: crate::trajectory::Trajectories,
+    dir: PathBuf,
+    plan: Vec<RunPlan<'a>>,
+    runs_reused: usize,
+    jobs_reused: usize,
+}
+
+/// Checks what an earlier reproduce left in `dir`: it resumes when its record is `record`,
+/// `force` removes it, anything else is refused.
+fn check_record(record: &ReproduceRecord, dir: &Path, force: bool) -> Result<(), PipelineError> {
+    let record_path = dir.join(REPRODUCE_RECORD);
+    if is_non_empty_dir(dir)? {
+        if force {
+            remove_reproduce_outputs(dir)?;
+        } else if record_path.is_file() {
+            let bytes = std::fs::read(&record_path).map_err(io_err(&record_path))?;
+            let disk: ReproduceRecord = serde_json::from_slice(&bytes).map_err(|e| {
+                input_err(
+                    &record_path,
+                    format!("not a record of coopnav reproduce: {e}; pass --force to start again"),
+                )
+            })?;
+            let diff = disk.differences(record);
+            if !diff.is_empty() {
+                return Err(input_err(
+                    dir,
+                    format!(
+                        "holds the outputs of a reproduce made differently ({}); pass --force \
+                         to start again, or give another --out",
+                        diff.join("; ")
+                    ),
+                ));
+            }
+        } else {
+            return Err(PipelineError::OutputExists {
+                path: dir.to_path_buf(),
+                note: format!(
+                    " (a reproduce resumes only an earlier reproduce's output, which has {REPRODUCE_RECORD})"
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The top of a multi-scenario `out`: only the scenarios' directories and the suite's
+/// reports may be there already (a resumed suite); `force` removes the suite's reports (each
+/// scenario's directory is then started again on its own).
+fn check_suite_dir(opts: &ReproduceOptions) -> Result<(), PipelineError> {
+    if !is_non_empty_dir(&opts.out)? {
+        return Ok(());
+    }
+    let rd = std::fs::read_dir(&opts.out).map_err(io_err(&opts.out))?;
+    for e in rd {
+        let e = e.map_err(io_err(&opts.out))?;
+        let name = e.file_name().to_string_lossy().into_owned();
+        let known =
+            SUITE_REPORTS.contains(&name.as_str()) || opts.scenarios.iter().any(|s| s.name == name);
+        if !known {
+            return Err(PipelineError::OutputExists {
+                path: opts.out.clone(),
+                note: format!(
+                    " (it holds {name:?}; a scenario suite resumes only an earlier suite of the \
+                     same scenarios)"
+                ),
+            });
+        }
+    }
+    if opts.force {
+        for f in SUITE_REPORTS {
+            let p = opts.out.join(f);
+            if p.exists() {
+                std::fs::remove_file(&p).map_err(io_err(&p))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The suite's own files at the top of a multi-scenario `out`.
+const SUITE_REPORTS: [&str; 2] = ["report.json", "report.md"];
+
+fn prepare<'a>(
+    opts: &ReproduceOptions,
+    i: usize,
+    cfgs: &'a [(String, EmulatorConfig)],
+) -> Result<Prepared<'a>, PipelineError> {
+    let sc = &opts.scenarios[i];
+    let dir = scenario_dir(opts, i);
+    let record = ReproduceRecord::of(opts, sc, &dir)?;
+    check_record(&record, &dir, opts.force)?;
+    let (map, traj) = load_trace_on_net(&sc.net, &sc.fcd, opts.origin)?;
+    std::fs::create_dir_all(&dir).map_err(io_err(&dir))?;
+    let record_path = dir.join(REPRODUCE_RECORD);
+    let text = serde_json::to_string_pretty(&record).expect("record serialises") + "\n";
+    crate::util::write_atomic(&record_path, text.as_bytes()).map_err(io_err(&record_path))?;
+    let logs_root = dir.join("logs");
+    let results_root = dir.join("results");
+    let mut plan = Vec::new();
+    let (mut runs_reused, mut jobs_reused) = (0, 0);
+    for (preset, cfg) in cfgs {
+        for seed in 1..=opts.seeds {
+            let id = reproduce_run_id(preset, seed);
+            let run_dir = logs_root.join(&id);
+            let mp = run_dir.join("manifest.json");
+            let emulate = !mp.is_file();
+            if !emulate {
+                let bytes = std::fs::read(&mp).map_err(io_err(&mp))?;
+                let m: Manifest = serde_json::from_slice(&bytes)
+                    .map_err(|e| input_err(&mp, format!("not a coopnav manifest: {e}")))?;
+                if m.seed != seed || m.preset != *preset || m.config != *cfg {
+                    return Err(PipelineError::ConfigurationChanged { path: run_dir });
+                }
+                runs_reused += 1;
+            }
+            let mut methods = Vec::new();
+            for &m in &opts.methods {
+                let d = results_dir(&results_root, &id, m.as_str());
+                if emulate || !is_complete(&d) {
+                    methods.push(m);
+                } else if made_with(&d, m, &opts.config)? {
+                    jobs_reused += 1;
+                } else {
+                    return Err(PipelineError::ConfigurationChanged { path: d });
+                }
+            }
+            plan.push(RunPlan {
+                scenario: i,
+                id,
+                preset,
+                cfg,
+                seed,
+                emulate,
+                methods,
+            });
+        }
+    }
+    Ok(Prepared {
+        map,
+        traj,
+        dir,
+        plan,
+        runs_reused,
+        jobs_reused,
+    })
+}
+
+/// The paper's experiment end to end, on one scenario or a suite of them: emulates every
+/// (preset, seed) into `OUT/logs/`, runs every method into `OUT/results/RUN/METHOD/`, scores
+/// them into `OUT/report.json`, `OUT/report.md` and `OUT/plots/`, and records what it was made
+/// from in `OUT/reproduce.json`. With several scenarios each gets that layout in `OUT/NAME/`,
+/// and `OUT/report.json` / `OUT/report.md` hold the suite ([`SuiteReport`]). All of it is one
+/// job over the same threads and one `progress`.
 ///
 /// It resumes as [`batch`] does: in an `out` of an earlier reproduce with the same record, the
 /// complete runs (their `manifest.json`, written last) and (run, method) jobs (their
@@ -163,99 +350,39 @@ pub fn reproduce(
             "at least one seed is needed",
         ));
     }
+    if opts.scenarios.is_empty() {
+        return Err(input_err(
+            Path::new("--scenario"),
+            "at least one scenario is needed",
+        ));
+    }
+    for (i, s) in opts.scenarios.iter().enumerate() {
+        if opts.scenarios[..i].iter().any(|t| t.name == s.name) {
+            return Err(input_err(
+                Path::new("--scenario"),
+                format!("scenario {:?} is given twice", s.name),
+            ));
+        }
+    }
     let mut cfgs = Vec::new();
     for p in &opts.presets {
         let name = preset_name(p).map_err(|e| input_err(Path::new("--presets"), e))?;
+        if cfgs.iter().any(|(n, _)| n == name) {
+            return Err(input_err(
+                Path::new("--presets"),
+                format!("preset {name:?} is given twice"),
+            ));
+        }
         let cfg = EmulatorConfig::preset(name).expect("known preset");
         cfgs.push((name.to_string(), cfg));
     }
-    let record_path = opts.out.join(REPRODUCE_RECORD);
-    let record = ReproduceRecord::of(opts)?;
-    if is_non_empty_dir(&opts.out)? {
-        if opts.force {
-            remove_reproduce_outputs(&opts.out)?;
-        } else if record_path.is_file() {
-            let bytes = std::fs::read(&record_path).map_err(io_err(&record_path))?;
-            let disk: ReproduceRecord = serde_json::from_slice(&bytes).map_err(|e| {
-                input_err(
-                    &record_path,
-                    format!("not a record of coopnav reproduce: {e}; pass --force to start again"),
-                )
-            })?;
-            let diff = disk.differences(&record);
-            if !diff.is_empty() {
-                return Err(input_err(
-                    &opts.out,
-                    format!(
-                        "holds the outputs of a reproduce made differently ({}); pass --force \
-                         to start again, or give another --out",
-                        diff.join("; ")
-                    ),
-                ));
-            }
-        } else {
-            return Err(PipelineError::OutputExists {
-                path: opts.out.clone(),
-                note: format!(
-                    " (a reproduce resumes only an earlier reproduce's output, which has {REPRODUCE_RECORD})"
-                ),
-            });
-        }
+    if opts.scenarios.len() > 1 {
+        check_suite_dir(opts)?;
     }
-    let (map, traj) = load_trace_on_net(&opts.net, &opts.fcd, opts.origin)?;
-    std::fs::create_dir_all(&opts.out).map_err(io_err(&opts.out))?;
-    let text = serde_json::to_string_pretty(&record).expect("record serialises") + "\n";
-    crate::util::write_atomic(&record_path, text.as_bytes()).map_err(io_err(&record_path))?;
-    let logs_root = opts.out.join("logs");
-    let results_root = opts.out.join("results");
-
-    // The plan: which runs and jobs are complete on disk, and made as asked.
-    struct RunPlan<'a> {
-        id: String,
-        preset: &'a str,
-        cfg: &'a EmulatorConfig,
-        seed: u64,
-        emulate: bool,
-        methods: Vec<Method>,
-    }
-    let mut plan = Vec::new();
-    let (mut runs_reused, mut jobs_reused) = (0, 0);
-    for (preset, cfg) in &cfgs {
-        for seed in 1..=opts.seeds {
-            let id = reproduce_run_id(preset, seed);
-            let dir = logs_root.join(&id);
-            let mp = dir.join("manifest.json");
-            let emulate = !mp.is_file();
-            if !emulate {
-                let bytes = std::fs::read(&mp).map_err(io_err(&mp))?;
-                let m: Manifest = serde_json::from_slice(&bytes)
-                    .map_err(|e| input_err(&mp, format!("not a coopnav manifest: {e}")))?;
-                if m.seed != seed || m.preset != *preset || m.config != *cfg {
-                    return Err(PipelineError::ConfigurationChanged { path: dir });
-                }
-                runs_reused += 1;
-            }
-            let mut methods = Vec::new();
-            for &m in &opts.methods {
-                let d = results_dir(&results_root, &id, m.as_str());
-                if emulate || !is_complete(&d) {
-                    methods.push(m);
-                } else if made_with(&d, m, &opts.config)? {
-                    jobs_reused += 1;
-                } else {
-                    return Err(PipelineError::ConfigurationChanged { path: d });
-                }
-            }
-            plan.push(RunPlan {
-                id,
-                preset,
-                cfg,
-                seed,
-                emulate,
-                methods,
-            });
-        }
-    }
+    let scenarios: Vec<Prepared> = (0..opts.scenarios.len())
+        .map(|i| prepare(opts, i, &cfgs))
+        .collect::<Result<_, _>>()?;
+    let plan: Vec<&RunPlan> = scenarios.iter().flat_map(|s| &s.plan).collect();
     let n_runs = plan.len();
     let n_jobs = n_runs * opts.methods.len();
     let units = |stage: Option<Method>| stage_cost(stage) * COST_UNITS;
@@ -271,20 +398,21 @@ pub fn reproduce(
         + score_units;
     progress.set_total(total);
     progress.message("emulating and estimating");
-    let vehicles = traj.vehicles.len().max(1) as u64;
     let jobs: Vec<Result<(), PipelineError>> = plan
         .par_iter()
         .filter(|r| r.emulate || !r.methods.is_empty())
         .flat_map_iter(|r| {
-            let dir = logs_root.join(&r.id);
+            let sc = &scenarios[r.scenario];
+            let input = &opts.scenarios[r.scenario];
+            let dir = sc.dir.join("logs").join(&r.id);
             let emulated = if r.emulate {
                 let share = JobShare::new(progress, units(None));
-                share.set_total(vehicles);
+                share.set_total(sc.traj.vehicles.len().max(1) as u64);
                 let spec = EmulateSpec {
-                    traj: &traj,
-                    map: &map,
-                    fcd_path: &opts.fcd,
-                    scenario: &opts.scenario,
+                    traj: &sc.traj,
+                    map: &sc.map,
+                    fcd_path: &input.fcd,
+                    scenario: &input.name,
                     preset: r.preset,
                     cfg: r.cfg,
                     config_path: None,
@@ -312,10 +440,10 @@ pub fn reproduce(
                             let share = JobShare::new(progress, units(Some(m)));
                             let res = run_loaded(
                                 &logs,
-                                &map,
+                                &sc.map,
                                 m,
                                 &opts.config,
-                                &results_dir(&results_root, &r.id, m.as_str()),
+                                &results_dir(&sc.dir.join("results"), &r.id, m.as_str()),
                                 &share,
                             )
                             .map(|_| ());
@@ -337,20 +465,28 @@ pub fn reproduce(
         });
     }
     progress.message("scoring");
-    let report = super::score(
-        &logs_root,
-        &results_root,
-        &map,
-        ScoreParams::default(),
-        &opts.out,
-    )?;
+    let mut reports = Vec::new();
+    for sc in &scenarios {
+        reports.push(super::score(
+            &sc.dir.join("logs"),
+            &sc.dir.join("results"),
+            &sc.map,
+            ScoreParams::default(),
+            &sc.dir,
+        )?);
+    }
+    let suite = SuiteReport::from_reports(&reports)?;
+    if opts.scenarios.len() > 1 {
+        score::write_suite_report(&opts.out, &suite)?;
+    }
     progress.inc(score_units);
     Ok(ReproduceSummary {
-        report,
+        reports,
+        suite,
         runs: n_runs,
-        runs_reused,
+        runs_reused: scenarios.iter().map(|s| s.runs_reused).sum(),
         jobs: n_jobs,
-        jobs_reused,
+        jobs_reused: scenarios.iter().map(|s| s.jobs_reused).sum(),
     })
 }
 

@@ -26,6 +26,7 @@ pub mod html;
 pub mod metrics;
 pub mod plots;
 pub mod report;
+pub mod suite;
 
 pub use html::{render_html, write_html, REPORT_HTML};
 pub use metrics::{
@@ -38,6 +39,7 @@ pub use report::{
     write_report, MeanStd, Report, ReportMeta, ResultRow, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
     PAPER_SCENARIO, PAPER_TABLE2,
 };
+pub use suite::{render_suite_markdown, render_suite_text, write_suite_report, SuiteReport};
 
 /// Every method results directory (one holding a `run.json`) at most three levels below
 /// `root` (`root` itself, `root/METHOD`, `root/RUN/METHOD`, `root/BATCH/RUN/METHOD`), sorted.

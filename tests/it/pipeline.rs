@@ -920,3 +920,84 @@ fn reproduce_shows_the_papers_figures_only_for_the_papers_scenario() {
     assert!(table.iter().all(|l| !l.contains("paper")), "{s}");
     assert!(!s.contains("Table 2") && !s.contains('±'), "{s}");
 }
+
+#[test]
+fn reproduce_runs_a_scenario_suite_as_one_job_with_one_matrix() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("suite");
+    let args = |extra: &[&str]| -> Vec<String> {
+        let mut a: Vec<String> = [
+            "reproduce",
+            "--scenario",
+            "intersection,skewed",
+            "--presets",
+            "realistic,paper-multipath",
+            "--seeds",
+            "1",
+            "--methods",
+            "spp",
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ]
+        .map(String::from)
+        .to_vec();
+        a.extend(extra.iter().map(|s| s.to_string()));
+        a
+    };
+    let s = ok(&args(&[]));
+    // One matrix: every (scenario, preset) a line, the paper's presets first.
+    let lines: Vec<&str> = s.lines().collect();
+    let at = |sc: &str, nm: &str| {
+        lines
+            .iter()
+            .position(|l| l.starts_with(sc) && l.contains(nm))
+            .unwrap_or_else(|| panic!("no {sc} / {nm} line in\n{s}"))
+    };
+    assert!(at("intersection", "paper-multipath") < at("intersection", "realistic"));
+    assert!(at("intersection", "realistic") < at("skewed", "paper-multipath"));
+    // Each scenario has its own full report; the suite's rows carry their scenario.
+    for sc in ["intersection", "skewed"] {
+        let r: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join(sc).join("report.json")).unwrap())
+                .unwrap();
+        assert_eq!(r["scenario"], sc);
+        assert!(out.join(sc).join("reproduce.json").is_file());
+    }
+    let suite: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("report.json")).unwrap()).unwrap();
+    let rows = suite["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 4, "{suite}");
+    for row in rows {
+        for key in [
+            "scenario",
+            "noise_model",
+            "method",
+            "runs",
+            "horizontal_rms_m",
+        ] {
+            assert!(row.get(key).is_some(), "{key} missing in {row}");
+        }
+    }
+    assert_eq!(
+        suite["scenarios"],
+        serde_json::json!(["intersection", "skewed"])
+    );
+    // A rerun resumes every job of both scenarios.
+    let s = ok(&args(&[]));
+    assert!(
+        s.contains("resumed: reused 4 of 4 emulated runs and 4 of 4 (run, method) jobs"),
+        "{s}"
+    );
+    // Anything else at the top of the suite's directory is refused.
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let err = fails(&args(&[]));
+    assert!(err.contains("notes.txt"), "{err}");
+    // A scenario named twice, and an unknown one, are refused up front.
+    let mut twice = args(&[]);
+    twice[2] = "skewed,skewed".into();
+    assert!(fails(&twice).contains("given twice"));
+    let mut unknown = args(&[]);
+    unknown[2] = "atlantis".into();
+    assert!(fails(&unknown).contains("not a shipped scenario"));
+}
