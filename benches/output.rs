@@ -4,7 +4,7 @@ use coopnav::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
 use coopnav::frames::{GpsTime, NetProjection};
 use coopnav::gnss::truth::{Truth, TruthCommonBias, TruthSample};
 use coopnav::map::RoadMap;
-use coopnav::output::{write_method_results, RunInfo};
+use coopnav::output::{write_method_results, MethodOutput, OutputSet, RunInfo};
 use coopnav::score::{score_run, RunInput, ScoreParams};
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -79,12 +79,18 @@ fn bench(c: &mut Criterion) {
         epochs: EPOCHS,
         configuration: serde_json::Value::Null,
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
+        outputs: OutputSet::all(),
     };
     let mut g = c.benchmark_group("output");
     g.sample_size(10);
     g.bench_function("write_method_results_4x600", |b| {
         b.iter(|| {
-            write_method_results(dir.path(), &info, &est, &bias, &map, &proj, Some(&truth)).unwrap()
+            let data = MethodOutput {
+                estimates: &est,
+                common_bias: &bias,
+                truth: Some(&truth),
+            };
+            write_method_results(dir.path(), &info, &data, &map, &proj, OutputSet::all()).unwrap()
         })
     });
     g.bench_function("score_run_4x600", |b| {

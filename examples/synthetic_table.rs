@@ -1,64 +1,78 @@
-//! Prints horizontal RMS and 95 % consistency of every method on the synthetic scenario, for
-//! several seeds and both of the paper's noise models:
-//! `cargo run --release --example synthetic_table -- [seeds] [epochs] [--braking] [--only METHOD]
-//! [--config FILE]`.
-use coopnav::estimate::{EstimatorConfig, METHODS};
+//! Horizontal RMS and 95 % consistency of every method on the synthetic scenario (a straight
+//! road, no SUMO), for several seeds and both of the paper's noise models: a quick check while
+//! changing an estimator, before the emulated scenarios of `coopnav reproduce`.
+//!
+//! `cargo run --release --example synthetic_table -- --seeds 5 --epochs 600 [--braking]
+//! [--method rbpf] [--config FILE]`
+use anyhow::Context as _;
+use clap::Parser;
+use coopnav::estimate::{EstimatorConfig, Method};
 use coopnav::testkit::synthetic::{evaluate, generate, run_method, ScenarioParams};
+use std::path::PathBuf;
 
-fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let seeds: u64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3);
-    let epochs: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(600);
-    let braking = args.iter().any(|a| a == "--braking");
-    let only: Option<String> = args
-        .iter()
-        .position(|a| a == "--only")
-        .and_then(|i| args.get(i + 1).cloned());
-    let base = match args
-        .iter()
-        .position(|a| a == "--config")
-        .and_then(|i| args.get(i + 1))
-    {
-        Some(p) => EstimatorConfig::from_toml_str(&std::fs::read_to_string(p).expect("config"), p)
-            .expect("valid config"),
+/// Every method (or one) on the synthetic scenario, mean over seeds.
+#[derive(Debug, Parser)]
+struct Args {
+    /// Scenario seeds 1..=N (each also the estimator seed).
+    #[arg(long, default_value_t = 3)]
+    seeds: u64,
+    /// Epochs per run (10 Hz).
+    #[arg(long, default_value_t = 600)]
+    epochs: usize,
+    /// Vehicles brake and accelerate instead of cruising.
+    #[arg(long)]
+    braking: bool,
+    /// Only this method.
+    #[arg(long)]
+    method: Option<Method>,
+    /// Estimator configuration (TOML).
+    #[arg(long)]
+    config: Option<PathBuf>,
+}
+
+fn main() -> anyhow::Result<()> {
+    let args = Args::parse();
+    let base = match &args.config {
+        Some(p) => EstimatorConfig::from_file(p)?,
         None => EstimatorConfig::default(),
     };
+    let methods: Vec<Method> = match args.method {
+        Some(m) => vec![m],
+        None => Method::ALL.to_vec(),
+    };
     for mp in [0.0, 0.25] {
-        println!(
-            "multipath probability {mp}{}",
-            if braking { ", braking" } else { "" }
-        );
-        for m in METHODS {
-            if only.as_deref().is_some_and(|o| o != m) {
-                continue;
-            }
+        let braking = if args.braking { ", braking" } else { "" };
+        println!("multipath probability {mp}{braking}");
+        for &m in &methods {
             let (mut rms, mut c95) = (Vec::new(), Vec::new());
-            for seed in 1..=seeds {
+            for seed in 1..=args.seeds {
                 let s = generate(&ScenarioParams {
                     seed,
-                    epochs,
+                    epochs: args.epochs,
                     multipath_prob: mp,
-                    braking,
+                    braking: args.braking,
                     ..Default::default()
                 });
                 let cfg = EstimatorConfig {
                     seed,
                     ..base.clone()
                 };
-                let est = run_method(&s, m, &cfg).expect("run");
+                let est = run_method(&s, m.as_str(), &cfg)
+                    .with_context(|| format!("{m}, seed {seed}"))?;
                 let r = evaluate(&s, &est, 10);
                 rms.push(r.rms_m);
                 c95.push(r.within95);
             }
             let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+            let per_seed: Vec<String> = rms.iter().map(|x| format!("{x:.2}")).collect();
             println!(
-                "  {m:16} rms {:6.2} m  within95 {:5.1} %   per seed rms {:?}",
+                "  {:16} rms {:6.2} m  within95 {:5.1} %   per seed rms [{}]",
+                m.as_str(),
                 mean(&rms),
                 100.0 * mean(&c95),
-                rms.iter()
-                    .map(|x| (x * 100.0).round() / 100.0)
-                    .collect::<Vec<_>>()
+                per_seed.join(", ")
             );
         }
     }
+    Ok(())
 }

@@ -3,6 +3,7 @@
 //! stopped.
 use super::{plural, progress_bar};
 use coopnav::estimate::Method;
+use coopnav::output::OutputKind;
 use coopnav::pipeline::{batch, BatchOptions, MapInput, Shard};
 use std::path::PathBuf;
 
@@ -39,6 +40,11 @@ pub struct BatchArgs {
     /// Geodetic origin LAT,LON,HEIGHT of a network without a projection.
     #[arg(long, value_name = "LAT,LON,H")]
     pub origin: Option<String>,
+    /// Result files to write, comma-separated: csv (estimates.csv and common_bias.csv, what
+    /// `score` reads), mcap (one MCAP per vehicle with its Foxglove layout), tum (one TUM
+    /// trajectory per vehicle). run.json is always written.
+    #[arg(long, value_delimiter = ',', default_value = "csv,mcap,tum")]
+    pub outputs: Vec<OutputKind>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -46,6 +52,7 @@ pub struct BatchArgs {
 
 /// Runs `coopnav batch`.
 pub fn run(args: BatchArgs) -> anyhow::Result<()> {
+    let outputs = super::result_outputs(&args.outputs)?;
     let config = super::config::load(args.config.as_ref())?;
     let origin = args
         .origin
@@ -59,6 +66,7 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
         out: args.out.clone(),
         shard: args.shard,
         config,
+        outputs,
         force: args.force,
     };
     let bar = progress_bar(

@@ -66,6 +66,18 @@ fn progress_bar(quiet: bool, template: &str) -> indicatif::ProgressBar {
 }
 
 /// `n` and the noun, plural unless `n` is 1: `1 run`, `2 runs`.
+/// The result files of `run` and `batch`: plots are made when scoring.
+fn result_outputs(
+    kinds: &[coopnav::output::OutputKind],
+) -> anyhow::Result<coopnav::output::OutputSet> {
+    if kinds.contains(&coopnav::output::OutputKind::Plots) {
+        anyhow::bail!(
+            "--outputs: plots are made by `coopnav score` and `coopnav reproduce`, not per run"
+        );
+    }
+    Ok(coopnav::output::OutputSet::from_kinds(kinds))
+}
+
 fn plural(n: usize, noun: &str) -> String {
     if n == 1 {
         format!("{n} {noun}")

@@ -3,6 +3,7 @@
 //! coopnav's numbers.
 use super::{plural, progress_bar};
 use coopnav::estimate::Method;
+use coopnav::output::{OutputKind, OutputSet};
 use coopnav::pipeline::{reproduce, ReproduceOptions, ScenarioInput, DEFAULT_SEEDS, PAPER_PRESETS};
 use coopnav::score::{render_suite_text, Report, PAPER_TABLE2};
 use std::fmt::Write as _;
@@ -39,6 +40,12 @@ pub struct ReproduceArgs {
         default_value = "spp,ekf,static,smoothed_static,rbpf,rbpf_paper"
     )]
     pub methods: Vec<Method>,
+    /// Files to write, comma-separated: csv (the estimates, which scoring reads), plots (the
+    /// report's), mcap (one MCAP per vehicle and run, for Foxglove), tum (TUM trajectories).
+    /// The default keeps the disk use small; `coopnav run` on a run in OUT/logs/ writes the
+    /// MCAP of one run.
+    #[arg(long, value_delimiter = ',', default_value = "csv,plots")]
+    pub outputs: Vec<OutputKind>,
     /// Estimator configuration (TOML).
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -277,6 +284,7 @@ pub fn run(args: ReproduceArgs) -> anyhow::Result<()> {
         presets: args.presets,
         methods: args.methods,
         config,
+        outputs: OutputSet::from_kinds(&args.outputs),
         out: args.out.clone(),
         force: args.force,
     };

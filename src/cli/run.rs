@@ -3,6 +3,7 @@
 use super::progress_bar;
 use anyhow::Context as _;
 use coopnav::estimate::Method;
+use coopnav::output::OutputKind;
 use coopnav::pipeline::{run_loaded, MapInput, RunLogs};
 use std::path::PathBuf;
 
@@ -34,6 +35,11 @@ pub struct RunArgs {
     /// `coopnav emulate`).
     #[arg(long, value_name = "LAT,LON,H")]
     pub origin: Option<String>,
+    /// Result files to write, comma-separated: csv (estimates.csv and common_bias.csv, what
+    /// `score` reads), mcap (one MCAP per vehicle with its Foxglove layout), tum (one TUM
+    /// trajectory per vehicle). run.json is always written.
+    #[arg(long, value_delimiter = ',', default_value = "csv,mcap,tum")]
+    pub outputs: Vec<OutputKind>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -42,6 +48,7 @@ pub struct RunArgs {
 /// Runs `coopnav run`.
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
     coopnav::pipeline::check_output_dir(&args.out, args.force)?;
+    let outputs = super::result_outputs(&args.outputs)?;
     let config = super::config::load(args.config.as_ref())?;
     let origin = args
         .origin
@@ -64,7 +71,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     )?;
     let bar = progress_bar(args.quiet, "{msg} {bar:40} {pos}/{len} epochs, ETA {eta}");
     bar.set_message(args.method.to_string());
-    let s = run_loaded(&logs, &map, args.method, &config, &args.out, &bar)?;
+    let s = run_loaded(&logs, &map, args.method, &config, &args.out, outputs, &bar)?;
     bar.finish_and_clear();
     outln!(
         "{}: {} epochs, {} vehicle estimates in {:.2} s ({:.0} epochs/s) -> {}",

@@ -35,6 +35,9 @@ pub struct ScoreArgs {
     /// files stay).
     #[arg(long)]
     pub force: bool,
+    /// No plots (plots/ and the figures of report.html).
+    #[arg(long)]
+    pub no_plots: bool,
 }
 
 /// Runs `coopnav score`.
@@ -64,7 +67,7 @@ pub fn run(args: ScoreArgs) -> anyhow::Result<()> {
         warmup_s: args.warmup_s,
         ..ScoreParams::default()
     };
-    let r = score(&logs, &results, &map, params, &args.out)?;
+    let r = score(&logs, &results, &map, params, &args.out, !args.no_plots)?;
     outln!(
         "scored {} -> {}",
         plural(r.runs.len(), "run"),

@@ -1,7 +1,12 @@
 //! Estimate tables as CSV: one row per vehicle estimate (`estimates.csv`) and one row per
-//! satellite common-bias estimate (`common_bias.csv`). Floating-point values are written in
-//! Rust's shortest round-trip form, so reading a table back gives the same numbers bit for bit;
-//! `coopnav score` reads these tables.
+//! satellite common-bias estimate (`common_bias.csv`); `coopnav score` reads these tables.
+//!
+//! Each value is written to a stated resolution, far below what any estimate here resolves,
+//! which keeps the tables about half the size of shortest round-trip text: lengths 0.1 mm
+//! (`*_m`), speeds 0.1 mm/s (`*_mps`), latitude and longitude 1e-9 degrees (0.1 mm), the
+//! covariance entries six significant digits, the mean of rejected pseudo-ranges 0.001 and
+//! the effective sample size 0.01. Times (`gps_tow_s`) are written exactly, as they are the
+//! key that matches estimates with truth.
 //!
 //! `estimates.csv` columns ([`ESTIMATES_CSV_HEADER`]):
 //!
@@ -36,6 +41,90 @@ pub const ESTIMATES_CSV_HEADER: &str = "vehicle,gps_week,gps_tow_s,utc_unix_s,x_
 /// Header line of `common_bias.csv`.
 pub const COMMON_BIAS_CSV_HEADER: &str = "gps_week,gps_tow_s,prn,bias_m,sigma_m";
 
+/// Decimal places of lengths (m) and speeds (m/s): 0.1 mm and 0.1 mm/s.
+pub const METRE_DECIMALS: usize = 4;
+/// Decimal places of latitude and longitude (deg): 1e-9 deg, about 0.1 mm.
+pub const DEGREE_DECIMALS: usize = 9;
+/// Significant digits of covariance entries (m^2).
+pub const COVARIANCE_DIGITS: usize = 6;
+
+/// `v` with `decimals` decimal places, trailing zeros (and a bare point) removed, and no
+/// negative zero: `260`, `-3.0552`.
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// `v` to `digits` significant digits, in plain decimals where that is short, else in
+/// exponent form (`1.5e-9`).
+pub fn significant(v: f64, digits: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return fixed(v, 0);
+    }
+    let magnitude = v.abs().log10().floor() as i64;
+    let decimals = digits as i64 - 1 - magnitude;
+    if (0..=12).contains(&decimals) {
+        fixed(v, decimals as usize)
+    } else if decimals < 0 && magnitude < 15 {
+        // Large values: the integer part carries more digits than asked; keep them all.
+        fixed(v, 0)
+    } else {
+        let s = format!("{:.*e}", digits - 1, v);
+        // Trailing zeros of the mantissa go, as in `fixed`.
+        match s.split_once('e') {
+            Some((m, e)) if m.contains('.') => {
+                format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+            }
+            _ => s,
+        }
+    }
+}
+
+/// `e` as `estimates.csv` holds it: every value at its written resolution, exactly as reading
+/// the table back gives it.
+pub fn as_written(e: &VehicleEstimate) -> VehicleEstimate {
+    let m = |v: f64| fixed(v, METRE_DECIMALS).parse().unwrap_or(v);
+    VehicleEstimate {
+        pos_m: e.pos_m.map(m),
+        vel_mps: e.vel_mps.map(m),
+        clock_bias_m: m(e.clock_bias_m),
+        clock_drift_mps: m(e.clock_drift_mps),
+        cov_xy_m2: e
+            .cov_xy_m2
+            .map(|v| significant(v, COVARIANCE_DIGITS).parse().unwrap_or(v)),
+        diag: Diagnostics {
+            rejected_sats: fixed(e.diag.rejected_sats, 3)
+                .parse()
+                .unwrap_or(e.diag.rejected_sats),
+            effective_sample_size: e
+                .diag
+                .effective_sample_size
+                .map(|v| fixed(v, 2).parse().unwrap_or(v)),
+            ..e.diag.clone()
+        },
+        ..e.clone()
+    }
+}
+
+/// `b` as `common_bias.csv` holds it (see [`as_written`]).
+pub fn bias_as_written(b: &CommonBiasEstimate) -> CommonBiasEstimate {
+    let m = |v: f64| fixed(v, METRE_DECIMALS).parse().unwrap_or(v);
+    CommonBiasEstimate {
+        bias_m: m(b.bias_m),
+        sigma_m: m(b.sigma_m),
+        ..*b
+    }
+}
+
 fn quote(field: &str) -> String {
     if field.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", field.replace('"', "\"\""))
@@ -61,11 +150,17 @@ pub fn format_estimates_csv<W: Write>(
         let geo = match proj {
             Some(p) if e.pos_m.iter().all(|v| v.is_finite()) => {
                 let g = p.net_to_geodetic(e.pos_m);
-                format!("{},{},{}", g.lat_deg(), g.lon_deg(), g.height_m)
+                format!(
+                    "{},{},{}",
+                    fixed(g.lat_deg(), DEGREE_DECIMALS),
+                    fixed(g.lon_deg(), DEGREE_DECIMALS),
+                    fixed(g.height_m, METRE_DECIMALS)
+                )
             }
             _ => ",,".to_string(),
         };
-        let c = e.cov_xy_m2;
+        let c = e.cov_xy_m2.map(|v| significant(v, COVARIANCE_DIGITS));
+        let m = |v: f64| fixed(v, METRE_DECIMALS);
         writeln!(
             w,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
@@ -73,24 +168,24 @@ pub fn format_estimates_csv<W: Write>(
             e.time.week,
             e.time.tow_s,
             utc_seconds_text(&e.time),
-            e.pos_m[0],
-            e.pos_m[1],
-            e.pos_m[2],
+            m(e.pos_m[0]),
+            m(e.pos_m[1]),
+            m(e.pos_m[2]),
             geo,
-            e.vel_mps[0],
-            e.vel_mps[1],
-            e.clock_bias_m,
-            e.clock_drift_mps,
+            m(e.vel_mps[0]),
+            m(e.vel_mps[1]),
+            m(e.clock_bias_m),
+            m(e.clock_drift_mps),
             c[0],
             c[1],
             c[2],
             c[3],
             quote(e.lane.as_deref().unwrap_or("")),
             e.diag.used_sats,
-            e.diag.rejected_sats,
+            fixed(e.diag.rejected_sats, 3),
             e.diag
                 .effective_sample_size
-                .map(|v| v.to_string())
+                .map(|v| fixed(v, 2))
                 .unwrap_or_default(),
             e.diag.reseeded,
             e.diag.uses_truth
@@ -164,7 +259,11 @@ pub fn write_common_bias_csv(
             writeln!(
                 f,
                 "{},{},{},{},{}",
-                b.time.week, b.time.tow_s, b.prn, b.bias_m, b.sigma_m
+                b.time.week,
+                b.time.tow_s,
+                b.prn,
+                fixed(b.bias_m, METRE_DECIMALS),
+                fixed(b.sigma_m, METRE_DECIMALS)
             )?;
         }
         Ok(())
@@ -402,7 +501,25 @@ mod tests {
     }
 
     #[test]
-    fn estimates_round_trip_exactly() {
+    fn values_are_written_to_their_resolution() {
+        assert_eq!(fixed(260.0, 4), "260");
+        assert_eq!(fixed(-401.4911676224826, 4), "-401.4912");
+        assert_eq!(fixed(-0.00001, 4), "0");
+        assert_eq!(fixed(42.29947239332231, 9), "42.299472393");
+        assert_eq!(significant(1.123237812488884, 6), "1.12324");
+        assert_eq!(significant(-0.009750447532215652, 6), "-0.00975045");
+        assert_eq!(significant(2.5e-17, 6), "2.5e-17");
+        assert_eq!(significant(123456789.25, 6), "123456789");
+        assert_eq!(significant(0.0, 6), "0");
+        for v in [1.5e-9, -3.25e-14, 7.0e20] {
+            let back: f64 = significant(v, 6).parse().unwrap();
+            assert_eq!(back, v);
+        }
+    }
+
+    /// A table read back holds every value to its stated resolution.
+    #[test]
+    fn estimates_round_trip_to_their_resolution() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("estimates.csv");
         let v: Vec<_> = (0..5).map(est).collect();
@@ -415,7 +532,36 @@ mod tests {
         )
         .unwrap();
         write_estimates_csv(&path, &v, Some(&proj)).unwrap();
-        assert_eq!(read_estimates_csv(&path).unwrap(), v);
+        let back = read_estimates_csv(&path).unwrap();
+        assert_eq!(back, v.iter().map(as_written).collect::<Vec<_>>());
+        assert_eq!(back.len(), v.len());
+        let half_unit = 0.5e-4 + 1e-12;
+        for (a, b) in back.iter().zip(&v) {
+            assert_eq!((&a.vehicle, a.time, &a.lane), (&b.vehicle, b.time, &b.lane));
+            for (x, y) in a
+                .pos_m
+                .iter()
+                .chain(&a.vel_mps)
+                .zip(b.pos_m.iter().chain(&b.vel_mps))
+            {
+                assert!((x - y).abs() <= half_unit, "{x} vs {y}");
+            }
+            assert!((a.clock_bias_m - b.clock_bias_m).abs() <= half_unit);
+            assert!((a.clock_drift_mps - b.clock_drift_mps).abs() <= half_unit);
+            for (x, y) in a.cov_xy_m2.iter().zip(&b.cov_xy_m2) {
+                assert!((x - y).abs() <= 5e-6 * y.abs(), "{x} vs {y}");
+            }
+            assert_eq!(a.diag.used_sats, b.diag.used_sats);
+            assert!((a.diag.rejected_sats - b.diag.rejected_sats).abs() <= 5e-4);
+            assert_eq!(
+                a.diag.effective_sample_size.is_some(),
+                b.diag.effective_sample_size.is_some()
+            );
+            assert_eq!(
+                (a.diag.reseeded, a.diag.uses_truth),
+                (b.diag.reseeded, b.diag.uses_truth)
+            );
+        }
     }
 
     #[test]

@@ -12,13 +12,13 @@ pub mod schemas;
 pub mod tum;
 
 pub use self::csv::{
-    read_common_bias_csv, read_estimates_csv, write_common_bias_csv, write_estimates_csv,
-    COMMON_BIAS_CSV_HEADER, ESTIMATES_CSV_HEADER,
+    as_written, bias_as_written, read_common_bias_csv, read_estimates_csv, write_common_bias_csv,
+    write_estimates_csv, COMMON_BIAS_CSV_HEADER, ESTIMATES_CSV_HEADER,
 };
 pub use self::mcap::{VehicleMcapWriter, FIX_VERTICAL_VARIANCE_M2, MAP_FRAME};
 pub use self::results::{
     read_method_results, read_run_info, vehicle_file_stem, write_method_results, Collector,
-    MethodResults, RunInfo,
+    MethodOutput, MethodResults, OutputKind, OutputSet, RunInfo,
 };
 pub use self::tum::{tum_from_estimates, tum_from_truth, write_tum, TumPose};
 

@@ -12,6 +12,8 @@
 //!   VEHICLE.truth.tum the truth as a TUM trajectory (when truth is given)
 //! ```
 //!
+//! `--outputs` ([`OutputSet`]) selects which of these are written; `run.json` always is.
+//!
 //! Vehicle ids are used in file names with every character outside `[A-Za-z0-9._-]` replaced
 //! by `_`.
 use super::{
@@ -25,6 +27,112 @@ use crate::map::RoadMap;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+/// A kind of output file a run or a reproduce can write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum OutputKind {
+    /// `estimates.csv` and `common_bias.csv` (what `score` reads).
+    Csv,
+    /// `VEHICLE.mcap` and its Foxglove layout, per vehicle.
+    Mcap,
+    /// `VEHICLE.tum` (and `VEHICLE.truth.tum` when truth is given), per vehicle.
+    Tum,
+    /// The scored report's plots (`plots/`; `report.html` shows them).
+    Plots,
+}
+
+impl OutputKind {
+    /// Every kind, in the order of the `--outputs` list.
+    pub const ALL: [OutputKind; 4] = [
+        OutputKind::Csv,
+        OutputKind::Mcap,
+        OutputKind::Tum,
+        OutputKind::Plots,
+    ];
+
+    /// The kind's name in `--outputs`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            OutputKind::Csv => "csv",
+            OutputKind::Mcap => "mcap",
+            OutputKind::Tum => "tum",
+            OutputKind::Plots => "plots",
+        }
+    }
+}
+
+impl std::fmt::Display for OutputKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for OutputKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<OutputKind, String> {
+        OutputKind::ALL
+            .into_iter()
+            .find(|k| k.as_str() == s.trim().to_ascii_lowercase())
+            .ok_or_else(|| {
+                let names: Vec<&str> = OutputKind::ALL.iter().map(|k| k.as_str()).collect();
+                format!("unknown output {s:?} (one of {})", names.join(", "))
+            })
+    }
+}
+
+/// The set of output kinds to write (`run.json` is always written: it marks a results
+/// directory complete).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct OutputSet(u8);
+
+impl OutputSet {
+    /// Every kind.
+    pub fn all() -> OutputSet {
+        OutputSet::from_kinds(&OutputKind::ALL)
+    }
+
+    /// The set of `kinds`.
+    pub fn from_kinds(kinds: &[OutputKind]) -> OutputSet {
+        OutputSet(kinds.iter().fold(0, |m, k| m | (1 << *k as u8)))
+    }
+
+    /// Whether `kind` is written.
+    pub fn has(self, kind: OutputKind) -> bool {
+        self.0 & (1 << kind as u8) != 0
+    }
+
+    /// The kinds, in [`OutputKind::ALL`] order.
+    pub fn kinds(self) -> Vec<OutputKind> {
+        OutputKind::ALL
+            .into_iter()
+            .filter(|k| self.has(*k))
+            .collect()
+    }
+}
+
+impl Serialize for OutputSet {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.kinds().serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for OutputSet {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<OutputSet, D::Error> {
+        Ok(OutputSet::from_kinds(&Vec::<OutputKind>::deserialize(d)?))
+    }
+}
+
+/// What a method's results hold, for [`write_method_results`].
+#[derive(Debug, Clone, Copy)]
+pub struct MethodOutput<'a> {
+    /// Every vehicle estimate.
+    pub estimates: &'a [VehicleEstimate],
+    /// Per-satellite common-bias estimates (empty for methods without).
+    pub common_bias: &'a [CommonBiasEstimate],
+    /// The truth, when known: adds `/truth/fix` to the MCAP files and `VEHICLE.truth.tum`.
+    pub truth: Option<&'a Truth>,
+}
 
 /// What `run.json` records about a method's run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -45,6 +153,10 @@ pub struct RunInfo {
     pub configuration: serde_json::Value,
     /// coopnav version that wrote the results.
     pub coopnav_version: String,
+    /// The output kinds written beside `run.json` (results written before the selection
+    /// existed hold every kind).
+    #[serde(default = "OutputSet::all")]
+    pub outputs: OutputSet,
 }
 
 /// A method's results read back from its directory.
@@ -96,28 +208,34 @@ pub fn vehicle_file_stem(vehicle: &str) -> String {
     }
 }
 
-/// Writes every file of a method's results into `dir` (created if needed); returns the files
-/// written. `truth`, when given, adds `/truth/fix` to the MCAP files and `VEHICLE.truth.tum`.
+/// Writes the files of a method's results that `outputs` selects into `dir` (created if
+/// needed), then `run.json`; returns the files written.
 pub fn write_method_results(
     dir: &Path,
     info: &RunInfo,
-    estimates: &[VehicleEstimate],
-    common_bias: &[CommonBiasEstimate],
+    data: &MethodOutput,
     map: &RoadMap,
     proj: &NetProjection,
-    truth: Option<&Truth>,
+    outputs: OutputSet,
 ) -> Result<Vec<PathBuf>, OutputError> {
+    let MethodOutput {
+        estimates,
+        common_bias,
+        truth,
+    } = *data;
     std::fs::create_dir_all(dir).map_err(|source| OutputError::Io {
         path: dir.to_path_buf(),
         source,
     })?;
     let mut written = Vec::new();
-    let p = dir.join("estimates.csv");
-    write_estimates_csv(&p, estimates, Some(proj))?;
-    written.push(p);
-    let p = dir.join("common_bias.csv");
-    write_common_bias_csv(&p, common_bias)?;
-    written.push(p);
+    if outputs.has(OutputKind::Csv) {
+        let p = dir.join("estimates.csv");
+        write_estimates_csv(&p, estimates, Some(proj))?;
+        written.push(p);
+        let p = dir.join("common_bias.csv");
+        write_common_bias_csv(&p, common_bias)?;
+        written.push(p);
+    }
 
     let mut by_vehicle: BTreeMap<&str, Vec<&VehicleEstimate>> = BTreeMap::new();
     for e in estimates {
@@ -146,45 +264,48 @@ pub fn write_method_results(
             .unwrap_or_default();
         truths.sort_by(|a, b| order(&a.time, &b.time));
 
-        let path = dir.join(format!("{stem}.mcap"));
-        let mut w = VehicleMcapWriter::create(&path, vehicle, map, proj)?;
-        let (mut ti, mut bi) = (0, 0);
-        for e in &ests {
-            while ti < truths.len() && order(&truths[ti].time, &e.time).is_le() {
-                w.write_truth(truths[ti])?;
-                ti += 1;
+        if outputs.has(OutputKind::Mcap) {
+            let path = dir.join(format!("{stem}.mcap"));
+            let mut w = VehicleMcapWriter::create(&path, vehicle, map, proj)?;
+            let (mut ti, mut bi) = (0, 0);
+            for e in &ests {
+                while ti < truths.len() && order(&truths[ti].time, &e.time).is_le() {
+                    w.write_truth(truths[ti])?;
+                    ti += 1;
+                }
+                while bi < biases.len() && order(&biases[bi].time, &e.time).is_lt() {
+                    bi += 1;
+                }
+                let start = bi;
+                while bi < biases.len() && biases[bi].time == e.time {
+                    bi += 1;
+                }
+                w.write_estimate(e)?;
+                if bi > start {
+                    let epoch: Vec<CommonBiasEstimate> =
+                        biases[start..bi].iter().map(|b| **b).collect();
+                    w.write_common_bias(&epoch)?;
+                }
             }
-            while bi < biases.len() && order(&biases[bi].time, &e.time).is_lt() {
-                bi += 1;
+            for s in &truths[ti..] {
+                w.write_truth(s)?;
             }
-            let start = bi;
-            while bi < biases.len() && biases[bi].time == e.time {
-                bi += 1;
-            }
-            w.write_estimate(e)?;
-            if bi > start {
-                let epoch: Vec<CommonBiasEstimate> =
-                    biases[start..bi].iter().map(|b| **b).collect();
-                w.write_common_bias(&epoch)?;
-            }
+            let layout = w.foxglove_layout();
+            written.push(w.finish()?);
+            written.push(super::mcap::write_foxglove_layout(
+                &dir.join(super::mcap::foxglove_layout_name(&stem)),
+                &layout,
+            )?);
         }
-        for s in &truths[ti..] {
-            w.write_truth(s)?;
-        }
-        let layout = w.foxglove_layout();
-        written.push(w.finish()?);
-        written.push(super::mcap::write_foxglove_layout(
-            &dir.join(super::mcap::foxglove_layout_name(&stem)),
-            &layout,
-        )?);
-
-        let p = dir.join(format!("{stem}.tum"));
-        write_tum(&p, &tum_from_estimates(ests.iter().copied(), map))?;
-        written.push(p);
-        if !truths.is_empty() {
-            let p = dir.join(format!("{stem}.truth.tum"));
-            write_tum(&p, &tum_from_truth(truths.iter().copied(), map))?;
+        if outputs.has(OutputKind::Tum) {
+            let p = dir.join(format!("{stem}.tum"));
+            write_tum(&p, &tum_from_estimates(ests.iter().copied(), map))?;
             written.push(p);
+            if !truths.is_empty() {
+                let p = dir.join(format!("{stem}.truth.tum"));
+                write_tum(&p, &tum_from_truth(truths.iter().copied(), map))?;
+                written.push(p);
+            }
         }
     }
     let p = dir.join("run.json");

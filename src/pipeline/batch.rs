@@ -4,6 +4,7 @@ use super::{
     MapInput, PipelineError, Progress, RunLogs, RunSummary, COST_UNITS,
 };
 use crate::estimate::{self, EstimatorConfig, Method};
+use crate::output::OutputSet;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -36,11 +37,13 @@ pub fn is_batch_root(dir: &Path) -> bool {
     })
 }
 
-/// Whether the complete results in `dir` were made with `config` (as `run.json` records it).
+/// Whether the complete results in `dir` were made with `config` and hold `outputs` (as
+/// `run.json` records them).
 pub(super) fn made_with(
     dir: &Path,
     method: Method,
     config: &EstimatorConfig,
+    outputs: OutputSet,
 ) -> Result<bool, PipelineError> {
     let p = dir.join("run.json");
     let bytes = std::fs::read(&p).map_err(io_err(&p))?;
@@ -50,7 +53,13 @@ pub(super) fn made_with(
     let text =
         serde_json::to_string(&method.effective_config(config)).expect("configuration serialises");
     let now: serde_json::Value = serde_json::from_str(&text).expect("own JSON parses");
-    Ok(v.get("configuration") == Some(&now))
+    // Results written before the selection existed hold every kind.
+    let disk_outputs = match v.get("outputs") {
+        None => OutputSet::all(),
+        Some(o) => serde_json::from_value(o.clone())
+            .map_err(|e| input_err(&p, format!("not a coopnav run.json: outputs: {e}")))?,
+    };
+    Ok(v.get("configuration") == Some(&now) && disk_outputs == outputs)
 }
 
 /// One shard of a batch: the runs whose index in the sorted run list satisfies
@@ -102,6 +111,8 @@ pub struct BatchOptions {
     pub shard: Option<Shard>,
     /// Estimator configuration.
     pub config: EstimatorConfig,
+    /// The result files to write.
+    pub outputs: OutputSet,
     /// Recompute the shard's jobs even when complete, and write into an `out` that is not the
     /// results root of an earlier batch (nothing else in it is removed).
     pub force: bool,
@@ -188,7 +199,7 @@ pub fn batch(
             let d = results_dir(&opts.out, &id, m.as_str());
             if opts.force || !is_complete(&d) {
                 pending.push(m);
-            } else if !made_with(&d, m, &opts.config)? {
+            } else if !made_with(&d, m, &opts.config, opts.outputs)? {
                 return Err(PipelineError::ConfigurationChanged { path: d });
             }
         }
@@ -219,6 +230,7 @@ pub fn batch(
                             m,
                             &opts.config,
                             &results_dir(&opts.out, &logs.id, m.as_str()),
+                            opts.outputs,
                             &share,
                         );
                         share.finish();

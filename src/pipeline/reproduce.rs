@@ -8,12 +8,18 @@ use super::{
 use crate::estimate::{EstimatorConfig, Method};
 use crate::frames::Geodetic;
 use crate::gnss::emulator::{EmulatorConfig, Manifest};
+use crate::output::{OutputKind, OutputSet};
 use crate::score::{self, Report, ScoreParams, SuiteReport};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// The emulator presets of the paper's two noise models, in the paper's order.
 pub const PAPER_PRESETS: [&str; 2] = [score::PAPER_MULTIPATH_FREE, score::PAPER_MULTIPATH];
+
+/// What `reproduce` writes by default: the CSV results that scoring reads and the report's
+/// plots. MCAP and TUM files (for Foxglove and trajectory tools) are a `--outputs` away, or
+/// `coopnav run` on one of the emulated runs in `OUT/logs/`.
+pub const REPRODUCE_OUTPUTS: [OutputKind; 2] = [OutputKind::Csv, OutputKind::Plots];
 
 /// Default number of Monte-Carlo seeds of `coopnav reproduce` per noise model.
 pub const DEFAULT_SEEDS: u64 = 20;
@@ -34,6 +40,9 @@ pub struct ReproduceOptions {
     pub methods: Vec<Method>,
     /// Estimator configuration.
     pub config: EstimatorConfig,
+    /// The files to write ([`REPRODUCE_OUTPUTS`] by default); CSV is needed, as scoring
+    /// reads it.
+    pub outputs: OutputSet,
     /// Output directory.
     pub out: PathBuf,
     /// Start again: remove the outputs of an earlier reproduce in `out` instead of resuming.
@@ -74,6 +83,8 @@ struct ReproduceRecord {
     seeds: u64,
     presets: Vec<String>,
     methods: Vec<String>,
+    /// The output kinds written.
+    outputs: OutputSet,
     /// The estimator configuration.
     configuration: serde_json::Value,
     coopnav_version: String,
@@ -99,6 +110,7 @@ impl ReproduceRecord {
             seeds: opts.seeds,
             presets: opts.presets.clone(),
             methods: opts.methods.iter().map(|m| m.to_string()).collect(),
+            outputs: opts.outputs,
             configuration: serde_json::from_str(&text).expect("own JSON parses"),
             coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
         })
@@ -299,7 +311,7 @@ fn prepare<'a>(
                 let d = results_dir(&results_root, &id, m.as_str());
                 if emulate || !is_complete(&d) {
                     methods.push(m);
-                } else if made_with(&d, m, &opts.config)? {
+                } else if made_with(&d, m, &opts.config, opts.outputs)? {
                     jobs_reused += 1;
                 } else {
                     return Err(PipelineError::ConfigurationChanged { path: d });
@@ -344,6 +356,12 @@ pub fn reproduce(
     progress: &dyn Progress,
 ) -> Result<ReproduceSummary, PipelineError> {
     check_methods(&opts.methods)?;
+    if !opts.outputs.has(OutputKind::Csv) {
+        return Err(input_err(
+            Path::new("--outputs"),
+            "reproduce scores the runs, which needs csv among the outputs",
+        ));
+    }
     if opts.seeds == 0 {
         return Err(input_err(
             Path::new("--seeds"),
@@ -444,6 +462,7 @@ pub fn reproduce(
                                 m,
                                 &opts.config,
                                 &results_dir(&sc.dir.join("results"), &r.id, m.as_str()),
+                                opts.outputs,
                                 &share,
                             )
                             .map(|_| ());
@@ -473,6 +492,7 @@ pub fn reproduce(
             &sc.map,
             ScoreParams::default(),
             &sc.dir,
+            opts.outputs.has(OutputKind::Plots),
         )?);
     }
     let suite = SuiteReport::from_reports(&reports)?;

@@ -3,7 +3,7 @@ use super::{check_truth_on_map, input_err, io_err, MapInput, PipelineError, Prog
 use crate::estimate::{self, Context, EstimatorConfig, Method};
 use crate::frames::GpsTime;
 use crate::gnss::truth::Truth;
-use crate::output::{write_method_results, Collector, RunInfo};
+use crate::output::{write_method_results, Collector, MethodOutput, OutputSet, RunInfo};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -60,10 +60,11 @@ pub fn run_method(
     method: Method,
     config: &EstimatorConfig,
     out_dir: &Path,
+    outputs: OutputSet,
     progress: &dyn Progress,
 ) -> Result<RunSummary, PipelineError> {
     let logs = RunLogs::load(logs_dir)?;
-    run_loaded(&logs, map, method, config, out_dir, progress)
+    run_loaded(&logs, map, method, config, out_dir, outputs, progress)
 }
 
 /// [`run_method`] on a run already in memory.
@@ -73,6 +74,7 @@ pub fn run_loaded(
     method: Method,
     config: &EstimatorConfig,
     out_dir: &Path,
+    outputs: OutputSet,
     progress: &dyn Progress,
 ) -> Result<RunSummary, PipelineError> {
     let est_err = |source| PipelineError::Estimate {
@@ -169,6 +171,7 @@ pub fn run_loaded(
         epochs: epochs.len(),
         configuration: serde_json::to_value(&effective).expect("configuration serialises"),
         coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
+        outputs,
     };
     // An earlier complete result is made incomplete first, so that an interruption while the
     // new files replace the old never leaves a directory that looks finished.
@@ -184,11 +187,14 @@ pub fn run_loaded(
     let files = write_method_results(
         staging.path(),
         &info,
-        &sink.estimates,
-        &sink.common_bias,
+        &MethodOutput {
+            estimates: &sink.estimates,
+            common_bias: &sink.common_bias,
+            truth: logs.truth.as_ref(),
+        },
         &map.map,
         &map.proj,
-        logs.truth.as_ref(),
+        outputs,
     )
     .map_err(|e| {
         // Name the results directory, not its temporary twin.

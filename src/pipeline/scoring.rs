@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Scores every results directory under `results` against the truth of the runs under `logs`,
-/// and writes `report.json`, `report.md` and `plots/` into `out`. The runs must be of one
+/// and writes `report.json`, `report.md`, `report.html` and (when `plots`) `plots/` into `out`. The runs must be of one
 /// scenario ([`runs_scenario`]) and their truth on `map`'s lanes ([`check_truth_on_map`]). The report's configuration
 /// holds each method's configuration (from its `run.json`), so that shards of one batch merge.
 pub fn score(
@@ -16,6 +16,7 @@ pub fn score(
     map: &MapInput,
     params: ScoreParams,
     out: &Path,
+    plots: bool,
 ) -> Result<Report, PipelineError> {
     let run_dirs = find_runs(logs)?;
     let by_id: BTreeMap<String, PathBuf> =
@@ -46,7 +47,7 @@ pub fn score(
         configuration: serde_json::json!({ "methods": configuration }),
     };
     let report = scorer.report(&meta);
-    write_outputs(out, &report, Some((&scorer, &map.map)))?;
+    write_outputs(out, &report, plots.then_some((&scorer, &map.map)))?;
     Ok(report)
 }
 

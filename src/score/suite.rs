@@ -299,6 +299,7 @@ mod tests {
         let row = |m: &str, v: f64| -> ResultRow {
             let mut j = serde_json::json!({
                 "noise_model": "realistic", "method": m, "runs": 1,
+                "epochs": 10, "warmup_excluded": 0, "unmatched": 0,
             });
             for k in [
                 "horizontal_rms_m",

@@ -1234,8 +1234,16 @@ fn every_numeric_key_at_its_ends_runs_or_is_refused() {
                 let (tx, rx) = std::sync::mpsc::channel();
                 std::thread::spawn(move || {
                     let _ = tx.send(
-                        coopnav::pipeline::run_loaded(&logs, &map, method, &cfg, &out2, &())
-                            .map_err(|e| e.to_string()),
+                        coopnav::pipeline::run_loaded(
+                            &logs,
+                            &map,
+                            method,
+                            &cfg,
+                            &out2,
+                            coopnav::output::OutputSet::all(),
+                            &(),
+                        )
+                        .map_err(|e| e.to_string()),
                     );
                 });
                 let what = format!("{} = {v} with {method}", r.key);

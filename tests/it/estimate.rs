@@ -2,7 +2,7 @@
 //! a two-road cross, 6 circular-orbit satellites, common biases as random walks, white noise
 //! sigma 1 m, optionally the paper's 25 % / 4 m multipath), seed 1, 40 s at 10 Hz.
 //!
-//! Budgets come from `cargo run --release --example synthetic_table -- 5 600` (5 seeds, 60 s):
+//! Budgets come from `cargo run --release --example synthetic_table -- --seeds 5 --epochs 600`:
 //! each is the worst seed measured there plus a margin, so that a regression fails while seed
 //! noise does not. The paper's Table 2 is quoted beside each for comparison.
 use coopnav::estimate::{EstimateError, EstimatorConfig, VehicleEstimate};
@@ -221,9 +221,9 @@ fn config_with_impossible_value_is_one_line_error_naming_file() {
 
 // ---------------------------------------------------------------------------------------------
 // The shipped SUMO intersection, emulated in memory with both of the paper's presets (seed 1),
-// every log round-tripped through RINEX text. Budgets come from
-// `cargo run --release --example intersection_table -- 5` (5 emulator seeds; seed 1 is the
-// first column): each is seed 1's value plus a margin, so a regression fails.
+// every log round-tripped through RINEX text, as `coopnav reproduce` does. Budgets come from
+// `coopnav reproduce --seeds 5` (report.json, the runs `*-s0001`, emulator and estimator seed
+// 1): each is seed 1's value plus a margin, so a regression fails.
 
 mod intersection {
     use coopnav::estimate::{EstimatorConfig, METHODS};
@@ -505,7 +505,7 @@ mod stress {
 // The grid scenario (maps/grid.net.xml + traces/grid.fcd.xml.gz, SUMO traffic that turns and
 // yields on two lanes per direction), the first 60 s (up to 40 vehicles), `realistic` preset,
 // emulator seed 1: the grouped rbpf with its defaults must stay finite and within a few metres.
-// Numbers from `cargo run --release --example grid_speed -- rbpf 60 2`.
+// Numbers from `cargo run --release --example scenario_speed -- --scenario grid --seconds 60`.
 mod grid {
     use coopnav::estimate::EstimatorConfig;
     use coopnav::testkit::emulated::EmulatedScenario;

@@ -179,9 +179,16 @@ fn write_mcaps(
         epochs: EPOCHS,
         configuration: serde_json::json!({"particles": 200}),
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
+        outputs: output::OutputSet::all(),
+    };
+    let data = output::MethodOutput {
+        estimates: est,
+        common_bias: bias,
+        truth: Some(truth),
     };
     let files =
-        output::write_method_results(dir, &info, est, bias, map, &proj, Some(truth)).unwrap();
+        output::write_method_results(dir, &info, &data, map, &proj, output::OutputSet::all())
+            .unwrap();
     let back = output::read_method_results(dir).unwrap();
     assert_eq!(
         (
@@ -189,7 +196,17 @@ fn write_mcaps(
             back.estimates.as_slice(),
             back.common_bias.as_slice()
         ),
-        (info, est, bias)
+        (
+            info,
+            est.iter()
+                .map(output::as_written)
+                .collect::<Vec<_>>()
+                .as_slice(),
+            bias.iter()
+                .map(output::bias_as_written)
+                .collect::<Vec<_>>()
+                .as_slice()
+        )
     );
     files
         .into_iter()
@@ -301,7 +318,10 @@ fn csv_and_tum_exports_round_trip() {
     let proj = NetProjection::from_location(&map().location, None).unwrap();
     let csv = dir.join("estimates.csv");
     output::write_estimates_csv(&csv, &est, Some(&proj)).unwrap();
-    assert_eq!(output::read_estimates_csv(&csv).unwrap(), est);
+    assert_eq!(
+        output::read_estimates_csv(&csv).unwrap(),
+        est.iter().map(output::as_written).collect::<Vec<_>>()
+    );
     let veh0: Vec<_> = est.iter().filter(|e| e.vehicle == "veh0").collect();
     let tum = dir.join("veh0.tum");
     output::write_tum(
@@ -827,15 +847,20 @@ fn scoring_a_results_tree_equals_scoring_in_memory() {
                 epochs: EPOCHS,
                 configuration: serde_json::Value::Null,
                 coopnav_version: env!("CARGO_PKG_VERSION").into(),
+                outputs: output::OutputSet::all(),
+            };
+            let data = output::MethodOutput {
+                estimates: &est,
+                common_bias: &bias,
+                truth: None,
             };
             output::write_method_results(
                 &dir.join(&run).join(method),
                 &info,
-                &est,
-                &bias,
+                &data,
                 &map,
                 &proj,
-                None,
+                output::OutputSet::all(),
             )
             .unwrap();
             direct
@@ -844,8 +869,9 @@ fn scoring_a_results_tree_equals_scoring_in_memory() {
                     method,
                     run: &run,
                     seed: Some(seed),
-                    estimates: &est,
-                    common_bias: &bias,
+                    // What the files hold, to their written resolution.
+                    estimates: &est.iter().map(output::as_written).collect::<Vec<_>>(),
+                    common_bias: &bias.iter().map(output::bias_as_written).collect::<Vec<_>>(),
                     truth: &truth,
                     map: &map,
                     run_time_s: Some(1.5),

@@ -193,6 +193,8 @@ fn reproduce(out: &Path, threads: usize) -> String {
                 "1",
                 "--methods",
                 "static,rbpf",
+                "--outputs",
+                "csv,mcap,tum,plots",
                 "--out",
                 out.to_str().unwrap(),
                 "--quiet",
@@ -982,6 +984,17 @@ fn reproduce_runs_a_scenario_suite_as_one_job_with_one_matrix() {
     assert_eq!(
         suite["scenarios"],
         serde_json::json!(["intersection", "skewed"])
+    );
+    // By default only what scoring reads and the plots: no MCAP or TUM file.
+    let written = files(&out);
+    assert!(written.keys().any(|k| k.ends_with("estimates.csv")));
+    assert!(written.keys().any(|k| k.starts_with("skewed/plots/")));
+    assert!(
+        !written
+            .keys()
+            .any(|k| k.ends_with(".mcap") || k.ends_with(".tum")),
+        "{:?}",
+        written.keys()
     );
     // A rerun resumes every job of both scenarios.
     let s = ok(&args(&[]));
