@@ -157,14 +157,26 @@ impl BiasPrior {
     /// The satellites of `fixes` (the current epoch's) and their robust mean residual over
     /// `window` (every epoch's fixes, the current one included).
     fn new(fixes: &[(String, Fix)], window: &[Vec<Fix>]) -> BiasPrior {
-        let mut prns: Vec<u8> = fixes
-            .iter()
-            .flat_map(|(_, f)| f.geom.sats.iter().map(|s| s.prn))
+        // Per satellite of the current fixes: the sum of its range gradients and their count.
+        // The satellites are this map's keys, so every satellite of a fix has its entry (no
+        // lookup that could miss).
+        let mut grads: BTreeMap<u8, ([f64; 2], usize)> = BTreeMap::new();
+        for (_, f) in fixes {
+            for (k, s) in f.geom.sats.iter().enumerate() {
+                let (_, gx, gy) = f.geom.range_and_grad(k, &f.geom.p0);
+                let e = grads.entry(s.prn).or_insert(([0.0; 2], 0));
+                e.0[0] += gx;
+                e.0[1] += gy;
+                e.1 += 1;
+            }
+        }
+        let prns: Vec<u8> = grads.keys().copied().collect();
+        let gbar: Vec<[f64; 2]> = grads
+            .values()
+            .map(|&(g, n)| [g[0] / n as f64, g[1] / n as f64])
             .collect();
-        prns.sort_unstable();
-        prns.dedup();
-        let ns = prns.len();
-        let mut res: Vec<Vec<f64>> = vec![Vec::new(); ns];
+        // Window fixes may hold satellites the current fixes lack: those are left out.
+        let mut res: Vec<Vec<f64>> = vec![Vec::new(); prns.len()];
         for f in window.iter().flatten() {
             for (k, s) in f.geom.sats.iter().enumerate() {
                 if let Ok(j) = prns.binary_search(&s.prn) {
@@ -173,22 +185,6 @@ impl BiasPrior {
             }
         }
         let rbar: Vec<f64> = res.iter_mut().map(|v| robust_mean(v)).collect();
-        let mut gbar = vec![[0.0; 2]; ns];
-        let mut cnt = vec![0usize; ns];
-        for (_, f) in fixes {
-            for (k, s) in f.geom.sats.iter().enumerate() {
-                let j = prns.binary_search(&s.prn).expect("slot");
-                let (_, gx, gy) = f.geom.range_and_grad(k, &f.geom.p0);
-                gbar[j][0] += gx;
-                gbar[j][1] += gy;
-                cnt[j] += 1;
-            }
-        }
-        for j in 0..ns {
-            let c = cnt[j].max(1) as f64;
-            gbar[j][0] /= c;
-            gbar[j][1] /= c;
-        }
         BiasPrior { prns, rbar, gbar }
     }
 
@@ -467,5 +463,64 @@ impl Rbpf {
                 p.bias.push(b);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::estimate::Context;
+    use crate::testkit::synthetic::{generate, ScenarioParams};
+
+    /// The group's satellites are those of the current fixes, whichever vehicle sees them: a
+    /// vehicle whose geometry lacks one the group has, and a window fix with one no current fix
+    /// has, give one slot per current satellite, its gradient averaged over the vehicles that
+    /// see it and its residual over the window's fixes that hold it.
+    #[test]
+    fn the_bias_prior_takes_every_satellite_of_the_current_fixes() {
+        let s = generate(&ScenarioParams {
+            epochs: 3,
+            satellites: 8,
+            ..Default::default()
+        });
+        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+        let ctx = Context::new(proj, &s.map, s.ground_height_m);
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        let mut ep = s.epochs[0].clone();
+        assert!(ep.vehicles.len() >= 2);
+        // Only the first vehicle sees its first satellite.
+        let gone = ep.vehicles[0].meas[0].prn;
+        for ve in &mut ep.vehicles[1..] {
+            ve.meas.retain(|m| m.prn != gone);
+        }
+        let fixes: Vec<(String, Fix)> = ep
+            .vehicles
+            .iter()
+            .map(|ve| (ve.id.clone(), fix(&ctx, &cfg, ve, None).unwrap()))
+            .collect();
+        assert!(fixes[0].1.geom.sats.iter().any(|x| x.prn == gone));
+        assert!(fixes[0].1.geom.sats[0].prn == gone);
+        assert!(fixes[1].1.geom.sats.iter().all(|x| x.prn != gone));
+        // A window epoch in which the first vehicle's fix lost `gone` and a satellite no
+        // current fix has appears.
+        let mut old = fixes[0].1.clone();
+        old.geom.sats[0].prn = 99;
+        let window = vec![vec![old], fixes.iter().map(|(_, f)| f.clone()).collect()];
+        let prior = BiasPrior::new(&fixes, &window);
+        let mut want: Vec<u8> = fixes
+            .iter()
+            .flat_map(|(_, f)| f.geom.sats.iter().map(|x| x.prn))
+            .collect();
+        want.sort_unstable();
+        want.dedup();
+        assert_eq!(prior.prns, want);
+        assert!(prior.slot(99).is_none());
+        let j = prior.slot(gone).unwrap();
+        let g0 = &fixes[0].1.geom;
+        let (_, gx, gy) = g0.range_and_grad(0, &g0.p0);
+        assert_eq!(prior.gbar[j], [gx, gy]);
+        assert_eq!(prior.rbar[j], fixes[0].1.residuals_m[0]);
+        assert!(prior.rbar.iter().all(|v| v.is_finite()));
     }
 }
