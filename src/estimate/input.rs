@@ -175,6 +175,7 @@ mod tests {
                 flag: 0,
                 sats,
             }],
+            zero_pseudoranges: 0,
         };
         let g = group_epochs(&[log.clone(), log], &nav, &DEFAULT_ORIGIN);
         assert_eq!(g.len(), 1);

@@ -163,4 +163,9 @@ pub struct ObsLog {
     pub header: ObsHeader,
     /// Epochs in increasing time.
     pub epochs: Vec<ObsEpoch>,
+    /// GPS L1 pseudo-ranges the reader left out because they were exactly zero (RINEX's other
+    /// way, besides a blank, to write a missing value), counted so that a warning can say how
+    /// many ([`observation::DroppedPseudoranges`]); 0 for a log not read from a file.
+    #[serde(default)]
+    pub zero_pseudoranges: usize,
 }

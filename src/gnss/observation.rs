@@ -25,7 +25,7 @@
 //!   effect) and E.5 (ionosphere and troposphere models).
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 use super::orbit::{sat_state, select_ephemeris};
-use super::{GpsEphemeris, NavData, ObsEpoch, SatState, C_MPS, OMEGA_E_DOT_RAD_S};
+use super::{GpsEphemeris, NavData, ObsEpoch, ObsLog, SatState, C_MPS, OMEGA_E_DOT_RAD_S};
 use crate::frames::{Geodetic, GpsTime};
 use nalgebra::Vector3;
 
@@ -35,6 +35,80 @@ pub const MIN_PSEUDORANGE_M: f64 = 1.0e6;
 /// Whether a pseudo-range field holds a measurement (finite, above [`MIN_PSEUDORANGE_M`]).
 pub fn is_pseudorange(pr_m: f64) -> bool {
     pr_m.is_finite() && pr_m > MIN_PSEUDORANGE_M
+}
+
+/// The GPS pseudo-ranges of one observation log that no estimator uses, by kind, so that they
+/// are counted in a warning rather than dropped silently.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DroppedPseudoranges {
+    /// Exactly zero: RINEX's mark of a missing value, left out by the reader
+    /// ([`ObsLog::zero_pseudoranges`]).
+    pub zero: usize,
+    /// Read, but not a measurement ([`is_pseudorange`]): negative, below
+    /// [`MIN_PSEUDORANGE_M`], or not finite.
+    pub implausible: usize,
+}
+
+impl DroppedPseudoranges {
+    /// The dropped pseudo-ranges of `log`.
+    pub fn of(log: &ObsLog) -> Self {
+        DroppedPseudoranges {
+            zero: log.zero_pseudoranges,
+            implausible: log
+                .epochs
+                .iter()
+                .flat_map(|e| &e.sats)
+                .filter(|s| !is_pseudorange(s.pseudorange_m))
+                .count(),
+        }
+    }
+
+    /// How many in all.
+    pub fn total(&self) -> usize {
+        self.zero + self.implausible
+    }
+
+    /// One warning line for the file `name` (`FILE: N GPS pseudo-ranges not used: Z exactly
+    /// zero ..., I negative or below 1000 km`), `None` when nothing was dropped.
+    pub fn warning(&self, name: &std::path::Path) -> Option<String> {
+        if self.total() == 0 {
+            return None;
+        }
+        let mut kinds = Vec::new();
+        if self.zero > 0 {
+            kinds.push(format!(
+                "{} exactly zero (RINEX's mark of a missing value)",
+                self.zero
+            ));
+        }
+        if self.implausible > 0 {
+            kinds.push(format!(
+                "{} negative or below {} km",
+                self.implausible,
+                MIN_PSEUDORANGE_M / 1e3
+            ));
+        }
+        Some(format!(
+            "{}: {} GPS pseudo-range{} not used: {}",
+            name.display(),
+            self.total(),
+            if self.total() == 1 { "" } else { "s" },
+            kinds.join(", ")
+        ))
+    }
+}
+
+/// One warning per observation file with dropped pseudo-ranges ([`DroppedPseudoranges`]),
+/// in the order of `files` (paths) and `logs` (the logs read from them).
+pub fn dropped_pseudorange_warnings(
+    files: &[std::path::PathBuf],
+    logs: &[ObsLog],
+) -> Vec<String> {
+    files
+        .iter()
+        .zip(logs)
+        .filter_map(|(f, l)| DroppedPseudoranges::of(l).warning(f))
+        .collect()
 }
 
 /// A satellite at the transmission time of one pseudo-range.

@@ -340,6 +340,7 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
             ..Default::default()
         },
         epochs,
+        zero_pseudoranges: 0,
     }
 }
 

@@ -872,6 +872,7 @@ fn emulate_vehicle(
                     gps_obs_types: types,
                 },
                 epochs,
+                zero_pseudoranges: 0,
             },
         )
     });

@@ -83,14 +83,16 @@ pub fn parse_obs<R: BufRead>(reader: R, name: &str) -> Result<ObsLog, RinexError
     let mut lines = Lines::new(reader, name);
     let head = parse_header(&mut lines)?;
     let mut epochs = Vec::new();
+    let mut zero_pseudoranges = 0;
     if head.major == 3 {
-        read_epochs_v3(&mut lines, &head, &mut epochs)?;
+        read_epochs_v3(&mut lines, &head, &mut epochs, &mut zero_pseudoranges)?;
     } else {
-        read_epochs_v2(&mut lines, &head, &mut epochs)?;
+        read_epochs_v2(&mut lines, &head, &mut epochs, &mut zero_pseudoranges)?;
     }
     Ok(ObsLog {
         header: head.header,
         epochs,
+        zero_pseudoranges,
     })
 }
 
@@ -343,18 +345,29 @@ fn finish_sys<R: BufRead>(
 }
 
 /// One observation value of `width`-16 records starting at `col`: F14.3 (LLI, SSI ignored).
-/// Blank and exactly zero values are missing.
+/// Blank is `None`; an exact zero is returned as read ([`sat_obs_from`] treats it as missing).
 fn obs_value<R: BufRead>(
     lines: &Lines<R>,
     line: &Line,
     col: usize,
 ) -> Result<Option<f64>, RinexError> {
-    let v = opt_f64(lines, line, col, col + 14, "an observation value (F14.3)")?;
-    Ok(v.filter(|&x| x != 0.0))
+    opt_f64(lines, line, col, col + 14, "an observation value (F14.3)")
 }
 
-fn sat_obs_from(values: &[Option<f64>], l1: &L1Index, prn: u8) -> Option<SatObs> {
-    let get = |i: Option<usize>| i.and_then(|i| values.get(i).copied().flatten());
+/// A satellite's L1 observation from its values (blank and exactly zero values are missing,
+/// RINEX 3.04 section 5.7). No L1 pseudo-range, no observation; one that is exactly zero is
+/// counted in `zero_pseudoranges` so that it is not dropped silently.
+fn sat_obs_from(
+    values: &[Option<f64>],
+    l1: &L1Index,
+    prn: u8,
+    zero_pseudoranges: &mut usize,
+) -> Option<SatObs> {
+    let raw = |i: Option<usize>| i.and_then(|i| values.get(i).copied().flatten());
+    let get = |i: Option<usize>| raw(i).filter(|&x| x != 0.0);
+    if raw(l1.code) == Some(0.0) {
+        *zero_pseudoranges += 1;
+    }
     let pr = get(l1.code)?;
     Some(SatObs {
         prn,
@@ -423,6 +436,7 @@ fn read_epochs_v3<R: BufRead>(
     lines: &mut Lines<R>,
     head: &ObsHead,
     epochs: &mut Vec<ObsEpoch>,
+    zero_pseudoranges: &mut usize,
 ) -> Result<(), RinexError> {
     let ntypes = head.header.gps_obs_types.len();
     // Divisor of each GPS type from SYS / SCALE FACTOR (1 when not given).
@@ -514,7 +528,7 @@ fn read_epochs_v3<R: BufRead>(
             for (k, div) in divisor.iter().enumerate() {
                 values.push(obs_value(lines, &sl, 3 + 16 * k)?.map(|v| v / div));
             }
-            if let Some(o) = sat_obs_from(&values, &head.l1, prn) {
+            if let Some(o) = sat_obs_from(&values, &head.l1, prn, zero_pseudoranges) {
                 sats.push(o);
             }
         }
@@ -531,6 +545,7 @@ fn read_epochs_v2<R: BufRead>(
     lines: &mut Lines<R>,
     head: &ObsHead,
     epochs: &mut Vec<ObsEpoch>,
+    zero_pseudoranges: &mut usize,
 ) -> Result<(), RinexError> {
     let ntypes = head.n_types_v2;
     let lines_per_sat = ntypes.div_ceil(5).max(1);
@@ -602,7 +617,7 @@ fn read_epochs_v2<R: BufRead>(
             if flag == 6 || s != 'G' {
                 continue;
             }
-            if let Some(o) = sat_obs_from(&values, &head.l1, prn) {
+            if let Some(o) = sat_obs_from(&values, &head.l1, prn, zero_pseudoranges) {
                 sats.push(o);
             }
         }
@@ -861,6 +876,7 @@ mod tests {
                     ],
                 })
                 .collect(),
+            zero_pseudoranges: 0,
         }
     }
 
@@ -951,6 +967,40 @@ mod tests {
         let log = parse_obs(io::Cursor::new(s), "scaled").unwrap();
         let o = log.epochs[0].sats[0];
         assert_eq!((o.pseudorange_m, o.snr_dbhz), (2.1e7, Some(45.5)));
+    }
+
+    /// An exactly zero L1 pseudo-range (RINEX 3 `0.000`, also `-0.000`; RINEX 2 likewise) is
+    /// missing, as a blank is, but the reader counts it; a zero Doppler is not a pseudo-range.
+    #[test]
+    fn zero_pseudo_ranges_are_counted_not_dropped_silently() {
+        let mut s = String::new();
+        s += &header_line(
+            "     3.04           OBSERVATION DATA    G (GPS)",
+            "RINEX VERSION / TYPE",
+        );
+        s += &header_line("G    2 C1C D1C", "SYS / # / OBS TYPES");
+        s += &header_line("", "END OF HEADER");
+        s += "> 2024 05 03 00 00  0.0000000  0  4\n";
+        s += &format!("G05{:14.3}  {:14.3}\n", 2.1e7, 0.0);
+        s += &format!("G06{:14.3}  {:14.3}\n", 0.0, 12.0);
+        s += &format!("G07{:>14}  {:14.3}\n", "-0.000", 12.0);
+        s += &format!("G08{:14}  {:14.3}\n", "", 12.0);
+        let log = parse_obs(io::Cursor::new(s), "zeros").unwrap();
+        assert_eq!(log.epochs[0].sats.len(), 1);
+        assert_eq!(log.epochs[0].sats[0].doppler_hz, None);
+        assert_eq!(log.zero_pseudoranges, 2);
+        let mut v2 = String::new();
+        v2 += &header_line(
+            "     2.11           OBSERVATION DATA    G (GPS)",
+            "RINEX VERSION / TYPE",
+        );
+        v2 += &header_line("     2    C1    D1", "# / TYPES OF OBSERV");
+        v2 += &header_line("", "END OF HEADER");
+        v2 += " 24  5  3  0  0  0.0000000  0  2G05G06\n";
+        v2 += &format!("{:14.3}  {:14.3}\n", 2.1e7, 1.0);
+        v2 += &format!("{:14.3}  {:14.3}\n", 0.0, 1.0);
+        let log = parse_obs(io::Cursor::new(v2), "zeros2").unwrap();
+        assert_eq!((log.epochs[0].sats.len(), log.zero_pseudoranges), (1, 1));
     }
 
     proptest::proptest! {
