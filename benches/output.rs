@@ -79,6 +79,7 @@ fn bench(c: &mut Criterion) {
         epochs: EPOCHS,
         configuration: serde_json::Value::Null,
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
+        fault_exclusions: Default::default(),
     };
     let mut g = c.benchmark_group("output");
     g.sample_size(10);

@@ -293,6 +293,8 @@ pub struct RunLogs {
     pub id: String,
     /// Observation logs, in file-name order.
     pub logs: Vec<ObsLog>,
+    /// The observation files, one per log.
+    pub obs_files: Vec<PathBuf>,
     /// Navigation data.
     pub nav: NavData,
     /// Ground truth, when the run has a `truth/` directory.
@@ -397,6 +399,7 @@ impl RunLogs {
             dir: dir.to_path_buf(),
             id: run_id(dir),
             logs,
+            obs_files: files,
             nav,
             truth,
             manifest,
@@ -565,6 +568,7 @@ pub fn run_loaded(
         epochs: epochs.len(),
         configuration: serde_json::to_value(&effective).expect("configuration serialises"),
         coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
+        fault_exclusions: crate::output::fault_exclusions(&sink.estimates),
     };
     // An earlier complete result is made incomplete first, so that an interruption while the
     // new files replace the old never leaves a directory that looks finished.
@@ -730,6 +734,8 @@ pub struct BatchSummary {
     pub computed: Vec<RunSummary>,
     /// (run, method) jobs skipped because their results were complete.
     pub skipped: usize,
+    /// One line per observation file of the runs read with dropped pseudo-ranges, sorted.
+    pub warnings: Vec<String>,
 }
 
 /// The results directory of (run, method) under a results root.
@@ -812,10 +818,16 @@ pub fn batch(
     let total: usize = todo.iter().map(|(_, m)| m.len()).sum();
     let units = |m: Method| stage_cost(Some(m)) * COST_UNITS;
     progress.set_total(todo.iter().flat_map(|(_, ms)| ms).map(|&m| units(m)).sum());
+    let warnings = std::sync::Mutex::new(Vec::new());
     let results: Vec<Result<RunSummary, PipelineError>> = todo
         .par_iter()
         .flat_map_iter(|(dir, methods)| {
             let logs = RunLogs::load(dir);
+            if let Ok(l) = &logs {
+                let w =
+                    crate::gnss::observation::dropped_pseudorange_warnings(&l.obs_files, &l.logs);
+                warnings.lock().expect("no panic holds it").extend(w);
+            }
             let out: Vec<Result<RunSummary, PipelineError>> = match logs {
                 Err(e) => {
                     progress.inc(methods.iter().map(|&m| units(m)).sum());
@@ -841,6 +853,8 @@ pub fn batch(
             out
         })
         .collect();
+    summary.warnings = warnings.into_inner().expect("no panic holds it");
+    summary.warnings.sort();
     let mut failures = Vec::new();
     for r in results {
         match r {

@@ -67,6 +67,9 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
     );
     let s = batch(&opts, &map, &bar)?;
     bar.finish_and_clear();
+    for w in &s.warnings {
+        eprintln!("coopnav batch: warning: {w}");
+    }
     let epochs: usize = s.computed.iter().map(|c| c.epochs).sum();
     let secs: f64 = s.computed.iter().map(|c| c.run_time_s).sum();
     outln!(

@@ -58,6 +58,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     super::spp::check_ephemerides(
         "run",
         &logs.logs,
+        &logs.obs_files,
         &args.logs.join("obs"),
         &logs.nav,
         &nav_path,

@@ -67,6 +67,7 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
     check_ephemerides(
         "spp",
         std::slice::from_ref(&obs),
+        std::slice::from_ref(&args.obs),
         &args.obs,
         &nav,
         &args.nav,
@@ -163,12 +164,14 @@ fn span(times: impl Iterator<Item = GpsTime>) -> String {
     }
 }
 
-/// Checks the observed satellites of `logs` (read from `obs_path`) against `nav` (from
-/// `nav_path`): an error when none of them has a usable ephemeris (nothing could be solved),
-/// else one warning line on stderr per satellite without one (`coopnav COMMAND: warning:`).
+/// Checks the observed satellites of `logs` (read from `obs_path`, one per file of
+/// `obs_files`) against `nav` (from `nav_path`): an error when none of them has a usable
+/// ephemeris (nothing could be solved), else one warning line on stderr per file with dropped
+/// pseudo-ranges and per satellite without an ephemeris (`coopnav COMMAND: warning:`).
 pub fn check_ephemerides(
     command: &str,
     logs: &[ObsLog],
+    obs_files: &[PathBuf],
     obs_path: &Path,
     nav: &NavData,
     nav_path: &Path,
@@ -197,13 +200,8 @@ pub fn check_ephemerides(
             obs_path.display()
         );
     }
-    if cov.unusable_pseudoranges > 0 {
-        eprintln!(
-            "coopnav {command}: warning: {} GPS pseudo-ranges in {} are negative or below \
-             1000 km and not used",
-            cov.unusable_pseudoranges,
-            obs_path.display()
-        );
+    for w in coopnav::gnss::observation::dropped_pseudorange_warnings(obs_files, logs) {
+        eprintln!("coopnav {command}: warning: {w}");
     }
     for m in &cov.missing {
         eprintln!(

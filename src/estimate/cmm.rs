@@ -244,11 +244,16 @@ impl Estimator for StaticCmm {
             let xy = [pr.xy[0] + corr.mean[0], pr.xy[1] + corr.mean[1]];
             let g = &f.geom;
             let p = g.ecef(xy[0], xy[1]);
-            let res: Vec<f64> = (0..g.sats.len())
-                .map(|k| g.sats[k].rho_m - g.range_and_grad(k, &p).0)
+            // The satellites fault detection left out of the fix stay out.
+            let used: Vec<usize> = (0..g.sats.len())
+                .filter(|&k| !f.excluded_prns.contains(&g.sats[k].prn))
+                .collect();
+            let res: Vec<f64> = used
+                .iter()
+                .map(|&k| g.sats[k].rho_m - g.range_and_grad(k, &p).0)
                 .collect();
             let clock = res.iter().sum::<f64>() / res.len().max(1) as f64;
-            for (k, r) in res.iter().enumerate() {
+            for (&k, r) in used.iter().zip(&res) {
                 per_sat.entry(g.sats[k].prn).or_default().push(r - clock);
             }
             let c = corr.cov;
@@ -262,8 +267,10 @@ impl Estimator for StaticCmm {
                 cov_xy_m2: [c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]],
                 lane: lane_of(&self.ctx, &self.cfg, xy, *v),
                 diag: Diagnostics {
-                    used_sats: g.sats.len() as u32,
+                    used_sats: used.len() as u32,
+                    rejected_sats: f.excluded_prns.len() as f64,
                     effective_sample_size: Some(ess),
+                    excluded_prns: f.excluded_prns.clone(),
                     ..Default::default()
                 },
             };

@@ -174,6 +174,14 @@ pub struct Diagnostics {
     pub reseeded: bool,
     /// Whether this estimate used ground truth (only `rbpf_paper` initialisation).
     pub uses_truth: bool,
+    /// Satellites (PRNs) that fault detection and exclusion left out of this vehicle's
+    /// single-receiver fix at this epoch, in the order excluded: of the fix the estimate is
+    /// (`spp`, `static`, `smoothed_static`; its update leaves them out too, counted in
+    /// `rejected_sats`), or of the fix its filter was (re-)initialised from at this epoch
+    /// (`ekf`, whose update then leaves them out as well; `rbpf`, whose gate judges them
+    /// itself). Empty otherwise.
+    #[serde(default)]
+    pub excluded_prns: Vec<u8>,
 }
 
 /// One vehicle's estimate at one epoch, in the local (SUMO net) frame.

@@ -208,6 +208,7 @@ impl Estimator for Spp {
                     used_sats: f.geom.sats.len().saturating_sub(f.excluded_prns.len()) as u32,
                     // The satellites fault detection left out of this epoch's fix.
                     rejected_sats: f.excluded_prns.len() as f64,
+                    excluded_prns: f.excluded_prns.clone(),
                     ..Default::default()
                 },
             };
@@ -325,13 +326,15 @@ impl Estimator for EkfEstimator {
                 }
                 None => None,
             };
-            let mut e = match tr {
-                Some(e) => e,
+            // A track starting from a fix leaves its excluded satellites out of this epoch's
+            // update too.
+            let (mut e, excluded) = match tr {
+                Some(e) => (e, Vec::new()),
                 None => {
                     let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
                         continue;
                     };
-                    ekf_from_fix(&self.cfg, &f, &[0.0; 3])
+                    (ekf_from_fix(&self.cfg, &f, &[0.0; 3]), f.excluded_prns)
                 }
             };
             let xy = [e.x[ekf::IX], e.x[ekf::IY]];
@@ -346,6 +349,9 @@ impl Estimator for EkfEstimator {
             let mut rows = Vec::with_capacity(g.sats.len());
             let mut nu = Vec::with_capacity(g.sats.len());
             for k in 0..g.sats.len() {
+                if excluded.contains(&g.sats[k].prn) {
+                    continue;
+                }
                 let (rg, gx, gy) = g.range_and_grad(k, &p);
                 rows.push((gx, gy));
                 nu.push(g.sats[k].rho_m - rg - e.x[ekf::IB]);
@@ -362,6 +368,8 @@ impl Estimator for EkfEstimator {
                 g.z_m,
                 Diagnostics {
                     used_sats: rows.len() as u32,
+                    rejected_sats: excluded.len() as f64,
+                    excluded_prns: excluded,
                     ..Default::default()
                 },
             );

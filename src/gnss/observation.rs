@@ -100,10 +100,7 @@ impl DroppedPseudoranges {
 
 /// One warning per observation file with dropped pseudo-ranges ([`DroppedPseudoranges`]),
 /// in the order of `files` (paths) and `logs` (the logs read from them).
-pub fn dropped_pseudorange_warnings(
-    files: &[std::path::PathBuf],
-    logs: &[ObsLog],
-) -> Vec<String> {
+pub fn dropped_pseudorange_warnings(files: &[std::path::PathBuf], logs: &[ObsLog]) -> Vec<String> {
     files
         .iter()
         .zip(logs)

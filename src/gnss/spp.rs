@@ -548,10 +548,6 @@ pub struct EphemerisCoverage {
     pub observed: usize,
     /// Those without an ephemeris usable at any of their epochs, by PRN.
     pub missing: Vec<MissingEphemeris>,
-    /// GPS pseudo-ranges present in the logs that the solver drops (negative, or below
-    /// 1,000 km: no satellite is that near; see [`observation::is_pseudorange`]), so that a reader can
-    /// say how many rather than drop them silently.
-    pub unusable_pseudoranges: usize,
 }
 
 impl EphemerisCoverage {
@@ -560,12 +556,11 @@ impl EphemerisCoverage {
     pub fn of<'a>(logs: impl IntoIterator<Item = &'a ObsLog>, nav: &NavData) -> Self {
         // Per PRN: epochs observed, and whether an ephemeris was usable at one of them.
         let mut seen: std::collections::BTreeMap<u8, (usize, bool)> = Default::default();
-        let mut unusable = 0;
         for log in logs {
             for ep in &log.epochs {
                 for s in &ep.sats {
+                    // Counted per file by observation::DroppedPseudoranges.
                     if !observation::is_pseudorange(s.pseudorange_m) {
-                        unusable += 1;
                         continue;
                     }
                     let e = seen.entry(s.prn).or_default();
@@ -587,7 +582,6 @@ impl EphemerisCoverage {
                     in_nav: nav.ephemerides.iter().any(|e| e.prn == prn),
                 })
                 .collect(),
-            unusable_pseudoranges: unusable,
         }
     }
 

@@ -19,6 +19,7 @@
 //! | `used_sats`, `rejected_sats` | satellites used; pseudo-ranges rejected (mean over particles) |
 //! | `effective_sample_size` | particle filters' ESS (empty for other methods) |
 //! | `reseeded`, `uses_truth` | `true`/`false` diagnostics |
+//! | `excluded` | satellites fault detection left out of the vehicle's single-receiver fix at this epoch (`G05 G12`; empty when none; see [`Diagnostics::excluded_prns`]) |
 //!
 //! `common_bias.csv` columns ([`COMMON_BIAS_CSV_HEADER`]): `gps_week`, `gps_tow_s`, `prn`,
 //! `bias_m`, `sigma_m`.
@@ -31,7 +32,7 @@ use std::io::{BufRead, Write};
 use std::path::Path;
 
 /// Header line of `estimates.csv`.
-pub const ESTIMATES_CSV_HEADER: &str = "vehicle,gps_week,gps_tow_s,utc_unix_s,x_m,y_m,z_m,lat_deg,lon_deg,h_m,vel_east_mps,vel_north_mps,clock_bias_m,clock_drift_mps,cov_xx_m2,cov_xy_m2,cov_yx_m2,cov_yy_m2,lane,used_sats,rejected_sats,effective_sample_size,reseeded,uses_truth";
+pub const ESTIMATES_CSV_HEADER: &str = "vehicle,gps_week,gps_tow_s,utc_unix_s,x_m,y_m,z_m,lat_deg,lon_deg,h_m,vel_east_mps,vel_north_mps,clock_bias_m,clock_drift_mps,cov_xx_m2,cov_xy_m2,cov_yx_m2,cov_yy_m2,lane,used_sats,rejected_sats,effective_sample_size,reseeded,uses_truth,excluded";
 
 /// Header line of `common_bias.csv`.
 pub const COMMON_BIAS_CSV_HEADER: &str = "gps_week,gps_tow_s,prn,bias_m,sigma_m";
@@ -48,6 +49,21 @@ fn quote(field: &str) -> String {
 pub(crate) fn utc_seconds_text(t: &GpsTime) -> String {
     let ns = t.unix_utc_ns(GPS_LEAP_SECONDS_2017);
     format!("{}.{:09}", ns / 1_000_000_000, ns % 1_000_000_000)
+}
+
+/// PRNs as `G05 G12` (the `excluded` column, as `coopnav spp` writes it).
+pub fn prn_list(prns: &[u8]) -> String {
+    prns.iter()
+        .map(|p| format!("G{p:02}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The PRNs of a [`prn_list`]; `None` for anything else.
+fn parse_prn_list(text: &str) -> Option<Vec<u8>> {
+    text.split_whitespace()
+        .map(|t| t.strip_prefix('G')?.parse().ok().filter(|&p| p > 0))
+        .collect()
 }
 
 /// Writes estimates as CSV (header first) to any writer.
@@ -68,7 +84,7 @@ pub fn format_estimates_csv<W: Write>(
         let c = e.cov_xy_m2;
         writeln!(
             w,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             quote(&e.vehicle),
             e.time.week,
             e.time.tow_s,
@@ -93,7 +109,8 @@ pub fn format_estimates_csv<W: Write>(
                 .map(|v| v.to_string())
                 .unwrap_or_default(),
             e.diag.reseeded,
-            e.diag.uses_truth
+            e.diag.uses_truth,
+            prn_list(&e.diag.excluded_prns)
         )?;
     }
     Ok(())
@@ -313,7 +330,8 @@ impl Row<'_> {
     }
 }
 
-/// Reads an `estimates.csv` (columns found by name; `.gz` accepted).
+/// Reads an `estimates.csv` (columns found by name; `.gz` accepted; `excluded` may be absent,
+/// as in tables written before it existed).
 pub fn read_estimates_csv(path: &Path) -> Result<Vec<VehicleEstimate>, OutputError> {
     const NEED: &str = "vehicle,gps_week,gps_tow_s,x_m,y_m,z_m,vel_east_mps,vel_north_mps,clock_bias_m,clock_drift_mps,cov_xx_m2,cov_xy_m2,cov_yx_m2,cov_yy_m2,lane,used_sats,rejected_sats,effective_sample_size,reseeded,uses_truth";
     let table = read_table(path, NEED)?;
@@ -346,6 +364,18 @@ pub fn read_estimates_csv(path: &Path) -> Result<Vec<VehicleEstimate>, OutputErr
                 effective_sample_size: r.opt_f64("effective_sample_size")?,
                 reseeded: r.bool("reseeded")?,
                 uses_truth: r.bool("uses_truth")?,
+                excluded_prns: match table.columns.contains_key("excluded") {
+                    false => Vec::new(),
+                    true => parse_prn_list(r.text("excluded")).ok_or_else(|| {
+                        r.err(
+                            "excluded",
+                            format!(
+                                "{:?} is not a list of GPS satellites (G05 G12)",
+                                r.text("excluded")
+                            ),
+                        )
+                    })?,
+                },
             },
         });
     }
@@ -397,6 +427,7 @@ mod tests {
                 effective_sample_size: (k % 2 == 0).then_some(123.5),
                 reseeded: k == 1,
                 uses_truth: false,
+                excluded_prns: if k == 2 { vec![5, 12] } else { Vec::new() },
             },
         }
     }

@@ -435,6 +435,7 @@ impl VehicleMcapWriter {
                     effective_sample_size: e.diag.effective_sample_size,
                     reseeded: e.diag.reseeded,
                     uses_truth: e.diag.uses_truth,
+                    excluded_prns: &e.diag.excluded_prns,
                 },
             },
         );
@@ -801,12 +802,13 @@ struct EastNorth {
 }
 
 #[derive(Serialize)]
-struct StateDiagnostics {
+struct StateDiagnostics<'a> {
     used_sats: u32,
     rejected_sats: f64,
     effective_sample_size: Option<f64>,
     reseeded: bool,
     uses_truth: bool,
+    excluded_prns: &'a [u8],
 }
 
 #[derive(Serialize)]
@@ -822,7 +824,7 @@ struct VehicleState<'a> {
     clock_drift_mps: f64,
     covariance_xy_m2: [f64; 4],
     lane: Option<&'a str>,
-    diagnostics: StateDiagnostics,
+    diagnostics: StateDiagnostics<'a>,
 }
 
 #[derive(Serialize)]

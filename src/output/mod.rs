@@ -17,8 +17,8 @@ pub use self::csv::{
 };
 pub use self::mcap::{VehicleMcapWriter, FIX_VERTICAL_VARIANCE_M2, MAP_FRAME};
 pub use self::results::{
-    read_method_results, read_run_info, vehicle_file_stem, write_method_results, Collector,
-    MethodResults, RunInfo,
+    fault_exclusions, read_method_results, read_run_info, vehicle_file_stem, write_method_results,
+    Collector, FaultExclusions, MethodResults, RunInfo,
 };
 pub use self::tum::{tum_from_estimates, tum_from_truth, write_tum, TumPose};
 

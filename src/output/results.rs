@@ -3,7 +3,8 @@
 //!
 //! ```text
 //! RESULTS/RUN/METHOD/
-//!   run.json          RunInfo: method, run id, noise model, seed, wall time, epochs, version
+//!   run.json          RunInfo: method, run id, noise model, seed, wall time, epochs, version,
+//!                     fault exclusions per vehicle
 //!   estimates.csv     every vehicle estimate (see output::csv)
 //!   common_bias.csv   per-satellite common-bias estimates (header only for methods without)
 //!   VEHICLE.mcap      one MCAP per vehicle (see output::mcap), with /truth/fix when truth is given
@@ -45,6 +46,32 @@ pub struct RunInfo {
     pub configuration: serde_json::Value,
     /// coopnav version that wrote the results.
     pub coopnav_version: String,
+    /// Per vehicle with estimates: how often fault detection left satellites out of its
+    /// single-receiver fixes ([`fault_exclusions`]; absent in results written before it).
+    #[serde(default)]
+    pub fault_exclusions: BTreeMap<String, FaultExclusions>,
+}
+
+/// One vehicle's fault exclusions over a run ([`crate::estimate::Diagnostics::excluded_prns`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct FaultExclusions {
+    /// Epochs whose estimate reports excluded satellites.
+    pub epochs: usize,
+    /// Satellites excluded, summed over those epochs.
+    pub satellites: usize,
+}
+
+/// The fault exclusions of every vehicle of `estimates` (0 for a vehicle without any), for
+/// `run.json`.
+pub fn fault_exclusions(estimates: &[VehicleEstimate]) -> BTreeMap<String, FaultExclusions> {
+    let mut out: BTreeMap<String, FaultExclusions> = BTreeMap::new();
+    for e in estimates {
+        let n = e.diag.excluded_prns.len();
+        let v = out.entry(e.vehicle.clone()).or_default();
+        v.epochs += usize::from(n > 0);
+        v.satellites += n;
+    }
+    out
 }
 
 /// A method's results read back from its directory.

@@ -291,10 +291,14 @@ pub fn vehicle_state() -> Value {
                                       "description": "rejected pseudo-ranges (mean over particles)"},
                     "effective_sample_size": {"type": ["number", "null"]},
                     "reseeded": {"type": "boolean"},
-                    "uses_truth": {"type": "boolean"}
+                    "uses_truth": {"type": "boolean"},
+                    "excluded_prns": {
+                        "type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 255},
+                        "description": "GPS satellites fault detection left out of the vehicle's single-receiver fix at this epoch"
+                    }
                 },
                 "required": ["used_sats", "rejected_sats", "effective_sample_size", "reseeded",
-                             "uses_truth"]
+                             "uses_truth", "excluded_prns"]
             }
         },
         "required": ["timestamp", "vehicle", "frame_id", "gps_week", "gps_tow_s", "position_m",

@@ -822,6 +822,7 @@ const ACCEPTED: &[&str] = &[
     "ok_nav_fde.rnx",
     "obs_gross_pseudorange.rnx",
     "obs_negative_pseudorange.rnx",
+    "obs_zero_pseudorange.rnx",
     "nav_corrupt_crs.rnx",
 ];
 
@@ -901,13 +902,180 @@ fn dropped_pseudo_ranges_are_counted_in_a_warning() {
     assert_eq!(
         lines[0],
         format!(
-            "coopnav spp: warning: 2 GPS pseudo-ranges in {} are negative or below 1000 km and \
-             not used",
+            "coopnav spp: warning: {}: 2 GPS pseudo-ranges not used: 2 negative or below 1000 km",
             obs.display()
         )
     );
     assert_eq!(rows[1][9], "5");
     assert_eq!(rows[5][9], "5");
+}
+
+/// Exactly zero pseudo-ranges (RINEX's mark of a missing value: G04 `0.000` in epoch 2, G12
+/// `-0.000` in epoch 7), which the reader dropped without a word, are counted in the same
+/// warning.
+#[test]
+fn zero_pseudo_ranges_are_counted_in_a_warning() {
+    let obs = bad("obs_zero_pseudorange.rnx");
+    let (code, rows, err) = spp_rows(&obs, &bad("ok_nav_fde.rnx"));
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(rows.len(), 10);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 2, "{err}");
+    assert_eq!(
+        lines[0],
+        format!(
+            "coopnav spp: warning: {}: 2 GPS pseudo-ranges not used: 2 exactly zero (RINEX's \
+             mark of a missing value)",
+            obs.display()
+        )
+    );
+    assert_eq!((rows[1][9].as_str(), rows[6][9].as_str()), ("5", "5"));
+}
+
+/// `run` and `batch` read many observation files: each file with dropped pseudo-ranges gets
+/// its own warning line naming it, with the count of each kind; the other files none.
+#[test]
+fn run_and_batch_warn_of_dropped_pseudo_ranges_per_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let logs = short_run(dir.path(), 1, "paper-multipath-free");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(logs.join("obs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2);
+    let p = &files[0];
+    let mut log = coopnav::gnss::rinex::read_obs(p).unwrap();
+    log.epochs[1].sats[0].pseudorange_m = 0.0;
+    log.epochs[2].sats[0].pseudorange_m = 0.0;
+    log.epochs[3].sats[1].pseudorange_m *= -1.0;
+    let mut bytes = Vec::new();
+    coopnav::gnss::rinex::write_obs(
+        &mut bytes,
+        &log,
+        &coopnav::gnss::rinex::ObsWriteOptions::default(),
+    )
+    .unwrap();
+    std::fs::write(p, bytes).unwrap();
+    let name = p.file_name().unwrap().to_string_lossy().into_owned();
+    let what = "3 GPS pseudo-ranges not used: 2 exactly zero (RINEX's mark of a missing value), \
+                1 negative or below 1000 km";
+    let (code, _, err) = run_method(&logs, "spp", &dir.path().join("res"), &[]);
+    assert_eq!(code, 0, "{err}");
+    let warnings: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
+    assert_eq!(
+        warnings,
+        [format!("coopnav run: warning: {}: {what}", p.display())],
+        "{err}"
+    );
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .args(["batch", "--quiet", "--methods", "spp", "--net"])
+            .arg(common::root().join("maps/intersection.net.xml"))
+            .arg("--runs")
+            .arg(&logs)
+            .arg("--out")
+            .arg(dir.path().join("batch")),
+    );
+    assert_eq!(code, 0, "{err}");
+    let warnings: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
+    assert_eq!(warnings.len(), 1, "{err}");
+    assert!(
+        warnings[0].starts_with("coopnav batch: warning: ")
+            && warnings[0].ends_with(&format!("{name}: {what}")),
+        "{err}"
+    );
+}
+
+/// One gross pseudo-range (+1e9 m, the highest satellite) in one vehicle's first epoch: every
+/// method's single-receiver fix leaves it out, and every method reports it at that vehicle
+/// epoch and nowhere else: the `excluded` column of estimates.csv, `excluded_prns` of the
+/// vehicle's MCAP state, and one epoch with one satellite in run.json's `fault_exclusions`.
+/// (The fix is the estimate of spp and static CMM, and seeds ekf and rbpf at that epoch.)
+#[test]
+fn every_method_reports_a_fault_exclusion_in_its_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let logs = short_run(dir.path(), 2, "paper-multipath-free");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(logs.join("obs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    let p = &files[0];
+    let mut log = coopnav::gnss::rinex::read_obs(p).unwrap();
+    let vehicle = log.header.marker_name.clone();
+    let first = &mut log.epochs[0];
+    let (t0, sats) = (first.time, first.sats.len());
+    assert!(sats >= 6, "{sats} satellites");
+    let victim = first
+        .sats
+        .iter_mut()
+        .min_by(|a, b| a.pseudorange_m.total_cmp(&b.pseudorange_m))
+        .unwrap();
+    victim.pseudorange_m += 1.0e9;
+    let prn = victim.prn;
+    let mut bytes = Vec::new();
+    coopnav::gnss::rinex::write_obs(
+        &mut bytes,
+        &log,
+        &coopnav::gnss::rinex::ObsWriteOptions::default(),
+    )
+    .unwrap();
+    std::fs::write(p, bytes).unwrap();
+    let mut failures = Vec::new();
+    for method in coopnav::estimate::Method::ALL {
+        let out = dir.path().join(method.as_str());
+        let (code, _, err) = run_method(&logs, method.as_str(), &out, &[]);
+        assert_eq!(code, 0, "{method}: {err}");
+        let est = coopnav::output::read_estimates_csv(&out.join("estimates.csv")).unwrap();
+        let flagged: Vec<(String, f64, Vec<u8>)> = est
+            .iter()
+            .filter(|e| !e.diag.excluded_prns.is_empty())
+            .map(|e| {
+                (
+                    e.vehicle.clone(),
+                    e.time.diff_s(&t0),
+                    e.diag.excluded_prns.clone(),
+                )
+            })
+            .collect();
+        if flagged.len() != 1
+            || flagged[0].0 != vehicle
+            || flagged[0].1.abs() > 1e-6
+            || flagged[0].2 != [prn]
+        {
+            failures.push(format!(
+                "{method}: estimates.csv: {flagged:?}, want {vehicle} G{prn:02} at the first epoch"
+            ));
+        }
+        let info = coopnav::output::read_run_info(&out).unwrap();
+        let mine = info
+            .fault_exclusions
+            .get(&vehicle)
+            .copied()
+            .unwrap_or_default();
+        let others: usize = info.fault_exclusions.values().map(|f| f.satellites).sum();
+        if (mine.epochs, mine.satellites, others) != (1, 1, 1) {
+            failures.push(format!("{method}: run.json: {:?}", info.fault_exclusions));
+        }
+        let stem = coopnav::output::vehicle_file_stem(&vehicle);
+        let bytes = std::fs::read(out.join(format!("{stem}.mcap"))).unwrap();
+        let mut in_mcap = Vec::new();
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            if m.channel.topic == "/estimate/state" {
+                let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+                let ex = v["diagnostics"]["excluded_prns"].as_array().unwrap();
+                if !ex.is_empty() {
+                    in_mcap.push(ex.clone());
+                }
+            }
+        }
+        if in_mcap != [vec![serde_json::json!(prn)]] {
+            failures.push(format!("{method}: MCAP: {in_mcap:?}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 /// How closely coopnav's fault exclusion must reproduce RTKLIB's RAIM FDE (m): with one faulty

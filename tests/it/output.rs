@@ -141,6 +141,7 @@ fn estimates(
                     effective_sample_size: Some(150.0),
                     reseeded: false,
                     uses_truth: false,
+                    excluded_prns: Vec::new(),
                 },
             }
         })
@@ -179,6 +180,7 @@ fn write_mcaps(
         epochs: EPOCHS,
         configuration: serde_json::json!({"particles": 200}),
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
+        fault_exclusions: Default::default(),
     };
     let files =
         output::write_method_results(dir, &info, est, bias, map, &proj, Some(truth)).unwrap();
@@ -827,6 +829,7 @@ fn scoring_a_results_tree_equals_scoring_in_memory() {
                 epochs: EPOCHS,
                 configuration: serde_json::Value::Null,
                 coopnav_version: env!("CARGO_PKG_VERSION").into(),
+                fault_exclusions: Default::default(),
             };
             output::write_method_results(
                 &dir.join(&run).join(method),

@@ -233,6 +233,9 @@ impl Rbpf {
         if fixes.is_empty() {
             return false;
         }
+        for (id, f) in &fixes {
+            self.note_fix(id, f);
+        }
         // The window's fixes (older epochs first, the current one last).
         let mut window: Vec<Vec<Fix>> = self
             .history
@@ -387,6 +390,7 @@ impl Rbpf {
                 last: epoch.time,
                 lock: VecDeque::new(),
             });
+            self.note_fix(&ve.id, &f);
             self.place_vehicle(&f, None);
             fresh.push(self.vehs.len() - 1);
         }

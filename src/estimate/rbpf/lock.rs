@@ -196,6 +196,7 @@ impl Rbpf {
             let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
                 continue;
             };
+            self.note_fix(&ve.id, &f);
             self.place_vehicle(&f, Some(slot));
             self.vehs[slot].lock.clear();
         }

@@ -162,6 +162,9 @@ pub struct Rbpf {
     /// Per epoch since the last (re-)seed: time, weighted rejected share, weighted mean log
     /// on-lane probability per vehicle.
     lock: VecDeque<(GpsTime, f64, f64)>,
+    /// This epoch's vehicles whose filter was (re-)initialised from a fix with satellites
+    /// excluded: vehicle id -> the excluded PRNs (`diag.excluded_prns`).
+    fix_exclusions: BTreeMap<String, Vec<u8>>,
 }
 
 impl Rbpf {
@@ -202,6 +205,7 @@ impl Rbpf {
             rejoins: 0,
             history: VecDeque::new(),
             lock: VecDeque::new(),
+            fix_exclusions: BTreeMap::new(),
         })
     }
 
@@ -226,6 +230,16 @@ impl Rbpf {
         self.models.seeding.spend_truth();
     }
 
+    /// Notes the satellites the fix that (re-)initialises vehicle `id` at this epoch excluded.
+    fn note_fix(&mut self, id: &str, f: &super::geom::Fix) {
+        if f.excluded_prns.is_empty() {
+            self.fix_exclusions.remove(id);
+        } else {
+            self.fix_exclusions
+                .insert(id.to_string(), f.excluded_prns.clone());
+        }
+    }
+
     fn sat_slot(&self, prn: u8) -> Option<usize> {
         self.sats.iter().position(|s| s.prn == prn)
     }
@@ -244,6 +258,7 @@ impl Rbpf {
                 });
             }
         }
+        self.fix_exclusions.clear();
         self.history.push_back(epoch.clone());
         while self
             .history
@@ -364,6 +379,11 @@ impl Rbpf {
                     effective_sample_size: Some(ess),
                     reseeded: wt.reseeded[wi],
                     uses_truth: self.models.seeding.uses_truth(),
+                    excluded_prns: self
+                        .fix_exclusions
+                        .get(&self.vehs[wk.slot].id)
+                        .cloned()
+                        .unwrap_or_default(),
                 },
             );
             if finite_estimate(&est) {
