@@ -430,4 +430,45 @@ mod tests {
         }
         assert_eq!(checked, 20);
     }
+
+    /// One gross pseudo-range (+10 km) in one vehicle's first epoch only: `ekf` starts that
+    /// track from the fix without it and leaves it out of the same epoch's update, and the
+    /// static CMM leaves it out of the vehicle's clock and the common biases; both say so in
+    /// `excluded_prns` at that epoch and nowhere else. (The update and the clock used it.)
+    #[test]
+    fn a_gross_first_pseudo_range_is_left_out_by_ekf_and_static() {
+        let mut s = generate(&ScenarioParams {
+            epochs: 10,
+            satellites: 8,
+            ..Default::default()
+        });
+        let victim = s.epochs[0].vehicles[0].id.clone();
+        let prn = s.epochs[0].vehicles[0].meas[0].prn;
+        s.epochs[0].vehicles[0].meas[0].pseudorange_m += 1.0e4;
+        let cfg = EstimatorConfig::default();
+        let spp = run_method(&s, "spp", &cfg).unwrap();
+        let first = |est: &[crate::estimate::VehicleEstimate]| {
+            est.iter()
+                .find(|x| x.vehicle == victim && x.time == s.epochs[0].time)
+                .cloned()
+                .unwrap()
+        };
+        let clock = first(&spp).clock_bias_m;
+        for method in ["ekf", "static"] {
+            let est = run_method(&s, method, &cfg).unwrap();
+            let x = first(&est);
+            let t = s.truth_xy[0][&victim];
+            let err = ((x.pos_m[0] - t[0]).powi(2) + (x.pos_m[1] - t[1]).powi(2)).sqrt();
+            assert!(err < 20.0, "{method}: {err:.1} m");
+            assert!(
+                (x.clock_bias_m - clock).abs() < 100.0,
+                "{method}: clock {} m, spp {clock} m",
+                x.clock_bias_m
+            );
+            assert_eq!(x.diag.excluded_prns, [prn], "{method}");
+            assert_eq!(x.diag.rejected_sats, 1.0, "{method}");
+            let flagged = est.iter().filter(|e| !e.diag.excluded_prns.is_empty()).count();
+            assert_eq!(flagged, 1, "{method}");
+        }
+    }
 }
