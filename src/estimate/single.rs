@@ -467,7 +467,10 @@ mod tests {
             );
             assert_eq!(x.diag.excluded_prns, [prn], "{method}");
             assert_eq!(x.diag.rejected_sats, 1.0, "{method}");
-            let flagged = est.iter().filter(|e| !e.diag.excluded_prns.is_empty()).count();
+            let flagged = est
+                .iter()
+                .filter(|e| !e.diag.excluded_prns.is_empty())
+                .count();
             assert_eq!(flagged, 1, "{method}");
         }
     }
