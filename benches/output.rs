@@ -79,6 +79,7 @@ fn bench(c: &mut Criterion) {
         epochs: EPOCHS,
         configuration: serde_json::Value::Null,
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
+        fault_exclusions: Default::default(),
         outputs: OutputSet::all(),
     };
     let mut g = c.benchmark_group("output");

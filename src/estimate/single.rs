@@ -208,6 +208,7 @@ impl Estimator for Spp {
                     used_sats: f.geom.sats.len().saturating_sub(f.excluded_prns.len()) as u32,
                     // The satellites fault detection left out of this epoch's fix.
                     rejected_sats: f.excluded_prns.len() as f64,
+                    excluded_prns: f.excluded_prns.clone(),
                     ..Default::default()
                 },
             };
@@ -325,13 +326,15 @@ impl Estimator for EkfEstimator {
                 }
                 None => None,
             };
-            let mut e = match tr {
-                Some(e) => e,
+            // A track starting from a fix leaves its excluded satellites out of this epoch's
+            // update too.
+            let (mut e, excluded) = match tr {
+                Some(e) => (e, Vec::new()),
                 None => {
                     let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
                         continue;
                     };
-                    ekf_from_fix(&self.cfg, &f, &[0.0; 3])
+                    (ekf_from_fix(&self.cfg, &f, &[0.0; 3]), f.excluded_prns)
                 }
             };
             let xy = [e.x[ekf::IX], e.x[ekf::IY]];
@@ -346,6 +349,9 @@ impl Estimator for EkfEstimator {
             let mut rows = Vec::with_capacity(g.sats.len());
             let mut nu = Vec::with_capacity(g.sats.len());
             for k in 0..g.sats.len() {
+                if excluded.contains(&g.sats[k].prn) {
+                    continue;
+                }
                 let (rg, gx, gy) = g.range_and_grad(k, &p);
                 rows.push((gx, gy));
                 nu.push(g.sats[k].rho_m - rg - e.x[ekf::IB]);
@@ -362,6 +368,8 @@ impl Estimator for EkfEstimator {
                 g.z_m,
                 Diagnostics {
                     used_sats: rows.len() as u32,
+                    rejected_sats: excluded.len() as f64,
+                    excluded_prns: excluded,
                     ..Default::default()
                 },
             );
@@ -421,5 +429,49 @@ mod tests {
             }
         }
         assert_eq!(checked, 20);
+    }
+
+    /// One gross pseudo-range (+10 km) in one vehicle's first epoch only: `ekf` starts that
+    /// track from the fix without it and leaves it out of the same epoch's update, and the
+    /// static CMM leaves it out of the vehicle's clock and the common biases; both say so in
+    /// `excluded_prns` at that epoch and nowhere else. (The update and the clock used it.)
+    #[test]
+    fn a_gross_first_pseudo_range_is_left_out_by_ekf_and_static() {
+        let mut s = generate(&ScenarioParams {
+            epochs: 10,
+            satellites: 8,
+            ..Default::default()
+        });
+        let victim = s.epochs[0].vehicles[0].id.clone();
+        let prn = s.epochs[0].vehicles[0].meas[0].prn;
+        s.epochs[0].vehicles[0].meas[0].pseudorange_m += 1.0e4;
+        let cfg = EstimatorConfig::default();
+        let spp = run_method(&s, "spp", &cfg).unwrap();
+        let first = |est: &[crate::estimate::VehicleEstimate]| {
+            est.iter()
+                .find(|x| x.vehicle == victim && x.time == s.epochs[0].time)
+                .cloned()
+                .unwrap()
+        };
+        let clock = first(&spp).clock_bias_m;
+        for method in ["ekf", "static"] {
+            let est = run_method(&s, method, &cfg).unwrap();
+            let x = first(&est);
+            let t = s.truth_xy[0][&victim];
+            let err = ((x.pos_m[0] - t[0]).powi(2) + (x.pos_m[1] - t[1]).powi(2)).sqrt();
+            assert!(err < 20.0, "{method}: {err:.1} m");
+            assert!(
+                (x.clock_bias_m - clock).abs() < 100.0,
+                "{method}: clock {} m, spp {clock} m",
+                x.clock_bias_m
+            );
+            assert_eq!(x.diag.excluded_prns, [prn], "{method}");
+            assert_eq!(x.diag.rejected_sats, 1.0, "{method}");
+            let flagged = est
+                .iter()
+                .filter(|e| !e.diag.excluded_prns.is_empty())
+                .count();
+            assert_eq!(flagged, 1, "{method}");
+        }
     }
 }

@@ -129,6 +129,8 @@ pub struct BatchSummary {
     pub computed: Vec<RunSummary>,
     /// (run, method) jobs skipped because their results were complete.
     pub skipped: usize,
+    /// One line per observation file of the runs read with dropped pseudo-ranges, sorted.
+    pub warnings: Vec<String>,
 }
 
 /// The results directory of (run, method) under a results root.
@@ -211,10 +213,16 @@ pub fn batch(
     let total: usize = todo.iter().map(|(_, m)| m.len()).sum();
     let units = |m: Method| stage_cost(Some(m)) * COST_UNITS;
     progress.set_total(todo.iter().flat_map(|(_, ms)| ms).map(|&m| units(m)).sum());
+    let warnings = std::sync::Mutex::new(Vec::new());
     let results: Vec<Result<RunSummary, PipelineError>> = todo
         .par_iter()
         .flat_map_iter(|(dir, methods)| {
             let logs = RunLogs::load(dir);
+            if let Ok(l) = &logs {
+                let w =
+                    crate::gnss::observation::dropped_pseudorange_warnings(&l.obs_files, &l.logs);
+                warnings.lock().expect("no panic holds it").extend(w);
+            }
             let out: Vec<Result<RunSummary, PipelineError>> = match logs {
                 Err(e) => {
                     progress.inc(methods.iter().map(|&m| units(m)).sum());
@@ -241,6 +249,8 @@ pub fn batch(
             out
         })
         .collect();
+    summary.warnings = warnings.into_inner().expect("no panic holds it");
+    summary.warnings.sort();
     let mut failures = Vec::new();
     for r in results {
         match r {

@@ -49,6 +49,8 @@ pub struct RunLogs {
     pub id: String,
     /// Observation logs, in file-name order.
     pub logs: Vec<ObsLog>,
+    /// The observation files, one per log.
+    pub obs_files: Vec<PathBuf>,
     /// Navigation data.
     pub nav: NavData,
     /// Ground truth, when the run has a `truth/` directory.
@@ -153,6 +155,7 @@ impl RunLogs {
             dir: dir.to_path_buf(),
             id: run_id(dir),
             logs,
+            obs_files: files,
             nav,
             truth,
             manifest,

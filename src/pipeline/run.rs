@@ -172,6 +172,7 @@ pub fn run_loaded(
         configuration: serde_json::to_value(&effective).expect("configuration serialises"),
         coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
         outputs,
+        fault_exclusions: crate::output::fault_exclusions(&sink.estimates),
     };
     // An earlier complete result is made incomplete first, so that an interruption while the
     // new files replace the old never leaves a directory that looks finished.

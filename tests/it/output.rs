@@ -141,6 +141,7 @@ fn estimates(
                     effective_sample_size: Some(150.0),
                     reseeded: false,
                     uses_truth: false,
+                    excluded_prns: Vec::new(),
                 },
             }
         })
@@ -179,6 +180,7 @@ fn write_mcaps(
         epochs: EPOCHS,
         configuration: serde_json::json!({"particles": 200}),
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
+        fault_exclusions: Default::default(),
         outputs: output::OutputSet::all(),
     };
     let data = output::MethodOutput {
@@ -847,6 +849,7 @@ fn scoring_a_results_tree_equals_scoring_in_memory() {
                 epochs: EPOCHS,
                 configuration: serde_json::Value::Null,
                 coopnav_version: env!("CARGO_PKG_VERSION").into(),
+                fault_exclusions: Default::default(),
                 outputs: output::OutputSet::all(),
             };
             let data = output::MethodOutput {
