@@ -127,31 +127,41 @@ pub fn innovation_variance(p: &Cov, gx: f64, gy: f64, r_m2: f64) -> f64 {
     s
 }
 
-/// Scalar Joseph-form update with row h = [gx, 0, gy, 0, 1, 0], innovation `nu_m` and noise
-/// variance `r_m2`. Returns the innovation variance S used. The state is changed in place.
+/// One scalar pseudo-range for [`sequential_update`]: row h = [gx, 0, gy, 0, 1, 0], innovation
+/// `nu_m` at the state the rows were linearised at, and noise variance `r_m2`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScalarObs {
+    /// dZ/dx.
+    pub gx: f64,
+    /// dZ/dy.
+    pub gy: f64,
+    /// Innovation at the linearisation state (m).
+    pub nu_m: f64,
+    /// Noise variance (m^2).
+    pub r_m2: f64,
+}
+
+/// Scalar update in the Joseph form P' = (I - k h) P (I - k h)^T + k r k^T (paper eq. 12-14
+/// for one pseudo-range) with row h = [gx, 0, gy, 0, 1, 0], innovation `nu_m` and noise
+/// variance `r_m2`; the state changes in place. Returns the innovation variance S.
+///
+/// The two products are computed as products (not expanded into P - k (P h^T)^T, which equals
+/// them only in exact arithmetic): the congruence keeps P' symmetric and positive definite
+/// where the short form cancels terms of the size of an uninformative variance and leaves a
+/// negative one (a cold receiver clock of 1e8 m sd beside 1 m positions).
 #[inline]
-pub fn scalar_update(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
+pub fn scalar_update_joseph(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
     let ph: SVector<f64, 6> = s.p.column(IX) * gx + s.p.column(IY) * gy + s.p.column(IB);
     let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r_m2;
     let k = ph / sv;
     s.x += k * nu_m;
-    // Joseph: (I - k h) P (I - k h)^T + k r k^T = P - k ph^T - ph k^T + (h P h^T + r) k k^T.
-    let kp = k * ph.transpose();
-    s.p = s.p - kp - kp.transpose() + (k * k.transpose()) * sv;
-    sv
-}
-
-/// Scalar update in the covariance form P - (P h^T)(P h^T)^T / S, which equals the Joseph form
-/// for the optimal gain and costs a third of it (the RBPF's inner loop). Returns S.
-#[inline]
-pub fn scalar_update_fast(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
-    let ph: SVector<f64, 6> = s.p.column(IX) * gx + s.p.column(IY) * gy + s.p.column(IB);
-    let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r_m2;
-    let inv = 1.0 / sv;
-    s.x += ph * (nu_m * inv);
+    // M = (I - k h) P, then M (I - k h)^T = M - (M h^T) k^T.
+    let m = s.p - k * ph.transpose();
+    let mh: SVector<f64, 6> = m.column(IX) * gx + m.column(IY) * gy + m.column(IB);
+    let n = m - mh * k.transpose();
     for j in 0..6 {
         for i in j..6 {
-            let v = s.p[(i, j)] - ph[i] * ph[j] * inv;
+            let v = 0.5 * (n[(i, j)] + n[(j, i)]) + r_m2 * k[i] * k[j];
             s.p[(i, j)] = v;
             s.p[(j, i)] = v;
         }
@@ -159,38 +169,43 @@ pub fn scalar_update_fast(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -
     sv
 }
 
-/// Batch Joseph-form update with rows `h` (gx, gy per row; clock column 1), innovations `nu`
-/// and diagonal noise `r_m2`. Returns false (state unchanged) if the innovation covariance is
-/// singular.
+/// The batch update of pseudo-ranges linearised at one state (paper eq. 12-14) as sequential
+/// [`scalar_update_joseph`]s, each innovation moved to the running state (nu - h (x - x0)):
+/// the same posterior as the batch form for diagonal noise. `each(S, nu)` receives every
+/// update's innovation variance and innovation, in order (the RBPF's exact weight).
+#[inline]
+pub fn sequential_update(
+    s: &mut Ekf,
+    obs: impl IntoIterator<Item = ScalarObs>,
+    mut each: impl FnMut(f64, f64),
+) {
+    let x0 = s.x;
+    for o in obs {
+        let x = &s.x;
+        let lin = o.gx * (x[IX] - x0[IX]) + o.gy * (x[IY] - x0[IY]) + (x[IB] - x0[IB]);
+        let nu = o.nu_m - lin;
+        let sv = scalar_update_joseph(s, o.gx, o.gy, nu, o.r_m2);
+        each(sv, nu);
+    }
+}
+
+/// Batch update with rows `h` (gx, gy per row; clock column 1), innovations `nu` and diagonal
+/// noise `r_m2`, through [`sequential_update`]. Returns false (state unchanged) if an
+/// innovation variance is not positive and finite.
 pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64)], nu: &[f64], r_m2: f64) -> bool {
-    let n = rows.len();
-    if n == 0 {
-        return true;
+    let mut next = *s;
+    let mut ok = true;
+    let obs = rows.iter().zip(nu).map(|(&(gx, gy), &nu_m)| ScalarObs {
+        gx,
+        gy,
+        nu_m,
+        r_m2,
+    });
+    sequential_update(&mut next, obs, |sv, _| ok &= sv.is_finite() && sv > 0.0);
+    if ok {
+        *s = next;
     }
-    let mut h = nalgebra::DMatrix::<f64>::zeros(n, 6);
-    for (k, &(gx, gy)) in rows.iter().enumerate() {
-        h[(k, IX)] = gx;
-        h[(k, IY)] = gy;
-        h[(k, IB)] = 1.0;
-    }
-    let p = nalgebra::DMatrix::from_column_slice(6, 6, s.p.as_slice());
-    let r = nalgebra::DMatrix::<f64>::identity(n, n) * r_m2;
-    let sm = &h * &p * h.transpose() + &r;
-    let Some(si) = sm.try_inverse() else {
-        return false;
-    };
-    let k = &p * h.transpose() * si;
-    let v = nalgebra::DVector::from_column_slice(nu);
-    let dx = &k * v;
-    let ikh = nalgebra::DMatrix::<f64>::identity(6, 6) - &k * &h;
-    let pn = &ikh * &p * ikh.transpose() + &k * &r * k.transpose();
-    for i in 0..6 {
-        s.x[i] += dx[i];
-        for j in 0..6 {
-            s.p[(i, j)] = 0.5 * (pn[(i, j)] + pn[(j, i)]);
-        }
-    }
-    true
+    ok
 }
 
 #[cfg(test)]
@@ -244,14 +259,34 @@ mod tests {
             x: State::zeros(),
             p,
         };
-        let sv = scalar_update(&mut s, 0.0, 0.0, 2.0, 1.0);
+        let sv = scalar_update_joseph(&mut s, 0.0, 0.0, 2.0, 1.0);
         assert!((sv - 5.0).abs() < 1e-9);
         assert!((s.x[IB] - 1.6).abs() < 1e-9);
         assert!((s.p[(IB, IB)] - 0.8).abs() < 1e-9);
     }
 
+    /// The batch posterior in information form: P' = (P^-1 + H^T H / r)^-1,
+    /// x' = x + P' H^T nu / r.
+    fn information_form(s: &Ekf, rows: &[(f64, f64)], nu: &[f64], r: f64) -> Ekf {
+        let n = rows.len();
+        let mut h = nalgebra::DMatrix::<f64>::zeros(n, 6);
+        for (k, &(gx, gy)) in rows.iter().enumerate() {
+            h[(k, IX)] = gx;
+            h[(k, IY)] = gy;
+            h[(k, IB)] = 1.0;
+        }
+        let p = nalgebra::DMatrix::from_column_slice(6, 6, s.p.as_slice());
+        let info = p.try_inverse().unwrap() + h.transpose() * &h / r;
+        let pn = info.try_inverse().unwrap();
+        let dx = &pn * h.transpose() * nalgebra::DVector::from_column_slice(nu) / r;
+        Ekf {
+            x: s.x + State::from_column_slice(dx.as_slice()),
+            p: Cov::from_column_slice(pn.as_slice()),
+        }
+    }
+
     #[test]
-    fn sequential_scalar_updates_equal_batch_update() {
+    fn sequential_scalar_updates_equal_the_batch_posterior() {
         let mut p = Cov::identity() * 3.0;
         p[(IX, IY)] = 0.5;
         p[(IY, IX)] = 0.5;
@@ -261,21 +296,45 @@ mod tests {
         };
         let rows = [(0.3, -0.8), (-0.7, 0.1), (0.2, 0.6), (0.9, 0.3)];
         let nu = [1.0, -0.5, 0.25, 2.0];
-        let mut a = s0;
-        // Sequential: innovation relative to the running state.
-        for (k, &(gx, gy)) in rows.iter().enumerate() {
-            let pred = gx * (a.x[IX] - s0.x[IX]) + gy * (a.x[IY] - s0.x[IY]) + (a.x[IB] - s0.x[IB]);
-            scalar_update(&mut a, gx, gy, nu[k] - pred, 1.0);
-        }
+        let want = information_form(&s0, &rows, &nu, 1.0);
         let mut b = s0;
         assert!(batch_update(&mut b, &rows, &nu, 1.0));
-        let mut c = s0;
-        for (k, &(gx, gy)) in rows.iter().enumerate() {
-            let pred = gx * (c.x[IX] - s0.x[IX]) + gy * (c.x[IY] - s0.x[IY]) + (c.x[IB] - s0.x[IB]);
-            scalar_update_fast(&mut c, gx, gy, nu[k] - pred, 1.0);
+        assert!((b.x - want.x).norm() < 1e-9, "{} vs {}", b.x, want.x);
+        assert!((b.p - want.p).norm() < 1e-9);
+    }
+
+    /// An uninformative receiver clock (variance 1e16 m^2, a cold start) beside unit
+    /// variances, four pseudo-ranges of variance 0.1 m^2: the short form P - p p^T / S cancels
+    /// terms of 1e16 and leaves negative variances; the Joseph form stays positive definite
+    /// and equals the information-form posterior.
+    #[test]
+    fn joseph_update_keeps_an_ill_conditioned_covariance_positive_definite() {
+        let mut p = Cov::identity();
+        p[(IB, IB)] = 1e16;
+        let s0 = Ekf {
+            x: State::zeros(),
+            p,
+        };
+        let rows = [(0.6, -0.5), (-0.7, 0.2), (0.1, 0.8), (0.5, 0.5)];
+        let nu = [0.0; 4];
+        let r = 0.1;
+        // The case is ill-conditioned for the short form (what the RBPF used before).
+        let mut short = s0.p;
+        for &(gx, gy) in &rows {
+            let ph: SVector<f64, 6> =
+                short.column(IX) * gx + short.column(IY) * gy + short.column(IB);
+            let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r;
+            short -= ph * ph.transpose() / sv;
         }
-        assert!((c.x - b.x).norm() < 1e-9 && (c.p - b.p).norm() < 1e-9);
-        assert!((a.x - b.x).norm() < 1e-9, "{} vs {}", a.x, b.x);
-        assert!((a.p - b.p).norm() < 1e-9);
+        assert!(
+            (0..6).any(|i| short[(i, i)] < 0.0),
+            "short form stayed positive: {short}"
+        );
+        let mut j = s0;
+        assert!(batch_update(&mut j, &rows, &nu, r));
+        assert_eq!(j.p, j.p.transpose());
+        assert!(j.p.cholesky().is_some(), "Joseph form lost PD: {}", j.p);
+        let want = information_form(&s0, &rows, &nu, r);
+        assert!((j.p - want.p).norm() < 1e-9, "{} vs {}", j.p, want.p);
     }
 }

@@ -4,7 +4,8 @@
 //!
 //! The gate's innovation variance P is the full row h Sigma h^T + sigma_z^2 with the clock
 //! column included (eq. 9 leaves it out). The batch update (eq. 12-14) is done as sequential
-//! scalar updates, which is the same posterior. Weight forms (chosen once, [`weight_form`]):
+//! Joseph-form scalar updates ([`ekf::sequential_update`]), which is the same posterior
+//! and keeps every covariance positive definite. Weight forms (chosen once, [`weight_form`]):
 //! the paper's product of prior scalar terms (eq. 11) with the normaliser 1/sqrt(2 pi P) of a
 //! scalar Gaussian (the text's 1/(2 pi P) is a slip), or the exact joint predictive likelihood
 //! of the accepted pseudo-ranges (the sequential updates' innovations). A rejected pseudo-range
@@ -215,8 +216,8 @@ impl EpochModels<'_> {
     }
 
     /// Step 3: the pseudo-ranges' weight terms (eq. 11) into `out.dlogw` and the EKF update
-    /// with the accepted ones (eq. 12-14, sequential scalar updates, each innovation
-    /// re-linearised to the running state). Returns the number rejected.
+    /// with the accepted ones (eq. 12-14, sequential Joseph-form scalar updates,
+    /// [`ekf::sequential_update`]). Returns the number rejected.
     fn weigh_and_update(
         &self,
         vf: &mut VehFilter,
@@ -234,19 +235,17 @@ impl EpochModels<'_> {
                 out.dlogw += -0.5 * (ln_2pi() + r.pv.ln()) - 0.5 * self.gate.t3;
             }
         }
-        let x0 = vf.ekf.x;
-        for (k, r) in rows.iter().enumerate() {
-            if !accept[k] {
-                continue;
-            }
-            let x = &vf.ekf.x;
-            let lin = r.gx * (x[ekf::IX] - x0[ekf::IX])
-                + r.gy * (x[ekf::IY] - x0[ekf::IY])
-                + (x[ekf::IB] - x0[ekf::IB]);
-            let nu_s = r.nu - lin;
-            let s = ekf::scalar_update_fast(&mut vf.ekf, r.gx, r.gy, nu_s, w.r_m2[k]);
-            out.dlogw += self.weight.sequential(s, nu_s);
-        }
+        let accepted = rows.iter().enumerate().filter(|&(k, _)| accept[k]);
+        let obs = accepted.map(|(k, r)| ekf::ScalarObs {
+            gx: r.gx,
+            gy: r.gy,
+            nu_m: r.nu,
+            r_m2: w.r_m2[k],
+        });
+        let weight = self.weight;
+        ekf::sequential_update(&mut vf.ekf, obs, |s, nu| {
+            out.dlogw += weight.sequential(s, nu)
+        });
         rejected
     }
 
