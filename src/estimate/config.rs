@@ -31,6 +31,20 @@ pub enum ConfigError {
         /// What is wrong.
         inner: Box<ConfigError>,
     },
+    /// A key of an older version, renamed: the new key's name and how to convert the value.
+    #[error("configuration {origin}: line {line}: {old} is now {new} ({how})")]
+    Renamed {
+        /// Where the text came from.
+        origin: String,
+        /// The line of the old key (1-based).
+        line: usize,
+        /// The old dotted key.
+        old: &'static str,
+        /// The new dotted key.
+        new: &'static str,
+        /// What the new key means and how the old value converts.
+        how: &'static str,
+    },
     /// A value is impossible.
     #[error("{field} = {value}: {expected}")]
     Invalid {
@@ -99,8 +113,10 @@ pub struct MotionConfig {
     pub sigma_ax2_m2s4: f64,
     /// sigma_ay^2: acceleration variance across the heading (m^2/s^4). Paper 0.01.
     pub sigma_ay2_m2s4: f64,
-    /// sigma_b^2: clock bias random walk (m^2/s^2). Paper 1.
-    pub sigma_b2_m2s2: f64,
+    /// Clock bias random walk: the variance the receiver clock bias gains per second
+    /// (m^2/s), whatever the epoch interval. The paper's per-epoch sigma_b^2 dt^2 (sigma_b^2 =
+    /// 1 m^2/s^2 at its dt = 0.1 s) is 0.1 m^2/s; the same here (it replaces `sigma_b2_m2s2`).
+    pub clock_random_walk_m2_per_s: f64,
     /// sigma_d^2: clock drift random walk (m^2/s^4). Paper 1.
     pub sigma_d2_m2s4: f64,
     /// Below this speed the heading is unknown and the process noise is isotropic with the
@@ -143,7 +159,7 @@ impl Default for MotionConfig {
         MotionConfig {
             sigma_ax2_m2s4: 10.0,
             sigma_ay2_m2s4: 0.01,
-            sigma_b2_m2s2: 1.0,
+            clock_random_walk_m2_per_s: PAPER_DT_S * 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
             modes: true,
@@ -296,12 +312,14 @@ pub enum Resample {
 pub struct RbpfConfig {
     /// Number of particles. Paper 200.
     pub particles: usize,
-    /// sigma_c^2: common-bias random walk (m^2/s^2). Paper 0.01.
-    pub sigma_c2_m2s2: f64,
+    /// Common-bias random walk: the variance a common bias gains per second (m^2/s), whatever
+    /// the epoch interval. The paper's per-epoch sigma_c^2 dt^2 (sigma_c^2 = 0.01 m^2/s^2 at
+    /// its dt = 0.1 s, eq. 2) is 0.001 m^2/s; the same here (it replaces `sigma_c2_m2s2`).
+    pub bias_random_walk_m2_per_s: f64,
     /// Anchor of the common biases to the broadcast models' error budget (coopnav option;
     /// 0 = off, the paper's random walk): with a correlation time > 0 every common bias is a
     /// first-order Gauss-Markov process b' = phi b + w, phi = exp(-dt / tau),
-    /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + sigma_c^2 dt^2, which reverts toward 0
+    /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + q dt, which reverts toward 0
     /// (the broadcast models are unbiased) and keeps the prior sd as the process's
     /// stationary spread. The prior enters through the dynamics, never as a per-epoch weight,
     /// so it is not counted again each epoch. Correlation time tau (s).
@@ -367,7 +385,7 @@ impl Default for RbpfConfig {
     fn default() -> Self {
         RbpfConfig {
             particles: 200,
-            sigma_c2_m2s2: 0.01,
+            bias_random_walk_m2_per_s: PAPER_DT_S * 0.01,
             bias_correlation_s: 0.0,
             bias_prior_sigma_m: 3.0,
             alpha1: 0.95,
@@ -390,6 +408,52 @@ impl Default for RbpfConfig {
             lock_min_lane_probability: 0.2,
         }
     }
+}
+
+/// The paper's epoch interval (Table 1, s): its per-epoch random walks sigma^2 dt^2 are the
+/// per-second variances sigma^2 x this.
+pub const PAPER_DT_S: f64 = 0.1;
+
+/// Keys renamed (old dotted key, new dotted key, how to convert): an old key in a TOML is
+/// refused by name with the new one.
+pub const RENAMED: &[(&str, &str, &str)] = &[
+    (
+        "motion.sigma_b2_m2s2",
+        "motion.clock_random_walk_m2_per_s",
+        "the variance the clock bias gains per second, m^2/s; the old per-epoch \
+         sigma_b^2 dt^2 at dt = 0.1 s is sigma_b^2 x 0.1",
+    ),
+    (
+        "rbpf.sigma_c2_m2s2",
+        "rbpf.bias_random_walk_m2_per_s",
+        "the variance a common bias gains per second, m^2/s; the old per-epoch \
+         sigma_c^2 dt^2 at dt = 0.1 s is sigma_c^2 x 0.1",
+    ),
+];
+
+/// The first renamed key of `text` and its line, if any.
+fn renamed_key(text: &str) -> Option<(usize, &'static (&'static str, &'static str, &'static str))> {
+    let mut section = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
+            section = name.trim().to_string();
+            continue;
+        }
+        let Some((key, _)) = t.split_once('=') else {
+            continue;
+        };
+        let key = key.trim().trim_matches('"');
+        let dotted = if section.is_empty() {
+            key.to_string()
+        } else {
+            format!("{section}.{key}")
+        };
+        if let Some(r) = RENAMED.iter().find(|r| r.0 == dotted) {
+            return Some((i + 1, r));
+        }
+    }
+    None
 }
 
 /// All estimator parameters. `[sections]` in TOML match the fields.
@@ -444,7 +508,7 @@ impl EstimatorConfig {
         c.motion = MotionConfig {
             sigma_ax2_m2s4: 1.0,
             sigma_ay2_m2s4: 0.01,
-            sigma_b2_m2s2: 1.0,
+            clock_random_walk_m2_per_s: PAPER_DT_S * 1.0,
             sigma_d2_m2s4: 1.0,
             modes: false,
             turn_sigma_ay2_m2s4: 0.0,
@@ -460,7 +524,7 @@ impl EstimatorConfig {
         c.map.use_direction = false;
         c.rbpf = RbpfConfig {
             particles: 200,
-            sigma_c2_m2s2: 0.01,
+            bias_random_walk_m2_per_s: PAPER_DT_S * 0.01,
             alpha1: 0.95,
             alpha2: 1.0,
             alpha3: 0.99,
@@ -478,6 +542,15 @@ impl EstimatorConfig {
 
     /// Parses TOML text (`origin` names it in errors) and validates it.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<EstimatorConfig, ConfigError> {
+        if let Some((line, &(old, new, how))) = renamed_key(text) {
+            return Err(ConfigError::Renamed {
+                origin: origin.to_string(),
+                line,
+                old,
+                new,
+                how,
+            });
+        }
         let c: EstimatorConfig = toml::from_str(text).map_err(|e| ConfigError::Parse {
             origin: origin.to_string(),
             message: e.to_string().trim().replace('\n', " "),
@@ -529,7 +602,10 @@ impl EstimatorConfig {
             ("dt_s", self.dt_s),
             ("motion.sigma_ax2_m2s4", m.sigma_ax2_m2s4),
             ("motion.sigma_ay2_m2s4", m.sigma_ay2_m2s4),
-            ("motion.sigma_b2_m2s2", m.sigma_b2_m2s2),
+            (
+                "motion.clock_random_walk_m2_per_s",
+                m.clock_random_walk_m2_per_s,
+            ),
             ("motion.sigma_d2_m2s4", m.sigma_d2_m2s4),
             ("motion.min_heading_speed_mps", m.min_heading_speed_mps),
             ("motion.cruise_sigma_ax2_m2s4", m.cruise_sigma_ax2_m2s4),
@@ -558,7 +634,7 @@ impl EstimatorConfig {
             ("static.blur_m2", s.blur_m2),
             ("static.smoother_sigma_a2_m2s4", s.smoother_sigma_a2_m2s4),
             ("rbpf.particles", r.particles as f64),
-            ("rbpf.sigma_c2_m2s2", r.sigma_c2_m2s2),
+            ("rbpf.bias_random_walk_m2_per_s", r.bias_random_walk_m2_per_s),
             ("rbpf.bias_correlation_s", r.bias_correlation_s),
             ("rbpf.bias_prior_sigma_m", r.bias_prior_sigma_m),
             ("rbpf.alpha1", r.alpha1),
@@ -712,10 +788,10 @@ pub const RANGES: &[KeyRange] = &[
         "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
     ),
     kr(
-        "motion.sigma_b2_m2s2",
+        "motion.clock_random_walk_m2_per_s",
         0.0,
         1e4,
-        "m^2/s^2; clock random walk up to 100 m per sqrt(s)",
+        "m^2/s; clock bias random walk up to 100 m per sqrt(s)",
     ),
     kr(
         "motion.sigma_d2_m2s4",
@@ -851,10 +927,10 @@ pub const RANGES: &[KeyRange] = &[
     ),
     count("rbpf.particles", 1.0, 1e4, "particles; paper 200"),
     kr(
-        "rbpf.sigma_c2_m2s2",
+        "rbpf.bias_random_walk_m2_per_s",
         0.0,
         100.0,
-        "m^2/s^2; common-bias random walk up to 10 m per sqrt(s)",
+        "m^2/s; common-bias random walk up to 10 m per sqrt(s)",
     ),
     kr(
         "rbpf.bias_correlation_s",
@@ -994,6 +1070,27 @@ mod tests {
         assert_eq!(p.rbpf.weight, WeightForm::Paper);
         assert_eq!(p.motion.sigma_ax2_m2s4, 1.0);
         assert_eq!(p.map.lane_probability, LaneProbability::MonteCarlo);
+    }
+
+    #[test]
+    fn a_renamed_key_is_refused_naming_the_new_key_and_its_line() {
+        let e = EstimatorConfig::from_toml_str("seed = 3\n[motion]\nsigma_b2_m2s2 = 1.0\n", "x.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("x.toml")
+                && e.contains("line 3")
+                && e.contains("motion.clock_random_walk_m2_per_s"),
+            "{e}"
+        );
+        let e = EstimatorConfig::from_toml_str("[rbpf]\nsigma_c2_m2s2 = 0.01\n", "y.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("rbpf.bias_random_walk_m2_per_s"), "{e}");
+        // The paper's per-epoch values at its 10 Hz are the per-second defaults.
+        let p = EstimatorConfig::default().paper_preset();
+        assert_eq!(p.motion.clock_random_walk_m2_per_s * PAPER_DT_S, 1.0 * 0.1 * 0.1);
+        assert_eq!(p.rbpf.bias_random_walk_m2_per_s * PAPER_DT_S, 0.01 * 0.1 * 0.1);
     }
 
     #[test]

@@ -45,15 +45,18 @@ pub struct ProcessNoise {
     pub sigma_ax2_m2s4: f64,
     /// sigma_ay^2 across the heading (m^2/s^4).
     pub sigma_ay2_m2s4: f64,
-    /// sigma_b^2 (m^2/s^2).
-    pub sigma_b2_m2s2: f64,
+    /// Random walk of the clock bias: the variance it gains per second (m^2/s), so that
+    /// its diffusion does not depend on the epoch interval. The paper's per-epoch
+    /// sigma_b^2 dt^2 at its dt = 0.1 s is this with q = sigma_b^2 x 0.1 s.
+    pub clock_random_walk_m2_per_s: f64,
     /// sigma_d^2 (m^2/s^4).
     pub sigma_d2_m2s4: f64,
     /// Below this speed the acceleration noise is isotropic with sigma_ax^2 (m/s).
     pub min_heading_speed_mps: f64,
 }
 
-/// The paper's R_t (eq. 5) for heading taken from velocity (vx, vy), over `dt_s`.
+/// The paper's R_t (eq. 5) for heading taken from velocity (vx, vy), over `dt_s`, with the
+/// clock bias's random-walk term q dt in place of the paper's per-epoch sigma_b^2 dt^2.
 pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64) -> Cov {
     let sp = (vx * vx + vy * vy).sqrt();
     let sa = q.sigma_ax2_m2s4;
@@ -84,7 +87,7 @@ pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64) -> Cov {
             r[(vi, vj)] = a[i][j] * f2;
         }
     }
-    r[(IB, IB)] = q.sigma_d2_m2s4 * f4 + q.sigma_b2_m2s2 * dt2;
+    r[(IB, IB)] = q.sigma_d2_m2s4 * f4 + q.clock_random_walk_m2_per_s * dt_s;
     r[(IB, ID)] = q.sigma_d2_m2s4 * f3;
     r[(ID, IB)] = q.sigma_d2_m2s4 * f3;
     r[(ID, ID)] = q.sigma_d2_m2s4 * f2;
@@ -216,7 +219,7 @@ mod tests {
         ProcessNoise {
             sigma_ax2_m2s4: 1.0,
             sigma_ay2_m2s4: 0.01,
-            sigma_b2_m2s2: 1.0,
+            clock_random_walk_m2_per_s: 0.1,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
         }
@@ -238,7 +241,7 @@ mod tests {
         assert!((n.p[(IX, IX)] - (1.0 + 0.01 + 0.0001 / 4.0)).abs() < 1e-12);
         assert!((n.p[(IX, IVX)] - (0.1 + 0.001 / 2.0)).abs() < 1e-12);
         assert!((n.p[(IY, IY)] - (1.0 + 0.01 + 0.01 * 0.0001 / 4.0)).abs() < 1e-12);
-        // Clock: 1 + dt^2 + sigma_d^2 dt^4/4 + sigma_b^2 dt^2.
+        // Clock: 1 + dt^2 + sigma_d^2 dt^4/4 + q_b dt.
         assert!((n.p[(IB, IB)] - (1.0 + 0.01 + 0.0001 / 4.0 + 0.01)).abs() < 1e-12);
         // Cross-heading noise: heading along +y swaps the roles of x and y.
         let r = process_noise(&q(), 0.0, 3.0, dt);
@@ -247,6 +250,29 @@ mod tests {
         // 45 degrees: off-diagonal (sax - say)/2 * dt^4/4.
         let r = process_noise(&q(), 1.0, 1.0, dt);
         assert!((r[(IX, IY)] - 0.99 / 2.0 * 0.0001 / 4.0).abs() < 1e-15);
+    }
+
+    /// The clock bias's random walk gains the same variance over a second whether it is
+    /// predicted in ten steps of 0.1 s or one of 1 s (drift noise off: its kinematic terms
+    /// are the paper's piecewise-constant discretisation, as the accelerations').
+    #[test]
+    fn clock_random_walk_does_not_depend_on_the_epoch_interval() {
+        let q = ProcessNoise {
+            sigma_d2_m2s4: 0.0,
+            ..q()
+        };
+        let s0 = Ekf {
+            x: State::zeros(),
+            p: Cov::zeros(),
+        };
+        let mut fine = s0;
+        for _ in 0..10 {
+            fine = predict(&fine, &q, 0.1);
+        }
+        let coarse = predict(&s0, &q, 1.0);
+        let want = q.clock_random_walk_m2_per_s * 1.0;
+        assert!((coarse.p[(IB, IB)] - want).abs() < 1e-15);
+        assert!((fine.p[(IB, IB)] - want).abs() < 1e-15, "{}", fine.p[(IB, IB)]);
     }
 
     #[test]

@@ -15,7 +15,7 @@ pub(crate) fn process_noise(cfg: &EstimatorConfig) -> ProcessNoise {
     ProcessNoise {
         sigma_ax2_m2s4: cfg.motion.sigma_ax2_m2s4,
         sigma_ay2_m2s4: cfg.motion.sigma_ay2_m2s4,
-        sigma_b2_m2s2: cfg.motion.sigma_b2_m2s2,
+        clock_random_walk_m2_per_s: cfg.motion.clock_random_walk_m2_per_s,
         sigma_d2_m2s4: cfg.motion.sigma_d2_m2s4,
         min_heading_speed_mps: cfg.motion.min_heading_speed_mps,
     }

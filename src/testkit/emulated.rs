@@ -75,6 +75,20 @@ impl EmulatedScenario {
     ) -> Result<EmulatedScenario, EmulatedError> {
         let cfg =
             EmulatorConfig::preset(preset).ok_or_else(|| EmulatedError::Preset(preset.into()))?;
+        Self::with_emulator(map, traj, preset, &cfg, seed, max_duration_s)
+    }
+
+    /// [`EmulatedScenario::new`] with the emulator configuration `cfg` (e.g. a preset at
+    /// another log rate), named `preset` in scores.
+    pub fn with_emulator(
+        map: &RoadMap,
+        traj: &Trajectories,
+        preset: &str,
+        cfg: &EmulatorConfig,
+        seed: u64,
+        max_duration_s: Option<f64>,
+    ) -> Result<EmulatedScenario, EmulatedError> {
+        let cfg = cfg.clone();
         let proj = NetProjection::from_location(&map.location, None)
             .map_err(|e| EmulatedError::Projection(e.to_string()))?;
         let mut traj = traj.clone();

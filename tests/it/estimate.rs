@@ -562,3 +562,64 @@ mod grid {
         assert!(rms <= GRID_RBPF_RMS_M, "grid rbpf rms {rms}");
     }
 }
+
+/// The estimators' random walks (common biases, receiver clock) are defined per second, so the
+/// same drive (the shipped intersection, `realistic` preset, seed 1) logged at 10 Hz and at
+/// 1 Hz is estimated with one configuration. The unit tests in `ekf` and `rbpf::tests` show the
+/// random walks themselves are rate-free; these compare whole runs.
+mod log_rate {
+    use coopnav::estimate::EstimatorConfig;
+    use coopnav::gnss::emulator::EmulatorConfig;
+    use coopnav::testkit::emulated::EmulatedScenario;
+    use std::path::Path;
+
+    /// Largest ratio of `ekf`'s horizontal RMS at one rate to that at the other: measured
+    /// 1.645 m at 1 Hz against 1.585 m at 10 Hz (ratio 1.04; one tenth of the pseudo-ranges
+    /// averages less white noise).
+    const MAX_EKF_RMS_RATIO: f64 = 1.10;
+    /// The same for `rbpf`, which is not met: measured 1.204 m at 1 Hz against 0.773 m at
+    /// 10 Hz (ratio 1.56), the same as with the per-epoch random walks before (1.19 / 0.77 m),
+    /// so the rest of the rate dependence lies elsewhere (the map weight multiplies the
+    /// particle weights once per epoch, ten times as often per second at 10 Hz; the
+    /// accelerations keep the paper's per-epoch discretisation). Open; the test is ignored.
+    const MAX_RBPF_RMS_RATIO: f64 = 1.25;
+
+    fn rms_at_both_rates(method: &str) -> (f64, f64) {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let map = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).unwrap();
+        let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).unwrap();
+        let cfg = EstimatorConfig::default();
+        let rms = |rate_hz: f64| {
+            let emu = EmulatorConfig {
+                rate_hz,
+                ..EmulatorConfig::realistic()
+            };
+            let sc =
+                EmulatedScenario::with_emulator(&map, &traj, "realistic", &emu, 1, None).unwrap();
+            let est = sc.run(method, &cfg).unwrap();
+            sc.score(method, &est, 5.0).unwrap().horizontal.unwrap().rms_m
+        };
+        let (f, s) = (rms(10.0), rms(1.0));
+        eprintln!("{method}: {f:.3} m at 10 Hz, {s:.3} m at 1 Hz");
+        (f, s)
+    }
+
+    #[test]
+    fn ekf_gives_comparable_results_at_10_hz_and_at_1_hz() {
+        let (f, s) = rms_at_both_rates("ekf");
+        assert!(
+            s <= MAX_EKF_RMS_RATIO * f && f <= MAX_EKF_RMS_RATIO * s,
+            "{f:.3} m at 10 Hz, {s:.3} m at 1 Hz"
+        );
+    }
+
+    #[test]
+    #[ignore = "rbpf measures 1.20 m at 1 Hz against 0.77 m at 10 Hz: see MAX_RBPF_RMS_RATIO"]
+    fn rbpf_gives_comparable_results_at_10_hz_and_at_1_hz() {
+        let (f, s) = rms_at_both_rates("rbpf");
+        assert!(
+            s <= MAX_RBPF_RMS_RATIO * f && f <= MAX_RBPF_RMS_RATIO * s,
+            "{f:.3} m at 10 Hz, {s:.3} m at 1 Hz"
+        );
+    }
+}

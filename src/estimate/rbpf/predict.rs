@@ -21,13 +21,16 @@ use std::collections::BTreeMap;
 /// The per-particle random stream of the update (mode switches, then the gate's draws).
 pub(super) type Rng = rand::rngs::Xoshiro256PlusPlus;
 
-/// The common biases' transition b' = phi b + sd z: the paper's random walk (eq. 2; phi = 1,
-/// sd = sigma_c dt) or, with `rbpf.bias_correlation_s` > 0, coopnav's Gauss-Markov anchor
-/// (phi = exp(-dt / tau), sd^2 = sigma_p^2 (1 - phi^2) + sigma_c^2 dt^2) that reverts toward
-/// the broadcast models' zero mean and keeps sigma_p as the stationary spread.
+/// The common biases' transition b' = phi b + sd z: a random walk (phi = 1, sd^2 = q dt with
+/// q = `rbpf.bias_random_walk_m2_per_s`; the paper's eq. 2 has the per-epoch sigma_c^2 dt^2,
+/// which is q = sigma_c^2 x 0.1 s at its dt = 0.1 s, but diffuses ten times faster per second
+/// at 1 Hz) or, with `rbpf.bias_correlation_s` > 0, coopnav's Gauss-Markov anchor
+/// (phi = exp(-dt / tau), sd^2 = sigma_p^2 (1 - phi^2) + q dt) that reverts toward the
+/// broadcast models' zero mean and keeps sigma_p as the stationary spread.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct BiasWalk {
-    sigma_c2_m2s2: f64,
+    /// q (m^2/s).
+    q_m2_per_s: f64,
     /// Correlation time (s); 0 = the random walk.
     tau_s: f64,
     /// sigma_p^2 (m^2).
@@ -37,7 +40,7 @@ pub(super) struct BiasWalk {
 impl BiasWalk {
     pub(super) fn new(cfg: &EstimatorConfig) -> BiasWalk {
         BiasWalk {
-            sigma_c2_m2s2: cfg.rbpf.sigma_c2_m2s2,
+            q_m2_per_s: cfg.rbpf.bias_random_walk_m2_per_s,
             tau_s: cfg.rbpf.bias_correlation_s,
             prior_var_m2: cfg.rbpf.bias_prior_sigma_m.powi(2),
         }
@@ -45,7 +48,7 @@ impl BiasWalk {
 
     /// (phi, sd) over `dt_s`.
     pub(super) fn transition(&self, dt_s: f64) -> (f64, f64) {
-        let rw = self.sigma_c2_m2s2 * dt_s * dt_s;
+        let rw = self.q_m2_per_s * dt_s;
         let tau = self.tau_s;
         if tau > 0.0 {
             let phi = (-dt_s / tau).exp();

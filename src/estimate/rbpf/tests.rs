@@ -161,10 +161,13 @@ fn gauss_markov_anchor_keeps_the_prior_spread_and_the_random_walk_is_the_default
     let mut cfg = EstimatorConfig::default();
     let (phi, sd) = BiasWalk::new(&cfg).transition(0.1);
     assert_eq!(phi, 1.0);
-    assert!((sd - 0.1 * cfg.rbpf.sigma_c2_m2s2.sqrt()).abs() < 1e-15);
+    assert!((sd - (0.1 * cfg.rbpf.bias_random_walk_m2_per_s).sqrt()).abs() < 1e-15);
+    // A random walk: ten steps of 0.1 s gain the variance of one step of 1 s.
+    let (_, sd1) = BiasWalk::new(&cfg).transition(1.0);
+    assert!((10.0 * sd * sd - sd1 * sd1).abs() < 1e-15, "{sd} {sd1}");
     cfg.rbpf.bias_correlation_s = 300.0;
     cfg.rbpf.bias_prior_sigma_m = 2.0;
-    cfg.rbpf.sigma_c2_m2s2 = 0.0;
+    cfg.rbpf.bias_random_walk_m2_per_s = 0.0;
     let (phi, sd) = BiasWalk::new(&cfg).transition(0.1);
     assert!((phi - (-0.1f64 / 300.0).exp()).abs() < 1e-15);
     // Stationary: a bias with variance sigma_p^2 keeps it.
