@@ -6,8 +6,10 @@
 //! correction searched by particles: offsets drawn from N(0, k (H^T H)^-1) (k =
 //! `static.spread_factor`, the authors' 9, with the group's mean cofactor) plus isotropic
 //! jitter; a particle keeps its weight for every corrected fix inside a lane and is multiplied by
-//! exp(-(d - d0)^2 / (2 (trace P_i + blur))) for a fix at distance d outside every lane. The
-//! estimate and its covariance are the weighted mean and spread of the particles.
+//! exp(-(d - d0)^2 / (2 (trace P_i + blur))) for a fix at distance d outside every lane. A
+//! vehicle's estimate is its fix plus the particles' weighted mean; its covariance is its own
+//! P_i plus the particles' weighted spread (the fix's own error and the error of the common
+//! correction taken as independent: the correction removes the common part only).
 //!
 //! Common biases are reported as the group's mean residual per satellite at the corrected
 //! positions, with each vehicle's clock taken as its mean residual: they are relative to their
@@ -251,7 +253,8 @@ impl Estimator for StaticCmm {
             for (k, r) in res.iter().enumerate() {
                 per_sat.entry(g.sats[k].prn).or_default().push(r - clock);
             }
-            let c = corr.cov;
+            // The vehicle's own error (P_i) and the common correction's.
+            let c = pr.cov + corr.cov;
             let e = VehicleEstimate {
                 vehicle: ve.id.clone(),
                 time: epoch.time,
@@ -295,5 +298,64 @@ impl Estimator for StaticCmm {
         } else {
             "static"
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::single::fix;
+    use crate::estimate::{Context, EstimatorConfig};
+    use crate::frames::NetProjection;
+    use crate::testkit::straight_lane;
+    use crate::testkit::synthetic::{generate, run_method, ScenarioParams};
+    use nalgebra::Matrix2;
+
+    /// A map that says nothing (one lane 20 km wide holds every corrected fix, so every
+    /// particle keeps its weight): the correction's posterior is its prior N(0, S), S =
+    /// spread_factor x the group's mean cofactor x sigma_z^2, and a vehicle's position p_i + d
+    /// has covariance P_i + S exactly, P_i = sigma_z^2 (H^T H)^-1 of its own fix. With
+    /// spread_factor 0.01 and no jitter S is 1 % of it: leaving P_i out reports about 1 %.
+    /// 2000 particles estimate S to a few per cent of itself, far inside the 2 % of the trace.
+    #[test]
+    fn the_static_covariance_is_the_fix_covariance_plus_the_corrections() {
+        let mut s = generate(&ScenarioParams {
+            epochs: 30,
+            ..Default::default()
+        });
+        s.map.lanes = vec![straight_lane("all", [-5000.0, 0.0], [5000.0, 0.0], 20_000.0)];
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.static_cmm.spread_factor = 0.01;
+        cfg.static_cmm.jitter_m = 0.0;
+        cfg.static_cmm.particles = 2000;
+        let est = run_method(&s, "static", &cfg).unwrap();
+        let proj = NetProjection::from_location(&s.location, None).unwrap();
+        let ctx = Context::new(proj, &s.map, s.ground_height_m);
+        let s2 = cfg.measurement.sigma_z2_m2;
+        let mut checked = 0;
+        for e in &s.epochs {
+            let own: Vec<(String, Matrix2<f64>)> = e
+                .vehicles
+                .iter()
+                .map(|ve| {
+                    let f = fix(&ctx, &cfg, ve, None).unwrap();
+                    (ve.id.clone(), f.cofactor.fixed_view::<2, 2>(0, 0) * s2)
+                })
+                .collect();
+            let mean = own.iter().map(|(_, p)| p).sum::<Matrix2<f64>>() / own.len() as f64;
+            for x in est.iter().filter(|x| x.time == e.time) {
+                let p = own.iter().find(|(id, _)| *id == x.vehicle).unwrap().1;
+                let want = (p + mean * cfg.static_cmm.spread_factor).trace();
+                let got = x.cov_xy_m2[0] + x.cov_xy_m2[3];
+                assert!(
+                    (got - want).abs() < 0.02 * want,
+                    "{} at {:?}: trace {got:.4} m^2, P_i + S {want:.4} m^2",
+                    x.vehicle,
+                    x.time
+                );
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 4 * 30);
     }
 }
