@@ -50,10 +50,11 @@ fn input() -> Input {
     let cfg = EmulatorConfig::preset("paper-multipath").unwrap();
     let nav = synthetic_nav_for(&traj, &cfg);
     let run = emulate(&traj, &base, &proj, &nav, &cfg, 1).unwrap();
-    let ground_height_m = EstimatorConfig::default().map.ground_height_m;
+    let logs: Vec<_> = run.logs.into_iter().map(|(_, l)| l).collect();
+    // The default map.ground_height_m = "auto".
+    let ground_height_m = coopnav::estimate::auto_ground_height_m(&logs, &run.nav).unwrap();
     let ctx = Context::new(proj.clone(), &base, ground_height_m);
     let approx = proj.net_to_geodetic([ctx.start_xy[0], ctx.start_xy[1], ground_height_m]);
-    let logs: Vec<_> = run.logs.into_iter().map(|(_, l)| l).collect();
     let epochs = group_epochs(&logs, &run.nav, &approx);
     let truth_bias = truth_common_bias_at(&run.truth, &epochs[0].time);
     Input {

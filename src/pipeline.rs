@@ -480,10 +480,10 @@ pub fn run_loaded(
     if let Some(truth) = &logs.truth {
         check_truth_on_map(truth, &map.map).map_err(|m| input_err(&logs.dir, m))?;
     }
-    let ctx = Context::new(map.proj.clone(), &map.map, config.map.ground_height_m);
-    let approx =
-        map.proj
-            .net_to_geodetic([ctx.start_xy[0], ctx.start_xy[1], config.map.ground_height_m]);
+    let ground_m = (config.map.ground_height_m)
+        .metres_or_else(|| estimate::auto_ground_height_m(&logs.logs, &logs.nav).unwrap_or(0.0));
+    let ctx = Context::new(map.proj.clone(), &map.map, ground_m);
+    let approx = (map.proj).net_to_geodetic([ctx.start_xy[0], ctx.start_xy[1], ground_m]);
     let epochs = estimate::input::group_epochs(&logs.logs, &logs.nav, &approx);
     if epochs.is_empty() {
         return Err(input_err(

@@ -324,7 +324,7 @@ mod tests {
         });
         s.map.lanes = vec![straight_lane("all", [-5000.0, 0.0], [5000.0, 0.0], 20_000.0)];
         let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.map.ground_height_m = s.ground_height_m.into();
         cfg.static_cmm.spread_factor = 0.01;
         cfg.static_cmm.jitter_m = 0.0;
         cfg.static_cmm.particles = 2000;

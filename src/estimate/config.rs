@@ -241,8 +241,10 @@ pub struct MapConfig {
     /// Floor of the on-lane probability, so that a vehicle briefly off every lane (parking,
     /// a map gap) cannot zero a whole particle set.
     pub min_lane_probability: f64,
-    /// Height (m, ellipsoidal) used where the map's lanes carry no z.
-    pub ground_height_m: f64,
+    /// Height (m, ellipsoidal) used where the map's lanes carry no z: `"auto"` (default) takes
+    /// the median height of the receivers' own single-point fixes over the run's first
+    /// seconds ([`crate::estimate::auto_ground_height_m`]); a number fixes it.
+    pub ground_height_m: GroundHeight,
     /// Lateral standard deviation of a vehicle about its lane's centre line for
     /// `lane_probability = "centre_line"` (m). 0.3 m: the lateral spread of human drivers in
     /// naturalistic driving studies (about 0.2-0.4 m), the emulator's lateral wander.
@@ -258,8 +260,63 @@ impl Default for MapConfig {
             max_heading_diff_deg: 60.0,
             min_direction_speed_mps: 1.0,
             min_lane_probability: 1e-6,
-            ground_height_m: 260.0,
+            ground_height_m: GroundHeight::Auto,
             lateral_sigma_m: 0.3,
+        }
+    }
+}
+
+/// The ground height where the map's lanes carry no z (`map.ground_height_m`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GroundHeight {
+    /// From the receivers' own single-point heights (`"auto"` in TOML).
+    Auto,
+    /// This ellipsoidal height (m).
+    Metres(f64),
+}
+
+impl From<f64> for GroundHeight {
+    fn from(h_m: f64) -> GroundHeight {
+        GroundHeight::Metres(h_m)
+    }
+}
+
+impl GroundHeight {
+    /// The configured height, or `auto()` for `Auto`.
+    pub fn metres_or_else(self, auto: impl FnOnce() -> f64) -> f64 {
+        match self {
+            GroundHeight::Metres(h) => h,
+            GroundHeight::Auto => auto(),
+        }
+    }
+}
+
+impl Serialize for GroundHeight {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            GroundHeight::Auto => s.serialize_str("auto"),
+            GroundHeight::Metres(h) => s.serialize_f64(*h),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for GroundHeight {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<GroundHeight, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Metres(f64),
+            Name(String),
+        }
+        let expected = "\"auto\" or an ellipsoidal height in metres";
+        match Raw::deserialize(d)
+            .map_err(|_| serde::de::Error::custom(format!("ground_height_m: {expected}")))?
+        {
+            Raw::Metres(h) => Ok(GroundHeight::Metres(h)),
+            Raw::Name(n) if n == "auto" => Ok(GroundHeight::Auto),
+            Raw::Name(n) => Err(serde::de::Error::custom(format!(
+                "ground_height_m = {n:?}: {expected}"
+            ))),
         }
     }
 }
@@ -598,7 +655,7 @@ impl EstimatorConfig {
             &self.rbpf,
             &self.groups,
         );
-        vec![
+        let mut v = vec![
             ("dt_s", self.dt_s),
             ("motion.sigma_ax2_m2s4", m.sigma_ax2_m2s4),
             ("motion.sigma_ay2_m2s4", m.sigma_ay2_m2s4),
@@ -625,7 +682,6 @@ impl EstimatorConfig {
             ("map.max_heading_diff_deg", mp.max_heading_diff_deg),
             ("map.min_direction_speed_mps", mp.min_direction_speed_mps),
             ("map.min_lane_probability", mp.min_lane_probability),
-            ("map.ground_height_m", mp.ground_height_m),
             ("map.lateral_sigma_m", mp.lateral_sigma_m),
             ("static.particles", s.particles as f64),
             ("static.spread_factor", s.spread_factor),
@@ -657,7 +713,12 @@ impl EstimatorConfig {
             ("groups.max_vehicles", g.max_vehicles as f64),
             ("groups.radius_m", g.radius_m),
             ("groups.lost_after_m", g.lost_after_m),
-        ]
+        ];
+        // `map.ground_height_m` is numeric when it is not "auto".
+        if let GroundHeight::Metres(h) = mp.ground_height_m {
+            v.push(("map.ground_height_m", h));
+        }
+        v
     }
 
     /// The configuration as TOML with every numeric key's range as a comment after it (what
@@ -896,7 +957,7 @@ pub const RANGES: &[KeyRange] = &[
         "map.ground_height_m",
         -500.0,
         9000.0,
-        "m; Dead Sea shore to above the highest road",
+        "m or \"auto\" (the receivers' median height); Dead Sea shore to above the highest road",
     ),
     kr(
         "map.lateral_sigma_m",
@@ -1094,6 +1155,24 @@ mod tests {
     }
 
     #[test]
+    fn ground_height_is_auto_or_a_number() {
+        let c = EstimatorConfig::from_toml_str("[map]\nground_height_m = 300\n", "x").unwrap();
+        assert_eq!(c.map.ground_height_m, GroundHeight::Metres(300.0));
+        let c = EstimatorConfig::from_toml_str("[map]\nground_height_m = \"auto\"\n", "x").unwrap();
+        assert_eq!(c.map.ground_height_m, GroundHeight::Auto);
+        let back = EstimatorConfig::from_toml_str(&c.to_toml_string(), "x").unwrap();
+        assert_eq!(back, c);
+        let e = EstimatorConfig::from_toml_str("[map]\nground_height_m = \"high\"\n", "x")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ground_height_m") && e.contains("auto"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[map]\nground_height_m = 1e5\n", "x")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("map.ground_height_m"), "{e}");
+    }
+
+    #[test]
     fn unknown_field_is_an_error_naming_it() {
         let e = EstimatorConfig::from_toml_str("[rbpf]\nparticle = 3\n", "x.toml").unwrap_err();
         let m = e.to_string();
@@ -1175,8 +1254,13 @@ mod tests {
             assert!(range_of(k).is_some(), "{k} has no range");
             assert!(values.contains(&k.as_str()), "{k} is not in numeric_values");
         }
-        assert_eq!(keys.len(), RANGES.len());
-        assert_eq!(values.len(), RANGES.len());
+        // The default ground height is "auto", a number only when configured.
+        assert_eq!(c.map.ground_height_m, GroundHeight::Auto);
+        assert_eq!(keys.len() + 1, RANGES.len());
+        assert_eq!(values.len() + 1, RANGES.len());
+        let mut fixed = c.clone();
+        fixed.map.ground_height_m = 260.0.into();
+        assert_eq!(fixed.numeric_values().len(), RANGES.len());
         c.validate().unwrap();
         c.paper_preset().validate().unwrap();
         let e = EstimatorConfig::from_toml_str("[static]\njitter_m = 1e308\n", "x").unwrap_err();

@@ -19,11 +19,13 @@ pub use rbpf::group;
 pub mod resample;
 mod single;
 
-pub use config::{ConfigError, EstimatorConfig};
+pub use config::{ConfigError, EstimatorConfig, GroundHeight};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};
 pub use method::Method;
 
-use crate::frames::{GpsTime, NetProjection};
+use crate::frames::{ecef_to_geodetic, GpsTime, NetProjection};
+use crate::gnss::spp::{solve_epoch, SppConfig};
+use crate::gnss::{NavData, ObsLog};
 use crate::map::prob::SegmentSource;
 use crate::map::LaneIndex;
 use serde::{Deserialize, Serialize};
@@ -124,6 +126,56 @@ impl Context {
     pub fn height_at(&self, xy: [f64; 2]) -> f64 {
         self.lanes.height_at(xy, self.ground_height_m)
     }
+}
+
+/// The run's first seconds whose single-receiver heights set the ground height for
+/// `map.ground_height_m = "auto"` (s).
+pub const AUTO_HEIGHT_WINDOW_S: f64 = 30.0;
+/// At most one fix per receiver in this interval enters the median (s): fixes a second apart
+/// carry nearly independent noise, closer ones mostly repeat it.
+const AUTO_HEIGHT_STEP_S: f64 = 1.0;
+
+/// The ground height for `map.ground_height_m = "auto"`: the median ellipsoidal height of the
+/// receivers' own single-point fixes ([`solve_epoch`], height free, default settings) over
+/// the run's first [`AUTO_HEIGHT_WINDOW_S`], at most one per receiver and
+/// `AUTO_HEIGHT_STEP_S`; the median ignores the few fixes multipath or a poor geometry throws
+/// off. `None` when no epoch gives a fix. Where the net's lanes carry z, that z is used
+/// instead ([`Context::height_at`]). Reads the logs only, never the truth.
+pub fn auto_ground_height_m(logs: &[ObsLog], nav: &NavData) -> Option<f64> {
+    let t0 = logs
+        .iter()
+        .filter_map(|l| l.epochs.first().map(|e| e.time))
+        .min_by(|a, b| a.diff_s(b).total_cmp(&0.0))?;
+    let cfg = SppConfig::default();
+    let mut heights = Vec::new();
+    for l in logs {
+        let mut last: Option<GpsTime> = None;
+        let mut prior = None;
+        for e in &l.epochs {
+            if e.time.diff_s(&t0) > AUTO_HEIGHT_WINDOW_S {
+                break;
+            }
+            if last.is_some_and(|t| e.time.diff_s(&t) < AUTO_HEIGHT_STEP_S) {
+                continue;
+            }
+            if let Ok(f) = solve_epoch(e, nav, &cfg, prior) {
+                prior = Some(f.pos_ecef_m);
+                last = Some(e.time);
+                heights.push(ecef_to_geodetic(&f.pos_ecef_m).height_m);
+            }
+        }
+    }
+    heights.retain(|h| h.is_finite());
+    if heights.is_empty() {
+        return None;
+    }
+    heights.sort_by(f64::total_cmp);
+    let n = heights.len();
+    Some(if n % 2 == 1 {
+        heights[n / 2]
+    } else {
+        0.5 * (heights[n / 2 - 1] + heights[n / 2])
+    })
 }
 
 /// One estimator: epochs in order, estimates out.
@@ -227,5 +279,41 @@ impl Sink for () {
 impl Sink for Vec<VehicleEstimate> {
     fn vehicle(&mut self, estimate: &VehicleEstimate) {
         self.push(estimate.clone());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gnss::emulator::tests::straight_road;
+    use crate::gnss::emulator::{emulate, synthetic_nav_for, EmulatorConfig};
+
+    /// "auto": a run whose ground lies at 500 m (not the 260 m of the default origin) gets
+    /// its height from the receivers' own fixes, within the few metres of their vertical
+    /// error (the median of 2 receivers x 31 fixes).
+    #[test]
+    fn auto_ground_height_is_the_median_of_the_receivers_own_heights() {
+        let (traj, map) = straight_road(2, 30, None);
+        let mut cfg = EmulatorConfig::realistic();
+        cfg.antenna.ground_height_m = 500.0;
+        let proj = NetProjection::from_location(&map.location, None).unwrap();
+        let nav = synthetic_nav_for(&traj, &cfg);
+        let run = emulate(&traj, &map, &proj, &nav, &cfg, 1).unwrap();
+        let logs: Vec<ObsLog> = run.logs.into_iter().map(|(_, l)| l).collect();
+        let h = auto_ground_height_m(&logs, &run.nav).unwrap();
+        assert!((h - 500.0).abs() < 5.0, "{h}");
+        assert_eq!(auto_ground_height_m(&[], &run.nav), None);
+    }
+
+    /// Where the lanes carry z the context's height is the lane's, whatever the ground
+    /// height; off the lanes it is the ground height.
+    #[test]
+    fn the_lanes_z_comes_before_the_ground_height() {
+        let (_, map) = straight_road(1, 1, Some(40.0));
+        let proj = NetProjection::from_location(&map.location, None).unwrap();
+        let ctx = Context::new(proj, &map, 123.0);
+        // z rises from 40 m at x = 0 to 50 m at x = 10 km.
+        assert!((ctx.height_at([5000.0, 0.0]) - 45.0).abs() < 1e-9);
+        assert_eq!(ctx.height_at([5000.0, 500.0]), 123.0);
     }
 }

@@ -169,7 +169,7 @@ impl EmulatedScenario {
         config: &EstimatorConfig,
     ) -> Result<Vec<VehicleEstimate>, EstimateError> {
         let mut cfg = config.clone();
-        cfg.map.ground_height_m = self.ground_height_m;
+        cfg.map.ground_height_m = self.ground_height_m.into();
         let mut est = build(
             method.parse()?,
             self.context(),

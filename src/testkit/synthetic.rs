@@ -296,7 +296,7 @@ pub fn run_method(
     let proj = NetProjection::from_location(&s.location, None).expect("tangent plane");
     let ctx = estimate::Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = config.clone();
-    cfg.map.ground_height_m = s.ground_height_m;
+    cfg.map.ground_height_m = s.ground_height_m.into();
     let mut est = estimate::build(
         method.parse()?,
         ctx,

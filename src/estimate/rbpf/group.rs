@@ -660,7 +660,7 @@ mod tests {
     fn one_group_reproduces_the_ungrouped_filter_bit_for_bit() {
         let s = scenario();
         let mut base = EstimatorConfig::default();
-        base.map.ground_height_m = s.ground_height_m;
+        base.map.ground_height_m = s.ground_height_m.into();
         let truth = Some(s.initial_common_bias.clone());
         for (cfg, method) in [(base.clone(), "rbpf"), (base.paper_preset(), "rbpf_paper")] {
             let mut plain = Rbpf::new(ctx(&s), cfg.clone(), truth.clone(), method).unwrap();
@@ -677,7 +677,7 @@ mod tests {
     fn rbpf_paper_reads_the_truth_only_at_the_first_epoch_and_runs_no_guard() {
         let s = scenario();
         let mut base = EstimatorConfig::default();
-        base.map.ground_height_m = s.ground_height_m;
+        base.map.ground_height_m = s.ground_height_m.into();
         let cfg = base.paper_preset();
         assert_eq!(cfg.groups.lost_after_m, 0.0);
         let truth = Some(s.initial_common_bias.clone());
@@ -699,7 +699,7 @@ mod tests {
     fn a_tripped_guard_moves_the_vehicle_to_a_fresh_filter_and_stays_finite() {
         let s = scenario();
         let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.map.ground_height_m = s.ground_height_m.into();
         cfg.rbpf.particles = 32;
         // A guard far below a fix's error trips for every vehicle at every epoch.
         cfg.groups.lost_after_m = 1e-3;
@@ -722,7 +722,7 @@ mod tests {
     fn grouped_output_is_identical_for_any_thread_count() {
         let s = scenario();
         let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.map.ground_height_m = s.ground_height_m.into();
         cfg.groups.max_vehicles = 1;
         cfg.rbpf.particles = 64;
         let mut outs = Vec::new();

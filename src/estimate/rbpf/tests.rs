@@ -53,7 +53,7 @@ fn synthetic_filter_with(
     let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
     let ctx = Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = EstimatorConfig::default();
-    cfg.map.ground_height_m = s.ground_height_m;
+    cfg.map.ground_height_m = s.ground_height_m.into();
     tweak(&mut cfg);
     let f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
     (s, f)
@@ -459,7 +459,7 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
     let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
     let ctx = Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = EstimatorConfig::default().paper_preset();
-    cfg.map.ground_height_m = s.ground_height_m;
+    cfg.map.ground_height_m = s.ground_height_m.into();
     // A truth 30 m off every common bias: a seeding that reads it puts the biases there.
     let truth: BTreeMap<u8, f64> = s
         .initial_common_bias
