@@ -50,6 +50,7 @@ pub use config::{
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 pub use super::observation::{light_time_geometry, light_time_geometry_from};
 use super::orbit::select_ephemeris;
+use super::spp::{solve_epoch, SppConfig};
 use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthSample};
 use super::{GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS, L1_HZ};
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
@@ -719,7 +720,6 @@ fn emulate_vehicle(
     let mut samples = Vec::with_capacity(track.len());
     let mut multipath = Vec::new();
     let mut epochs = Vec::with_capacity(track.len());
-    let mut approx = None;
     let mut prev_k: Option<i64> = None;
     for e in track {
         if let Some(pk) = prev_k {
@@ -832,7 +832,6 @@ fn emulate_vehicle(
             });
         }
         if !sats.is_empty() {
-            approx.get_or_insert([round_mm(rx.x), round_mm(rx.y), round_mm(rx.z)]);
             epochs.push(ObsEpoch {
                 time: t,
                 flag: 0,
@@ -852,6 +851,7 @@ fn emulate_vehicle(
             clock_drift_mps: clock.drift_mps,
         });
     }
+    let approx = own_first_fix(&epochs, nav);
     let log = (!epochs.is_empty()).then(|| {
         let mut types = vec!["C1C".to_string()];
         if cfg.extra_observables.doppler_sigma_hz.is_some() {
@@ -880,6 +880,18 @@ fn emulate_vehicle(
         samples,
         multipath,
     }
+}
+
+/// What a receiver writes into its RINEX header's APPROX POSITION XYZ: its own first
+/// single-point fix ([`solve_epoch`] with the default settings, on the observations as
+/// written), to the millimetre; `None` (written as zeros) when no epoch gives one. Never the
+/// true position, which a receiver cannot know.
+fn own_first_fix(epochs: &[ObsEpoch], nav: &NavData) -> Option<[f64; 3]> {
+    let cfg = SppConfig::default();
+    epochs.iter().find_map(|e| {
+        let p = solve_epoch(e, nav, &cfg, None).ok()?.pos_ecef_m;
+        Some([round_mm(p.x), round_mm(p.y), round_mm(p.z)])
+    })
 }
 
 fn round_mm(x: f64) -> f64 {

@@ -176,3 +176,23 @@ fn earth_rotation_during_flight_is_tens_of_metres() {
     }
     assert!(max_sagnac > 10.0, "{max_sagnac}");
 }
+
+/// The header's APPROX POSITION XYZ is the receiver's own first single-point fix of its
+/// written observations: metres from the true first position (the emulated errors), never it.
+#[test]
+fn approx_position_is_the_receivers_own_first_fix_not_the_truth() {
+    let (traj, map) = straight_road(2, 3, None);
+    let cfg = EmulatorConfig::realistic();
+    let r = run(&traj, &map, &cfg, 1);
+    assert_eq!(r.logs.len(), 2);
+    for (id, log) in &r.logs {
+        let approx = Vector3::from(log.header.approx_position_m.expect("a fix"));
+        let first = r.truth.samples.iter().find(|s| &s.vehicle == id).unwrap();
+        let g = first.lat_lon_h;
+        let truth = crate::frames::Geodetic::from_degrees(g[0], g[1], g[2]).to_ecef();
+        let d = (approx - truth).norm();
+        assert!(d > 0.05 && d < 50.0, "{id}: {d} m from the true first position");
+        let fix = solve_epoch(&log.epochs[0], &r.nav, &SppConfig::default(), None).unwrap();
+        assert!((fix.pos_ecef_m - approx).norm() < 1e-3, "{id}");
+    }
+}
