@@ -322,7 +322,12 @@ mod tests {
             epochs: 30,
             ..Default::default()
         });
-        s.map.lanes = vec![straight_lane("all", [-5000.0, 0.0], [5000.0, 0.0], 20_000.0)];
+        s.map.lanes = vec![straight_lane(
+            "all",
+            [-5000.0, 0.0],
+            [5000.0, 0.0],
+            20_000.0,
+        )];
         let mut cfg = EstimatorConfig::default();
         cfg.map.ground_height_m = s.ground_height_m.into();
         cfg.static_cmm.spread_factor = 0.01;

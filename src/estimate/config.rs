@@ -690,7 +690,10 @@ impl EstimatorConfig {
             ("static.blur_m2", s.blur_m2),
             ("static.smoother_sigma_a2_m2s4", s.smoother_sigma_a2_m2s4),
             ("rbpf.particles", r.particles as f64),
-            ("rbpf.bias_random_walk_m2_per_s", r.bias_random_walk_m2_per_s),
+            (
+                "rbpf.bias_random_walk_m2_per_s",
+                r.bias_random_walk_m2_per_s,
+            ),
             ("rbpf.bias_correlation_s", r.bias_correlation_s),
             ("rbpf.bias_prior_sigma_m", r.bias_prior_sigma_m),
             ("rbpf.alpha1", r.alpha1),
@@ -1135,9 +1138,10 @@ mod tests {
 
     #[test]
     fn a_renamed_key_is_refused_naming_the_new_key_and_its_line() {
-        let e = EstimatorConfig::from_toml_str("seed = 3\n[motion]\nsigma_b2_m2s2 = 1.0\n", "x.toml")
-            .unwrap_err()
-            .to_string();
+        let e =
+            EstimatorConfig::from_toml_str("seed = 3\n[motion]\nsigma_b2_m2s2 = 1.0\n", "x.toml")
+                .unwrap_err()
+                .to_string();
         assert!(
             e.contains("x.toml")
                 && e.contains("line 3")
@@ -1150,8 +1154,14 @@ mod tests {
         assert!(e.contains("rbpf.bias_random_walk_m2_per_s"), "{e}");
         // The paper's per-epoch values at its 10 Hz are the per-second defaults.
         let p = EstimatorConfig::default().paper_preset();
-        assert_eq!(p.motion.clock_random_walk_m2_per_s * PAPER_DT_S, 1.0 * 0.1 * 0.1);
-        assert_eq!(p.rbpf.bias_random_walk_m2_per_s * PAPER_DT_S, 0.01 * 0.1 * 0.1);
+        assert_eq!(
+            p.motion.clock_random_walk_m2_per_s * PAPER_DT_S,
+            1.0 * 0.1 * 0.1
+        );
+        assert_eq!(
+            p.rbpf.bias_random_walk_m2_per_s * PAPER_DT_S,
+            0.01 * 0.1 * 0.1
+        );
     }
 
     #[test]

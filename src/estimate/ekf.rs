@@ -198,12 +198,10 @@ pub fn sequential_update(
 pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64)], nu: &[f64], r_m2: f64) -> bool {
     let mut next = *s;
     let mut ok = true;
-    let obs = rows.iter().zip(nu).map(|(&(gx, gy), &nu_m)| ScalarObs {
-        gx,
-        gy,
-        nu_m,
-        r_m2,
-    });
+    let obs = rows
+        .iter()
+        .zip(nu)
+        .map(|(&(gx, gy), &nu_m)| ScalarObs { gx, gy, nu_m, r_m2 });
     sequential_update(&mut next, obs, |sv, _| ok &= sv.is_finite() && sv > 0.0);
     if ok {
         *s = next;
@@ -272,7 +270,11 @@ mod tests {
         let coarse = predict(&s0, &q, 1.0);
         let want = q.clock_random_walk_m2_per_s * 1.0;
         assert!((coarse.p[(IB, IB)] - want).abs() < 1e-15);
-        assert!((fine.p[(IB, IB)] - want).abs() < 1e-15, "{}", fine.p[(IB, IB)]);
+        assert!(
+            (fine.p[(IB, IB)] - want).abs() < 1e-15,
+            "{}",
+            fine.p[(IB, IB)]
+        );
     }
 
     #[test]

@@ -597,7 +597,11 @@ mod log_rate {
             let sc =
                 EmulatedScenario::with_emulator(&map, &traj, "realistic", &emu, 1, None).unwrap();
             let est = sc.run(method, &cfg).unwrap();
-            sc.score(method, &est, 5.0).unwrap().horizontal.unwrap().rms_m
+            sc.score(method, &est, 5.0)
+                .unwrap()
+                .horizontal
+                .unwrap()
+                .rms_m
         };
         let (f, s) = (rms(10.0), rms(1.0));
         eprintln!("{method}: {f:.3} m at 10 Hz, {s:.3} m at 1 Hz");

@@ -191,7 +191,10 @@ fn approx_position_is_the_receivers_own_first_fix_not_the_truth() {
         let g = first.lat_lon_h;
         let truth = crate::frames::Geodetic::from_degrees(g[0], g[1], g[2]).to_ecef();
         let d = (approx - truth).norm();
-        assert!(d > 0.05 && d < 50.0, "{id}: {d} m from the true first position");
+        assert!(
+            d > 0.05 && d < 50.0,
+            "{id}: {d} m from the true first position"
+        );
         let fix = solve_epoch(&log.epochs[0], &r.nav, &SppConfig::default(), None).unwrap();
         assert!((fix.pos_ecef_m - approx).norm() < 1e-3, "{id}");
     }
