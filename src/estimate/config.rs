@@ -32,18 +32,14 @@ pub enum ConfigError {
         inner: Box<ConfigError>,
     },
     /// A key of an older version, renamed: the new key's name and how to convert the value.
-    #[error("configuration {origin}: line {line}: {old} is now {new} ({how})")]
+    #[error("configuration {origin}: line {line}: {} is now {} ({})", key.old, key.new, key.how)]
     Renamed {
         /// Where the text came from.
         origin: String,
         /// The line of the old key (1-based).
         line: usize,
-        /// The old dotted key.
-        old: &'static str,
-        /// The new dotted key.
-        new: &'static str,
-        /// What the new key means and how the old value converts.
-        how: &'static str,
+        /// The renamed key.
+        key: &'static RenamedKey,
     },
     /// A value is impossible.
     #[error("{field} = {value}: {expected}")]
@@ -471,25 +467,35 @@ impl Default for RbpfConfig {
 /// per-second variances sigma^2 x this.
 pub const PAPER_DT_S: f64 = 0.1;
 
-/// Keys renamed (old dotted key, new dotted key, how to convert): an old key in a TOML is
-/// refused by name with the new one.
-pub const RENAMED: &[(&str, &str, &str)] = &[
-    (
-        "motion.sigma_b2_m2s2",
-        "motion.clock_random_walk_m2_per_s",
-        "the variance the clock bias gains per second, m^2/s; the old per-epoch \
-         sigma_b^2 dt^2 at dt = 0.1 s is sigma_b^2 x 0.1",
-    ),
-    (
-        "rbpf.sigma_c2_m2s2",
-        "rbpf.bias_random_walk_m2_per_s",
-        "the variance a common bias gains per second, m^2/s; the old per-epoch \
-         sigma_c^2 dt^2 at dt = 0.1 s is sigma_c^2 x 0.1",
-    ),
+/// A renamed key: an old key in a TOML is refused by name with the new one ([`RENAMED`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RenamedKey {
+    /// The old dotted key.
+    pub old: &'static str,
+    /// The new dotted key.
+    pub new: &'static str,
+    /// What the new key means and how the old value converts.
+    pub how: &'static str,
+}
+
+/// Every renamed key.
+pub const RENAMED: &[RenamedKey] = &[
+    RenamedKey {
+        old: "motion.sigma_b2_m2s2",
+        new: "motion.clock_random_walk_m2_per_s",
+        how: "the variance the clock bias gains per second, m^2/s; the old per-epoch \
+              sigma_b^2 dt^2 at dt = 0.1 s is sigma_b^2 x 0.1",
+    },
+    RenamedKey {
+        old: "rbpf.sigma_c2_m2s2",
+        new: "rbpf.bias_random_walk_m2_per_s",
+        how: "the variance a common bias gains per second, m^2/s; the old per-epoch \
+              sigma_c^2 dt^2 at dt = 0.1 s is sigma_c^2 x 0.1",
+    },
 ];
 
 /// The first renamed key of `text` and its line, if any.
-fn renamed_key(text: &str) -> Option<(usize, &'static (&'static str, &'static str, &'static str))> {
+fn renamed_key(text: &str) -> Option<(usize, &'static RenamedKey)> {
     let mut section = String::new();
     for (i, line) in text.lines().enumerate() {
         let t = line.trim();
@@ -506,7 +512,7 @@ fn renamed_key(text: &str) -> Option<(usize, &'static (&'static str, &'static st
         } else {
             format!("{section}.{key}")
         };
-        if let Some(r) = RENAMED.iter().find(|r| r.0 == dotted) {
+        if let Some(r) = RENAMED.iter().find(|r| r.old == dotted) {
             return Some((i + 1, r));
         }
     }
@@ -599,13 +605,11 @@ impl EstimatorConfig {
 
     /// Parses TOML text (`origin` names it in errors) and validates it.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<EstimatorConfig, ConfigError> {
-        if let Some((line, &(old, new, how))) = renamed_key(text) {
+        if let Some((line, key)) = renamed_key(text) {
             return Err(ConfigError::Renamed {
                 origin: origin.to_string(),
                 line,
-                old,
-                new,
-                how,
+                key,
             });
         }
         let c: EstimatorConfig = toml::from_str(text).map_err(|e| ConfigError::Parse {
