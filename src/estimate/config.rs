@@ -31,6 +31,16 @@ pub enum ConfigError {
         /// What is wrong.
         inner: Box<ConfigError>,
     },
+    /// A key of an older version, renamed: the new key's name and how to convert the value.
+    #[error("configuration {origin}: line {line}: {} is now {} ({})", key.old, key.new, key.how)]
+    Renamed {
+        /// Where the text came from.
+        origin: String,
+        /// The line of the old key (1-based).
+        line: usize,
+        /// The renamed key.
+        key: &'static RenamedKey,
+    },
     /// A value is impossible.
     #[error("{field} = {value}: {expected}")]
     Invalid {
@@ -99,8 +109,10 @@ pub struct MotionConfig {
     pub sigma_ax2_m2s4: f64,
     /// sigma_ay^2: acceleration variance across the heading (m^2/s^4). Paper 0.01.
     pub sigma_ay2_m2s4: f64,
-    /// sigma_b^2: clock bias random walk (m^2/s^2). Paper 1.
-    pub sigma_b2_m2s2: f64,
+    /// Clock bias random walk: the variance the receiver clock bias gains per second
+    /// (m^2/s), whatever the epoch interval. The paper's per-epoch sigma_b^2 dt^2 (sigma_b^2 =
+    /// 1 m^2/s^2 at its dt = 0.1 s) is 0.1 m^2/s; the same here (it replaces `sigma_b2_m2s2`).
+    pub clock_random_walk_m2_per_s: f64,
     /// sigma_d^2: clock drift random walk (m^2/s^4). Paper 1.
     pub sigma_d2_m2s4: f64,
     /// Below this speed the heading is unknown and the process noise is isotropic with the
@@ -143,7 +155,7 @@ impl Default for MotionConfig {
         MotionConfig {
             sigma_ax2_m2s4: 10.0,
             sigma_ay2_m2s4: 0.01,
-            sigma_b2_m2s2: 1.0,
+            clock_random_walk_m2_per_s: PAPER_DT_S * 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
             modes: true,
@@ -225,8 +237,10 @@ pub struct MapConfig {
     /// Floor of the on-lane probability, so that a vehicle briefly off every lane (parking,
     /// a map gap) cannot zero a whole particle set.
     pub min_lane_probability: f64,
-    /// Height (m, ellipsoidal) used where the map's lanes carry no z.
-    pub ground_height_m: f64,
+    /// Height (m, ellipsoidal) used where the map's lanes carry no z: `"auto"` (default) takes
+    /// the median height of the receivers' own single-point fixes over the run's first
+    /// seconds ([`crate::estimate::auto_ground_height_m`]); a number fixes it.
+    pub ground_height_m: GroundHeight,
     /// Lateral standard deviation of a vehicle about its lane's centre line for
     /// `lane_probability = "centre_line"` (m). 0.3 m: the lateral spread of human drivers in
     /// naturalistic driving studies (about 0.2-0.4 m), the emulator's lateral wander.
@@ -242,8 +256,63 @@ impl Default for MapConfig {
             max_heading_diff_deg: 60.0,
             min_direction_speed_mps: 1.0,
             min_lane_probability: 1e-6,
-            ground_height_m: 260.0,
+            ground_height_m: GroundHeight::Auto,
             lateral_sigma_m: 0.3,
+        }
+    }
+}
+
+/// The ground height where the map's lanes carry no z (`map.ground_height_m`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GroundHeight {
+    /// From the receivers' own single-point heights (`"auto"` in TOML).
+    Auto,
+    /// This ellipsoidal height (m).
+    Metres(f64),
+}
+
+impl From<f64> for GroundHeight {
+    fn from(h_m: f64) -> GroundHeight {
+        GroundHeight::Metres(h_m)
+    }
+}
+
+impl GroundHeight {
+    /// The configured height, or `auto()` for `Auto`.
+    pub fn metres_or_else(self, auto: impl FnOnce() -> f64) -> f64 {
+        match self {
+            GroundHeight::Metres(h) => h,
+            GroundHeight::Auto => auto(),
+        }
+    }
+}
+
+impl Serialize for GroundHeight {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            GroundHeight::Auto => s.serialize_str("auto"),
+            GroundHeight::Metres(h) => s.serialize_f64(*h),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for GroundHeight {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<GroundHeight, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Metres(f64),
+            Name(String),
+        }
+        let expected = "\"auto\" or an ellipsoidal height in metres";
+        match Raw::deserialize(d)
+            .map_err(|_| serde::de::Error::custom(format!("ground_height_m: {expected}")))?
+        {
+            Raw::Metres(h) => Ok(GroundHeight::Metres(h)),
+            Raw::Name(n) if n == "auto" => Ok(GroundHeight::Auto),
+            Raw::Name(n) => Err(serde::de::Error::custom(format!(
+                "ground_height_m = {n:?}: {expected}"
+            ))),
         }
     }
 }
@@ -296,12 +365,14 @@ pub enum Resample {
 pub struct RbpfConfig {
     /// Number of particles. Paper 200.
     pub particles: usize,
-    /// sigma_c^2: common-bias random walk (m^2/s^2). Paper 0.01.
-    pub sigma_c2_m2s2: f64,
+    /// Common-bias random walk: the variance a common bias gains per second (m^2/s), whatever
+    /// the epoch interval. The paper's per-epoch sigma_c^2 dt^2 (sigma_c^2 = 0.01 m^2/s^2 at
+    /// its dt = 0.1 s, eq. 2) is 0.001 m^2/s; the same here (it replaces `sigma_c2_m2s2`).
+    pub bias_random_walk_m2_per_s: f64,
     /// Anchor of the common biases to the broadcast models' error budget (coopnav option;
     /// 0 = off, the paper's random walk): with a correlation time > 0 every common bias is a
     /// first-order Gauss-Markov process b' = phi b + w, phi = exp(-dt / tau),
-    /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + sigma_c^2 dt^2, which reverts toward 0
+    /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + q dt, which reverts toward 0
     /// (the broadcast models are unbiased) and keeps the prior sd as the process's
     /// stationary spread. The prior enters through the dynamics, never as a per-epoch weight,
     /// so it is not counted again each epoch. Correlation time tau (s).
@@ -367,7 +438,7 @@ impl Default for RbpfConfig {
     fn default() -> Self {
         RbpfConfig {
             particles: 200,
-            sigma_c2_m2s2: 0.01,
+            bias_random_walk_m2_per_s: PAPER_DT_S * 0.01,
             bias_correlation_s: 0.0,
             bias_prior_sigma_m: 3.0,
             alpha1: 0.95,
@@ -390,6 +461,62 @@ impl Default for RbpfConfig {
             lock_min_lane_probability: 0.2,
         }
     }
+}
+
+/// The paper's epoch interval (Table 1, s): its per-epoch random walks sigma^2 dt^2 are the
+/// per-second variances sigma^2 x this.
+pub const PAPER_DT_S: f64 = 0.1;
+
+/// A renamed key: an old key in a TOML is refused by name with the new one ([`RENAMED`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RenamedKey {
+    /// The old dotted key.
+    pub old: &'static str,
+    /// The new dotted key.
+    pub new: &'static str,
+    /// What the new key means and how the old value converts.
+    pub how: &'static str,
+}
+
+/// Every renamed key.
+pub const RENAMED: &[RenamedKey] = &[
+    RenamedKey {
+        old: "motion.sigma_b2_m2s2",
+        new: "motion.clock_random_walk_m2_per_s",
+        how: "the variance the clock bias gains per second, m^2/s; the old per-epoch \
+              sigma_b^2 dt^2 at dt = 0.1 s is sigma_b^2 x 0.1",
+    },
+    RenamedKey {
+        old: "rbpf.sigma_c2_m2s2",
+        new: "rbpf.bias_random_walk_m2_per_s",
+        how: "the variance a common bias gains per second, m^2/s; the old per-epoch \
+              sigma_c^2 dt^2 at dt = 0.1 s is sigma_c^2 x 0.1",
+    },
+];
+
+/// The first renamed key of `text` and its line, if any.
+fn renamed_key(text: &str) -> Option<(usize, &'static RenamedKey)> {
+    let mut section = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
+            section = name.trim().to_string();
+            continue;
+        }
+        let Some((key, _)) = t.split_once('=') else {
+            continue;
+        };
+        let key = key.trim().trim_matches('"');
+        let dotted = if section.is_empty() {
+            key.to_string()
+        } else {
+            format!("{section}.{key}")
+        };
+        if let Some(r) = RENAMED.iter().find(|r| r.old == dotted) {
+            return Some((i + 1, r));
+        }
+    }
+    None
 }
 
 /// All estimator parameters. `[sections]` in TOML match the fields.
@@ -444,7 +571,7 @@ impl EstimatorConfig {
         c.motion = MotionConfig {
             sigma_ax2_m2s4: 1.0,
             sigma_ay2_m2s4: 0.01,
-            sigma_b2_m2s2: 1.0,
+            clock_random_walk_m2_per_s: PAPER_DT_S * 1.0,
             sigma_d2_m2s4: 1.0,
             modes: false,
             turn_sigma_ay2_m2s4: 0.0,
@@ -460,7 +587,7 @@ impl EstimatorConfig {
         c.map.use_direction = false;
         c.rbpf = RbpfConfig {
             particles: 200,
-            sigma_c2_m2s2: 0.01,
+            bias_random_walk_m2_per_s: PAPER_DT_S * 0.01,
             alpha1: 0.95,
             alpha2: 1.0,
             alpha3: 0.99,
@@ -478,6 +605,13 @@ impl EstimatorConfig {
 
     /// Parses TOML text (`origin` names it in errors) and validates it.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<EstimatorConfig, ConfigError> {
+        if let Some((line, key)) = renamed_key(text) {
+            return Err(ConfigError::Renamed {
+                origin: origin.to_string(),
+                line,
+                key,
+            });
+        }
         let c: EstimatorConfig = toml::from_str(text).map_err(|e| ConfigError::Parse {
             origin: origin.to_string(),
             message: e.to_string().trim().replace('\n', " "),
@@ -525,11 +659,14 @@ impl EstimatorConfig {
             &self.rbpf,
             &self.groups,
         );
-        vec![
+        let mut v = vec![
             ("dt_s", self.dt_s),
             ("motion.sigma_ax2_m2s4", m.sigma_ax2_m2s4),
             ("motion.sigma_ay2_m2s4", m.sigma_ay2_m2s4),
-            ("motion.sigma_b2_m2s2", m.sigma_b2_m2s2),
+            (
+                "motion.clock_random_walk_m2_per_s",
+                m.clock_random_walk_m2_per_s,
+            ),
             ("motion.sigma_d2_m2s4", m.sigma_d2_m2s4),
             ("motion.min_heading_speed_mps", m.min_heading_speed_mps),
             ("motion.cruise_sigma_ax2_m2s4", m.cruise_sigma_ax2_m2s4),
@@ -549,7 +686,6 @@ impl EstimatorConfig {
             ("map.max_heading_diff_deg", mp.max_heading_diff_deg),
             ("map.min_direction_speed_mps", mp.min_direction_speed_mps),
             ("map.min_lane_probability", mp.min_lane_probability),
-            ("map.ground_height_m", mp.ground_height_m),
             ("map.lateral_sigma_m", mp.lateral_sigma_m),
             ("static.particles", s.particles as f64),
             ("static.spread_factor", s.spread_factor),
@@ -558,7 +694,10 @@ impl EstimatorConfig {
             ("static.blur_m2", s.blur_m2),
             ("static.smoother_sigma_a2_m2s4", s.smoother_sigma_a2_m2s4),
             ("rbpf.particles", r.particles as f64),
-            ("rbpf.sigma_c2_m2s2", r.sigma_c2_m2s2),
+            (
+                "rbpf.bias_random_walk_m2_per_s",
+                r.bias_random_walk_m2_per_s,
+            ),
             ("rbpf.bias_correlation_s", r.bias_correlation_s),
             ("rbpf.bias_prior_sigma_m", r.bias_prior_sigma_m),
             ("rbpf.alpha1", r.alpha1),
@@ -581,7 +720,12 @@ impl EstimatorConfig {
             ("groups.max_vehicles", g.max_vehicles as f64),
             ("groups.radius_m", g.radius_m),
             ("groups.lost_after_m", g.lost_after_m),
-        ]
+        ];
+        // `map.ground_height_m` is numeric when it is not "auto".
+        if let GroundHeight::Metres(h) = mp.ground_height_m {
+            v.push(("map.ground_height_m", h));
+        }
+        v
     }
 
     /// The configuration as TOML with every numeric key's range as a comment after it (what
@@ -712,10 +856,10 @@ pub const RANGES: &[KeyRange] = &[
         "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
     ),
     kr(
-        "motion.sigma_b2_m2s2",
+        "motion.clock_random_walk_m2_per_s",
         0.0,
         1e4,
-        "m^2/s^2; clock random walk up to 100 m per sqrt(s)",
+        "m^2/s; clock bias random walk up to 100 m per sqrt(s)",
     ),
     kr(
         "motion.sigma_d2_m2s4",
@@ -820,7 +964,7 @@ pub const RANGES: &[KeyRange] = &[
         "map.ground_height_m",
         -500.0,
         9000.0,
-        "m; Dead Sea shore to above the highest road",
+        "m or \"auto\" (the receivers' median height); Dead Sea shore to above the highest road",
     ),
     kr(
         "map.lateral_sigma_m",
@@ -851,10 +995,10 @@ pub const RANGES: &[KeyRange] = &[
     ),
     count("rbpf.particles", 1.0, 1e4, "particles; paper 200"),
     kr(
-        "rbpf.sigma_c2_m2s2",
+        "rbpf.bias_random_walk_m2_per_s",
         0.0,
         100.0,
-        "m^2/s^2; common-bias random walk up to 10 m per sqrt(s)",
+        "m^2/s; common-bias random walk up to 10 m per sqrt(s)",
     ),
     kr(
         "rbpf.bias_correlation_s",
@@ -997,6 +1141,52 @@ mod tests {
     }
 
     #[test]
+    fn a_renamed_key_is_refused_naming_the_new_key_and_its_line() {
+        let e =
+            EstimatorConfig::from_toml_str("seed = 3\n[motion]\nsigma_b2_m2s2 = 1.0\n", "x.toml")
+                .unwrap_err()
+                .to_string();
+        assert!(
+            e.contains("x.toml")
+                && e.contains("line 3")
+                && e.contains("motion.clock_random_walk_m2_per_s"),
+            "{e}"
+        );
+        let e = EstimatorConfig::from_toml_str("[rbpf]\nsigma_c2_m2s2 = 0.01\n", "y.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("rbpf.bias_random_walk_m2_per_s"), "{e}");
+        // The paper's per-epoch values at its 10 Hz are the per-second defaults.
+        let p = EstimatorConfig::default().paper_preset();
+        assert_eq!(
+            p.motion.clock_random_walk_m2_per_s * PAPER_DT_S,
+            1.0 * 0.1 * 0.1
+        );
+        assert_eq!(
+            p.rbpf.bias_random_walk_m2_per_s * PAPER_DT_S,
+            0.01 * 0.1 * 0.1
+        );
+    }
+
+    #[test]
+    fn ground_height_is_auto_or_a_number() {
+        let c = EstimatorConfig::from_toml_str("[map]\nground_height_m = 300\n", "x").unwrap();
+        assert_eq!(c.map.ground_height_m, GroundHeight::Metres(300.0));
+        let c = EstimatorConfig::from_toml_str("[map]\nground_height_m = \"auto\"\n", "x").unwrap();
+        assert_eq!(c.map.ground_height_m, GroundHeight::Auto);
+        let back = EstimatorConfig::from_toml_str(&c.to_toml_string(), "x").unwrap();
+        assert_eq!(back, c);
+        let e = EstimatorConfig::from_toml_str("[map]\nground_height_m = \"high\"\n", "x")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ground_height_m") && e.contains("auto"), "{e}");
+        let e = EstimatorConfig::from_toml_str("[map]\nground_height_m = 1e5\n", "x")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("map.ground_height_m"), "{e}");
+    }
+
+    #[test]
     fn unknown_field_is_an_error_naming_it() {
         let e = EstimatorConfig::from_toml_str("[rbpf]\nparticle = 3\n", "x.toml").unwrap_err();
         let m = e.to_string();
@@ -1078,8 +1268,13 @@ mod tests {
             assert!(range_of(k).is_some(), "{k} has no range");
             assert!(values.contains(&k.as_str()), "{k} is not in numeric_values");
         }
-        assert_eq!(keys.len(), RANGES.len());
-        assert_eq!(values.len(), RANGES.len());
+        // The default ground height is "auto", a number only when configured.
+        assert_eq!(c.map.ground_height_m, GroundHeight::Auto);
+        assert_eq!(keys.len() + 1, RANGES.len());
+        assert_eq!(values.len() + 1, RANGES.len());
+        let mut fixed = c.clone();
+        fixed.map.ground_height_m = 260.0.into();
+        assert_eq!(fixed.numeric_values().len(), RANGES.len());
         c.validate().unwrap();
         c.paper_preset().validate().unwrap();
         let e = EstimatorConfig::from_toml_str("[static]\njitter_m = 1e308\n", "x").unwrap_err();

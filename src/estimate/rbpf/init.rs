@@ -490,7 +490,7 @@ mod tests {
         let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
         let ctx = Context::new(proj, &s.map, s.ground_height_m);
         let mut cfg = EstimatorConfig::default();
-        cfg.map.ground_height_m = s.ground_height_m;
+        cfg.map.ground_height_m = s.ground_height_m.into();
         let mut ep = s.epochs[0].clone();
         assert!(ep.vehicles.len() >= 2);
         // Only the first vehicle sees its first satellite.

@@ -53,7 +53,7 @@ fn synthetic_filter_with(
     let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
     let ctx = Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = EstimatorConfig::default();
-    cfg.map.ground_height_m = s.ground_height_m;
+    cfg.map.ground_height_m = s.ground_height_m.into();
     tweak(&mut cfg);
     let f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
     (s, f)
@@ -161,10 +161,13 @@ fn gauss_markov_anchor_keeps_the_prior_spread_and_the_random_walk_is_the_default
     let mut cfg = EstimatorConfig::default();
     let (phi, sd) = BiasWalk::new(&cfg).transition(0.1);
     assert_eq!(phi, 1.0);
-    assert!((sd - 0.1 * cfg.rbpf.sigma_c2_m2s2.sqrt()).abs() < 1e-15);
+    assert!((sd - (0.1 * cfg.rbpf.bias_random_walk_m2_per_s).sqrt()).abs() < 1e-15);
+    // A random walk: ten steps of 0.1 s gain the variance of one step of 1 s.
+    let (_, sd1) = BiasWalk::new(&cfg).transition(1.0);
+    assert!((10.0 * sd * sd - sd1 * sd1).abs() < 1e-15, "{sd} {sd1}");
     cfg.rbpf.bias_correlation_s = 300.0;
     cfg.rbpf.bias_prior_sigma_m = 2.0;
-    cfg.rbpf.sigma_c2_m2s2 = 0.0;
+    cfg.rbpf.bias_random_walk_m2_per_s = 0.0;
     let (phi, sd) = BiasWalk::new(&cfg).transition(0.1);
     assert!((phi - (-0.1f64 / 300.0).exp()).abs() < 1e-15);
     // Stationary: a bias with variance sigma_p^2 keeps it.
@@ -456,7 +459,7 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
     let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
     let ctx = Context::new(proj, &s.map, s.ground_height_m);
     let mut cfg = EstimatorConfig::default().paper_preset();
-    cfg.map.ground_height_m = s.ground_height_m;
+    cfg.map.ground_height_m = s.ground_height_m.into();
     // A truth 30 m off every common bias: a seeding that reads it puts the biases there.
     let truth: BTreeMap<u8, f64> = s
         .initial_common_bias
