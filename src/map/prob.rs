@@ -21,11 +21,7 @@
 //! order.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
-pub use super::segment::LaneSegment;
-#[cfg(test)]
-use super::RoadMap;
-use rand::Rng;
-use rand_distr::{Distribution, StandardNormal};
+use super::segment::LaneSegment;
 use std::sync::OnceLock;
 
 /// A horizontal Gaussian: mean (net m) and covariance (m^2).
@@ -107,9 +103,6 @@ pub trait SegmentSource {
         best.map_or(default_m, |(_, z)| z)
     }
 }
-
-/// The estimators' name for the lane index.
-pub use super::index::LaneIndex as LaneSet;
 
 /// Standard normal CDF.
 #[inline]
@@ -294,37 +287,6 @@ pub fn on_centre_line_weight(
     (w.min(1.0), fit.min(1.0))
 }
 
-/// Monte Carlo estimate with `n` samples (the paper's N_m): the share of samples that fall on
-/// any admitted lane.
-pub fn on_lane_probability_mc<R: Rng + ?Sized>(
-    src: &dyn SegmentSource,
-    g: &Gaussian2,
-    dir: Option<&DirectionFilter>,
-    n: usize,
-    rng: &mut R,
-    scratch: &mut Vec<u32>,
-) -> f64 {
-    scratch.clear();
-    let r = 6.0 * g.max_sigma();
-    src.segments_near(g.mean, r, scratch);
-    let segs = src.segments();
-    scratch.retain(|&i| dir.is_none_or(|d| d.admits(&segs[i as usize])));
-    let (a, b, d) = (g.cov[0][0], g.cov[0][1], g.cov[1][1]);
-    let l11 = a.max(0.0).sqrt();
-    let l21 = if l11 > 0.0 { b / l11 } else { 0.0 };
-    let l22 = (d - l21 * l21).max(0.0).sqrt();
-    let mut hits = 0usize;
-    for _ in 0..n {
-        let z1: f64 = StandardNormal.sample(rng);
-        let z2: f64 = StandardNormal.sample(rng);
-        let p = [g.mean[0] + l11 * z1, g.mean[1] + l21 * z1 + l22 * z2];
-        if scratch.iter().any(|&i| segs[i as usize].contains(p)) {
-            hits += 1;
-        }
-    }
-    hits as f64 / n.max(1) as f64
-}
-
 /// Candidate segments the shared-sample Monte Carlo handles on its fast path.
 const MC_MAX_CANDIDATES: usize = 64;
 /// Samples per chunk of the shared-sample Monte Carlo.
@@ -466,8 +428,9 @@ pub fn lane_at<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::map::{EdgeFunction, Lane};
-    use rand::SeedableRng;
+    use crate::map::{EdgeFunction, Lane, LaneIndex, RoadMap};
+    use rand::{Rng, SeedableRng};
+    use rand_distr::{Distribution, StandardNormal};
 
     fn lane(id: &str, shape: Vec<[f64; 2]>) -> Lane {
         Lane {
@@ -495,14 +458,45 @@ mod tests {
         }
     }
 
-    fn mc(set: &LaneSet, g: &Gaussian2, dir: Option<&DirectionFilter>) -> f64 {
+    /// Reference Monte Carlo with `n` fresh samples (the paper's N_m), written plainly: the share
+    /// of samples that fall on any admitted lane.
+    fn on_lane_probability_mc<R: Rng + ?Sized>(
+        src: &dyn SegmentSource,
+        g: &Gaussian2,
+        dir: Option<&DirectionFilter>,
+        n: usize,
+        rng: &mut R,
+        scratch: &mut Vec<u32>,
+    ) -> f64 {
+        scratch.clear();
+        let r = 6.0 * g.max_sigma();
+        src.segments_near(g.mean, r, scratch);
+        let segs = src.segments();
+        scratch.retain(|&i| dir.is_none_or(|d| d.admits(&segs[i as usize])));
+        let (a, b, d) = (g.cov[0][0], g.cov[0][1], g.cov[1][1]);
+        let l11 = a.max(0.0).sqrt();
+        let l21 = if l11 > 0.0 { b / l11 } else { 0.0 };
+        let l22 = (d - l21 * l21).max(0.0).sqrt();
+        let mut hits = 0usize;
+        for _ in 0..n {
+            let z1: f64 = StandardNormal.sample(rng);
+            let z2: f64 = StandardNormal.sample(rng);
+            let p = [g.mean[0] + l11 * z1, g.mean[1] + l21 * z1 + l22 * z2];
+            if scratch.iter().any(|&i| segs[i as usize].contains(p)) {
+                hits += 1;
+            }
+        }
+        hits as f64 / n.max(1) as f64
+    }
+
+    fn mc(set: &LaneIndex, g: &Gaussian2, dir: Option<&DirectionFilter>) -> f64 {
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(3);
         on_lane_probability_mc(set, g, dir, 400_000, &mut rng, &mut Vec::new())
     }
 
     #[test]
     fn exact_equals_normal_cdf_inside_a_long_lane() {
-        let set = LaneSet::from_map(&map());
+        let set = LaneIndex::from_map(&map());
         let g = Gaussian2 {
             mean: [0.0, -1.0],
             cov: [[1.0, 0.0], [0.0, 0.25]],
@@ -529,7 +523,7 @@ mod tests {
 
     #[test]
     fn exact_agrees_with_large_monte_carlo_at_ends_and_bends() {
-        let set = LaneSet::from_map(&map());
+        let set = LaneIndex::from_map(&map());
         let cases = [
             // Straddling the lane end, correlated.
             Gaussian2 {
@@ -557,7 +551,7 @@ mod tests {
 
     #[test]
     fn shared_sample_monte_carlo_agrees_with_exact() {
-        let set = LaneSet::from_map(&map());
+        let set = LaneIndex::from_map(&map());
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
         let z: Vec<[f64; 2]> = (0..200_000)
             .map(|_| {
@@ -604,7 +598,7 @@ mod tests {
 
     #[test]
     fn centre_line_weight_is_the_kernel_expectation() {
-        let set = LaneSet::from_map(&map());
+        let set = LaneIndex::from_map(&map());
         let east = &set.segments()[0];
         // Inside a long lane, uncorrelated: the closed form by hand. n = y + 1.75 ~
         // N(0.5, 0.16), kernel sigma 0.3: sqrt(0.09 / 0.25) exp(-0.25 / 0.5).
@@ -662,7 +656,7 @@ mod tests {
             mean: [50.2, 0.4],
             cov: [[4.0, 0.5], [0.5, 0.3]],
         };
-        let (s1, s2) = (LaneSet::from_map(&one), LaneSet::from_map(&two));
+        let (s1, s2) = (LaneIndex::from_map(&one), LaneIndex::from_map(&two));
         let a = on_centre_line_weight(&s1, &g, None, 0.3, &mut Vec::new());
         let b = on_centre_line_weight(&s2, &g, None, 0.3, &mut Vec::new());
         assert!(
@@ -684,7 +678,7 @@ mod tests {
     fn height_comes_from_lane_z_or_default() {
         let mut m = map();
         m.lanes[0].z_m = vec![Some(10.0), Some(20.0)];
-        let set = LaneSet::from_map(&m);
+        let set = LaneIndex::from_map(&m);
         assert!((set.height_at([0.0, -1.75], 5.0) - 15.0).abs() < 1e-9);
         assert_eq!(set.height_at([0.0, 500.0], 5.0), 5.0);
     }

@@ -48,7 +48,8 @@ use crate::estimate::{
     CommonBiasEstimate, Context, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate,
 };
 use crate::frames::{GpsTime, NetProjection};
-use crate::map::prob::{LaneSegment, SegmentSource};
+use crate::map::prob::SegmentSource;
+use crate::map::LaneSegment;
 use rand::RngExt;
 use rayon::prelude::*;
 use std::collections::BTreeMap;

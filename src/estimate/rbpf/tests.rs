@@ -227,7 +227,7 @@ fn only_turning_junction_lanes_are_turn_segments() {
         ],
         ..Default::default()
     };
-    let set = crate::map::prob::LaneSet::from_map(&map);
+    let set = crate::map::LaneIndex::from_map(&map);
     let t = turning_segments(&set, 30.0);
     let segs = set.segments();
     assert_eq!(t.len(), segs.len());
