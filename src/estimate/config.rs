@@ -104,8 +104,10 @@ pub enum RougheningMode {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MotionConfig {
-    /// sigma_ax^2: acceleration variance along the heading (m^2/s^4). Paper 1; coopnav 10 so
-    /// that braking traffic is tracked (DESIGN.md, measured).
+    /// sigma_ax^2: acceleration variance along the heading (m^2/s^4). Paper 1; coopnav's
+    /// default is larger so that braking and accelerating traffic (several m/s^2) stays inside
+    /// the prediction. Chosen on the tuning scenarios (intersection, grid):
+    /// `coopnav reproduce --scenario intersection,grid --config FILE` measures a value.
     pub sigma_ax2_m2s4: f64,
     /// sigma_ay^2: acceleration variance across the heading (m^2/s^4). Paper 0.01.
     pub sigma_ay2_m2s4: f64,
@@ -1084,10 +1086,11 @@ pub fn range_of(key: &str) -> Option<&'static KeyRange> {
 #[serde(deny_unknown_fields, default)]
 pub struct GroupConfig {
     /// Largest number of vehicles in one group. The paper's groups are 4 vehicles; coopnav's
-    /// default 12: a group then spans streets of both directions of a grid, so the map sees
-    /// its common offset across and along (grid scenario, first 60 s, 3 estimator seeds, with
-    /// the turn noise: 4 vehicles 3.0 m RMS, 8 2.7 m, 12 1.9 m, 16 2.0 m; over 300 s 1.9 m
-    /// against 6.6 m for 4 without the turn noise). 0 turns grouping off: every vehicle in
+    /// default is larger so that a group spans streets of both directions of a grid and the
+    /// map sees its common offset across and along, while the particle set still covers the
+    /// group's hypotheses (its weights degenerate as the group grows). Chosen on the tuning
+    /// scenarios (intersection, grid): `coopnav reproduce --scenario grid --config FILE` with
+    /// `[groups] max_vehicles = N` measures a value. 0 turns grouping off: every vehicle in
     /// view is in one group (and `radius_m` is ignored).
     pub max_vehicles: usize,
     /// A newcomer joins a group only if its first single-receiver fix is within this distance
@@ -1097,9 +1100,9 @@ pub struct GroupConfig {
     pub radius_m: f64,
     /// Lost-vehicle guard (m): a vehicle whose estimate is farther than this from its
     /// single-receiver fix is taken out of its group and placed again with a fresh filter; 0
-    /// turns the guard off. 50 m: far beyond a fix's error on the shipped presets (the
-    /// per-vehicle ekf measured 4 m RMS on the grid), so only a filter that lost its vehicle
-    /// trips it.
+    /// turns the guard off. The default lies an order of magnitude beyond a single-receiver
+    /// fix's error under the shipped presets (`coopnav reproduce` reports the `spp` and `ekf`
+    /// errors), so only a filter that lost its vehicle trips it.
     pub lost_after_m: f64,
 }
 
