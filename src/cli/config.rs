@@ -5,8 +5,9 @@ use std::path::PathBuf;
 /// Arguments of `coopnav config`.
 #[derive(Debug, clap::Args)]
 pub struct ConfigArgs {
-    /// Print the configuration as TOML: the defaults, or FILE merged over them, each numeric
-    /// key with its allowed range as a comment.
+    /// Print the configuration as TOML: the defaults, or FILE merged over them, each key with a
+    /// comment (a numeric key's allowed range, its meaning, and the paper's value where it
+    /// differs from the paper preset).
     #[arg(long)]
     pub print: bool,
     /// Print the paper's preset (what `--method rbpf_paper` uses) instead of coopnav's defaults.

@@ -500,19 +500,8 @@ pub const RENAMED: &[RenamedKey] = &[
 fn renamed_key(text: &str) -> Option<(usize, &'static RenamedKey)> {
     let mut section = String::new();
     for (i, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
-            section = name.trim().to_string();
+        let Some((dotted, _)) = dotted_entry(&mut section, line) else {
             continue;
-        }
-        let Some((key, _)) = t.split_once('=') else {
-            continue;
-        };
-        let key = key.trim().trim_matches('"');
-        let dotted = if section.is_empty() {
-            key.to_string()
-        } else {
-            format!("{section}.{key}")
         };
         if let Some(r) = RENAMED.iter().find(|r| r.old == dotted) {
             return Some((i + 1, r));
@@ -520,6 +509,64 @@ fn renamed_key(text: &str) -> Option<(usize, &'static RenamedKey)> {
     }
     None
 }
+
+/// One line of flat TOML (top-level keys and `[section]` tables): a `[section]` header sets
+/// `section` and gives `None`; a `key = value` line gives the dotted key and the value's text.
+fn dotted_entry<'a>(section: &mut String, line: &'a str) -> Option<(String, &'a str)> {
+    let t = line.trim();
+    if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
+        *section = name.trim().to_string();
+        return None;
+    }
+    if t.starts_with('#') {
+        return None;
+    }
+    let (key, value) = t.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    let dotted = if section.is_empty() {
+        key.to_string()
+    } else {
+        format!("{section}.{key}")
+    };
+    Some((dotted, value.trim()))
+}
+
+/// What each non-numeric key chooses (shown by `config --print`; the numeric keys' meanings
+/// are in [`RANGES`]).
+pub const CHOICES: &[(&str, &str)] = &[
+    (
+        "motion.modes",
+        "two motion modes (cruise, manoeuvre) per vehicle in every RBPF particle",
+    ),
+    (
+        "motion.turn_manoeuvre_only",
+        "turn noise in the manoeuvre mode only (with modes)",
+    ),
+    (
+        "map.lane_probability",
+        "map weight: \"exact\", \"centre_line\" or \"monte_carlo\"",
+    ),
+    (
+        "map.use_direction",
+        "a lane counts only near the vehicle's direction of travel",
+    ),
+    (
+        "rbpf.weight",
+        "pseudo-range weight: \"exact\" joint likelihood or the \"paper\"'s product",
+    ),
+    (
+        "rbpf.resample",
+        "\"always\" or \"ess\" (below rbpf.ess_threshold)",
+    ),
+    (
+        "rbpf.init",
+        "common-bias seeding: \"map\" search or \"truth\" (needs the truth)",
+    ),
+    (
+        "rbpf.roughening_mode",
+        "\"isotropic\" or \"observed\" (per direction the map sees)",
+    ),
+];
 
 /// All estimator parameters. `[sections]` in TOML match the fields.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -730,26 +777,42 @@ impl EstimatorConfig {
         v
     }
 
-    /// The configuration as TOML with every numeric key's range as a comment after it (what
-    /// `coopnav config --print` shows; comments do not change what the text parses to).
+    /// The configuration as TOML with a comment after every key (what `coopnav config --print`
+    /// shows; comments do not change what the text parses to): a numeric key's range and
+    /// meaning, a choice's meaning ([`CHOICES`]), and `paper: VALUE` where the value differs
+    /// from this configuration's [`EstimatorConfig::paper_preset`] (the one place the paper's
+    /// values live; keys the preset keeps from the configuration never differ).
     pub fn to_annotated_toml_string(&self) -> String {
         let mut section = String::new();
+        let paper: std::collections::BTreeMap<String, String> = (self.paper_preset())
+            .to_toml_string()
+            .lines()
+            .filter_map(|l| dotted_entry(&mut section, l))
+            .map(|(k, v)| (k, v.to_string()))
+            .collect();
+        section.clear();
         let mut out = String::new();
         for line in self.to_toml_string().lines() {
             out += line;
-            let t = line.trim();
-            if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
-                section = name.to_string();
-            } else if let Some((key, _)) = t.split_once(" = ") {
-                let dotted = if section.is_empty() {
-                    key.to_string()
-                } else {
-                    format!("{section}.{key}")
-                };
-                if let Some(r) = range_of(&dotted) {
-                    out += &format!("  # {}: {}", r.interval(), r.meaning);
+            if let Some((dotted, value)) = dotted_entry(&mut section, line) {
+                let mut note = if let Some(r) = range_of(&dotted) {
+                    format!("{}: {}", r.interval(), r.meaning)
+                } else if let Some((_, meaning)) = CHOICES.iter().find(|(k, _)| *k == dotted) {
+                    meaning.to_string()
                 } else if dotted == "seed" {
-                    out += "  # any integer in [0, 2^64 - 1]";
+                    "any integer in [0, 2^64 - 1]".to_string()
+                } else {
+                    String::new()
+                };
+                if let Some(p) = paper.get(&dotted).filter(|p| p.as_str() != value) {
+                    if !note.is_empty() {
+                        note += "; ";
+                    }
+                    note += &format!("paper: {p}");
+                }
+                if !note.is_empty() {
+                    out += "  # ";
+                    out += &note;
                 }
             }
             out.push('\n');
@@ -942,7 +1005,7 @@ pub const RANGES: &[KeyRange] = &[
         "map.mc_samples",
         1.0,
         1e4,
-        "samples per vehicle and particle; paper 100",
+        "samples per vehicle and particle",
     ),
     kr(
         "map.max_heading_diff_deg",
@@ -995,7 +1058,7 @@ pub const RANGES: &[KeyRange] = &[
         1e4,
         "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
     ),
-    count("rbpf.particles", 1.0, 1e4, "particles; paper 200"),
+    count("rbpf.particles", 1.0, 1e4, "particles"),
     kr(
         "rbpf.bias_random_walk_m2_per_s",
         0.0,
@@ -1051,7 +1114,7 @@ pub const RANGES: &[KeyRange] = &[
         "rbpf.roughening_factor",
         0.0,
         10.0,
-        "factor on the spread; at most 1 for shrink and moments",
+        "factor on the common offset's spread; 0 = off",
     ),
     kr("rbpf.roughening_min_m", 0.0, 10.0, "m"),
     kr("rbpf.init_window_s", 0.0, 60.0, "s; 0 = this epoch only"),
@@ -1130,6 +1193,7 @@ impl GroupConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::BTreeMap;
 
     #[test]
     fn defaults_round_trip_through_toml() {
@@ -1286,6 +1350,74 @@ mod tests {
                 .contains("static.jitter_m = 1e308: outside its range [0, 100]"),
             "{e}"
         );
+    }
+
+    /// The dotted keys of TOML text with their values.
+    fn flat(text: &str) -> BTreeMap<String, toml::Value> {
+        let table: toml::Table = toml::from_str(text).unwrap();
+        let mut out = BTreeMap::new();
+        for (k, v) in table {
+            match v {
+                toml::Value::Table(t) => {
+                    for (k2, v2) in t {
+                        out.insert(format!("{k}.{k2}"), v2);
+                    }
+                }
+                v => {
+                    out.insert(k, v);
+                }
+            }
+        }
+        out
+    }
+
+    /// `config --print` annotates exactly the keys whose value differs from the paper preset,
+    /// with the preset's value, and every key has a comment; `--paper` (the preset itself)
+    /// annotates none; both texts load back unchanged.
+    #[test]
+    fn annotated_toml_shows_the_paper_value_exactly_where_it_differs() {
+        let c = EstimatorConfig::default();
+        let (ours, paper) = (
+            flat(&c.to_toml_string()),
+            flat(&c.paper_preset().to_toml_string()),
+        );
+        let text = c.to_annotated_toml_string();
+        let mut section = String::new();
+        let mut differing = 0;
+        for line in text.lines() {
+            let Some((key, _)) = dotted_entry(&mut section, line) else {
+                continue;
+            };
+            assert!(line.contains("  # "), "{key} has no comment: {line}");
+            let differs = ours[&key] != paper[&key];
+            assert_eq!(line.contains("paper: "), differs, "{key}: {line}");
+            if differs {
+                differing += 1;
+                let shown = line.split("paper: ").nth(1).unwrap();
+                let shown: toml::Table = toml::from_str(&format!("v = {shown}")).unwrap();
+                assert_eq!(shown["v"], paper[&key], "{key}: {line}");
+            }
+        }
+        assert_eq!(
+            differing,
+            ours.iter().filter(|(k, v)| paper[*k] != **v).count()
+        );
+        assert!(differing > 0);
+        assert!(text.contains("lane_probability = \"centre_line\"  # "));
+        assert_eq!(EstimatorConfig::from_toml_str(&text, "printed").unwrap(), c);
+        let p = c.paper_preset();
+        let text = p.to_annotated_toml_string();
+        assert!(!text.contains("paper: "), "{text}");
+        assert_eq!(EstimatorConfig::from_toml_str(&text, "printed").unwrap(), p);
+        // A key the preset keeps from the configuration is never annotated.
+        let mut own = c.clone();
+        own.static_cmm.particles = 321;
+        let line = own.to_annotated_toml_string();
+        let line = line
+            .lines()
+            .find(|l| l.starts_with("particles = 321"))
+            .unwrap();
+        assert!(!line.contains("paper: "), "{line}");
     }
 
     #[test]
