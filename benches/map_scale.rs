@@ -101,7 +101,7 @@ impl<'a> Runner<'a> {
         let ctx = Context::new(input.proj.clone(), map, input.ground_height_m);
         let method: coopnav::estimate::Method = method.parse().unwrap();
         let truth = method.needs_truth(cfg).then(|| input.truth_bias.clone());
-        build(method, ctx, cfg, truth).unwrap()
+        build(method, ctx, &cfg.validate().unwrap(), truth).unwrap()
     }
 
     fn restart(&mut self) {

@@ -73,7 +73,7 @@ impl Runner {
         build(
             method.parse().unwrap(),
             ctx,
-            cfg,
+            &cfg.validate().unwrap(),
             Some(s.initial_common_bias.clone()),
         )
         .unwrap()

@@ -820,8 +820,9 @@ impl EstimatorConfig {
         out
     }
 
-    /// Checks every value against its key's range ([`RANGES`]) and the keys against each other.
-    pub fn validate(&self) -> Result<(), ConfigError> {
+    /// Checks every value against its key's range ([`RANGES`]) and the keys against each other;
+    /// the checked configuration is the only way to a [`ValidConfig`].
+    pub fn validate(&self) -> Result<ValidConfig, ConfigError> {
         for (key, v) in self.numeric_values() {
             let r = range_of(key).expect("every numeric key has a range");
             if !r.contains(v) {
@@ -839,7 +840,42 @@ impl EstimatorConfig {
                 expected: "a probability > rbpf.alpha1 and <= 1".into(),
             });
         }
-        Ok(())
+        Ok(ValidConfig(self.clone()))
+    }
+}
+
+/// An [`EstimatorConfig`] that passed [`EstimatorConfig::validate`]: what the estimators are
+/// built from ([`crate::estimate::build`], the grouped and single RBPF), so that a
+/// configuration is checked once where it enters and never again inside.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidConfig(EstimatorConfig);
+
+impl std::ops::Deref for ValidConfig {
+    type Target = EstimatorConfig;
+    fn deref(&self) -> &EstimatorConfig {
+        &self.0
+    }
+}
+
+impl ValidConfig {
+    /// The paper's preset of this configuration ([`EstimatorConfig::paper_preset`]): valid,
+    /// since the preset sets only keys to the paper's in-range values and keeps the rest.
+    pub fn paper_preset(&self) -> ValidConfig {
+        let p = self.0.paper_preset();
+        debug_assert!(p.validate().is_ok());
+        ValidConfig(p)
+    }
+
+    /// The same configuration with another seed (every seed is valid).
+    pub fn with_seed(&self, seed: u64) -> ValidConfig {
+        let mut c = self.0.clone();
+        c.seed = seed;
+        ValidConfig(c)
+    }
+
+    /// The configuration itself.
+    pub fn into_inner(self) -> EstimatorConfig {
+        self.0
     }
 }
 

@@ -19,7 +19,7 @@ pub use rbpf::group;
 pub mod resample;
 mod single;
 
-pub use config::{ConfigError, EstimatorConfig, GroundHeight};
+pub use config::{ConfigError, EstimatorConfig, GroundHeight, ValidConfig};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};
 pub use method::Method;
 
@@ -194,16 +194,19 @@ pub trait Estimator: Send {
 pub fn build(
     method: Method,
     ctx: Context,
-    config: &EstimatorConfig,
+    config: &ValidConfig,
     truth_common_bias: Option<BTreeMap<u8, f64>>,
 ) -> Result<Box<dyn Estimator>, EstimateError> {
-    config.validate()?;
-    let config = method.effective_config(config);
+    let config = if method.uses_paper_preset() {
+        config.paper_preset()
+    } else {
+        config.clone()
+    };
     Ok(match method {
-        Method::Spp => Box::new(single::Spp::new(ctx, config)),
-        Method::Ekf => Box::new(single::EkfEstimator::new(ctx, config)),
-        Method::Static => Box::new(cmm::StaticCmm::new(ctx, config, false)),
-        Method::SmoothedStatic => Box::new(cmm::StaticCmm::new(ctx, config, true)),
+        Method::Spp => Box::new(single::Spp::new(ctx, config.into_inner())),
+        Method::Ekf => Box::new(single::EkfEstimator::new(ctx, config.into_inner())),
+        Method::Static => Box::new(cmm::StaticCmm::new(ctx, config.into_inner(), false)),
+        Method::SmoothedStatic => Box::new(cmm::StaticCmm::new(ctx, config.into_inner(), true)),
         Method::Rbpf | Method::RbpfPaper => Box::new(group::Grouped::new(
             ctx,
             config,

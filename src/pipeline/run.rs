@@ -82,7 +82,8 @@ pub fn run_loaded(
         method: method.to_string(),
         source,
     };
-    config.validate().map_err(|e| est_err(e.into()))?;
+    // The one check of the configuration on this path; the estimators take it as checked.
+    let valid = config.validate().map_err(|e| est_err(e.into()))?;
     if let Some(truth) = &logs.truth {
         check_truth_on_map(truth, &map.map).map_err(|m| input_err(&logs.dir, m))?;
     }
@@ -119,7 +120,7 @@ pub fn run_loaded(
         None
     };
     let effective = method.effective_config(config);
-    let mut est = estimate::build(method, ctx, config, truth_bias).map_err(est_err)?;
+    let mut est = estimate::build(method, ctx, &valid, truth_bias).map_err(est_err)?;
     progress.set_total(epochs.len() as u64);
     let mut sink = Collector::default();
     let t = Instant::now();

@@ -173,7 +173,7 @@ impl EmulatedScenario {
         let mut est = build(
             method.parse()?,
             self.context(),
-            &cfg,
+            &cfg.validate()?,
             Some(self.initial_common_bias.clone()),
         )?;
         let mut out = Vec::new();

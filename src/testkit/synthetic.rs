@@ -300,7 +300,7 @@ pub fn run_method(
     let mut est = estimate::build(
         method.parse()?,
         ctx,
-        &cfg,
+        &cfg.validate()?,
         Some(s.initial_common_bias.clone()),
     )?;
     let mut out: Vec<VehicleEstimate> = Vec::new();

@@ -115,7 +115,7 @@ fn rbpf_paper_needs_and_reports_the_truth() {
     let e = coopnav::estimate::build(
         coopnav::estimate::Method::RbpfPaper,
         ctx,
-        &EstimatorConfig::default(),
+        &EstimatorConfig::default().validate().unwrap(),
         None,
     );
     assert!(matches!(e, Err(EstimateError::NeedsTruth { .. })));

@@ -41,7 +41,7 @@
 //! estimates pass through unchanged. The combined sigma is optimistic where groups share a
 //! multipath-free error, and it is not used by any filter.
 use super::Rbpf;
-use crate::estimate::config::EstimatorConfig;
+use crate::estimate::config::ValidConfig;
 use crate::estimate::resample::{stream, Stream};
 use crate::estimate::single::{fix, FORGET_AFTER_S};
 use crate::estimate::{
@@ -286,7 +286,7 @@ pub struct Grouped {
     ground_height_m: f64,
     start_xy: [f64; 2],
     fix_ctx: Context,
-    cfg: EstimatorConfig,
+    cfg: ValidConfig,
     truth: Option<BTreeMap<u8, f64>>,
     method: &'static str,
     grouping: Grouping,
@@ -300,11 +300,10 @@ impl Grouped {
     /// its own seed ([`group_seed`]). `truth` as for [`Rbpf::new`].
     pub fn new(
         ctx: Context,
-        cfg: EstimatorConfig,
+        cfg: ValidConfig,
         truth: Option<BTreeMap<u8, f64>>,
         method: &'static str,
     ) -> Result<Grouped, EstimateError> {
-        cfg.validate()?;
         // Fails early exactly as the filter would (e.g. truth needed but missing).
         let Context {
             proj,
@@ -348,8 +347,7 @@ impl Grouped {
     /// Group `group`'s filter. A truth-seeded method (`rbpf_paper`) reads the truth only in
     /// the groups formed at the first epoch; a group formed later seeds from the map.
     fn filter(&self, group: u64) -> Result<Rbpf, EstimateError> {
-        let mut cfg = self.cfg.clone();
-        cfg.seed = group_seed(self.cfg.seed, group);
+        let cfg = self.cfg.with_seed(group_seed(self.cfg.seed, group));
         let mut f = Rbpf::new(self.context(), cfg, self.truth.clone(), self.method)?;
         if self.last_time.is_some() {
             f.spend_truth();
@@ -496,7 +494,7 @@ impl Estimator for Grouped {
 mod tests {
     use super::super::init::Seeding;
     use super::*;
-    use crate::estimate::VehicleEstimate;
+    use crate::estimate::{EstimatorConfig, VehicleEstimate};
     use crate::testkit::synthetic::{generate, Scenario, ScenarioParams};
 
     fn t(s: f64) -> GpsTime {
@@ -664,8 +662,10 @@ mod tests {
         base.map.ground_height_m = s.ground_height_m.into();
         let truth = Some(s.initial_common_bias.clone());
         for (cfg, method) in [(base.clone(), "rbpf"), (base.paper_preset(), "rbpf_paper")] {
-            let mut plain = Rbpf::new(ctx(&s), cfg.clone(), truth.clone(), method).unwrap();
-            let mut grouped = Grouped::new(ctx(&s), cfg, truth.clone(), method).unwrap();
+            let mut plain =
+                Rbpf::new(ctx(&s), cfg.validate().unwrap(), truth.clone(), method).unwrap();
+            let mut grouped =
+                Grouped::new(ctx(&s), cfg.validate().unwrap(), truth.clone(), method).unwrap();
             let a = run(&s, &mut plain);
             let b = run(&s, &mut grouped);
             assert_eq!(grouped.groups().len(), 1, "{method}");
@@ -682,7 +682,7 @@ mod tests {
         let cfg = base.paper_preset();
         assert_eq!(cfg.groups.lost_after_m, 0.0);
         let truth = Some(s.initial_common_bias.clone());
-        let mut g = Grouped::new(ctx(&s), cfg, truth, "rbpf_paper").unwrap();
+        let mut g = Grouped::new(ctx(&s), cfg.validate().unwrap(), truth, "rbpf_paper").unwrap();
         assert!(matches!(
             g.filter(5).unwrap().models.seeding,
             Seeding::Truth(_)
@@ -704,7 +704,7 @@ mod tests {
         cfg.rbpf.particles = 32;
         // A guard far below a fix's error trips for every vehicle at every epoch.
         cfg.groups.lost_after_m = 1e-3;
-        let mut g = Grouped::new(ctx(&s), cfg, None, "rbpf").unwrap();
+        let mut g = Grouped::new(ctx(&s), cfg.validate().unwrap(), None, "rbpf").unwrap();
         let mut out = All::default();
         for e in &s.epochs[..20] {
             g.step(e, &mut out).unwrap();
@@ -732,7 +732,7 @@ mod tests {
                 .num_threads(threads)
                 .build()
                 .unwrap();
-            let mut g = Grouped::new(ctx(&s), cfg.clone(), None, "rbpf").unwrap();
+            let mut g = Grouped::new(ctx(&s), cfg.validate().unwrap(), None, "rbpf").unwrap();
             let out = pool.install(|| run(&s, &mut g));
             assert_eq!(g.groups().len(), 4, "{:?}", g.groups());
             outs.push(out);

@@ -43,7 +43,7 @@ mod update;
 
 pub use update::Gate;
 
-use super::config::EstimatorConfig;
+use super::config::{EstimatorConfig, ValidConfig};
 use super::ekf::{self, Ekf};
 use super::geom::VehicleGeometry;
 use super::resample::{effective_sample_size, normalise_log_weights, stream, Stream};
@@ -172,11 +172,11 @@ impl Rbpf {
     /// seeds from the truth (`rbpf_paper`).
     pub fn new(
         ctx: Context,
-        cfg: EstimatorConfig,
+        cfg: ValidConfig,
         truth: Option<BTreeMap<u8, f64>>,
         method: &'static str,
     ) -> Result<Rbpf, EstimateError> {
-        cfg.validate()?;
+        let cfg = cfg.into_inner();
         let models = Models {
             gate: Gate::new(cfg.rbpf.alpha1, cfg.rbpf.alpha2, cfg.rbpf.alpha3),
             bias: predict::BiasWalk::new(&cfg),

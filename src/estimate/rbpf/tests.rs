@@ -55,7 +55,7 @@ fn synthetic_filter_with(
     let mut cfg = EstimatorConfig::default();
     cfg.map.ground_height_m = s.ground_height_m.into();
     tweak(&mut cfg);
-    let f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+    let f = Rbpf::new(ctx, cfg.validate().unwrap(), None, "rbpf").unwrap();
     (s, f)
 }
 
@@ -466,7 +466,13 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
         .iter()
         .map(|(&prn, &b)| (prn, b + 30.0))
         .collect();
-    let mut f = Rbpf::new(ctx, cfg, Some(truth.clone()), "rbpf_paper").unwrap();
+    let mut f = Rbpf::new(
+        ctx,
+        cfg.validate().unwrap(),
+        Some(truth.clone()),
+        "rbpf_paper",
+    )
+    .unwrap();
     let off_truth = |f: &Rbpf| {
         let mut d = Vec::new();
         for p in &f.parts {
