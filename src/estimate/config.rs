@@ -104,8 +104,10 @@ pub enum RougheningMode {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MotionConfig {
-    /// sigma_ax^2: acceleration variance along the heading (m^2/s^4). Paper 1; coopnav 10 so
-    /// that braking traffic is tracked (DESIGN.md, measured).
+    /// sigma_ax^2: acceleration variance along the heading (m^2/s^4). Paper 1; coopnav's
+    /// default is larger so that braking and accelerating traffic (several m/s^2) stays inside
+    /// the prediction. Chosen on the tuning scenarios (intersection, grid):
+    /// `coopnav reproduce --scenario intersection,grid --config FILE` measures a value.
     pub sigma_ax2_m2s4: f64,
     /// sigma_ay^2: acceleration variance across the heading (m^2/s^4). Paper 0.01.
     pub sigma_ay2_m2s4: f64,
@@ -498,19 +500,8 @@ pub const RENAMED: &[RenamedKey] = &[
 fn renamed_key(text: &str) -> Option<(usize, &'static RenamedKey)> {
     let mut section = String::new();
     for (i, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
-            section = name.trim().to_string();
+        let Some((dotted, _)) = dotted_entry(&mut section, line) else {
             continue;
-        }
-        let Some((key, _)) = t.split_once('=') else {
-            continue;
-        };
-        let key = key.trim().trim_matches('"');
-        let dotted = if section.is_empty() {
-            key.to_string()
-        } else {
-            format!("{section}.{key}")
         };
         if let Some(r) = RENAMED.iter().find(|r| r.old == dotted) {
             return Some((i + 1, r));
@@ -518,6 +509,64 @@ fn renamed_key(text: &str) -> Option<(usize, &'static RenamedKey)> {
     }
     None
 }
+
+/// One line of flat TOML (top-level keys and `[section]` tables): a `[section]` header sets
+/// `section` and gives `None`; a `key = value` line gives the dotted key and the value's text.
+fn dotted_entry<'a>(section: &mut String, line: &'a str) -> Option<(String, &'a str)> {
+    let t = line.trim();
+    if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
+        *section = name.trim().to_string();
+        return None;
+    }
+    if t.starts_with('#') {
+        return None;
+    }
+    let (key, value) = t.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    let dotted = if section.is_empty() {
+        key.to_string()
+    } else {
+        format!("{section}.{key}")
+    };
+    Some((dotted, value.trim()))
+}
+
+/// What each non-numeric key chooses (shown by `config --print`; the numeric keys' meanings
+/// are in [`RANGES`]).
+pub const CHOICES: &[(&str, &str)] = &[
+    (
+        "motion.modes",
+        "two motion modes (cruise, manoeuvre) per vehicle in every RBPF particle",
+    ),
+    (
+        "motion.turn_manoeuvre_only",
+        "turn noise in the manoeuvre mode only (with modes)",
+    ),
+    (
+        "map.lane_probability",
+        "map weight: \"exact\", \"centre_line\" or \"monte_carlo\"",
+    ),
+    (
+        "map.use_direction",
+        "a lane counts only near the vehicle's direction of travel",
+    ),
+    (
+        "rbpf.weight",
+        "pseudo-range weight: \"exact\" joint likelihood or the \"paper\"'s product",
+    ),
+    (
+        "rbpf.resample",
+        "\"always\" or \"ess\" (below rbpf.ess_threshold)",
+    ),
+    (
+        "rbpf.init",
+        "common-bias seeding: \"map\" search or \"truth\" (needs the truth)",
+    ),
+    (
+        "rbpf.roughening_mode",
+        "\"isotropic\" or \"observed\" (per direction the map sees)",
+    ),
+];
 
 /// All estimator parameters. `[sections]` in TOML match the fields.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -728,26 +777,42 @@ impl EstimatorConfig {
         v
     }
 
-    /// The configuration as TOML with every numeric key's range as a comment after it (what
-    /// `coopnav config --print` shows; comments do not change what the text parses to).
+    /// The configuration as TOML with a comment after every key (what `coopnav config --print`
+    /// shows; comments do not change what the text parses to): a numeric key's range and
+    /// meaning, a choice's meaning ([`CHOICES`]), and `paper: VALUE` where the value differs
+    /// from this configuration's [`EstimatorConfig::paper_preset`] (the one place the paper's
+    /// values live; keys the preset keeps from the configuration never differ).
     pub fn to_annotated_toml_string(&self) -> String {
         let mut section = String::new();
+        let paper: std::collections::BTreeMap<String, String> = (self.paper_preset())
+            .to_toml_string()
+            .lines()
+            .filter_map(|l| dotted_entry(&mut section, l))
+            .map(|(k, v)| (k, v.to_string()))
+            .collect();
+        section.clear();
         let mut out = String::new();
         for line in self.to_toml_string().lines() {
             out += line;
-            let t = line.trim();
-            if let Some(name) = t.strip_prefix('[').and_then(|t| t.strip_suffix(']')) {
-                section = name.to_string();
-            } else if let Some((key, _)) = t.split_once(" = ") {
-                let dotted = if section.is_empty() {
-                    key.to_string()
-                } else {
-                    format!("{section}.{key}")
-                };
-                if let Some(r) = range_of(&dotted) {
-                    out += &format!("  # {}: {}", r.interval(), r.meaning);
+            if let Some((dotted, value)) = dotted_entry(&mut section, line) {
+                let mut note = if let Some(r) = range_of(&dotted) {
+                    format!("{}: {}", r.interval(), r.meaning)
+                } else if let Some((_, meaning)) = CHOICES.iter().find(|(k, _)| *k == dotted) {
+                    meaning.to_string()
                 } else if dotted == "seed" {
-                    out += "  # any integer in [0, 2^64 - 1]";
+                    "any integer in [0, 2^64 - 1]".to_string()
+                } else {
+                    String::new()
+                };
+                if let Some(p) = paper.get(&dotted).filter(|p| p.as_str() != value) {
+                    if !note.is_empty() {
+                        note += "; ";
+                    }
+                    note += &format!("paper: {p}");
+                }
+                if !note.is_empty() {
+                    out += "  # ";
+                    out += &note;
                 }
             }
             out.push('\n');
@@ -755,8 +820,9 @@ impl EstimatorConfig {
         out
     }
 
-    /// Checks every value against its key's range ([`RANGES`]) and the keys against each other.
-    pub fn validate(&self) -> Result<(), ConfigError> {
+    /// Checks every value against its key's range ([`RANGES`]) and the keys against each other;
+    /// the checked configuration is the only way to a [`ValidConfig`].
+    pub fn validate(&self) -> Result<ValidConfig, ConfigError> {
         for (key, v) in self.numeric_values() {
             let r = range_of(key).expect("every numeric key has a range");
             if !r.contains(v) {
@@ -774,7 +840,42 @@ impl EstimatorConfig {
                 expected: "a probability > rbpf.alpha1 and <= 1".into(),
             });
         }
-        Ok(())
+        Ok(ValidConfig(self.clone()))
+    }
+}
+
+/// An [`EstimatorConfig`] that passed [`EstimatorConfig::validate`]: what the estimators are
+/// built from ([`crate::estimate::build`], the grouped and single RBPF), so that a
+/// configuration is checked once where it enters and never again inside.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidConfig(EstimatorConfig);
+
+impl std::ops::Deref for ValidConfig {
+    type Target = EstimatorConfig;
+    fn deref(&self) -> &EstimatorConfig {
+        &self.0
+    }
+}
+
+impl ValidConfig {
+    /// The paper's preset of this configuration ([`EstimatorConfig::paper_preset`]): valid,
+    /// since the preset sets only keys to the paper's in-range values and keeps the rest.
+    pub fn paper_preset(&self) -> ValidConfig {
+        let p = self.0.paper_preset();
+        debug_assert!(p.validate().is_ok());
+        ValidConfig(p)
+    }
+
+    /// The same configuration with another seed (every seed is valid).
+    pub fn with_seed(&self, seed: u64) -> ValidConfig {
+        let mut c = self.0.clone();
+        c.seed = seed;
+        ValidConfig(c)
+    }
+
+    /// The configuration itself.
+    pub fn into_inner(self) -> EstimatorConfig {
+        self.0
     }
 }
 
@@ -940,7 +1041,7 @@ pub const RANGES: &[KeyRange] = &[
         "map.mc_samples",
         1.0,
         1e4,
-        "samples per vehicle and particle; paper 100",
+        "samples per vehicle and particle",
     ),
     kr(
         "map.max_heading_diff_deg",
@@ -993,7 +1094,7 @@ pub const RANGES: &[KeyRange] = &[
         1e4,
         "m^2/s^4; sd 1 mm/s^2 to 100 m/s^2",
     ),
-    count("rbpf.particles", 1.0, 1e4, "particles; paper 200"),
+    count("rbpf.particles", 1.0, 1e4, "particles"),
     kr(
         "rbpf.bias_random_walk_m2_per_s",
         0.0,
@@ -1049,7 +1150,7 @@ pub const RANGES: &[KeyRange] = &[
         "rbpf.roughening_factor",
         0.0,
         10.0,
-        "factor on the spread; at most 1 for shrink and moments",
+        "factor on the common offset's spread; 0 = off",
     ),
     kr("rbpf.roughening_min_m", 0.0, 10.0, "m"),
     kr("rbpf.init_window_s", 0.0, 60.0, "s; 0 = this epoch only"),
@@ -1084,10 +1185,11 @@ pub fn range_of(key: &str) -> Option<&'static KeyRange> {
 #[serde(deny_unknown_fields, default)]
 pub struct GroupConfig {
     /// Largest number of vehicles in one group. The paper's groups are 4 vehicles; coopnav's
-    /// default 12: a group then spans streets of both directions of a grid, so the map sees
-    /// its common offset across and along (grid scenario, first 60 s, 3 estimator seeds, with
-    /// the turn noise: 4 vehicles 3.0 m RMS, 8 2.7 m, 12 1.9 m, 16 2.0 m; over 300 s 1.9 m
-    /// against 6.6 m for 4 without the turn noise). 0 turns grouping off: every vehicle in
+    /// default is larger so that a group spans streets of both directions of a grid and the
+    /// map sees its common offset across and along, while the particle set still covers the
+    /// group's hypotheses (its weights degenerate as the group grows). Chosen on the tuning
+    /// scenarios (intersection, grid): `coopnav reproduce --scenario grid --config FILE` with
+    /// `[groups] max_vehicles = N` measures a value. 0 turns grouping off: every vehicle in
     /// view is in one group (and `radius_m` is ignored).
     pub max_vehicles: usize,
     /// A newcomer joins a group only if its first single-receiver fix is within this distance
@@ -1097,9 +1199,9 @@ pub struct GroupConfig {
     pub radius_m: f64,
     /// Lost-vehicle guard (m): a vehicle whose estimate is farther than this from its
     /// single-receiver fix is taken out of its group and placed again with a fresh filter; 0
-    /// turns the guard off. 50 m: far beyond a fix's error on the shipped presets (the
-    /// per-vehicle ekf measured 4 m RMS on the grid), so only a filter that lost its vehicle
-    /// trips it.
+    /// turns the guard off. The default lies an order of magnitude beyond a single-receiver
+    /// fix's error under the shipped presets (`coopnav reproduce` reports the `spp` and `ekf`
+    /// errors), so only a filter that lost its vehicle trips it.
     pub lost_after_m: f64,
 }
 
@@ -1127,6 +1229,7 @@ impl GroupConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::BTreeMap;
 
     #[test]
     fn defaults_round_trip_through_toml() {
@@ -1283,6 +1386,74 @@ mod tests {
                 .contains("static.jitter_m = 1e308: outside its range [0, 100]"),
             "{e}"
         );
+    }
+
+    /// The dotted keys of TOML text with their values.
+    fn flat(text: &str) -> BTreeMap<String, toml::Value> {
+        let table: toml::Table = toml::from_str(text).unwrap();
+        let mut out = BTreeMap::new();
+        for (k, v) in table {
+            match v {
+                toml::Value::Table(t) => {
+                    for (k2, v2) in t {
+                        out.insert(format!("{k}.{k2}"), v2);
+                    }
+                }
+                v => {
+                    out.insert(k, v);
+                }
+            }
+        }
+        out
+    }
+
+    /// `config --print` annotates exactly the keys whose value differs from the paper preset,
+    /// with the preset's value, and every key has a comment; `--paper` (the preset itself)
+    /// annotates none; both texts load back unchanged.
+    #[test]
+    fn annotated_toml_shows_the_paper_value_exactly_where_it_differs() {
+        let c = EstimatorConfig::default();
+        let (ours, paper) = (
+            flat(&c.to_toml_string()),
+            flat(&c.paper_preset().to_toml_string()),
+        );
+        let text = c.to_annotated_toml_string();
+        let mut section = String::new();
+        let mut differing = 0;
+        for line in text.lines() {
+            let Some((key, _)) = dotted_entry(&mut section, line) else {
+                continue;
+            };
+            assert!(line.contains("  # "), "{key} has no comment: {line}");
+            let differs = ours[&key] != paper[&key];
+            assert_eq!(line.contains("paper: "), differs, "{key}: {line}");
+            if differs {
+                differing += 1;
+                let shown = line.split("paper: ").nth(1).unwrap();
+                let shown: toml::Table = toml::from_str(&format!("v = {shown}")).unwrap();
+                assert_eq!(shown["v"], paper[&key], "{key}: {line}");
+            }
+        }
+        assert_eq!(
+            differing,
+            ours.iter().filter(|(k, v)| paper[*k] != **v).count()
+        );
+        assert!(differing > 0);
+        assert!(text.contains("lane_probability = \"centre_line\"  # "));
+        assert_eq!(EstimatorConfig::from_toml_str(&text, "printed").unwrap(), c);
+        let p = c.paper_preset();
+        let text = p.to_annotated_toml_string();
+        assert!(!text.contains("paper: "), "{text}");
+        assert_eq!(EstimatorConfig::from_toml_str(&text, "printed").unwrap(), p);
+        // A key the preset keeps from the configuration is never annotated.
+        let mut own = c.clone();
+        own.static_cmm.particles = 321;
+        let line = own.to_annotated_toml_string();
+        let line = line
+            .lines()
+            .find(|l| l.starts_with("particles = 321"))
+            .unwrap();
+        assert!(!line.contains("paper: "), "{line}");
     }
 
     #[test]

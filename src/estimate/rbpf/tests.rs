@@ -55,7 +55,7 @@ fn synthetic_filter_with(
     let mut cfg = EstimatorConfig::default();
     cfg.map.ground_height_m = s.ground_height_m.into();
     tweak(&mut cfg);
-    let f = Rbpf::new(ctx, cfg, None, "rbpf").unwrap();
+    let f = Rbpf::new(ctx, cfg.validate().unwrap(), None, "rbpf").unwrap();
     (s, f)
 }
 
@@ -227,7 +227,7 @@ fn only_turning_junction_lanes_are_turn_segments() {
         ],
         ..Default::default()
     };
-    let set = crate::map::prob::LaneSet::from_map(&map);
+    let set = crate::map::LaneIndex::from_map(&map);
     let t = turning_segments(&set, 30.0);
     let segs = set.segments();
     assert_eq!(t.len(), segs.len());
@@ -466,7 +466,13 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
         .iter()
         .map(|(&prn, &b)| (prn, b + 30.0))
         .collect();
-    let mut f = Rbpf::new(ctx, cfg, Some(truth.clone()), "rbpf_paper").unwrap();
+    let mut f = Rbpf::new(
+        ctx,
+        cfg.validate().unwrap(),
+        Some(truth.clone()),
+        "rbpf_paper",
+    )
+    .unwrap();
     let off_truth = |f: &Rbpf| {
         let mut d = Vec::new();
         for p in &f.parts {
