@@ -5,7 +5,7 @@ use super::{plural, progress_bar};
 use coopnav::estimate::Method;
 use coopnav::output::{OutputKind, OutputSet};
 use coopnav::pipeline::{reproduce, ReproduceOptions, ScenarioInput, DEFAULT_SEEDS, PAPER_PRESETS};
-use coopnav::score::{render_suite_text, Report, PAPER_TABLE2};
+use coopnav::score::{paper_table2, render_suite_text, Report};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -130,10 +130,7 @@ fn paper_figure(noise_model: &str, m: &str) -> Option<f64> {
         Ok(Method::Rbpf) => return None,
         _ => m,
     };
-    PAPER_TABLE2
-        .iter()
-        .find(|(n, mm, _)| *n == noise_model && *mm == paper_name)
-        .map(|(_, _, v)| *v)
+    paper_table2(noise_model, paper_name)
 }
 
 /// coopnav's horizontal RMS per (noise model, method), with the paper's Table 2 beside it when
@@ -141,11 +138,7 @@ fn paper_figure(noise_model: &str, m: &str) -> Option<f64> {
 /// Over several seeds a cell is mean ± std; over one it is the one value.
 pub fn table2(r: &Report, paper: bool) -> String {
     let mut s = String::new();
-    let cell = |nm: &str, m: &str| {
-        r.results
-            .iter()
-            .find(|x| x.noise_model == nm && x.method == m)
-    };
+    let cell = |nm: &str, m: &str| r.row(nm, m);
     let seeds = r.seeds.len();
     let over = if seeds == 1 {
         "one seed".to_string()

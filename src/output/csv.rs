@@ -48,6 +48,10 @@ pub const METRE_DECIMALS: usize = 4;
 pub const DEGREE_DECIMALS: usize = 9;
 /// Significant digits of covariance entries (m^2).
 pub const COVARIANCE_DIGITS: usize = 6;
+/// Decimal places of the mean count of rejected pseudo-ranges.
+const REJECTED_DECIMALS: usize = 3;
+/// Decimal places of the effective sample size.
+const ESS_DECIMALS: usize = 2;
 
 /// `v` with `decimals` decimal places, trailing zeros (and a bare point) removed, and no
 /// negative zero: `260`, `-3.0552`.
@@ -103,13 +107,13 @@ pub fn as_written(e: &VehicleEstimate) -> VehicleEstimate {
             .cov_xy_m2
             .map(|v| significant(v, COVARIANCE_DIGITS).parse().unwrap_or(v)),
         diag: Diagnostics {
-            rejected_sats: fixed(e.diag.rejected_sats, 3)
+            rejected_sats: fixed(e.diag.rejected_sats, REJECTED_DECIMALS)
                 .parse()
                 .unwrap_or(e.diag.rejected_sats),
             effective_sample_size: e
                 .diag
                 .effective_sample_size
-                .map(|v| fixed(v, 2).parse().unwrap_or(v)),
+                .map(|v| fixed(v, ESS_DECIMALS).parse().unwrap_or(v)),
             ..e.diag.clone()
         },
         ..e.clone()
@@ -198,10 +202,10 @@ pub fn format_estimates_csv<W: Write>(
             c[3],
             quote(e.lane.as_deref().unwrap_or("")),
             e.diag.used_sats,
-            fixed(e.diag.rejected_sats, 3),
+            fixed(e.diag.rejected_sats, REJECTED_DECIMALS),
             e.diag
                 .effective_sample_size
-                .map(|v| fixed(v, 2))
+                .map(|v| fixed(v, ESS_DECIMALS))
                 .unwrap_or_default(),
             e.diag.reseeded,
             e.diag.uses_truth,

@@ -10,8 +10,8 @@
 //! figures (`epochs_per_s`) are left out so that the page depends on the inputs alone.
 use super::metrics::{Metrics, ScoreError};
 use super::report::{
-    method_rank, noise_rank, MeanStd, Report, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
-    PAPER_SCENARIO, PAPER_TABLE2,
+    method_rank, noise_rank, paper_table2, MeanStd, Report, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
+    PAPER_SCENARIO,
 };
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -182,12 +182,9 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
             (PAPER_MULTIPATH, "multipath included"),
         ] {
             let paper = |m: &str| {
-                PAPER_TABLE2
-                    .iter()
-                    .find(|(n, mm, _)| *n == nm && *mm == m)
-                    .map_or("<td>–</td>".into(), |(_, _, v)| {
-                        format!("<td class=\"paper\">{v:.2}</td>")
-                    })
+                paper_table2(nm, m).map_or("<td>–</td>".into(), |v| {
+                    format!("<td class=\"paper\">{v:.2}</td>")
+                })
             };
             let ours = |m: &str| match row_index(nm, m) {
                 Some(i) => cell_ms(

@@ -35,9 +35,9 @@ pub use metrics::{
 };
 pub use plots::{render_all, PlotData, PlotOptions};
 pub use report::{
-    aggregate, build_report, merge, method_rank, noise_rank, read_report, render_markdown,
-    write_report, MeanStd, Report, ReportMeta, ResultRow, PAPER_MULTIPATH, PAPER_MULTIPATH_FREE,
-    PAPER_SCENARIO, PAPER_TABLE2,
+    aggregate, build_report, merge, method_rank, noise_rank, paper_table2, read_report,
+    render_markdown, write_report, MeanStd, Report, ReportMeta, ResultRow, PAPER_MULTIPATH,
+    PAPER_MULTIPATH_FREE, PAPER_SCENARIO, PAPER_TABLE2,
 };
 pub use suite::{render_suite_markdown, render_suite_text, write_suite_report, SuiteReport};
 

@@ -31,6 +31,14 @@ pub const PAPER_TABLE2: [(&str, &str, f64); 6] = [
     (PAPER_MULTIPATH, "rbpf", 0.68),
 ];
 
+/// The paper's Table 2 figure of (noise model, method as the paper names it), if it has one.
+pub fn paper_table2(noise_model: &str, paper_method: &str) -> Option<f64> {
+    PAPER_TABLE2
+        .iter()
+        .find(|(n, m, _)| *n == noise_model && *m == paper_method)
+        .map(|(_, _, v)| *v)
+}
+
 /// The order methods are listed in (others follow alphabetically).
 pub const METHOD_ORDER: [&str; 6] = [
     "spp",
@@ -167,6 +175,15 @@ pub struct Report {
     pub results: Vec<ResultRow>,
     /// One row per (noise model, method, run).
     pub runs: Vec<RunRow>,
+}
+
+impl Report {
+    /// The result row of (noise model, method), if it was scored.
+    pub fn row(&self, noise_model: &str, method: &str) -> Option<&ResultRow> {
+        self.results
+            .iter()
+            .find(|x| x.noise_model == noise_model && x.method == method)
+    }
 }
 
 /// What the caller knows about the runs.
@@ -396,11 +413,7 @@ pub fn render_markdown(r: &Report) -> String {
         r.warmup_s,
         r.time_tolerance_s
     );
-    let row = |nm: &str, m: &str| {
-        r.results
-            .iter()
-            .find(|x| x.noise_model == nm && x.method == m)
-    };
+    let row = |nm: &str, m: &str| r.row(nm, m);
 
     // Table 2, for the paper's scenario only.
     if r.scenario == PAPER_SCENARIO {
@@ -424,12 +437,7 @@ pub fn render_markdown(r: &Report) -> String {
             (PAPER_MULTIPATH_FREE, "multipath free"),
             (PAPER_MULTIPATH, "multipath included"),
         ] {
-            let paper = |m: &str| {
-                PAPER_TABLE2
-                    .iter()
-                    .find(|(n, mm, _)| *n == nm && *mm == m)
-                    .map_or("–".into(), |(_, _, v)| format!("{v:.2}"))
-            };
+            let paper = |m: &str| paper_table2(nm, m).map_or("–".into(), |v| format!("{v:.2}"));
             let ours = |m: &str| {
                 row(nm, m).map_or("–".into(), |x| fmt_ms(x.horizontal_rms_m, 2, x.runs))
             };

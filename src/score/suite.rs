@@ -150,13 +150,8 @@ impl SuiteReport {
             return None;
         }
         v.sort_by(f64::total_cmp);
-        let n = v.len();
-        let median = if n % 2 == 1 {
-            v[n / 2]
-        } else {
-            0.5 * (v[n / 2 - 1] + v[n / 2])
-        };
-        (median > 0.0).then(|| v[n - 1] / median)
+        let median = super::percentile_sorted(&v, 0.5);
+        (median > 0.0).then(|| v[v.len() - 1] / median)
     }
 }
 
