@@ -100,7 +100,10 @@ pub enum RougheningMode {
     Observed,
 }
 
-/// Motion model of the per-vehicle EKFs (paper eq. for R_t).
+/// Motion model of the per-vehicle EKFs (paper eq. for R_t). The acceleration variances
+/// (`*_m2s4`) are the paper's, for an acceleration held over its 0.1 s epoch; over another
+/// interval dt they are scaled by 0.1 s / dt ([`crate::estimate::ekf::process_noise`]), so a
+/// log at 1 Hz diffuses the velocity as much per second as one at 10 Hz.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MotionConfig {
@@ -109,7 +112,11 @@ pub struct MotionConfig {
     /// the prediction. Chosen on the tuning scenarios (intersection, grid):
     /// `coopnav reproduce --scenario intersection,grid --config FILE` measures a value.
     pub sigma_ax2_m2s4: f64,
-    /// sigma_ay^2: acceleration variance across the heading (m^2/s^4). Paper 0.01.
+    /// sigma_ay^2: acceleration variance across the heading (m^2/s^4). Paper 0.01; coopnav's
+    /// default 1, so that a curve's centripetal acceleration (v^2 / r: 2.3 m/s^2 on a 400 m
+    /// curve at 30 m/s) and a lane change stay inside the prediction. With 0.01 the EKF cannot
+    /// turn with the road: it lags across the lane on every curve and its gate then rejects
+    /// the pseudo-ranges that would pull it back.
     pub sigma_ay2_m2s4: f64,
     /// Clock bias random walk: the variance the receiver clock bias gains per second
     /// (m^2/s), whatever the epoch interval. The paper's per-epoch sigma_b^2 dt^2 (sigma_b^2 =
@@ -155,8 +162,8 @@ pub struct MotionConfig {
 impl Default for MotionConfig {
     fn default() -> Self {
         MotionConfig {
-            sigma_ax2_m2s4: 10.0,
-            sigma_ay2_m2s4: 0.01,
+            sigma_ax2_m2s4: 30.0,
+            sigma_ay2_m2s4: 1.0,
             clock_random_walk_m2_per_s: PAPER_DT_S * 1.0,
             sigma_d2_m2s4: 1.0,
             min_heading_speed_mps: 0.5,
@@ -180,9 +187,12 @@ pub struct MeasurementConfig {
     pub sigma_z2_m2: f64,
     /// Satellites below this elevation are not used (deg).
     pub elevation_mask_deg: f64,
-    /// Elevation-dependent part of the pseudo-range error for the RBPF (coopnav option; 0 =
-    /// off, the paper): the variance is sigma_z^2 + (s0 exp(-el / scale))^2, the usual
-    /// exponential model of multipath and residual atmosphere at low elevation. s0 (m).
+    /// Elevation-dependent part of the pseudo-range error for the RBPF (coopnav; 0 = off, the
+    /// paper): the variance is sigma_z^2 + (s0 exp(-el / scale))^2, the usual exponential
+    /// model of multipath and residual atmosphere at low elevation. s0 (m). Default 10 (a
+    /// satellite at 15 deg has sigma 3.8 m, one at 60 deg 1.0 m), chosen on the tuning
+    /// scenarios: real receivers' low satellites are worse, and a filter that trusts them as
+    /// much as the zenith loses lock on them.
     pub elevation_sigma0_m: f64,
     /// Elevation scale of that model (deg).
     pub elevation_scale_deg: f64,
@@ -193,7 +203,7 @@ impl Default for MeasurementConfig {
         MeasurementConfig {
             sigma_z2_m2: 1.0,
             elevation_mask_deg: 5.0,
-            elevation_sigma0_m: 0.0,
+            elevation_sigma0_m: 10.0,
             elevation_scale_deg: 15.0,
         }
     }
@@ -416,8 +426,9 @@ pub struct RbpfConfig {
     /// Shape of the roughening: `isotropic` (factor x the set's common-offset spread in every
     /// direction) or `observed` (per principal direction, no more than the spread the map
     /// weight removed there this epoch, so an offset the map cannot see is not inflated).
-    /// Default `isotropic`, for a group whose streets let the map see the offset in every
-    /// direction; `observed` is for groups that often share one straight street.
+    /// Default `observed`: isotropic roughening inflates the common offset epoch after epoch
+    /// along any direction the map cannot see (a group on one straight street or motorway),
+    /// and the whole group's estimate drifts along the road.
     pub roughening_mode: RougheningMode,
     /// Map initialisation: the group's epochs of the last `init_window_s` seconds (the current
     /// one included) feed the robust per-satellite residual mean and the map search of the
@@ -456,7 +467,7 @@ impl Default for RbpfConfig {
             init_spread_m: 1.0,
             roughening_factor: 1.0,
             roughening_min_m: 0.01,
-            roughening_mode: RougheningMode::Isotropic,
+            roughening_mode: RougheningMode::Observed,
             init_window_s: 2.0,
             lock_window_s: 2.0,
             lock_max_rejected: 0.4,

@@ -9,6 +9,7 @@
 //! column is 1, not the text's 0). Updates use the Joseph form.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
+use super::config::PAPER_DT_S;
 use nalgebra::{SMatrix, SVector};
 
 /// The 6-state vector.
@@ -57,15 +58,22 @@ pub struct ProcessNoise {
 
 /// The paper's R_t (eq. 5) for heading taken from velocity (vx, vy), over `dt_s`, with the
 /// clock bias's random-walk term q dt in place of the paper's per-epoch sigma_b^2 dt^2.
+///
+/// The acceleration variances (and the clock drift's) are the paper's, held over its epoch
+/// of [`PAPER_DT_S`]; over another interval they are scaled by `PAPER_DT_S / dt_s`, so that
+/// the velocity's variance grows by sigma^2 x 0.1 s per second at any log rate (a white-noise
+/// acceleration of that spectral density). The paper's per-epoch form gains sigma^2 dt per
+/// second instead, ten times more at 1 Hz than at its 10 Hz.
 pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64) -> Cov {
     let sp = (vx * vx + vy * vy).sqrt();
-    let sa = q.sigma_ax2_m2s4;
+    let per_epoch = if dt_s > 0.0 { PAPER_DT_S / dt_s } else { 0.0 };
+    let sa = q.sigma_ax2_m2s4 * per_epoch;
     // 2x2 acceleration covariance in (x, y).
     let (axx, axy, ayy) = if sp < q.min_heading_speed_mps || !sp.is_finite() {
         (sa, 0.0, sa)
     } else {
         let (c, s) = (vx / sp, vy / sp);
-        let sc = q.sigma_ay2_m2s4;
+        let sc = q.sigma_ay2_m2s4 * per_epoch;
         (
             sa * c * c + sc * s * s,
             (sa - sc) * c * s,
@@ -87,10 +95,11 @@ pub fn process_noise(q: &ProcessNoise, vx: f64, vy: f64, dt_s: f64) -> Cov {
             r[(vi, vj)] = a[i][j] * f2;
         }
     }
-    r[(IB, IB)] = q.sigma_d2_m2s4 * f4 + q.clock_random_walk_m2_per_s * dt_s;
-    r[(IB, ID)] = q.sigma_d2_m2s4 * f3;
-    r[(ID, IB)] = q.sigma_d2_m2s4 * f3;
-    r[(ID, ID)] = q.sigma_d2_m2s4 * f2;
+    let sd = q.sigma_d2_m2s4 * per_epoch;
+    r[(IB, IB)] = sd * f4 + q.clock_random_walk_m2_per_s * dt_s;
+    r[(IB, ID)] = sd * f3;
+    r[(ID, IB)] = sd * f3;
+    r[(ID, ID)] = sd * f2;
     r
 }
 
@@ -248,6 +257,34 @@ mod tests {
         // 45 degrees: off-diagonal (sax - say)/2 * dt^4/4.
         let r = process_noise(&q(), 1.0, 1.0, dt);
         assert!((r[(IX, IY)] - 0.99 / 2.0 * 0.0001 / 4.0).abs() < 1e-15);
+    }
+
+    /// The velocity gains the same variance over a second from ten predictions of 0.1 s as
+    /// from one of 1 s, and so does the clock drift.
+    #[test]
+    fn velocity_diffusion_does_not_depend_on_the_epoch_interval() {
+        let s0 = Ekf {
+            x: State::from_column_slice(&[0.0, 3.0, 0.0, 4.0, 0.0, 0.0]),
+            p: Cov::zeros(),
+        };
+        let mut fine = s0;
+        for _ in 0..10 {
+            fine = predict(&fine, &q(), 0.1);
+        }
+        let coarse = predict(&s0, &q(), 1.0);
+        for k in [IVX, IVY, ID] {
+            let (a, b) = (fine.p[(k, k)], coarse.p[(k, k)]);
+            assert!(
+                (a - b).abs() < 1e-9 * b.abs().max(1.0),
+                "state {k}: {a} vs {b}"
+            );
+        }
+        // And it is sigma^2 x 0.1 s per second: along the heading (3, 4)/5, sigma_ax^2 = 1.
+        let along = (9.0 * coarse.p[(IVX, IVX)]
+            + 24.0 * coarse.p[(IVX, IVY)]
+            + 16.0 * coarse.p[(IVY, IVY)])
+            / 25.0;
+        assert!((along - 0.1).abs() < 1e-12, "{along}");
     }
 
     /// The clock bias's random walk gains the same variance over a second whether it is

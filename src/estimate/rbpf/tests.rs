@@ -149,8 +149,10 @@ fn observed_roughening_leaves_an_unweighted_offset_alone() {
         (before, trace(&f))
     };
     let (b, a) = spread_growth(RougheningMode::Observed);
-    // Only the floor's jitter (0.01 m per axis) is added: 2e-4 m^2 expected.
-    assert!((a - b).abs() < 1e-3 && b > 1e-3, "{b} -> {a}");
+    // Only the floor's jitter (0.01 m per axis) is added: 2e-4 m^2 expected, plus the sample
+    // covariance of the jitter with the offsets (about 2 x 0.01 x sqrt(b / n) per axis, a few
+    // 1e-3 for b near 0.5 m^2): well within 1 % of b, where isotropic roughening doubles it.
+    assert!((a - b).abs() < 0.01 * b && b > 1e-3, "{b} -> {a}");
     let (b, a) = spread_growth(RougheningMode::Isotropic);
     // Isotropic: factor 1 x the spread, the variance about doubles.
     assert!(a > 1.5 * b, "{b} -> {a}");
@@ -180,6 +182,10 @@ fn gauss_markov_anchor_keeps_the_prior_spread_and_the_random_walk_is_the_default
 #[test]
 fn elevation_model_adds_variance_at_low_elevation_only_when_on() {
     let mut cfg = EstimatorConfig::default();
+    // On by default: s0 = 10 m, scale 15 deg.
+    let at15 = pseudorange_variance_m2(&cfg, 15f64.to_radians());
+    assert!((at15 - (1.0 + (10.0 * (-1.0f64).exp()).powi(2))).abs() < 1e-12);
+    cfg.measurement.elevation_sigma0_m = 0.0;
     assert_eq!(pseudorange_variance_m2(&cfg, 0.1), 1.0);
     cfg.measurement.elevation_sigma0_m = 3.0;
     cfg.measurement.elevation_scale_deg = 15.0;
