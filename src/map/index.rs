@@ -34,6 +34,8 @@ use super::segment::{lane_segments, LaneSegment, SegmentProjection};
 use super::RoadMap;
 use rstar::primitives::{GeomWithData, Rectangle};
 use rstar::{RTree, AABB};
+use std::cell::RefCell;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// A segment's lane-area box in the R-tree, with the segment id.
 type SegmentBox = GeomWithData<Rectangle<[f64; 2]>, u32>;
@@ -52,6 +54,31 @@ pub struct LaneIndex {
     tree: RTree<SegmentBox>,
     /// Uniform grid of the same boxes, for the distance to the nearest lane.
     grid: Grid,
+    /// Identity of the indexed contents (a clone shares it): the key of the per-thread
+    /// neighbourhood cache of [`LaneIndex::segments_near`].
+    id: u64,
+}
+
+/// Source of [`LaneIndex::id`]s.
+static NEXT_INDEX_ID: AtomicU64 = AtomicU64::new(0);
+
+/// Neighbourhoods each thread remembers ([`LaneIndex::segments_near`]): at least the vehicles
+/// of one filter group, whose particles query in turn.
+const NEAR_CACHE_ENTRIES: usize = 16;
+
+/// One remembered neighbourhood: every segment whose box comes within `radius_m` of `centre`
+/// (the tree's answer, ascending) in index `index`.
+#[derive(Debug)]
+struct NearEntry {
+    index: u64,
+    centre: [f64; 2],
+    radius_m: f64,
+    ids: Vec<u32>,
+}
+
+thread_local! {
+    /// This thread's neighbourhoods and the slot the next new one replaces.
+    static NEAR_CACHE: RefCell<(Vec<NearEntry>, usize)> = const { RefCell::new((Vec::new(), 0)) };
 }
 
 impl LaneIndex {
@@ -88,6 +115,7 @@ impl LaneIndex {
             lane_start,
             lane_ids: map.lanes.iter().map(|l| l.id.clone()).collect(),
             tree,
+            id: NEXT_INDEX_ID.fetch_add(1, Ordering::Relaxed),
         }
     }
 
@@ -119,11 +147,76 @@ impl LaneIndex {
     /// within `radius_m` of `p` along each axis, ascending: every segment whose lane area is
     /// within `radius_m` of `p`, and a few more that the caller's exact test removes. Nothing
     /// for a non-finite point or radius. Reuse `out` and the query does not allocate.
+    ///
+    /// Queries come in neighbourhoods (a filter's particles ask about one vehicle in turn), so
+    /// each thread remembers the tree's answer for a few wider discs ([`NEAR_CACHE_ENTRIES`]);
+    /// a query inside one is answered by the same box test on that shorter list, which gives
+    /// the same ids in the same order as the tree would.
     pub fn segments_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>) {
         out.clear();
         if !(p[0].is_finite() && p[1].is_finite() && !radius_m.is_nan()) {
             return;
         }
+        let cover_m = 1.5 * radius_m.max(0.0) + 5.0;
+        if !cover_m.is_finite() {
+            return self.tree_near(p, radius_m, out);
+        }
+        NEAR_CACHE.with_borrow_mut(|(entries, next)| {
+            let hit = entries.iter().find(|e| {
+                // Rounding slack of the two box tests (m).
+                let slack = 1e-6 + 1e-9 * (e.centre[0].abs() + e.centre[1].abs() + e.radius_m);
+                e.index == self.id
+                    && (p[0] - e.centre[0]).abs().max((p[1] - e.centre[1]).abs()) + radius_m
+                        <= e.radius_m - slack
+            });
+            if let Some(e) = hit {
+                out.extend(
+                    e.ids
+                        .iter()
+                        .copied()
+                        .filter(|&i| self.box_within(i, p, radius_m)),
+                );
+                return;
+            }
+            let mut ids = if entries.len() < NEAR_CACHE_ENTRIES {
+                Vec::new()
+            } else {
+                std::mem::take(&mut entries[*next].ids)
+            };
+            self.tree_near(p, cover_m, &mut ids);
+            out.extend(
+                ids.iter()
+                    .copied()
+                    .filter(|&i| self.box_within(i, p, radius_m)),
+            );
+            let e = NearEntry {
+                index: self.id,
+                centre: p,
+                radius_m: cover_m,
+                ids,
+            };
+            if entries.len() < NEAR_CACHE_ENTRIES {
+                entries.push(e);
+            } else {
+                entries[*next] = e;
+                *next = (*next + 1) % NEAR_CACHE_ENTRIES;
+            }
+        });
+    }
+
+    /// Whether segment `i`'s box comes within `radius_m` of `p` along each axis.
+    #[inline]
+    fn box_within(&self, i: u32, p: [f64; 2], radius_m: f64) -> bool {
+        let b = &self.boxes[i as usize];
+        p[0] >= b[0] - radius_m
+            && p[0] <= b[2] + radius_m
+            && p[1] >= b[1] - radius_m
+            && p[1] <= b[3] + radius_m
+    }
+
+    /// [`LaneIndex::segments_near`] from the tree (finite `p`, radius not NaN).
+    fn tree_near(&self, p: [f64; 2], radius_m: f64, out: &mut Vec<u32>) {
+        out.clear();
         // The tree finds boxes meeting a slightly larger square; the test on the stored box
         // then decides, so the set is exactly "box within radius_m" however the tree rounds.
         let r = radius_m.max(0.0);
@@ -136,12 +229,7 @@ impl LaneIndex {
             .tree
             .locate_in_envelope_intersecting(AABB::from_corners(lo, hi))
         {
-            let b = &self.boxes[hit.data as usize];
-            if p[0] >= b[0] - radius_m
-                && p[0] <= b[2] + radius_m
-                && p[1] >= b[1] - radius_m
-                && p[1] <= b[3] + radius_m
-            {
+            if self.box_within(hit.data, p, radius_m) {
                 out.push(hit.data);
             }
         }
@@ -401,6 +489,40 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// Queries in neighbourhoods (the per-thread cache answers most of them) over two indexes
+    /// in turn, one a clone, give exactly the box test over every segment, in id order.
+    #[test]
+    fn neighbourhood_queries_answer_as_the_tree_does() {
+        let mut rng = StdRng::seed_from_u64(11);
+        let a = LaneIndex::from_map(&random_map(&mut rng, 120));
+        let b = LaneIndex::from_map(&random_map(&mut rng, 120));
+        let c = a.clone();
+        let mut buf = Vec::new();
+        let centres: Vec<[f64; 2]> = (0..20)
+            .map(|_| {
+                [
+                    rng.random_range(-300.0..300.0),
+                    rng.random_range(-300.0..300.0),
+                ]
+            })
+            .collect();
+        for q in 0..20_000 {
+            let idx = [&a, &b, &c][q % 3];
+            let c0 = centres[(q / 3) % centres.len()];
+            let p = [
+                c0[0] + rng.random_range(-8.0..8.0),
+                c0[1] + rng.random_range(-8.0..8.0),
+            ];
+            let r = rng.random_range(0.0..30.0);
+            idx.segments_near(p, r, &mut buf);
+            let want: Vec<u32> = (idx.segments().iter())
+                .filter(|s| idx.box_within(s.id, p, r))
+                .map(|s| s.id)
+                .collect();
+            assert_eq!(buf, want, "q {q}");
         }
     }
 }

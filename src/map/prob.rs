@@ -104,10 +104,39 @@ pub trait SegmentSource {
     }
 }
 
-/// Standard normal CDF.
+/// Standard normal CDF, 0.5 erfc(-x / sqrt 2).
+///
+/// Where statrs' erfc is 2 or 0 in floating point (its tail below half an ulp of 2 for
+/// arguments <= -6, exp underflowing for arguments >= 40) the value is returned without the
+/// rational approximation: the same numbers, for the far tails most lane queries evaluate.
 #[inline]
 pub fn normal_cdf(x: f64) -> f64 {
-    0.5 * statrs::function::erf::erfc(-x / std::f64::consts::SQRT_2)
+    let a = -x / std::f64::consts::SQRT_2;
+    if a <= -ERFC_TWO_BELOW {
+        1.0
+    } else if a >= ERFC_ZERO_ABOVE {
+        0.0
+    } else {
+        0.5 * statrs::function::erf::erfc(a)
+    }
+}
+
+/// At and beyond this argument statrs' erfc(-z) is exactly 2 and erf(z) exactly 1: the tail
+/// erfc(6) = 2.2e-17 is below half an ulp of 2 and of 1.
+pub const ERFC_TWO_BELOW: f64 = 6.0;
+/// At and beyond this argument statrs' erfc underflows to exactly 0 (exp(-1600)).
+const ERFC_ZERO_ABOVE: f64 = 40.0;
+
+/// normal_cdf(hi) - normal_cdf(lo) for hi >= lo, skipping normal_cdf(lo) where it is below a
+/// quarter ulp of 1 (argument -lo / sqrt 2 >= 6) and normal_cdf(hi) is 1: the difference
+/// rounds to 1 either way.
+#[inline]
+fn cdf_between(hi: f64, lo: f64) -> f64 {
+    let h = normal_cdf(hi);
+    if h == 1.0 && -lo / std::f64::consts::SQRT_2 >= ERFC_TWO_BELOW {
+        return 1.0;
+    }
+    h - normal_cdf(lo)
 }
 
 const GL_N: usize = 24;
@@ -161,7 +190,7 @@ pub fn segment_probability(seg: &LaneSegment, g: &Gaussian2) -> f64 {
     if lo > free0 && hi < free1 {
         // The whole along-track mass is where no cut binds: the 1-D normal CDF across.
         let sn = vn.sqrt();
-        return (normal_cdf((hw - mn) / sn) - normal_cdf((-hw - mn) / sn)).max(0.0);
+        return cdf_between((hw - mn) / sn, (-hw - mn) / sn).max(0.0);
     }
     let beta = ctn / vt;
     let s = (vn - ctn * ctn / vt).max(1e-18).sqrt();
@@ -191,7 +220,7 @@ pub fn segment_probability(seg: &LaneSegment, g: &Gaussian2) -> f64 {
             let z = (t - mt) / st;
             let pdf = (-0.5 * z * z).exp() * norm;
             let m = mn + beta * (t - mt);
-            let across = normal_cdf((nhi - m) / s) - normal_cdf((nlo - m) / s);
+            let across = cdf_between((nhi - m) / s, (nlo - m) / s);
             acc += ws[k] * half * pdf * across;
         }
     }
@@ -260,9 +289,13 @@ pub fn segment_centre_weight(seg: &LaneSegment, g: &Gaussian2, sigma_m: f64) -> 
     let (vt, vn) = (vt.max(1e-18), vn.max(0.0));
     let s2 = vn + sigma_m * sigma_m;
     let fit = (-0.5 * mn * mn / s2).exp();
+    if fit == 0.0 {
+        // The along-track share is in [0, 1]: both products are 0 whatever it is.
+        return (0.0, 0.0);
+    }
     let tm = mt - ctn / s2 * mn;
     let ts = (vt - ctn * ctn / s2).max(1e-18).sqrt();
-    let along = (normal_cdf((seg.len_m - tm) / ts) - normal_cdf(-tm / ts)).max(0.0);
+    let along = cdf_between((seg.len_m - tm) / ts, -tm / ts).max(0.0);
     let fit = (fit * along).clamp(0.0, 1.0);
     ((sigma_m * sigma_m / s2).sqrt() * fit, fit)
 }
@@ -494,6 +527,26 @@ mod tests {
         on_lane_probability_mc(set, g, dir, 400_000, &mut rng, &mut Vec::new())
     }
 
+    /// The tails returned without statrs are the values statrs gives, bit for bit, on a fine
+    /// sweep across and beyond both cut-offs (and the pair shortcut is the plain difference).
+    #[test]
+    fn normal_cdf_tails_are_statrs_values() {
+        use statrs::function::erf::{erf, erfc};
+        let mut x = -60.0f64;
+        while x <= 60.0 {
+            let want = 0.5 * erfc(-x / std::f64::consts::SQRT_2);
+            assert_eq!(normal_cdf(x).to_bits(), want.to_bits(), "x = {x}");
+            for lo in [-80.0, -9.0, -8.48, -8.4, -3.0, x - 1.0] {
+                let plain = normal_cdf(x) - normal_cdf(lo);
+                assert_eq!(cdf_between(x, lo).to_bits(), plain.to_bits(), "{x} {lo}");
+            }
+            let z = x.abs() / 4.0;
+            if z >= ERFC_TWO_BELOW {
+                assert_eq!(erf(z), 1.0, "z = {z}");
+            }
+            x += 1.0 / 1024.0 + 1e-7;
+        }
+    }
     #[test]
     fn exact_equals_normal_cdf_inside_a_long_lane() {
         let set = LaneIndex::from_map(&map());

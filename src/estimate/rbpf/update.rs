@@ -52,10 +52,15 @@ impl Gate {
         }
     }
 
-    /// Chi-square(1) CDF F(x) = erf(sqrt(x / 2)).
+    /// Chi-square(1) CDF F(x) = erf(sqrt(x / 2)) (exactly 1 from sqrt(x / 2) = 6 on, where
+    /// statrs' erf rounds to 1, without evaluating it).
     #[inline]
     pub fn cdf(x: f64) -> f64 {
-        statrs::function::erf::erf((0.5 * x.max(0.0)).sqrt())
+        let z = (0.5 * x.max(0.0)).sqrt();
+        if z >= crate::map::prob::ERFC_TWO_BELOW {
+            return 1.0;
+        }
+        statrs::function::erf::erf(z)
     }
 
     /// Whether the pseudo-range with Mahalanobis distance `d2` is rejected (lambda = 1), given
