@@ -69,6 +69,70 @@ pub(crate) fn mask_rad(cfg: &EstimatorConfig) -> f64 {
 /// once; the common biases and multipath the estimators model never do.
 pub(crate) const FAULT_SIGMA_M: f64 = 30.0;
 
+/// The fault test of a fix's residuals: chi2 / threshold (> 1: a fault), with the fix's
+/// degrees of freedom (0 without redundancy).
+fn inconsistency(cfg: &EstimatorConfig, residuals_m: &[f64]) -> f64 {
+    let var_m2 = cfg.measurement.sigma_z2_m2 + FAULT_SIGMA_M * FAULT_SIGMA_M;
+    let dof = residuals_m.len().saturating_sub(3);
+    if dof == 0 {
+        return 0.0;
+    }
+    let chi2: f64 = residuals_m.iter().map(|v| v * v).sum::<f64>() / var_m2;
+    if chi2.is_finite() {
+        chi2 / crate::gnss::spp::chi2_threshold(dof)
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Share of `radius_m` (at least [`WITHIN_MARGIN_MIN_M`]) that [`fix_surely_within`] keeps
+/// free for what one linearised step leaves out (the map's height under the fix, curvature).
+const WITHIN_MARGIN: f64 = 0.2;
+/// Least margin of [`fix_surely_within`] (m).
+const WITHIN_MARGIN_MIN_M: f64 = 5.0;
+/// [`fix_surely_within`] asks the step's residuals to pass the fault test with this much room.
+const WITHIN_CONSISTENCY: f64 = 0.5;
+
+/// Whether [`fix`] of `ve` (from any start) is certainly a fault-free fix within `radius_m` of
+/// `xy`, judged from one Gauss-Newton step of (x, y, clock) from `xy` with every satellite: the
+/// pseudo-ranges are linear to 1e-4 m over tens of metres, so when the step lands well inside
+/// the radius and its residuals pass the fault test with room to spare, the least-squares fix
+/// (whose residuals are no larger) passes it too, excludes nothing, and lies where the step
+/// landed. `false` means "not known": compute the fix. The lost-vehicle guard asks this first,
+/// so that a vehicle whose estimate agrees with its pseudo-ranges costs one linearisation
+/// instead of the fix's iterations and fault search.
+pub(crate) fn fix_surely_within(
+    ctx: &Context,
+    cfg: &EstimatorConfig,
+    ve: &super::VehicleEpoch,
+    xy: [f64; 2],
+    radius_m: f64,
+) -> bool {
+    let g = VehicleGeometry::new(&ctx.proj, xy, ctx.height_at(xy), ve, mask_rad(cfg));
+    let n = g.sats.len();
+    if n < 4 {
+        return false;
+    }
+    let mut hth = nalgebra::Matrix3::<f64>::zeros();
+    let mut htv = nalgebra::Vector3::<f64>::zeros();
+    let mut rows = Vec::with_capacity(n);
+    for k in 0..n {
+        let (r, gx, gy) = g.range_and_grad(k, &g.p0);
+        let h = nalgebra::Vector3::new(gx, gy, 1.0);
+        let v = g.sats[k].rho_m - r;
+        hth += h * h.transpose();
+        htv += h * v;
+        rows.push((h, v));
+    }
+    let Some(inv) = hth.try_inverse() else {
+        return false;
+    };
+    let dx = inv * htv;
+    let residuals: Vec<f64> = rows.iter().map(|(h, v)| v - h.dot(&dx)).collect();
+    let margin = (WITHIN_MARGIN * radius_m).max(WITHIN_MARGIN_MIN_M);
+    dx[0].hypot(dx[1]) <= radius_m - margin && inconsistency(cfg, &residuals) <= WITHIN_CONSISTENCY
+}
+
 /// A fix starting from `start` (or the map centre), with the height from the map, with fault
 /// detection and exclusion: when the fix fails (no convergence, singular) or its residuals fail
 /// a chi-square test at 99.9 % with variance `sigma_z^2 + FAULT_SIGMA_M^2`, one satellite at a
@@ -92,20 +156,7 @@ pub(crate) fn fix(
             &|_| 0.0,
         )
     };
-    let var_m2 = cfg.measurement.sigma_z2_m2 + FAULT_SIGMA_M * FAULT_SIGMA_M;
-    // chi2 / threshold (> 1: a fault), with the degrees of freedom of the fix.
-    let inconsistency = |f: &Fix| {
-        let dof = f.residuals_m.len().saturating_sub(3);
-        if dof == 0 {
-            return 0.0;
-        }
-        let chi2: f64 = f.residuals_m.iter().map(|v| v * v).sum::<f64>() / var_m2;
-        if chi2.is_finite() {
-            chi2 / crate::gnss::spp::chi2_threshold(dof)
-        } else {
-            f64::INFINITY
-        }
-    };
+    let inconsistency = |f: &Fix| inconsistency(cfg, &f.residuals_m);
     let first = solve(ve);
     let mut err = match first {
         Ok(f) if inconsistency(&f) <= 1.0 => return Ok(f),
@@ -398,6 +449,60 @@ impl Estimator for EkfEstimator {
 mod tests {
     use crate::estimate::EstimatorConfig;
     use crate::testkit::synthetic::{generate, run_method, ScenarioParams};
+
+    /// The guard's shortcut holds: wherever it says the fix is within the radius, the fix is a
+    /// fault-free one within it; it says so at the fix itself (the work it saves), never 200 m
+    /// away, and never with a gross pseudo-range in the epoch.
+    #[test]
+    fn a_fix_surely_within_is_within() {
+        use super::{fix, fix_surely_within};
+        use crate::estimate::Context;
+        use crate::frames::NetProjection;
+        let mut s = generate(&ScenarioParams {
+            epochs: 40,
+            satellites: 8,
+            multipath_prob: 0.25,
+            ..Default::default()
+        });
+        for e in s.epochs.iter_mut().skip(30) {
+            e.vehicles[0].meas[2].pseudorange_m += 1.0e4;
+        }
+        let cfg = EstimatorConfig::default();
+        let ctx = Context::new(
+            NetProjection::from_location(&s.location, None).unwrap(),
+            &s.map,
+            s.ground_height_m,
+        );
+        let radius = 50.0;
+        let (mut yes, mut no) = (0, 0);
+        for (k, e) in s.epochs.iter().enumerate() {
+            for ve in &e.vehicles {
+                let f = fix(&ctx, &cfg, ve, None).unwrap();
+                let gross = k >= 30 && ve.id == e.vehicles[0].id;
+                assert_eq!(fix_surely_within(&ctx, &cfg, ve, f.xy, radius), !gross);
+                for (j, d) in [0.0, 10.0, 30.0, 39.0, 45.0, 55.0, 200.0]
+                    .iter()
+                    .enumerate()
+                {
+                    let a = 0.7 * (k * 7 + j) as f64;
+                    let xy = [f.xy[0] + d * a.cos(), f.xy[1] + d * a.sin()];
+                    if fix_surely_within(&ctx, &cfg, ve, xy, radius) {
+                        yes += 1;
+                        let dist = (f.xy[0] - xy[0]).hypot(f.xy[1] - xy[1]);
+                        assert!(
+                            dist <= radius && f.excluded_prns.is_empty(),
+                            "{d} m: {dist}"
+                        );
+                        assert!(*d < radius, "{d} m");
+                    } else {
+                        no += 1;
+                        assert!(gross || *d > 30.0, "{d} m refused");
+                    }
+                }
+            }
+        }
+        assert!(yes > 0 && no > 0, "{yes} / {no}");
+    }
 
     /// One gross pseudo-range (+10 km on one satellite of one vehicle, every epoch) costs that
     /// satellite, not the fix: `spp` stays within metres of the truth and says it left one out.

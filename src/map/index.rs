@@ -67,13 +67,13 @@ static NEXT_INDEX_ID: AtomicU64 = AtomicU64::new(0);
 const NEAR_CACHE_ENTRIES: usize = 16;
 
 /// One remembered neighbourhood: every segment whose box comes within `radius_m` of `centre`
-/// (the tree's answer, ascending) in index `index`.
+/// (the tree's answer, ascending) in index `index`, with its box.
 #[derive(Debug)]
 struct NearEntry {
     index: u64,
     centre: [f64; 2],
     radius_m: f64,
-    ids: Vec<u32>,
+    segs: Vec<(u32, [f64; 4])>,
 }
 
 thread_local! {
@@ -157,7 +157,8 @@ impl LaneIndex {
         if !(p[0].is_finite() && p[1].is_finite() && !radius_m.is_nan()) {
             return;
         }
-        let cover_m = 1.5 * radius_m.max(0.0) + 5.0;
+        // The wider disc remembered: room for the neighbouring particles' queries.
+        let cover_m = 1.25 * radius_m.max(0.0) + 3.0;
         if !cover_m.is_finite() {
             return self.tree_near(p, radius_m, out);
         }
@@ -170,30 +171,32 @@ impl LaneIndex {
                         <= e.radius_m - slack
             });
             if let Some(e) = hit {
-                out.extend(
-                    e.ids
-                        .iter()
-                        .copied()
-                        .filter(|&i| self.box_within(i, p, radius_m)),
-                );
+                for (i, b) in &e.segs {
+                    if box_within(b, p, radius_m) {
+                        out.push(*i);
+                    }
+                }
                 return;
             }
-            let mut ids = if entries.len() < NEAR_CACHE_ENTRIES {
+            let mut segs = if entries.len() < NEAR_CACHE_ENTRIES {
                 Vec::new()
             } else {
-                std::mem::take(&mut entries[*next].ids)
+                std::mem::take(&mut entries[*next].segs)
             };
-            self.tree_near(p, cover_m, &mut ids);
-            out.extend(
-                ids.iter()
-                    .copied()
-                    .filter(|&i| self.box_within(i, p, radius_m)),
-            );
+            self.tree_near(p, cover_m, out);
+            segs.clear();
+            segs.extend(out.iter().map(|&i| (i, self.boxes[i as usize])));
+            out.clear();
+            for (i, b) in &segs {
+                if box_within(b, p, radius_m) {
+                    out.push(*i);
+                }
+            }
             let e = NearEntry {
                 index: self.id,
                 centre: p,
                 radius_m: cover_m,
-                ids,
+                segs,
             };
             if entries.len() < NEAR_CACHE_ENTRIES {
                 entries.push(e);
@@ -202,16 +205,6 @@ impl LaneIndex {
                 *next = (*next + 1) % NEAR_CACHE_ENTRIES;
             }
         });
-    }
-
-    /// Whether segment `i`'s box comes within `radius_m` of `p` along each axis.
-    #[inline]
-    fn box_within(&self, i: u32, p: [f64; 2], radius_m: f64) -> bool {
-        let b = &self.boxes[i as usize];
-        p[0] >= b[0] - radius_m
-            && p[0] <= b[2] + radius_m
-            && p[1] >= b[1] - radius_m
-            && p[1] <= b[3] + radius_m
     }
 
     /// [`LaneIndex::segments_near`] from the tree (finite `p`, radius not NaN).
@@ -229,7 +222,7 @@ impl LaneIndex {
             .tree
             .locate_in_envelope_intersecting(AABB::from_corners(lo, hi))
         {
-            if self.box_within(hit.data, p, radius_m) {
+            if box_within(&self.boxes[hit.data as usize], p, radius_m) {
                 out.push(hit.data);
             }
         }
@@ -279,6 +272,15 @@ impl LaneIndex {
         self.nearest_on_lane(lane, p, |s| s.z_m.iter().any(Option::is_some))
             .and_then(|(s, q)| s.height_at_m(q.along_m))
     }
+}
+
+/// Whether box `b` (xmin, ymin, xmax, ymax) comes within `radius_m` of `p` along each axis.
+#[inline]
+fn box_within(b: &[f64; 4], p: [f64; 2], radius_m: f64) -> bool {
+    p[0] >= b[0] - radius_m
+        && p[0] <= b[2] + radius_m
+        && p[1] >= b[1] - radius_m
+        && p[1] <= b[3] + radius_m
 }
 
 impl SegmentSource for LaneIndex {
@@ -519,7 +521,7 @@ mod tests {
             let r = rng.random_range(0.0..30.0);
             idx.segments_near(p, r, &mut buf);
             let want: Vec<u32> = (idx.segments().iter())
-                .filter(|s| idx.box_within(s.id, p, r))
+                .filter(|s| box_within(&s.bbox(), p, r))
                 .map(|s| s.id)
                 .collect();
             assert_eq!(buf, want, "q {q}");

@@ -43,7 +43,7 @@
 use super::Rbpf;
 use crate::estimate::config::ValidConfig;
 use crate::estimate::resample::{stream, Stream};
-use crate::estimate::single::{fix, FORGET_AFTER_S};
+use crate::estimate::single::{fix, fix_surely_within, FORGET_AFTER_S};
 use crate::estimate::{
     CommonBiasEstimate, Context, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate,
 };
@@ -394,9 +394,16 @@ impl Estimator for Grouped {
             .iter()
             .filter(|v| guard_m > 0.0 || self.grouping.group_of(&v.id).is_none())
             .collect();
-        let (ctx, cfg) = (&self.fix_ctx, &self.cfg);
+        let (ctx, cfg, grouping) = (&self.fix_ctx, &self.cfg, &self.grouping);
+        // A member whose fix is certainly within the guard of its estimate needs no fix.
+        let safe = |v: &crate::estimate::VehicleEpoch| {
+            grouping
+                .position(&v.id)
+                .is_some_and(|p| fix_surely_within(ctx, cfg, v, p, guard_m))
+        };
         let fixes: BTreeMap<String, [f64; 2]> = need
             .par_iter()
+            .filter(|v| !safe(v))
             .filter_map(|v| fix(ctx, cfg, v, None).ok().map(|f| (v.id.clone(), f.xy)))
             .collect::<Vec<_>>()
             .into_iter()
