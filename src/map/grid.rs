@@ -124,12 +124,19 @@ impl Grid {
         let in_cell = fx == qx as f64 && fy == qy as f64;
         let (px, py) = (p[0] - self.origin[0], p[1] - self.origin[1]);
         let c = self.cell_m;
+        // Inside a lane area the distance is 0 and nothing is nearer: the scan stops there.
         let scan = |ix: i64, iy: i64, best: &mut f64| {
             for &id in self.cell(ix as usize, iy as usize) {
                 *best = best.min(segs[id as usize].distance_m(p));
+                if *best == 0.0 {
+                    return;
+                }
             }
         };
         for r in r0..=r_max {
+            if best == 0.0 {
+                break;
+            }
             if r > 0 {
                 // Distance from p to the boundary of the block of rings 0..r-1 (at least
                 // (r - 1) cells when p was clamped from far away).

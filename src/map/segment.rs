@@ -97,6 +97,12 @@ impl LaneSegment {
     #[inline]
     pub fn contains(&self, p: [f64; 2]) -> bool {
         let (t, n) = self.local(p);
+        self.contains_local(t, n)
+    }
+
+    /// [`LaneSegment::contains`] in local coordinates (t, n).
+    #[inline]
+    fn contains_local(&self, t: f64, n: f64) -> bool {
         n.abs() <= self.half_width_m
             && self.cut0[0] * t + self.cut0[1] * n >= 0.0
             && self.cut1[0] * (t - self.len_m) + self.cut1[1] * n <= 0.0
@@ -144,11 +150,12 @@ impl LaneSegment {
 
     /// Distance from a point to the segment's rectangle [0, len] x [-w/2, w/2] (0 on the
     /// segment).
+    #[inline]
     pub fn distance_m(&self, p: [f64; 2]) -> f64 {
-        if self.contains(p) {
+        let (t, n) = self.local(p);
+        if self.contains_local(t, n) {
             return 0.0;
         }
-        let (t, n) = self.local(p);
         let dt = if t < 0.0 {
             -t
         } else if t > self.len_m {
