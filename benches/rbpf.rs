@@ -1,10 +1,12 @@
 //! One RBPF epoch on the synthetic paper scenario (4 vehicles, 6 satellites): the paper's
 //! configuration (200 particles, Monte Carlo map weight with N_m = 100), the exact-lane
 //! configuration (coopnav's defaults with `map.lane_probability = "exact"`) and coopnav's
-//! defaults (centre-line map weight, two motion modes), on one thread and on two; particle-count scaling (50-400); and
-//! vehicle-count scaling (4-40 vehicles: the scenario's four repeated, in groups of at most 4
-//! as by default, and as one group with `groups.max_vehicles = 0`).
-//! Run: `cargo bench --bench rbpf`.
+//! defaults (centre-line map weight, two motion modes), on one thread and on two;
+//! particle-count scaling (50-800); vehicle-count scaling (4-80 vehicles: the scenario's four
+//! repeated, in groups of at most 4, and as one group with `groups.max_vehicles = 0`, up to
+//! 40); and run-length scaling: the cost of one epoch after 60, 600 and 3,600 s of a run (the
+//! scenario's vehicles at 0.05 m/s, so that an hour stays on the map).
+//! Run: `cargo bench --bench rbpf` (a subset: `cargo bench --bench rbpf -- run_length`).
 use coopnav::estimate::{build, Context, Estimator, EstimatorConfig, GroupEpoch};
 use coopnav::frames::NetProjection;
 use coopnav::testkit::synthetic::{generate, Scenario, ScenarioParams};
@@ -21,6 +23,8 @@ struct Runner {
     cfg: EstimatorConfig,
     est: Box<dyn Estimator>,
     next: usize,
+    /// First timed epoch.
+    from: usize,
 }
 
 impl Runner {
@@ -30,12 +34,25 @@ impl Runner {
 
     /// The scenario's four vehicles `copies` times (ids `car#k`; copy 0 keeps the ids).
     fn with_copies(method: &'static str, cfg: EstimatorConfig, copies: usize) -> Runner {
-        let s = generate(&ScenarioParams {
+        let params = ScenarioParams {
             seed: 3,
             epochs: 1200,
             multipath_prob: 0.25,
             ..Default::default()
-        });
+        };
+        Self::build(method, cfg, copies, &params, WARMUP_EPOCHS)
+    }
+
+    /// `copies` of the scenario of `params`; the timed epochs start at epoch `from` (the
+    /// epochs before it run untimed at every (re)start).
+    fn build(
+        method: &'static str,
+        cfg: EstimatorConfig,
+        copies: usize,
+        params: &ScenarioParams,
+        from: usize,
+    ) -> Runner {
+        let s = generate(params);
         let epochs = s
             .epochs
             .iter()
@@ -62,6 +79,7 @@ impl Runner {
             cfg,
             est,
             next: 0,
+            from,
         };
         r.restart();
         r
@@ -81,10 +99,10 @@ impl Runner {
 
     fn restart(&mut self) {
         self.est = Self::fresh(&self.s, self.method, &self.cfg);
-        for k in 0..WARMUP_EPOCHS {
+        for k in 0..self.from {
             self.est.step(&self.epochs[k], &mut ()).unwrap();
         }
-        self.next = WARMUP_EPOCHS;
+        self.next = self.from;
     }
 
     fn timed(&mut self, iters: u64) -> Duration {
@@ -128,7 +146,7 @@ fn bench(c: &mut Criterion) {
         .num_threads(1)
         .build()
         .unwrap();
-    for particles in [50usize, 100, 200, 400] {
+    for particles in [50usize, 100, 200, 400, 800] {
         for vehicles in [4usize, 16] {
             let mut cfg = default.clone();
             cfg.rbpf.particles = particles;
@@ -145,9 +163,9 @@ fn bench(c: &mut Criterion) {
         .num_threads(2)
         .build()
         .unwrap();
-    for vehicles in [4usize, 8, 16, 40] {
+    for vehicles in [4usize, 8, 16, 40, 80] {
         for (name, max_vehicles) in [("groups4", 4usize), ("onegroup", 0)] {
-            if vehicles == 4 && max_vehicles == 0 {
+            if (vehicles == 4 || vehicles == 80) && max_vehicles == 0 {
                 continue;
             }
             let mut cfg = default.clone();
@@ -163,9 +181,43 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+/// Epochs timed after a run's first `T` seconds, at most (the run is generated this much longer).
+const RUN_LENGTH_WINDOW: usize = 6000;
+
+/// The cost of one epoch after 60, 600 and 3,600 s of a run (10 Hz), default `rbpf` and `ekf`
+/// on one thread: flat when the filters keep nothing that grows with the run.
+fn run_length(c: &mut Criterion) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    for seconds in [60usize, 600, 3600] {
+        let from = seconds * 10;
+        let params = ScenarioParams {
+            seed: 3,
+            epochs: from + RUN_LENGTH_WINDOW,
+            multipath_prob: 0.25,
+            speed_mps: 0.05,
+            ..Default::default()
+        };
+        for method in ["rbpf", "ekf"] {
+            let mut r = pool
+                .install(|| Runner::build(method, EstimatorConfig::default(), 1, &params, from));
+            c.bench_function(&format!("run_length/{method}/after_{seconds}s/1thr"), |b| {
+                b.iter_custom(|iters| pool.install(|| r.timed(iters)))
+            });
+        }
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20).measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
     targets = bench
 }
-criterion_main!(benches);
+criterion_group! {
+    name = long;
+    config = Criterion::default().sample_size(10).measurement_time(Duration::from_secs(2)).warm_up_time(Duration::from_millis(500));
+    targets = run_length
+}
+criterion_main!(benches, long);

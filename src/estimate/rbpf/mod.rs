@@ -358,11 +358,17 @@ impl Rbpf {
                 continue;
             }
             m /= tot;
+            // Of the mixture's covariance only the position block is reported.
             let mut c = ekf::Cov::zeros();
             for (p, &pw) in live() {
                 if let Some(vf) = &p.veh[wk.slot] {
                     let d = vf.ekf.x - m;
-                    c += (vf.ekf.p + d * d.transpose()) * (pw / tot);
+                    let f = pw / tot;
+                    for i in [ekf::IX, ekf::IY] {
+                        for j in [ekf::IX, ekf::IY] {
+                            c[(i, j)] += (vf.ekf.p[(i, j)] + d[i] * d[j]) * f;
+                        }
+                    }
                 }
             }
             let mix = Ekf { x: m, p: c };

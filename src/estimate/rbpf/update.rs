@@ -188,13 +188,14 @@ impl EpochModels<'_> {
             rejected: vec![0u32; self.work.len()],
             log_map: vec![0.0; self.work.len()],
         };
+        let mut rows = [Row::default(); MAX_SATS];
         for (wi, w) in self.work.iter().enumerate() {
             let Some(vf) = p.veh[w.slot].as_mut() else {
                 continue;
             };
             if !w.fresh {
                 self.motion.predict(vf, w, rng);
-                let (rows, ns) = innovations(vf, w, &p.bias);
+                let ns = innovations(vf, w, &p.bias, &mut rows);
                 let accept = self.gate_all(&rows[..ns], rng);
                 let rejected = self.weigh_and_update(vf, w, &rows[..ns], &accept, &mut out);
                 out.rejected[wi] = rejected;
@@ -276,19 +277,18 @@ impl EpochModels<'_> {
 }
 
 /// Step 2's input: every pseudo-range's prior innovation at the predicted state (eq. 7-9),
-/// at most [`MAX_SATS`].
-fn innovations(vf: &VehFilter, w: &VehWork, bias: &[f64]) -> ([Row; MAX_SATS], usize) {
+/// at most [`MAX_SATS`], into the first of `rows`; returns how many.
+fn innovations(vf: &VehFilter, w: &VehWork, bias: &[f64], rows: &mut [Row; MAX_SATS]) -> usize {
     let x0 = vf.ekf.x;
     let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
     let ns = w.geom.sats.len().min(MAX_SATS);
-    let mut rows = [Row::default(); MAX_SATS];
     for k in 0..ns {
         let (rg, gx, gy) = w.geom.range_and_grad(k, &pos);
         let nu = w.geom.sats[k].rho_m - (rg + bias[w.sat_slot[k]] + x0[ekf::IB]);
         let pv = ekf::innovation_variance(&vf.ekf.p, gx, gy, w.r_m2[k]);
         rows[k] = Row { gx, gy, nu, pv };
     }
-    (rows, ns)
+    ns
 }
 
 /// The lane-direction filter of a vehicle's EKF, when its speed is well above its velocity's
