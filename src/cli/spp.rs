@@ -1,11 +1,11 @@
-//! `coopnav spp OBS NAV`: single-point positioning of every epoch of a RINEX observation
-//! file, written as CSV.
+//! `coopnav spp OBS NAV...`: single-point positioning of every epoch of a RINEX observation
+//! file (GPS, Galileo or both), written as CSV.
 use anyhow::Context;
 use coopnav::frames::ecef_to_geodetic;
 use coopnav::frames::GpsTime;
 use coopnav::gnss::rinex::{read_nav, read_obs};
 use coopnav::gnss::spp::{solve_epoch, EphemerisCoverage, SppConfig, SppError};
-use coopnav::gnss::{NavData, ObsLog};
+use coopnav::gnss::{NavData, ObsLog, Systems};
 use std::io::Write;
 use std::path::Path;
 use std::path::PathBuf;
@@ -15,8 +15,14 @@ use std::path::PathBuf;
 pub struct SppArgs {
     /// RINEX observation file (2.1x or 3.0x; `.gz` accepted).
     pub obs: PathBuf,
-    /// RINEX navigation file with the GPS broadcast ephemerides.
-    pub nav: PathBuf,
+    /// RINEX navigation file(s) with the broadcast ephemerides: one mixed file, or a GPS and
+    /// a Galileo file of the same day (`..._GN.rnx ..._EN.rnx`), read together.
+    #[arg(required = true, num_args = 1..)]
+    pub nav: Vec<PathBuf>,
+    /// Satellite systems to use: G (GPS), E (Galileo) or GE. Default: every system that both
+    /// the observation file and the navigation files carry.
+    #[arg(long, value_parser = Systems::parse)]
+    pub systems: Option<Systems>,
     /// Output CSV file (written atomically); standard output when absent.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -59,18 +65,54 @@ fn config(args: &SppArgs) -> anyhow::Result<SppConfig> {
     })
 }
 
+/// Reads the navigation files into one [`NavData`] (ephemerides of all, header values of the
+/// first file that has them).
+pub fn read_navs(paths: &[PathBuf]) -> anyhow::Result<NavData> {
+    let mut nav = NavData::default();
+    for p in paths {
+        let n =
+            read_nav(p).with_context(|| format!("reading the navigation file {}", p.display()))?;
+        nav.merge(n);
+    }
+    Ok(nav)
+}
+
+/// The systems `coopnav spp` uses: `--systems`, else those both the observations and the
+/// navigation data carry (the observations' when they share none, so that the ephemeris check
+/// says what is missing).
+fn systems_used(asked: Option<Systems>, obs: &ObsLog, nav: &NavData) -> Systems {
+    if let Some(s) = asked {
+        return s;
+    }
+    let (o, n) = (obs.systems(), nav.systems());
+    let both = Systems {
+        gps: o.gps && n.gps,
+        galileo: o.galileo && n.galileo,
+    };
+    if both.gps || both.galileo {
+        both
+    } else if o.gps || o.galileo {
+        o
+    } else {
+        Systems::GPS
+    }
+}
+
 /// Runs `coopnav spp`.
 pub fn run(args: SppArgs) -> anyhow::Result<()> {
-    let cfg = config(&args)?;
+    let mut cfg = config(&args)?;
     let obs = read_obs(&args.obs).context("reading the observation file")?;
-    let nav = read_nav(&args.nav).context("reading the navigation file")?;
+    let nav = read_navs(&args.nav)?;
+    cfg.systems = systems_used(args.systems, &obs, &nav);
+    let obs = obs.only(cfg.systems);
+    let nav_names: Vec<String> = args.nav.iter().map(|p| p.display().to_string()).collect();
     check_ephemerides(
         "spp",
         std::slice::from_ref(&obs),
         std::slice::from_ref(&args.obs),
         &args.obs,
         &nav,
-        &args.nav,
+        Path::new(&nav_names.join(" + ")),
     )?;
     let mut csv = String::with_capacity(64 + 160 * obs.epochs.len());
     csv += CSV_HEADER;
@@ -84,11 +126,8 @@ pub fn run(args: SppArgs) -> anyhow::Result<()> {
             Ok(fix) => {
                 let g = ecef_to_geodetic(&fix.pos_ecef_m);
                 let p = fix.pos_ecef_m;
-                let excluded: Vec<String> = fix
-                    .excluded_prns
-                    .iter()
-                    .map(|p| format!("G{p:02}"))
-                    .collect();
+                let excluded: Vec<String> =
+                    fix.excluded_sats.iter().map(|s| s.to_string()).collect();
                 exclusions += excluded.len();
                 epochs_with_exclusions += usize::from(!excluded.is_empty());
                 csv += &format!(
@@ -192,11 +231,13 @@ pub fn check_ephemerides(
         } else {
             "it has no ephemeris of any of them".to_string()
         };
+        let gps_only = (logs.iter()).all(|l| !l.systems().galileo);
         anyhow::bail!(
-            "{}: no usable ephemeris for any of the {} GPS satellites observed in {}: {why}; \
+            "{}: no usable ephemeris for any of the {} {}satellites observed in {}: {why}; \
              nothing solved, nothing written",
             nav_path.display(),
             cov.observed,
+            if gps_only { "GPS " } else { "" },
             obs_path.display()
         );
     }
@@ -205,8 +246,8 @@ pub fn check_ephemerides(
     }
     for m in &cov.missing {
         eprintln!(
-            "coopnav {command}: warning: G{:02} is observed ({} epochs in {}) but not used: {} ({})",
-            m.prn,
+            "coopnav {command}: warning: {} is observed ({} epochs in {}) but not used: {} ({})",
+            m.sat,
             m.epochs,
             obs_path.display(),
             m.reason(),
@@ -234,7 +275,8 @@ mod tests {
     fn flags_resolve_into_a_config() {
         let mut a = SppArgs {
             obs: "o".into(),
-            nav: "n".into(),
+            nav: vec!["n".into()],
+            systems: None,
             out: None,
             elevation_mask: 10.0,
             height: Some(100.0),

@@ -77,7 +77,7 @@ pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic)
         }
         let (iono, tropo) = atmosphere.delays_m(approx, az, el, obs.time.tow_s);
         meas.push(Measurement {
-            prn: s.eph.prn,
+            prn: s.eph.sat.prn,
             pseudorange_m: s.pseudorange_m,
             sat_pos_ecef_m: s.pos_ecef_m,
             sat_clock_s: s.clock_s,
@@ -157,12 +157,12 @@ mod tests {
                 continue;
             }
             sats.push(SatObs {
-                prn: e.prn,
+                sat: e.sat,
                 pseudorange_m: rho - C_MPS * s.clock_s,
                 doppler_hz: None,
                 snr_dbhz: None,
             });
-            expect.push((e.prn, rho));
+            expect.push((e.sat.prn, rho));
         }
         assert!(sats.len() >= 4);
         let log = ObsLog {

@@ -1,6 +1,6 @@
-//! GNSS: GPS broadcast orbits and clocks, atmosphere models, RINEX 3.04 / 2.11 observation and
-//! navigation files (read and write), single-receiver positioning, and the emulator that turns
-//! SUMO trajectories into pseudo-range logs.
+//! GNSS: GPS and Galileo broadcast orbits and clocks, atmosphere models, RINEX 3.04 / 2.11
+//! observation and navigation files (read and write), single-receiver positioning, and the
+//! emulator that turns SUMO trajectories into pseudo-range logs.
 pub mod atmosphere;
 pub mod emulator;
 pub mod observation;
@@ -19,14 +19,187 @@ pub const C_MPS: f64 = 299_792_458.0;
 pub const OMEGA_E_DOT_RAD_S: f64 = 7.292_115_146_7e-5;
 /// WGS-84 gravitational constant mu (m^3/s^2), IS-GPS-200 value.
 pub const MU_M3_S2: f64 = 3.986_005e14;
-/// GPS L1 carrier frequency (Hz).
+/// Galileo's gravitational constant mu (m^3/s^2), Galileo OS SIS ICD 5.1.1 (RTKLIB's
+/// `MU_GAL`). Galileo's Earth rotation rate is the WGS-84 value [`OMEGA_E_DOT_RAD_S`].
+pub const MU_GAL_M3_S2: f64 = 3.986_004_418e14;
+/// GPS L1 carrier frequency (Hz); Galileo E1 is the same frequency.
 pub const L1_HZ: f64 = 1_575.42e6;
 
-/// One GPS broadcast ephemeris record (LNAV), field names as in IS-GPS-200 / RINEX.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-pub struct GpsEphemeris {
-    /// Satellite PRN (1..=32 for GPS).
+/// A satellite navigation system coopnav handles. The order (GPS first) is the order of
+/// satellites in sorted lists and the reference clock of a mixed fix.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, Default,
+)]
+pub enum System {
+    /// GPS (RINEX letter `G`).
+    #[default]
+    Gps,
+    /// Galileo (RINEX letter `E`).
+    Galileo,
+}
+
+impl System {
+    /// Every system, in [`System`] order.
+    pub const ALL: [System; 2] = [System::Gps, System::Galileo];
+
+    /// The RINEX system letter.
+    pub fn letter(self) -> char {
+        match self {
+            System::Gps => 'G',
+            System::Galileo => 'E',
+        }
+    }
+
+    /// The system of a RINEX letter; `None` for a system coopnav does not handle.
+    pub fn from_letter(c: char) -> Option<System> {
+        match c {
+            'G' => Some(System::Gps),
+            'E' => Some(System::Galileo),
+            _ => None,
+        }
+    }
+
+    /// The gravitational constant its broadcast orbits are computed with (m^3/s^2).
+    pub fn mu_m3_s2(self) -> f64 {
+        match self {
+            System::Gps => MU_M3_S2,
+            System::Galileo => MU_GAL_M3_S2,
+        }
+    }
+
+    /// The system's name as RINEX headers write it (`GPS`, `GALILEO`).
+    pub fn name(self) -> &'static str {
+        match self {
+            System::Gps => "GPS",
+            System::Galileo => "GALILEO",
+        }
+    }
+}
+
+/// A set of systems (`--systems G`, `E`, `GE`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct Systems {
+    /// GPS selected.
+    pub gps: bool,
+    /// Galileo selected.
+    pub galileo: bool,
+}
+
+impl Systems {
+    /// GPS only.
+    pub const GPS: Systems = Systems {
+        gps: true,
+        galileo: false,
+    };
+    /// GPS and Galileo.
+    pub const ALL: Systems = Systems {
+        gps: true,
+        galileo: true,
+    };
+
+    /// Whether `s` is selected.
+    pub fn contains(self, s: System) -> bool {
+        match s {
+            System::Gps => self.gps,
+            System::Galileo => self.galileo,
+        }
+    }
+
+    /// The selected systems, in [`System`] order.
+    pub fn iter(self) -> impl Iterator<Item = System> {
+        System::ALL.into_iter().filter(move |s| self.contains(*s))
+    }
+
+    /// Parses `G`, `E`, `GE` (any order, case-insensitive; each letter at most once).
+    pub fn parse(text: &str) -> Result<Systems, String> {
+        let mut out = Systems {
+            gps: false,
+            galileo: false,
+        };
+        for c in text.trim().chars() {
+            match System::from_letter(c.to_ascii_uppercase()) {
+                Some(s) if !out.contains(s) => match s {
+                    System::Gps => out.gps = true,
+                    System::Galileo => out.galileo = true,
+                },
+                Some(_) => return Err(format!("system letter '{c}' given twice in '{text}'")),
+                None => {
+                    return Err(format!(
+                        "unknown system letter '{c}' in '{text}' (expected G for GPS, E for \
+                         Galileo: G, E or GE)"
+                    ))
+                }
+            }
+        }
+        if !(out.gps || out.galileo) {
+            return Err("no system given (expected G, E or GE)".into());
+        }
+        Ok(out)
+    }
+}
+
+impl std::fmt::Display for Systems {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for s in self.iter() {
+            write!(f, "{}", s.letter())?;
+        }
+        Ok(())
+    }
+}
+
+/// A satellite: its system and its number in that system (RINEX `G05`, `E11`). The one
+/// satellite identifier of the GNSS layer; sorted GPS first, then by number.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, Default,
+)]
+pub struct SatId {
+    /// Navigation system.
+    pub system: System,
+    /// Satellite number in its system (GPS PRN, Galileo SVID), 1-99.
     pub prn: u8,
+}
+
+impl SatId {
+    /// A GPS satellite.
+    pub const fn gps(prn: u8) -> SatId {
+        SatId {
+            system: System::Gps,
+            prn,
+        }
+    }
+
+    /// A Galileo satellite.
+    pub const fn galileo(prn: u8) -> SatId {
+        SatId {
+            system: System::Galileo,
+            prn,
+        }
+    }
+
+    /// Parses `G05`, `E11` (a system letter and 1-99).
+    pub fn parse(text: &str) -> Option<SatId> {
+        let t = text.trim();
+        let mut chars = t.chars();
+        let system = System::from_letter(chars.next()?)?;
+        let prn: u8 = chars.as_str().trim().parse().ok()?;
+        (1..=99).contains(&prn).then_some(SatId { system, prn })
+    }
+}
+
+impl std::fmt::Display for SatId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}{:02}", self.system.letter(), self.prn)
+    }
+}
+
+/// One broadcast ephemeris record, GPS LNAV (IS-GPS-200) or Galileo I/NAV or F/NAV (Galileo
+/// OS SIS ICD): both are Keplerian elements with harmonic corrections and a clock polynomial,
+/// in the RINEX 3.04 record's order. Field names are GPS's; where Galileo's record carries
+/// something else in the same place, the field says so.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct Ephemeris {
+    /// Satellite (its system selects the constants and the group delay).
+    pub sat: SatId,
     /// Time of clock.
     pub toc: GpsTime,
     /// Clock bias af0 (s).
@@ -69,19 +242,21 @@ pub struct GpsEphemeris {
     pub omega_dot_rad_s: f64,
     /// Rate of inclination (rad/s).
     pub idot_rad_s: f64,
-    /// Codes on L2.
+    /// Codes on L2 (GPS); Galileo: data sources (bit 0 I/NAV E1-B, bit 1 F/NAV E5a, bit 8
+    /// clock for E5a/E1, bit 9 clock for E5b/E1).
     pub codes_l2: f64,
-    /// GPS week of toe (full week number).
+    /// Week of toe (full week number, continuous with GPS weeks also for Galileo, as RINEX
+    /// 3.04 writes the GAL week).
     pub week: i32,
     /// L2 P data flag.
     pub l2p_flag: f64,
-    /// SV accuracy (m).
+    /// SV accuracy (m); Galileo: SISA (m).
     pub sv_accuracy_m: f64,
     /// SV health (0 = healthy).
     pub sv_health: f64,
-    /// Group delay TGD (s).
+    /// Group delay TGD (s); Galileo: BGD E5a/E1 (s).
     pub tgd_s: f64,
-    /// Issue of data, clock.
+    /// Issue of data, clock (GPS); Galileo: BGD E5b/E1 (s).
     pub iodc: f64,
     /// Transmission time of message (seconds of week).
     pub transmission_time_s: f64,
@@ -96,31 +271,58 @@ pub struct SatState {
     pub pos_m: Vector3<f64>,
     /// Velocity (m/s, ECEF).
     pub vel_mps: Vector3<f64>,
-    /// Clock offset including the relativistic term, minus TGD for L1 single-frequency (s).
+    /// Clock offset including the relativistic term, minus the L1/E1 group delay (s).
     pub clock_s: f64,
     /// Clock drift (s/s).
     pub clock_drift: f64,
 }
 
-/// The contents of a navigation file that coopnav uses.
+/// The contents of one or more navigation files that coopnav uses.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct NavData {
-    /// GPS ephemerides, any order.
-    pub ephemerides: Vec<GpsEphemeris>,
+    /// GPS and Galileo ephemerides, any order.
+    pub ephemerides: Vec<Ephemeris>,
     /// Klobuchar alpha coefficients (s, s/sc, s/sc^2, s/sc^3).
     pub iono_alpha: Option<[f64; 4]>,
     /// Klobuchar beta coefficients (s, s/sc, s/sc^2, s/sc^3).
     pub iono_beta: Option<[f64; 4]>,
+    /// Galileo NeQuick effective ionisation coefficients ai0, ai1, ai2 (sfu, sfu/deg,
+    /// sfu/deg^2) of the `IONOSPHERIC CORR` `GAL` record. Kept and written back; single-point
+    /// positioning corrects Galileo with the GPS Klobuchar model as RTKLIB 2.4.3 does with
+    /// `ionoopt = brdc` (it has no NeQuick).
+    #[serde(default)]
+    pub iono_gal: Option<[f64; 3]>,
     /// GPS - UTC leap seconds, when the header says.
     pub leap_seconds: Option<i32>,
 }
 
-/// One satellite's observations in an epoch (GPS L1 C/A).
+impl NavData {
+    /// The systems that have at least one ephemeris.
+    pub fn systems(&self) -> Systems {
+        Systems {
+            gps: self.ephemerides.iter().any(|e| e.sat.system == System::Gps),
+            galileo: (self.ephemerides.iter()).any(|e| e.sat.system == System::Galileo),
+        }
+    }
+
+    /// Adds the contents of another navigation file (a GPS and a Galileo file of the same
+    /// day): its ephemerides, and the header values this one does not have yet.
+    pub fn merge(&mut self, other: NavData) {
+        self.ephemerides.extend(other.ephemerides);
+        self.iono_alpha = self.iono_alpha.or(other.iono_alpha);
+        self.iono_beta = self.iono_beta.or(other.iono_beta);
+        self.iono_gal = self.iono_gal.or(other.iono_gal);
+        self.leap_seconds = self.leap_seconds.or(other.leap_seconds);
+    }
+}
+
+/// One satellite's observations in an epoch (GPS L1 C/A or Galileo E1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SatObs {
-    /// Satellite PRN.
-    pub prn: u8,
-    /// C1C (RINEX 3) or C1 (RINEX 2) pseudo-range (m).
+    /// Satellite.
+    pub sat: SatId,
+    /// L1/E1 pseudo-range (m): RINEX 3 C1C (or the first L1 code RTKLIB would pick), RINEX 2
+    /// C1.
     pub pseudorange_m: f64,
     /// D1C Doppler (Hz), if recorded.
     pub doppler_hz: Option<f64>,
@@ -135,7 +337,7 @@ pub struct ObsEpoch {
     pub time: GpsTime,
     /// RINEX epoch flag (0 = OK, 1 = power failure before this epoch).
     pub flag: u8,
-    /// GPS observations of this epoch, in the order written.
+    /// GPS and Galileo observations of this epoch, in the order written.
     pub sats: Vec<SatObs>,
 }
 
@@ -154,6 +356,9 @@ pub struct ObsHeader {
     pub interval_s: Option<f64>,
     /// The GPS observation codes, in file order (e.g. C1C, D1C, S1C).
     pub gps_obs_types: Vec<String>,
+    /// The Galileo observation codes, in file order (RINEX 3; empty when none).
+    #[serde(default)]
+    pub galileo_obs_types: Vec<String>,
 }
 
 /// A receiver's observation log: header and epochs in time order.
@@ -163,9 +368,36 @@ pub struct ObsLog {
     pub header: ObsHeader,
     /// Epochs in increasing time.
     pub epochs: Vec<ObsEpoch>,
-    /// GPS L1 pseudo-ranges the reader left out because they were exactly zero (RINEX's other
+    /// L1/E1 pseudo-ranges the reader left out because they were exactly zero (RINEX's other
     /// way, besides a blank, to write a missing value), counted so that a warning can say how
     /// many ([`observation::DroppedPseudoranges`]); 0 for a log not read from a file.
     #[serde(default)]
     pub zero_pseudoranges: usize,
+}
+
+impl ObsLog {
+    /// The systems with at least one observation.
+    pub fn systems(&self) -> Systems {
+        let has = |sys| (self.epochs.iter()).any(|e| e.sats.iter().any(|s| s.sat.system == sys));
+        Systems {
+            gps: has(System::Gps),
+            galileo: has(System::Galileo),
+        }
+    }
+
+    /// The log with the observations of `systems` only (epochs kept, also when empty; the
+    /// header's observation types of the others cleared).
+    pub fn only(&self, systems: Systems) -> ObsLog {
+        let mut out = self.clone();
+        for e in &mut out.epochs {
+            e.sats.retain(|s| systems.contains(s.sat.system));
+        }
+        if !systems.galileo {
+            out.header.galileo_obs_types.clear();
+        }
+        if !systems.gps {
+            out.header.gps_obs_types.clear();
+        }
+        out
+    }
 }

@@ -25,7 +25,7 @@
 //!   effect) and E.5 (ionosphere and troposphere models).
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 use super::orbit::{sat_state, select_ephemeris};
-use super::{GpsEphemeris, NavData, ObsEpoch, ObsLog, SatState, C_MPS, OMEGA_E_DOT_RAD_S};
+use super::{Ephemeris, NavData, ObsEpoch, ObsLog, SatState, C_MPS, OMEGA_E_DOT_RAD_S};
 use crate::frames::{Geodetic, GpsTime};
 use nalgebra::Vector3;
 
@@ -112,7 +112,7 @@ pub fn dropped_pseudorange_warnings(files: &[std::path::PathBuf], logs: &[ObsLog
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SatAtTransmission<'a> {
     /// The ephemeris used.
-    pub eph: &'a GpsEphemeris,
+    pub eph: &'a Ephemeris,
     /// Measured pseudo-range (m).
     pub pseudorange_m: f64,
     /// Satellite position (m) in the ECEF frame of the transmission time; the range to a
@@ -127,7 +127,7 @@ pub struct SatAtTransmission<'a> {
 /// `t_rx`: transmission time = `t_rx - pr / c - dts`, `dts` from the clock polynomial alone
 /// iterated twice (as RTKLIB's `ephclk`), then position and full clock at that time.
 pub fn sat_at_transmission<'a>(
-    eph: &'a GpsEphemeris,
+    eph: &'a Ephemeris,
     t_rx: &GpsTime,
     pr_m: f64,
 ) -> SatAtTransmission<'a> {
@@ -159,7 +159,7 @@ pub fn epoch_satellites<'a>(
         if !is_pseudorange(s.pseudorange_m) {
             return None;
         }
-        let eph = select_ephemeris(&nav.ephemerides, s.prn, &epoch.time)?;
+        let eph = select_ephemeris(&nav.ephemerides, s.sat, &epoch.time)?;
         let st = sat_at_transmission(eph, &epoch.time, s.pseudorange_m);
         (st.pos_ecef_m.iter().all(|v| v.is_finite()) && st.clock_s.is_finite()).then_some(st)
     })
@@ -261,7 +261,7 @@ impl Atmosphere {
 /// transmission time rotated into the ECEF frame of reception, the geometric range (m) and the
 /// light travel time (s), solved by fixed-point iteration to 1e-13 s.
 pub fn light_time_geometry(
-    eph: &GpsEphemeris,
+    eph: &Ephemeris,
     t_r: &GpsTime,
     rx_ecef_m: &Vector3<f64>,
 ) -> (SatState, f64, f64) {
@@ -271,7 +271,7 @@ pub fn light_time_geometry(
 /// [`light_time_geometry`] starting the iteration from `tau0_s` (the previous epoch's light
 /// time saves an iteration).
 pub fn light_time_geometry_from(
-    eph: &GpsEphemeris,
+    eph: &Ephemeris,
     t_r: &GpsTime,
     rx_ecef_m: &Vector3<f64>,
     tau0_s: f64,
@@ -303,11 +303,11 @@ pub fn light_time_geometry_from(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gnss::SatObs;
+    use crate::gnss::{SatId, SatObs};
 
-    fn eph() -> GpsEphemeris {
-        GpsEphemeris {
-            prn: 7,
+    fn eph() -> Ephemeris {
+        Ephemeris {
+            sat: SatId::gps(7),
             toc: GpsTime::new(2300, 0.0),
             week: 2300,
             sqrt_a: 26_560_000f64.sqrt(),
@@ -330,7 +330,7 @@ mod tests {
         let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
         let mut max_sagnac: f64 = 0.0;
         for m0_rad in [0.3, 1.5, 2.7, 4.0, 5.2] {
-            let e = GpsEphemeris { m0_rad, ..eph() };
+            let e = Ephemeris { m0_rad, ..eph() };
             for tow in [600.0, 1800.0, 3600.0] {
                 let t = GpsTime::new(2300, tow);
                 let (st, rho, _) = light_time_geometry(&e, &t, &rx);
@@ -362,8 +362,8 @@ mod tests {
     #[test]
     fn epoch_satellites_leave_out_missing_ranges_ephemerides_and_degenerate_orbits() {
         let good = eph();
-        let bad = GpsEphemeris {
-            prn: 9,
+        let bad = Ephemeris {
+            sat: SatId::gps(9),
             sqrt_a: 0.0,
             ..good
         };
@@ -372,7 +372,7 @@ mod tests {
             ..Default::default()
         };
         let pr = |prn, pseudorange_m| SatObs {
-            prn,
+            sat: SatId::gps(prn),
             pseudorange_m,
             doppler_hz: None,
             snr_dbhz: None,
@@ -388,7 +388,9 @@ mod tests {
                 pr(9, 2.1e7),
             ],
         };
-        let got: Vec<u8> = epoch_satellites(&epoch, &nav).map(|s| s.eph.prn).collect();
+        let got: Vec<u8> = epoch_satellites(&epoch, &nav)
+            .map(|s| s.eph.sat.prn)
+            .collect();
         assert_eq!(got, vec![7]);
     }
 

@@ -1,14 +1,53 @@
-//! Satellite position, velocity and clock from GPS broadcast ephemeris (IS-GPS-200, section
-//! 20.3.3.4.3 "User Algorithm for Ephemeris Determination" and 20.3.3.3.3 for the clock).
+//! Satellite position, velocity and clock from GPS and Galileo broadcast ephemeris
+//! (IS-GPS-200, section 20.3.3.4.3 "User Algorithm for Ephemeris Determination" and
+//! 20.3.3.3.3 for the clock; Galileo uses the same algorithm with its own gravitational
+//! constant, Galileo OS SIS ICD 5.1.1 and 5.1.4).
 //!
 //! # References
-//! IS-GPS-200 (Revision N), Table 20-IV (ephemeris) and 20.3.3.3.3.1 (clock, relativistic term).
-use super::{GpsEphemeris, SatState, MU_M3_S2, OMEGA_E_DOT_RAD_S};
+//! - IS-GPS-200 (Revision N), Table 20-IV (ephemeris) and 20.3.3.3.3.1 (clock, relativistic
+//!   term).
+//! - Galileo OS SIS ICD (Issue 2.0), 5.1.1 (constants), 5.1.4 (clock), 5.1.5 (BGD).
+use super::{Ephemeris, SatId, SatState, System, C_MPS, OMEGA_E_DOT_RAD_S};
 use crate::frames::GpsTime;
 use nalgebra::Vector3;
 
-/// Relativistic clock correction constant F = -2 sqrt(mu) / c^2 (s/m^0.5).
+/// Relativistic clock correction constant F = -2 sqrt(mu) / c^2 (s/m^0.5), IS-GPS-200 value.
 pub const F_REL_S_PER_SQRT_M: f64 = -4.442_807_633e-10;
+
+/// Ephemerides further than this from their toe are not used for Galileo (s): RTKLIB
+/// 2.4.3's `MAXDTOE_GAL`. (GPS uses the record's fit interval.)
+pub const GALILEO_MAX_DTOE_S: f64 = 14_400.0;
+
+/// The relativistic clock constant F of `system` (s/m^0.5): the IS-GPS-200 value for GPS,
+/// `-2 sqrt(mu) / c^2` with Galileo's mu for Galileo.
+fn f_rel(system: System) -> f64 {
+    match system {
+        System::Gps => F_REL_S_PER_SQRT_M,
+        System::Galileo => -2.0 * system.mu_m3_s2().sqrt() / (C_MPS * C_MPS),
+    }
+}
+
+/// The group delay an L1/E1 single-frequency user removes from the clock (s): GPS TGD;
+/// Galileo BGD E5b/E1 for an I/NAV record (its clock is the E5b/E1 one, data source bit 9)
+/// and BGD E5a/E1 for an F/NAV record, as RTKLIB 2.4.3 does.
+pub fn group_delay_s(eph: &Ephemeris) -> f64 {
+    match eph.sat.system {
+        System::Gps => eph.tgd_s,
+        System::Galileo => {
+            if is_fnav(eph) {
+                eph.tgd_s
+            } else {
+                eph.iodc
+            }
+        }
+    }
+}
+
+/// Whether a Galileo record is F/NAV (data source bit 1, E5a), not I/NAV.
+pub fn is_fnav(eph: &Ephemeris) -> bool {
+    let ds = eph.codes_l2 as u32;
+    ds & 0b10 != 0 && ds & 0b1 == 0
+}
 
 /// Seconds from `t_ref` (seconds of `ref_week`) to `t`, as the ephemeris algorithm wants them
 /// (week crossovers handled by using full weeks).
@@ -35,16 +74,16 @@ pub fn eccentric_anomaly(m_rad: f64, e: f64) -> f64 {
 
 /// Satellite clock offset (s) at GPS time `t` for L1 C/A users: polynomial + relativistic
 /// term - TGD.
-pub fn sat_clock_s(eph: &GpsEphemeris, t: &GpsTime) -> f64 {
+pub fn sat_clock_s(eph: &Ephemeris, t: &GpsTime) -> f64 {
     let dt = t.diff_s(&eph.toc);
     let (_, ea) = anomalies(eph, t);
-    let rel = F_REL_S_PER_SQRT_M * eph.e * eph.sqrt_a * ea.sin();
-    eph.af0_s + eph.af1 * dt + eph.af2 * dt * dt + rel - eph.tgd_s
+    let rel = f_rel(eph.sat.system) * eph.e * eph.sqrt_a * ea.sin();
+    eph.af0_s + eph.af1 * dt + eph.af2 * dt * dt + rel - group_delay_s(eph)
 }
 
-fn anomalies(eph: &GpsEphemeris, t: &GpsTime) -> (f64, f64) {
+fn anomalies(eph: &Ephemeris, t: &GpsTime) -> (f64, f64) {
     let a = eph.sqrt_a * eph.sqrt_a;
-    let n0 = (MU_M3_S2 / (a * a * a)).sqrt();
+    let n0 = (eph.sat.system.mu_m3_s2() / (a * a * a)).sqrt();
     let tk = tk_s(t, eph.week, eph.toe_s);
     let mk = eph.m0_rad + (n0 + eph.delta_n_rad_s) * tk;
     (tk, eccentric_anomaly(mk, eph.e))
@@ -54,16 +93,16 @@ fn anomalies(eph: &GpsEphemeris, t: &GpsTime) -> (f64, f64) {
 /// that instant.
 ///
 /// ```
-/// use coopnav::gnss::{orbit::sat_state, GpsEphemeris};
+/// use coopnav::gnss::{orbit::sat_state, Ephemeris};
 /// use coopnav::frames::GpsTime;
-/// let eph = GpsEphemeris { prn: 1, sqrt_a: 26_560_000f64.sqrt(), week: 2300, toe_s: 0.0,
+/// let eph = Ephemeris { sat: coopnav::gnss::SatId::gps(1), sqrt_a: 26_560_000f64.sqrt(), week: 2300, toe_s: 0.0,
 ///     toc: GpsTime::new(2300, 0.0), i0_rad: 55f64.to_radians(), ..Default::default() };
 /// let s = sat_state(&eph, &GpsTime::new(2300, 3600.0));
 /// assert!((s.pos_m.norm() - 26_560_000.0).abs() < 1e-3);
 /// ```
-pub fn sat_state(eph: &GpsEphemeris, t: &GpsTime) -> SatState {
+pub fn sat_state(eph: &Ephemeris, t: &GpsTime) -> SatState {
     let a = eph.sqrt_a * eph.sqrt_a;
-    let n0 = (MU_M3_S2 / (a * a * a)).sqrt();
+    let n0 = (eph.sat.system.mu_m3_s2() / (a * a * a)).sqrt();
     let n = n0 + eph.delta_n_rad_s;
     let (tk, ea) = anomalies(eph, t);
     let e = eph.e;
@@ -107,33 +146,43 @@ pub fn sat_state(eph: &GpsEphemeris, t: &GpsTime) -> SatState {
     );
 
     let dt = t.diff_s(&eph.toc);
-    let rel = F_REL_S_PER_SQRT_M * e * eph.sqrt_a * sin_e;
-    let rel_dot = F_REL_S_PER_SQRT_M * e * eph.sqrt_a * cos_e * ea_dot;
+    let f = f_rel(eph.sat.system);
+    let rel = f * e * eph.sqrt_a * sin_e;
+    let rel_dot = f * e * eph.sqrt_a * cos_e * ea_dot;
     SatState {
         pos_m: pos,
         vel_mps: vel,
-        clock_s: eph.af0_s + eph.af1 * dt + eph.af2 * dt * dt + rel - eph.tgd_s,
+        clock_s: eph.af0_s + eph.af1 * dt + eph.af2 * dt * dt + rel - group_delay_s(eph),
         clock_drift: eph.af1 + 2.0 * eph.af2 * dt + rel_dot,
     }
 }
 
-/// Picks the ephemeris of `prn` valid at `t`: healthy, with |t - toe| within the fit interval
-/// (2 h on each side when the interval is not given), nearest toe first.
+/// Picks the ephemeris of `sat` valid at `t`: healthy, nearest toe first. GPS: |t - toe|
+/// within the fit interval (2 h on each side when the interval is not given). Galileo, as
+/// RTKLIB 2.4.3 selects by default: I/NAV records only, toe not after `t`, and
+/// |t - toe| within [`GALILEO_MAX_DTOE_S`].
 pub fn select_ephemeris<'a>(
-    ephs: &'a [GpsEphemeris],
-    prn: u8,
+    ephs: &'a [Ephemeris],
+    sat: SatId,
     t: &GpsTime,
-) -> Option<&'a GpsEphemeris> {
+) -> Option<&'a Ephemeris> {
     ephs.iter()
-        .filter(|e| e.prn == prn && e.sv_health == 0.0)
+        .filter(|e| e.sat == sat && e.sv_health == 0.0)
         .filter_map(|e| {
-            let d = tk_s(t, e.week, e.toe_s).abs();
-            let half_fit = if e.fit_interval_h > 0.0 {
-                e.fit_interval_h * 1800.0
-            } else {
-                7200.0
+            let dt = tk_s(t, e.week, e.toe_s);
+            let d = dt.abs();
+            let ok = match sat.system {
+                System::Gps => {
+                    let half_fit = if e.fit_interval_h > 0.0 {
+                        e.fit_interval_h * 1800.0
+                    } else {
+                        7200.0
+                    };
+                    d <= half_fit + 1.0
+                }
+                System::Galileo => !is_fnav(e) && dt > 0.0 && d <= GALILEO_MAX_DTOE_S,
             };
-            (d <= half_fit + 1.0).then_some((d, e))
+            ok.then_some((d, e))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, e)| e)
@@ -143,10 +192,10 @@ pub fn select_ephemeris<'a>(
 mod tests {
     use super::*;
 
-    fn eph() -> GpsEphemeris {
+    fn eph() -> Ephemeris {
         // PRN 2 broadcast ephemeris from RTKLIB's 07590920.05n (2005-04-02 00:00).
-        GpsEphemeris {
-            prn: 2,
+        Ephemeris {
+            sat: SatId::gps(2),
             toc: GpsTime::from_calendar(2005, 4, 2, 0, 0, 0.0),
             af0_s: 3.371_760_249_14e-5,
             af1: 1.591_615_728_75e-12,

@@ -1,22 +1,27 @@
-//! Single-receiver (single point) positioning from GPS L1 C/A pseudo-ranges and broadcast
-//! ephemeris: per epoch, iterated weighted least squares for ECEF position and receiver
-//! clock bias, with Klobuchar ionosphere and Saastamoinen troposphere corrections, Earth
-//! rotation during signal travel, an elevation mask, elevation-dependent weights and an
-//! optional height constraint (the map's height as a pseudo-measurement).
+//! Single-receiver (single point) positioning from GPS L1 C/A and Galileo E1 pseudo-ranges
+//! and broadcast ephemeris: per epoch, iterated weighted least squares for ECEF position and
+//! receiver clock bias (plus a Galileo-minus-GPS inter-system bias when both systems are used),
+//! with Klobuchar ionosphere and Saastamoinen troposphere corrections, Earth rotation during
+//! signal travel, an elevation mask, elevation-dependent weights and an optional height
+//! constraint (the map's height as a pseudo-measurement).
 //!
 //! The measurement model and the default weights follow RTKLIB 2.4.3's `pntpos`, so that the
-//! two agree on the same files: residual `v = P - (rho + b - c dts + c TGD + I + T)` with the
-//! geometric range `rho` corrected for the Sagnac effect, and variance
+//! two agree on the same files: residual `v = P - (rho + b [+ b_E] - c dts + c TGD + I + T)`
+//! with the geometric range `rho` corrected for the Sagnac effect, `b_E` the inter-system bias
+//! of Galileo satellites (estimated only when the epoch uses both systems; RTKLIB then has
+//! the same state, and otherwise ties it to zero), and variance
 //! `sigma^2 = a^2 + b^2 / sin(el) + URA^2 + sigma_code^2 + (0.5 I)^2 + (0.3 / (sin(el) + 0.1))^2`.
+//! Galileo uses the GPS Klobuchar model (RTKLIB's `ionoopt = brdc`), BGD E5b/E1 in place of
+//! TGD for its I/NAV clock, and the SISA for URA (RTKLIB 2.4.3's mapping).
 //!
 //! # References
 //! - IS-GPS-200: user range, clock and ephemeris algorithms.
 //! - T. Takasu, RTKLIB ver. 2.4.2 Manual, Appendix E.6 (code positioning, error model).
 use super::observation::{self, az_el_rad, enu_rows, Atmosphere};
 use super::orbit::select_ephemeris;
-use super::{NavData, ObsEpoch, ObsLog, C_MPS};
+use super::{Ephemeris, NavData, ObsEpoch, ObsLog, SatId, System, Systems, C_MPS};
 use crate::frames::{ecef_to_geodetic, Geodetic};
-use nalgebra::{Matrix4, Vector3, Vector4};
+use nalgebra::{Matrix4, Matrix5, Vector3, Vector4, Vector5};
 use statrs::distribution::{ChiSquared, ContinuousCDF};
 use std::sync::OnceLock;
 
@@ -75,6 +80,9 @@ pub struct SppConfig {
     /// remains. Default true (a gross pseudo-range or a corrupted ephemeris then costs one
     /// satellite, not the epoch).
     pub fde: bool,
+    /// The systems whose satellites are used. Default GPS and Galileo (every system the
+    /// epoch has).
+    pub systems: Systems,
 }
 
 impl Default for SppConfig {
@@ -94,6 +102,7 @@ impl Default for SppConfig {
             max_gdop: 30.0,
             chi2_test: true,
             fde: true,
+            systems: Systems::ALL,
         }
     }
 }
@@ -116,23 +125,26 @@ pub struct Dop {
 pub struct SppFix {
     /// Receiver antenna position (m, ECEF).
     pub pos_ecef_m: Vector3<f64>,
-    /// Receiver clock bias times c (m).
+    /// Receiver clock bias times c (m), against the first system used (GPS when it is).
     pub clock_bias_m: f64,
+    /// Inter-system bias (m): Galileo's receiver clock minus GPS's, when the fix used both
+    /// systems (then estimated as a fifth state, as RTKLIB does); `None` otherwise.
+    pub isb_m: Option<f64>,
     /// Covariance of (x, y, z, clock bias) (m^2), from the weights.
     pub cov_m2: Matrix4<f64>,
     /// Dilutions of precision.
     pub dop: Dop,
     /// Number of satellites used.
     pub num_sats: usize,
-    /// Post-fit pseudo-range residuals (m) of the satellites used, by PRN.
-    pub residuals: Vec<(u8, f64)>,
-    /// PRNs used, in the order of the epoch.
-    pub used_prns: Vec<u8>,
+    /// Post-fit pseudo-range residuals (m) of the satellites used.
+    pub residuals: Vec<(SatId, f64)>,
+    /// Satellites used, in the order of the epoch.
+    pub used_sats: Vec<SatId>,
     /// Least-squares iterations taken.
     pub iterations: usize,
-    /// PRNs left out by fault detection and exclusion ([`SppConfig::fde`]), in the order
-    /// they were excluded; empty when the epoch was valid with every satellite.
-    pub excluded_prns: Vec<u8>,
+    /// Satellites left out by fault detection and exclusion ([`SppConfig::fde`]), in the
+    /// order they were excluded; empty when the epoch was valid with every satellite.
+    pub excluded_sats: Vec<SatId>,
 }
 
 /// Why an epoch has no fix.
@@ -143,7 +155,8 @@ pub enum SppError {
     TooFewSatellites {
         /// Satellites with ephemeris, above the mask and with a pseudo-range.
         found: usize,
-        /// Satellites needed: 4, or 3 when a height constraint supplies the fourth row.
+        /// Satellites needed: 3 plus one per system used (one clock each), one fewer when a
+        /// height constraint supplies a row.
         needed: usize,
     },
     /// The normal equations are singular (degenerate geometry).
@@ -177,15 +190,15 @@ pub enum SppError {
     },
 }
 
-/// Satellites coopnav handles in one epoch (GPS PRNs are at most 32; a margin for files
-/// that number higher).
-const MAX_SATS: usize = 64;
+/// Satellites coopnav handles in one epoch (GPS and Galileo numbers are at most 32 and 36;
+/// a margin for files that number higher).
+const MAX_SATS: usize = 96;
 
 /// One satellite prepared for the least squares: state at transmission, pseudo-range,
 /// ephemeris URA.
 #[derive(Clone, Copy)]
 struct Prepared {
-    prn: u8,
+    sat: SatId,
     pr_m: f64,
     pos_m: Vector3<f64>,
     clock_s: f64,
@@ -199,12 +212,59 @@ const URA_M: [f64; 15] = [
     6144.0,
 ];
 
-fn ura_m(sv_accuracy_m: f64) -> f64 {
-    URA_M
-        .iter()
-        .copied()
-        .find(|&u| u >= sv_accuracy_m)
-        .unwrap_or(6144.0)
+/// RTKLIB's standard deviation (m) of a Galileo ephemeris with no accurate SISA prediction
+/// (`STD_GAL_NAPA`).
+const GALILEO_NAPA_M: f64 = 500.0;
+
+/// The URA (m) RTKLIB 2.4.3 weights a broadcast ephemeris with. GPS: the smallest tabulated
+/// URA not below the SV accuracy. Galileo: the SISA through RTKLIB's SISA index, which steps
+/// by 0.01 m to 0.5 m, 0.02 m to 1 m, 0.04 m to 2 m, and above 2 m counts whole metres in
+/// steps of 0.16 m (its `sisa_index` truncates `value - 2` before dividing: 3.12 m becomes
+/// index 106, 2.96 m); no prediction (outside 0-6 m) is 500 m.
+fn ura_m(eph: &Ephemeris) -> f64 {
+    let v = eph.sv_accuracy_m;
+    match eph.sat.system {
+        System::Gps => URA_M.iter().copied().find(|&u| u >= v).unwrap_or(6144.0),
+        System::Galileo => {
+            let index = if !(0.0..=6.0).contains(&v) {
+                return GALILEO_NAPA_M;
+            } else if v <= 0.5 {
+                (v / 0.01).trunc()
+            } else if v <= 1.0 {
+                ((v - 0.5) / 0.02).trunc() + 50.0
+            } else if v <= 2.0 {
+                ((v - 1.0) / 0.04).trunc() + 75.0
+            } else {
+                ((v - 2.0).trunc() / 0.16 + 100.0).trunc()
+            };
+            if index <= 49.0 {
+                index * 0.01
+            } else if index <= 74.0 {
+                0.5 + (index - 50.0) * 0.02
+            } else if index <= 99.0 {
+                1.0 + (index - 75.0) * 0.04
+            } else if index <= 125.0 {
+                2.0 + (index - 100.0) * 0.16
+            } else {
+                GALILEO_NAPA_M
+            }
+        }
+    }
+}
+
+/// Satellites needed for a fix: three coordinates plus one clock per system, one fewer with a
+/// height constraint.
+fn needed_sats(systems: usize, height_constraint: bool) -> usize {
+    3 + systems.max(1) - usize::from(height_constraint)
+}
+
+/// How many systems the satellites `sats` belong to.
+fn system_count(sats: impl IntoIterator<Item = SatId>) -> usize {
+    let mut seen = [false; 2];
+    for s in sats {
+        seen[s.system as usize] = true;
+    }
+    seen.iter().filter(|&&b| b).count()
 }
 
 /// The 99.9 % quantile of the chi-square distribution with `dof` degrees of freedom (RTKLIB's
@@ -232,7 +292,8 @@ pub(crate) fn chi2_threshold(dof: usize) -> f64 {
 /// are left out. The mask and the atmosphere corrections use the current iterate; while the
 /// iterate is far below the surface (the first step from the Earth's centre) every satellite
 /// is kept and no correction applied. With [`SppConfig::fde`] an epoch without a valid fix is
-/// tried again without its faulty satellites ([`SppFix::excluded_prns`]).
+/// tried again without its faulty satellites ([`SppFix::excluded_sats`]). Satellites of
+/// systems not in [`SppConfig::systems`] are left out.
 pub fn solve_epoch(
     epoch: &ObsEpoch,
     nav: &NavData,
@@ -243,38 +304,38 @@ pub fn solve_epoch(
     if !cfg.fde || first.is_ok() {
         return first;
     }
-    let needed = if cfg.height_constraint.is_some() {
-        3
-    } else {
-        4
-    };
     let mut err = first;
-    let mut excluded: Vec<u8> = Vec::new();
+    let mut excluded: Vec<SatId> = Vec::new();
     let mut sub = epoch.clone();
     loop {
         // Satellites that take part: a pseudo-range the solver accepts and an ephemeris.
-        let candidates: Vec<u8> = epoch
+        let candidates: Vec<SatId> = epoch
             .sats
             .iter()
-            .filter(|s| observation::is_pseudorange(s.pseudorange_m) && !excluded.contains(&s.prn))
-            .filter(|s| select_ephemeris(&nav.ephemerides, s.prn, &epoch.time).is_some())
-            .map(|s| s.prn)
+            .filter(|s| cfg.systems.contains(s.sat.system))
+            .filter(|s| observation::is_pseudorange(s.pseudorange_m) && !excluded.contains(&s.sat))
+            .filter(|s| select_ephemeris(&nav.ephemerides, s.sat, &epoch.time).is_some())
+            .map(|s| s.sat)
             .collect();
+        let needed = needed_sats(
+            system_count(candidates.iter().copied()),
+            cfg.height_constraint.is_some(),
+        );
         // One more out must leave a redundant satellite for the chi-square test to judge.
         if candidates.len() < needed + 2 {
             return err;
         }
-        // (residual RMS, prn, fix) of the best valid fix; (chi2 / threshold, prn, error) of
-        // the least inconsistent invalid one.
-        let mut best_ok: Option<(f64, u8, SppFix)> = None;
-        let mut best_chi2: Option<(f64, u8, SppError)> = None;
+        // (residual RMS, satellite, fix) of the best valid fix; (chi2 / threshold, satellite,
+        // error) of the least inconsistent invalid one.
+        let mut best_ok: Option<(f64, SatId, SppFix)> = None;
+        let mut best_chi2: Option<(f64, SatId, SppError)> = None;
         for &prn in &candidates {
             sub.sats.clear();
             sub.sats.extend(
                 epoch
                     .sats
                     .iter()
-                    .filter(|s| s.prn != prn && !excluded.contains(&s.prn))
+                    .filter(|s| s.sat != prn && !excluded.contains(&s.sat))
                     .cloned(),
             );
             match solve_all(&sub, nav, cfg, prior) {
@@ -300,7 +361,7 @@ pub fn solve_epoch(
         }
         if let Some((_, prn, mut fix)) = best_ok {
             excluded.push(prn);
-            fix.excluded_prns = excluded;
+            fix.excluded_sats = excluded;
             return Ok(fix);
         }
         match best_chi2 {
@@ -322,20 +383,35 @@ fn solve_all(
 ) -> Result<SppFix, SppError> {
     let mut prepared = [None::<Prepared>; MAX_SATS];
     let mut n_prep = 0;
+    let selected = epoch
+        .sats
+        .iter()
+        .all(|s| cfg.systems.contains(s.sat.system));
+    let filtered;
+    let epoch = if selected {
+        epoch
+    } else {
+        let mut e = epoch.clone();
+        e.sats.retain(|s| cfg.systems.contains(s.sat.system));
+        filtered = e;
+        &filtered
+    };
     for s in observation::epoch_satellites(epoch, nav).take(MAX_SATS) {
         prepared[n_prep] = Some(Prepared {
-            prn: s.eph.prn,
+            sat: s.eph.sat,
             pr_m: s.pseudorange_m,
             pos_m: s.pos_ecef_m,
             clock_s: s.clock_s,
-            ura_m: ura_m(s.eph.sv_accuracy_m),
+            ura_m: ura_m(s.eph),
         });
         n_prep += 1;
     }
     let sats = &prepared[..n_prep];
     let mask_rad = cfg.elevation_mask_deg.to_radians();
     let atmosphere = Atmosphere::new(nav, cfg.use_iono, cfg.use_tropo);
-    let mut x = Vector4::zeros();
+    // Position, receiver clock, and the Galileo inter-system bias (held while an iteration
+    // uses one system only).
+    let mut x = Vector5::zeros();
     if let Some(p) = prior.filter(|p| p.iter().all(|v| v.is_finite())) {
         x.fixed_rows_mut::<3>(0).copy_from(&p);
     }
@@ -343,11 +419,8 @@ fn solve_all(
     let mut resid = [0.0f64; MAX_SATS];
     let mut weight = [0.0f64; MAX_SATS];
     let mut azel = [(0.0f64, 0.0f64); MAX_SATS];
-    let needed = if cfg.height_constraint.is_some() {
-        3
-    } else {
-        4
-    };
+    let mut rows = [Vector4::<f64>::zeros(); MAX_SATS];
+    let hc = cfg.height_constraint.is_some();
     for iter in 0..cfg.max_iterations {
         let rr = Vector3::new(x[0], x[1], x[2]);
         let meaningful = rr.norm() > 6.0e6;
@@ -361,9 +434,8 @@ fn solve_all(
             }
         };
         let enu = enu_rows(&geo);
-        let mut hth = Matrix4::<f64>::zeros();
-        let mut htv = Vector4::<f64>::zeros();
         let mut nv = 0usize;
+        let mut has = [false; 2];
         for (k, s) in sats.iter().enumerate() {
             used[k] = false;
             let Some(s) = s else { continue };
@@ -388,7 +460,12 @@ fn solve_all(
             } else {
                 (0.0, 0.0)
             };
-            let v = s.pr_m - (rho + x[3] - C_MPS * s.clock_s + di + dt);
+            let isb = if s.sat.system == System::Galileo {
+                x[4]
+            } else {
+                0.0
+            };
+            let v = s.pr_m - (rho + x[3] + isb - C_MPS * s.clock_s + di + dt);
             let var = match cfg.weighting {
                 Weighting::Equal { sigma_m } => sigma_m * sigma_m,
                 Weighting::Elevation {
@@ -411,54 +488,88 @@ fn solve_all(
                     var
                 }
             };
-            let w = 1.0 / var;
-            let h = Vector4::new(-e.x, -e.y, -e.z, 1.0);
-            hth += h * h.transpose() * w;
-            htv += h * (v * w);
+            rows[k] = Vector4::new(-e.x, -e.y, -e.z, 1.0);
             used[k] = true;
+            has[s.sat.system as usize] = true;
             resid[k] = v;
-            weight[k] = w;
+            weight[k] = 1.0 / var;
             azel[k] = (az, el);
             nv += 1;
         }
-        let mut nrows = nv;
         let mut chi2: f64 = (0..n_prep)
             .filter(|&k| used[k])
             .map(|k| resid[k] * resid[k] * weight[k])
             .sum();
-        if let (Some((h0, sigma)), true) = (cfg.height_constraint, meaningful) {
-            let up = enu[2];
-            let v = h0 - geo.height_m;
-            let w = 1.0 / (sigma * sigma);
-            let h = Vector4::new(up.x, up.y, up.z, 0.0);
-            hth += h * h.transpose() * w;
-            htv += h * (v * w);
-            chi2 += v * v * w;
-            nrows += 1;
-        }
-        if nv < needed || (cfg.height_constraint.is_none() && nrows < 4) {
+        let height_row = match (cfg.height_constraint, meaningful) {
+            (Some((h0, sigma)), true) => {
+                let up = enu[2];
+                let v = h0 - geo.height_m;
+                let w = 1.0 / (sigma * sigma);
+                chi2 += v * v * w;
+                Some((Vector4::new(up.x, up.y, up.z, 0.0), v, w))
+            }
+            _ => None,
+        };
+        let nrows = nv + usize::from(height_row.is_some());
+        let both = has[0] && has[1];
+        let nx = 4 + usize::from(both);
+        let needed = needed_sats(usize::from(has[0]) + usize::from(has[1]), hc);
+        if nv < needed || (!hc && nrows < nx) {
             return Err(SppError::TooFewSatellites { found: nv, needed });
         }
-        if cfg.height_constraint.is_some() && !meaningful && nv < 4 {
+        if hc && !meaningful && nv < needed + 1 {
             // The constraint needs a position near the surface to linearise about.
             return Err(SppError::TooFewSatellites {
                 found: nv,
-                needed: 4,
+                needed: needed + 1,
             });
         }
-        let q = hth.try_inverse().ok_or(SppError::Singular)?;
-        let dx = q * htv;
+        // One system: the four-state normal equations; two: a fifth column for the Galileo
+        // satellites' inter-system bias.
+        let (dx, q) = if both {
+            let mut hth = Matrix5::<f64>::zeros();
+            let mut htv = Vector5::<f64>::zeros();
+            for k in (0..n_prep).filter(|&k| used[k]) {
+                let r = rows[k];
+                let gal = sats[k].is_some_and(|s| s.sat.system == System::Galileo);
+                let h = Vector5::new(r[0], r[1], r[2], r[3], if gal { 1.0 } else { 0.0 });
+                hth += h * h.transpose() * weight[k];
+                htv += h * (resid[k] * weight[k]);
+            }
+            if let Some((r, v, w)) = height_row {
+                let h = Vector5::new(r[0], r[1], r[2], 0.0, 0.0);
+                hth += h * h.transpose() * w;
+                htv += h * (v * w);
+            }
+            let q = hth.try_inverse().ok_or(SppError::Singular)?;
+            (q * htv, q.fixed_view::<4, 4>(0, 0).into_owned())
+        } else {
+            let mut hth = Matrix4::<f64>::zeros();
+            let mut htv = Vector4::<f64>::zeros();
+            for k in (0..n_prep).filter(|&k| used[k]) {
+                let h = rows[k];
+                hth += h * h.transpose() * weight[k];
+                htv += h * (resid[k] * weight[k]);
+            }
+            if let Some((h, v, w)) = height_row {
+                hth += h * h.transpose() * w;
+                htv += h * (v * w);
+            }
+            let q = hth.try_inverse().ok_or(SppError::Singular)?;
+            let dx = q * htv;
+            (Vector5::new(dx[0], dx[1], dx[2], dx[3], 0.0), q)
+        };
         x += dx;
         if dx.norm() < cfg.convergence_m {
             let pos = Vector3::new(x[0], x[1], x[2]);
             let mut residuals = Vec::with_capacity(nv);
-            let mut used_prns = Vec::with_capacity(nv);
+            let mut used_sats = Vec::with_capacity(nv);
             let mut g = Matrix4::<f64>::zeros();
             for k in 0..n_prep {
                 if used[k] {
-                    let prn = sats[k].map(|s| s.prn).unwrap_or(0);
-                    residuals.push((prn, resid[k]));
-                    used_prns.push(prn);
+                    let sat = sats[k].map(|s| s.sat).unwrap_or_default();
+                    residuals.push((sat, resid[k]));
+                    used_sats.push(sat);
                     let (az, el) = azel[k];
                     let (se, ce) = el.sin_cos();
                     let h = Vector4::new(ce * az.sin(), ce * az.cos(), se, 1.0);
@@ -479,13 +590,13 @@ fn solve_all(
                     hdop: f64::INFINITY,
                     vdop: f64::INFINITY,
                 });
-            if cfg.chi2_test && nrows > 4 {
-                let threshold = chi2_threshold(nrows - 4);
+            if cfg.chi2_test && nrows > nx {
+                let threshold = chi2_threshold(nrows - nx);
                 if chi2 > threshold {
                     return Err(SppError::Chi2 {
                         chi2,
                         threshold,
-                        dof: nrows - 4,
+                        dof: nrows - nx,
                     });
                 }
             }
@@ -498,13 +609,14 @@ fn solve_all(
             return Ok(SppFix {
                 pos_ecef_m: pos,
                 clock_bias_m: x[3],
+                isb_m: both.then_some(x[4]),
                 cov_m2: q,
                 dop,
                 num_sats: nv,
                 residuals,
-                used_prns,
+                used_sats,
                 iterations: iter + 1,
-                excluded_prns: Vec::new(),
+                excluded_sats: Vec::new(),
             });
         }
         if !x.iter().all(|v| v.is_finite()) {
@@ -521,8 +633,8 @@ fn solve_all(
 /// any of its observation times (what a reader warns about, once per satellite).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct MissingEphemeris {
-    /// GPS PRN.
-    pub prn: u8,
+    /// Satellite.
+    pub sat: SatId,
     /// Epochs in which the satellite has a pseudo-range.
     pub epochs: usize,
     /// Whether the navigation data hold some ephemeris of it (then none is healthy and valid
@@ -544,9 +656,9 @@ impl MissingEphemeris {
 /// Which observed satellites of logs can be used with navigation data.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct EphemerisCoverage {
-    /// Distinct GPS satellites with a pseudo-range in some epoch.
+    /// Distinct satellites with a pseudo-range in some epoch.
     pub observed: usize,
-    /// Those without an ephemeris usable at any of their epochs, by PRN.
+    /// Those without an ephemeris usable at any of their epochs, by satellite.
     pub missing: Vec<MissingEphemeris>,
 }
 
@@ -554,8 +666,8 @@ impl EphemerisCoverage {
     /// Checks every observed satellite of `logs` against `nav` (the ephemeris selection of
     /// [`solve_epoch`]: healthy and within the fit interval; pseudo-ranges as it accepts them).
     pub fn of<'a>(logs: impl IntoIterator<Item = &'a ObsLog>, nav: &NavData) -> Self {
-        // Per PRN: epochs observed, and whether an ephemeris was usable at one of them.
-        let mut seen: std::collections::BTreeMap<u8, (usize, bool)> = Default::default();
+        // Per satellite: epochs observed, and whether an ephemeris was usable at one of them.
+        let mut seen: std::collections::BTreeMap<SatId, (usize, bool)> = Default::default();
         for log in logs {
             for ep in &log.epochs {
                 for s in &ep.sats {
@@ -563,10 +675,10 @@ impl EphemerisCoverage {
                     if !observation::is_pseudorange(s.pseudorange_m) {
                         continue;
                     }
-                    let e = seen.entry(s.prn).or_default();
+                    let e = seen.entry(s.sat).or_default();
                     e.0 += 1;
                     if !e.1 {
-                        e.1 = select_ephemeris(&nav.ephemerides, s.prn, &ep.time).is_some();
+                        e.1 = select_ephemeris(&nav.ephemerides, s.sat, &ep.time).is_some();
                     }
                 }
             }
@@ -576,10 +688,10 @@ impl EphemerisCoverage {
             missing: seen
                 .iter()
                 .filter(|(_, (_, ok))| !ok)
-                .map(|(&prn, &(epochs, _))| MissingEphemeris {
-                    prn,
+                .map(|(&sat, &(epochs, _))| MissingEphemeris {
+                    sat,
                     epochs,
-                    in_nav: nav.ephemerides.iter().any(|e| e.prn == prn),
+                    in_nav: nav.ephemerides.iter().any(|e| e.sat == sat),
                 })
                 .collect(),
         }
@@ -611,7 +723,7 @@ mod tests {
                 continue;
             }
             sats.push(SatObs {
-                prn: e.prn,
+                sat: e.sat,
                 pseudorange_m: rho + clock_m - C_MPS * s.clock_s,
                 doppler_hz: None,
                 snr_dbhz: None,
@@ -694,19 +806,19 @@ mod tests {
         };
         let mut ep = epoch(&nav, &rx, t, 100.0);
         assert!(ep.sats.len() >= 6, "{} satellites", ep.sats.len());
-        let victim = ep.sats[2].prn;
+        let victim = ep.sats[2].sat;
         ep.sats[2].pseudorange_m += 1e9;
         assert!(solve_epoch(&ep, &nav, &SppConfig { fde: false, ..cfg }, None).is_err());
         let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
-        assert_eq!(fix.excluded_prns, [victim]);
-        assert!(!fix.used_prns.contains(&victim));
+        assert_eq!(fix.excluded_sats, [victim]);
+        assert!(!fix.used_sats.contains(&victim));
         assert!((fix.pos_ecef_m - rx).norm() < 1e-3);
         // Two faults: both go, one after the other, while a redundant satellite remains.
         if ep.sats.len() >= 7 {
-            let second = ep.sats[4].prn;
+            let second = ep.sats[4].sat;
             ep.sats[4].pseudorange_m -= 5e3;
             let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
-            let mut ex = fix.excluded_prns.clone();
+            let mut ex = fix.excluded_sats.clone();
             ex.sort_unstable();
             let mut want = vec![victim, second];
             want.sort_unstable();

@@ -16,9 +16,14 @@
 //! - `multipath.csv`: `vehicle, gps_week, gps_tow_s, prn, multipath_m` — every pseudo-range
 //!   with non-zero multipath.
 //!
+//! A run with GPS satellites only names them by PRN (`prn`, e.g. `7`); a run with Galileo
+//! satellites names every satellite with its system instead, in a `sat` column (`G07`,
+//! `E11`). The reader takes either.
+//!
 //! Numbers are written with fixed decimals (positions 0.1 mm, angles 1e-9 deg, times 0.1 us),
 //! so equal truth gives equal bytes.
 use crate::frames::GpsTime;
+use crate::gnss::{SatId, System};
 use crate::util::AtomicFile;
 use serde::{Deserialize, Serialize};
 use std::io::{BufRead, Write};
@@ -49,6 +54,8 @@ const VEHICLES_HEADER: &[&str] = &[
 ];
 const COMMON_HEADER: &[&str] = &["gps_week", "gps_tow_s", "prn", "common_m"];
 const MULTIPATH_HEADER: &[&str] = &["vehicle", "gps_week", "gps_tow_s", "prn", "multipath_m"];
+const COMMON_HEADER_SAT: &[&str] = &["gps_week", "gps_tow_s", "sat", "common_m"];
+const MULTIPATH_HEADER_SAT: &[&str] = &["vehicle", "gps_week", "gps_tow_s", "sat", "multipath_m"];
 
 /// Errors reading or writing truth files.
 #[derive(Debug, thiserror::Error)]
@@ -127,8 +134,8 @@ pub struct TruthSample {
 pub struct TruthCommonBias {
     /// Epoch.
     pub time: GpsTime,
-    /// Satellite PRN.
-    pub prn: u8,
+    /// Satellite.
+    pub sat: SatId,
     /// Common error (m).
     pub common_m: f64,
 }
@@ -140,8 +147,8 @@ pub struct TruthMultipath {
     pub time: GpsTime,
     /// Vehicle id.
     pub vehicle: String,
-    /// Satellite PRN.
-    pub prn: u8,
+    /// Satellite.
+    pub sat: SatId,
     /// Multipath error (m).
     pub multipath_m: f64,
 }
@@ -256,17 +263,33 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
         ));
     }
     write_file(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, &b)?;
+    // GPS only: PRNs, as before Galileo; otherwise every satellite with its system.
+    let gps_only = (truth.common_bias.iter().map(|c| c.sat))
+        .chain(truth.multipath.iter().map(|m| m.sat))
+        .all(|s| s.system == System::Gps);
+    let sat = |s: SatId| {
+        if gps_only {
+            s.prn.to_string()
+        } else {
+            s.to_string()
+        }
+    };
     let mut b = String::new();
     for c in &truth.common_bias {
         b.push_str(&format!(
             "{},{},{},{:.4}\n",
             c.time.week,
             tow(&c.time),
-            c.prn,
+            sat(c.sat),
             c.common_m
         ));
     }
-    write_file(&dir.join(COMMON_BIAS_CSV), COMMON_HEADER, &b)?;
+    let (common_header, multipath_header) = if gps_only {
+        (COMMON_HEADER, MULTIPATH_HEADER)
+    } else {
+        (COMMON_HEADER_SAT, MULTIPATH_HEADER_SAT)
+    };
+    write_file(&dir.join(COMMON_BIAS_CSV), common_header, &b)?;
     let mut b = String::new();
     for m in &truth.multipath {
         csv_field(&mut b, &m.vehicle);
@@ -274,11 +297,11 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
             ",{},{},{},{:.4}\n",
             m.time.week,
             tow(&m.time),
-            m.prn,
+            sat(m.sat),
             m.multipath_m
         ));
     }
-    write_file(&dir.join(MULTIPATH_CSV), MULTIPATH_HEADER, &b)
+    write_file(&dir.join(MULTIPATH_CSV), multipath_header, &b)
 }
 
 /// One data row being parsed: the file, line and fields, with typed accessors.
@@ -314,6 +337,20 @@ impl Row<'_> {
         s.parse::<T>()
             .map_err(|_| self.err(col, format!("expected {what}, found {s:?}")))
     }
+    /// A satellite: a GPS PRN in a `prn` column, `G07` / `E11` in a `sat` column.
+    fn sat(&self, col: usize) -> Result<SatId, TruthError> {
+        if self.names[col] == "prn" {
+            let prn: u8 = self.int(col, "a PRN (1-99)")?;
+            return Ok(SatId::gps(prn));
+        }
+        let s = self.fields[col].trim();
+        SatId::parse(s).ok_or_else(|| {
+            self.err(
+                col,
+                format!("expected a satellite (G or E and 1-99, e.g. G07), found {s:?}"),
+            )
+        })
+    }
     fn time(&self, wcol: usize) -> Result<GpsTime, TruthError> {
         let week: i32 = self.int(wcol, "a GPS week number")?;
         let tow = self.f64(wcol + 1)?;
@@ -327,9 +364,12 @@ impl Row<'_> {
     }
 }
 
+/// Reads the rows of a CSV file whose header is `names`, or `alt` when given (the `sat`
+/// variant of a satellite file).
 fn read_rows(
     path: &Path,
     names: &'static [&'static str],
+    alt: Option<&'static [&'static str]>,
     mut f: impl FnMut(&Row) -> Result<(), TruthError>,
 ) -> Result<(), TruthError> {
     let file = std::fs::File::open(path).map_err(io_err(path))?;
@@ -340,13 +380,20 @@ fn read_rows(
         None => String::new(),
     };
     let expected = names.join(",");
-    if header.trim_end_matches('\r') != expected {
-        return Err(TruthError::Header {
-            path: path.to_path_buf(),
-            expected,
-            found: header,
-        });
-    }
+    let names = match alt {
+        Some(a) if header.trim_end_matches('\r') == a.join(",") => a,
+        _ if header.trim_end_matches('\r') == expected => names,
+        _ => {
+            return Err(TruthError::Header {
+                path: path.to_path_buf(),
+                expected: match alt {
+                    Some(a) => format!("{expected} (or {})", a.join(",")),
+                    None => expected,
+                },
+                found: header,
+            })
+        }
+    };
     for (i, l) in lines.enumerate() {
         let l = l.map_err(io_err(path))?;
         let l = l.trim_end_matches('\r');
@@ -388,7 +435,7 @@ pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
         dir.to_path_buf()
     };
     let mut truth = Truth::default();
-    read_rows(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, |r| {
+    read_rows(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, None, |r| {
         let lane = r.str(11);
         truth.samples.push(TruthSample {
             vehicle: r.str(0).to_string(),
@@ -402,23 +449,33 @@ pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
         });
         Ok(())
     })?;
-    read_rows(&dir.join(COMMON_BIAS_CSV), COMMON_HEADER, |r| {
-        truth.common_bias.push(TruthCommonBias {
-            time: r.time(0)?,
-            prn: r.int(2, "a PRN (0-255)")?,
-            common_m: r.f64(3)?,
-        });
-        Ok(())
-    })?;
-    read_rows(&dir.join(MULTIPATH_CSV), MULTIPATH_HEADER, |r| {
-        truth.multipath.push(TruthMultipath {
-            vehicle: r.str(0).to_string(),
-            time: r.time(1)?,
-            prn: r.int(3, "a PRN (0-255)")?,
-            multipath_m: r.f64(4)?,
-        });
-        Ok(())
-    })?;
+    read_rows(
+        &dir.join(COMMON_BIAS_CSV),
+        COMMON_HEADER,
+        Some(COMMON_HEADER_SAT),
+        |r| {
+            truth.common_bias.push(TruthCommonBias {
+                time: r.time(0)?,
+                sat: r.sat(2)?,
+                common_m: r.f64(3)?,
+            });
+            Ok(())
+        },
+    )?;
+    read_rows(
+        &dir.join(MULTIPATH_CSV),
+        MULTIPATH_HEADER,
+        Some(MULTIPATH_HEADER_SAT),
+        |r| {
+            truth.multipath.push(TruthMultipath {
+                vehicle: r.str(0).to_string(),
+                time: r.time(1)?,
+                sat: r.sat(3)?,
+                multipath_m: r.f64(4)?,
+            });
+            Ok(())
+        },
+    )?;
     Ok(truth)
 }
 
@@ -453,13 +510,13 @@ mod tests {
             ],
             common_bias: vec![TruthCommonBias {
                 time: t,
-                prn: 7,
+                sat: SatId::gps(7),
                 common_m: -3.25,
             }],
             multipath: vec![TruthMultipath {
                 time: t,
                 vehicle: "veh,0".into(),
-                prn: 7,
+                sat: SatId::gps(7),
                 multipath_m: 4.0,
             }],
         }

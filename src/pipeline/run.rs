@@ -3,13 +3,15 @@ use super::{check_truth_on_map, input_err, io_err, MapInput, PipelineError, Prog
 use crate::estimate::{self, Context, EstimatorConfig, Method};
 use crate::frames::GpsTime;
 use crate::gnss::truth::Truth;
+use crate::gnss::{ObsLog, System, Systems};
 use crate::output::{write_method_results, Collector, MethodOutput, OutputSet, RunInfo};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// The true common bias of every satellite at the first truth epoch at or after `t0` (1 ms
-/// tolerance): what `rbpf_paper` seeds its particles from (PRN -> m).
+/// The true common bias of every GPS satellite at the first truth epoch at or after `t0` (1 ms
+/// tolerance): what `rbpf_paper` seeds its particles from (PRN -> m; the estimators are
+/// GPS-only, see [`estimator_logs`]).
 pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime) -> BTreeMap<u8, f64> {
     let first = truth
         .common_bias
@@ -23,9 +25,22 @@ pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime) -> BTreeMap<u8, f64> {
     truth
         .common_bias
         .iter()
-        .filter(|c| c.time.diff_s(&first).abs() < 1e-3)
-        .map(|c| (c.prn, c.common_m))
+        .filter(|c| c.time.diff_s(&first).abs() < 1e-3 && c.sat.system == System::Gps)
+        .map(|c| (c.sat.prn, c.common_m))
         .collect()
+}
+
+/// The observation logs as the estimators take them: GPS only. Every estimator (`spp`,
+/// `ekf`, `static`, `smoothed_static`, `rbpf`, `rbpf_paper`) models one receiver clock and
+/// numbers its satellites, common biases and random streams by GPS PRN; a Galileo satellite
+/// would need an inter-system bias state and its own numbering, which they do not have yet.
+/// So a mixed GPS + Galileo log gives exactly the results of its GPS-only twin. This is the
+/// one place the pipeline drops Galileo; `coopnav spp` uses both systems.
+pub fn estimator_logs(logs: &[ObsLog]) -> std::borrow::Cow<'_, [ObsLog]> {
+    if logs.iter().all(|l| !l.systems().galileo) {
+        return std::borrow::Cow::Borrowed(logs);
+    }
+    std::borrow::Cow::Owned(logs.iter().map(|l| l.only(Systems::GPS)).collect())
 }
 
 /// What one (run, method) job did.
@@ -87,11 +102,12 @@ pub fn run_loaded(
     if let Some(truth) = &logs.truth {
         check_truth_on_map(truth, &map.map).map_err(|m| input_err(&logs.dir, m))?;
     }
+    let gps_logs = estimator_logs(&logs.logs);
     let ground_m = (config.map.ground_height_m)
-        .metres_or_else(|| estimate::auto_ground_height_m(&logs.logs, &logs.nav).unwrap_or(0.0));
+        .metres_or_else(|| estimate::auto_ground_height_m(&gps_logs, &logs.nav).unwrap_or(0.0));
     let ctx = Context::new(map.proj.clone(), &map.map, ground_m);
     let approx = (map.proj).net_to_geodetic([ctx.start_xy[0], ctx.start_xy[1], ground_m]);
-    let epochs = estimate::input::group_epochs(&logs.logs, &logs.nav, &approx);
+    let epochs = estimate::input::group_epochs(&gps_logs, &logs.nav, &approx);
     if epochs.is_empty() {
         return Err(input_err(
             &logs.dir.join("obs"),

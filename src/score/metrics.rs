@@ -23,6 +23,7 @@
 use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::GpsTime;
 use crate::gnss::truth::{Truth, TruthCommonBias, TruthSample};
+use crate::gnss::SatId;
 use crate::map::{LaneIndex, RoadMap};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
@@ -493,9 +494,9 @@ pub fn score_run(
     }
 
     // Common biases.
-    let mut truth_bias: BTreeMap<u8, Vec<&TruthCommonBias>> = BTreeMap::new();
+    let mut truth_bias: BTreeMap<SatId, Vec<&TruthCommonBias>> = BTreeMap::new();
     for b in &input.truth.common_bias {
-        truth_bias.entry(b.prn).or_default().push(b);
+        truth_bias.entry(b.sat).or_default().push(b);
     }
     for v in truth_bias.values_mut() {
         v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
@@ -513,7 +514,7 @@ pub fn score_run(
     let mut bias = Vec::new();
     for b in est_bias {
         let Some(tb) = truth_bias
-            .get(&b.prn)
+            .get(&SatId::gps(b.prn))
             .and_then(|v| nearest(v, &b.time, |x| x.time, params.time_tolerance_s))
         else {
             continue;
@@ -749,7 +750,7 @@ mod tests {
             common_bias: (0..100)
                 .map(|k| TruthCommonBias {
                     time: t(k),
-                    prn: 5,
+                    sat: SatId::gps(5),
                     common_m: 2.0,
                 })
                 .collect(),

@@ -141,8 +141,11 @@ impl EmulatedScenario {
         let mut initial_common_bias = BTreeMap::new();
         if let Some(first) = run.truth.common_bias.first() {
             let t0 = first.time;
-            for c in run.truth.common_bias.iter().filter(|c| c.time == t0) {
-                initial_common_bias.insert(c.prn, c.common_m);
+            let gps = |c: &&crate::gnss::truth::TruthCommonBias| {
+                c.time == t0 && c.sat.system == crate::gnss::System::Gps
+            };
+            for c in run.truth.common_bias.iter().filter(gps) {
+                initial_common_bias.insert(c.sat.prn, c.common_m);
             }
         }
         Ok(EmulatedScenario {

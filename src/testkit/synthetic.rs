@@ -11,7 +11,7 @@ use crate::estimate::{self, EstimateError, EstimatorConfig, VehicleEstimate};
 use crate::frames::{GpsTime, NetLocation, NetProjection, DEFAULT_ORIGIN};
 use crate::gnss::observation;
 use crate::gnss::orbit::{sat_state, select_ephemeris};
-use crate::gnss::GpsEphemeris;
+use crate::gnss::Ephemeris;
 use crate::map::RoadMap;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -108,13 +108,13 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
     let week = 2300;
     let t0 = GpsTime::new(week, 30_000.0);
     let nav = super::constellation(t0);
-    let ephs: Vec<&GpsEphemeris> = (1..=32)
-        .filter_map(|prn| select_ephemeris(&nav.ephemerides, prn, &t0))
+    let ephs: Vec<&Ephemeris> = (1..=32)
+        .filter_map(|prn| select_ephemeris(&nav.ephemerides, crate::gnss::SatId::gps(prn), &t0))
         .collect();
     // The satellites highest in the sky at the start (above 15 degrees).
     let here = proj.net_to_ecef([0.0, 0.0, h]);
     let frame = proj.local_frame_at([0.0, 0.0, h]);
-    let mut els: Vec<(f64, &GpsEphemeris)> = ephs
+    let mut els: Vec<(f64, &Ephemeris)> = ephs
         .into_iter()
         .map(|e| {
             let s = sat_state(e, &t0).pos_m;
@@ -124,12 +124,12 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
         .filter(|(el, _)| *el > 15f64.to_radians())
         .collect();
     els.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let chosen: Vec<&GpsEphemeris> = els.iter().take(p.satellites).map(|(_, e)| *e).collect();
+    let chosen: Vec<&Ephemeris> = els.iter().take(p.satellites).map(|(_, e)| *e).collect();
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(p.seed);
     let mut n = || -> f64 { StandardNormal.sample(&mut rng) };
     let mut common: BTreeMap<u8, f64> = chosen
         .iter()
-        .map(|e| (e.prn, p.common_sigma_m * n()))
+        .map(|e| (e.sat.prn, p.common_sigma_m * n()))
         .collect();
     let initial_common_bias = common.clone();
     // Vehicles: (id, start, unit direction).
@@ -197,10 +197,10 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
                     0.0
                 };
                 let el = elevation_rad(&here, &s.pos_m);
-                let pr = range + clocks[i].0 + common[&e.prn] + p.sigma_z_m * n() + mp
+                let pr = range + clocks[i].0 + common[&e.sat.prn] + p.sigma_z_m * n() + mp
                     - crate::gnss::C_MPS * s.clock_s;
                 meas.push(Measurement {
-                    prn: e.prn,
+                    prn: e.sat.prn,
                     pseudorange_m: pr,
                     sat_pos_ecef_m: s.pos_m,
                     sat_clock_s: s.clock_s,

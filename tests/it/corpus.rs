@@ -1013,7 +1013,7 @@ fn every_method_reports_a_fault_exclusion_in_its_outputs() {
         .min_by(|a, b| a.pseudorange_m.total_cmp(&b.pseudorange_m))
         .unwrap();
     victim.pseudorange_m += 1.0e9;
-    let prn = victim.prn;
+    let prn = victim.sat.prn;
     let mut bytes = Vec::new();
     coopnav::gnss::rinex::write_obs(
         &mut bytes,

@@ -85,13 +85,13 @@ fn residuals(run: &EmulatedRun, proj: &NetProjection) -> Vec<Residual> {
         .truth
         .common_bias
         .iter()
-        .map(|c| ((key(&c.time), c.prn), c.common_m))
+        .map(|c| ((key(&c.time), c.sat.prn), c.common_m))
         .collect();
     let mp: HashMap<(&str, i64, u8), f64> = run
         .truth
         .multipath
         .iter()
-        .map(|m| ((m.vehicle.as_str(), key(&m.time), m.prn), m.multipath_m))
+        .map(|m| ((m.vehicle.as_str(), key(&m.time), m.sat.prn), m.multipath_m))
         .collect();
     let alpha = run.nav.iono_alpha.unwrap();
     let beta = run.nav.iono_beta.unwrap();
@@ -104,7 +104,7 @@ fn residuals(run: &EmulatedRun, proj: &NetProjection) -> Vec<Residual> {
             let frame = LocalFrame::new(g);
             let t_r = ep.time.add_s(-s.clock_bias_m / C_MPS);
             for o in &ep.sats {
-                let eph = select_ephemeris(&run.nav.ephemerides, o.prn, &ep.time).unwrap();
+                let eph = select_ephemeris(&run.nav.ephemerides, o.sat, &ep.time).unwrap();
                 let mut tau = 0.07;
                 let mut sat = sat_state(eph, &t_r.add_s(-tau));
                 let mut rho = 0.0;
@@ -120,15 +120,15 @@ fn residuals(run: &EmulatedRun, proj: &NetProjection) -> Vec<Residual> {
                 let k =
                     klobuchar_delay_m(&alpha, &beta, g.lat_rad, g.lon_rad, az, el, ep.time.tow_s);
                 let tr = saastamoinen_delay_m(g.lat_rad, g.height_m, el);
-                let c = common[&(key(&ep.time), o.prn)];
+                let c = common[&(key(&ep.time), o.sat.prn)];
                 let m = mp
-                    .get(&(id.as_str(), key(&ep.time), o.prn))
+                    .get(&(id.as_str(), key(&ep.time), o.sat.prn))
                     .copied()
                     .unwrap_or(0.0);
                 out.push(Residual {
                     vehicle: id.clone(),
                     time: ep.time,
-                    prn: o.prn,
+                    prn: o.sat.prn,
                     el_rad: el,
                     multipath_m: m,
                     residual_m: o.pseudorange_m - rho - s.clock_bias_m + C_MPS * sat.clock_s
@@ -264,14 +264,14 @@ fn paper_multipath_probability_and_magnitude() {
         .truth
         .multipath
         .iter()
-        .map(|m| (m.vehicle.as_str(), key(&m.time), m.prn))
+        .map(|m| (m.vehicle.as_str(), key(&m.time), m.sat.prn))
         .collect();
     let step = key(&GpsTime::new(0, 0.1));
     let follow = run
         .truth
         .multipath
         .iter()
-        .filter(|m| set.contains(&(m.vehicle.as_str(), key(&m.time) + step, m.prn)))
+        .filter(|m| set.contains(&(m.vehicle.as_str(), key(&m.time) + step, m.sat.prn)))
         .count();
     let q = follow as f64 / hits as f64;
     let tol = Z * (0.25f64 * 0.75 / hits as f64).sqrt();
@@ -292,7 +292,7 @@ fn paper_common_bias_is_the_papers_random_walk() {
     let mut by_prn: HashMap<u8, Vec<(i64, f64)>> = HashMap::new();
     for c in &run.truth.common_bias {
         by_prn
-            .entry(c.prn)
+            .entry(c.sat.prn)
             .or_default()
             .push((key(&c.time), c.common_m));
     }

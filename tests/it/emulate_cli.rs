@@ -390,7 +390,7 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
         let s = log.epochs[k]
             .sats
             .iter()
-            .find(|s| s.prn == prn)
+            .find(|s| s.sat.prn == prn)
             .expect("satellite not in coopnav's read");
         assert!(
             (r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4,

@@ -253,27 +253,27 @@ fn real_files_read_as_rinex_says() {
     let first = &o2.epochs[0];
     assert_eq!(first.sats.len(), 8);
     assert_eq!(
-        (first.sats[0].prn, first.sats[0].pseudorange_m),
+        (first.sats[0].sat.prn, first.sats[0].pseudorange_m),
         (3, 24_767_686.375)
     );
     let o3 = read_obs(r.join("nya1_2024124/NYA100NOR_S_20241240000_01H_30S_MO.rnx")).unwrap();
     assert_eq!(o3.epochs.len(), 120);
     // 36 satellites in the first epoch, 12 of them GPS.
     assert_eq!(o3.epochs[0].sats.len(), 12);
-    assert_eq!(o3.epochs[0].sats[0].prn, 27);
+    assert_eq!(o3.epochs[0].sats[0].sat.prn, 27);
     assert_eq!(o3.epochs[0].sats[0].doppler_hz, Some(314.898));
     let n3 = read_nav(r.join("nya1_2024124/NYA100NOR_S_20241240000_01D_GN.rnx")).unwrap();
     assert_eq!(n3.leap_seconds, Some(18));
     assert_eq!(n3.iono_alpha.unwrap()[0], 1.9558e-08);
     let g27 = &n3.ephemerides[0];
     assert_eq!(
-        (g27.prn, g27.iode, g27.week, g27.toe_s),
+        (g27.sat.prn, g27.iode, g27.week, g27.toe_s),
         (27, 42.0, 2312, 439_200.0)
     );
     assert_eq!(g27.fit_interval_h, 4.0);
     let n2 = read_nav(r.join("rtklib_0759/07590920.05n")).unwrap();
     assert_eq!(n2.iono_beta.unwrap()[0], 8.806e4);
-    assert_eq!(n2.ephemerides[0].prn, 1);
+    assert_eq!(n2.ephemerides[0].sat.prn, 1);
     assert_eq!(n2.ephemerides[0].af0_s, 3.966595977540e-04);
 }
 
@@ -320,10 +320,10 @@ fn synthetic_obs(nav: &NavData, n_epochs: usize, dt_s: f64, clock_m: f64) -> Obs
             let (iono, tropo) = atmosphere.delays_m(&rx_geo, az, el, t.tow_s);
             let pr = rho + clock_m - C_MPS * st.clock_s + iono + tropo;
             sats.push(SatObs {
-                prn: e.prn,
+                sat: e.sat,
                 pseudorange_m: (pr * 1000.0).round() / 1000.0,
-                doppler_hz: Some(-1000.0 + e.prn as f64 * 37.125),
-                snr_dbhz: Some(30.0 + (e.prn % 20) as f64),
+                doppler_hz: Some(-1000.0 + e.sat.prn as f64 * 37.125),
+                snr_dbhz: Some(30.0 + (e.sat.prn % 20) as f64),
             });
         }
         epochs.push(ObsEpoch {
@@ -462,7 +462,7 @@ fn georinex_reads_our_rinex_to_the_same_values() {
         let s = log.epochs[k]
             .sats
             .iter()
-            .find(|s| s.prn == prn)
+            .find(|s| s.sat.prn == prn)
             .expect("satellite not written");
         assert!(
             (r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4,
@@ -483,7 +483,11 @@ fn georinex_reads_our_rinex_to_the_same_values() {
     assert_eq!(ephs.len(), navdata.ephemerides.len());
     for g in ephs {
         let prn: u8 = g["sv"].as_str().unwrap()[1..].parse().unwrap();
-        let e = navdata.ephemerides.iter().find(|e| e.prn == prn).unwrap();
+        let e = navdata
+            .ephemerides
+            .iter()
+            .find(|e| e.sat.prn == prn)
+            .unwrap();
         let pairs = [
             ("SVclockBias", e.af0_s),
             ("SVclockDrift", e.af1),
@@ -638,7 +642,11 @@ fn tolerant_reader_accepts_what_real_receivers_write() {
     let o = read_obs(data("obs_tolerant.rnx")).unwrap();
     assert_eq!(o.epochs.len(), 2, "{:?}", o.epochs);
     assert_eq!(
-        o.epochs[0].sats.iter().map(|s| s.prn).collect::<Vec<_>>(),
+        o.epochs[0]
+            .sats
+            .iter()
+            .map(|s| s.sat.prn)
+            .collect::<Vec<_>>(),
         [1, 3]
     );
     assert_eq!(o.epochs[1].sats.len(), 2);
@@ -723,7 +731,12 @@ fn orbits_and_clocks_match_rtklib_on_a_real_nav_file() {
     let nav = read_nav(td.join("rinex/rtklib_0759/07590920.05n")).unwrap();
     for &(prn, tow, pos, dts_ns) in RTKLIB_SATPOS_0759 {
         let t = GpsTime::new(1316, tow);
-        let eph = coopnav::gnss::orbit::select_ephemeris(&nav.ephemerides, prn, &t).unwrap();
+        let eph = coopnav::gnss::orbit::select_ephemeris(
+            &nav.ephemerides,
+            coopnav::gnss::SatId::gps(prn),
+            &t,
+        )
+        .unwrap();
         let s = sat_state(eph, &t);
         let d = (s.pos_m - Vector3::from(pos)).norm();
         assert!(d < MAX_SATPOS_VS_RTKLIB_M, "G{prn:02}: {d} m from RTKLIB");

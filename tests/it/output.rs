@@ -91,7 +91,7 @@ fn truth() -> Truth {
         .flat_map(|k| {
             (1..=6u8).map(move |prn| TruthCommonBias {
                 time: START.add_s(k as f64 * DT_S),
-                prn,
+                sat: coopnav::gnss::SatId::gps(prn),
                 common_m: 2.0 * prn as f64 + 0.01 * k as f64,
             })
         })
@@ -156,7 +156,7 @@ fn common_bias(truth: &Truth, sigma_m: f64, seed: u64) -> Vec<CommonBiasEstimate
         .iter()
         .map(|b| CommonBiasEstimate {
             time: b.time,
-            prn: b.prn,
+            prn: b.sat.prn,
             bias_m: b.common_m + n.sample(&mut rng),
             sigma_m,
         })

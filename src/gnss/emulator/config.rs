@@ -54,6 +54,13 @@ pub struct EmulatorConfig {
     pub multipath: MultipathConfig,
     /// Doppler and C/N0 outputs.
     pub extra_observables: ExtraObservables,
+    /// Also emit Galileo E1 (C1C, with the Doppler and C/N0 the GPS part has) from the
+    /// synthetic Galileo-like constellation (Walker 24/3/1 at 56 deg, 29 600 km; see
+    /// [`super::constellation::synthetic_galileo`]), or from a given NAV file's Galileo
+    /// records: mixed RINEX OBS and NAV files. Default false (GPS only); written to the
+    /// manifest only when set, so GPS-only runs' files are unchanged.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub galileo: bool,
 }
 
 /// Where the antenna is and how high the ground is.
@@ -239,6 +246,7 @@ impl Default for EmulatorConfig {
             noise: NoiseConfig::default(),
             multipath: MultipathConfig::default(),
             extra_observables: ExtraObservables::default(),
+            galileo: false,
         }
     }
 }

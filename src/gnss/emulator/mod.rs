@@ -52,7 +52,7 @@ pub use super::observation::{light_time_geometry, light_time_geometry_from};
 use super::orbit::select_ephemeris;
 use super::spp::{solve_epoch, SppConfig};
 use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthSample};
-use super::{GpsEphemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS, L1_HZ};
+use super::{Ephemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatId, SatObs, System, C_MPS, L1_HZ};
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
 use crate::map::{LaneIndex, RoadMap};
 use crate::trajectory::{Trajectories, VehicleTrack, NO_LANE};
@@ -63,8 +63,21 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
-/// Highest PRN the emulator handles (GPS uses 1..=32; the table has room for 63).
-const MAX_PRN: usize = 63;
+/// Highest satellite number the emulator handles in each system (GPS uses 1..=32, Galileo
+/// 1..=36).
+const MAX_PRN: u8 = 63;
+
+/// Most satellites the emulator tracks at once (bits of the per-epoch selection set).
+const MAX_SLOTS: usize = 128;
+
+/// The index of a satellite's random streams ([`models::stream_rng`]): the GPS PRN, 100 +
+/// the number for Galileo (so a GPS satellite draws the same numbers in a mixed run).
+fn sat_stream(sat: SatId) -> u64 {
+    match sat.system {
+        System::Gps => sat.prn as u64,
+        System::Galileo => 100 + sat.prn as u64,
+    }
+}
 
 /// The result of an emulation.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,12 +179,15 @@ fn el_az(frame: &LocalFrame, rx: &Vector3<f64>, sat: &Vector3<f64>) -> (f64, f64
 /// `cfg` maps it to GPS time, with `cfg`'s Klobuchar coefficients.
 pub fn synthetic_nav_for(traj: &Trajectories, cfg: &EmulatorConfig) -> NavData {
     let (t0, t1) = trace_span_s(traj).unwrap_or((0.0, 0.0));
-    constellation::synthetic_nav(
-        &cfg.start.add_s(t0),
-        &cfg.start.add_s(t1),
-        cfg.ionosphere.alpha,
-        cfg.ionosphere.beta,
-    )
+    let (start, end) = (cfg.start.add_s(t0), cfg.start.add_s(t1));
+    let mut nav =
+        constellation::synthetic_nav(&start, &end, cfg.ionosphere.alpha, cfg.ionosphere.beta);
+    if cfg.galileo {
+        nav.ephemerides
+            .extend(constellation::synthetic_galileo(&start, &end));
+        nav.iono_gal = Some(constellation::GALILEO_NEQUICK_AI);
+    }
+    nav
 }
 
 fn trace_span_s(traj: &Trajectories) -> Option<(f64, f64)> {
@@ -302,13 +318,13 @@ fn base_track(
 /// Everything shared by the vehicles, per global epoch.
 struct Common {
     k_min: i64,
-    /// PRNs present in the NAV data, increasing.
-    prns: Vec<u8>,
-    /// Per epoch: ephemeris index per PRN (into nav.ephemerides), usize::MAX if none.
+    /// Satellites present in the NAV data, sorted (GPS first); their index is their slot.
+    sats: Vec<SatId>,
+    /// Per epoch: ephemeris index per slot (into nav.ephemerides), usize::MAX if none.
     eph_idx: Vec<Vec<usize>>,
-    /// Per epoch: bit set of PRNs the receivers may track (the N-highest set, or all).
-    selected: Vec<u64>,
-    /// Per PRN slot (index into prns) and epoch: satellite residual (m).
+    /// Per epoch: bit set of slots the receivers may track (the N-highest set, or all).
+    selected: Vec<u128>,
+    /// Per slot and epoch: satellite residual (m).
     sat_res: Vec<Vec<f64>>,
     /// Per PRN slot and epoch: zenith ionosphere residual (m).
     iono_res: Vec<Vec<f64>>,
@@ -406,22 +422,25 @@ pub fn emulate_with_progress(
         }
     }
 
-    let mut prns: Vec<u8> = nav
+    let mut prns: Vec<SatId> = nav
         .ephemerides
         .iter()
-        .map(|e| e.prn)
-        .filter(|&p| p >= 1 && (p as usize) <= MAX_PRN)
+        .map(|e| e.sat)
+        .filter(|s| (1..=MAX_PRN).contains(&s.prn))
+        .filter(|s| cfg.galileo || s.system == System::Gps)
         .collect();
     prns.sort_unstable();
     prns.dedup();
+    prns.truncate(MAX_SLOTS);
+    let bit = |j: usize| 1u128 << j;
 
-    // Ephemerides per PRN (with their index in `nav.ephemerides`), so that choosing one is a
-    // scan of that satellite's records only.
-    let per_prn: Vec<(Vec<GpsEphemeris>, Vec<usize>)> = prns
+    // Ephemerides per satellite (with their index in `nav.ephemerides`), so that choosing one
+    // is a scan of that satellite's records only.
+    let per_prn: Vec<(Vec<Ephemeris>, Vec<usize>)> = prns
         .iter()
         .map(|&p| {
             let idx: Vec<usize> = (0..nav.ephemerides.len())
-                .filter(|&i| nav.ephemerides[i].prn == p)
+                .filter(|&i| nav.ephemerides[i].sat == p)
                 .collect();
             (idx.iter().map(|&i| nav.ephemerides[i]).collect(), idx)
         })
@@ -475,21 +494,22 @@ pub fn emulate_with_progress(
     let mut selected = Vec::with_capacity(n_ep);
     let mut centre_geom: Vec<Vec<Option<(f64, f64)>>> = Vec::with_capacity(n_ep);
     let mut centre_geo = Vec::with_capacity(n_ep);
-    let mut set: Vec<u8> = Vec::new();
+    let mut set: Vec<usize> = Vec::new();
     let mut have_set = false;
     for (i, s) in sum.iter().enumerate() {
         let k = k_min + i as i64;
         let t = epoch_time(k);
         let idx: Vec<usize> = (0..prns.len()).map(|j| eph_at(j, &t)).collect();
         let mut geom = vec![None; prns.len()];
-        let mut sel = 0u64;
+        let mut sel = 0u128;
         if s[3] > 0.0 {
             let c = [s[0] / s[3], s[1] / s[3], s[2] / s[3]];
             let rx = proj.net_to_ecef(c);
             let g = ecef_to_geodetic(&rx);
             let frame = LocalFrame::new(g);
-            let mut vis: Vec<(f64, u8)> = Vec::new();
-            for (j, &p) in prns.iter().enumerate() {
+            // (elevation, slot): slots are in satellite order, so ties go as by satellite.
+            let mut vis: Vec<(f64, usize)> = Vec::new();
+            for j in 0..prns.len() {
                 if idx[j] == usize::MAX {
                     continue;
                 }
@@ -497,14 +517,14 @@ pub fn emulate_with_progress(
                 let (el, az) = el_az(&frame, &rx, &st.pos_m);
                 geom[j] = Some((el, az));
                 if el >= mask {
-                    vis.push((el, p));
+                    vis.push((el, j));
                 }
             }
             vis.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
             match cfg.max_satellites {
-                None => sel = vis.iter().fold(0u64, |m, &(_, p)| m | (1u64 << p)),
+                None => sel = vis.iter().fold(0u128, |m, &(_, p)| m | bit(p)),
                 Some(n) => {
-                    let visible = |p: u8| vis.iter().any(|&(_, q)| q == p);
+                    let visible = |p: usize| vis.iter().any(|&(_, q)| q == p);
                     if !have_set {
                         set = vis.iter().take(n).map(|&(_, p)| p).collect();
                         have_set = true;
@@ -519,7 +539,7 @@ pub fn emulate_with_progress(
                             }
                         }
                     }
-                    sel = set.iter().fold(0u64, |m, &p| m | (1u64 << p));
+                    sel = set.iter().fold(0u128, |m, &p| m | bit(p));
                 }
             }
             centre_geo.push(Some(g));
@@ -543,13 +563,13 @@ pub fn emulate_with_progress(
                 dt,
                 seed,
                 Stream::SatResidual,
-                p as u64,
+                sat_stream(p),
             ),
             CommonResidual::PaperRandomWalk {
                 sigma_c2_m2_s2,
                 initial_sigma_m,
             } => {
-                let mut rng = stream_rng(seed, Stream::SatResidual, p as u64);
+                let mut rng = stream_rng(seed, Stream::SatResidual, sat_stream(p));
                 let mut x = initial_sigma_m * std_normal(&mut rng);
                 let step = sigma_c2_m2_s2.sqrt() * dt;
                 series(n_ep, |i| {
@@ -572,7 +592,7 @@ pub fn emulate_with_progress(
                 dt,
                 seed,
                 Stream::IonoResidual,
-                p as u64,
+                sat_stream(p),
             )
         })
         .collect();
@@ -589,7 +609,7 @@ pub fn emulate_with_progress(
     let iono_scale = io.scale_error_sigma * std_normal(&mut stream_rng(seed, Stream::Run, 0));
     let common = Common {
         k_min,
-        prns,
+        sats: prns,
         eph_idx,
         selected,
         sat_res,
@@ -603,8 +623,8 @@ pub fn emulate_with_progress(
     for i in 0..n_ep {
         let Some(g) = centre_geo[i] else { continue };
         let t = epoch_time(k_min + i as i64);
-        for (j, &p) in common.prns.iter().enumerate() {
-            if common.selected[i] & (1u64 << p) == 0 {
+        for (j, &p) in common.sats.iter().enumerate() {
+            if common.selected[i] & (1u128 << j) == 0 {
                 continue;
             }
             let Some((el, az)) = centre_geom[i][j] else {
@@ -616,7 +636,7 @@ pub fn emulate_with_progress(
             let c = common_error_m(&common, &alpha, &beta, &g, el, az, &t, i, j);
             common_bias.push(TruthCommonBias {
                 time: t,
-                prn: p,
+                sat: p,
                 common_m: c,
             });
         }
@@ -712,8 +732,8 @@ fn emulate_vehicle(
     let mut clock = ReceiverClock::new(ck.q_bias_m2_s, ck.q_drift_m2_s3, b0, d0);
     let mut wander = (cfg.wander.sigma_m > 0.0)
         .then(|| SecondOrderGaussMarkov::new(cfg.wander.sigma_m, cfg.wander.tau_s, dt, &mut rng));
-    let mut mp: Vec<MpState> = (0..=MAX_PRN).map(|_| MpState::Fresh).collect();
-    let mut last_tau = [0.075f64; MAX_PRN + 1];
+    let mut mp: Vec<MpState> = (0..common.sats.len()).map(|_| MpState::Fresh).collect();
+    let mut last_tau = vec![0.075f64; common.sats.len()];
     let mask = cfg.elevation_mask_deg.to_radians();
     let lambda = C_MPS / L1_HZ;
 
@@ -748,8 +768,8 @@ fn emulate_vehicle(
         let t = cfg.start.add_s(e.k as f64 / rate);
         let t_r = t.add_s(-clock.bias_m / C_MPS);
         let mut sats = Vec::new();
-        for (j, &p) in common.prns.iter().enumerate() {
-            if common.selected[i] & (1u64 << p) == 0 {
+        for (j, &p) in common.sats.iter().enumerate() {
+            if common.selected[i] & (1u128 << j) == 0 {
                 continue;
             }
             let ei = common.eph_idx[i][j];
@@ -757,8 +777,8 @@ fn emulate_vehicle(
                 continue;
             }
             let (st, rho, tau) =
-                light_time_geometry_from(&nav.ephemerides[ei], &t_r, &rx, last_tau[p as usize]);
-            last_tau[p as usize] = tau;
+                light_time_geometry_from(&nav.ephemerides[ei], &t_r, &rx, last_tau[j]);
+            last_tau[j] = tau;
             let (el, az) = el_az(&frame, &rx, &st.pos_m);
             if el < mask {
                 continue;
@@ -783,7 +803,7 @@ fn emulate_vehicle(
                     elevation_scale_deg,
                     tau_s,
                 } => {
-                    let u = match &mut mp[p as usize] {
+                    let u = match &mut mp[j] {
                         st @ MpState::Fresh => {
                             let g = GaussMarkov::new(1.0, *tau_s, &mut rng);
                             let u = g.x;
@@ -820,12 +840,12 @@ fn emulate_vehicle(
                 multipath.push(TruthMultipath {
                     time: t,
                     vehicle: v.id.clone(),
-                    prn: p,
+                    sat: p,
                     multipath_m: m,
                 });
             }
             sats.push(SatObs {
-                prn: p,
+                sat: p,
                 pseudorange_m: round_mm(pr),
                 doppler_hz,
                 snr_dbhz,
@@ -852,6 +872,8 @@ fn emulate_vehicle(
         });
     }
     let approx = own_first_fix(&epochs, nav);
+    let has_galileo =
+        (epochs.iter()).any(|e| e.sats.iter().any(|s| s.sat.system == System::Galileo));
     let log = (!epochs.is_empty()).then(|| {
         let mut types = vec!["C1C".to_string()];
         if cfg.extra_observables.doppler_sigma_hz.is_some() {
@@ -869,6 +891,11 @@ fn emulate_vehicle(
                     marker_type: "GROUND_CRAFT".into(),
                     approx_position_m: approx,
                     interval_s: Some(dt),
+                    galileo_obs_types: if has_galileo {
+                        types.clone()
+                    } else {
+                        Vec::new()
+                    },
                     gps_obs_types: types,
                 },
                 epochs,

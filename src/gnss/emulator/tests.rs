@@ -101,8 +101,8 @@ fn n_highest_set_is_stable_and_only_changes_when_a_satellite_sets() {
     let log = &r.logs[0].1;
     let mut changes = 0;
     for w in log.epochs.windows(2) {
-        let a: Vec<u8> = w[0].sats.iter().map(|s| s.prn).collect();
-        let b: Vec<u8> = w[1].sats.iter().map(|s| s.prn).collect();
+        let a: Vec<u8> = w[0].sats.iter().map(|s| s.sat.prn).collect();
+        let b: Vec<u8> = w[1].sats.iter().map(|s| s.sat.prn).collect();
         assert!(b.len() <= 6);
         for p in &a {
             if !b.contains(p) {
@@ -113,7 +113,7 @@ fn n_highest_set_is_stable_and_only_changes_when_a_satellite_sets() {
                     .truth
                     .common_bias
                     .iter()
-                    .any(|c| c.prn == *p && c.time == w[1].time));
+                    .any(|c| c.sat.prn == *p && c.time == w[1].time));
             }
         }
     }
@@ -169,7 +169,7 @@ fn earth_rotation_during_flight_is_tens_of_metres() {
         assert!(
             (approx - rho).abs() < 2e-3,
             "prn {}: {approx} vs {rho}",
-            e.prn
+            e.sat
         );
         assert!(((st.pos_m - rx).norm() / C_MPS - tau).abs() < 1e-12);
         max_sagnac = max_sagnac.max(sagnac.abs());

@@ -1,11 +1,11 @@
-//! RINEX navigation files: reader (2.1x GPS, 3.0x GPS or mixed; GPS LNAV kept) and RINEX
-//! 3.04 GPS writer.
+//! RINEX navigation files: reader (2.1x GPS, 3.0x GPS, Galileo or mixed; GPS LNAV and
+//! Galileo I/NAV and F/NAV records kept) and RINEX 3.04 writer (GPS, Galileo or mixed).
 use super::{
     check_version, epoch_time, fortran_exp, full_year, header_line, opt_f64, req_f64, req_i64,
     writer_header_start, Line, Lines, RinexError,
 };
 use crate::frames::{GpsTime, SECONDS_PER_WEEK};
-use crate::gnss::{GpsEphemeris, NavData};
+use crate::gnss::{Ephemeris, NavData, SatId, System, Systems};
 use std::io::{self, BufRead, Write};
 use std::path::Path;
 
@@ -27,8 +27,10 @@ pub fn read_nav(path: impl AsRef<Path>) -> Result<NavData, RinexError> {
 /// Parses a RINEX navigation file from a reader; `name` is used in error messages.
 ///
 /// RINEX 2 files must be GPS navigation files (type `N`); GLONASS (`G`) and other 2.x
-/// navigation types are rejected. RINEX 3 files may be mixed: records of other systems are
-/// skipped.
+/// navigation types are rejected. RINEX 3 files may be mixed: GPS and Galileo records are
+/// kept (Galileo in the RINEX 3.04 layout: data sources in place of the L2 codes, SISA, BGD
+/// E5a/E1 and E5b/E1 in place of TGD and IODC, the GAL week continuous with GPS weeks),
+/// records of other systems skipped.
 pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexError> {
     let mut lines = Lines::new(reader, name);
     let first = lines.expect_line("the header line 'RINEX VERSION / TYPE'")?;
@@ -68,6 +70,10 @@ pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexErro
             "IONOSPHERIC CORR" if major == 3 => match line.field(0, 4) {
                 "GPSA" => nav.iono_alpha = Some(four(&lines, &line, 5, 12)?),
                 "GPSB" => nav.iono_beta = Some(four(&lines, &line, 5, 12)?),
+                "GAL " => {
+                    let c = four(&lines, &line, 5, 12)?;
+                    nav.iono_gal = Some([c[0], c[1], c[2]]);
+                }
                 _ => {}
             },
             "LEAP SECONDS" => {
@@ -90,7 +96,7 @@ pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexErro
                     "a continuation line",
                 ));
             }
-            if sys != "G" {
+            let Some(system) = sys.chars().next().and_then(System::from_letter) else {
                 // Another system: skip its continuation lines (they start with blanks).
                 while let Some(next) = lines.peek()? {
                     if next.starts_with(' ') || next.trim().is_empty() {
@@ -100,10 +106,12 @@ pub fn parse_nav<R: BufRead>(reader: R, name: &str) -> Result<NavData, RinexErro
                     }
                 }
                 continue;
-            }
-            nav.ephemerides.push(gps_record(&mut lines, &line, true)?);
+            };
+            nav.ephemerides
+                .push(record(&mut lines, &line, system, true)?);
         } else {
-            nav.ephemerides.push(gps_record(&mut lines, &line, false)?);
+            nav.ephemerides
+                .push(record(&mut lines, &line, System::Gps, false)?);
         }
     }
     Ok(nav)
@@ -141,14 +149,16 @@ fn four<R: BufRead>(
     Ok(out)
 }
 
-/// Reads one GPS ephemeris record (first line already read).
-fn gps_record<R: BufRead>(
+/// Reads one GPS or Galileo ephemeris record (first line already read).
+fn record<R: BufRead>(
     lines: &mut Lines<R>,
     first: &Line,
+    system: System,
     v3: bool,
-) -> Result<GpsEphemeris, RinexError> {
+) -> Result<Ephemeris, RinexError> {
+    let what_sat = format!("a {} satellite number", system.name());
     let (prn, toc, data_col, orbit_col) = if v3 {
-        let prn = req_i64(lines, first, 1, 3, "a GPS satellite number")?;
+        let prn = req_i64(lines, first, 1, 3, &what_sat)?;
         let y = req_i64(lines, first, 4, 8, "year")?;
         let mo = req_i64(lines, first, 9, 11, "month")?;
         let d = req_i64(lines, first, 12, 14, "day")?;
@@ -158,7 +168,7 @@ fn gps_record<R: BufRead>(
         let t = epoch_time(lines, first, 4, y, mo, d, h, mi, s as f64)?;
         (prn, t, 23, 4)
     } else {
-        let prn = req_i64(lines, first, 0, 2, "a GPS satellite number")?;
+        let prn = req_i64(lines, first, 0, 2, &what_sat)?;
         let y = full_year(req_i64(lines, first, 2, 5, "year")?);
         let mo = req_i64(lines, first, 5, 8, "month")?;
         let d = req_i64(lines, first, 8, 11, "day")?;
@@ -169,7 +179,7 @@ fn gps_record<R: BufRead>(
         (prn, t, 22, 3)
     };
     if !(1..=99).contains(&prn) {
-        return Err(lines.err(first, 0, "a GPS satellite number 1-99", &prn.to_string()));
+        return Err(lines.err(first, 0, &format!("{what_sat} 1-99"), &prn.to_string()));
     }
     let mut v = [0.0f64; 29];
     for (k, slot) in v.iter_mut().take(3).enumerate() {
@@ -200,8 +210,10 @@ fn gps_record<R: BufRead>(
                 break;
             }
             let val = opt_f64(lines, &l, a, a + 19, "an orbit parameter (D19.12)")?;
-            // The first six orbit lines are required; spare and trailing fields may be blank.
-            if val.is_none() && orbit < 5 {
+            // The first six orbit lines are required; spare and trailing fields may be blank
+            // (Galileo's fourth field of BROADCAST ORBIT - 5 is a spare).
+            let spare = system == System::Galileo && idx == 22;
+            if val.is_none() && orbit < 5 && !spare {
                 return Err(lines.err(
                     &l,
                     a,
@@ -217,7 +229,7 @@ fn gps_record<R: BufRead>(
                 return Err(lines.err(
                     &l,
                     a,
-                    "a GPS week 0-20000 (BROADCAST ORBIT - 6, field 3)",
+                    "a week 0-20000 (BROADCAST ORBIT - 5, field 3)",
                     &format!("'{}'", l.field(a, a + 19).trim()),
                 ));
             }
@@ -239,8 +251,11 @@ fn gps_record<R: BufRead>(
     } else if dt < -SECONDS_PER_WEEK / 2.0 {
         toe_week += 1;
     }
-    Ok(GpsEphemeris {
-        prn: prn as u8,
+    Ok(Ephemeris {
+        sat: SatId {
+            system,
+            prn: prn as u8,
+        },
         toc,
         af0_s: v[0],
         af1: v[1],
@@ -274,9 +289,10 @@ fn gps_record<R: BufRead>(
     })
 }
 
-/// Writes GPS navigation data as RINEX 3.04 (IONOSPHERIC CORR GPSA/GPSB and LEAP SECONDS
-/// when the data has them). The PGM / RUN BY / DATE record carries the first ephemeris's
-/// time of clock, so the bytes depend only on the data.
+/// Writes navigation data as RINEX 3.04: a GPS, Galileo or mixed file after the systems of
+/// its ephemerides (IONOSPHERIC CORR GPSA/GPSB and GAL, and LEAP SECONDS when the data has
+/// them; Galileo records with their spare fields blank). The PGM / RUN BY / DATE record
+/// carries the first ephemeris's time of clock, so the bytes depend only on the data.
 pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
     let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
     let mut out = String::with_capacity(4096);
@@ -285,7 +301,15 @@ pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
         .iter()
         .map(|e| e.toc)
         .min_by(|a, b| a.diff_s(b).total_cmp(&0.0));
-    out += &writer_header_start("N: GNSS NAV DATA", "G: GPS", "coopnav", first);
+    let system = match nav.systems() {
+        Systems {
+            gps: false,
+            galileo: true,
+        } => "E: GALILEO",
+        Systems::ALL => "M: MIXED",
+        _ => "G: GPS",
+    };
+    out += &writer_header_start("N: GNSS NAV DATA", system, "coopnav", first);
     for (name, c) in [("GPSA", nav.iono_alpha), ("GPSB", nav.iono_beta)] {
         if let Some(c) = c {
             if c.iter().any(|v| !v.is_finite()) {
@@ -298,12 +322,22 @@ pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
             out += &header_line(&s, "IONOSPHERIC CORR");
         }
     }
+    if let Some(c) = nav.iono_gal {
+        if c.iter().any(|v| !v.is_finite()) {
+            return Err(bad("non-finite ionosphere coefficient"));
+        }
+        let mut s = "GAL  ".to_string();
+        for v in c.into_iter().chain([0.0]) {
+            s += &fortran_exp(v, 12, 4);
+        }
+        out += &header_line(&s, "IONOSPHERIC CORR");
+    }
     if let Some(ls) = nav.leap_seconds {
         out += &header_line(&format!("{ls:6}"), "LEAP SECONDS");
     }
     out += &header_line("", "END OF HEADER");
-    let mut ephs: Vec<&GpsEphemeris> = nav.ephemerides.iter().collect();
-    ephs.sort_by(|a, b| a.toc.diff_s(&b.toc).total_cmp(&0.0).then(a.prn.cmp(&b.prn)));
+    let mut ephs: Vec<&Ephemeris> = nav.ephemerides.iter().collect();
+    ephs.sort_by(|a, b| a.toc.diff_s(&b.toc).total_cmp(&0.0).then(a.sat.cmp(&b.sat)));
     for e in ephs {
         let (y, mo, d, hh, mi, s) = e.toc.to_calendar();
         let vals = [
@@ -337,30 +371,39 @@ pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
             e.transmission_time_s,
             e.fit_interval_h,
         ];
-        if vals.iter().any(|v| !v.is_finite()) || e.prn == 0 || e.prn > 99 {
+        if vals.iter().any(|v| !v.is_finite()) || e.sat.prn == 0 || e.sat.prn > 99 {
             return Err(bad(&format!(
-                "ephemeris of G{:02} has a non-finite value or bad PRN",
-                e.prn
+                "ephemeris of {} has a non-finite value or bad PRN",
+                e.sat
             )));
         }
         if s.fract() > 1e-6 && (1.0 - s.fract()) > 1e-6 {
             return Err(bad(&format!(
-                "G{:02}: time of clock must be a whole second",
-                e.prn
+                "{}: time of clock must be a whole second",
+                e.sat
             )));
         }
         out += &format!(
-            "G{:02} {y:04} {mo:02} {d:02} {hh:02} {mi:02} {:02}",
-            e.prn,
+            "{} {y:04} {mo:02} {d:02} {hh:02} {mi:02} {:02}",
+            e.sat,
             s.round() as u32
         );
         for v in &vals[..3] {
             out += &fortran_exp(*v, 19, 12);
         }
         out.push('\n');
-        for chunk in vals[3..].chunks(4) {
+        let galileo = e.sat.system == System::Galileo;
+        for (k, chunk) in vals[3..].chunks(4).enumerate() {
             out += "    ";
-            for v in chunk {
+            for (j, v) in chunk.iter().enumerate() {
+                // Galileo's spares: BROADCAST ORBIT - 5 field 4, BROADCAST ORBIT - 7 field 2.
+                let idx = 3 + 4 * k + j;
+                if galileo && (idx == 22 || idx == 28) {
+                    if idx == 22 {
+                        out += &" ".repeat(19);
+                    }
+                    continue;
+                }
                 out += &fortran_exp(*v, 19, 12);
             }
             out.push('\n');
@@ -373,9 +416,9 @@ pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
 mod tests {
     use super::*;
 
-    fn eph(prn: u8) -> GpsEphemeris {
-        GpsEphemeris {
-            prn,
+    fn eph(prn: u8) -> Ephemeris {
+        Ephemeris {
+            sat: SatId::gps(prn),
             toc: GpsTime::new(2312, 439_200.0),
             af0_s: -2.202996984124e-05,
             af1: -2.046363078989e-12,
@@ -403,6 +446,7 @@ mod tests {
             ephemerides: vec![eph(27), eph(3)],
             iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
             iono_beta: Some([1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04]),
+            iono_gal: None,
             leap_seconds: Some(18),
         };
         let mut buf = Vec::new();
@@ -427,6 +471,7 @@ mod tests {
                 ephemerides: vec![eph(27), eph(3)],
                 iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
                 iono_beta: None,
+                iono_gal: None,
                 leap_seconds: Some(18),
             };
             let mut buf = Vec::new();

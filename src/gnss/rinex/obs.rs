@@ -1,10 +1,10 @@
-//! RINEX observation files: reader (2.1x, 3.0x; GPS L1 C/A pseudo-range, Doppler and signal
-//! strength kept) and RINEX 3.04 writer.
+//! RINEX observation files: reader (2.1x, 3.0x; GPS L1 C/A and Galileo E1 pseudo-range,
+//! Doppler and signal strength kept) and RINEX 3.04 writer (GPS, Galileo or mixed).
 use super::{
     check_version, epoch_time, full_year, header_line, opt_f64, opt_i64, req_f64, req_i64,
     writer_header_start, Line, Lines, RinexError,
 };
-use crate::gnss::{ObsEpoch, ObsHeader, ObsLog, SatObs};
+use crate::gnss::{ObsEpoch, ObsHeader, ObsLog, SatId, SatObs, System};
 use std::io::{self, BufRead, Write};
 use std::path::Path;
 
@@ -19,7 +19,7 @@ pub fn read_obs(path: impl AsRef<Path>) -> Result<ObsLog, RinexError> {
     parse_obs(reader, &name)
 }
 
-/// Where the GPS L1 quantities sit in a satellite's list of observations.
+/// Where the L1/E1 quantities sit in a satellite's list of observations.
 #[derive(Debug, Clone, Copy, Default)]
 struct L1Index {
     code: Option<usize>,
@@ -27,9 +27,10 @@ struct L1Index {
     snr: Option<usize>,
 }
 
-/// Picks the L1 code (C/A first, then the others in RTKLIB's priority order) and the Doppler
-/// and signal strength of the same tracking mode.
-fn l1_index(types: &[String], rinex2: bool) -> L1Index {
+/// Picks the L1/E1 code (RTKLIB 2.4.3's priority order of tracking modes: GPS C/A first, then
+/// P, W, Y, M, S, L, X; Galileo C, A, B, X, Z) and the Doppler and signal strength of the same
+/// tracking mode.
+fn l1_index(types: &[String], rinex2: bool, system: System) -> L1Index {
     let pos = |t: &str| types.iter().position(|x| x == t);
     if rinex2 {
         return L1Index {
@@ -38,7 +39,11 @@ fn l1_index(types: &[String], rinex2: bool) -> L1Index {
             snr: pos("S1"),
         };
     }
-    for attr in ['C', 'P', 'W', 'Y', 'M', 'S', 'L', 'X'] {
+    let attrs: &[char] = match system {
+        System::Gps => &['C', 'P', 'W', 'Y', 'M', 'S', 'L', 'X'],
+        System::Galileo => &['C', 'A', 'B', 'X', 'Z'],
+    };
+    for &attr in attrs {
         if let Some(i) = pos(&format!("C1{attr}")) {
             return L1Index {
                 code: Some(i),
@@ -50,13 +55,43 @@ fn l1_index(types: &[String], rinex2: bool) -> L1Index {
     L1Index::default()
 }
 
+/// What the RINEX 3 reader needs of one system's observation types.
+#[derive(Debug, Clone, Default)]
+struct SysTypes {
+    /// Number of observation types.
+    n: usize,
+    /// Divisor of each type from SYS / SCALE FACTOR (1 when not given).
+    divisor: Vec<f64>,
+    /// Where the L1/E1 quantities are.
+    l1: L1Index,
+}
+
+impl SysTypes {
+    fn new(types: &[String], scale: &[(Option<String>, f64)], system: System) -> SysTypes {
+        SysTypes {
+            n: types.len(),
+            divisor: types
+                .iter()
+                .map(|t| {
+                    scale
+                        .iter()
+                        .rev()
+                        .find(|(ty, _)| ty.as_deref().is_none_or(|x| x == t))
+                        .map_or(1.0, |&(_, f)| f)
+                })
+                .collect(),
+            l1: l1_index(types, false, system),
+        }
+    }
+}
+
 struct ObsHead {
     header: ObsHeader,
     major: u8,
-    /// RINEX 2: observation types (all systems). RINEX 3: GPS types.
+    /// RINEX 2: observation types (all systems). RINEX 3: unused.
     l1: L1Index,
-    /// RINEX 3 SYS / SCALE FACTOR of GPS observations: (type, divisor); `None` type = all.
-    gps_scale: Vec<(Option<String>, f64)>,
+    /// RINEX 3: the GPS and the Galileo observation types, in [`System`] order.
+    v3_types: [SysTypes; 2],
     /// Number of observation types per satellite (RINEX 2, all systems).
     n_types_v2: usize,
     /// RINEX 2 file system character (blank satellite system means this one).
@@ -117,7 +152,10 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
     let mut v2_expected: Option<usize> = None;
     let mut v3_sys: Option<(char, usize, Vec<String>)> = None;
     let mut gps_types_declared = false;
-    let mut gps_scale: Vec<(Option<String>, f64)> = Vec::new();
+    // SYS / SCALE FACTOR of GPS and Galileo observations: (type, divisor); `None` type = all.
+    let mut scales: [Vec<(Option<String>, f64)>; 2] = Default::default();
+    // The system of the last SYS / SCALE FACTOR record (for its continuation lines).
+    let mut scale_sys: Option<usize> = None;
     loop {
         let line = lines.expect_line("a header record or 'END OF HEADER'")?;
         let label = line.label();
@@ -150,7 +188,10 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
             "SYS / SCALE FACTOR" if major == 3 => {
                 // A1, 1X, I4 factor, 2X, I2 number of types (blank: all), 12(1X, A3) types;
                 // continuation lines leave system and factor blank.
-                if line.field(0, 1) == "G" {
+                let letter = line.field(0, 1).chars().next().unwrap_or(' ');
+                if let Some(sys) = System::from_letter(letter) {
+                    let k = sys as usize;
+                    scale_sys = Some(k);
                     let f = req_i64(lines, &line, 2, 6, "a scale factor (1, 10, 100 or 1000)")?;
                     if ![1, 10, 100, 1000].contains(&f) {
                         return Err(lines.err(
@@ -163,23 +204,27 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
                     let n =
                         opt_i64(lines, &line, 8, 10, "number of observation types")?.unwrap_or(0);
                     if n == 0 {
-                        gps_scale.push((None, f as f64));
+                        scales[k].push((None, f as f64));
                     }
-                    for k in 0..12 {
-                        let t = line.field(11 + 4 * k, 14 + 4 * k).trim();
+                    for j in 0..12 {
+                        let t = line.field(11 + 4 * j, 14 + 4 * j).trim();
                         if !t.is_empty() {
-                            gps_scale.push((Some(t.to_string()), f as f64));
+                            scales[k].push((Some(t.to_string()), f as f64));
                         }
                     }
                 } else if line.field(0, 6).trim().is_empty() {
-                    if let Some(&(_, f)) = gps_scale.last() {
-                        for k in 0..12 {
-                            let t = line.field(11 + 4 * k, 14 + 4 * k).trim();
-                            if !t.is_empty() {
-                                gps_scale.push((Some(t.to_string()), f));
+                    if let Some(k) = scale_sys {
+                        if let Some(&(_, f)) = scales[k].last() {
+                            for j in 0..12 {
+                                let t = line.field(11 + 4 * j, 14 + 4 * j).trim();
+                                if !t.is_empty() {
+                                    scales[k].push((Some(t.to_string()), f));
+                                }
                             }
                         }
                     }
+                } else {
+                    scale_sys = None;
                 }
             }
             "INTERVAL" => header.interval_s = opt_f64(lines, &line, 0, 10, "INTERVAL")?,
@@ -285,24 +330,27 @@ fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError>
                 "END OF HEADER without it",
             ));
         }
-        let l1 = l1_index(&v2_types, true);
+        let l1 = l1_index(&v2_types, true, System::Gps);
         header.gps_obs_types = v2_types.clone();
         Ok(ObsHead {
             header,
             major,
             l1,
-            gps_scale: Vec::new(),
+            v3_types: Default::default(),
             n_types_v2: v2_types.len(),
             // A blank system letter means GPS (RINEX 2.11, 5.1), also in mixed files.
             v2_system: if sys == ' ' || sys == 'M' { 'G' } else { sys },
         })
     } else {
-        let l1 = l1_index(&header.gps_obs_types, false);
+        let v3_types = [
+            SysTypes::new(&header.gps_obs_types, &scales[0], System::Gps),
+            SysTypes::new(&header.galileo_obs_types, &scales[1], System::Galileo),
+        ];
         Ok(ObsHead {
             header,
             major,
-            l1,
-            gps_scale,
+            l1: L1Index::default(),
+            v3_types,
             n_types_v2: 0,
             v2_system: 'G',
         })
@@ -341,6 +389,9 @@ fn finish_sys<R: BufRead>(
         header.gps_obs_types = types.to_vec();
         *gps_done = true;
     }
+    if sys == 'E' && header.galileo_obs_types.is_empty() {
+        header.galileo_obs_types = types.to_vec();
+    }
     Ok(())
 }
 
@@ -354,13 +405,13 @@ fn obs_value<R: BufRead>(
     opt_f64(lines, line, col, col + 14, "an observation value (F14.3)")
 }
 
-/// A satellite's L1 observation from its values (blank and exactly zero values are missing,
-/// RINEX 3.04 section 5.7). No L1 pseudo-range, no observation; one that is exactly zero is
-/// counted in `zero_pseudoranges` so that it is not dropped silently.
+/// A satellite's L1/E1 observation from its values (blank and exactly zero values are
+/// missing, RINEX 3.04 section 5.7). No L1 pseudo-range, no observation; one that is exactly
+/// zero is counted in `zero_pseudoranges` so that it is not dropped silently.
 fn sat_obs_from(
     values: &[Option<f64>],
     l1: &L1Index,
-    prn: u8,
+    sat: SatId,
     zero_pseudoranges: &mut usize,
 ) -> Option<SatObs> {
     let raw = |i: Option<usize>| i.and_then(|i| values.get(i).copied().flatten());
@@ -370,7 +421,7 @@ fn sat_obs_from(
     }
     let pr = get(l1.code)?;
     Some(SatObs {
-        prn,
+        sat,
         pseudorange_m: pr,
         doppler_hz: get(l1.doppler),
         snr_dbhz: get(l1.snr),
@@ -438,21 +489,7 @@ fn read_epochs_v3<R: BufRead>(
     epochs: &mut Vec<ObsEpoch>,
     zero_pseudoranges: &mut usize,
 ) -> Result<(), RinexError> {
-    let ntypes = head.header.gps_obs_types.len();
-    // Divisor of each GPS type from SYS / SCALE FACTOR (1 when not given).
-    let divisor: Vec<f64> = head
-        .header
-        .gps_obs_types
-        .iter()
-        .map(|t| {
-            head.gps_scale
-                .iter()
-                .rev()
-                .find(|(ty, _)| ty.as_deref().is_none_or(|x| x == t))
-                .map_or(1.0, |&(_, f)| f)
-        })
-        .collect();
-    let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
+    let mut values: Vec<Option<f64>> = Vec::with_capacity(32);
     let mut last_line = 0usize;
     while let Some(line) = lines.next_line()? {
         if line.text.trim().is_empty() {
@@ -509,26 +546,30 @@ fn read_epochs_v3<R: BufRead>(
                 ));
             }
             let (s, prn) = parse_prn(lines, &sl, 0, 'G')?;
-            if s != 'G' {
+            let Some(system) = System::from_letter(s) else {
                 continue;
-            }
+            };
+            let st = &head.v3_types[system as usize];
+            let ntypes = st.n;
             if sl.len() > 3 + 16 * ntypes && !sl.field(3 + 16 * ntypes, sl.len()).trim().is_empty()
             {
                 return Err(lines.err(
                     &sl,
                     3 + 16 * ntypes,
                     &format!(
-                        "at most {ntypes} GPS observations (line length {})",
+                        "at most {ntypes} {} observations (line length {})",
+                        system.name(),
                         3 + 16 * ntypes
                     ),
                     &format!("a line of {} characters", sl.len()),
                 ));
             }
             values.clear();
-            for (k, div) in divisor.iter().enumerate() {
+            for (k, div) in st.divisor.iter().enumerate() {
                 values.push(obs_value(lines, &sl, 3 + 16 * k)?.map(|v| v / div));
             }
-            if let Some(o) = sat_obs_from(&values, &head.l1, prn, zero_pseudoranges) {
+            let sat = SatId { system, prn };
+            if let Some(o) = sat_obs_from(&values, &st.l1, sat, zero_pseudoranges) {
                 sats.push(o);
             }
         }
@@ -614,10 +655,11 @@ fn read_epochs_v2<R: BufRead>(
                     values.push(obs_value(lines, &ol, 16 * k)?);
                 }
             }
-            if flag == 6 || s != 'G' {
+            let Some(system) = System::from_letter(s).filter(|_| flag != 6) else {
                 continue;
-            }
-            if let Some(o) = sat_obs_from(&values, &head.l1, prn, zero_pseudoranges) {
+            };
+            let sat = SatId { system, prn };
+            if let Some(o) = sat_obs_from(&values, &head.l1, sat, zero_pseudoranges) {
                 sats.push(o);
             }
         }
@@ -670,9 +712,10 @@ impl Default for ObsWriteOptions {
     }
 }
 
-/// Writes a GPS observation log as RINEX 3.04 (C1C, plus D1C and S1C when asked for and
-/// present). The bytes depend only on the log and the options: the PGM / RUN BY / DATE
-/// record carries the time of the first observation, not the wall clock.
+/// Writes a GPS, Galileo or mixed observation log as RINEX 3.04 (C1C, plus D1C and S1C when
+/// asked for and present, the same types for every system the log has). The bytes depend only
+/// on the log and the options: the PGM / RUN BY / DATE record carries the time of the first
+/// observation, not the wall clock.
 pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
     let any_doppler = log
         .epochs
@@ -699,10 +742,10 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
             ));
         }
         for s in &e.sats {
-            if !(1..=99).contains(&s.prn) {
+            if !(1..=99).contains(&s.sat.prn) {
                 return Err(io::Error::new(
                     io::ErrorKind::InvalidInput,
-                    format!("epoch {i}: PRN {} outside 1-99", s.prn),
+                    format!("epoch {i}: PRN {} outside 1-99", s.sat.prn),
                 ));
             }
             let vals = [Some(s.pseudorange_m), s.doppler_hz, s.snr_dbhz];
@@ -713,19 +756,21 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
             {
                 return Err(io::Error::new(
                     io::ErrorKind::InvalidInput,
-                    format!(
-                        "epoch {i}: G{:02} has a value that F14.3 cannot hold",
-                        s.prn
-                    ),
+                    format!("epoch {i}: {} has a value that F14.3 cannot hold", s.sat),
                 ));
             }
         }
     }
     let h = &log.header;
+    let systems = log.systems();
     let mut out = String::with_capacity(4096);
     out += &writer_header_start(
         "OBSERVATION DATA",
-        "G (GPS)",
+        match (systems.gps, systems.galileo) {
+            (true, true) => "M (MIXED)",
+            (false, true) => "E (GALILEO)",
+            _ => "G (GPS)",
+        },
         &cut(&opt.run_by, 20),
         log.epochs.first().map(|e| e.time),
     );
@@ -765,11 +810,16 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
         &format!("{:14.4}{:14.4}{:14.4}", 0.0, 0.0, 0.0),
         "ANTENNA: DELTA H/E/N",
     );
-    let mut st = format!("G  {:3}", types.len());
-    for t in &types {
-        st += &format!(" {t}");
+    for sys in systems
+        .iter()
+        .chain((!systems.gps && !systems.galileo).then_some(System::Gps))
+    {
+        let mut st = format!("{}  {:3}", sys.letter(), types.len());
+        for t in &types {
+            st += &format!(" {t}");
+        }
+        out += &header_line(&st, "SYS / # / OBS TYPES");
     }
-    out += &header_line(&st, "SYS / # / OBS TYPES");
     if with_s {
         out += &header_line("DBHZ", "SIGNAL STRENGTH UNIT");
     }
@@ -809,7 +859,7 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
         );
         for sat in &e.sats {
             line.clear();
-            line += &format!("G{:02}{:14.3}  ", sat.prn, sat.pseudorange_m);
+            line += &format!("{}{:14.3}  ", sat.sat, sat.pseudorange_m);
             if with_d {
                 match sat.doppler_hz {
                     Some(v) => line += &format!("{v:14.3}  "),
@@ -862,13 +912,13 @@ mod tests {
                     flag: 0,
                     sats: vec![
                         SatObs {
-                            prn: 3,
+                            sat: SatId::gps(3),
                             pseudorange_m: 21_000_000.123 + i as f64,
                             doppler_hz: Some(-1234.5),
                             snr_dbhz: Some(45.0),
                         },
                         SatObs {
-                            prn: 17,
+                            sat: SatId::gps(17),
                             pseudorange_m: 23_456_789.5,
                             doppler_hz: None,
                             snr_dbhz: Some(40.25),
@@ -898,7 +948,7 @@ mod tests {
             assert!(a.time.diff_s(&b.time).abs() < 1e-7);
             assert_eq!(a.sats.len(), b.sats.len());
             for (x, y) in a.sats.iter().zip(&b.sats) {
-                assert_eq!(x.prn, y.prn);
+                assert_eq!(x.sat, y.sat);
                 assert!((x.pseudorange_m - y.pseudorange_m).abs() < 6e-4);
                 assert_eq!(x.doppler_hz, y.doppler_hz);
                 assert_eq!(x.snr_dbhz, y.snr_dbhz);
@@ -946,7 +996,7 @@ mod tests {
         assert_eq!(log.epochs.len(), 1);
         let sats = &log.epochs[0].sats;
         assert_eq!(sats.len(), 13);
-        assert_eq!(sats[12].prn, 14);
+        assert_eq!(sats[12].sat, SatId::gps(14));
         assert_eq!(sats[12].pseudorange_m, 2.0e7 + 14.0);
         assert_eq!(sats[0].doppler_hz, Some(-100.0));
         assert_eq!(sats[0].snr_dbhz, Some(44.0));
