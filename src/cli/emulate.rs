@@ -5,6 +5,7 @@ use anyhow::Context;
 use coopnav::frames::Geodetic;
 use coopnav::gnss::emulator::{EmulatorConfig, PRESET_NAMES};
 use coopnav::gnss::rinex::read_nav;
+use coopnav::gnss::Systems;
 use coopnav::pipeline::{emulate_run, load_trace_on_net, preset_name, EmulateSpec};
 use std::path::{Path, PathBuf};
 
@@ -45,6 +46,11 @@ pub struct EmulateArgs {
     /// (default: 42.2995,-83.6983,260, Mcity Ann Arbor).
     #[arg(long, value_name = "LAT,LON,H")]
     pub origin: Option<String>,
+    /// Satellite systems to emit: G (GPS, the default) or GE (GPS and Galileo E1 from the
+    /// synthetic Galileo-like constellation, or the --nav file's Galileo records: mixed RINEX
+    /// files). Overrides the configuration's `galileo`.
+    #[arg(long, value_parser = parse_emulated_systems)]
+    pub systems: Option<Systems>,
     /// Scenario name in the manifest (default: the FCD file's stem).
     #[arg(long)]
     pub scenario: Option<String>,
@@ -139,10 +145,24 @@ fn scenario_name(fcd: &Path) -> String {
     s.to_string()
 }
 
+/// `--systems` of `coopnav emulate`: `G` or `GE` (the emulator always writes GPS).
+fn parse_emulated_systems(text: &str) -> Result<Systems, String> {
+    let s = Systems::parse(text)?;
+    if !s.gps {
+        return Err(format!(
+            "'{text}': the emulator always writes GPS; use G or GE"
+        ));
+    }
+    Ok(s)
+}
+
 /// Runs `coopnav emulate`.
 pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
     coopnav::pipeline::check_output_dir(&args.out, args.force)?;
-    let cfg = resolve_config(args.preset, args.config.as_deref())?;
+    let mut cfg = resolve_config(args.preset, args.config.as_deref())?;
+    if let Some(s) = args.systems {
+        cfg.galileo = s.galileo;
+    }
     let origin = args.origin.as_deref().map(parse_origin).transpose()?;
     let (map, traj) = load_trace_on_net(&args.net, &args.fcd, origin)?;
     let nav = match &args.nav {

@@ -70,8 +70,7 @@ fn config(args: &SppArgs) -> anyhow::Result<SppConfig> {
 pub fn read_navs(paths: &[PathBuf]) -> anyhow::Result<NavData> {
     let mut nav = NavData::default();
     for p in paths {
-        let n =
-            read_nav(p).with_context(|| format!("reading the navigation file {}", p.display()))?;
+        let n = read_nav(p).context("reading the navigation file")?;
         nav.merge(n);
     }
     Ok(nav)

@@ -5,7 +5,7 @@ use coopnav::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
 use coopnav::gnss::observation::{light_time_geometry, Atmosphere};
 use coopnav::gnss::orbit::sat_state;
 use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};
-use coopnav::gnss::{NavData, ObsEpoch, ObsHeader, ObsLog, SatObs, C_MPS};
+use coopnav::gnss::{NavData, ObsEpoch, ObsHeader, ObsLog, SatId, SatObs, System, Systems, C_MPS};
 use coopnav::testkit::{KLOBUCHAR_ALPHA as ALPHA, KLOBUCHAR_BETA as BETA};
 use nalgebra::Vector3;
 use std::collections::BTreeMap;
@@ -128,12 +128,12 @@ fn mean(v: impl Iterator<Item = Vector3<f64>>) -> Vector3<f64> {
     s / n as f64
 }
 
-fn run_spp(obs: &Path, nav: &Path, out: &Path, mask: f64) {
+fn run_spp(obs: &Path, navs: &[&Path], out: &Path, mask: f64) {
     let (code, _, err) = common::run(
         common::coopnav()
             .arg("spp")
             .arg(obs)
-            .arg(nav)
+            .args(navs)
             .arg("--out")
             .arg(out)
             .arg("--elevation-mask")
@@ -145,13 +145,42 @@ fn run_spp(obs: &Path, nav: &Path, out: &Path, mask: f64) {
 /// Compares coopnav spp with RTKLIB's stored solution of a real file; returns the mean
 /// offset (E, N, U) in metres and the epoch counts.
 fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f64>, usize, usize) {
+    let c = compare_real_navs(obs, &[nav], &[nav], rtklib, "spp.conf", name);
+    (c.mean_enu_m, c.ours, c.theirs)
+}
+
+/// coopnav spp against RTKLIB on one real file.
+struct RealComparison {
+    /// Mean of coopnav's fixes minus mean of RTKLIB's, on RTKLIB's epochs (E, N, U; m).
+    mean_enu_m: Vector3<f64>,
+    /// Mean over RTKLIB's epochs of the 3-D distance between the two fixes (m).
+    mean_distance_m: f64,
+    /// Largest such distance (m).
+    max_distance_m: f64,
+    /// Epochs coopnav solved.
+    ours: usize,
+    /// Epochs RTKLIB solved.
+    theirs: usize,
+}
+
+/// [`compare_real`] with the navigation files `navs` for coopnav and `rtklib_navs` for the
+/// fresh RTKLIB run (checked against the stored solution `rtklib`, made with `conf` beside
+/// it).
+fn compare_real_navs(
+    obs: &Path,
+    navs: &[&Path],
+    rtklib_navs: &[&Path],
+    rtklib: &Path,
+    conf: &str,
+    name: &str,
+) -> RealComparison {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join(format!("{name}.csv"));
-    run_spp(obs, nav, &csv, 15.0);
+    run_spp(obs, navs, &csv, 15.0);
     let ours = read_spp_csv(&csv);
     let theirs = read_rtklib_pos(rtklib);
     // The stored solution is what the installed rnx2rtkp computes with the stored config.
-    let conf = rtklib.parent().unwrap().join("spp.conf");
+    let conf = rtklib.parent().unwrap().join(conf);
     let fresh = dir.path().join(format!("{name}_rtklib.pos"));
     let (code, _, err) = common::run(
         std::process::Command::new("rnx2rtkp")
@@ -160,7 +189,7 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
             .arg("-o")
             .arg(&fresh)
             .arg(obs)
-            .arg(nav),
+            .args(rtklib_navs),
     );
     assert_eq!(code, 0, "rnx2rtkp failed: {err}");
     let fresh = read_rtklib_pos(&fresh);
@@ -184,15 +213,112 @@ fn compare_real(obs: &Path, nav: &Path, rtklib: &Path, name: &str) -> (Vector3<f
     let m_theirs = mean(theirs.values().copied());
     let frame = LocalFrame::new(ecef_to_geodetic(&m_theirs));
     let d = frame.rotate_to_enu(&(m_ours - m_theirs));
+    let dist: Vec<f64> = theirs.iter().map(|(k, p)| (ours[k].0 - p).norm()).collect();
+    let c = RealComparison {
+        mean_enu_m: d,
+        mean_distance_m: dist.iter().sum::<f64>() / dist.len() as f64,
+        max_distance_m: dist.iter().copied().fold(0.0, f64::max),
+        ours: ours.len(),
+        theirs: theirs.len(),
+    };
     eprintln!(
-        "{name}: coopnav {} epochs, RTKLIB {}; mean offset E {:.4} N {:.4} U {:.4} m",
-        ours.len(),
-        theirs.len(),
-        d.x,
-        d.y,
-        d.z
+        "{name}: coopnav {} epochs, RTKLIB {}; mean offset E {:.4} N {:.4} U {:.4} m; 3-D \
+         distance mean {:.4} m, max {:.4} m",
+        c.ours, c.theirs, d.x, d.y, d.z, c.mean_distance_m, c.max_distance_m
     );
-    (d, ours.len(), theirs.len())
+    c
+}
+
+/// Issue 15's target: GPS + Galileo fixes agree with RTKLIB's (navsys = 9) within this in
+/// the mean, on the same epochs (m).
+const MAX_MEAN_GPS_GALILEO_DISTANCE_VS_RTKLIB_M: f64 = 0.1;
+
+/// What separates coopnav's GPS + Galileo model from RTKLIB 2.4.3's when both use the same
+/// group delays: RTKLIB's 0.1 mm output rounding (m).
+const SAME_MODEL_DISTANCE_M: f64 = 1e-3;
+
+/// GPS + Galileo on the real NYA1 file with its GPS and Galileo NAV files: coopnav spp agrees
+/// with RTKLIB 2.4.3 (`spp_gps_gal.conf`, navsys = 9) within 0.1 m in the mean. The remaining
+/// difference is one thing: RTKLIB takes each Galileo satellite's BGD from its first record
+/// in the NAV data (`gettgd`), coopnav from the record it selects (the BGDs of NYA1's day
+/// change by up to 0.7 ns across records). With the NAV file rewritten so that every record
+/// carries RTKLIB's BGD, the two agree to RTKLIB's output rounding: the orbit, clock,
+/// ephemeris selection, inter-system bias, weights and validation are the same.
+#[test]
+#[cfg_attr(
+    any(coopnav_no_testdata, coopnav_no_rnx2rtkp),
+    ignore = "needs ../shared/testdata beside the checkout and RTKLIB's rnx2rtkp"
+)]
+fn spp_gps_galileo_agrees_with_rtklib_on_the_real_mixed_file() {
+    common::require_rnx2rtkp();
+    let td = common::testdata();
+    let r = td.join("rinex/nya1_2024124");
+    let obs = r.join("NYA100NOR_S_20241240000_01H_30S_MO.rnx");
+    let gn = r.join("NYA100NOR_S_20241240000_01D_GN.rnx");
+    let en = r.join("NYA100NOR_S_20241240000_01D_EN.rnx");
+    let stored = td.join("rinex/rtklib_baseline/nya1_spp_gps_gal_xyz.pos");
+    let navs = [gn.as_path(), en.as_path()];
+    let c = compare_real_navs(&obs, &navs, &navs, &stored, "spp_gps_gal.conf", "nya1 G+E");
+    assert!(c.ours >= c.theirs);
+    assert!(
+        c.mean_distance_m < MAX_MEAN_GPS_GALILEO_DISTANCE_VS_RTKLIB_M,
+        "mean 3-D difference {} m",
+        c.mean_distance_m
+    );
+    // The GPS + Galileo fixes use Galileo: they differ from the GPS-only ones.
+    let gps_only = read_rtklib_pos(&td.join("rinex/rtklib_baseline/nya1_spp_xyz.pos"));
+    let both = read_rtklib_pos(&stored);
+    assert!(both.iter().any(|(k, p)| (p - gps_only[k]).norm() > 0.1));
+
+    // RTKLIB's BGDs: each satellite's first record in its order (transmission time, toe).
+    let mut nav = read_nav(&en).unwrap();
+    let key = |e: &coopnav::gnss::Ephemeris| {
+        (
+            e.week as f64 * 604_800.0 + e.transmission_time_s,
+            e.week as f64 * 604_800.0 + e.toe_s,
+        )
+    };
+    let mut first: BTreeMap<SatId, ((f64, f64), f64, f64)> = BTreeMap::new();
+    for e in &nav.ephemerides {
+        let f = first.entry(e.sat).or_insert((key(e), e.tgd_s, e.iodc));
+        if key(e) < f.0 {
+            *f = (key(e), e.tgd_s, e.iodc);
+        }
+    }
+    for e in &mut nav.ephemerides {
+        (e.tgd_s, e.iodc) = (first[&e.sat].1, first[&e.sat].2);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let en2 = dir.path().join("EN_rtklib_bgd.rnx");
+    write_nav(std::fs::File::create(&en2).unwrap(), &nav).unwrap();
+    let c = compare_real_navs(
+        &obs,
+        &[gn.as_path(), en2.as_path()],
+        &navs,
+        &stored,
+        "spp_gps_gal.conf",
+        "nya1 G+E, RTKLIB's BGD",
+    );
+    assert!(
+        c.max_distance_m < SAME_MODEL_DISTANCE_M,
+        "largest 3-D difference {} m",
+        c.max_distance_m
+    );
+    // --systems G on the same files is the GPS-only solution.
+    let csv = dir.path().join("g.csv");
+    let (code, _, err) = common::run(
+        common::coopnav()
+            .arg("spp")
+            .arg(&obs)
+            .args(navs)
+            .args(["--systems", "G", "--out"])
+            .arg(&csv),
+    );
+    assert_eq!(code, 0, "{err}");
+    let g = read_spp_csv(&csv);
+    for (k, p) in &gps_only {
+        assert!((g[k].0 - p).norm() < SAME_MODEL_DISTANCE_M, "epoch {k}");
+    }
 }
 
 #[test]
@@ -258,10 +384,44 @@ fn real_files_read_as_rinex_says() {
     );
     let o3 = read_obs(r.join("nya1_2024124/NYA100NOR_S_20241240000_01H_30S_MO.rnx")).unwrap();
     assert_eq!(o3.epochs.len(), 120);
-    // 36 satellites in the first epoch, 12 of them GPS.
-    assert_eq!(o3.epochs[0].sats.len(), 12);
-    assert_eq!(o3.epochs[0].sats[0].sat.prn, 27);
-    assert_eq!(o3.epochs[0].sats[0].doppler_hz, Some(314.898));
+    // 36 satellites in the first epoch, 12 of them GPS and 8 Galileo (E1 code C1X; GLONASS
+    // and BeiDou skipped).
+    let sats = &o3.epochs[0].sats;
+    let count = |sys| sats.iter().filter(|s| s.sat.system == sys).count();
+    assert_eq!((count(System::Gps), count(System::Galileo)), (12, 8));
+    assert_eq!(sats.len(), 20);
+    assert_eq!(sats[0].sat, SatId::gps(27));
+    assert_eq!(sats[0].doppler_hz, Some(314.898));
+    let e02 = sats.iter().find(|s| s.sat == SatId::galileo(2)).unwrap();
+    // RTKLIB reads the same E1 code (rnx2rtkp -x 4 trace of the first epoch).
+    assert_eq!(e02.pseudorange_m, 25_291_799.656);
+    assert_eq!(o3.header.galileo_obs_types.len(), 20);
+    // The day's Galileo NAV file (RINEX 3.03): GAL ionosphere header and the I/NAV records.
+    let ne = read_nav(r.join("nya1_2024124/NYA100NOR_S_20241240000_01D_EN.rnx")).unwrap();
+    assert_eq!(ne.iono_gal, Some([139.5, -5.8594e-2, 1.4221e-2]));
+    assert_eq!(ne.iono_alpha, None);
+    assert_eq!(ne.ephemerides.len(), 711);
+    let e08 = &ne.ephemerides[0];
+    assert_eq!(e08.sat, SatId::galileo(8));
+    assert_eq!(
+        (
+            e08.af0_s,
+            e08.toe_s,
+            e08.week,
+            e08.codes_l2,
+            e08.sv_accuracy_m
+        ),
+        (-2.645077765919e-4, 431_400.0, 2312, 513.0, 3.12)
+    );
+    assert_eq!(
+        (e08.tgd_s, e08.iodc),
+        (-5.587935447693e-9, -4.423782229424e-9)
+    );
+    // A GPS file and a Galileo file read together (coopnav spp NAV NAV).
+    let mut both = read_nav(r.join("nya1_2024124/NYA100NOR_S_20241240000_01D_GN.rnx")).unwrap();
+    both.merge(ne);
+    assert_eq!(both.systems(), Systems::ALL);
+    assert!(both.iono_alpha.is_some() && both.iono_gal.is_some());
     let n3 = read_nav(r.join("nya1_2024124/NYA100NOR_S_20241240000_01D_GN.rnx")).unwrap();
     assert_eq!(n3.leap_seconds, Some(18));
     assert_eq!(n3.iono_alpha.unwrap()[0], 1.9558e-08);
@@ -366,7 +526,7 @@ fn rtklib_solves_our_rinex_like_coopnav_and_the_truth() {
     let (obs, nav, log, _) = write_synthetic(dir.path());
     let truth = receiver().to_ecef();
     let csv = dir.path().join("spp.csv");
-    run_spp(&obs, &nav, &csv, 15.0);
+    run_spp(&obs, &[nav.as_path()], &csv, 15.0);
     let ours = read_spp_csv(&csv);
     assert_eq!(
         ours.len(),
@@ -638,25 +798,34 @@ fn malformed_nav_gives_file_line_errors_and_exit_2() {
 #[test]
 fn tolerant_reader_accepts_what_real_receivers_write() {
     // Event records, header lines inside the data, cycle slip records, COMMENTs in the
-    // header, `.000` missing values, other systems, D exponents: all in one file each.
+    // header, `.000` missing values, other systems (GLONASS skipped, Galileo kept with its
+    // own observation types), D exponents: all in one file each.
     let o = read_obs(data("obs_tolerant.rnx")).unwrap();
     assert_eq!(o.epochs.len(), 2, "{:?}", o.epochs);
     assert_eq!(
         o.epochs[0]
             .sats
             .iter()
-            .map(|s| s.sat.prn)
+            .map(|s| s.sat.to_string())
             .collect::<Vec<_>>(),
-        [1, 3]
+        ["G01", "E11", "G03"]
     );
+    let e11 = o.epochs[0].sats[1];
+    assert_eq!(
+        (e11.pseudorange_m, e11.snr_dbhz),
+        (23_000_000.0, Some(42.0))
+    );
+    assert_eq!(o.header.galileo_obs_types, ["C1X", "L1X", "S1X"]);
     assert_eq!(o.epochs[1].sats.len(), 2);
     assert_eq!(o.epochs[1].sats[1].doppler_hz, None);
     let o2 = read_obs(data("obs_tolerant_v2.11o")).unwrap();
     assert_eq!(o2.epochs.len(), 2);
     assert_eq!(o2.epochs[0].sats.len(), 13);
     assert_eq!(o2.epochs[1].sats.len(), 1);
+    // Two GPS records and one Galileo record kept, the GLONASS record skipped.
     let n = read_nav(data("nav_ok.rnx")).unwrap();
-    assert_eq!(n.ephemerides.len(), 2);
+    assert_eq!(n.ephemerides.len(), 3);
+    assert_eq!(n.systems(), Systems::ALL);
     let n2 = read_nav(data("nav_tolerant_v2.11n")).unwrap();
     assert_eq!(n2.ephemerides.len(), 1);
     assert_eq!(n2.ephemerides[0].sqrt_a, 5153.63647842);

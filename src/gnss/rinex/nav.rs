@@ -229,7 +229,10 @@ fn record<R: BufRead>(
                 return Err(lines.err(
                     &l,
                     a,
-                    "a week 0-20000 (BROADCAST ORBIT - 5, field 3)",
+                    &format!(
+                        "a {} week 0-20000 (BROADCAST ORBIT - 5, field 3)",
+                        if system == System::Gps { "GPS" } else { "GAL" }
+                    ),
                     &format!("'{}'", l.field(a, a + 19).trim()),
                 ));
             }
@@ -291,7 +294,8 @@ fn record<R: BufRead>(
 
 /// Writes navigation data as RINEX 3.04: a GPS, Galileo or mixed file after the systems of
 /// its ephemerides (IONOSPHERIC CORR GPSA/GPSB and GAL, and LEAP SECONDS when the data has
-/// them; Galileo records with their spare fields blank). The PGM / RUN BY / DATE record
+/// them; Galileo records with the spare of BROADCAST ORBIT - 5 written as zero and the
+/// trailing ones left out). The PGM / RUN BY / DATE record
 /// carries the first ephemeris's time of clock, so the bytes depend only on the data.
 pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
     let bad = |what: &str| io::Error::new(io::ErrorKind::InvalidInput, what.to_string());
@@ -396,12 +400,9 @@ pub fn write_nav<W: Write>(mut w: W, nav: &NavData) -> io::Result<()> {
         for (k, chunk) in vals[3..].chunks(4).enumerate() {
             out += "    ";
             for (j, v) in chunk.iter().enumerate() {
-                // Galileo's spares: BROADCAST ORBIT - 5 field 4, BROADCAST ORBIT - 7 field 2.
-                let idx = 3 + 4 * k + j;
-                if galileo && (idx == 22 || idx == 28) {
-                    if idx == 22 {
-                        out += &" ".repeat(19);
-                    }
+                // Galileo's trailing spare (BROADCAST ORBIT - 7 field 2) is left out; the spare
+                // of BROADCAST ORBIT - 5 is written as 0 (georinex cannot read it blank).
+                if galileo && 3 + 4 * k + j == 28 {
                     continue;
                 }
                 out += &fortran_exp(*v, 19, 12);
