@@ -237,12 +237,19 @@ fn rtklib_solves_an_emulated_log_within_the_error_budget() {
 /// RTKLIB single-point positioning of `obs` with `nav` (broadcast iono, Saastamoinen, GPS L1,
 /// 10 degree mask, ECEF output with GPS week/tow), written into `dir`; returns the .pos path.
 fn rtklib_spp(dir: &Path, obs: &Path, nav: &Path) -> PathBuf {
+    rtklib_spp_systems(dir, obs, nav, 1)
+}
+
+/// [`rtklib_spp`] with RTKLIB's `navsys` (1 GPS, 9 GPS + Galileo).
+fn rtklib_spp_systems(dir: &Path, obs: &Path, nav: &Path, navsys: u32) -> PathBuf {
     let conf = dir.join("spp.conf");
     std::fs::write(
         &conf,
-        "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
-         pos1-sateph=brdc\npos1-navsys=1\npos1-elmask=10\nout-solformat=xyz\n\
-         out-timesys=gpst\nout-timeform=tow\n",
+        format!(
+            "pos1-posmode=single\npos1-frequency=l1\npos1-ionoopt=brdc\npos1-tropopt=saas\n\
+             pos1-sateph=brdc\npos1-navsys={navsys}\npos1-elmask=10\nout-solformat=xyz\n\
+             out-timesys=gpst\nout-timeform=tow\n"
+        ),
     )
     .unwrap();
     let pos = dir.join(format!(
@@ -280,6 +287,25 @@ const SPP_VS_RTKLIB_BUDGET_M: f64 = 0.02;
     ignore = "needs RTKLIB's rnx2rtkp and the Python virtualenv (.ci/install.sh)"
 )]
 fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
+    read_alike("G", 1);
+}
+
+/// The same with Galileo (`emulate --systems GE`): mixed RINEX 3.04 OBS (C1C, D1C, S1C for
+/// both systems) and NAV (Galileo I/NAV records, GAL ionosphere header) are read by RTKLIB
+/// (navsys = 9, whose fixes coopnav spp reproduces with both systems and an inter-system
+/// bias) and by georinex (every GPS and Galileo pseudo-range and ephemeris).
+#[test]
+#[cfg_attr(
+    any(coopnav_no_rnx2rtkp, coopnav_no_venv),
+    ignore = "needs RTKLIB's rnx2rtkp and the Python virtualenv (.ci/install.sh)"
+)]
+fn emulated_mixed_gps_galileo_logs_read_alike_by_rtklib_georinex_and_coopnav() {
+    read_alike("GE", 9);
+}
+
+/// Emulates the intersection with `systems` and checks that RTKLIB (`navsys`), coopnav spp
+/// and georinex read the files alike.
+fn read_alike(systems: &str, navsys: u32) {
     common::require_rnx2rtkp();
     let venv = common::venv();
     let tmp = tempfile::tempdir().unwrap();
@@ -297,12 +323,22 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
             "--seed",
             "7",
             "--quiet",
+            "--systems",
+            systems,
             "--out",
         ])
         .arg(&out));
     assert_eq!(code, 0, "{stderr}");
     let obs = out.join("obs/east.obs");
     let nav = out.join("nav.rnx");
+    let log = coopnav::gnss::rinex::read_obs(&obs).unwrap();
+    let galileo = systems.contains('E');
+    assert_eq!(log.systems().galileo, galileo);
+    assert_eq!(
+        std::fs::read_to_string(&nav).unwrap().contains("GAL  "),
+        galileo,
+        "GAL ionosphere header"
+    );
 
     // coopnav spp and RTKLIB on the same files, same mask and models.
     let csv = tmp.path().join("spp.csv");
@@ -332,7 +368,7 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
             ((f[tow] * 10.0).round() as i64, [f[x], f[y], f[z]])
         })
         .collect();
-    let pos = rtklib_spp(tmp.path(), &obs, &nav);
+    let pos = rtklib_spp_systems(tmp.path(), &obs, &nav, navsys);
     let (mut n, mut worst) = (0usize, 0.0f64);
     for l in std::fs::read_to_string(&pos).unwrap().lines() {
         if l.starts_with('%') || l.trim().is_empty() {
@@ -373,7 +409,6 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
     assert_eq!(code, 0, "georinex failed: {err}");
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    let log = coopnav::gnss::rinex::read_obs(&obs).unwrap();
     let t0 = log.epochs[0].time;
     let unix0 = t0.unix_utc_ns(0) as f64 / 1e9;
     let rows = v["obs"].as_array().unwrap();
@@ -386,11 +421,11 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
     for r in rows {
         // georinex may truncate fractional seconds by up to 1 ms: round to the 0.1 s grid.
         let k = ((r["t_unix_s"].as_f64().unwrap() - unix0) / 0.1).round() as usize;
-        let prn: u8 = r["sv"].as_str().unwrap()[1..].parse().unwrap();
+        let sat = coopnav::gnss::SatId::parse(r["sv"].as_str().unwrap()).unwrap();
         let s = log.epochs[k]
             .sats
             .iter()
-            .find(|s| s.sat.prn == prn)
+            .find(|s| s.sat == sat)
             .expect("satellite not in coopnav's read");
         assert!(
             (r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4,
@@ -402,6 +437,14 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
         v["nav"].as_array().unwrap().len(),
         nav_data.ephemerides.len()
     );
+    let galileo_records = (v["nav"].as_array().unwrap().iter())
+        .filter(|r| r["sv"].as_str().unwrap().starts_with('E') && r["SISA"].as_f64().is_some())
+        .count();
+    let ours = (nav_data.ephemerides.iter())
+        .filter(|e| e.sat.system == coopnav::gnss::System::Galileo)
+        .count();
+    assert_eq!(galileo_records, ours);
+    assert_eq!(ours > 0, galileo);
 }
 
 /// Longest the grid emulation may take before the kill test gives up (it takes ~6 s on one
