@@ -1014,3 +1014,91 @@ fn reproduce_runs_a_scenario_suite_as_one_job_with_one_matrix() {
     unknown[2] = "atlantis".into();
     assert!(fails(&unknown).contains("not a shipped scenario"));
 }
+
+/// A mixed GPS + Galileo run (`emulate --systems GE`) gives every estimator exactly the results
+/// of its GPS-only twin (the same files with the Galileo observations, ephemerides and truth
+/// taken out): the estimators are GPS-only, and the pipeline keeps them so in one place
+/// (`pipeline::run::estimator_logs`).
+#[test]
+fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin() {
+    use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};
+    use coopnav::gnss::truth::{read_truth, write_truth};
+    use coopnav::gnss::{System, Systems};
+    let tmp = tempfile::tempdir().unwrap();
+    let mixed = tmp.path().join("mixed/run");
+    ok(&[
+        "emulate",
+        "--net",
+        net().to_str().unwrap(),
+        "--fcd",
+        fcd().to_str().unwrap(),
+        "--preset",
+        "realistic",
+        "--seed",
+        "3",
+        "--systems",
+        "GE",
+        "--out",
+        mixed.to_str().unwrap(),
+        "--quiet",
+    ]);
+    // The twin: same run directory name, GPS only.
+    let twin = tmp.path().join("twin/run");
+    std::fs::create_dir_all(twin.join("obs")).unwrap();
+    for (name, bytes) in files(&mixed) {
+        let (from, to) = (mixed.join(&name), twin.join(&name));
+        if name.starts_with("obs/") {
+            let log = read_obs(&from).unwrap();
+            assert!(log.systems().galileo, "{name} has no Galileo");
+            let f = std::fs::File::create(&to).unwrap();
+            write_obs(f, &log.only(Systems::GPS), &ObsWriteOptions::default()).unwrap();
+        } else if name == "nav.rnx" {
+            let mut nav = read_nav(&from).unwrap();
+            nav.ephemerides.retain(|e| e.sat.system == System::Gps);
+            nav.iono_gal = None;
+            write_nav(std::fs::File::create(&to).unwrap(), &nav).unwrap();
+        } else if !name.starts_with("truth/") {
+            std::fs::write(&to, bytes).unwrap();
+        }
+    }
+    let mut truth = read_truth(&mixed).unwrap();
+    assert!(truth
+        .common_bias
+        .iter()
+        .any(|c| c.sat.system == System::Galileo));
+    truth.common_bias.retain(|c| c.sat.system == System::Gps);
+    truth.multipath.retain(|m| m.sat.system == System::Gps);
+    write_truth(&twin.join("truth"), &truth).unwrap();
+    for m in [
+        "spp",
+        "ekf",
+        "static",
+        "smoothed_static",
+        "rbpf",
+        "rbpf_paper",
+    ] {
+        let mut got = Vec::new();
+        for logs in [&mixed, &twin] {
+            let out = logs.parent().unwrap().join(format!("results/{m}"));
+            ok(&[
+                "run",
+                "--logs",
+                logs.to_str().unwrap(),
+                "--net",
+                net().to_str().unwrap(),
+                "--method",
+                m,
+                "--out",
+                out.to_str().unwrap(),
+            ]);
+            got.push(
+                ["estimates.csv", "common_bias.csv"].map(|f| std::fs::read(out.join(f)).unwrap()),
+            );
+        }
+        assert!(!got[0][0].is_empty());
+        assert!(
+            got[0] == got[1],
+            "{m}: the mixed run's results differ from the twin's"
+        );
+    }
+}
