@@ -401,3 +401,62 @@ impl ObsLog {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn satellite_ids_print_parse_and_sort_gps_first() {
+        assert_eq!(SatId::gps(5).to_string(), "G05");
+        assert_eq!(SatId::galileo(11).to_string(), "E11");
+        assert_eq!(SatId::parse("E11"), Some(SatId::galileo(11)));
+        assert_eq!(SatId::parse("G 7"), Some(SatId::gps(7)));
+        for bad in ["R05", "G00", "G100", "E", "", "5"] {
+            assert_eq!(SatId::parse(bad), None, "{bad}");
+        }
+        let mut v = vec![SatId::galileo(1), SatId::gps(30), SatId::gps(2)];
+        v.sort();
+        assert_eq!(v, [SatId::gps(2), SatId::gps(30), SatId::galileo(1)]);
+    }
+
+    #[test]
+    fn system_sets_parse_and_print() {
+        assert_eq!(Systems::parse("G"), Ok(Systems::GPS));
+        assert_eq!(Systems::parse("eg"), Ok(Systems::ALL));
+        assert_eq!(Systems::ALL.to_string(), "GE");
+        assert!(Systems::parse("GG").is_err());
+        assert!(Systems::parse("GR")
+            .unwrap_err()
+            .contains("unknown system letter 'R'"));
+        assert!(Systems::parse("").is_err());
+    }
+
+    #[test]
+    fn a_log_keeps_the_systems_asked_for() {
+        let o = |sat| SatObs {
+            sat,
+            pseudorange_m: 2.1e7,
+            doppler_hz: None,
+            snr_dbhz: None,
+        };
+        let log = ObsLog {
+            header: ObsHeader {
+                gps_obs_types: vec!["C1C".into()],
+                galileo_obs_types: vec!["C1C".into()],
+                ..Default::default()
+            },
+            epochs: vec![ObsEpoch {
+                time: GpsTime::new(2312, 0.0),
+                flag: 0,
+                sats: vec![o(SatId::gps(1)), o(SatId::galileo(1))],
+            }],
+            zero_pseudoranges: 0,
+        };
+        assert_eq!(log.systems(), Systems::ALL);
+        let g = log.only(Systems::GPS);
+        assert_eq!(g.epochs[0].sats, [o(SatId::gps(1))]);
+        assert!(g.header.galileo_obs_types.is_empty());
+        assert_eq!(g.systems(), Systems::GPS);
+    }
+}

@@ -762,6 +762,103 @@ mod tests {
         }
     }
 
+    /// GPS + Galileo with a Galileo-minus-GPS receiver clock offset: the fix estimates it as
+    /// the fifth state and recovers the receiver; `systems` GPS or Galileo alone give the same
+    /// receiver with one clock each.
+    #[test]
+    fn recovers_the_inter_system_bias_of_a_gps_galileo_receiver() {
+        let t = GpsTime::new(2300, 345_600.0);
+        let mut nav = crate::testkit::constellation(t);
+        (nav.ephemerides).extend(crate::gnss::emulator::constellation::synthetic_galileo(
+            &t, &t,
+        ));
+        let rx = Geodetic::from_degrees(48.1, 11.6, 520.0).to_ecef();
+        let (clock_m, isb_m) = (1234.5, -17.25);
+        let t_true = t.add_s(-clock_m / C_MPS);
+        let up = enu_rows(&ecef_to_geodetic(&rx))[2];
+        let mut sats = Vec::new();
+        for sys in [System::Gps, System::Galileo] {
+            for prn in 1..=24 {
+                let sat = SatId { system: sys, prn };
+                let e = select_ephemeris(&nav.ephemerides, sat, &t).unwrap();
+                let (st, rho, _) = observation::light_time_geometry(e, &t_true, &rx);
+                if up.dot(&(st.pos_m - rx).normalize()) < 0.3 {
+                    continue;
+                }
+                let b = if sys == System::Galileo { isb_m } else { 0.0 };
+                sats.push(SatObs {
+                    sat,
+                    pseudorange_m: rho + clock_m + b - C_MPS * st.clock_s,
+                    doppler_hz: None,
+                    snr_dbhz: None,
+                });
+            }
+        }
+        let ep = ObsEpoch {
+            time: t,
+            flag: 0,
+            sats,
+        };
+        let n_gal = ep
+            .sats
+            .iter()
+            .filter(|s| s.sat.system == System::Galileo)
+            .count();
+        assert!(n_gal >= 4 && ep.sats.len() - n_gal >= 4, "{n_gal}");
+        // Galileo alone is a few satellites in a poor geometry: no GDOP limit here.
+        let cfg = SppConfig {
+            use_iono: false,
+            use_tropo: false,
+            elevation_mask_deg: 0.0,
+            max_gdop: 1e3,
+            ..Default::default()
+        };
+        let fix = solve_epoch(&ep, &nav, &cfg, None).unwrap();
+        assert!(
+            (fix.pos_ecef_m - rx).norm() < 1e-3,
+            "{}",
+            (fix.pos_ecef_m - rx).norm()
+        );
+        assert!((fix.clock_bias_m - clock_m).abs() < 1e-3);
+        assert!((fix.isb_m.unwrap() - isb_m).abs() < 1e-3, "{:?}", fix.isb_m);
+        assert_eq!(fix.num_sats, ep.sats.len());
+        for (systems, clock) in [
+            (Systems::GPS, clock_m),
+            (
+                Systems {
+                    gps: false,
+                    galileo: true,
+                },
+                clock_m + isb_m,
+            ),
+        ] {
+            let one = solve_epoch(&ep, &nav, &SppConfig { systems, ..cfg }, None).unwrap();
+            assert!((one.pos_ecef_m - rx).norm() < 1e-3);
+            assert!((one.clock_bias_m - clock).abs() < 1e-3);
+            assert_eq!(one.isb_m, None);
+            assert!(one.used_sats.iter().all(|s| systems.contains(s.system)));
+        }
+    }
+
+    /// RTKLIB 2.4.3's URA of a Galileo SISA (its `sisa_index` truncates above 2 m) and of a GPS
+    /// SV accuracy.
+    #[test]
+    fn ura_follows_rtklib_for_gps_and_galileo() {
+        let e = |system, v| Ephemeris {
+            sat: SatId { system, prn: 1 },
+            sv_accuracy_m: v,
+            ..Default::default()
+        };
+        assert_eq!(ura_m(&e(System::Gps, 2.0)), 2.4);
+        assert_eq!(ura_m(&e(System::Gps, 2.8)), 3.4);
+        let g = |v| ura_m(&e(System::Galileo, v));
+        assert!((g(3.12) - 2.96).abs() < 1e-12, "{}", g(3.12));
+        assert!((g(2.5) - 2.0).abs() < 1e-12);
+        assert!((g(0.3) - 0.3).abs() < 1e-12);
+        assert_eq!(g(-1.0), 500.0);
+        assert_eq!(g(7.0), 500.0);
+    }
+
     #[test]
     fn height_constraint_pulls_height_to_the_given_value() {
         let t = GpsTime::new(2300, 345_600.0);

@@ -522,6 +522,44 @@ mod tests {
         }
     }
 
+    /// With a Galileo satellite the satellite files name every satellite with its system
+    /// (`sat` column), and read back; GPS only keeps the `prn` column.
+    #[test]
+    fn galileo_satellites_are_named_with_their_system() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut t = sample_truth();
+        write_truth(dir.path(), &t).unwrap();
+        let text = std::fs::read_to_string(dir.path().join(COMMON_BIAS_CSV)).unwrap();
+        assert!(
+            text.starts_with("gps_week,gps_tow_s,prn,common_m\n2312,"),
+            "{text}"
+        );
+        assert!(text.contains(",7,"));
+        let mut e = t.common_bias[0];
+        e.sat = SatId::galileo(11);
+        t.common_bias.push(e);
+        write_truth(dir.path(), &t).unwrap();
+        let text = std::fs::read_to_string(dir.path().join(COMMON_BIAS_CSV)).unwrap();
+        assert!(
+            text.starts_with("gps_week,gps_tow_s,sat,common_m\n"),
+            "{text}"
+        );
+        assert!(text.contains(",G07,") && text.contains(",E11,"), "{text}");
+        let mp = std::fs::read_to_string(dir.path().join(MULTIPATH_CSV)).unwrap();
+        assert!(mp.contains(",G07,"), "{mp}");
+        let back = read_truth(dir.path()).unwrap();
+        let sats: Vec<SatId> = back.common_bias.iter().map(|c| c.sat).collect();
+        assert_eq!(sats, [SatId::gps(7), SatId::galileo(11)]);
+        assert_eq!(back.multipath[0].sat, SatId::gps(7));
+        std::fs::write(
+            dir.path().join(COMMON_BIAS_CSV),
+            "gps_week,gps_tow_s,sat,common_m\n2312,1.0,R05,1.0\n",
+        )
+        .unwrap();
+        let err = read_truth(dir.path()).unwrap_err().to_string();
+        assert!(err.contains("expected a satellite"), "{err}");
+    }
+
     #[test]
     fn write_then_read_round_trips_to_the_written_precision() {
         let dir = tempfile::tempdir().unwrap();

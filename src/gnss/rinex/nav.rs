@@ -461,6 +461,43 @@ mod tests {
         assert_eq!(back.ephemerides[1], eph(27));
     }
 
+    /// A mixed file: GPS and Galileo records and the GAL ionosphere line round-trip; the
+    /// Galileo record is written in the RINEX 3.04 layout (data sources, GAL week, SISA, two
+    /// BGDs, spare as 0, no fit interval).
+    #[test]
+    fn mixed_gps_galileo_file_round_trips() {
+        let gal = Ephemeris {
+            sat: SatId::galileo(8),
+            codes_l2: 513.0,
+            sv_accuracy_m: 3.12,
+            tgd_s: -5.587935447693e-9,
+            iodc: -4.423782229424e-9,
+            fit_interval_h: 0.0,
+            l2p_flag: 0.0,
+            ..eph(8)
+        };
+        let nav = NavData {
+            ephemerides: vec![eph(27), gal],
+            iono_alpha: Some([1.9558e-08, 2.2352e-08, -1.1921e-07, -1.1921e-07]),
+            iono_beta: Some([1.2083e+05, 9.8304e+04, -1.9661e+05, -6.5536e+04]),
+            iono_gal: Some([139.5, -5.8594e-2, 1.4221e-2]),
+            leap_seconds: Some(18),
+        };
+        let mut buf = Vec::new();
+        write_nav(&mut buf, &nav).unwrap();
+        let text = String::from_utf8(buf.clone()).unwrap();
+        assert!(text.contains("N: GNSS NAV DATA    M: MIXED"), "{text}");
+        assert!(text.contains("GAL    1.3950E+02 -5.8594E-02  1.4221E-02  0.0000E+00"));
+        let e08 = text.lines().position(|l| l.starts_with("E08")).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[e08 + 7].trim(), "4.320180000000E+05");
+        let back = parse_nav(io::Cursor::new(buf), "mem").unwrap();
+        assert_eq!(back.iono_gal, nav.iono_gal);
+        assert_eq!(back.systems(), Systems::ALL);
+        assert_eq!(back.ephemerides[0], eph(27));
+        assert_eq!(back.ephemerides[1], gal);
+    }
+
     proptest::proptest! {
         /// Mutated navigation files give data or an error, never a panic.
         #[test]

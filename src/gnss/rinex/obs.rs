@@ -956,6 +956,29 @@ mod tests {
         }
     }
 
+    /// A mixed log is written as `M (MIXED)` with C1C, D1C, S1C for both systems and read
+    /// back with both.
+    #[test]
+    fn mixed_gps_galileo_log_round_trips() {
+        let mut l = log();
+        for e in &mut l.epochs {
+            let mut s = e.sats[0];
+            s.sat = SatId::galileo(11);
+            s.pseudorange_m = 25_000_000.5;
+            e.sats.push(s);
+        }
+        let mut buf = Vec::new();
+        write_obs(&mut buf, &l, &ObsWriteOptions::default()).unwrap();
+        let text = String::from_utf8(buf.clone()).unwrap();
+        assert!(text.contains("OBSERVATION DATA    M (MIXED)"));
+        assert!(text.contains("E    3 C1C D1C S1C"), "{text}");
+        let back = parse_obs(io::Cursor::new(buf), "mem").unwrap();
+        assert_eq!(back.header.galileo_obs_types, ["C1C", "D1C", "S1C"]);
+        for (a, b) in l.epochs.iter().zip(&back.epochs) {
+            assert_eq!(a.sats, b.sats);
+        }
+    }
+
     #[test]
     fn rinex2_continuation_lines_for_satellites_and_types() {
         // 14 satellites (continuation of the satellite list) and 7 types (two lines each).
