@@ -52,7 +52,7 @@ fn data() -> (
         for prn in 1..=6u8 {
             truth.common_bias.push(TruthCommonBias {
                 time,
-                prn,
+                sat: coopnav::gnss::SatId::gps(prn),
                 common_m: prn as f64,
             });
             bias.push(CommonBiasEstimate {

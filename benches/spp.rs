@@ -20,7 +20,7 @@ fn setup() -> (NavData, ObsEpoch, nalgebra::Vector3<f64>) {
             let s = sat_state(e, &te.add_s(-0.075));
             let d = s.pos_m - rx;
             (d.normalize().dot(&up) > 0.2).then(|| SatObs {
-                prn: e.prn,
+                sat: e.sat,
                 pseudorange_m: d.norm() - C_MPS * s.clock_s + 5.0,
                 doppler_hz: None,
                 snr_dbhz: None,
