@@ -1,4 +1,5 @@
-//! The GPS L1 C/A pseudo-range observation model, in one place for every user: single-point
+//! The GPS L1 C/A and Galileo E1 pseudo-range observation model, in one place for every
+//! user (Galileo differs only in its constants and group delay, [`super::orbit`]): single-point
 //! positioning ([`super::spp`]), the estimators' input ([`crate::estimate::input`]) and the
 //! emulator ([`super::emulator`]).
 //!

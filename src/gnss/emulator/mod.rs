@@ -1,5 +1,6 @@
-//! The GNSS emulator: turns SUMO trajectories into the GPS L1 C/A pseudo-range logs a group of
-//! low-cost receivers would have recorded, with the ground truth the estimators never read.
+//! The GNSS emulator: turns SUMO trajectories into the GPS L1 C/A (and, with
+//! [`EmulatorConfig::galileo`], Galileo E1) pseudo-range logs a group of low-cost receivers
+//! would have recorded, with the ground truth the estimators never read.
 //!
 //! # The pseudo-range
 //! For a receiver whose clock reads the epoch tag `T` (GPS time of the nominal epoch) while its

@@ -1,10 +1,10 @@
-//! RINEX observation and navigation files: readers for versions 2.1x and 3.0x (GPS kept,
-//! other systems skipped) and writers for RINEX 3.04 (GPS only).
+//! RINEX observation and navigation files: readers for versions 2.1x and 3.0x (GPS and
+//! Galileo kept, other systems skipped) and writers for RINEX 3.04 (GPS, Galileo or mixed).
 //!
 //! The readers are layered: a file is opened ([`read_obs`], [`read_nav`]), its text is read
 //! line by line with column-exact field access ([`parse_obs`], [`parse_nav`]) straight into
 //! coopnav's [`ObsLog`](super::ObsLog) and [`NavData`](super::NavData), which mirror the GPS
-//! subset of the format one to one. They are tolerant of what real receivers write (blank or
+//! and Galileo subset of the format one to one. They are tolerant of what real receivers write (blank or
 //! `.000` missing values, continuation lines, COMMENT lines anywhere in the header, `D`
 //! exponents, event records inside the data) and strict about structure: every error names the
 //! file, the line (and the column where it applies), what was expected and what was found.
