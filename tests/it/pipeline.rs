@@ -1069,14 +1069,7 @@ fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin()
     truth.common_bias.retain(|c| c.sat.system == System::Gps);
     truth.multipath.retain(|m| m.sat.system == System::Gps);
     write_truth(&twin.join("truth"), &truth).unwrap();
-    for m in [
-        "spp",
-        "ekf",
-        "static",
-        "smoothed_static",
-        "rbpf",
-        "rbpf_paper",
-    ] {
+    for m in coopnav::score::report::METHOD_ORDER {
         let mut got = Vec::new();
         for logs in [&mixed, &twin] {
             let out = logs.parent().unwrap().join(format!("results/{m}"));
