@@ -9,7 +9,7 @@
 //! | `NM_horizontal_error` | horizontal error over time of one vehicle, every method (paper Figs 3, 5) |
 //! | `NM_cov_det` | determinant of its 2-D covariance over time, log axis (Figs 4, 6) |
 //! | `NM_common_bias` | common-bias error of every satellite with 2-sigma bands, one panel per satellite, the methods that estimate it overlaid (Fig 7) |
-//! | `NM_error_cdf` | distribution of the horizontal error, all runs and vehicles after warm-up |
+//! | `NM_error_cdf` | distribution of the horizontal error, all runs and vehicles after warm-up; a method far beyond the others (99th percentile over 5 times the median method's) runs off the axis, its legend entry says so |
 //! | `NM_map` | the whole network, the vehicle's true path and every method's estimates |
 //! | `NM_map_junctions` | the same, zoomed on each junction the vehicle crosses (at most six, in the order crossed; without junctions in the map, the start, middle and end of its path), lanes drawn at their width |
 //!
@@ -510,22 +510,39 @@ fn time_series<DB: DrawingBackend>(
     side_legend(&legend_area, &legend)
 }
 
+/// A method whose 99th-percentile error exceeds this many times the median method's is left
+/// off the error CDF's axis.
+const OFF_SCALE: f64 = 5.0;
+
+/// The error CDF's axis end (m): 1.1 x the largest 99th percentile (sorted errors per
+/// method), so that a few outliers do not squash the axis, leaving out a method whose 99th
+/// percentile is beyond [`OFF_SCALE`] times the median method's (a diverged filter at
+/// kilometres would flatten every other curve against the axis). `None` without errors.
+fn cdf_axis_max_m(errors: &[(String, Vec<f64>)]) -> Option<f64> {
+    let mut p99: Vec<f64> = errors
+        .iter()
+        .filter(|(_, v)| !v.is_empty())
+        .map(|(_, v)| super::metrics::percentile_sorted(v, 0.99))
+        .collect();
+    p99.sort_by(f64::total_cmp);
+    let median = *p99.get((p99.len().max(1) - 1) / 2)?;
+    let hi = p99
+        .iter()
+        .copied()
+        .filter(|&p| p <= OFF_SCALE * median)
+        .fold(0.0f64, f64::max);
+    (hi > 0.0).then_some(1.1 * hi)
+}
+
 fn cdf_plot<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
     errors: &[(String, Vec<f64>)],
 ) -> Result<(), String> {
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
-    // Clip the axis at the largest 99th percentile so that a few outliers do not squash it.
-    let x_hi = errors
-        .iter()
-        .filter(|(_, v)| !v.is_empty())
-        .map(|(_, v)| super::metrics::percentile_sorted(v, 0.99))
-        .fold(0.0f64, f64::max);
-    if x_hi <= 0.0 {
+    let Some(x_hi) = cdf_axis_max_m(errors) else {
         return message_panel(area, title, "no scored epochs");
-    }
-    let x_hi = x_hi * 1.1;
+    };
     let (plot, legend_area) = titled_with_legend(area, title)?;
     let mut chart = ChartBuilder::on(&plot)
         .margin(20)
@@ -559,7 +576,12 @@ fn cdf_plot<DB: DrawingBackend>(
         chart
             .draw_series(LineSeries::new(pts, c.stroke_width(3)))
             .map_err(e)?;
-        legend.push(entry(format!("{method} ({n})"), Mark::Line(c)));
+        let label = if super::metrics::percentile_sorted(v, 0.99) > x_hi {
+            format!("{method} (off axis)")
+        } else {
+            format!("{method} ({n})")
+        };
+        legend.push(entry(label, Mark::Line(c)));
     }
     legend.push(entry("(n: scored epochs)", Mark::Band(WHITE, 1.0)));
     side_legend(&legend_area, &legend)
@@ -1155,6 +1177,28 @@ pub fn render_all(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn error_cdf_axis_leaves_a_diverged_method_off() {
+        let sorted = |hi: f64| (0..100).map(|i| hi * i as f64 / 99.0).collect::<Vec<_>>();
+        let e = |name: &str, hi: f64| (name.to_string(), sorted(hi));
+        // Five methods within metres and one at kilometres: the axis fits the five.
+        let errs = vec![
+            e("a", 4.0),
+            e("b", 5.0),
+            e("c", 6.0),
+            e("d", 3.0),
+            e("e", 8.0),
+            e("diverged", 3000.0),
+        ];
+        let hi = cdf_axis_max_m(&errs).unwrap();
+        let p8 = crate::score::metrics::percentile_sorted(&sorted(8.0), 0.99);
+        assert!((hi - 1.1 * p8).abs() < 1e-9, "{hi}");
+        // Without an outlier the largest 99th percentile sets it, as before.
+        assert!((cdf_axis_max_m(&errs[..5]).unwrap() - hi).abs() < 1e-9);
+        assert_eq!(cdf_axis_max_m(&[]), None);
+        assert_eq!(cdf_axis_max_m(&[e("z", 0.0)]), None);
+    }
 
     #[test]
     fn empty_series_render_message_panels_not_errors() {
