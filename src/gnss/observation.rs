@@ -38,7 +38,7 @@ pub fn is_pseudorange(pr_m: f64) -> bool {
     pr_m.is_finite() && pr_m > MIN_PSEUDORANGE_M
 }
 
-/// The GPS pseudo-ranges of one observation log that no estimator uses, by kind, so that they
+/// The pseudo-ranges (every system) of one observation log that no estimator uses, by kind, so that they
 /// are counted in a warning rather than dropped silently.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct DroppedPseudoranges {
@@ -69,7 +69,7 @@ impl DroppedPseudoranges {
         self.zero + self.implausible
     }
 
-    /// One warning line for the file `name` (`FILE: N GPS pseudo-ranges not used: Z exactly
+    /// One warning line for the file `name` (`FILE: N pseudo-ranges not used: Z exactly
     /// zero ..., I negative or below 1000 km`), `None` when nothing was dropped.
     pub fn warning(&self, name: &std::path::Path) -> Option<String> {
         if self.total() == 0 {
@@ -90,7 +90,7 @@ impl DroppedPseudoranges {
             ));
         }
         Some(format!(
-            "{}: {} GPS pseudo-range{} not used: {}",
+            "{}: {} pseudo-range{} not used: {}",
             name.display(),
             self.total(),
             if self.total() == 1 { "" } else { "s" },

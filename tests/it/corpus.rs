@@ -902,7 +902,7 @@ fn dropped_pseudo_ranges_are_counted_in_a_warning() {
     assert_eq!(
         lines[0],
         format!(
-            "coopnav spp: warning: {}: 2 GPS pseudo-ranges not used: 2 negative or below 1000 km",
+            "coopnav spp: warning: {}: 2 pseudo-ranges not used: 2 negative or below 1000 km",
             obs.display()
         )
     );
@@ -924,7 +924,7 @@ fn zero_pseudo_ranges_are_counted_in_a_warning() {
     assert_eq!(
         lines[0],
         format!(
-            "coopnav spp: warning: {}: 2 GPS pseudo-ranges not used: 2 exactly zero (RINEX's \
+            "coopnav spp: warning: {}: 2 pseudo-ranges not used: 2 exactly zero (RINEX's \
              mark of a missing value)",
             obs.display()
         )
@@ -958,7 +958,7 @@ fn run_and_batch_warn_of_dropped_pseudo_ranges_per_file() {
     .unwrap();
     std::fs::write(p, bytes).unwrap();
     let name = p.file_name().unwrap().to_string_lossy().into_owned();
-    let what = "3 GPS pseudo-ranges not used: 2 exactly zero (RINEX's mark of a missing value), \
+    let what = "3 pseudo-ranges not used: 2 exactly zero (RINEX's mark of a missing value), \
                 1 negative or below 1000 km";
     let (code, _, err) = run_method(&logs, "spp", &dir.path().join("res"), &[]);
     assert_eq!(code, 0, "{err}");
