@@ -196,6 +196,11 @@ pub struct MeasurementConfig {
     pub elevation_sigma0_m: f64,
     /// Elevation scale of that model (deg).
     pub elevation_scale_deg: f64,
+    /// Doppler (pseudo-range rate) noise standard deviation (m/s) of the `ekf` and `rbpf`
+    /// velocity update from each vehicle's Doppler velocity fix
+    /// ([`crate::estimate::geom::VelocityFix`]); 0 = Dopplers not used (the paper's filters
+    /// read pseudo-ranges only). Logs without `D1C` run as with 0.
+    pub doppler_sigma_mps: f64,
 }
 
 impl Default for MeasurementConfig {
@@ -205,6 +210,7 @@ impl Default for MeasurementConfig {
             elevation_mask_deg: 5.0,
             elevation_sigma0_m: 10.0,
             elevation_scale_deg: 15.0,
+            doppler_sigma_mps: 0.0,
         }
     }
 }
@@ -642,6 +648,7 @@ impl EstimatorConfig {
         c.groups.lost_after_m = 0.0;
         c.measurement.sigma_z2_m2 = 1.0;
         c.measurement.elevation_sigma0_m = 0.0;
+        c.measurement.doppler_sigma_mps = 0.0;
         c.map.lane_probability = LaneProbability::MonteCarlo;
         c.map.mc_samples = 100;
         c.map.use_direction = false;
@@ -739,6 +746,7 @@ impl EstimatorConfig {
             ("measurement.elevation_mask_deg", me.elevation_mask_deg),
             ("measurement.elevation_sigma0_m", me.elevation_sigma0_m),
             ("measurement.elevation_scale_deg", me.elevation_scale_deg),
+            ("measurement.doppler_sigma_mps", me.doppler_sigma_mps),
             ("init.sigma_vel_mps", i.sigma_vel_mps),
             ("init.sigma_clock_drift_mps", i.sigma_clock_drift_mps),
             ("init.min_sigma_pos_m", i.min_sigma_pos_m),
@@ -1033,6 +1041,12 @@ pub const RANGES: &[KeyRange] = &[
         0.0,
         100.0,
         "m; 0 = off, multipath up to 100 m",
+    ),
+    kr(
+        "measurement.doppler_sigma_mps",
+        0.0,
+        100.0,
+        "m/s; 0 = off, receivers' Doppler noise is 0.01-1 m/s",
     ),
     kr(
         "measurement.elevation_scale_deg",

@@ -218,6 +218,44 @@ pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64)], nu: &[f64], r_m2: f64) -> 
     ok
 }
 
+/// Kalman update with a measurement of (vx, vy, clock drift) of covariance `r` (a Doppler
+/// velocity fix, [`super::geom::VelocityFix`]), in the Joseph form. Returns the squared
+/// Mahalanobis distance of the innovation, or `None` (state unchanged) where the innovation
+/// covariance is not positive definite.
+pub fn velocity_update(
+    s: &mut Ekf,
+    z: &nalgebra::Vector3<f64>,
+    r: &nalgebra::Matrix3<f64>,
+) -> Option<f64> {
+    const IDX: [usize; 3] = [IVX, IVY, ID];
+    let mut ph = SMatrix::<f64, 6, 3>::zeros();
+    for (c, &j) in IDX.iter().enumerate() {
+        ph.set_column(c, &s.p.column(j));
+    }
+    let mut sm = *r;
+    let mut nu = *z;
+    for (a, &i) in IDX.iter().enumerate() {
+        nu[a] -= s.x[i];
+        for (b, &j) in IDX.iter().enumerate() {
+            sm[(a, b)] += s.p[(i, j)];
+        }
+    }
+    let chol = sm.cholesky()?;
+    let k = ph * chol.inverse();
+    let d2 = nu.dot(&chol.solve(&nu));
+    s.x += k * nu;
+    // (I - K H) P (I - K H)^T + K R K^T.
+    let mut ikh = Cov::identity();
+    for (c, &j) in IDX.iter().enumerate() {
+        for i in 0..6 {
+            ikh[(i, j)] -= k[(i, c)];
+        }
+    }
+    let n = ikh * s.p * ikh.transpose() + k * r * k.transpose();
+    s.p = 0.5 * (n + n.transpose());
+    Some(d2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -401,5 +439,47 @@ mod tests {
         assert!(j.p.cholesky().is_some(), "Joseph form lost PD: {}", j.p);
         let want = information_form(&s0, &rows, &nu, r);
         assert!((j.p - want.p).norm() < 1e-9, "{} vs {}", j.p, want.p);
+    }
+
+    /// The velocity update is the Kalman update of a 3-D measurement of (vx, vy, drift): the
+    /// same posterior as the information form, and a covariance that stays symmetric
+    /// positive definite.
+    #[test]
+    fn velocity_update_matches_the_information_form() {
+        use nalgebra::{Matrix3, SMatrix, Vector3};
+        let mut s = Ekf {
+            x: State::from_column_slice(&[1.0, 10.0, -2.0, 3.0, 50.0, 0.4]),
+            p: Cov::identity() * 0.5,
+        };
+        s.p[(IX, IVX)] = 0.2;
+        s.p[(IVX, IX)] = 0.2;
+        s.p[(IVY, ID)] = -0.1;
+        s.p[(ID, IVY)] = -0.1;
+        s.p[(IVX, IVX)] = 4.0;
+        let z = Vector3::new(11.0, 2.5, 0.0);
+        let r = Matrix3::new(0.04, 0.01, 0.0, 0.01, 0.05, 0.002, 0.0, 0.002, 0.03);
+        let mut h = SMatrix::<f64, 3, 6>::zeros();
+        h[(0, IVX)] = 1.0;
+        h[(1, IVY)] = 1.0;
+        h[(2, ID)] = 1.0;
+        let rinv = r.try_inverse().unwrap();
+        let info = s.p.try_inverse().unwrap() + h.transpose() * rinv * h;
+        let p_want = info.try_inverse().unwrap();
+        let x_want = p_want * (s.p.try_inverse().unwrap() * s.x + h.transpose() * rinv * z);
+        let mut got = s;
+        let d2 = velocity_update(&mut got, &z, &r).unwrap();
+        assert!(
+            (got.x - x_want).abs().max() < 1e-9,
+            "{:?} vs {:?}",
+            got.x,
+            x_want
+        );
+        assert!((got.p - p_want).abs().max() < 1e-9);
+        assert_eq!(got.p, got.p.transpose());
+        assert!(got.p.cholesky().is_some());
+        let nu = z - h * s.x;
+        let sm = h * s.p * h.transpose() + r;
+        let want_d2 = (nu.transpose() * sm.try_inverse().unwrap() * nu)[0];
+        assert!((d2 - want_d2).abs() < 1e-9);
     }
 }

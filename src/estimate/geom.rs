@@ -9,7 +9,7 @@
 use super::input::{Measurement, VehicleEpoch};
 use super::EstimateError;
 use crate::frames::NetProjection;
-use crate::gnss::observation;
+use crate::gnss::{observation, C_MPS, OMEGA_E_DOT_RAD_S};
 use nalgebra::{Matrix3, Matrix3x2, Vector3};
 
 /// One satellite as one vehicle sees it at one epoch.
@@ -21,6 +21,11 @@ pub struct SatGeom {
     pub sat_m: Vector3<f64>,
     /// Corrected pseudo-range (m): range + receiver clock + C^j + noise.
     pub rho_m: f64,
+    /// Satellite velocity (ECEF of reception) (m/s).
+    pub sat_vel_mps: Vector3<f64>,
+    /// Pseudo-range rate from the Doppler (m/s): range rate + receiver clock drift + noise
+    /// ([`Measurement::range_rate_mps`]).
+    pub rate_mps: Option<f64>,
 }
 
 /// A vehicle's linearised measurement model at one epoch.
@@ -59,6 +64,8 @@ impl VehicleGeometry {
                 prn: m.prn,
                 sat_m: m.sat_pos_ecef_m,
                 rho_m: m.corrected_m(),
+                sat_vel_mps: m.sat_vel_ecef_mps,
+                rate_mps: m.range_rate_mps.filter(|r| r.is_finite()),
             })
             .collect();
         VehicleGeometry {
@@ -195,4 +202,111 @@ pub fn solve_fix(
         geom: g,
         excluded_prns: Vec::new(),
     })
+}
+
+/// A vehicle's net velocity and receiver clock drift from its Doppler measurements at one
+/// epoch (GPS L1 / Galileo E1 `D1C`): the least-squares solution of
+/// `rate_k + u_k . v_sat_k = g_k . (vx, vy) + d` over the satellites with a Doppler, where
+/// `u_k` is the unit vector from satellite `k` to the receiver and `g_k` the range's gradient
+/// in net coordinates ([`VehicleGeometry::range_and_grad`]). The vertical velocity is taken as
+/// zero, as the filters' state has none.
+///
+/// The model is linear in (vx, vy, d), and the line of sight moves by microradians over the
+/// metres a position estimate is off, so one fix per vehicle and epoch, at the reference point,
+/// serves every particle: a Kalman update with this fix as a 3-D measurement gives the same
+/// posterior as the satellites' Doppler rows one by one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityFix {
+    /// Net vx, vy (m/s) and the receiver clock drift (m/s).
+    pub mean: Vector3<f64>,
+    /// Its covariance (m^2/s^2).
+    pub cov: Matrix3<f64>,
+    /// Satellites in the solution.
+    pub used: u32,
+}
+
+/// False-alarm probability of the velocity fix's fault detection.
+pub const DOPPLER_FALSE_ALARM: f64 = 1e-3;
+
+/// Fewest Dopplers a [`VelocityFix`] is made from: three unknowns and one redundant row, so
+/// that a faulty Doppler can be seen.
+pub const MIN_DOPPLERS: usize = 4;
+
+/// The chi-square quantile `p` for `dof` degrees of freedom, cached per (dof, p): the
+/// inversion is iterative and a filter asks for the same few values every epoch.
+fn chi2_quantile(dof: usize, p: f64) -> f64 {
+    use statrs::distribution::{ChiSquared, ContinuousCDF};
+    use std::sync::Mutex;
+    static CACHE: Mutex<Vec<(usize, u64, f64)>> = Mutex::new(Vec::new());
+    let key = p.to_bits();
+    if let Ok(c) = CACHE.lock() {
+        if let Some(&(_, _, q)) = c.iter().find(|&&(d, k, _)| d == dof && k == key) {
+            return q;
+        }
+    }
+    let q = ChiSquared::new(dof as f64)
+        .map(|c| c.inverse_cdf(p))
+        .unwrap_or(f64::INFINITY);
+    if let Ok(mut c) = CACHE.lock() {
+        c.push((dof, key, q));
+    }
+    q
+}
+
+impl VehicleGeometry {
+    /// The Doppler velocity fix at the reference point with Doppler noise `sigma_mps` per
+    /// satellite, or `None` with fewer than [`MIN_DOPPLERS`] Dopplers. Fault detection as in
+    /// receiver autonomous integrity monitoring: while the residuals' sum of squares exceeds
+    /// the chi-square quantile `1 - false_alarm` for its degrees of freedom, the satellite
+    /// with the largest residual is left out; `None` when fewer than [`MIN_DOPPLERS`] remain.
+    pub fn velocity_fix(&self, sigma_mps: f64, false_alarm: f64) -> Option<VelocityFix> {
+        let var = sigma_mps * sigma_mps;
+        let p = self.p0;
+        // (h, z) per satellite with a Doppler.
+        let mut rows: Vec<(Vector3<f64>, f64)> = Vec::with_capacity(self.sats.len());
+        for (k, s) in self.sats.iter().enumerate() {
+            let Some(rate) = s.rate_mps else { continue };
+            let (_, gx, gy) = self.range_and_grad(k, &p);
+            // The line of sight in the frame of reception, where the velocity is.
+            let (sn, cs) = (OMEGA_E_DOT_RAD_S * (p - s.sat_m).norm() / C_MPS).sin_cos();
+            let sat = Vector3::new(
+                cs * s.sat_m.x + sn * s.sat_m.y,
+                -sn * s.sat_m.x + cs * s.sat_m.y,
+                s.sat_m.z,
+            );
+            let u = (p - sat).normalize();
+            rows.push((Vector3::new(gx, gy, 1.0), rate + u.dot(&s.sat_vel_mps)));
+        }
+        loop {
+            let n = rows.len();
+            if n < MIN_DOPPLERS || !(var > 0.0) {
+                return None;
+            }
+            let mut hth = Matrix3::<f64>::zeros();
+            let mut htz = Vector3::<f64>::zeros();
+            for (h, z) in &rows {
+                hth += h * h.transpose();
+                htz += h * *z;
+            }
+            let inv = hth.try_inverse()?;
+            let mean = inv * htz;
+            let (mut ssr, mut worst) = (0.0, (0usize, 0.0f64));
+            for (k, (h, z)) in rows.iter().enumerate() {
+                let r = z - h.dot(&mean);
+                ssr += r * r;
+                if r.abs() > worst.1 {
+                    worst = (k, r.abs());
+                }
+            }
+            if ssr / var <= chi2_quantile(n - 3, 1.0 - false_alarm) {
+                let fix = VelocityFix {
+                    mean,
+                    cov: inv * var,
+                    used: n as u32,
+                };
+                return (mean.iter().all(|v| v.is_finite())).then_some(fix);
+            }
+            rows.swap_remove(worst.0);
+        }
+    }
 }

@@ -4,7 +4,7 @@
 #![allow(clippy::needless_range_loop)]
 use crate::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
 use crate::gnss::observation::{self, az_el_rad, enu_rows, Atmosphere};
-use crate::gnss::{NavData, ObsEpoch, C_MPS};
+use crate::gnss::{NavData, ObsEpoch, C_MPS, L1_HZ};
 use nalgebra::Vector3;
 
 /// One pseudo-range with the satellite's state and the broadcast corrections.
@@ -26,6 +26,13 @@ pub struct Measurement {
     pub tropo_m: f64,
     /// Elevation of the satellite seen from the group (rad).
     pub elevation_rad: f64,
+    /// Satellite velocity (m/s) in the ECEF frame of reception.
+    pub sat_vel_ecef_mps: Vector3<f64>,
+    /// Pseudo-range rate from the Doppler (m/s; GPS L1 and Galileo E1 share the carrier
+    /// [`L1_HZ`]), satellite clock drift removed:
+    /// `-lambda D + c dts/dt` = range rate + receiver clock drift + noise. `None` where the
+    /// log has no Doppler.
+    pub range_rate_mps: Option<f64>,
 }
 
 impl Measurement {
@@ -84,6 +91,10 @@ pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic)
             iono_m: iono,
             tropo_m: tropo,
             elevation_rad: el,
+            sat_vel_ecef_mps: receive_frame(&s.vel_ecef_mps, s.pseudorange_m / C_MPS),
+            range_rate_mps: s
+                .doppler_hz
+                .map(|d| -d * C_MPS / L1_HZ + C_MPS * s.clock_drift),
         });
     }
     meas.sort_by_key(|m| m.prn);
@@ -92,6 +103,14 @@ pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic)
         id: id.to_string(),
         meas,
     }
+}
+
+/// An ECEF-of-transmission vector in the ECEF frame of reception, `flight_s` later: rotated
+/// by the Earth's turn during the flight (about 2 cm/s on a satellite's velocity, the size of a good
+/// receiver's Doppler noise).
+fn receive_frame(v: &Vector3<f64>, flight_s: f64) -> Vector3<f64> {
+    let (sn, cs) = (crate::gnss::OMEGA_E_DOT_RAD_S * flight_s).sin_cos();
+    Vector3::new(cs * v.x + sn * v.y, -sn * v.x + cs * v.y, v.z)
 }
 
 /// Elevation of an ECEF point seen from `from` (ECEF) (rad).
@@ -186,5 +205,93 @@ mod tests {
             assert!((got - m.range_m(&rx)).abs() < 1e-3, "prn {}", m.prn);
             assert!((got - want).abs() < 1e-3, "prn {}: {got} vs {want}", m.prn);
         }
+    }
+
+    /// Dopplers made as a receiver records them (true range rate of the moving receiver,
+    /// its clock drift, the satellite's clock drift) give back the receiver's net velocity
+    /// and drift through the builder and [`VehicleGeometry::velocity_fix`], and a faulty
+    /// Doppler is left out.
+    #[test]
+    fn doppler_velocity_fix_recovers_the_receiver_velocity() {
+        use crate::estimate::geom::{VehicleGeometry, DOPPLER_FALSE_ALARM};
+        use crate::frames::{NetLocation, NetProjection};
+        let t_rx = GpsTime::new(2300, 30_000.0);
+        let nav = crate::testkit::constellation(t_rx);
+        let loc = NetLocation {
+            proj_parameter: "!".into(),
+            ..Default::default()
+        };
+        let proj = NetProjection::from_location(&loc, None).unwrap();
+        let xy = [120.0, -40.0];
+        let (vx, vy, drift) = (13.0, -4.5, 2.5);
+        let rx = proj.net_to_ecef([xy[0], xy[1], 0.0]);
+        let v_rx = proj.ecef_jacobian_xy([xy[0], xy[1], 0.0]) * nalgebra::Vector2::new(vx, vy);
+        let make = |fault_prn: Option<u8>| {
+            let mut sats = Vec::new();
+            for e in nav.ephemerides.iter().filter(|e| e.toe_s == 28_800.0) {
+                let (s, rho, _) = light_time_geometry(e, &t_rx, &rx);
+                if elevation_rad(&rx, &s.pos_m) <= 0.0 {
+                    continue;
+                }
+                let los = (s.pos_m - rx) / rho;
+                let rate = (s.vel_mps - v_rx).dot(&los);
+                let mut d = -(rate + drift - C_MPS * s.clock_drift) * L1_HZ / C_MPS;
+                if Some(e.sat.prn) == fault_prn {
+                    d += 40.0;
+                }
+                sats.push(SatObs {
+                    sat: e.sat,
+                    pseudorange_m: rho - C_MPS * s.clock_s,
+                    doppler_hz: Some(d),
+                    snr_dbhz: None,
+                });
+            }
+            let log = ObsLog {
+                header: ObsHeader {
+                    marker_name: "car".into(),
+                    ..Default::default()
+                },
+                epochs: vec![ObsEpoch {
+                    time: t_rx,
+                    flag: 0,
+                    sats,
+                }],
+                zero_pseudoranges: 0,
+            };
+            let origin = proj.net_to_geodetic([0.0, 0.0, 0.0]);
+            let g = group_epochs(&[log], &nav, &origin);
+            VehicleGeometry::new(&proj, xy, 0.0, &g[0].vehicles[0], 0.0)
+        };
+        let geom = make(None);
+        assert!(geom.sats.len() >= 6, "{} satellites", geom.sats.len());
+        let f = geom.velocity_fix(0.05, DOPPLER_FALSE_ALARM).unwrap();
+        assert_eq!(f.used as usize, geom.sats.len());
+        let want = [vx, vy, drift];
+        for k in 0..3 {
+            assert!(
+                (f.mean[k] - want[k]).abs() < 2e-3,
+                "{k}: {} vs {}",
+                f.mean[k],
+                want[k]
+            );
+        }
+        let bad = geom.sats[2].prn;
+        let g2 = make(Some(bad));
+        let f = g2.velocity_fix(0.05, DOPPLER_FALSE_ALARM).unwrap();
+        assert_eq!(
+            f.used as usize,
+            g2.sats.len() - 1,
+            "the faulty Doppler is left out"
+        );
+        for k in 0..3 {
+            assert!(
+                (f.mean[k] - want[k]).abs() < 2e-3,
+                "{k}: {} vs {}",
+                f.mean[k],
+                want[k]
+            );
+        }
+        // Without Dopplers there is no fix.
+        assert!(g2.velocity_fix(0.0, DOPPLER_FALSE_ALARM).is_none());
     }
 }

@@ -2,7 +2,7 @@
 //! helpers the other methods share.
 use super::config::EstimatorConfig;
 use super::ekf::{self, Ekf, ProcessNoise};
-use super::geom::{geometry_at, solve_fix, Fix, VehicleGeometry};
+use super::geom::{geometry_at, solve_fix, Fix, VehicleGeometry, VelocityFix, DOPPLER_FALSE_ALARM};
 use super::{Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate};
 use crate::frames::GpsTime;
 use crate::map::prob::{lane_at, DirectionFilter};
@@ -303,6 +303,15 @@ pub(crate) fn ekf_from_fix(cfg: &EstimatorConfig, f: &Fix, clock_shift: &[f64; 3
     e
 }
 
+/// The Doppler velocity fix of a vehicle's geometry when the configuration uses Dopplers
+/// (`measurement.doppler_sigma_mps` > 0) and the epoch has enough of them.
+pub(crate) fn doppler_fix(cfg: &EstimatorConfig, g: &VehicleGeometry) -> Option<VelocityFix> {
+    let sigma = cfg.measurement.doppler_sigma_mps;
+    (sigma > 0.0)
+        .then(|| g.velocity_fix(sigma, DOPPLER_FALSE_ALARM))
+        .flatten()
+}
+
 pub(crate) fn estimate_from_ekf(
     ctx: &Context,
     cfg: &EstimatorConfig,
@@ -409,6 +418,9 @@ impl Estimator for EkfEstimator {
             }
             if rows.len() >= 3 {
                 ekf::batch_update(&mut e, &rows, &nu, r);
+            }
+            if let Some(v) = doppler_fix(&self.cfg, &g) {
+                ekf::velocity_update(&mut e, &v.mean, &v.cov);
             }
             let est = estimate_from_ekf(
                 &self.ctx,

@@ -122,6 +122,13 @@ pub struct SatAtTransmission<'a> {
     /// Satellite clock offset (s), relativity and TGD included: add `c * clock_s` to the
     /// pseudo-range.
     pub clock_s: f64,
+    /// Satellite velocity (m/s), in the ECEF frame of the transmission time.
+    pub vel_ecef_mps: Vector3<f64>,
+    /// Satellite clock drift (s/s).
+    pub clock_drift: f64,
+    /// The epoch's Doppler of this satellite (Hz), where it was recorded
+    /// ([`epoch_satellites`] fills it; [`sat_at_transmission`] leaves it `None`).
+    pub doppler_hz: Option<f64>,
 }
 
 /// The satellite of `eph` at the transmission time of a pseudo-range `pr_m` received at
@@ -145,6 +152,9 @@ pub fn sat_at_transmission<'a>(
         pseudorange_m: pr_m,
         pos_ecef_m: s.pos_m,
         clock_s: s.clock_s,
+        vel_ecef_mps: s.vel_mps,
+        clock_drift: s.clock_drift,
+        doppler_hz: None,
     }
 }
 
@@ -161,7 +171,10 @@ pub fn epoch_satellites<'a>(
             return None;
         }
         let eph = select_ephemeris(&nav.ephemerides, s.sat, &epoch.time)?;
-        let st = sat_at_transmission(eph, &epoch.time, s.pseudorange_m);
+        let st = SatAtTransmission {
+            doppler_hz: s.doppler_hz.filter(|d| d.is_finite()),
+            ..sat_at_transmission(eph, &epoch.time, s.pseudorange_m)
+        };
         (st.pos_ecef_m.iter().all(|v| v.is_finite()) && st.clock_s.is_finite()).then_some(st)
     })
 }

@@ -207,6 +207,8 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
                     iono_m: 0.0,
                     tropo_m: 0.0,
                     elevation_rad: el,
+                    sat_vel_ecef_mps: s.vel_mps,
+                    range_rate_mps: None,
                 });
             }
             ves.push(VehicleEpoch {

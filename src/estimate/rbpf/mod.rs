@@ -45,9 +45,9 @@ pub use update::Gate;
 
 use super::config::{EstimatorConfig, ValidConfig};
 use super::ekf::{self, Ekf};
-use super::geom::VehicleGeometry;
+use super::geom::{VehicleGeometry, VelocityFix};
 use super::resample::{effective_sample_size, normalise_log_weights, stream, Stream};
-use super::single::{estimate_from_ekf, finite_estimate, mask_rad, FORGET_AFTER_S};
+use super::single::{self, estimate_from_ekf, finite_estimate, mask_rad, FORGET_AFTER_S};
 use super::{CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink};
 use crate::frames::GpsTime;
 use rayon::prelude::*;
@@ -109,6 +109,8 @@ struct VehWork {
     turn: bool,
     /// Pseudo-range variance per satellite of `geom` (m^2).
     r_m2: Vec<f64>,
+    /// The vehicle's Doppler velocity fix at this epoch, where the configuration uses one.
+    velocity: Option<VelocityFix>,
 }
 
 /// What one particle reports back from its update.
@@ -495,6 +497,7 @@ impl Rbpf {
                 dt_s: dt,
                 fresh: is_fresh,
                 turn: self.near_turn(xy),
+                velocity: single::doppler_fix(&self.cfg, &geom),
                 r_m2: geom
                     .sats
                     .iter()

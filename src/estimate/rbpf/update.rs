@@ -199,6 +199,9 @@ impl EpochModels<'_> {
                 let accept = self.gate_all(&rows[..ns], rng);
                 let rejected = self.weigh_and_update(vf, w, &rows[..ns], &accept, &mut out);
                 out.rejected[wi] = rejected;
+                if let Some(v) = &w.velocity {
+                    ekf::velocity_update(&mut vf.ekf, &v.mean, &v.cov);
+                }
             }
             let (pm, fit) = self.map_fit(wi, vf, scratch);
             let floor = self.cfg.map.min_lane_probability;
