@@ -199,7 +199,10 @@ pub struct MeasurementConfig {
     /// Doppler (pseudo-range rate) noise standard deviation (m/s) of the `ekf` and `rbpf`
     /// velocity update from each vehicle's Doppler velocity fix
     /// ([`crate::estimate::geom::VelocityFix`]); 0 = Dopplers not used (the paper's filters
-    /// read pseudo-ranges only). Logs without `D1C` run as with 0.
+    /// read pseudo-ranges only). Logs without `D1C` run as with 0. Default 0.3 m/s (1.6 Hz),
+    /// chosen on the tuning scenarios among 0.1, 0.3 and 1: a low-cost receiver's Doppler in
+    /// a street, not a laboratory's; observed velocity is what the pseudo-ranges cannot give a
+    /// vehicle that brakes and accelerates.
     pub doppler_sigma_mps: f64,
 }
 
@@ -210,7 +213,7 @@ impl Default for MeasurementConfig {
             elevation_mask_deg: 5.0,
             elevation_sigma0_m: 10.0,
             elevation_scale_deg: 15.0,
-            doppler_sigma_mps: 0.0,
+            doppler_sigma_mps: 0.3,
         }
     }
 }

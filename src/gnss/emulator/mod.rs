@@ -764,7 +764,10 @@ fn emulate_vehicle(
         let rx = proj.net_to_ecef(net);
         let g = ecef_to_geodetic(&rx);
         let frame = LocalFrame::new(g);
-        let v_ecef = frame.enu_from_ecef().transpose() * Vector3::new(vx, vy, 0.0);
+        // The antenna's ECEF velocity is the net velocity through the projection's Jacobian
+        // (a projected net's axes are turned from east and north by the meridian
+        // convergence, a degree or more on a UTM net); the vertical velocity is left out.
+        let v_ecef = proj.ecef_jacobian_xy(net) * nalgebra::Vector2::new(vx, vy);
         let i = (e.k - common.k_min) as usize;
         let t = cfg.start.add_s(e.k as f64 / rate);
         let t_r = t.add_s(-clock.bias_m / C_MPS);
