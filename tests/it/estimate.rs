@@ -707,6 +707,10 @@ mod suite {
     fn held_out(scenario: &str, fcd: &str, measured_m: f64) {
         let t = cell(scenario, fcd, "realistic", 60.0, &["rbpf"]);
         let rms = t["rbpf"].0;
+        eprintln!(
+            "{scenario}: rbpf {rms:.2} m, {:.0} % inside the 95 % ellipse",
+            100.0 * t["rbpf"].1
+        );
         assert!(
             rms.is_finite() && rms <= 1.3 * measured_m,
             "{scenario}: {t:?}"
@@ -733,12 +737,74 @@ mod suite {
         held_out("city", "city.fcd.xml.gz", CITY_M);
     }
 
-    /// Measured rbpf RMS on each held-out slice (m; 95 % consistency in brackets): multilane
-    /// 1.92 (59 %), skewed 0.82 (92 %), motorway 5.94 (32 %: the first minute has few
-    /// vehicles, all on one carriageway, so the group's offset along the road is barely
-    /// observed), city 1.18 (81 %).
-    const MULTILANE_M: f64 = 1.92;
-    const SKEWED_M: f64 = 0.82;
-    const MOTORWAY_M: f64 = 5.94;
-    const CITY_M: f64 = 1.18;
+    /// Measured rbpf RMS on each held-out slice with the defaults that use the Doppler (m; 95 %
+    /// consistency in brackets): multilane 0.69 (83 %), skewed 2.56 (51 %), motorway 3.23
+    /// (39 %: the first minute has few vehicles, all on one carriageway, so the group's offset
+    /// along the road is barely observed), city 1.50 (46 %). Without the Doppler they were
+    /// 1.92, 0.82, 5.94 and 1.18: two slices better, two worse (skewed and city), reported as
+    /// measured in the README; the defaults were chosen on the tuning set only.
+    const MULTILANE_M: f64 = 0.69;
+    const SKEWED_M: f64 = 2.56;
+    const MOTORWAY_M: f64 = 3.23;
+    const CITY_M: f64 = 1.50;
+}
+
+/// The emulator's Dopplers and the estimators' Doppler model agree with the trajectory on a
+/// projected (UTM) net, whose axes are turned from east and north by the meridian convergence:
+/// the velocity fix of every vehicle epoch, made at the true position, is the true net
+/// velocity.
+mod doppler {
+    use coopnav::estimate::geom::{VehicleGeometry, DOPPLER_FALSE_ALARM};
+    use coopnav::gnss::emulator::EmulatorConfig;
+    use coopnav::testkit::emulated::EmulatedScenario;
+    use std::collections::HashMap;
+    use std::path::Path;
+
+    #[test]
+    fn velocity_fixes_follow_the_trajectory_on_a_projected_net() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let map = coopnav::sumo::read_net(&root.join("maps/motorway.net.xml")).unwrap();
+        let traj = coopnav::sumo::read_fcd(&root.join("traces/motorway.fcd.xml.gz")).unwrap();
+        let emu = EmulatorConfig::paper_multipath_free();
+        let sc = EmulatedScenario::with_emulator(&map, &traj, "pmf", &emu, 1, Some(20.0)).unwrap();
+        assert!(sc.proj.is_projected(), "the motorway is a UTM net");
+        let truth: HashMap<(String, i64), ([f64; 3], [f64; 2])> = sc
+            .truth
+            .samples
+            .iter()
+            .map(|s| {
+                let key = (s.vehicle.clone(), (s.time.total_s() * 10.0).round() as i64);
+                (key, (s.pos_m, s.vel_mps))
+            })
+            .collect();
+        let (mut n, mut cross, mut along) = (0usize, 0.0, 0.0);
+        for ge in &sc.epochs {
+            for ve in &ge.vehicles {
+                let key = (ve.id.clone(), (ge.time.total_s() * 10.0).round() as i64);
+                let Some(&(p, v)) = truth.get(&key) else {
+                    continue;
+                };
+                let speed = v[0].hypot(v[1]);
+                if speed < 10.0 {
+                    continue;
+                }
+                let g = VehicleGeometry::new(&sc.proj, [p[0], p[1]], p[2], ve, 0.0);
+                let Some(f) = g.velocity_fix(0.05, DOPPLER_FALSE_ALARM) else {
+                    continue;
+                };
+                let (dx, dy) = (f.mean[0] - v[0], f.mean[1] - v[1]);
+                along += (dx * v[0] + dy * v[1]) / speed;
+                cross += (dy * v[0] - dx * v[1]) / speed;
+                n += 1;
+            }
+        }
+        assert!(n > 500, "{n} vehicle epochs");
+        let (cross, along) = (cross / n as f64, along / n as f64);
+        // A 1 degree turn of the velocity at 30 m/s is 0.5 m/s across the road; the Dopplers'
+        // noise (0.1 Hz, 2 cm/s per satellite) averages to well below 1 cm/s over the epochs.
+        assert!(
+            cross.abs() < 0.02 && along.abs() < 0.02,
+            "mean velocity error across {cross:.3} m/s, along {along:.3} m/s over {n} epochs"
+        );
+    }
 }
