@@ -279,7 +279,7 @@ impl VehicleGeometry {
         }
         loop {
             let n = rows.len();
-            if n < MIN_DOPPLERS || !(var > 0.0) {
+            if n < MIN_DOPPLERS || var.is_nan() || var <= 0.0 {
                 return None;
             }
             let mut hth = Matrix3::<f64>::zeros();
