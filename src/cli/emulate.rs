@@ -6,7 +6,9 @@ use coopnav::frames::Geodetic;
 use coopnav::gnss::emulator::{EmulatorConfig, PRESET_NAMES};
 use coopnav::gnss::rinex::read_nav;
 use coopnav::gnss::Systems;
-use coopnav::pipeline::{emulate_run, load_trace_on_net, preset_name, EmulateSpec};
+use coopnav::pipeline::{
+    emulate_run, load_trace_on_net, preset_name, resolve_buildings, EmulateSpec,
+};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `coopnav emulate`.
@@ -18,8 +20,9 @@ pub struct EmulateArgs {
     /// SUMO FCD trace (.xml[.gz]) driven on that network.
     #[arg(long)]
     pub fcd: PathBuf,
-    /// Error model preset: paper-multipath-free, paper-multipath or realistic (hyphens or
-    /// underscores); `--config` changes individual values on top of it.
+    /// Error model preset: paper-multipath-free, paper-multipath, realistic or urban
+    /// (realistic in urban canyons; hyphens or underscores); `--config` changes individual
+    /// values on top of it.
     #[arg(long, default_value = "realistic", value_parser = preset_name)]
     pub preset: &'static str,
     /// Seed of every random process (same inputs and seed give identical files).
@@ -51,6 +54,12 @@ pub struct EmulateArgs {
     /// files). Overrides the configuration's `galileo`.
     #[arg(long, value_parser = parse_emulated_systems)]
     pub systems: Option<Systems>,
+    /// SUMO polygon file (.poly.xml[.gz], as polyconvert writes from OSM with --net-file)
+    /// whose building polygons are the urban model's buildings (needs --preset urban or an
+    /// [urban] table). Default: NET_DIR/STEM.poly.xml beside NET_DIR/STEM.net.xml if it
+    /// exists, else the city-block model made from the network.
+    #[arg(long, value_name = "FILE.poly.xml")]
+    pub buildings: Option<PathBuf>,
     /// Scenario name in the manifest (default: the FCD file's stem).
     #[arg(long)]
     pub scenario: Option<String>,
@@ -165,6 +174,7 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
     }
     let origin = args.origin.as_deref().map(parse_origin).transpose()?;
     let (map, traj) = load_trace_on_net(&args.net, &args.fcd, origin)?;
+    let buildings = resolve_buildings(&cfg, &map, args.buildings.as_deref())?;
     let nav = match &args.nav {
         Some(p) => Some(read_nav(p)?),
         None => None,
@@ -188,6 +198,7 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
         config_path: args.config.as_deref(),
         nav: args.nav.as_deref().zip(nav.as_ref()),
         seed: args.seed,
+        buildings: (buildings.as_ref()).map(|(p, b)| (p.as_path(), b.as_slice())),
     };
     let m = emulate_run(&spec, &args.out, &|| bar.inc(1))?;
     bar.finish_and_clear();

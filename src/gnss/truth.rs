@@ -14,7 +14,11 @@
 //!   satellite and epoch at the group's centre (what remains after the broadcast satellite
 //!   clock, Klobuchar and Saastamoinen corrections; see the emulator's module doc).
 //! - `multipath.csv`: `vehicle, gps_week, gps_tow_s, prn, multipath_m` — every pseudo-range
-//!   with non-zero multipath.
+//!   with non-zero multipath. A run with NLOS signals (the emulator's urban canyons) adds two
+//!   columns, `los, nlos_delay_m`: `los` is 1 for a direct signal and 0 for a reflected one
+//!   (NLOS), whose pseudo-range carries the extra path `nlos_delay_m` (0 when `los` is 1) on
+//!   top of `multipath_m`; every NLOS pseudo-range has a row, so a pseudo-range without one
+//!   is a direct signal without multipath. Blocked signals have no pseudo-range.
 //!
 //! A run with GPS satellites only names them by PRN (`prn`, e.g. `7`); a run with Galileo
 //! satellites names every satellite with its system instead, in a `sat` column (`G07`,
@@ -56,6 +60,24 @@ const COMMON_HEADER: &[&str] = &["gps_week", "gps_tow_s", "prn", "common_m"];
 const MULTIPATH_HEADER: &[&str] = &["vehicle", "gps_week", "gps_tow_s", "prn", "multipath_m"];
 const COMMON_HEADER_SAT: &[&str] = &["gps_week", "gps_tow_s", "sat", "common_m"];
 const MULTIPATH_HEADER_SAT: &[&str] = &["vehicle", "gps_week", "gps_tow_s", "sat", "multipath_m"];
+const MULTIPATH_HEADER_LOS: &[&str] = &[
+    "vehicle",
+    "gps_week",
+    "gps_tow_s",
+    "prn",
+    "multipath_m",
+    "los",
+    "nlos_delay_m",
+];
+const MULTIPATH_HEADER_SAT_LOS: &[&str] = &[
+    "vehicle",
+    "gps_week",
+    "gps_tow_s",
+    "sat",
+    "multipath_m",
+    "los",
+    "nlos_delay_m",
+];
 
 /// Errors reading or writing truth files.
 #[derive(Debug, thiserror::Error)]
@@ -151,6 +173,10 @@ pub struct TruthMultipath {
     pub sat: SatId,
     /// Multipath error (m).
     pub multipath_m: f64,
+    /// The extra path of a reflected (NLOS) signal (m), on top of `multipath_m`; `None` for a
+    /// direct signal (or a run without buildings).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nlos_delay_m: Option<f64>,
 }
 
 /// All truth of a run.
@@ -160,8 +186,15 @@ pub struct Truth {
     pub samples: Vec<TruthSample>,
     /// Common errors per satellite and epoch.
     pub common_bias: Vec<TruthCommonBias>,
-    /// Multipath-affected pseudo-ranges.
+    /// Multipath-affected pseudo-ranges (and, with buildings, every NLOS one).
     pub multipath: Vec<TruthMultipath>,
+}
+
+impl Truth {
+    /// Whether some pseudo-range is NLOS (then `multipath.csv` has the `los` columns).
+    pub fn has_nlos(&self) -> bool {
+        self.multipath.iter().any(|m| m.nlos_delay_m.is_some())
+    }
 }
 
 fn csv_field(out: &mut String, s: &str) {
@@ -284,22 +317,31 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
             c.common_m
         ));
     }
-    let (common_header, multipath_header) = if gps_only {
-        (COMMON_HEADER, MULTIPATH_HEADER)
-    } else {
-        (COMMON_HEADER_SAT, MULTIPATH_HEADER_SAT)
+    let los = truth.has_nlos();
+    let (common_header, multipath_header) = match (gps_only, los) {
+        (true, false) => (COMMON_HEADER, MULTIPATH_HEADER),
+        (false, false) => (COMMON_HEADER_SAT, MULTIPATH_HEADER_SAT),
+        (true, true) => (COMMON_HEADER, MULTIPATH_HEADER_LOS),
+        (false, true) => (COMMON_HEADER_SAT, MULTIPATH_HEADER_SAT_LOS),
     };
     write_file(&dir.join(COMMON_BIAS_CSV), common_header, &b)?;
     let mut b = String::new();
     for m in &truth.multipath {
         csv_field(&mut b, &m.vehicle);
         b.push_str(&format!(
-            ",{},{},{},{:.4}\n",
+            ",{},{},{},{:.4}",
             m.time.week,
             tow(&m.time),
             sat(m.sat),
             m.multipath_m
         ));
+        if los {
+            match m.nlos_delay_m {
+                None => b.push_str(",1,0.0000"),
+                Some(d) => b.push_str(&format!(",0,{d:.4}")),
+            }
+        }
+        b.push('\n');
     }
     write_file(&dir.join(MULTIPATH_CSV), multipath_header, &b)
 }
@@ -370,6 +412,18 @@ fn read_rows(
     path: &Path,
     names: &'static [&'static str],
     alt: Option<&'static [&'static str]>,
+    f: impl FnMut(&Row) -> Result<(), TruthError>,
+) -> Result<(), TruthError> {
+    let mut headers = vec![names];
+    headers.extend(alt);
+    read_rows_any(path, &headers, f)
+}
+
+/// Reads the rows of a CSV file whose header is one of `headers` (the first is the one named
+/// in the error for another header).
+fn read_rows_any(
+    path: &Path,
+    headers: &[&'static [&'static str]],
     mut f: impl FnMut(&Row) -> Result<(), TruthError>,
 ) -> Result<(), TruthError> {
     let file = std::fs::File::open(path).map_err(io_err(path))?;
@@ -379,20 +433,18 @@ fn read_rows(
         Some(l) => l.map_err(io_err(path))?,
         None => String::new(),
     };
-    let expected = names.join(",");
-    let names = match alt {
-        Some(a) if header.trim_end_matches('\r') == a.join(",") => a,
-        _ if header.trim_end_matches('\r') == expected => names,
-        _ => {
-            return Err(TruthError::Header {
-                path: path.to_path_buf(),
-                expected: match alt {
-                    Some(a) => format!("{expected} (or {})", a.join(",")),
-                    None => expected,
-                },
-                found: header,
-            })
+    let found = header.trim_end_matches('\r');
+    let Some(names) = headers.iter().copied().find(|h| h.join(",") == found) else {
+        let mut expected = headers[0].join(",");
+        if headers.len() > 1 {
+            let others: Vec<String> = headers[1..].iter().map(|h| h.join(",")).collect();
+            expected = format!("{expected} (or {})", others.join(" or "));
         }
+        return Err(TruthError::Header {
+            path: path.to_path_buf(),
+            expected,
+            found: header,
+        });
     };
     for (i, l) in lines.enumerate() {
         let l = l.map_err(io_err(path))?;
@@ -462,16 +514,46 @@ pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
             Ok(())
         },
     )?;
-    read_rows(
+    read_rows_any(
         &dir.join(MULTIPATH_CSV),
-        MULTIPATH_HEADER,
-        Some(MULTIPATH_HEADER_SAT),
+        &[
+            MULTIPATH_HEADER,
+            MULTIPATH_HEADER_SAT,
+            MULTIPATH_HEADER_LOS,
+            MULTIPATH_HEADER_SAT_LOS,
+        ],
         |r| {
+            let nlos_delay_m = if r.names.len() > 5 {
+                match r.str(5).trim() {
+                    "1" => None,
+                    "0" => {
+                        let d = r.f64(6)?;
+                        if d < 0.0 {
+                            return Err(r.err(
+                                6,
+                                format!(
+                                    "expected a non-negative delay for an NLOS signal, found {d}"
+                                ),
+                            ));
+                        }
+                        Some(d)
+                    }
+                    other => {
+                        return Err(r.err(
+                            5,
+                            format!("expected 1 (direct) or 0 (NLOS), found {other:?}"),
+                        ))
+                    }
+                }
+            } else {
+                None
+            };
             truth.multipath.push(TruthMultipath {
                 vehicle: r.str(0).to_string(),
                 time: r.time(1)?,
                 sat: r.sat(3)?,
                 multipath_m: r.f64(4)?,
+                nlos_delay_m,
             });
             Ok(())
         },
@@ -518,6 +600,7 @@ mod tests {
                 vehicle: "veh,0".into(),
                 sat: SatId::gps(7),
                 multipath_m: 4.0,
+                nlos_delay_m: None,
             }],
         }
     }
@@ -558,6 +641,36 @@ mod tests {
         .unwrap();
         let err = read_truth(dir.path()).unwrap_err().to_string();
         assert!(err.contains("expected a satellite"), "{err}");
+    }
+
+    /// A run with NLOS signals writes the `los, nlos_delay_m` columns and reads them back; a
+    /// run without keeps the old header.
+    #[test]
+    fn line_of_sight_columns_round_trip() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut t = sample_truth();
+        let mut nlos = t.multipath[0].clone();
+        nlos.multipath_m = 0.0;
+        nlos.nlos_delay_m = Some(17.25);
+        t.multipath.push(nlos);
+        write_truth(dir.path(), &t).unwrap();
+        let text = std::fs::read_to_string(dir.path().join(MULTIPATH_CSV)).unwrap();
+        assert!(
+            text.starts_with("vehicle,gps_week,gps_tow_s,prn,multipath_m,los,nlos_delay_m\n"),
+            "{text}"
+        );
+        assert!(text.contains(",7,4.0000,1,0.0000\n") && text.contains(",7,0.0000,0,17.2500\n"));
+        let back = read_truth(dir.path()).unwrap();
+        assert!(back.has_nlos());
+        assert_eq!(back.multipath, t.multipath);
+        let p = dir.path().join(MULTIPATH_CSV);
+        std::fs::write(&p, text.replace(",0,17.2500", ",2,17.2500")).unwrap();
+        let e = read_truth(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("multipath.csv:3: column 6 (los)"), "{e}");
+        write_truth(dir.path(), &sample_truth()).unwrap();
+        let text = std::fs::read_to_string(&p).unwrap();
+        assert!(text.starts_with("vehicle,gps_week,gps_tow_s,prn,multipath_m\n"));
+        assert!(!read_truth(dir.path()).unwrap().has_nlos());
     }
 
     #[test]

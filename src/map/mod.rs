@@ -4,6 +4,7 @@
 //! lane ([`prob`]).
 //!
 //! Knows nothing of XML: [`crate::sumo`] builds a [`RoadMap`] from a `.net.xml` file.
+pub mod buildings;
 mod grid;
 pub mod index;
 pub mod prob;

@@ -9,6 +9,7 @@ use crate::gnss::emulator::{
 use crate::gnss::rinex::{write_nav, write_obs, ObsWriteOptions};
 use crate::gnss::truth::Truth;
 use crate::gnss::{NavData, ObsLog};
+use crate::map::buildings::Building;
 use crate::map::RoadMap;
 use rayon::prelude::*;
 use std::path::Path;
@@ -187,6 +188,101 @@ pub struct EmulateSpec<'a> {
     pub nav: Option<(&'a Path, &'a NavData)>,
     /// Seed of every random process.
     pub seed: u64,
+    /// The urban model's buildings from a polygon file and that file ([`load_buildings`]);
+    /// `None`: the city-block model (when the configuration has the urban model).
+    pub buildings: Option<(&'a Path, &'a [Building])>,
+}
+
+/// The polygon file that goes with the network `net` when none is given: `STEM.poly.xml` (or
+/// `.poly.xml.gz`) beside `NET_DIR/STEM.net.xml[.gz]`, if it exists. The urban model uses it
+/// instead of the city-block model, so that a shipped scenario with buildings in its source
+/// gets them.
+pub fn buildings_file_for(net: &Path) -> Option<std::path::PathBuf> {
+    let name = net.file_name()?.to_string_lossy().into_owned();
+    let stem = name
+        .strip_suffix(".net.xml.gz")
+        .or_else(|| name.strip_suffix(".net.xml"))?;
+    let dir = net.parent()?;
+    [".poly.xml", ".poly.xml.gz"]
+        .iter()
+        .map(|ext| dir.join(format!("{stem}{ext}")))
+        .find(|p| p.is_file())
+}
+
+/// Reads the buildings of the polygon file `path` with the heights of `cfg`'s urban model,
+/// refusing a file made for another network (its `<location>` netOffset differs from
+/// `map`'s) and one without buildings.
+pub fn load_buildings(
+    path: &Path,
+    cfg: &EmulatorConfig,
+    map: &MapInput,
+) -> Result<Vec<Building>, PipelineError> {
+    let heights = cfg
+        .urban
+        .as_ref()
+        .map(|u| u.poly.clone())
+        .unwrap_or_default();
+    let b =
+        crate::sumo::read_buildings(path, &heights).map_err(|e| input_err(path, e.to_string()))?;
+    if let Some(loc) = &b.location {
+        let (a, n) = (loc.net_offset_m, map.map.location.net_offset_m);
+        if (a[0] - n[0]).abs() > 0.01 || (a[1] - n[1]).abs() > 0.01 {
+            return Err(input_err(
+                path,
+                format!(
+                    "made for another network: its netOffset {:.2},{:.2} is not the network's \
+                     {:.2},{:.2} ({})",
+                    a[0],
+                    a[1],
+                    n[0],
+                    n[1],
+                    map.path.display()
+                ),
+            ));
+        }
+    }
+    if b.buildings.is_empty() {
+        return Err(input_err(
+            path,
+            format!(
+                "no building polygons (type \"building\" or \"building.*\"; {} other polygons)",
+                b.other_polygons
+            ),
+        ));
+    }
+    Ok(b.buildings)
+}
+
+/// The buildings of a run under `cfg` on the network `map`: none without the urban model;
+/// else `given` (a polygon file), else the network's own polygon file
+/// ([`buildings_file_for`]), else none (the emulator then makes the city-block model).
+pub fn resolve_buildings(
+    cfg: &EmulatorConfig,
+    map: &MapInput,
+    given: Option<&Path>,
+) -> Result<Option<(std::path::PathBuf, Vec<Building>)>, PipelineError> {
+    if cfg.urban.is_none() {
+        return match given {
+            Some(p) => Err(input_err(
+                p,
+                "--buildings needs the urban model: use --preset urban (or an [urban] table in \
+                 --config)"
+                    .to_string(),
+            )),
+            None => Ok(None),
+        };
+    }
+    let path = match given {
+        Some(p) => Some(p.to_path_buf()),
+        None => buildings_file_for(&map.path),
+    };
+    match path {
+        None => Ok(None),
+        Some(p) => {
+            let b = load_buildings(&p, cfg, map)?;
+            Ok(Some((p, b)))
+        }
+    }
 }
 
 /// Emulates one run into `out` (what `coopnav emulate` writes: `obs/`, `nav.rnx`, `truth/`,
@@ -213,6 +309,7 @@ pub fn emulate_run(
         nav,
         spec.cfg,
         spec.seed,
+        spec.buildings.map(|(_, b)| b),
         vehicle_done,
     )
     .map_err(|e| input_err(spec.fcd_path, format!("emulating: {e}")))?;
@@ -222,6 +319,7 @@ pub fn emulate_run(
         net_path: rel(&spec.map.path),
         fcd_path: rel(spec.fcd_path),
         nav_path: spec.nav.map(|(p, _)| rel(p)),
+        buildings_path: spec.buildings.map(|(p, _)| rel(p)),
         preset: spec.preset.to_string(),
         config_path: spec.config_path.map(rel),
         seed: spec.seed,

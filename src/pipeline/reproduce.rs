@@ -2,8 +2,8 @@
 //! resumable, with one progress bar over the whole job.
 use super::{
     check_methods, emulate_run, input_err, io_err, is_complete, is_non_empty_dir,
-    load_trace_on_net, made_with, preset_name, relative_path, results_dir, run_loaded, stage_cost,
-    EmulateSpec, JobShare, PipelineError, Progress, RunLogs, COST_UNITS,
+    load_trace_on_net, made_with, preset_name, relative_path, resolve_buildings, results_dir,
+    run_loaded, stage_cost, EmulateSpec, JobShare, PipelineError, Progress, RunLogs, COST_UNITS,
 };
 use crate::estimate::{EstimatorConfig, Method};
 use crate::frames::Geodetic;
@@ -426,18 +426,21 @@ pub fn reproduce(
             let emulated = if r.emulate {
                 let share = JobShare::new(progress, units(None));
                 share.set_total(sc.traj.vehicles.len().max(1) as u64);
-                let spec = EmulateSpec {
-                    traj: &sc.traj,
-                    map: &sc.map,
-                    fcd_path: &input.fcd,
-                    scenario: &input.name,
-                    preset: r.preset,
-                    cfg: r.cfg,
-                    config_path: None,
-                    nav: None,
-                    seed: r.seed,
-                };
-                let m = emulate_run(&spec, &dir, &|| share.inc(1));
+                let m = resolve_buildings(r.cfg, &sc.map, None).and_then(|buildings| {
+                    let spec = EmulateSpec {
+                        traj: &sc.traj,
+                        map: &sc.map,
+                        fcd_path: &input.fcd,
+                        scenario: &input.name,
+                        preset: r.preset,
+                        cfg: r.cfg,
+                        config_path: None,
+                        nav: None,
+                        seed: r.seed,
+                        buildings: buildings.as_ref().map(|(p, b)| (p.as_path(), b.as_slice())),
+                    };
+                    emulate_run(&spec, &dir, &|| share.inc(1))
+                });
                 share.finish();
                 m.map(|_| ())
             } else {

@@ -8,6 +8,7 @@
 mod error;
 mod fcd;
 mod net;
+mod poly;
 mod summary;
 mod xml;
 
@@ -17,6 +18,7 @@ pub use net::{
     allows_passenger, parse_net, parse_net_file, read_net, NetEdge, NetFile, NetLane,
     DEFAULT_LANE_WIDTH_M,
 };
+pub use poly::{parse_buildings, read_buildings, PolyBuildings};
 pub use summary::{NetSummary, TraceSummary, FUNCTIONS as SUMMARY_FUNCTIONS};
 pub use xml::{file_kind, FileKind};
 

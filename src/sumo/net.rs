@@ -271,7 +271,7 @@ fn check_connection<R: BufRead>(xml: &XmlReader<R>, e: &BytesStart<'_>) -> Resul
     Ok(())
 }
 
-fn read_location<R: BufRead>(
+pub(crate) fn read_location<R: BufRead>(
     xml: &XmlReader<R>,
     e: &BytesStart<'_>,
 ) -> Result<NetLocation, SumoError> {

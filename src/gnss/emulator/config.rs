@@ -6,10 +6,16 @@
 //! default of the `realistic` preset) and unknown fields rejected, so a user's `--config` file
 //! states only what it changes.
 use crate::frames::GpsTime;
+use crate::map::buildings::{BlockModel, PolygonHeights};
 use serde::{Deserialize, Serialize};
 
 /// The names of the built-in presets, in the order `coopnav emulate --help` lists them.
-pub const PRESET_NAMES: [&str; 3] = ["paper-multipath-free", "paper-multipath", "realistic"];
+pub const PRESET_NAMES: [&str; 4] = [
+    "paper-multipath-free",
+    "paper-multipath",
+    "realistic",
+    "urban",
+];
 
 /// Default start: 2024-05-03 18:00:00 GPS time (GPS week 2312, 496 800 s of week), a Friday
 /// around local noon at the default origin (Ann Arbor, 83.7 W), so the Klobuchar delay is near
@@ -61,6 +67,60 @@ pub struct EmulatorConfig {
     /// manifest only when set, so GPS-only runs' files are unchanged.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub galileo: bool,
+    /// Urban canyons: buildings that block the direct signals and reflect some of them in as
+    /// NLOS ([`UrbanConfig`]). `None` (default): open sky; written to the manifest only when
+    /// set.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub urban: Option<UrbanConfig>,
+}
+
+/// Urban canyons (see [`crate::map::buildings`] for the geometry): the buildings come from a
+/// SUMO polygon file (`emulate --buildings`, heights by [`UrbanConfig::poly`]) or else from
+/// the city-block model [`UrbanConfig::blocks`] generated from the network. Per satellite and
+/// epoch each receiver tests the direct path against them:
+///
+/// - clear: the pseudo-range as in open sky, C/N0 as [`ExtraObservables`] says;
+/// - blocked, with a facade reflection within [`UrbanConfig::max_reflection_m`]: received
+///   as NLOS, the pseudo-range longer by the reflection's extra path, C/N0
+///   [`UrbanConfig::nlos_loss_db`] lower;
+/// - blocked otherwise, or NLOS with a mean C/N0 below
+///   [`UrbanConfig::tracking_threshold_dbhz`]: lost (no observation).
+///
+/// Every random draw of the open-sky model is made as without buildings, so a pseudo-range
+/// that is received equals the open-sky one plus its NLOS delay.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct UrbanConfig {
+    /// Height of the antenna above the road for the line-of-sight geometry (m); the
+    /// positions keep `antenna.antenna_height_m`. Default 1.5 m, a car roof.
+    pub antenna_height_m: f64,
+    /// Farthest facade (plan distance from the antenna to its plane, m) whose reflection is
+    /// received; 0 makes every blocked signal lost. Default 50 m: across any street.
+    pub max_reflection_m: f64,
+    /// C/N0 lost by a reflected signal (dB). Default 10 dB: a reflection off concrete or
+    /// glass costs several to 15 dB (our choice within that span).
+    pub nlos_loss_db: f64,
+    /// Lowest mean C/N0 (dB-Hz) a receiver tracks; a reflected signal below it is lost.
+    /// Default 25 dB-Hz: with the 30 + 20 sin(el) model and a 10 dB loss, reflections below
+    /// 14.5 deg elevation are lost.
+    pub tracking_threshold_dbhz: f64,
+    /// The city-block model used when no building file is given.
+    pub blocks: BlockModel,
+    /// Heights of the buildings of a polygon file.
+    pub poly: PolygonHeights,
+}
+
+impl Default for UrbanConfig {
+    fn default() -> Self {
+        UrbanConfig {
+            antenna_height_m: 1.5,
+            max_reflection_m: 50.0,
+            nlos_loss_db: 10.0,
+            tracking_threshold_dbhz: 25.0,
+            blocks: BlockModel::default(),
+            poly: PolygonHeights::default(),
+        }
+    }
 }
 
 /// Where the antenna is and how high the ground is.
@@ -225,8 +285,31 @@ pub struct ExtraObservables {
     /// Write D1C: the true range rate plus clock drifts, plus white noise of this standard
     /// deviation (Hz); `None` omits D1C. Default 0.1 Hz.
     pub doppler_sigma_hz: Option<f64>,
-    /// Write S1C from the deterministic model `30 + 20 sin(el)` dB-Hz. Default true.
+    /// Write S1C: the mean C/N0 [`cn0_mean_dbhz`] (`30 + 20 sin(el)` dB-Hz, less
+    /// [`UrbanConfig::nlos_loss_db`] for a reflected signal) plus white noise of
+    /// `snr_sigma_dbhz`. Default true.
     pub snr: bool,
+    /// Standard deviation of the C/N0 noise (dB-Hz), independent per observation. Default 0
+    /// (S1C is the mean); the `urban` preset's is 2 dB-Hz (fading in streets). Written to
+    /// the manifest only when not 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub snr_sigma_dbhz: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// C/N0 of a line-of-sight signal at the horizon (dB-Hz).
+pub const CN0_HORIZON_DBHZ: f64 = 30.0;
+/// C/N0 gained from the horizon to the zenith (dB-Hz): the antenna gain pattern and the
+/// shorter path through the atmosphere.
+pub const CN0_ZENITH_GAIN_DB: f64 = 20.0;
+
+/// The mean C/N0 (dB-Hz) of a signal at elevation `el_rad`: `30 + 20 sin(el)`, less `loss_db`
+/// (a reflection's).
+pub fn cn0_mean_dbhz(el_rad: f64, loss_db: f64) -> f64 {
+    CN0_HORIZON_DBHZ + CN0_ZENITH_GAIN_DB * el_rad.sin() - loss_db
 }
 
 impl Default for EmulatorConfig {
@@ -247,6 +330,7 @@ impl Default for EmulatorConfig {
             multipath: MultipathConfig::default(),
             extra_observables: ExtraObservables::default(),
             galileo: false,
+            urban: None,
         }
     }
 }
@@ -344,6 +428,7 @@ impl Default for ExtraObservables {
         ExtraObservables {
             doppler_sigma_hz: Some(0.1),
             snr: true,
+            snr_sigma_dbhz: 0.0,
         }
     }
 }
@@ -402,12 +487,28 @@ impl EmulatorConfig {
         }
     }
 
+    /// The `urban` preset: [`EmulatorConfig::realistic`] in urban canyons (the buildings of a
+    /// polygon file, else the city-block model; [`UrbanConfig::default`]) with C/N0 noise of
+    /// 2 dB-Hz.
+    pub fn urban() -> Self {
+        let realistic = EmulatorConfig::realistic();
+        EmulatorConfig {
+            urban: Some(UrbanConfig::default()),
+            extra_observables: ExtraObservables {
+                snr_sigma_dbhz: 2.0,
+                ..realistic.extra_observables.clone()
+            },
+            ..realistic
+        }
+    }
+
     /// A preset by name (see [`PRESET_NAMES`]).
     pub fn preset(name: &str) -> Option<Self> {
         match name {
             "paper-multipath-free" => Some(Self::paper_multipath_free()),
             "paper-multipath" => Some(Self::paper_multipath()),
             "realistic" => Some(Self::realistic()),
+            "urban" => Some(Self::urban()),
             _ => None,
         }
     }
@@ -533,6 +634,22 @@ impl EmulatorConfig {
         }
         if let Some(s) = self.extra_observables.doppler_sigma_hz {
             nonneg(s, "extra_observables.doppler_sigma_hz")?;
+        }
+        nonneg(
+            self.extra_observables.snr_sigma_dbhz,
+            "extra_observables.snr_sigma_dbhz",
+        )?;
+        if let Some(u) = &self.urban {
+            nonneg(u.antenna_height_m, "urban.antenna_height_m")?;
+            nonneg(u.max_reflection_m, "urban.max_reflection_m")?;
+            nonneg(u.nlos_loss_db, "urban.nlos_loss_db")?;
+            if !u.tracking_threshold_dbhz.is_finite() {
+                return Err("urban.tracking_threshold_dbhz must be finite".into());
+            }
+            u.blocks
+                .validate()
+                .map_err(|e| format!("urban.blocks.{e}"))?;
+            u.poly.validate().map_err(|e| format!("urban.poly.{e}"))?;
         }
         Ok(())
     }

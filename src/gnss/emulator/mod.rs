@@ -44,8 +44,9 @@ pub mod models;
 pub mod run_dir;
 
 pub use config::{
-    AntennaConfig, ClockConfig, CommonResidual, EmulatorConfig, ExtraObservables, IonosphereConfig,
-    MultipathConfig, NoiseConfig, TroposphereConfig, WanderConfig, PRESET_NAMES,
+    cn0_mean_dbhz, AntennaConfig, ClockConfig, CommonResidual, EmulatorConfig, ExtraObservables,
+    IonosphereConfig, MultipathConfig, NoiseConfig, TroposphereConfig, UrbanConfig, WanderConfig,
+    PRESET_NAMES,
 };
 
 use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
@@ -55,6 +56,7 @@ use super::spp::{solve_epoch, SppConfig};
 use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthSample};
 use super::{Ephemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatId, SatObs, System, C_MPS, L1_HZ};
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
+use crate::map::buildings::{Building, BuildingIndex, LineOfSight};
 use crate::map::{LaneIndex, RoadMap};
 use crate::trajectory::{Trajectories, VehicleTrack, NO_LANE};
 use models::{std_normal, stream_rng, GaussMarkov, ReceiverClock, SecondOrderGaussMarkov, Stream};
@@ -104,6 +106,10 @@ pub struct Manifest {
     pub fcd_path: String,
     /// The NAV file given instead of the synthetic constellation, if any.
     pub nav_path: Option<String>,
+    /// The polygon file the urban model's buildings came from, relative likewise; absent
+    /// when the city-block model made them (or without the urban model).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub buildings_path: Option<String>,
     /// The preset the configuration started from.
     pub preset: String,
     /// The configuration file merged over the preset, if any.
@@ -361,11 +367,13 @@ pub fn emulate(
     cfg: &EmulatorConfig,
     seed: u64,
 ) -> Result<EmulatedRun, EmulateError> {
-    emulate_with_progress(traj, map, proj, nav, cfg, seed, &|| {})
+    emulate_with_progress(traj, map, proj, nav, cfg, seed, None, &|| {})
 }
 
-/// [`emulate`], calling `vehicle_done` once per vehicle when it is finished (from worker
-/// threads), for a progress bar.
+/// [`emulate`] with the buildings `buildings` (a polygon file's) instead of the city-block
+/// model when `cfg.urban` is set (refused otherwise), calling `vehicle_done` once per vehicle
+/// when it is finished (from worker threads), for a progress bar.
+#[allow(clippy::too_many_arguments)]
 pub fn emulate_with_progress(
     traj: &Trajectories,
     map: &RoadMap,
@@ -373,9 +381,27 @@ pub fn emulate_with_progress(
     nav: &NavData,
     cfg: &EmulatorConfig,
     seed: u64,
+    buildings: Option<&[Building]>,
     vehicle_done: &(dyn Fn() + Sync),
 ) -> Result<EmulatedRun, EmulateError> {
     cfg.validate().map_err(EmulateError::Config)?;
+    let city = match (&cfg.urban, buildings) {
+        (None, Some(_)) => {
+            return Err(EmulateError::Config(
+                "buildings are given but the configuration has no urban model (use the urban \
+                 preset or an [urban] table)"
+                    .into(),
+            ))
+        }
+        (None, None) => None,
+        (Some(u), Some(b)) => Some((BuildingIndex::new(b), u)),
+        (Some(u), None) => {
+            let b = u
+                .blocks
+                .generate(map, &mut stream_rng(seed, Stream::Buildings, 0));
+            Some((BuildingIndex::new(&b), u))
+        }
+    };
     let mut nav = nav.clone();
     if nav.iono_alpha.is_none() || nav.iono_beta.is_none() {
         nav.iono_alpha = Some(cfg.ionosphere.alpha.map(constellation::rinex_header_exact));
@@ -650,7 +676,18 @@ pub fn emulate_with_progress(
         .enumerate()
         .map(|(vi, (v, track))| {
             let out = emulate_vehicle(
-                vi, v, track, traj, proj, &nav, &alpha, &beta, cfg, seed, &common,
+                vi,
+                v,
+                track,
+                traj,
+                proj,
+                &nav,
+                &alpha,
+                &beta,
+                cfg,
+                seed,
+                &common,
+                city.as_ref(),
             );
             vehicle_done();
             out
@@ -723,8 +760,11 @@ fn emulate_vehicle(
     cfg: &EmulatorConfig,
     seed: u64,
     common: &Common,
+    city: Option<&(BuildingIndex, &UrbanConfig)>,
 ) -> VehicleOut {
     let mut rng = stream_rng(seed, Stream::Vehicle, vi as u64);
+    // C/N0 noise: its own stream, so the pseudo-ranges draw what they drew without it.
+    let mut cn0_rng = stream_rng(seed, Stream::Cn0, vi as u64);
     let rate = cfg.rate_hz;
     let dt = 1.0 / rate;
     let ck = &cfg.receiver_clock;
@@ -833,21 +873,44 @@ fn emulate_vehicle(
                 let d = -(rate_mps + clock.drift_mps - C_MPS * st.clock_drift) / lambda;
                 round_mm(d + sd * std_normal(&mut rng))
             });
-            let snr_dbhz = cfg
-                .extra_observables
-                .snr
-                .then(|| round_mm(30.0 + 20.0 * el.sin()));
-            if m != 0.0 {
+            // Every draw above is made whatever the buildings do to this signal.
+            let (nlos_delay_m, loss_db) = match city {
+                None => (None, 0.0),
+                Some((index, u)) => {
+                    let antenna = [x, y, u.antenna_height_m];
+                    match index.line_of_sight(antenna, el, az, u.max_reflection_m) {
+                        LineOfSight::Clear => (None, 0.0),
+                        LineOfSight::Blocked => continue,
+                        LineOfSight::Reflected { extra_delay_m } => {
+                            if cn0_mean_dbhz(el, u.nlos_loss_db) < u.tracking_threshold_dbhz {
+                                continue;
+                            }
+                            (Some(extra_delay_m), u.nlos_loss_db)
+                        }
+                    }
+                }
+            };
+            let ex = &cfg.extra_observables;
+            let snr_dbhz = ex.snr.then(|| {
+                let noise = if ex.snr_sigma_dbhz > 0.0 {
+                    ex.snr_sigma_dbhz * std_normal(&mut cn0_rng)
+                } else {
+                    0.0
+                };
+                round_mm(cn0_mean_dbhz(el, loss_db) + noise)
+            });
+            if m != 0.0 || nlos_delay_m.is_some() {
                 multipath.push(TruthMultipath {
                     time: t,
                     vehicle: v.id.clone(),
                     sat: p,
                     multipath_m: m,
+                    nlos_delay_m,
                 });
             }
             sats.push(SatObs {
                 sat: p,
-                pseudorange_m: round_mm(pr),
+                pseudorange_m: round_mm(pr + nlos_delay_m.unwrap_or(0.0)),
                 doppler_hz,
                 snr_dbhz,
             });

@@ -30,6 +30,10 @@ pub enum Stream {
     Tropo = 4,
     /// Everything of one vehicle (clock, wander, noise, multipath), by vehicle index.
     Vehicle = 5,
+    /// The city-block model's building heights (index 0).
+    Buildings = 6,
+    /// C/N0 noise of one vehicle, by vehicle index.
+    Cn0 = 7,
 }
 
 /// An RNG for `(seed, stream, index)`: independent of thread count and of the order in which

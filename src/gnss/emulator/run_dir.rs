@@ -173,6 +173,7 @@ mod tests {
             net_path: "n".into(),
             fcd_path: "f".into(),
             nav_path: None,
+            buildings_path: None,
             preset: "realistic".into(),
             config_path: None,
             seed: 9,

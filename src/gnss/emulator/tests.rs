@@ -199,3 +199,142 @@ fn approx_position_is_the_receivers_own_first_fix_not_the_truth() {
         assert!((fix.pos_ecef_m - approx).norm() < 1e-3, "{id}");
     }
 }
+
+/// One vehicle driving 10 minutes east along a street canyon (facades 20 m apart, 18 m tall,
+/// along the x axis) under the `urban` preset, against the same run in open sky (the urban
+/// model with no building): every satellite the closed form of the canyon
+/// ([`crate::map::buildings::tests::Canyon`], turned a quarter so that the street runs east)
+/// calls clear keeps its open-sky pseudo-range to the byte, every reflected one above the
+/// tracking threshold arrives longer by exactly `2 d_far cos(el) |cos az|` (recorded in the
+/// truth), every other is missing; S1C is `30 + 20 sin(el)` less 10 dB for NLOS, with noise of
+/// the configured 2 dB-Hz (mean within 4 standard errors of 0, standard deviation within 4
+/// standard errors of 2).
+#[test]
+fn street_canyon_run_matches_the_closed_form_per_pseudorange() {
+    use crate::map::buildings::tests::Canyon;
+    use crate::map::buildings::{Building, LineOfSight};
+    let secs = 600;
+    let (traj, map) = straight_road(1, secs, None);
+    let (w, h) = (20.0, 18.0);
+    let rect = |y0: f64, y1: f64| Building {
+        outline: vec![[-3000.0, y0], [10_000.0, y0], [10_000.0, y1], [-3000.0, y1]],
+        height_m: h,
+    };
+    let city = vec![
+        rect(w / 2.0, w / 2.0 + 30.0),
+        rect(-w / 2.0 - 30.0, -w / 2.0),
+    ];
+    let cfg = EmulatorConfig::urban();
+    let u = cfg.urban.clone().unwrap();
+    let nav = synthetic_nav_for(&traj, &cfg);
+    let p = proj(&map);
+    let go = |b: &[Building]| {
+        emulate_with_progress(&traj, &map, &p, &nav, &cfg, 5, Some(b), &|| {}).unwrap()
+    };
+    let urban = go(&city);
+    let open = go(&[]);
+    assert!(open
+        .truth
+        .multipath
+        .iter()
+        .all(|m| m.nlos_delay_m.is_none()));
+    let (_, urban_log) = &urban.logs[0];
+    let (_, open_log) = &open.logs[0];
+    let by_time: HashMap<i64, &ObsEpoch> = (urban_log.epochs.iter())
+        .map(|e| ((e.time.tow_s * 10.0).round() as i64, e))
+        .collect();
+    let nlos_truth: HashMap<(i64, SatId), f64> = (urban.truth.multipath.iter())
+        .filter_map(|m| {
+            Some((
+                ((m.time.tow_s * 10.0).round() as i64, m.sat),
+                m.nlos_delay_m?,
+            ))
+        })
+        .collect();
+    let (mut n, mut clear, mut nlos, mut lost) = (0usize, 0usize, 0usize, 0usize);
+    let (mut r_sum, mut r2_sum, mut r_n) = (0.0, 0.0, 0usize);
+    for (k, e) in open_log.epochs.iter().enumerate() {
+        let truth = &open.truth.samples[k];
+        assert_eq!(truth.time, e.time);
+        let rx = p.net_to_ecef(truth.pos_m);
+        let frame = LocalFrame::new(ecef_to_geodetic(&rx));
+        let canyon = Canyon {
+            w,
+            h,
+            h_a: u.antenna_height_m,
+            x0: truth.pos_m[1],
+        };
+        let key = (e.time.tow_s * 10.0).round() as i64;
+        let t_r = e.time.add_s(-truth.clock_bias_m / C_MPS);
+        for s in &e.sats {
+            n += 1;
+            let ephs: Vec<Ephemeris> = (nav.ephemerides.iter())
+                .filter(|x| x.sat == s.sat)
+                .copied()
+                .collect();
+            let eph = select_ephemeris(&ephs, s.sat, &e.time).unwrap();
+            let (st, _, _) = light_time_geometry(eph, &t_r, &rx);
+            let (el, az) = el_az(&frame, &rx, &st.pos_m);
+            let got = by_time
+                .get(&key)
+                .and_then(|ue| ue.sats.iter().find(|x| x.sat == s.sat));
+            let mut want = canyon.classify(el, az + std::f64::consts::FRAC_PI_2);
+            if matches!(want, LineOfSight::Reflected { .. })
+                && cn0_mean_dbhz(el, u.nlos_loss_db) < u.tracking_threshold_dbhz
+            {
+                want = LineOfSight::Blocked;
+            }
+            match (want, got) {
+                (LineOfSight::Clear, Some(o)) => {
+                    clear += 1;
+                    assert_eq!(o.pseudorange_m, s.pseudorange_m, "clear {:?}", s.sat);
+                    let r = o.snr_dbhz.unwrap() - cn0_mean_dbhz(el, 0.0);
+                    (r_sum, r2_sum, r_n) = (r_sum + r, r2_sum + r * r, r_n + 1);
+                }
+                (LineOfSight::Reflected { extra_delay_m }, Some(o)) => {
+                    nlos += 1;
+                    let d = o.pseudorange_m - s.pseudorange_m;
+                    assert!((d - extra_delay_m).abs() < 1.5e-3, "{d} vs {extra_delay_m}");
+                    let recorded = nlos_truth[&(key, s.sat)];
+                    assert!((recorded - extra_delay_m).abs() < 1e-6);
+                    let r = o.snr_dbhz.unwrap() - cn0_mean_dbhz(el, u.nlos_loss_db);
+                    (r_sum, r2_sum, r_n) = (r_sum + r, r2_sum + r * r, r_n + 1);
+                }
+                (LineOfSight::Blocked, None) => lost += 1,
+                (want, got) => panic!(
+                    "{:?} at {} (el {:.2} deg, az {:.2} deg): closed form {want:?}, emulated {got:?}",
+                    s.sat,
+                    e.time.tow_s,
+                    el.to_degrees(),
+                    az.to_degrees()
+                ),
+            }
+        }
+    }
+    assert_eq!(
+        nlos,
+        nlos_truth.len(),
+        "every NLOS pseudo-range is in the truth"
+    );
+    let mean = r_sum / r_n as f64;
+    let sd = (r2_sum / r_n as f64 - mean * mean).sqrt();
+    let sigma = cfg.extra_observables.snr_sigma_dbhz;
+    // Standard error of the mean sigma / sqrt(n); of the sample standard deviation about
+    // sigma / sqrt(2 n).
+    assert!(
+        mean.abs() < 4.0 * sigma / (r_n as f64).sqrt(),
+        "C/N0 residual mean {mean}"
+    );
+    assert!(
+        (sd - sigma).abs() < 4.0 * sigma / (2.0 * r_n as f64).sqrt(),
+        "C/N0 sd {sd}"
+    );
+    eprintln!(
+        "canyon run: {n} open-sky pseudo-ranges: {clear} clear ({:.3}), {nlos} NLOS ({:.3}), \
+         {lost} lost ({:.3}); C/N0 residual mean {mean:.3}, sd {sd:.3} dB-Hz",
+        clear as f64 / n as f64,
+        nlos as f64 / n as f64,
+        lost as f64 / n as f64
+    );
+    assert!(clear > 0 && nlos > 0 && lost > 0, "every class occurs");
+}
