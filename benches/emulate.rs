@@ -2,6 +2,11 @@
 //! synthetic two-way straight road (120 600 vehicle-epochs), `realistic` preset (all
 //! satellites above 10 deg, about 6-9 per epoch).
 //!
+//! The shipped grid scenario (`maps/grid.net.xml`, `traces/grid.fcd.xml.gz`: 200 vehicles,
+//! 135 510 vehicle-epochs) under `realistic` and under `urban` (the city-block model's
+//! buildings, a line-of-sight test per satellite and epoch, facade reflections): the cost of
+//! the urban canyons.
+//!
 //! `cargo bench --bench emulate` (criterion reports the throughput in elements/s = vehicle-
 //! epochs/s).
 use coopnav::frames::{NetLocation, NetProjection};
@@ -83,6 +88,27 @@ fn bench(c: &mut Criterion) {
     g.bench_function("realistic_200_vehicles_60s_10hz", |b| {
         b.iter(|| emulate(&traj, &map, &proj, &nav, &cfg, 1).unwrap())
     });
+    g.finish();
+
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let map = coopnav::sumo::read_net(&root.join("maps/grid.net.xml")).unwrap();
+    let traj = coopnav::sumo::read_fcd(&root.join("traces/grid.fcd.xml.gz")).unwrap();
+    let proj = NetProjection::from_location(&map.location, None).unwrap();
+    let mut g = c.benchmark_group("emulate_grid");
+    g.sample_size(10);
+    for preset in ["realistic", "urban"] {
+        let cfg = EmulatorConfig::preset(preset).unwrap();
+        let nav = synthetic_nav_for(&traj, &cfg);
+        let epochs = emulate(&traj, &map, &proj, &nav, &cfg, 1)
+            .unwrap()
+            .truth
+            .samples
+            .len();
+        g.throughput(Throughput::Elements(epochs as u64));
+        g.bench_function(preset, |b| {
+            b.iter(|| emulate(&traj, &map, &proj, &nav, &cfg, 1).unwrap())
+        });
+    }
     g.finish();
 }
 

@@ -93,6 +93,9 @@ run "$py" "$SUMO_HOME/tools/randomTrips.py" -n motorway.net.xml -o motorway.trip
   --trip-attributes 'type="car" departLane="best" departSpeed="max"'
 run sumo -c motorway.sumocfg
 gzip -n -9 motorway.fcd.xml
+# The source's polygons (polyconvert of the same OSM extract, same netOffset): its building
+# polygons are the urban emulator preset's buildings for this scenario.
+cp "$game/A10KW/osm.poly.xml" motorway.poly.xml
 
 echo "sumo/build.sh: city"
 cp "$game/fkk_in/ingolstadt.net.xml.gz" ingolstadt.net.xml.gz
@@ -110,6 +113,7 @@ mkdir -p "$outdir/maps" "$outdir/traces"
 for name in intersection grid curved multilane skewed motorway city; do
   mv -f "$name.net.xml" "$outdir/maps/$name.net.xml"
 done
+mv -f motorway.poly.xml "$outdir/maps/motorway.poly.xml"
 for f in intersection.fcd.xml grid.fcd.xml.gz curved.fcd.xml multilane.fcd.xml.gz \
   skewed.fcd.xml.gz motorway.fcd.xml.gz city.fcd.xml.gz; do
   mv -f "$f" "$outdir/traces/$f"

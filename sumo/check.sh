@@ -11,7 +11,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 files=(
   maps/intersection.net.xml maps/grid.net.xml maps/curved.net.xml maps/multilane.net.xml
-  maps/skewed.net.xml maps/motorway.net.xml maps/city.net.xml
+  maps/skewed.net.xml maps/motorway.net.xml maps/motorway.poly.xml maps/city.net.xml
   traces/intersection.fcd.xml traces/grid.fcd.xml.gz traces/curved.fcd.xml
   traces/multilane.fcd.xml.gz traces/skewed.fcd.xml.gz traces/motorway.fcd.xml.gz
   traces/city.fcd.xml.gz

@@ -287,7 +287,22 @@ const SPP_VS_RTKLIB_BUDGET_M: f64 = 0.02;
     ignore = "needs RTKLIB's rnx2rtkp and the Python virtualenv (.ci/install.sh)"
 )]
 fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
-    read_alike("G", 1);
+    read_alike("paper-multipath", "G", 1, 600);
+}
+
+/// The same under the `urban` preset (the city-block model's buildings along the
+/// intersection's arms: NLOS pseudo-ranges tens of metres long, lost satellites, C/N0 with
+/// noise): RTKLIB still reads every file and gives coopnav's fixes, georinex reads the same
+/// pseudo-ranges and C/N0. Blocked satellites leave about 15 % of the vehicle's epochs with
+/// fewer than four satellites, which neither program solves: 500 common fixes of 700 epochs
+/// are asked for.
+#[test]
+#[cfg_attr(
+    any(coopnav_no_rnx2rtkp, coopnav_no_venv),
+    ignore = "needs RTKLIB's rnx2rtkp and the Python virtualenv (.ci/install.sh)"
+)]
+fn emulated_urban_logs_read_alike_by_rtklib_georinex_and_coopnav() {
+    read_alike("urban", "G", 1, 500);
 }
 
 /// The same with Galileo (`emulate --systems GE`): mixed RINEX 3.04 OBS (C1C, D1C, S1C for
@@ -300,12 +315,13 @@ fn emulated_intersection_logs_read_alike_by_rtklib_georinex_and_coopnav() {
     ignore = "needs RTKLIB's rnx2rtkp and the Python virtualenv (.ci/install.sh)"
 )]
 fn emulated_mixed_gps_galileo_logs_read_alike_by_rtklib_georinex_and_coopnav() {
-    read_alike("GE", 9);
+    read_alike("paper-multipath", "GE", 9, 600);
 }
 
-/// Emulates the intersection with `systems` and checks that RTKLIB (`navsys`), coopnav spp
-/// and georinex read the files alike.
-fn read_alike(systems: &str, navsys: u32) {
+/// Emulates the intersection under `preset` with `systems` and checks that RTKLIB
+/// (`navsys`), coopnav spp and georinex read the files alike, with at least `min_common`
+/// fixes from both programs.
+fn read_alike(preset: &str, systems: &str, navsys: u32, min_common: usize) {
     common::require_rnx2rtkp();
     let venv = common::venv();
     let tmp = tempfile::tempdir().unwrap();
@@ -319,7 +335,7 @@ fn read_alike(systems: &str, navsys: u32) {
         .arg(root.join("traces/intersection.fcd.xml"))
         .args([
             "--preset",
-            "paper-multipath",
+            preset,
             "--seed",
             "7",
             "--quiet",
@@ -392,7 +408,7 @@ fn read_alike(systems: &str, navsys: u32) {
         ours.len()
     );
     assert!(
-        n >= ours.len() * 99 / 100 && n > 600,
+        n >= ours.len() * 99 / 100 && n > min_common,
         "RTKLIB solved {n}, coopnav {}",
         ours.len()
     );
@@ -418,11 +434,15 @@ fn read_alike(systems: &str, navsys: u32) {
         n_obs,
         "georinex found a different number of pseudo-ranges"
     );
+    // Epochs by their 0.1 s step from the first (an epoch without satellites is not written).
+    let by_step: BTreeMap<i64, &coopnav::gnss::ObsEpoch> = (log.epochs.iter())
+        .map(|e| ((e.time.diff_s(&t0) / 0.1).round() as i64, e))
+        .collect();
     for r in rows {
         // georinex may truncate fractional seconds by up to 1 ms: round to the 0.1 s grid.
-        let k = ((r["t_unix_s"].as_f64().unwrap() - unix0) / 0.1).round() as usize;
+        let k = ((r["t_unix_s"].as_f64().unwrap() - unix0) / 0.1).round() as i64;
         let sat = coopnav::gnss::SatId::parse(r["sv"].as_str().unwrap()).unwrap();
-        let s = log.epochs[k]
+        let s = by_step[&k]
             .sats
             .iter()
             .find(|s| s.sat == sat)
@@ -431,6 +451,9 @@ fn read_alike(systems: &str, navsys: u32) {
             (r["C1C"].as_f64().unwrap() - s.pseudorange_m).abs() < 5e-4,
             "{r}"
         );
+        if let Some(snr) = s.snr_dbhz {
+            assert!((r["S1C"].as_f64().unwrap() - snr).abs() < 5e-4, "{r}");
+        }
     }
     let nav_data = coopnav::gnss::rinex::read_nav(&nav).unwrap();
     assert_eq!(
@@ -575,5 +598,111 @@ fn a_killed_emulate_leaves_nothing_that_looks_finished() {
     assert!(!before.is_empty());
     for (f, h) in &before {
         assert_eq!(after.get(f), Some(h), "{f} was committed incomplete");
+    }
+}
+
+/// The first `secs` seconds of the FCD trace `fcd` (plain or gzipped) written to `out`.
+fn truncated_fcd(fcd: &Path, secs: f64, out: &Path) {
+    use std::io::{BufRead, Read};
+    let mut raw = Vec::new();
+    std::fs::File::open(fcd)
+        .unwrap()
+        .read_to_end(&mut raw)
+        .unwrap();
+    let text = if fcd.extension().is_some_and(|e| e == "gz") {
+        let mut s = String::new();
+        flate2::read::GzDecoder::new(&raw[..])
+            .read_to_string(&mut s)
+            .unwrap();
+        s
+    } else {
+        String::from_utf8(raw).unwrap()
+    };
+    let mut w = String::new();
+    for line in text.as_bytes().lines() {
+        let line = line.unwrap();
+        if let Some(rest) = line.trim_start().strip_prefix("<timestep time=\"") {
+            let t: f64 = rest.split('"').next().unwrap().parse().unwrap();
+            if t > secs {
+                break;
+            }
+        }
+        if line.trim_start().starts_with("</fcd-export") {
+            break;
+        }
+        w.push_str(&line);
+        w.push('\n');
+    }
+    w.push_str("</fcd-export>\n");
+    std::fs::write(out, w).unwrap();
+}
+
+/// Every number-like token of every file under `dir` is finite (no NaN or infinity in the
+/// RINEX, CSV or JSON outputs); returns how many files were read.
+fn assert_no_nan(dir: &Path) -> usize {
+    let mut n = 0;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            n += assert_no_nan(&e.path());
+            continue;
+        }
+        let text = std::fs::read_to_string(e.path()).unwrap();
+        for tok in text.split(|c: char| c == ',' || c == ':' || c.is_whitespace()) {
+            if let Ok(v) = tok.parse::<f64>() {
+                assert!(v.is_finite(), "{}: {tok:?}", e.path().display());
+            }
+        }
+        n += 1;
+    }
+    n
+}
+
+/// `emulate --preset urban` works on every shipped scenario (the first 30 s of its trace),
+/// with no NaN or infinity in any file: the motorway with the buildings of its OSM source
+/// (`maps/motorway.poly.xml`, recorded in the manifest), the others with the city-block
+/// model, whose streets give NLOS pseudo-ranges on the grid and the city.
+#[test]
+fn urban_preset_emulates_every_shipped_scenario() {
+    let root = common::root();
+    let tmp = tempfile::tempdir().unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(root.join("maps"))
+        .unwrap()
+        .filter_map(|e| {
+            let n = e.unwrap().file_name().to_string_lossy().into_owned();
+            n.strip_suffix(".net.xml").map(str::to_string)
+        })
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 7, "{names:?}");
+    for name in &names {
+        let fcd = ["xml", "xml.gz"]
+            .iter()
+            .map(|e| root.join(format!("traces/{name}.fcd.{e}")))
+            .find(|p| p.is_file())
+            .unwrap();
+        let short = tmp.path().join(format!("{name}.fcd.xml"));
+        truncated_fcd(&fcd, 30.0, &short);
+        let out = tmp.path().join(name);
+        let (code, _, stderr) = run(coopnav()
+            .arg("emulate")
+            .arg("--net")
+            .arg(root.join(format!("maps/{name}.net.xml")))
+            .arg("--fcd")
+            .arg(&short)
+            .args(["--preset", "urban", "--seed", "2", "--quiet", "--out"])
+            .arg(&out));
+        assert_eq!(code, 0, "{name}: {stderr}");
+        assert!(assert_no_nan(&out) > 4, "{name}");
+        let m: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap())
+                .unwrap();
+        let poly = root.join(format!("maps/{name}.poly.xml")).is_file();
+        assert_eq!(m.get("buildings_path").is_some(), poly, "{name}");
+        assert!(m["config"]["urban"].is_object(), "{name}");
+        let truth = coopnav::gnss::truth::read_truth(&out).unwrap();
+        if name == "grid" || name == "city" {
+            assert!(truth.has_nlos(), "{name}: no NLOS pseudo-range");
+        }
     }
 }
