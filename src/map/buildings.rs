@@ -113,7 +113,7 @@ impl BuildingIndex {
         for b in buildings {
             let o = &b.outline;
             let area2 = signed_area2(o);
-            if o.len() < 3 || !(area2.abs() > 1e-9) || !(b.height_m > 0.0) {
+            if o.len() < 3 || area2.abs() <= 1e-9 || b.height_m.is_nan() || b.height_m <= 0.0 {
                 continue;
             }
             if !(b.height_m.is_finite() && o.iter().all(|p| p[0].is_finite() && p[1].is_finite())) {
@@ -231,7 +231,7 @@ impl BuildingIndex {
         len: f64,
         mut f: impl FnMut(usize) -> bool,
     ) -> bool {
-        if self.walls.is_empty() || !(len > 0.0) {
+        if self.walls.is_empty() || len.is_nan() || len <= 0.0 {
             return false;
         }
         // Clip the segment to the grid's box (Liang-Barsky), parameter t in metres along d.
@@ -316,7 +316,7 @@ impl BuildingIndex {
         };
         // The grid clips the ray; an unbounded one is cut at a length beyond any network.
         let len = max_m.min(reach).min(1e9);
-        if !(len > 0.0) {
+        if len.is_nan() || len <= 0.0 {
             return false;
         }
         self.walk_cells([o[0], o[1]], d, len, |c| {
@@ -363,7 +363,7 @@ impl BuildingIndex {
         if !self.ray_blocked(antenna, d, tan_el, f64::INFINITY, None) {
             return LineOfSight::Clear;
         }
-        if !(max_reflection_m > 0.0) {
+        if max_reflection_m.is_nan() || max_reflection_m <= 0.0 {
             return LineOfSight::Blocked;
         }
         let (sin_el, cos_el) = el_rad.sin_cos();
@@ -664,10 +664,11 @@ impl PolygonHeights {
 
     /// The height (m) from the `height` and `building:levels` values, if any.
     pub fn height_m(&self, height: Option<f64>, levels: Option<f64>) -> f64 {
-        height.unwrap_or_else(|| match levels {
-            Some(l) => l * self.storey_m,
-            None => self.default_height_m,
-        })
+        match (height, levels) {
+            (Some(h), _) => h,
+            (None, Some(l)) => l * self.storey_m,
+            (None, None) => self.default_height_m,
+        }
     }
 }
 

@@ -374,6 +374,54 @@ pub fn write_run_dir_atomic(
 mod tests {
     use super::*;
 
+    /// The urban model takes a given polygon file, else the network's own, else none (the
+    /// block model); a file for another network, one without buildings and buildings without
+    /// the urban model are refused with the file named.
+    #[test]
+    fn buildings_are_found_checked_and_refused_where_they_do_not_fit() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let motorway = MapInput::load(&root.join("maps/motorway.net.xml"), None).unwrap();
+        let grid = MapInput::load(&root.join("maps/grid.net.xml"), None).unwrap();
+        let poly = root.join("maps/motorway.poly.xml");
+        assert_eq!(buildings_file_for(&motorway.path), Some(poly.clone()));
+        assert_eq!(buildings_file_for(&grid.path), None);
+        let urban = EmulatorConfig::urban();
+        let (p, b) = resolve_buildings(&urban, &motorway, None).unwrap().unwrap();
+        assert_eq!(p, poly);
+        assert!(b.len() > 10, "{} buildings", b.len());
+        assert!(resolve_buildings(&urban, &grid, None).unwrap().is_none());
+        assert!(
+            resolve_buildings(&EmulatorConfig::realistic(), &motorway, None)
+                .unwrap()
+                .is_none()
+        );
+        let e = resolve_buildings(&EmulatorConfig::realistic(), &grid, Some(&poly))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("motorway.poly.xml") && e.contains("urban"),
+            "{e}"
+        );
+        let e = resolve_buildings(&urban, &grid, Some(&poly))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("made for another network"), "{e}");
+        let dir = tempfile::tempdir().unwrap();
+        let empty = dir.path().join("x.poly.xml");
+        std::fs::write(
+            &empty,
+            "<additional><poly id=\"a\" type=\"landuse\" shape=\"0,0 1,0 1,1\"/></additional>",
+        )
+        .unwrap();
+        let e = resolve_buildings(&urban, &grid, Some(&empty))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("x.poly.xml") && e.contains("no building polygons"),
+            "{e}"
+        );
+    }
+
     #[test]
     fn shipped_traces_lie_on_their_networks_and_not_on_the_others() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));

@@ -22,6 +22,11 @@
 //! Pseudo-ranges are rounded to 1 mm, as RINEX stores them, so the in-memory log equals what a
 //! reader parses back.
 //!
+//! With the urban model ([`UrbanConfig`]) each receiver tests every satellite's direct path
+//! against the buildings ([`crate::map::buildings`]): a blocked satellite is lost, or received
+//! through a facade reflection with `P` longer by the reflection's extra path (NLOS) and its
+//! C/N0 lower.
+//!
 //! # What the estimators estimate
 //! An estimator that applies the broadcast satellite clock, Klobuchar and Saastamoinen sees,
 //! per satellite, `P - rho - b + c dt_sat - K - T_saas = C + m + v`, where the common error
@@ -36,7 +41,8 @@
 //! # Determinism
 //! Every random number comes from a stream derived from `(seed, purpose, index)`
 //! ([`models::stream_rng`]): one per satellite process and one per vehicle (by its index in
-//! the trace). Vehicles are emulated in parallel with rayon; the result does not depend on
+//! the trace); the urban model's C/N0 noise (one per vehicle) and block-model heights have
+//! their own, so the draws of the other processes do not change with them. Vehicles are emulated in parallel with rayon; the result does not depend on
 //! the number of threads.
 pub mod config;
 pub mod constellation;
