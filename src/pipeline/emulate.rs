@@ -385,6 +385,7 @@ mod tests {
         let poly = root.join("maps/motorway.poly.xml");
         assert_eq!(buildings_file_for(&motorway.path), Some(poly.clone()));
         assert_eq!(buildings_file_for(&grid.path), None);
+        assert_eq!(preset_name("urban").unwrap(), "urban");
         let urban = EmulatorConfig::urban();
         let (p, b) = resolve_buildings(&urban, &motorway, None).unwrap().unwrap();
         assert_eq!(p, poly);

@@ -120,7 +120,28 @@ fn emulate_errors_are_one_line_with_exit_2() {
     let (net, fcd) = scenario(tmp.path(), 1, 2);
     let bad_cfg = tmp.path().join("bad.toml");
     std::fs::write(&bad_cfg, "[noise]\nsigma_z_m = -1.0\n").unwrap();
+    let bad_poly = tmp.path().join("bad.poly.xml");
+    std::fs::write(
+        &bad_poly,
+        "<additional>\n  <poly id=\"a\" type=\"building\" shape=\"0,5 10,5 10,15\">\n    \
+         <param key=\"height\" value=\"tall\"/>\n  </poly>\n</additional>\n",
+    )
+    .unwrap();
+    let urban = |preset: &str| -> Vec<std::ffi::OsString> {
+        vec![
+            "--net".into(),
+            net.clone().into(),
+            "--fcd".into(),
+            fcd.clone().into(),
+            "--preset".into(),
+            preset.into(),
+            "--buildings".into(),
+            bad_poly.clone().into(),
+        ]
+    };
     let cases: Vec<(Vec<std::ffi::OsString>, &str)> = vec![
+        (urban("urban"), "bad.poly.xml:3:"),
+        (urban("realistic"), "--buildings needs the urban model"),
         (
             vec![
                 "--net".into(),
