@@ -62,14 +62,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         .map(|n| args.logs.join(n))
         .find(|p| p.is_file())
         .unwrap_or_else(|| args.logs.join("nav.rnx"));
-    super::spp::check_ephemerides(
-        "run",
-        &logs.logs,
-        &logs.obs_files,
-        &args.logs.join("obs"),
-        &logs.nav,
-        &nav_path,
-    )?;
+    let obs = super::spp::ObsCheck {
+        coverage: logs.coverage.finish(&logs.nav),
+        spans: logs.obs.iter().filter_map(|f| f.span).collect(),
+        gps_only: logs.obs.iter().all(|f| !f.galileo),
+        dropped: logs.dropped_pseudorange_warnings(),
+    };
+    super::spp::check_coverage("run", obs, &args.logs.join("obs"), &logs.nav, &nav_path)?;
     let bar = progress_bar(args.quiet, "{msg} {bar:40} {pos}/{len} epochs, ETA {eta}");
     bar.set_message(args.method.to_string());
     let s = run_loaded(&logs, &map, args.method, &config, &args.out, outputs, &bar)?;

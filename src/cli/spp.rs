@@ -214,33 +214,59 @@ pub fn check_ephemerides(
     nav: &NavData,
     nav_path: &Path,
 ) -> anyhow::Result<EphemerisCoverage> {
-    let cov = EphemerisCoverage::of(logs, nav);
+    let obs = ObsCheck {
+        coverage: EphemerisCoverage::of(logs, nav),
+        spans: (logs.iter())
+            .filter_map(|l| Some((l.epochs.first()?.time, l.epochs.last()?.time)))
+            .collect(),
+        gps_only: (logs.iter()).all(|l| !l.systems().galileo),
+        dropped: coopnav::gnss::observation::dropped_pseudorange_warnings(obs_files, logs),
+    };
+    check_coverage(command, obs, obs_path, nav, nav_path)
+}
+
+/// What [`check_coverage`] needs of a set of observation files.
+pub struct ObsCheck {
+    /// Their satellites' ephemeris coverage.
+    pub coverage: EphemerisCoverage,
+    /// Each file's first and last epoch.
+    pub spans: Vec<(coopnav::frames::GpsTime, coopnav::frames::GpsTime)>,
+    /// Whether they hold GPS observations only.
+    pub gps_only: bool,
+    /// The dropped pseudo-range warnings, one per file.
+    pub dropped: Vec<String>,
+}
+
+/// [`check_ephemerides`] on what a reading of the files found.
+pub fn check_coverage(
+    command: &str,
+    obs: ObsCheck,
+    obs_path: &Path,
+    nav: &NavData,
+    nav_path: &Path,
+) -> anyhow::Result<EphemerisCoverage> {
+    let cov = obs.coverage;
     if cov.none_usable() {
         let why = if cov.missing.iter().any(|m| m.in_nav) {
             format!(
                 "no ephemeris is healthy and valid at the observation times (observations {}, \
                  ephemerides {})",
-                span(
-                    logs.iter()
-                        .flat_map(|l| l.epochs.first().into_iter().chain(l.epochs.last()))
-                        .map(|e| e.time)
-                ),
+                span(obs.spans.iter().flat_map(|&(a, b)| [a, b])),
                 span(nav.ephemerides.iter().map(|e| e.toc)),
             )
         } else {
             "it has no ephemeris of any of them".to_string()
         };
-        let gps_only = (logs.iter()).all(|l| !l.systems().galileo);
         anyhow::bail!(
             "{}: no usable ephemeris for any of the {} {}satellites observed in {}: {why}; \
              nothing solved, nothing written",
             nav_path.display(),
             cov.observed,
-            if gps_only { "GPS " } else { "" },
+            if obs.gps_only { "GPS " } else { "" },
             obs_path.display()
         );
     }
-    for w in coopnav::gnss::observation::dropped_pseudorange_warnings(obs_files, logs) {
+    for w in obs.dropped {
         eprintln!("coopnav {command}: warning: {w}");
     }
     for m in &cov.missing {

@@ -102,39 +102,191 @@ pub fn elevation_rad(from: &Vector3<f64>, sat: &Vector3<f64>) -> f64 {
 }
 
 /// The group's epochs from every vehicle's observation log: epochs whose times agree within
-/// 1 ms form one group epoch (vehicle ids are the logs' MARKER NAMEs), in time order.
+/// 1 ms form one group epoch (vehicle ids are the logs' MARKER NAMEs), in time order; the
+/// in-memory form of [`GroupEpochStream`] (each log's epochs in time order, as the RINEX
+/// reader gives them).
 pub fn group_epochs(
     logs: &[crate::gnss::ObsLog],
     nav: &NavData,
     approx: &Geodetic,
 ) -> Vec<GroupEpoch> {
-    let mut all: Vec<(GpsTime, usize, &ObsEpoch)> = logs
+    let sources = logs
         .iter()
-        .enumerate()
-        .flat_map(|(i, l)| {
-            l.epochs
-                .iter()
-                .filter(|e| e.flag <= 1)
-                .map(move |e| (e.time, i, e))
+        .map(|l| {
+            let it = l.epochs.iter().cloned().map(Ok);
+            (l.header.marker_name.clone(), None, it)
         })
         .collect();
-    all.sort_by(|a, b| a.0.total_s().total_cmp(&b.0.total_s()).then(a.1.cmp(&b.1)));
-    let mut out: Vec<GroupEpoch> = Vec::new();
-    for (t, i, e) in all {
-        let ve = vehicle_epoch(&logs[i].header.marker_name, e, nav, approx);
-        match out.last_mut() {
-            Some(g) if t.diff_s(&g.time).abs() < 1e-3 => {
-                if !g.vehicles.iter().any(|v| v.id == ve.id) {
-                    g.vehicles.push(ve);
-                }
-            }
-            _ => out.push(GroupEpoch {
-                time: t,
-                vehicles: vec![ve],
-            }),
-        }
+    let mut stream = GroupEpochStream::new(sources, nav, approx);
+    let mut out = Vec::new();
+    while let Some(g) = stream
+        .next_group()
+        .unwrap_or_else(|e: std::convert::Infallible| match e {})
+    {
+        out.push(g);
     }
     out
+}
+
+/// Where one source of a [`GroupEpochStream`] stands.
+struct Source<I> {
+    /// Vehicle id (MARKER NAME).
+    id: String,
+    epochs: I,
+    /// Its next epoch, already read (the one look-ahead of the source).
+    next: Option<ObsEpoch>,
+    /// Whether the source has given its last epoch.
+    done: bool,
+}
+
+/// The group's epochs, merged from every vehicle's epochs as they are read: at most one epoch
+/// ahead per vehicle that has started, so that memory does not grow with the run's length.
+/// Gives exactly the group epochs of [`group_epochs`] on the same logs: epochs ordered by time
+/// (ties: source order), those within 1 ms of a group's first one join it, a vehicle id at
+/// most once per group, epoch flags above 1 left out.
+///
+/// A source may announce the time of its first epoch; it is then not read before the merge
+/// reaches that time (e.g. a file opened only then, so that a long run with many vehicles
+/// that come and go holds only those on the road).
+pub struct GroupEpochStream<'a, I> {
+    sources: Vec<Source<I>>,
+    /// (time as total seconds, source) of each source's next epoch, or of its announced first.
+    heap: std::collections::BinaryHeap<std::cmp::Reverse<(OrdTime, usize)>>,
+    nav: &'a NavData,
+    approx: &'a Geodetic,
+    /// Sources that gave their last epoch since the last [`GroupEpochStream::take_finished`].
+    finished: Vec<usize>,
+}
+
+/// A time in total GPS seconds, ordered with [`f64::total_cmp`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct OrdTime(f64);
+impl Eq for OrdTime {}
+impl PartialOrd for OrdTime {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for OrdTime {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+impl<'a, E, I: Iterator<Item = Result<ObsEpoch, E>>> GroupEpochStream<'a, I> {
+    /// Merges `sources`: (vehicle id, announced time of its first epoch, epochs in time order).
+    /// A source without an announced time is read at once.
+    pub fn new(
+        sources: Vec<(String, Option<GpsTime>, I)>,
+        nav: &'a NavData,
+        approx: &'a Geodetic,
+    ) -> Self {
+        let mut s = GroupEpochStream {
+            sources: Vec::with_capacity(sources.len()),
+            heap: std::collections::BinaryHeap::with_capacity(sources.len()),
+            nav,
+            approx,
+            finished: Vec::new(),
+        };
+        for (i, (id, first, epochs)) in sources.into_iter().enumerate() {
+            s.sources.push(Source {
+                id,
+                epochs,
+                next: None,
+                done: false,
+            });
+            // A source read at once is read on the first call (errors are returned there).
+            let t = first.map_or(f64::NEG_INFINITY, |t| t.total_s());
+            s.heap.push(std::cmp::Reverse((OrdTime(t), i)));
+        }
+        s
+    }
+
+    /// Reads the next usable epoch of source `i` into its look-ahead.
+    fn refill(&mut self, i: usize) -> Result<(), E> {
+        let src = &mut self.sources[i];
+        loop {
+            match src.epochs.next().transpose()? {
+                Some(e) if e.flag <= 1 => {
+                    self.heap
+                        .push(std::cmp::Reverse((OrdTime(e.time.total_s()), i)));
+                    src.next = Some(e);
+                    return Ok(());
+                }
+                Some(_) => continue,
+                None => {
+                    src.done = true;
+                    self.finished.push(i);
+                    return Ok(());
+                }
+            }
+        }
+    }
+
+    /// The next epoch in merge order: (source, epoch), `None` when every source is done.
+    fn pop(&mut self) -> Result<Option<(usize, ObsEpoch)>, E> {
+        while let Some(std::cmp::Reverse((_, i))) = self.heap.pop() {
+            match self.sources[i].next.take() {
+                Some(e) => {
+                    self.refill(i)?;
+                    return Ok(Some((i, e)));
+                }
+                // Announced, not read yet: read it and take its place in the order.
+                None if !self.sources[i].done => self.refill(i)?,
+                None => {}
+            }
+        }
+        Ok(None)
+    }
+
+    /// The time of the next epoch in merge order, reading announced sources whose time has
+    /// come.
+    fn peek_time(&mut self) -> Result<Option<GpsTime>, E> {
+        while let Some(&std::cmp::Reverse((_, i))) = self.heap.peek() {
+            if let Some(e) = &self.sources[i].next {
+                return Ok(Some(e.time));
+            }
+            self.heap.pop();
+            if !self.sources[i].done {
+                self.refill(i)?;
+            }
+        }
+        Ok(None)
+    }
+
+    /// The next group epoch, `None` at the end of every source.
+    pub fn next_group(&mut self) -> Result<Option<GroupEpoch>, E> {
+        let Some((i, e)) = self.pop()? else {
+            return Ok(None);
+        };
+        let mut g = GroupEpoch {
+            time: e.time,
+            vehicles: vec![vehicle_epoch(
+                &self.sources[i].id,
+                &e,
+                self.nav,
+                self.approx,
+            )],
+        };
+        while let Some(t) = self.peek_time()? {
+            if t.diff_s(&g.time).abs() >= 1e-3 {
+                break;
+            }
+            let Some((i, e)) = self.pop()? else { break };
+            let ve = vehicle_epoch(&self.sources[i].id, &e, self.nav, self.approx);
+            if !g.vehicles.iter().any(|v| v.id == ve.id) {
+                g.vehicles.push(ve);
+            }
+        }
+        Ok(Some(g))
+    }
+
+    /// The sources (by index in the list given to [`GroupEpochStream::new`]) that gave their
+    /// last epoch since the last call: every epoch of theirs is in a group already returned or
+    /// in the one [`GroupEpochStream::next_group`] returned last.
+    pub fn take_finished(&mut self) -> Vec<usize> {
+        std::mem::take(&mut self.finished)
+    }
 }
 
 #[cfg(test)]
@@ -186,5 +338,103 @@ mod tests {
             assert!((got - m.range_m(&rx)).abs() < 1e-3, "prn {}", m.prn);
             assert!((got - want).abs() < 1e-3, "prn {}: {got} vs {want}", m.prn);
         }
+    }
+
+    /// The group epochs as the whole-run builder made them before streaming: every epoch of
+    /// every log sorted by (time, log), grouped within 1 ms, a vehicle id once per group.
+    fn grouped_by_sorting(logs: &[ObsLog], nav: &NavData, approx: &Geodetic) -> Vec<GroupEpoch> {
+        let mut all: Vec<(GpsTime, usize, &ObsEpoch)> = (logs.iter().enumerate())
+            .flat_map(|(i, l)| {
+                (l.epochs.iter())
+                    .filter(|e| e.flag <= 1)
+                    .map(move |e| (e.time, i, e))
+            })
+            .collect();
+        all.sort_by(|a, b| a.0.total_s().total_cmp(&b.0.total_s()).then(a.1.cmp(&b.1)));
+        let mut out: Vec<GroupEpoch> = Vec::new();
+        for (t, i, e) in all {
+            let ve = vehicle_epoch(&logs[i].header.marker_name, e, nav, approx);
+            match out.last_mut() {
+                Some(g) if t.diff_s(&g.time).abs() < 1e-3 => {
+                    if !g.vehicles.iter().any(|v| v.id == ve.id) {
+                        g.vehicles.push(ve);
+                    }
+                }
+                _ => out.push(GroupEpoch {
+                    time: t,
+                    vehicles: vec![ve],
+                }),
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn streaming_merge_gives_the_groups_of_a_whole_run_sort() {
+        let t0 = GpsTime::new(2300, 30_000.0);
+        let nav = crate::testkit::constellation(t0);
+        let rx = DEFAULT_ORIGIN.to_ecef();
+        let sats: Vec<SatObs> = (nav.ephemerides.iter())
+            .filter(|e| e.toe_s == 28_800.0)
+            .filter_map(|e| {
+                let (s, rho, _) = light_time_geometry(e, &t0, &rx);
+                (elevation_rad(&rx, &s.pos_m) > 0.0).then_some(SatObs {
+                    sat: e.sat,
+                    pseudorange_m: rho,
+                    doppler_hz: None,
+                    snr_dbhz: None,
+                })
+            })
+            .collect();
+        // Vehicles that come and go, with epochs a fraction of a millisecond apart, one epoch
+        // flagged as an event, and two files of one marker (one vehicle).
+        let log = |name: &str, start: usize, n: usize, offset_s: f64| ObsLog {
+            header: ObsHeader {
+                marker_name: name.into(),
+                ..Default::default()
+            },
+            epochs: (start..start + n)
+                .map(|k| ObsEpoch {
+                    time: t0.add_s(0.1 * k as f64 + offset_s),
+                    flag: if k == start + 2 { 2 } else { 0 },
+                    sats: sats.clone(),
+                })
+                .collect(),
+            zero_pseudoranges: 0,
+        };
+        let logs = vec![
+            log("a", 0, 30, 0.0),
+            log("b", 5, 10, 0.0004),
+            log("c", 12, 40, -0.0003),
+            log("b", 14, 8, 0.0),
+            log("d", 60, 5, 0.0),
+        ];
+        let want = grouped_by_sorting(&logs, &nav, &DEFAULT_ORIGIN);
+        assert_eq!(group_epochs(&logs, &nav, &DEFAULT_ORIGIN), want);
+        // Announced first times (files opened only then) give the same groups, and a source
+        // is reported finished in the group that holds its last epoch.
+        let sources = (logs.iter())
+            .map(|l| {
+                let first = l.epochs.iter().find(|e| e.flag <= 1).map(|e| e.time);
+                let it = l.epochs.clone().into_iter().map(Ok);
+                (l.header.marker_name.clone(), first, it)
+            })
+            .collect();
+        let mut s = GroupEpochStream::new(sources, &nav, &DEFAULT_ORIGIN);
+        let mut got = Vec::new();
+        while let Some(g) = s
+            .next_group()
+            .unwrap_or_else(|e: std::convert::Infallible| match e {})
+        {
+            for i in s.take_finished() {
+                let last = logs[i].epochs.last().unwrap().time;
+                assert!(last.diff_s(&g.time) < 1e-3, "source {i} reported late");
+                assert!(last.diff_s(&g.time) > -0.05, "source {i} reported early");
+            }
+            got.push(g);
+        }
+        assert_eq!(got, want);
+        assert!(want.len() > 50, "{}", want.len());
+        assert!(want.iter().any(|g| g.vehicles.len() == 3));
     }
 }

@@ -53,15 +53,22 @@ pub struct DroppedPseudoranges {
 impl DroppedPseudoranges {
     /// The dropped pseudo-ranges of `log`.
     pub fn of(log: &ObsLog) -> Self {
-        DroppedPseudoranges {
+        let mut d = DroppedPseudoranges {
             zero: log.zero_pseudoranges,
-            implausible: log
-                .epochs
-                .iter()
-                .flat_map(|e| &e.sats)
-                .filter(|s| !is_pseudorange(s.pseudorange_m))
-                .count(),
+            implausible: 0,
+        };
+        for e in &log.epochs {
+            d.add_epoch(e);
         }
+        d
+    }
+
+    /// Counts the implausible pseudo-ranges of one epoch (a log read as a stream; `zero` is
+    /// the reader's count at its end).
+    pub fn add_epoch(&mut self, e: &crate::gnss::ObsEpoch) {
+        self.implausible += (e.sats.iter())
+            .filter(|s| !is_pseudorange(s.pseudorange_m))
+            .count();
     }
 
     /// How many in all.

@@ -662,31 +662,43 @@ pub struct EphemerisCoverage {
     pub missing: Vec<MissingEphemeris>,
 }
 
-impl EphemerisCoverage {
-    /// Checks every observed satellite of `logs` against `nav` (the ephemeris selection of
-    /// [`solve_epoch`]: healthy and within the fit interval; pseudo-ranges as it accepts them).
-    pub fn of<'a>(logs: impl IntoIterator<Item = &'a ObsLog>, nav: &NavData) -> Self {
-        // Per satellite: epochs observed, and whether an ephemeris was usable at one of them.
-        let mut seen: std::collections::BTreeMap<SatId, (usize, bool)> = Default::default();
-        for log in logs {
-            for ep in &log.epochs {
-                for s in &ep.sats {
-                    // Counted per file by observation::DroppedPseudoranges.
-                    if !observation::is_pseudorange(s.pseudorange_m) {
-                        continue;
-                    }
-                    let e = seen.entry(s.sat).or_default();
-                    e.0 += 1;
-                    if !e.1 {
-                        e.1 = select_ephemeris(&nav.ephemerides, s.sat, &ep.time).is_some();
-                    }
-                }
+/// [`EphemerisCoverage`] counted epoch by epoch (observation files read as a stream).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct CoverageCounter {
+    /// Per satellite: epochs observed, and whether an ephemeris was usable at one of them.
+    seen: std::collections::BTreeMap<SatId, (usize, bool)>,
+}
+
+impl CoverageCounter {
+    /// Counts the satellites of one epoch.
+    pub fn add(&mut self, ep: &ObsEpoch, nav: &NavData) {
+        for s in &ep.sats {
+            // Counted per file by observation::DroppedPseudoranges.
+            if !observation::is_pseudorange(s.pseudorange_m) {
+                continue;
+            }
+            let e = self.seen.entry(s.sat).or_default();
+            e.0 += 1;
+            if !e.1 {
+                e.1 = select_ephemeris(&nav.ephemerides, s.sat, &ep.time).is_some();
             }
         }
+    }
+
+    /// Adds the counts of another (e.g. another file's).
+    pub fn merge(&mut self, other: CoverageCounter) {
+        for (sat, (n, ok)) in other.seen {
+            let e = self.seen.entry(sat).or_default();
+            e.0 += n;
+            e.1 |= ok;
+        }
+    }
+
+    /// The coverage counted.
+    pub fn finish(&self, nav: &NavData) -> EphemerisCoverage {
         EphemerisCoverage {
-            observed: seen.len(),
-            missing: seen
-                .iter()
+            observed: self.seen.len(),
+            missing: (self.seen.iter())
                 .filter(|(_, (_, ok))| !ok)
                 .map(|(&sat, &(epochs, _))| MissingEphemeris {
                     sat,
@@ -695,6 +707,20 @@ impl EphemerisCoverage {
                 })
                 .collect(),
         }
+    }
+}
+
+impl EphemerisCoverage {
+    /// Checks every observed satellite of `logs` against `nav` (the ephemeris selection of
+    /// [`solve_epoch`]: healthy and within the fit interval; pseudo-ranges as it accepts them).
+    pub fn of<'a>(logs: impl IntoIterator<Item = &'a ObsLog>, nav: &NavData) -> Self {
+        let mut c = CoverageCounter::default();
+        for log in logs {
+            for ep in &log.epochs {
+                c.add(ep, nav);
+            }
+        }
+        c.finish(nav)
     }
 
     /// Whether satellites are observed and none of them can be used: nothing can be solved.

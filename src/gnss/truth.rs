@@ -364,6 +364,129 @@ impl Row<'_> {
     }
 }
 
+/// A truth CSV file read row by row, with the byte offset of every row (for [`TruthIndex`]).
+struct RowReader {
+    path: PathBuf,
+    reader: std::io::BufReader<std::fs::File>,
+    names: &'static [&'static str],
+    /// Line number of the next row (1-based).
+    line: usize,
+    /// Byte offset of the next row.
+    offset: u64,
+    buf: String,
+}
+
+impl RowReader {
+    /// Opens `path` and checks its header: `names`, or `alt` when given (the `sat` variant of
+    /// a satellite file).
+    fn open(
+        path: &Path,
+        names: &'static [&'static str],
+        alt: Option<&'static [&'static str]>,
+    ) -> Result<RowReader, TruthError> {
+        let file = std::fs::File::open(path).map_err(io_err(path))?;
+        let mut r = RowReader {
+            path: path.to_path_buf(),
+            reader: std::io::BufReader::new(file),
+            names,
+            line: 1,
+            offset: 0,
+            buf: String::new(),
+        };
+        let header = r.read_line()?.unwrap_or_default();
+        let expected = names.join(",");
+        r.names = match alt {
+            Some(a) if header == a.join(",") => a,
+            _ if header == expected => names,
+            _ => {
+                return Err(TruthError::Header {
+                    path: path.to_path_buf(),
+                    expected: match alt {
+                        Some(a) => format!("{expected} (or {})", a.join(",")),
+                        None => expected,
+                    },
+                    found: header,
+                })
+            }
+        };
+        Ok(r)
+    }
+
+    /// Opens `path` at the row at byte `offset`, line `line`, of a file whose header was
+    /// checked as `names`.
+    fn open_at(
+        path: &Path,
+        names: &'static [&'static str],
+        offset: u64,
+        line: usize,
+    ) -> Result<RowReader, TruthError> {
+        use std::io::Seek;
+        let mut file = std::fs::File::open(path).map_err(io_err(path))?;
+        file.seek(std::io::SeekFrom::Start(offset))
+            .map_err(io_err(path))?;
+        Ok(RowReader {
+            path: path.to_path_buf(),
+            reader: std::io::BufReader::new(file),
+            names,
+            line,
+            offset,
+            buf: String::new(),
+        })
+    }
+
+    /// The next line without its line end, `None` at the end of the file.
+    fn read_line(&mut self) -> Result<Option<String>, TruthError> {
+        self.buf.clear();
+        let n = self
+            .reader
+            .read_line(&mut self.buf)
+            .map_err(io_err(&self.path))?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.offset += n as u64;
+        self.line += 1;
+        let l = self.buf.trim_end_matches('\n').trim_end_matches('\r');
+        Ok(Some(l.to_string()))
+    }
+
+    /// The next data row (empty lines skipped) and its byte offset, `None` at the end.
+    fn next_row(&mut self) -> Result<Option<(Row<'_>, u64)>, TruthError> {
+        loop {
+            let start = self.offset;
+            let Some(l) = self.read_line()? else {
+                return Ok(None);
+            };
+            let line = self.line - 1;
+            if l.is_empty() {
+                continue;
+            }
+            let fields = split_csv(&l).map_err(|message| TruthError::Field {
+                path: self.path.clone(),
+                line,
+                column: 1,
+                name: self.names[0],
+                message,
+            })?;
+            if fields.len() != self.names.len() {
+                return Err(TruthError::FieldCount {
+                    path: self.path.clone(),
+                    line,
+                    expected: self.names.len(),
+                    found: fields.len(),
+                });
+            }
+            let row = Row {
+                path: &self.path,
+                line,
+                fields,
+                names: self.names,
+            };
+            return Ok(Some((row, start)));
+        }
+    }
+}
+
 /// Reads the rows of a CSV file whose header is `names`, or `alt` when given (the `sat`
 /// variant of a satellite file).
 fn read_rows(
@@ -372,81 +495,265 @@ fn read_rows(
     alt: Option<&'static [&'static str]>,
     mut f: impl FnMut(&Row) -> Result<(), TruthError>,
 ) -> Result<(), TruthError> {
-    let file = std::fs::File::open(path).map_err(io_err(path))?;
-    let reader = std::io::BufReader::new(file);
-    let mut lines = reader.lines();
-    let header = match lines.next() {
-        Some(l) => l.map_err(io_err(path))?,
-        None => String::new(),
-    };
-    let expected = names.join(",");
-    let names = match alt {
-        Some(a) if header.trim_end_matches('\r') == a.join(",") => a,
-        _ if header.trim_end_matches('\r') == expected => names,
-        _ => {
-            return Err(TruthError::Header {
-                path: path.to_path_buf(),
-                expected: match alt {
-                    Some(a) => format!("{expected} (or {})", a.join(",")),
-                    None => expected,
-                },
-                found: header,
-            })
-        }
-    };
-    for (i, l) in lines.enumerate() {
-        let l = l.map_err(io_err(path))?;
-        let l = l.trim_end_matches('\r');
-        let line = i + 2;
-        if l.is_empty() {
-            continue;
-        }
-        let fields = split_csv(l).map_err(|message| TruthError::Field {
-            path: path.to_path_buf(),
-            line,
-            column: 1,
-            name: names[0],
-            message,
-        })?;
-        if fields.len() != names.len() {
-            return Err(TruthError::FieldCount {
-                path: path.to_path_buf(),
-                line,
-                expected: names.len(),
-                found: fields.len(),
-            });
-        }
-        f(&Row {
-            path,
-            line,
-            fields,
-            names,
-        })?;
+    let mut r = RowReader::open(path, names, alt)?;
+    while let Some((row, _)) = r.next_row()? {
+        f(&row)?;
     }
     Ok(())
+}
+
+fn vehicle_sample(r: &Row) -> Result<TruthSample, TruthError> {
+    let lane = r.str(11);
+    Ok(TruthSample {
+        vehicle: r.str(0).to_string(),
+        time: r.time(1)?,
+        pos_m: [r.f64(3)?, r.f64(4)?, r.f64(5)?],
+        lat_lon_h: [r.f64(6)?, r.f64(7)?, r.f64(8)?],
+        vel_mps: [r.f64(9)?, r.f64(10)?],
+        lane: (!lane.is_empty()).then(|| lane.to_string()),
+        clock_bias_m: r.f64(12)?,
+        clock_drift_mps: r.f64(13)?,
+    })
+}
+
+fn common_bias_row(r: &Row) -> Result<TruthCommonBias, TruthError> {
+    Ok(TruthCommonBias {
+        time: r.time(0)?,
+        sat: r.sat(2)?,
+        common_m: r.f64(3)?,
+    })
+}
+
+/// The truth directory of `dir`: `dir/truth` when it holds the files, else `dir` itself.
+fn truth_dir(dir: &Path) -> PathBuf {
+    if dir.join("truth").join(VEHICLES_CSV).is_file() {
+        dir.join("truth")
+    } else {
+        dir.to_path_buf()
+    }
+}
+
+/// Where each vehicle's rows are in a truth directory's `vehicles.csv`, so that one vehicle's
+/// samples can be read in time order ([`TruthIndex::samples_of`]) without holding the file:
+/// what a run over a long trace needs, whose truth does not fit in memory. Holds a few numbers
+/// per vehicle.
+#[derive(Debug, Clone)]
+pub struct TruthIndex {
+    dir: PathBuf,
+    /// Per vehicle: its blocks of consecutive rows, (byte offset, line number).
+    blocks: std::collections::BTreeMap<String, Vec<(u64, usize)>>,
+    /// Per vehicle: the time of its latest sample.
+    last: std::collections::HashMap<String, GpsTime>,
+}
+
+impl TruthIndex {
+    /// Reads `vehicles.csv` of `dir` (the truth directory or a run directory containing
+    /// `truth/`) once, checking every row, and calls `f` with every sample in file order.
+    pub fn build(dir: &Path, mut f: impl FnMut(&TruthSample)) -> Result<TruthIndex, TruthError> {
+        let dir = truth_dir(dir);
+        let mut blocks: std::collections::BTreeMap<String, Vec<(u64, usize)>> = Default::default();
+        let mut r = RowReader::open(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, None)?;
+        let mut latest: std::collections::HashMap<String, GpsTime> = Default::default();
+        let mut last: Option<String> = None;
+        while let Some((row, offset)) = r.next_row()? {
+            let s = vehicle_sample(&row)?;
+            if last.as_deref() != Some(s.vehicle.as_str()) {
+                (blocks.entry(s.vehicle.clone()).or_default()).push((offset, row.line));
+                last = Some(s.vehicle.clone());
+            }
+            match latest.get_mut(&s.vehicle) {
+                Some(t) if s.time.diff_s(t) > 0.0 => *t = s.time,
+                Some(_) => {}
+                None => {
+                    latest.insert(s.vehicle.clone(), s.time);
+                }
+            }
+            f(&s);
+        }
+        Ok(TruthIndex {
+            dir,
+            blocks,
+            last: latest,
+        })
+    }
+
+    /// The truth directory.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// The vehicles with samples, sorted.
+    pub fn vehicles(&self) -> impl Iterator<Item = &str> {
+        self.blocks.keys().map(String::as_str)
+    }
+
+    /// One vehicle's samples in file order (time order, as [`write_truth`] writes them; a
+    /// sample earlier than the one before is an error at its line); none for an unknown
+    /// vehicle.
+    pub fn samples_of(&self, vehicle: &str) -> VehicleTruth {
+        VehicleTruth {
+            path: self.dir.join(VEHICLES_CSV),
+            vehicle: vehicle.to_string(),
+            blocks: self.blocks.get(vehicle).cloned().unwrap_or_default().into(),
+            reader: None,
+            last: None,
+        }
+    }
+
+    /// The time of the latest sample of `vehicle` (`None`: no sample).
+    pub fn last_time(&self, vehicle: &str) -> Option<GpsTime> {
+        self.last.get(vehicle).copied()
+    }
+
+    /// The common biases of `common_bias.csv`, in file order (time order, as [`write_truth`]
+    /// writes them: a row earlier than the one before is an error at its line).
+    pub fn common_bias(&self) -> Result<CommonBiasRows, TruthError> {
+        Ok(CommonBiasRows {
+            reader: RowReader::open(
+                &self.dir.join(COMMON_BIAS_CSV),
+                COMMON_HEADER,
+                Some(COMMON_HEADER_SAT),
+            )?,
+            last: None,
+        })
+    }
+
+    /// The common biases of `common_bias.csv`, in file order, handed to `f` until it returns
+    /// false.
+    pub fn common_bias_while(
+        &self,
+        mut f: impl FnMut(&TruthCommonBias) -> bool,
+    ) -> Result<(), TruthError> {
+        let mut r = RowReader::open(
+            &self.dir.join(COMMON_BIAS_CSV),
+            COMMON_HEADER,
+            Some(COMMON_HEADER_SAT),
+        )?;
+        while let Some((row, _)) = r.next_row()? {
+            if !f(&common_bias_row(&row)?) {
+                break;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The rows of `common_bias.csv` in time order ([`TruthIndex::common_bias`]).
+pub struct CommonBiasRows {
+    reader: RowReader,
+    last: Option<(GpsTime, usize)>,
+}
+
+impl Iterator for CommonBiasRows {
+    type Item = Result<TruthCommonBias, TruthError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        let mut step = || -> Result<Option<TruthCommonBias>, TruthError> {
+            let Some((row, _)) = self.reader.next_row()? else {
+                return Ok(None);
+            };
+            let c = common_bias_row(&row)?;
+            if let Some((prev, prev_line)) = self.last {
+                if c.time.diff_s(&prev) < 0.0 {
+                    return Err(row.err(
+                        1,
+                        format!(
+                            "a row earlier than the one on line {prev_line} (rows must be in \
+                             time order)"
+                        ),
+                    ));
+                }
+            }
+            self.last = Some((c.time, row.line));
+            Ok(Some(c))
+        };
+        step().transpose()
+    }
+}
+
+/// One vehicle's truth samples read from `vehicles.csv` ([`TruthIndex::samples_of`]).
+pub struct VehicleTruth {
+    path: PathBuf,
+    vehicle: String,
+    blocks: std::collections::VecDeque<(u64, usize)>,
+    reader: Option<RowReader>,
+    last: Option<(GpsTime, usize)>,
+}
+
+impl Iterator for VehicleTruth {
+    type Item = Result<TruthSample, TruthError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        let mut step = || -> Result<Option<TruthSample>, TruthError> {
+            loop {
+                if self.reader.is_none() {
+                    let Some((offset, line)) = self.blocks.pop_front() else {
+                        return Ok(None);
+                    };
+                    self.reader = Some(RowReader::open_at(
+                        &self.path,
+                        VEHICLES_HEADER,
+                        offset,
+                        line,
+                    )?);
+                }
+                let r = self.reader.as_mut().expect("opened above");
+                let row = match r.next_row()? {
+                    Some((row, _)) if row.str(0) == self.vehicle => row,
+                    _ => {
+                        self.reader = None;
+                        continue;
+                    }
+                };
+                let s = vehicle_sample(&row)?;
+                if let Some((prev, prev_line)) = self.last {
+                    if s.time.diff_s(&prev) < 0.0 {
+                        return Err(row.err(
+                            2,
+                            format!(
+                                "vehicle {:?}: a sample earlier than the one on line \
+                                 {prev_line} (each vehicle's samples must be in time order)",
+                                self.vehicle
+                            ),
+                        ));
+                    }
+                }
+                self.last = Some((s.time, row.line));
+                return Ok(Some(s));
+            }
+        };
+        step().transpose()
+    }
+}
+
+/// Checks every row of a truth directory's `multipath.csv` (without keeping them).
+pub fn check_multipath(dir: &Path) -> Result<(), TruthError> {
+    let dir = truth_dir(dir);
+    read_rows(
+        &dir.join(MULTIPATH_CSV),
+        MULTIPATH_HEADER,
+        Some(MULTIPATH_HEADER_SAT),
+        |r| {
+            multipath_row(r)?;
+            Ok(())
+        },
+    )
+}
+
+fn multipath_row(r: &Row) -> Result<TruthMultipath, TruthError> {
+    Ok(TruthMultipath {
+        vehicle: r.str(0).to_string(),
+        time: r.time(1)?,
+        sat: r.sat(3)?,
+        multipath_m: r.f64(4)?,
+    })
 }
 
 /// Reads the truth written by [`write_truth`]. `dir` is the truth directory itself or a run
 /// directory containing `truth/`.
 pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
-    let dir = if dir.join("truth").join(VEHICLES_CSV).is_file() {
-        dir.join("truth")
-    } else {
-        dir.to_path_buf()
-    };
+    let dir = truth_dir(dir);
     let mut truth = Truth::default();
     read_rows(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, None, |r| {
-        let lane = r.str(11);
-        truth.samples.push(TruthSample {
-            vehicle: r.str(0).to_string(),
-            time: r.time(1)?,
-            pos_m: [r.f64(3)?, r.f64(4)?, r.f64(5)?],
-            lat_lon_h: [r.f64(6)?, r.f64(7)?, r.f64(8)?],
-            vel_mps: [r.f64(9)?, r.f64(10)?],
-            lane: (!lane.is_empty()).then(|| lane.to_string()),
-            clock_bias_m: r.f64(12)?,
-            clock_drift_mps: r.f64(13)?,
-        });
+        truth.samples.push(vehicle_sample(r)?);
         Ok(())
     })?;
     read_rows(
@@ -454,11 +761,7 @@ pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
         COMMON_HEADER,
         Some(COMMON_HEADER_SAT),
         |r| {
-            truth.common_bias.push(TruthCommonBias {
-                time: r.time(0)?,
-                sat: r.sat(2)?,
-                common_m: r.f64(3)?,
-            });
+            truth.common_bias.push(common_bias_row(r)?);
             Ok(())
         },
     )?;
@@ -467,12 +770,7 @@ pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
         MULTIPATH_HEADER,
         Some(MULTIPATH_HEADER_SAT),
         |r| {
-            truth.multipath.push(TruthMultipath {
-                vehicle: r.str(0).to_string(),
-                time: r.time(1)?,
-                sat: r.sat(3)?,
-                multipath_m: r.f64(4)?,
-            });
+            truth.multipath.push(multipath_row(r)?);
             Ok(())
         },
     )?;
@@ -598,5 +896,60 @@ mod tests {
         std::fs::write(&p, "gps_week,gps_tow_s,prn,common_m\n2312,1.0,7\n").unwrap();
         let e = read_truth(dir.path()).unwrap_err().to_string();
         assert!(e.contains(":2: expected 4 fields, found 3"), "{e}");
+    }
+
+    /// The index reads each vehicle's samples back as the whole reading has them, also when a
+    /// vehicle's rows come in several blocks, and refuses a vehicle's sample earlier than the
+    /// one before it, naming its line.
+    #[test]
+    fn index_reads_each_vehicle_as_the_whole_reading() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut t = sample_truth();
+        let base = t.samples.clone();
+        for k in 1..4 {
+            for s in &base {
+                let mut s = s.clone();
+                s.time = s.time.add_s(k as f64);
+                t.samples.push(s);
+            }
+        }
+        write_truth(dir.path(), &t).unwrap();
+        let whole = read_truth(dir.path()).unwrap();
+        let mut seen = 0;
+        let index = TruthIndex::build(dir.path(), |_| seen += 1).unwrap();
+        assert_eq!(seen, whole.samples.len());
+        let vehicles: Vec<&str> = index.vehicles().collect();
+        assert_eq!(vehicles, ["v\"1", "veh,0"]);
+        for v in vehicles {
+            let want: Vec<TruthSample> = (whole.samples.iter())
+                .filter(|s| s.vehicle == v)
+                .cloned()
+                .collect();
+            let got: Vec<TruthSample> = index.samples_of(v).map(Result::unwrap).collect();
+            assert_eq!(got, want, "{v}");
+            assert_eq!(got.len(), 4);
+        }
+        assert_eq!(index.samples_of("nobody").count(), 0);
+        let mut biases = Vec::new();
+        index
+            .common_bias_while(|c| {
+                biases.push(*c);
+                true
+            })
+            .unwrap();
+        assert_eq!(biases, whole.common_bias);
+        // Samples of one vehicle out of time order: an error at the later row's line.
+        t.samples.swap(0, 2);
+        write_truth(dir.path(), &t).unwrap();
+        let index = TruthIndex::build(dir.path(), |_| {}).unwrap();
+        let err = index
+            .samples_of("veh,0")
+            .find_map(Result::err)
+            .expect("out of order");
+        assert!(err.to_string().contains(":4: column 3"), "{err}");
+        assert!(
+            err.to_string().contains("earlier than the one on line 2"),
+            "{err}"
+        );
     }
 }

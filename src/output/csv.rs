@@ -167,52 +167,111 @@ pub fn format_estimates_csv<W: Write>(
 ) -> std::io::Result<()> {
     writeln!(w, "{ESTIMATES_CSV_HEADER}")?;
     for e in estimates {
-        let geo = match proj {
-            Some(p) if e.pos_m.iter().all(|v| v.is_finite()) => {
-                let g = p.net_to_geodetic(e.pos_m);
-                format!(
-                    "{},{},{}",
-                    fixed(g.lat_deg(), DEGREE_DECIMALS),
-                    fixed(g.lon_deg(), DEGREE_DECIMALS),
-                    fixed(g.height_m, METRE_DECIMALS)
-                )
-            }
-            _ => ",,".to_string(),
-        };
-        let c = e.cov_xy_m2.map(|v| significant(v, COVARIANCE_DIGITS));
-        let m = |v: f64| fixed(v, METRE_DECIMALS);
-        writeln!(
-            w,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            quote(&e.vehicle),
-            e.time.week,
-            e.time.tow_s,
-            utc_seconds_text(&e.time),
-            m(e.pos_m[0]),
-            m(e.pos_m[1]),
-            m(e.pos_m[2]),
-            geo,
-            m(e.vel_mps[0]),
-            m(e.vel_mps[1]),
-            m(e.clock_bias_m),
-            m(e.clock_drift_mps),
-            c[0],
-            c[1],
-            c[2],
-            c[3],
-            quote(e.lane.as_deref().unwrap_or("")),
-            e.diag.used_sats,
-            fixed(e.diag.rejected_sats, REJECTED_DECIMALS),
-            e.diag
-                .effective_sample_size
-                .map(|v| fixed(v, ESS_DECIMALS))
-                .unwrap_or_default(),
-            e.diag.reseeded,
-            e.diag.uses_truth,
-            prn_list(&e.diag.excluded_prns)
-        )?;
+        format_estimate_row(w, e, proj)?;
     }
     Ok(())
+}
+
+/// Writes one row of `estimates.csv`.
+pub fn format_estimate_row<W: Write>(
+    w: &mut W,
+    e: &VehicleEstimate,
+    proj: Option<&NetProjection>,
+) -> std::io::Result<()> {
+    let geo = match proj {
+        Some(p) if e.pos_m.iter().all(|v| v.is_finite()) => {
+            let g = p.net_to_geodetic(e.pos_m);
+            format!(
+                "{},{},{}",
+                fixed(g.lat_deg(), DEGREE_DECIMALS),
+                fixed(g.lon_deg(), DEGREE_DECIMALS),
+                fixed(g.height_m, METRE_DECIMALS)
+            )
+        }
+        _ => ",,".to_string(),
+    };
+    let c = e.cov_xy_m2.map(|v| significant(v, COVARIANCE_DIGITS));
+    let m = |v: f64| fixed(v, METRE_DECIMALS);
+    writeln!(
+        w,
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        quote(&e.vehicle),
+        e.time.week,
+        e.time.tow_s,
+        utc_seconds_text(&e.time),
+        m(e.pos_m[0]),
+        m(e.pos_m[1]),
+        m(e.pos_m[2]),
+        geo,
+        m(e.vel_mps[0]),
+        m(e.vel_mps[1]),
+        m(e.clock_bias_m),
+        m(e.clock_drift_mps),
+        c[0],
+        c[1],
+        c[2],
+        c[3],
+        quote(e.lane.as_deref().unwrap_or("")),
+        e.diag.used_sats,
+        fixed(e.diag.rejected_sats, REJECTED_DECIMALS),
+        e.diag
+            .effective_sample_size
+            .map(|v| fixed(v, ESS_DECIMALS))
+            .unwrap_or_default(),
+        e.diag.reseeded,
+        e.diag.uses_truth,
+        prn_list(&e.diag.excluded_prns)
+    )
+}
+
+/// The refusal of a non-finite estimate for the table `path` (a table with NaN in it would
+/// score as garbage later).
+pub(crate) fn check_estimate_finite(path: &Path, e: &VehicleEstimate) -> Result<(), OutputError> {
+    let finite = e
+        .pos_m
+        .iter()
+        .chain(e.vel_mps.iter())
+        .chain(e.cov_xy_m2.iter())
+        .chain([e.clock_bias_m, e.clock_drift_mps, e.diag.rejected_sats].iter())
+        .all(|v| v.is_finite())
+        && e.diag.effective_sample_size.is_none_or(f64::is_finite);
+    if finite {
+        return Ok(());
+    }
+    Err(OutputError::NonFinite {
+        path: path.to_path_buf(),
+        vehicle: e.vehicle.clone(),
+        week: e.time.week,
+        tow_s: e.time.tow_s,
+        what: "an estimate value",
+    })
+}
+
+/// The refusal of a non-finite common bias for the table `path`.
+pub(crate) fn check_bias_finite(path: &Path, b: &CommonBiasEstimate) -> Result<(), OutputError> {
+    if b.bias_m.is_finite() && b.sigma_m.is_finite() {
+        return Ok(());
+    }
+    Err(OutputError::NonFinite {
+        path: path.to_path_buf(),
+        vehicle: "common bias".into(),
+        week: b.time.week,
+        tow_s: b.time.tow_s,
+        what: "bias or sigma",
+    })
+}
+
+/// Writes one row of `common_bias.csv`.
+pub fn format_common_bias_row<W: Write>(w: &mut W, b: &CommonBiasEstimate) -> std::io::Result<()> {
+    writeln!(
+        w,
+        "{},{},{},{},{}",
+        b.time.week,
+        b.time.tow_s,
+        b.prn,
+        fixed(b.bias_m, METRE_DECIMALS),
+        fixed(b.sigma_m, METRE_DECIMALS)
+    )
 }
 
 /// Writes `estimates.csv` atomically. Non-finite values are refused (a table with NaN in it
@@ -223,23 +282,7 @@ pub fn write_estimates_csv(
     proj: Option<&NetProjection>,
 ) -> Result<(), OutputError> {
     for e in estimates {
-        let finite = e
-            .pos_m
-            .iter()
-            .chain(e.vel_mps.iter())
-            .chain(e.cov_xy_m2.iter())
-            .chain([e.clock_bias_m, e.clock_drift_mps, e.diag.rejected_sats].iter())
-            .all(|v| v.is_finite())
-            && e.diag.effective_sample_size.is_none_or(f64::is_finite);
-        if !finite {
-            return Err(OutputError::NonFinite {
-                path: path.to_path_buf(),
-                vehicle: e.vehicle.clone(),
-                week: e.time.week,
-                tow_s: e.time.tow_s,
-                what: "an estimate value",
-            });
-        }
+        check_estimate_finite(path, e)?;
     }
     let io = |source| OutputError::Io {
         path: path.to_path_buf(),
@@ -256,17 +299,8 @@ pub fn write_common_bias_csv(
     path: &Path,
     biases: &[CommonBiasEstimate],
 ) -> Result<(), OutputError> {
-    if let Some(b) = biases
-        .iter()
-        .find(|b| !(b.bias_m.is_finite() && b.sigma_m.is_finite()))
-    {
-        return Err(OutputError::NonFinite {
-            path: path.to_path_buf(),
-            vehicle: "common bias".into(),
-            week: b.time.week,
-            tow_s: b.time.tow_s,
-            what: "bias or sigma",
-        });
+    for b in biases {
+        check_bias_finite(path, b)?;
     }
     let io = |source| OutputError::Io {
         path: path.to_path_buf(),
@@ -277,15 +311,7 @@ pub fn write_common_bias_csv(
     (|| -> std::io::Result<()> {
         writeln!(f, "{COMMON_BIAS_CSV_HEADER}")?;
         for b in biases {
-            writeln!(
-                f,
-                "{},{},{},{},{}",
-                b.time.week,
-                b.time.tow_s,
-                b.prn,
-                fixed(b.bias_m, METRE_DECIMALS),
-                fixed(b.sigma_m, METRE_DECIMALS)
-            )?;
+            format_common_bias_row(&mut f, b)?;
         }
         Ok(())
     })()
@@ -320,68 +346,108 @@ fn split_csv(line: &str) -> Result<Vec<String>, &'static str> {
 }
 
 /// A parsed table: column index by name, rows with their line numbers.
-struct Table {
+/// A CSV table read row by row: the header's columns by name, then one row at a time.
+struct TableReader {
+    path: std::path::PathBuf,
+    lines: std::iter::Enumerate<std::io::Lines<Box<dyn std::io::BufRead>>>,
     columns: HashMap<String, usize>,
-    rows: Vec<(usize, Vec<String>)>,
+    width: usize,
 }
 
-fn read_table(path: &Path, required: &str) -> Result<Table, OutputError> {
-    let io = |source| OutputError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let reader = crate::util::open_maybe_gz(path).map_err(io)?;
-    let parse = |line: usize, column: &str, message: String| OutputError::Parse {
-        path: path.to_path_buf(),
-        line,
-        column: column.to_string(),
-        message,
-    };
-    let mut lines = reader.lines().enumerate();
-    let header = match lines.next() {
-        Some((_, l)) => l.map_err(io)?,
-        None => {
-            return Err(parse(
-                1,
-                "header",
-                format!("empty file, expected `{required}`"),
-            ))
+impl TableReader {
+    /// Opens `path` (`.gz` accepted) and checks that its header has the `required` columns.
+    fn open(path: &Path, required: &str) -> Result<TableReader, OutputError> {
+        let io = |source| OutputError::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let reader = crate::util::open_maybe_gz(path).map_err(io)?;
+        let parse = |line: usize, column: &str, message: String| OutputError::Parse {
+            path: path.to_path_buf(),
+            line,
+            column: column.to_string(),
+            message,
+        };
+        let mut lines = reader.lines().enumerate();
+        let header = match lines.next() {
+            Some((_, l)) => l.map_err(io)?,
+            None => {
+                return Err(parse(
+                    1,
+                    "header",
+                    format!("empty file, expected `{required}`"),
+                ))
+            }
+        };
+        let names = split_csv(header.trim_end_matches('\r'))
+            .map_err(|m| parse(1, "header", m.to_string()))?;
+        let columns: HashMap<String, usize> = names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.clone(), i))
+            .collect();
+        for need in required.split(',') {
+            if !columns.contains_key(need) {
+                return Err(parse(
+                    1,
+                    need,
+                    format!("missing column; expected header `{required}`"),
+                ));
+            }
         }
-    };
-    let names =
-        split_csv(header.trim_end_matches('\r')).map_err(|m| parse(1, "header", m.to_string()))?;
-    let columns: HashMap<String, usize> = names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (n.clone(), i))
-        .collect();
-    for need in required.split(',') {
-        if !columns.contains_key(need) {
-            return Err(parse(
-                1,
-                need,
-                format!("missing column; expected header `{required}`"),
-            ));
-        }
+        Ok(TableReader {
+            path: path.to_path_buf(),
+            lines,
+            columns,
+            width: names.len(),
+        })
     }
-    let mut rows = Vec::new();
-    for (i, l) in lines {
-        let l = l.map_err(io)?;
-        let l = l.trim_end_matches('\r');
-        if l.is_empty() {
-            continue;
+
+    /// The next row: (line number, fields); `None` at the end.
+    fn next_row(&mut self) -> Result<Option<(usize, Vec<String>)>, OutputError> {
+        let parse = |line: usize, message: String| OutputError::Parse {
+            path: self.path.clone(),
+            line,
+            column: "row".to_string(),
+            message,
+        };
+        for (i, l) in self.lines.by_ref() {
+            let l = l.map_err(|source| OutputError::Io {
+                path: self.path.clone(),
+                source,
+            })?;
+            let l = l.trim_end_matches('\r');
+            if l.is_empty() {
+                continue;
+            }
+            let fields = split_csv(l).map_err(|m| parse(i + 1, m.to_string()))?;
+            if fields.len() != self.width {
+                return Err(parse(
+                    i + 1,
+                    format!("{} fields, expected {}", fields.len(), self.width),
+                ));
+            }
+            return Ok(Some((i + 1, fields)));
         }
-        let fields = split_csv(l).map_err(|m| parse(i + 1, "row", m.to_string()))?;
-        if fields.len() != names.len() {
-            return Err(parse(
-                i + 1,
-                "row",
-                format!("{} fields, expected {}", fields.len(), names.len()),
-            ));
-        }
-        rows.push((i + 1, fields));
+        Ok(None)
     }
-    Ok(Table { columns, rows })
+
+    /// The next row, parsed by `f`.
+    fn next_with<T>(
+        &mut self,
+        f: impl Fn(&Row) -> Result<T, OutputError>,
+    ) -> Result<Option<(usize, T)>, OutputError> {
+        let Some((line, fields)) = self.next_row()? else {
+            return Ok(None);
+        };
+        let r = Row {
+            path: &self.path,
+            line,
+            fields: &fields,
+            columns: &self.columns,
+        };
+        Ok(Some((line, f(&r)?)))
+    }
 }
 
 struct Row<'a> {
@@ -433,77 +499,133 @@ impl Row<'_> {
     }
 }
 
+const ESTIMATES_NEED: &str = "vehicle,gps_week,gps_tow_s,x_m,y_m,z_m,vel_east_mps,vel_north_mps,clock_bias_m,clock_drift_mps,cov_xx_m2,cov_xy_m2,cov_yx_m2,cov_yy_m2,lane,used_sats,rejected_sats,effective_sample_size,reseeded,uses_truth";
+
+fn estimate_row(r: &Row) -> Result<VehicleEstimate, OutputError> {
+    let lane = r.text("lane");
+    Ok(VehicleEstimate {
+        vehicle: r.text("vehicle").to_string(),
+        time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
+        pos_m: [r.f64("x_m")?, r.f64("y_m")?, r.f64("z_m")?],
+        vel_mps: [r.f64("vel_east_mps")?, r.f64("vel_north_mps")?],
+        clock_bias_m: r.f64("clock_bias_m")?,
+        clock_drift_mps: r.f64("clock_drift_mps")?,
+        cov_xy_m2: [
+            r.f64("cov_xx_m2")?,
+            r.f64("cov_xy_m2")?,
+            r.f64("cov_yx_m2")?,
+            r.f64("cov_yy_m2")?,
+        ],
+        lane: (!lane.is_empty()).then(|| lane.to_string()),
+        diag: Diagnostics {
+            used_sats: r.num("used_sats", "a count")?,
+            rejected_sats: r.f64("rejected_sats")?,
+            effective_sample_size: r.opt_f64("effective_sample_size")?,
+            reseeded: r.bool("reseeded")?,
+            uses_truth: r.bool("uses_truth")?,
+            excluded_prns: match r.columns.contains_key("excluded") {
+                false => Vec::new(),
+                true => parse_prn_list(r.text("excluded")).ok_or_else(|| {
+                    r.err(
+                        "excluded",
+                        format!(
+                            "{:?} is not a list of GPS satellites (G05 G12)",
+                            r.text("excluded")
+                        ),
+                    )
+                })?,
+            },
+        },
+    })
+}
+
+fn common_bias_row(r: &Row) -> Result<CommonBiasEstimate, OutputError> {
+    Ok(CommonBiasEstimate {
+        time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
+        prn: r.num("prn", "a PRN (1-255)")?,
+        bias_m: r.f64("bias_m")?,
+        sigma_m: r.f64("sigma_m")?,
+    })
+}
+
 /// Reads an `estimates.csv` (columns found by name; `.gz` accepted; `excluded` may be absent,
 /// as in tables written before it existed).
 pub fn read_estimates_csv(path: &Path) -> Result<Vec<VehicleEstimate>, OutputError> {
-    const NEED: &str = "vehicle,gps_week,gps_tow_s,x_m,y_m,z_m,vel_east_mps,vel_north_mps,clock_bias_m,clock_drift_mps,cov_xx_m2,cov_xy_m2,cov_yx_m2,cov_yy_m2,lane,used_sats,rejected_sats,effective_sample_size,reseeded,uses_truth";
-    let table = read_table(path, NEED)?;
-    let mut out = Vec::with_capacity(table.rows.len());
-    for (line, fields) in &table.rows {
-        let r = Row {
-            path,
-            line: *line,
-            fields,
-            columns: &table.columns,
-        };
-        let lane = r.text("lane");
-        out.push(VehicleEstimate {
-            vehicle: r.text("vehicle").to_string(),
-            time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
-            pos_m: [r.f64("x_m")?, r.f64("y_m")?, r.f64("z_m")?],
-            vel_mps: [r.f64("vel_east_mps")?, r.f64("vel_north_mps")?],
-            clock_bias_m: r.f64("clock_bias_m")?,
-            clock_drift_mps: r.f64("clock_drift_mps")?,
-            cov_xy_m2: [
-                r.f64("cov_xx_m2")?,
-                r.f64("cov_xy_m2")?,
-                r.f64("cov_yx_m2")?,
-                r.f64("cov_yy_m2")?,
-            ],
-            lane: (!lane.is_empty()).then(|| lane.to_string()),
-            diag: Diagnostics {
-                used_sats: r.num("used_sats", "a count")?,
-                rejected_sats: r.f64("rejected_sats")?,
-                effective_sample_size: r.opt_f64("effective_sample_size")?,
-                reseeded: r.bool("reseeded")?,
-                uses_truth: r.bool("uses_truth")?,
-                excluded_prns: match table.columns.contains_key("excluded") {
-                    false => Vec::new(),
-                    true => parse_prn_list(r.text("excluded")).ok_or_else(|| {
-                        r.err(
-                            "excluded",
-                            format!(
-                                "{:?} is not a list of GPS satellites (G05 G12)",
-                                r.text("excluded")
-                            ),
-                        )
-                    })?,
-                },
-            },
-        });
+    let mut t = TableReader::open(path, ESTIMATES_NEED)?;
+    let mut out = Vec::new();
+    while let Some((_, e)) = t.next_with(estimate_row)? {
+        out.push(e);
     }
     Ok(out)
 }
 
 /// Reads a `common_bias.csv` (`.gz` accepted).
 pub fn read_common_bias_csv(path: &Path) -> Result<Vec<CommonBiasEstimate>, OutputError> {
-    let table = read_table(path, COMMON_BIAS_CSV_HEADER)?;
-    let mut out = Vec::with_capacity(table.rows.len());
-    for (line, fields) in &table.rows {
-        let r = Row {
-            path,
-            line: *line,
-            fields,
-            columns: &table.columns,
-        };
-        out.push(CommonBiasEstimate {
-            time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
-            prn: r.num("prn", "a PRN (1-255)")?,
-            bias_m: r.f64("bias_m")?,
-            sigma_m: r.f64("sigma_m")?,
-        });
+    let mut t = TableReader::open(path, COMMON_BIAS_CSV_HEADER)?;
+    let mut out = Vec::new();
+    while let Some((_, b)) = t.next_with(common_bias_row)? {
+        out.push(b);
     }
     Ok(out)
+}
+
+/// The rows of an `estimates.csv` or a `common_bias.csv` one at a time, in time order (as
+/// `coopnav run` writes them; a row earlier than the one before is an error at its line):
+/// what scoring reads, whatever the run's length.
+pub struct TimeOrderedRows<T> {
+    table: TableReader,
+    parse: fn(&Row) -> Result<T, OutputError>,
+    time_of: fn(&T) -> GpsTime,
+    last: Option<(GpsTime, usize)>,
+}
+
+/// [`TimeOrderedRows`] of an `estimates.csv`.
+pub fn estimates_csv_rows(path: &Path) -> Result<TimeOrderedRows<VehicleEstimate>, OutputError> {
+    Ok(TimeOrderedRows {
+        table: TableReader::open(path, ESTIMATES_NEED)?,
+        parse: estimate_row,
+        time_of: |e| e.time,
+        last: None,
+    })
+}
+
+/// [`TimeOrderedRows`] of a `common_bias.csv`.
+pub fn common_bias_csv_rows(
+    path: &Path,
+) -> Result<TimeOrderedRows<CommonBiasEstimate>, OutputError> {
+    Ok(TimeOrderedRows {
+        table: TableReader::open(path, COMMON_BIAS_CSV_HEADER)?,
+        parse: common_bias_row,
+        time_of: |b| b.time,
+        last: None,
+    })
+}
+
+impl<T> Iterator for TimeOrderedRows<T> {
+    type Item = Result<T, OutputError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        let (line, item) = match self.table.next_with(self.parse) {
+            Ok(Some(x)) => x,
+            Ok(None) => return None,
+            Err(e) => return Some(Err(e)),
+        };
+        let t = (self.time_of)(&item);
+        if let Some((prev, prev_line)) = self.last {
+            if t.diff_s(&prev) < 0.0 {
+                return Some(Err(OutputError::Parse {
+                    path: self.table.path.clone(),
+                    line,
+                    column: "gps_tow_s".into(),
+                    message: format!(
+                        "a row earlier than the one on line {prev_line} (rows must be in time \
+                         order, as coopnav run writes them)"
+                    ),
+                }));
+            }
+        }
+        self.last = Some((t, line));
+        Some(Ok(item))
+    }
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ pub mod csv;
 pub mod mcap;
 pub mod results;
 pub mod schemas;
+pub mod sink;
 pub mod tum;
 
 pub use self::csv::{
@@ -17,10 +18,12 @@ pub use self::csv::{
 };
 pub use self::mcap::{VehicleMcapWriter, FIX_VERTICAL_VARIANCE_M2, MAP_FRAME};
 pub use self::results::{
-    fault_exclusions, read_method_results, read_run_info, vehicle_file_stem, write_method_results,
-    Collector, FaultExclusions, MethodOutput, MethodResults, OutputKind, OutputSet, RunInfo,
+    add_fault_exclusions, fault_exclusions, read_method_results, read_run_info, vehicle_file_stem,
+    write_method_results, write_run_info, Collector, FaultExclusions, MethodOutput, MethodResults,
+    OutputKind, OutputSet, RunInfo,
 };
-pub use self::tum::{tum_from_estimates, tum_from_truth, write_tum, TumPose};
+pub use self::sink::{CsvSink, McapSink, ResultsWriter, Sink, TruthSource, TumSink};
+pub use self::tum::{tum_from_estimates, tum_from_truth, write_tum, TumPose, TumWriter};
 
 /// Errors writing or reading output files.
 #[derive(Debug, thiserror::Error)]
@@ -65,6 +68,9 @@ pub enum OutputError {
         /// The record's vehicle.
         got: String,
     },
+    /// The run's truth could not be read.
+    #[error(transparent)]
+    Truth(#[from] crate::gnss::truth::TruthError),
     /// A table could not be parsed.
     #[error("{}:{line}: column {column:?}: {message}", path.display())]
     Parse {

@@ -18,8 +18,8 @@
 //! Vehicle ids are used in file names with every character outside `[A-Za-z0-9._-]` replaced
 //! by `_`.
 use super::{
-    read_common_bias_csv, read_estimates_csv, tum_from_estimates, tum_from_truth,
-    write_common_bias_csv, write_estimates_csv, write_tum, OutputError, VehicleMcapWriter,
+    read_common_bias_csv, read_estimates_csv, write_common_bias_csv, write_estimates_csv,
+    OutputError,
 };
 use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::NetProjection;
@@ -178,12 +178,20 @@ pub struct FaultExclusions {
 pub fn fault_exclusions(estimates: &[VehicleEstimate]) -> BTreeMap<String, FaultExclusions> {
     let mut out: BTreeMap<String, FaultExclusions> = BTreeMap::new();
     for e in estimates {
-        let n = e.diag.excluded_prns.len();
-        let v = out.entry(e.vehicle.clone()).or_default();
-        v.epochs += usize::from(n > 0);
-        v.satellites += n;
+        add_fault_exclusions(&mut out, e);
     }
     out
+}
+
+/// Adds one estimate to the fault exclusions of [`fault_exclusions`].
+pub fn add_fault_exclusions(out: &mut BTreeMap<String, FaultExclusions>, e: &VehicleEstimate) {
+    let n = e.diag.excluded_prns.len();
+    if !out.contains_key(&e.vehicle) {
+        out.insert(e.vehicle.clone(), FaultExclusions::default());
+    }
+    let v = out.get_mut(&e.vehicle).expect("inserted above");
+    v.epochs += usize::from(n > 0);
+    v.satellites += n;
 }
 
 /// A method's results read back from its directory.
@@ -264,77 +272,34 @@ pub fn write_method_results(
         written.push(p);
     }
 
-    let mut by_vehicle: BTreeMap<&str, Vec<&VehicleEstimate>> = BTreeMap::new();
-    for e in estimates {
-        by_vehicle.entry(&e.vehicle).or_default().push(e);
+    // The per-vehicle files through the streaming writers, one call per run of estimates at
+    // one time, with the common biases of that time.
+    let mut by_time: std::collections::HashMap<(i32, u64), Vec<CommonBiasEstimate>> =
+        Default::default();
+    for b in common_bias {
+        (by_time
+            .entry((b.time.week, b.time.tow_s.to_bits()))
+            .or_default())
+        .push(*b);
     }
-    let mut stems: BTreeMap<String, &str> = BTreeMap::new();
-    for v in by_vehicle.keys() {
-        if let Some(other) = stems.insert(vehicle_file_stem(v), v) {
-            return Err(OutputError::Parse {
-                path: dir.to_path_buf(),
-                line: 0,
-                column: "vehicle".into(),
-                message: format!("vehicles {other:?} and {v:?} map to the same file name"),
-            });
-        }
+    let truth_source = truth.map(|t| t as &dyn super::TruthSource);
+    let mut w = super::ResultsWriter::per_vehicle(dir, map, proj, truth_source, outputs);
+    let mut i = 0;
+    while i < estimates.len() {
+        let t = estimates[i].time;
+        let n = estimates[i..].iter().take_while(|e| e.time == t).count();
+        let b = by_time.get(&(t.week, t.tow_s.to_bits()));
+        w.epoch(&estimates[i..i + n], b.map_or(&[][..], Vec::as_slice))?;
+        i += n;
     }
-    let order =
-        |a: &crate::frames::GpsTime, b: &crate::frames::GpsTime| a.diff_s(b).total_cmp(&0.0);
-    let mut biases: Vec<&CommonBiasEstimate> = common_bias.iter().collect();
-    biases.sort_by(|a, b| order(&a.time, &b.time).then(a.prn.cmp(&b.prn)));
-    for (vehicle, mut ests) in by_vehicle {
-        ests.sort_by(|a, b| order(&a.time, &b.time));
-        let stem = vehicle_file_stem(vehicle);
-        let mut truths: Vec<_> = truth
-            .map(|t| t.samples.iter().filter(|s| s.vehicle == vehicle).collect())
-            .unwrap_or_default();
-        truths.sort_by(|a, b| order(&a.time, &b.time));
+    written.extend(w.finish()?);
+    written.push(write_run_info(dir, info)?);
+    Ok(written)
+}
 
-        if outputs.has(OutputKind::Mcap) {
-            let path = dir.join(format!("{stem}.mcap"));
-            let mut w = VehicleMcapWriter::create(&path, vehicle, map, proj)?;
-            let (mut ti, mut bi) = (0, 0);
-            for e in &ests {
-                while ti < truths.len() && order(&truths[ti].time, &e.time).is_le() {
-                    w.write_truth(truths[ti])?;
-                    ti += 1;
-                }
-                while bi < biases.len() && order(&biases[bi].time, &e.time).is_lt() {
-                    bi += 1;
-                }
-                let start = bi;
-                while bi < biases.len() && biases[bi].time == e.time {
-                    bi += 1;
-                }
-                w.write_estimate(e)?;
-                if bi > start {
-                    let epoch: Vec<CommonBiasEstimate> =
-                        biases[start..bi].iter().map(|b| **b).collect();
-                    w.write_common_bias(&epoch)?;
-                }
-            }
-            for s in &truths[ti..] {
-                w.write_truth(s)?;
-            }
-            let layout = w.foxglove_layout();
-            written.push(w.finish()?);
-            written.push(super::mcap::write_foxglove_layout(
-                &dir.join(super::mcap::foxglove_layout_name(&stem)),
-                &layout,
-            )?);
-        }
-        if outputs.has(OutputKind::Tum) {
-            let p = dir.join(format!("{stem}.tum"));
-            write_tum(&p, &tum_from_estimates(ests.iter().copied(), map))?;
-            written.push(p);
-            if !truths.is_empty() {
-                let p = dir.join(format!("{stem}.truth.tum"));
-                write_tum(&p, &tum_from_truth(truths.iter().copied(), map))?;
-                written.push(p);
-            }
-        }
-    }
+/// Writes `run.json` into `dir` (atomically): the mark of a complete results directory,
+/// written last.
+pub fn write_run_info(dir: &Path, info: &RunInfo) -> Result<PathBuf, OutputError> {
     let p = dir.join("run.json");
     let mut json = serde_json::to_vec_pretty(info).expect("run info serialises");
     json.push(b'\n');
@@ -342,8 +307,7 @@ pub fn write_method_results(
         path: p.clone(),
         source,
     })?;
-    written.push(p);
-    Ok(written)
+    Ok(p)
 }
 
 /// Reads only `run.json` of a method's results directory (method, run, configuration).

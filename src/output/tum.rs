@@ -66,36 +66,46 @@ pub fn tum_from_truth<'a>(
 /// Formats poses as TUM lines into any writer.
 pub fn format_tum<W: Write>(w: &mut W, poses: &[TumPose]) -> std::io::Result<()> {
     for p in poses {
-        let q = yaw_quaternion(p.yaw_rad);
-        writeln!(
-            w,
-            "{} {} {} {} {} {} {} {}",
-            super::csv::utc_seconds_text(&p.time),
-            p.pos_m[0],
-            p.pos_m[1],
-            p.pos_m[2],
-            q[0],
-            q[1],
-            q[2],
-            q[3]
-        )?;
+        format_tum_pose(w, p)?;
     }
     Ok(())
 }
 
+/// Formats one pose as a TUM line.
+pub fn format_tum_pose<W: Write>(w: &mut W, p: &TumPose) -> std::io::Result<()> {
+    let q = yaw_quaternion(p.yaw_rad);
+    writeln!(
+        w,
+        "{} {} {} {} {} {} {} {}",
+        super::csv::utc_seconds_text(&p.time),
+        p.pos_m[0],
+        p.pos_m[1],
+        p.pos_m[2],
+        q[0],
+        q[1],
+        q[2],
+        q[3]
+    )
+}
+
+/// The refusal of a non-finite pose for the file `path`.
+pub(crate) fn check_pose_finite(path: &Path, p: &TumPose) -> Result<(), OutputError> {
+    if p.pos_m.iter().all(|v| v.is_finite()) && p.yaw_rad.is_finite() {
+        return Ok(());
+    }
+    Err(OutputError::NonFinite {
+        path: path.to_path_buf(),
+        vehicle: String::new(),
+        week: p.time.week,
+        tow_s: p.time.tow_s,
+        what: "pose",
+    })
+}
+
 /// Writes a TUM file atomically; non-finite values are refused.
 pub fn write_tum(path: &Path, poses: &[TumPose]) -> Result<(), OutputError> {
-    if let Some(p) = poses
-        .iter()
-        .find(|p| !(p.pos_m.iter().all(|v| v.is_finite()) && p.yaw_rad.is_finite()))
-    {
-        return Err(OutputError::NonFinite {
-            path: path.to_path_buf(),
-            vehicle: String::new(),
-            week: p.time.week,
-            tow_s: p.time.tow_s,
-            what: "pose",
-        });
+    for p in poses {
+        check_pose_finite(path, p)?;
     }
     let io = |source| OutputError::Io {
         path: path.to_path_buf(),
@@ -105,6 +115,59 @@ pub fn write_tum(path: &Path, poses: &[TumPose]) -> Result<(), OutputError> {
     let mut f = crate::util::AtomicFile::create(path).map_err(io)?;
     format_tum(&mut f, poses).map_err(io)?;
     f.commit().map_err(io)
+}
+
+/// One TUM file written pose by pose (atomically: complete at [`TumWriter::finish`]).
+pub struct TumWriter {
+    path: std::path::PathBuf,
+    file: crate::util::AtomicFile,
+    yaw: PoseYaw,
+}
+
+impl TumWriter {
+    /// Creates `path` (under a temporary name until finished); yaws on `map`.
+    pub fn create(path: &Path, map: &RoadMap) -> Result<TumWriter, OutputError> {
+        super::ensure_parent(path)?;
+        let file = crate::util::AtomicFile::create(path).map_err(|source| OutputError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Ok(TumWriter {
+            path: path.to_path_buf(),
+            file,
+            yaw: PoseYaw::new(map),
+        })
+    }
+
+    /// Writes the next pose: at `pos_m` with velocity `vel_mps` on `lane` (for the yaw).
+    pub fn write(
+        &mut self,
+        time: GpsTime,
+        pos_m: [f64; 3],
+        vel_mps: [f64; 2],
+        lane: Option<&str>,
+    ) -> Result<(), OutputError> {
+        let p = TumPose {
+            time,
+            pos_m,
+            yaw_rad: self.yaw.next(pos_m, vel_mps, lane),
+        };
+        check_pose_finite(&self.path, &p)?;
+        format_tum_pose(&mut self.file, &p).map_err(|source| OutputError::Io {
+            path: self.path.clone(),
+            source,
+        })
+    }
+
+    /// Completes the file; returns its path.
+    pub fn finish(self) -> Result<std::path::PathBuf, OutputError> {
+        let path = self.path;
+        self.file.commit().map_err(|source| OutputError::Io {
+            path: path.clone(),
+            source,
+        })?;
+        Ok(path)
+    }
 }
 
 #[cfg(test)]

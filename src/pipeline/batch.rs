@@ -219,8 +219,7 @@ pub fn batch(
         .flat_map_iter(|(dir, methods)| {
             let logs = RunLogs::load(dir);
             if let Ok(l) = &logs {
-                let w =
-                    crate::gnss::observation::dropped_pseudorange_warnings(&l.obs_files, &l.logs);
+                let w = l.dropped_pseudorange_warnings();
                 warnings.lock().expect("no panic holds it").extend(w);
             }
             let out: Vec<Result<RunSummary, PipelineError>> = match logs {

@@ -134,13 +134,47 @@ pub fn check_trace_on_net(
 /// Refuses a network that is not the one a run's truth was emulated on: fewer than
 /// [`MIN_LANE_MATCH_SHARE`] of the truth samples with a lane name a lane of `map`.
 pub fn check_truth_on_map(truth: &Truth, map: &RoadMap) -> Result<(), String> {
-    let ids: std::collections::HashSet<&str> = map.lanes.iter().map(|l| l.id.as_str()).collect();
-    let with_lane = truth.samples.iter().filter_map(|s| s.lane.as_deref());
-    let (mut n, mut known) = (0usize, 0usize);
-    for l in with_lane {
-        n += 1;
-        known += usize::from(ids.contains(l));
+    let mut lanes = LaneCounts::default();
+    for s in &truth.samples {
+        lanes.add(s);
     }
+    lanes.check_on_map(map)
+}
+
+/// How many truth samples are on each lane: what [`check_truth_on_map`] needs of a truth read
+/// as a stream (a few numbers per lane, whatever the run's length).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LaneCounts(std::collections::HashMap<String, usize>);
+
+impl LaneCounts {
+    /// Counts one sample (those without a lane are not counted).
+    pub fn add(&mut self, s: &crate::gnss::truth::TruthSample) {
+        if let Some(l) = s.lane.as_deref() {
+            match self.0.get_mut(l) {
+                Some(n) => *n += 1,
+                None => {
+                    self.0.insert(l.to_string(), 1);
+                }
+            }
+        }
+    }
+
+    /// [`check_truth_on_map`] on the samples counted.
+    pub fn check_on_map(&self, map: &RoadMap) -> Result<(), String> {
+        let ids: std::collections::HashSet<&str> =
+            map.lanes.iter().map(|l| l.id.as_str()).collect();
+        let (mut n, mut known) = (0usize, 0usize);
+        for (l, &c) in &self.0 {
+            n += c;
+            if ids.contains(l.as_str()) {
+                known += c;
+            }
+        }
+        check_lane_share(n, known)
+    }
+}
+
+fn check_lane_share(n: usize, known: usize) -> Result<(), String> {
     if n > 0 && (known as f64) < MIN_LANE_MATCH_SHARE * n as f64 {
         return Err(format!(
             "the network does not match this run: {:.1} % of its {n} truth samples are on a \

@@ -1,10 +1,15 @@
 //! Reading the inputs: run directories (RINEX OBS per vehicle, NAV, truth, manifest), the
 //! runs under a root, and the scenario a set of runs was emulated on.
+use super::LaneCounts;
 use super::{input_err, io_err, PipelineError};
+use crate::estimate::input::GroupEpochStream;
+use crate::frames::{Geodetic, GpsTime};
 use crate::gnss::emulator::Manifest;
-use crate::gnss::rinex::{read_nav, read_obs};
-use crate::gnss::truth::{read_truth, Truth};
-use crate::gnss::{NavData, ObsLog};
+use crate::gnss::observation::DroppedPseudoranges;
+use crate::gnss::rinex::{open_obs, read_nav, ObsReader, RinexError};
+use crate::gnss::spp::CoverageCounter;
+use crate::gnss::truth::TruthIndex;
+use crate::gnss::{NavData, ObsEpoch, ObsHeader, ObsLog, System};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -40,21 +45,43 @@ fn is_obs_name(name: &str) -> bool {
         && b[b.len() - 1] == b'o'
 }
 
-/// One stored run, read into memory.
+/// One observation file of a run, as a first reading found it (its epochs are read again,
+/// as a stream, by [`RunLogs::epochs`]).
+#[derive(Debug, Clone)]
+pub struct ObsFile {
+    /// The file.
+    pub path: PathBuf,
+    /// Its header.
+    pub header: ObsHeader,
+    /// Time of its first and its last epoch (`None`: no epoch).
+    pub span: Option<(GpsTime, GpsTime)>,
+    /// Its epochs.
+    pub epochs: usize,
+    /// Whether it has Galileo observations.
+    pub galileo: bool,
+    /// Its pseudo-ranges that no estimator uses.
+    pub dropped: DroppedPseudoranges,
+}
+
+/// One stored run: what its files are and hold, checked by reading each once; the
+/// observations and the truth stay on disk and are read as streams ([`RunLogs::epochs`],
+/// [`TruthIndex`]), so that memory does not grow with the run's length.
 #[derive(Debug, Clone)]
 pub struct RunLogs {
     /// The run directory.
     pub dir: PathBuf,
     /// Run id: the directory's name.
     pub id: String,
-    /// Observation logs, in file-name order.
-    pub logs: Vec<ObsLog>,
-    /// The observation files, one per log.
-    pub obs_files: Vec<PathBuf>,
+    /// Observation files, in file-name order.
+    pub obs: Vec<ObsFile>,
+    /// Which observed satellites have a usable ephemeris (every file, every epoch).
+    pub coverage: CoverageCounter,
     /// Navigation data.
     pub nav: NavData,
-    /// Ground truth, when the run has a `truth/` directory.
-    pub truth: Option<Truth>,
+    /// Ground truth, when the run has a `truth/` directory: where each vehicle's samples are.
+    pub truth: Option<TruthIndex>,
+    /// The truth samples per lane (for [`LaneCounts::check_on_map`]).
+    pub truth_lanes: LaneCounts,
     /// `manifest.json`, when the run is an emulate output.
     pub manifest: Option<Manifest>,
 }
@@ -127,17 +154,31 @@ impl RunLogs {
                 "no observation file (*.obs, *.rnx, *.YYo, optionally .gz)",
             ));
         }
-        let logs: Vec<ObsLog> = files
-            .par_iter()
-            .map(|p| read_obs(p).map_err(|e| input_err(p, e.to_string())))
-            .collect::<Result<_, _>>()?;
         let nav_file = nav_path(dir).ok_or_else(|| {
             input_err(dir, "no nav.rnx: expected the run's RINEX navigation file")
         })?;
         let nav = read_nav(&nav_file).map_err(|e| input_err(&nav_file, e.to_string()))?;
+        let scanned: Vec<(ObsFile, CoverageCounter)> = files
+            .par_iter()
+            .map(|p| scan_obs(p, &nav).map_err(|e| input_err(p, e.to_string())))
+            .collect::<Result<_, _>>()?;
+        let mut coverage = CoverageCounter::default();
+        let mut obs = Vec::with_capacity(scanned.len());
+        for (f, c) in scanned {
+            coverage.merge(c);
+            obs.push(f);
+        }
         let truth_dir = dir.join("truth");
+        let mut truth_lanes = LaneCounts::default();
         let truth = if truth_dir.is_dir() {
-            Some(read_truth(&truth_dir).map_err(|e| input_err(&truth_dir, e.to_string()))?)
+            let mut read = || -> Result<TruthIndex, crate::gnss::truth::TruthError> {
+                let t = TruthIndex::build(&truth_dir, |s| truth_lanes.add(s))?;
+                // The other truth files are checked too, as a whole reading did.
+                t.common_bias_while(|_| true)?;
+                crate::gnss::truth::check_multipath(&truth_dir)?;
+                Ok(t)
+            };
+            Some(read().map_err(|e| input_err(&truth_dir, e.to_string()))?)
         } else {
             None
         };
@@ -154,12 +195,155 @@ impl RunLogs {
         Ok(RunLogs {
             dir: dir.to_path_buf(),
             id: run_id(dir),
-            logs,
-            obs_files: files,
+            obs,
+            coverage,
             nav,
             truth,
+            truth_lanes,
             manifest,
         })
+    }
+
+    /// The group's epochs, GPS only ([`ObsStream`]), read from the
+    /// files as the merge reaches them: a file is opened at its first epoch and closed after
+    /// its last, so that only the vehicles on the road hold a reader.
+    pub fn epochs<'a>(&'a self, approx: &'a Geodetic) -> GroupEpochStream<'a, ObsStream> {
+        let sources = (self.obs.iter())
+            .map(|f| {
+                let first = f.span.map(|s| s.0);
+                (f.header.marker_name.clone(), first, ObsStream::new(&f.path))
+            })
+            .collect();
+        GroupEpochStream::new(sources, &self.nav, approx)
+    }
+
+    /// Every file's epochs (GPS only) from the run's first epoch through `window_s` after it:
+    /// what the ground height is taken from ([`crate::estimate::auto_ground_height_m`]).
+    pub fn first_epochs(&self, window_s: f64) -> Result<Vec<ObsLog>, PipelineError> {
+        let t0 = (self.obs.iter())
+            .filter_map(|f| f.span.map(|s| s.0))
+            .min_by(|a, b| a.diff_s(b).total_cmp(&0.0));
+        let Some(t0) = t0 else {
+            return Ok(Vec::new());
+        };
+        let mut out = Vec::new();
+        for f in &self.obs {
+            if !f.span.is_some_and(|s| s.0.diff_s(&t0) <= window_s) {
+                continue;
+            }
+            let mut epochs = Vec::new();
+            for e in ObsStream::new(&f.path) {
+                let e = e?;
+                let beyond = e.time.diff_s(&t0) > window_s;
+                epochs.push(e);
+                if beyond {
+                    break;
+                }
+            }
+            out.push(ObsLog {
+                header: f.header.clone(),
+                epochs,
+                zero_pseudoranges: 0,
+            });
+        }
+        Ok(out)
+    }
+
+    /// Vehicle epochs in all (each file's epochs).
+    pub fn vehicle_epochs(&self) -> usize {
+        self.obs.iter().map(|f| f.epochs).sum()
+    }
+
+    /// One warning per observation file with pseudo-ranges no estimator uses.
+    pub fn dropped_pseudorange_warnings(&self) -> Vec<String> {
+        (self.obs.iter())
+            .filter_map(|f| f.dropped.warning(&f.path))
+            .collect()
+    }
+}
+
+/// Reads an observation file once: its header, span, epoch count and dropped pseudo-ranges,
+/// and the coverage of its satellites by `nav`.
+fn scan_obs(path: &Path, nav: &NavData) -> Result<(ObsFile, CoverageCounter), RinexError> {
+    let mut r = open_obs(path)?;
+    let mut f = ObsFile {
+        path: path.to_path_buf(),
+        header: r.header().clone(),
+        span: None,
+        epochs: 0,
+        galileo: false,
+        dropped: DroppedPseudoranges::default(),
+    };
+    let mut cov = CoverageCounter::default();
+    while let Some(e) = r.next_epoch()? {
+        f.span = Some((f.span.map_or(e.time, |s| s.0), e.time));
+        f.epochs += usize::from(e.flag <= 1);
+        f.galileo |= e.sats.iter().any(|s| s.sat.system == System::Galileo);
+        f.dropped.add_epoch(&e);
+        cov.add(&e, nav);
+    }
+    f.dropped.zero = r.zero_pseudoranges();
+    Ok((f, cov))
+}
+
+/// One observation file's epochs as the estimators take them, read as the merge asks for them:
+/// opened at the first call, closed after the last epoch.
+///
+/// GPS only: every estimator (`spp`, `ekf`, `static`, `smoothed_static`, `rbpf`,
+/// `rbpf_paper`) models one receiver clock and numbers its satellites, common biases and
+/// random streams by GPS PRN; a Galileo satellite would need an inter-system bias state and
+/// its own numbering, which they do not have yet. So a mixed GPS + Galileo log gives exactly
+/// the results of its GPS-only twin. This is the one place the pipeline drops Galileo;
+/// `coopnav spp` uses both systems.
+pub struct ObsStream {
+    path: PathBuf,
+    reader: Option<ObsReader<Box<dyn std::io::BufRead>>>,
+    done: bool,
+}
+
+impl ObsStream {
+    fn new(path: &Path) -> ObsStream {
+        ObsStream {
+            path: path.to_path_buf(),
+            reader: None,
+            done: false,
+        }
+    }
+}
+
+impl Iterator for ObsStream {
+    type Item = Result<ObsEpoch, PipelineError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.done {
+            return None;
+        }
+        let err = |e: RinexError| input_err(&self.path, e.to_string());
+        if self.reader.is_none() {
+            match open_obs(&self.path) {
+                Ok(r) => self.reader = Some(r),
+                Err(e) => {
+                    self.done = true;
+                    return Some(Err(err(e)));
+                }
+            }
+        }
+        let r = self.reader.as_mut().expect("opened above");
+        match r.next_epoch() {
+            Ok(Some(mut e)) => {
+                e.sats.retain(|s| s.sat.system == System::Gps);
+                Some(Ok(e))
+            }
+            Ok(None) => {
+                self.done = true;
+                self.reader = None;
+                None
+            }
+            Err(e) => {
+                self.done = true;
+                self.reader = None;
+                Some(Err(err(e)))
+            }
+        }
     }
 }
 

@@ -1,17 +1,17 @@
 //! One estimator on one run: `coopnav run`, and the unit of work of `batch` and `reproduce`.
-use super::{check_truth_on_map, input_err, io_err, MapInput, PipelineError, Progress, RunLogs};
+use super::{input_err, io_err, MapInput, PipelineError, Progress, RunLogs};
 use crate::estimate::{self, Context, EstimatorConfig, Method};
 use crate::frames::GpsTime;
-use crate::gnss::truth::Truth;
-use crate::gnss::{ObsLog, System, Systems};
-use crate::output::{write_method_results, Collector, MethodOutput, OutputSet, RunInfo};
-use std::collections::BTreeMap;
+use crate::gnss::truth::{Truth, TruthIndex};
+use crate::gnss::System;
+use crate::output::{write_run_info, Collector, OutputSet, ResultsWriter, RunInfo, TruthSource};
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The true common bias of every GPS satellite at the first truth epoch at or after `t0` (1 ms
 /// tolerance): what `rbpf_paper` seeds its particles from (PRN -> m; the estimators are
-/// GPS-only, see [`estimator_logs`]).
+/// GPS-only, see [`super::ObsStream`]).
 pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime) -> BTreeMap<u8, f64> {
     let first = truth
         .common_bias
@@ -28,19 +28,6 @@ pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime) -> BTreeMap<u8, f64> {
         .filter(|c| c.time.diff_s(&first).abs() < 1e-3 && c.sat.system == System::Gps)
         .map(|c| (c.sat.prn, c.common_m))
         .collect()
-}
-
-/// The observation logs as the estimators take them: GPS only. Every estimator (`spp`,
-/// `ekf`, `static`, `smoothed_static`, `rbpf`, `rbpf_paper`) models one receiver clock and
-/// numbers its satellites, common biases and random streams by GPS PRN; a Galileo satellite
-/// would need an inter-system bias state and its own numbering, which they do not have yet.
-/// So a mixed GPS + Galileo log gives exactly the results of its GPS-only twin. This is the
-/// one place the pipeline drops Galileo; `coopnav spp` uses both systems.
-pub fn estimator_logs(logs: &[ObsLog]) -> std::borrow::Cow<'_, [ObsLog]> {
-    if logs.iter().all(|l| !l.systems().galileo) {
-        return std::borrow::Cow::Borrowed(logs);
-    }
-    std::borrow::Cow::Owned(logs.iter().map(|l| l.only(Systems::GPS)).collect())
 }
 
 /// What one (run, method) job did.
@@ -82,7 +69,11 @@ pub fn run_method(
     run_loaded(&logs, map, method, config, out_dir, outputs, progress)
 }
 
-/// [`run_method`] on a run already in memory.
+/// [`run_method`] on a run already found ([`RunLogs::load`]): its observation files are read
+/// epoch by epoch in time order across vehicles and every estimator epoch's results go to the
+/// writers as they come ([`ResultsWriter`]), so memory holds the vehicles on the road, not the
+/// run. The files are written into a temporary directory beside `out_dir` and moved into
+/// place complete: an error leaves nothing new in `out_dir`.
 pub fn run_loaded(
     logs: &RunLogs,
     map: &MapInput,
@@ -99,21 +90,27 @@ pub fn run_loaded(
     };
     // The one check of the configuration on this path; the estimators take it as checked.
     let valid = config.validate().map_err(|e| est_err(e.into()))?;
-    if let Some(truth) = &logs.truth {
-        check_truth_on_map(truth, &map.map).map_err(|m| input_err(&logs.dir, m))?;
+    if logs.truth.is_some() {
+        (logs.truth_lanes)
+            .check_on_map(&map.map)
+            .map_err(|m| input_err(&logs.dir, m))?;
     }
-    let gps_logs = estimator_logs(&logs.logs);
-    let ground_m = (config.map.ground_height_m)
-        .metres_or_else(|| estimate::auto_ground_height_m(&gps_logs, &logs.nav).unwrap_or(0.0));
+    let ground_m = match config.map.ground_height_m {
+        crate::estimate::config::GroundHeight::Metres(m) => m,
+        crate::estimate::config::GroundHeight::Auto => {
+            let first = logs.first_epochs(estimate::AUTO_HEIGHT_WINDOW_S)?;
+            estimate::auto_ground_height_m(&first, &logs.nav).unwrap_or(0.0)
+        }
+    };
     let ctx = Context::new(map.proj.clone(), &map.map, ground_m);
     let approx = (map.proj).net_to_geodetic([ctx.start_xy[0], ctx.start_xy[1], ground_m]);
-    let epochs = estimate::input::group_epochs(&gps_logs, &logs.nav, &approx);
-    if epochs.is_empty() {
+    let mut epochs = logs.epochs(&approx);
+    let Some(first) = epochs.next_group()? else {
         return Err(input_err(
             &logs.dir.join("obs"),
             "no usable observation epoch",
         ));
-    }
+    };
     let truth_bias = if method.needs_truth(config) {
         let truth = logs.truth.as_ref().ok_or_else(|| {
             input_err(
@@ -124,7 +121,8 @@ pub fn run_loaded(
                 ),
             )
         })?;
-        let b = truth_common_bias_at(truth, &epochs[0].time);
+        let b = truth_common_bias_at_index(truth, &first.time)
+            .map_err(|e| input_err(&logs.dir.join("truth"), e.to_string()))?;
         if b.is_empty() {
             return Err(input_err(
                 &logs.dir.join("truth"),
@@ -137,16 +135,48 @@ pub fn run_loaded(
     };
     let effective = method.effective_config(config);
     let mut est = estimate::build(method, ctx, &valid, truth_bias).map_err(est_err)?;
-    progress.set_total(epochs.len() as u64);
-    let mut sink = Collector::default();
-    let t = Instant::now();
+    progress.set_total(logs.vehicle_epochs() as u64);
+    // Temporary files of a killed earlier run in this directory go.
+    crate::util::remove_stale_temps(out_dir).map_err(io_err(out_dir))?;
+    // Written beside `out_dir` and moved into place complete: a writer that fails half-way
+    // (e.g. a non-finite common bias) leaves nothing new in `out_dir`.
+    let staging = crate::util::AtomicDir::create(out_dir).map_err(io_err(out_dir))?;
+    // Name the results directory, not its temporary twin.
+    let out_err = |e: crate::output::OutputError| {
+        let (tmp, out) = (staging.path().display(), out_dir.display());
+        let m = e.to_string().replace(&tmp.to_string(), &out.to_string());
+        let m = [format!("{out}:0: "), format!("{out}: ")]
+            .iter()
+            .find_map(|p| m.strip_prefix(p.as_str()))
+            .map_or(m.clone(), str::to_string);
+        input_err(out_dir, m)
+    };
+    let truth_source = logs.truth.as_ref().map(|t| t as &dyn TruthSource);
+    let mut writer =
+        ResultsWriter::create(staging.path(), &map.map, &map.proj, truth_source, outputs)
+            .map_err(out_err)?;
+    // Per vehicle id: its observation files not finished yet (a vehicle's files are completed
+    // when the last one ends).
+    let mut open_files: HashMap<&str, usize> = HashMap::new();
+    for f in &logs.obs {
+        *open_files.entry(f.header.marker_name.as_str()).or_default() += 1;
+    }
+    let mut step = Collector::default();
+    let (mut n_epochs, mut n_estimates) = (0usize, 0usize);
+    let mut fault_exclusions = BTreeMap::new();
+    // The estimator's own time, without the reading and writing around it.
+    let mut run_time = std::time::Duration::ZERO;
     // Of the last epochs with estimates, whether every estimate was re-seeded: a filter that
     // re-initialises all the time is not filtering (and may spin); it stops and says so.
     let mut reseeds = std::collections::VecDeque::with_capacity(RESEED_WINDOW_EPOCHS);
-    for e in &epochs {
-        let before = sink.estimates.len();
-        est.step(e, &mut sink).map_err(est_err)?;
-        let new = &sink.estimates[before..];
+    let mut next = Some(first);
+    while let Some(e) = next {
+        step.estimates.clear();
+        step.common_bias.clear();
+        let t = Instant::now();
+        est.step(&e, &mut step).map_err(est_err)?;
+        run_time += t.elapsed();
+        let new = &step.estimates;
         if !new.is_empty() {
             if reseeds.len() == RESEED_WINDOW_EPOCHS {
                 reseeds.pop_front();
@@ -165,77 +195,93 @@ pub fn run_loaded(
                 ),
             ));
         }
-        progress.inc(1);
+        for v in new {
+            crate::output::add_fault_exclusions(&mut fault_exclusions, v);
+        }
+        n_estimates += new.len();
+        n_epochs += 1;
+        writer
+            .epoch(&step.estimates, &step.common_bias)
+            .map_err(out_err)?;
+        for i in epochs.take_finished() {
+            let id = logs.obs[i].header.marker_name.as_str();
+            let left = open_files.get_mut(id).expect("every file counted");
+            *left -= 1;
+            if *left == 0 {
+                writer.vehicle_done(id).map_err(out_err)?;
+            }
+        }
+        progress.inc(e.vehicles.len() as u64);
+        next = epochs.next_group()?;
     }
-    if sink.estimates.is_empty() {
+    if n_estimates == 0 {
         return Err(input_err(
             &logs.dir,
             format!(
-                "method {method} produced no estimate in {} epochs (no vehicle had a usable \
-                 fix: check the elevation mask, the map's height and the configuration); \
-                 nothing written",
-                epochs.len()
+                "method {method} produced no estimate in {n_epochs} epochs (no vehicle had a \
+                 usable fix: check the elevation mask, the map's height and the \
+                 configuration); nothing written"
             ),
         ));
     }
-    let run_time_s = t.elapsed().as_secs_f64();
+    let run_time_s = run_time.as_secs_f64();
     let info = RunInfo {
         method: method.as_str().to_string(),
         run: logs.id.clone(),
         noise_model: logs.manifest.as_ref().map(|m| m.preset.clone()),
         seed: logs.manifest.as_ref().map(|m| m.seed),
         run_time_s: Some(run_time_s),
-        epochs: epochs.len(),
+        epochs: n_epochs,
         configuration: serde_json::to_value(&effective).expect("configuration serialises"),
         coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
         outputs,
-        fault_exclusions: crate::output::fault_exclusions(&sink.estimates),
+        fault_exclusions,
     };
+    let mut files = writer.finish().map_err(out_err)?;
+    files.push(write_run_info(staging.path(), &info).map_err(out_err)?);
+    let files = (files.iter())
+        .filter_map(|p| p.file_name().map(|n| out_dir.join(n)))
+        .collect();
     // An earlier complete result is made incomplete first, so that an interruption while the
     // new files replace the old never leaves a directory that looks finished.
     let run_json = out_dir.join("run.json");
     if run_json.exists() {
         std::fs::remove_file(&run_json).map_err(io_err(&run_json))?;
     }
-    // Temporary files of a killed earlier run in this directory go.
-    crate::util::remove_stale_temps(out_dir).map_err(io_err(out_dir))?;
-    // Written beside `out_dir` and moved into place complete: a writer that fails half-way
-    // (e.g. a non-finite common bias) leaves nothing new in `out_dir`.
-    let staging = crate::util::AtomicDir::create(out_dir).map_err(io_err(out_dir))?;
-    let files = write_method_results(
-        staging.path(),
-        &info,
-        &MethodOutput {
-            estimates: &sink.estimates,
-            common_bias: &sink.common_bias,
-            truth: logs.truth.as_ref(),
-        },
-        &map.map,
-        &map.proj,
-        outputs,
-    )
-    .map_err(|e| {
-        // Name the results directory, not its temporary twin.
-        let (tmp, out) = (staging.path().display(), out_dir.display());
-        let m = e.to_string().replace(&tmp.to_string(), &out.to_string());
-        let m = [format!("{out}:0: "), format!("{out}: ")]
-            .iter()
-            .find_map(|p| m.strip_prefix(p.as_str()))
-            .map_or(m.clone(), str::to_string);
-        input_err(out_dir, m)
-    })?
-    .iter()
-    .filter_map(|p| p.file_name().map(|n| out_dir.join(n)))
-    .collect();
     staging.commit().map_err(io_err(out_dir))?;
     Ok(RunSummary {
         run: logs.id.clone(),
         method,
-        epochs: epochs.len(),
-        vehicle_estimates: sink.estimates.len(),
+        epochs: n_epochs,
+        vehicle_estimates: n_estimates,
         run_time_s,
         files,
     })
+}
+
+/// [`truth_common_bias_at`] read from a run's truth files.
+fn truth_common_bias_at_index(
+    truth: &TruthIndex,
+    t0: &GpsTime,
+) -> Result<BTreeMap<u8, f64>, crate::gnss::truth::TruthError> {
+    let mut first: Option<GpsTime> = None;
+    truth.common_bias_while(|c| {
+        if c.time.diff_s(t0) > -1e-3 && first.is_none_or(|f| c.time.diff_s(&f) < 0.0) {
+            first = Some(c.time);
+        }
+        true
+    })?;
+    let Some(first) = first else {
+        return Ok(BTreeMap::new());
+    };
+    let mut out = BTreeMap::new();
+    truth.common_bias_while(|c| {
+        if c.time.diff_s(&first).abs() < 1e-3 && c.sat.system == System::Gps {
+            out.insert(c.sat.prn, c.common_m);
+        }
+        true
+    })?;
+    Ok(out)
 }
 
 /// Window (epochs with estimates; 10 s at the paper's 10 Hz) in which a run stops when at a

@@ -1,6 +1,6 @@
 //! `coopnav score`: scoring a results tree against the runs' truth, and merging reports.
-use super::{check_truth_on_map, find_runs, run_id, runs_scenario, MapInput, PipelineError};
-use crate::gnss::truth::read_truth;
+use super::{find_runs, run_id, runs_scenario, MapInput, PipelineError};
+use crate::gnss::truth::TruthIndex;
 use crate::map::RoadMap;
 use crate::score::{self, Report, ReportMeta, ScoreParams};
 use std::collections::BTreeMap;
@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 
 /// Scores every results directory under `results` against the truth of the runs under `logs`,
 /// and writes `report.json`, `report.md`, `report.html` and (when `plots`) `plots/` into `out`. The runs must be of one
-/// scenario ([`runs_scenario`]) and their truth on `map`'s lanes ([`check_truth_on_map`]). The report's configuration
+/// scenario ([`runs_scenario`]) and their truth on `map`'s lanes
+/// ([`super::check_truth_on_map`]). The report's configuration
 /// holds each method's configuration (from its `run.json`), so that shards of one batch merge.
 pub fn score(
     logs: &Path,
@@ -28,8 +29,12 @@ pub fn score(
             let dir = by_id
                 .get(id)
                 .ok_or_else(|| format!("no run directory {id} under {}", logs.display()))?;
-            let truth = read_truth(&dir.join("truth")).map_err(|e| e.to_string())?;
-            check_truth_on_map(&truth, &map.map).map_err(|e| format!("{}: {e}", dir.display()))?;
+            let mut lanes = super::LaneCounts::default();
+            let truth = TruthIndex::build(&dir.join("truth"), |s| lanes.add(s))
+                .map_err(|e| e.to_string())?;
+            lanes
+                .check_on_map(&map.map)
+                .map_err(|e| format!("{}: {e}", dir.display()))?;
             Ok(truth)
         },
         &map.map,

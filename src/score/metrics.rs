@@ -165,18 +165,46 @@ impl ErrorStats {
     /// assert_eq!(s.max_m, 4.0);
     /// ```
     pub fn of(errors_m: &[f64]) -> Option<ErrorStats> {
-        if errors_m.is_empty() {
+        let mut acc = ErrorAcc::default();
+        for &e in errors_m {
+            acc.add(e);
+        }
+        acc.finish()
+    }
+}
+
+/// [`ErrorStats`] accumulated one error at a time: the root mean square and the mean from
+/// exact sums ([`ExactSum`]: the same to the last bit in any order), the median and the 95th
+/// percentile from a [`Distribution`] (exact up to [`EXACT_VALUES`] errors, within
+/// [`BIN_REL_WIDTH`] beyond), the maximum exact.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ErrorAcc {
+    dist: Distribution,
+    sum: ExactSum,
+    squares: ExactSum,
+}
+
+impl ErrorAcc {
+    /// Adds one error (m).
+    pub fn add(&mut self, e: f64) {
+        self.dist.add(e);
+        self.sum.add(e);
+        self.squares.add(e * e);
+    }
+
+    /// The statistics; None without errors.
+    pub fn finish(&self) -> Option<ErrorStats> {
+        let n = self.dist.len();
+        if n == 0 {
             return None;
         }
-        let mut v = errors_m.to_vec();
-        v.sort_by(f64::total_cmp);
-        let n = v.len() as f64;
+        let nf = n as f64;
         Some(ErrorStats {
-            rms_m: (v.iter().map(|e| e * e).sum::<f64>() / n).sqrt(),
-            mean_m: v.iter().sum::<f64>() / n,
-            median_m: percentile_sorted(&v, 0.5),
-            p95_m: percentile_sorted(&v, 0.95),
-            max_m: v[v.len() - 1],
+            rms_m: (self.squares.value() / nf).sqrt(),
+            mean_m: self.sum.value() / nf,
+            median_m: self.dist.quantile(0.5)?,
+            p95_m: self.dist.quantile(0.95)?,
+            max_m: self.dist.max()?,
         })
     }
 }
@@ -189,21 +217,243 @@ pub fn percentile_sorted(sorted: &[f64], q: f64) -> f64 {
     sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as f64)
 }
 
-fn rms(v: impl Iterator<Item = f64>) -> Option<f64> {
-    let (mut s, mut n) = (0.0, 0usize);
-    for x in v {
-        s += x * x;
-        n += 1;
-    }
-    (n > 0).then(|| (s / n as f64).sqrt())
+/// A sum of floating-point numbers computed exactly and rounded once (Shewchuk's
+/// non-overlapping partials, as Python's `math.fsum`): the same value in any order, so that a
+/// run scored as a stream, in time order, gives the sums of a whole-run scoring.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ExactSum {
+    partials: Vec<f64>,
 }
 
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    if v.is_empty() {
-        return None;
+impl ExactSum {
+    /// Adds a finite `x`.
+    pub fn add(&mut self, mut x: f64) {
+        let mut i = 0;
+        for j in 0..self.partials.len() {
+            let mut y = self.partials[j];
+            if x.abs() < y.abs() {
+                std::mem::swap(&mut x, &mut y);
+            }
+            let hi = x + y;
+            let lo = y - (hi - x);
+            if lo != 0.0 {
+                self.partials[i] = lo;
+                i += 1;
+            }
+            x = hi;
+        }
+        self.partials.truncate(i);
+        self.partials.push(x);
     }
-    v.sort_by(f64::total_cmp);
-    Some(percentile_sorted(&v, 0.5))
+
+    /// The sum, correctly rounded.
+    pub fn value(&self) -> f64 {
+        let p = &self.partials;
+        let Some(&top) = p.last() else {
+            return 0.0;
+        };
+        let mut n = p.len() - 1;
+        let (mut hi, mut lo) = (top, 0.0);
+        while n > 0 {
+            let x = hi;
+            let y = p[n - 1];
+            n -= 1;
+            hi = x + y;
+            lo = y - (hi - x);
+            if lo != 0.0 {
+                break;
+            }
+        }
+        // Round half-even correctly when the rest of the partials push past the halfway point.
+        if n > 0 && ((lo < 0.0 && p[n - 1] < 0.0) || (lo > 0.0 && p[n - 1] > 0.0)) {
+            let y = lo * 2.0;
+            let x = hi + y;
+            if y == x - hi {
+                hi = x;
+            }
+        }
+        hi
+    }
+}
+
+/// Values kept one by one by a [`Distribution`] before it bins them: up to this many, its
+/// quantiles are the exact ones ([`percentile_sorted`]).
+pub const EXACT_VALUES: usize = 1 << 16;
+
+/// Relative width of a [`Distribution`]'s bins beyond [`EXACT_VALUES`] values: its quantiles
+/// are then within this share of the exact ones (the bins are logarithmic, each value is
+/// represented by its bin's geometric centre, clamped to the exact minimum and maximum).
+pub const BIN_REL_WIDTH: f64 = 1e-3;
+
+/// A distribution of values in bounded memory, for quantiles and CDF plots: exact up to
+/// [`EXACT_VALUES`] values, then logarithmic bins of relative width [`BIN_REL_WIDTH`] (as
+/// many as the values span: about 14,000 for errors from 1 mm to 1 km), whatever the count.
+/// The minimum and maximum stay exact. Its state does not depend on the order of the values.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Distribution {
+    /// The values, while at most [`EXACT_VALUES`].
+    values: Vec<f64>,
+    /// Counts per bin once binned: (sign, bin) in the order of the values.
+    bins: BTreeMap<(i8, i64), u64>,
+    binned: bool,
+    n: usize,
+    min: f64,
+    max: f64,
+}
+
+impl Distribution {
+    fn bin_of(x: f64) -> (i8, i64) {
+        let k = |a: f64| (a.ln() / BIN_REL_WIDTH.ln_1p()).floor() as i64;
+        if x > 0.0 {
+            (1, k(x))
+        } else if x < 0.0 {
+            (-1, -k(-x))
+        } else {
+            (0, 0)
+        }
+    }
+
+    fn bin_value(&self, b: (i8, i64)) -> f64 {
+        let centre = |k: i64| ((k as f64 + 0.5) * BIN_REL_WIDTH.ln_1p()).exp();
+        let v = match b {
+            (1, k) => centre(k),
+            (-1, k) => -centre(-k),
+            _ => 0.0,
+        };
+        v.clamp(self.min, self.max)
+    }
+
+    /// Adds a finite value.
+    pub fn add(&mut self, x: f64) {
+        if self.n == 0 {
+            (self.min, self.max) = (x, x);
+        } else {
+            self.min = self.min.min(x);
+            self.max = self.max.max(x);
+        }
+        self.n += 1;
+        if !self.binned && self.values.len() < EXACT_VALUES {
+            self.values.push(x);
+            return;
+        }
+        if !self.binned {
+            self.binned = true;
+            for v in std::mem::take(&mut self.values) {
+                *self.bins.entry(Self::bin_of(v)).or_default() += 1;
+            }
+        }
+        *self.bins.entry(Self::bin_of(x)).or_default() += 1;
+    }
+
+    /// Adds every value of `other`.
+    pub fn merge(&mut self, other: &Distribution) {
+        if other.n == 0 {
+            return;
+        }
+        if !other.binned {
+            for &v in &other.values {
+                self.add(v);
+            }
+            return;
+        }
+        for &v in &self.values {
+            *self.bins.entry(Self::bin_of(v)).or_default() += 1;
+        }
+        self.values = Vec::new();
+        for (b, c) in &other.bins {
+            *self.bins.entry(*b).or_default() += c;
+        }
+        if self.n == 0 {
+            (self.min, self.max) = (other.min, other.max);
+        } else {
+            self.min = self.min.min(other.min);
+            self.max = self.max.max(other.max);
+        }
+        self.n += other.n;
+        self.binned = true;
+    }
+
+    /// Values added.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// Whether no value was added.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// The largest value.
+    pub fn max(&self) -> Option<f64> {
+        (self.n > 0).then_some(self.max)
+    }
+
+    /// The value of rank `r` (0-based, ascending) once binned.
+    fn binned_rank(&self, r: usize) -> f64 {
+        if r == 0 {
+            return self.min;
+        }
+        if r + 1 >= self.n {
+            return self.max;
+        }
+        let mut seen = 0u64;
+        for (&b, &c) in &self.bins {
+            seen += c;
+            if seen > r as u64 {
+                return self.bin_value(b);
+            }
+        }
+        self.max
+    }
+
+    /// The `q` quantile as [`percentile_sorted`] defines it; None when empty.
+    pub fn quantile(&self, q: f64) -> Option<f64> {
+        if self.n == 0 {
+            return None;
+        }
+        if !self.binned {
+            let mut v = self.values.clone();
+            v.sort_by(f64::total_cmp);
+            return Some(percentile_sorted(&v, q));
+        }
+        let pos = q.clamp(0.0, 1.0) * (self.n - 1) as f64;
+        let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
+        let (a, b) = (self.binned_rank(lo), self.binned_rank(hi));
+        Some(a + (b - a) * (pos - lo as f64))
+    }
+
+    /// The values in ascending order, or once binned `max_points` of them at evenly spaced
+    /// ranks (each within [`BIN_REL_WIDTH`]): what a CDF is drawn from.
+    pub fn sorted_sample(&self, max_points: usize) -> Vec<f64> {
+        if !self.binned {
+            let mut v = self.values.clone();
+            v.sort_by(f64::total_cmp);
+            return v;
+        }
+        let m = max_points.clamp(2, self.n);
+        let mut out = Vec::with_capacity(m);
+        let mut bins = self.bins.iter().peekable();
+        let mut seen = 0u64;
+        for i in 0..m {
+            let r = ((i as f64) * (self.n - 1) as f64 / (m - 1) as f64).round() as usize;
+            let v = if r == 0 {
+                self.min
+            } else if r + 1 >= self.n {
+                self.max
+            } else {
+                loop {
+                    let (&b, &c) = *bins.peek().expect("ranks below the count");
+                    if seen + c > r as u64 {
+                        break self.bin_value(b);
+                    }
+                    seen += c;
+                    bins.next();
+                }
+            };
+            out.push(v);
+        }
+        out
+    }
 }
 
 /// Metrics of a set of epochs (one vehicle, or all vehicles of a run).
@@ -230,26 +480,67 @@ pub struct Metrics {
 impl Metrics {
     /// Metrics of the non-warm-up epochs among `epochs`.
     pub fn of<'a>(epochs: impl IntoIterator<Item = &'a EpochScore>) -> Metrics {
-        let scored: Vec<&EpochScore> = epochs.into_iter().filter(|e| !e.warmup).collect();
-        let horiz: Vec<f64> = scored.iter().map(|e| e.horizontal_m).collect();
-        let lanes: Vec<bool> = scored.iter().filter_map(|e| e.lane_correct).collect();
-        let n = scored.len();
+        let mut acc = MetricsAcc::default();
+        for e in epochs {
+            acc.add(e);
+        }
+        acc.finish()
+    }
+}
+
+/// [`Metrics`] accumulated one epoch at a time (warm-up epochs left out), in bounded memory:
+/// the counts and shares exact, the root mean squares from exact sums, the percentiles and
+/// the covariance median from [`Distribution`]s.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MetricsAcc {
+    n: usize,
+    horizontal: ErrorAcc,
+    along: (ExactSum, usize),
+    cross: (ExactSum, usize),
+    lanes: usize,
+    lanes_correct: usize,
+    cov_det: Distribution,
+    consistent: usize,
+}
+
+impl MetricsAcc {
+    /// Adds one epoch (nothing when it is in the warm-up).
+    pub fn add(&mut self, e: &EpochScore) {
+        if e.warmup {
+            return;
+        }
+        self.n += 1;
+        self.horizontal.add(e.horizontal_m);
+        if let Some(a) = e.along_m {
+            self.along.0.add(a * a);
+            self.along.1 += 1;
+        }
+        if let Some(c) = e.cross_m {
+            self.cross.0.add(c * c);
+            self.cross.1 += 1;
+        }
+        if let Some(c) = e.lane_correct {
+            self.lanes += 1;
+            self.lanes_correct += usize::from(c);
+        }
+        self.cov_det.add(e.cov_det_m4);
+        self.consistent += usize::from(e.mahalanobis2.is_some_and(|m| m <= CHI2_2_95));
+    }
+
+    /// The metrics of the epochs added.
+    pub fn finish(&self) -> Metrics {
+        let rms = |(s, n): &(ExactSum, usize)| (*n > 0).then(|| (s.value() / *n as f64).sqrt());
+        let n = self.n;
         Metrics {
             epochs: n,
-            horizontal: ErrorStats::of(&horiz),
-            along_track_rms_m: rms(scored.iter().filter_map(|e| e.along_m)),
-            cross_track_rms_m: rms(scored.iter().filter_map(|e| e.cross_m)),
-            lane_id_accuracy: (!lanes.is_empty())
-                .then(|| lanes.iter().filter(|&&c| c).count() as f64 / lanes.len() as f64),
-            lane_epochs: lanes.len(),
-            cov_det_median_m4: median(scored.iter().map(|e| e.cov_det_m4).collect()),
-            consistency_95: (n > 0).then(|| {
-                scored
-                    .iter()
-                    .filter(|e| e.mahalanobis2.is_some_and(|m| m <= CHI2_2_95))
-                    .count() as f64
-                    / n as f64
-            }),
+            horizontal: self.horizontal.finish(),
+            along_track_rms_m: rms(&self.along),
+            cross_track_rms_m: rms(&self.cross),
+            lane_id_accuracy: (self.lanes > 0)
+                .then(|| self.lanes_correct as f64 / self.lanes as f64),
+            lane_epochs: self.lanes,
+            cov_det_median_m4: self.cov_det.quantile(0.5),
+            consistency_95: (n > 0).then(|| self.consistent as f64 / n as f64),
         }
     }
 }
@@ -326,7 +617,10 @@ pub struct RunRow {
     pub common_bias: Vec<SatBiasError>,
 }
 
-/// The per-epoch series of one run (for plots).
+/// What the plots take of one run: the time series of one vehicle (the lowest id among those
+/// with a scored epoch), the common-bias errors, and the distribution of its horizontal
+/// errors. Bounded whatever the run's length: a series longer than [`SERIES_POINTS`] (per
+/// satellite: [`BIAS_SERIES_POINTS`]) keeps every second point, then every fourth, and so on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSeries {
     /// Noise model.
@@ -337,30 +631,654 @@ pub struct RunSeries {
     pub run: String,
     /// Emulator seed.
     pub seed: Option<u64>,
-    /// Scored epochs, grouped by vehicle in time order.
+    /// Scored epochs of one vehicle, in time order.
     pub epochs: Vec<EpochScore>,
     /// Common-bias errors, by satellite in time order.
     pub bias: Vec<BiasEpoch>,
+    /// Horizontal errors of every vehicle's epochs after warm-up.
+    pub horizontal_errors: Distribution,
 }
 
-/// Nearest-in-time lookup in a time-sorted slice.
-fn nearest<'a, T>(
-    items: &'a [T],
-    t: &GpsTime,
-    time_of: impl Fn(&T) -> GpsTime,
-    tol_s: f64,
-) -> Option<&'a T> {
-    let i = items.partition_point(|x| time_of(x).diff_s(t) < 0.0);
-    let mut best: Option<(&T, f64)> = None;
-    for j in [i.wrapping_sub(1), i] {
-        if let Some(x) = items.get(j) {
+/// Points of a run's vehicle time series kept before it is thinned ([`RunSeries`]).
+pub const SERIES_POINTS: usize = 1 << 13;
+/// Points of a run's common-bias series per satellite kept before it is thinned.
+pub const BIAS_SERIES_POINTS: usize = 1 << 12;
+
+/// A series that keeps at most `cap` points: when full, every second point goes and from then
+/// on every second new point is skipped (then every fourth, ...).
+#[derive(Debug, Clone, PartialEq)]
+struct Thinned<T> {
+    points: Vec<T>,
+    stride: usize,
+    seen: usize,
+    cap: usize,
+}
+
+impl<T> Thinned<T> {
+    fn new(cap: usize) -> Self {
+        Thinned {
+            points: Vec::new(),
+            stride: 1,
+            seen: 0,
+            cap,
+        }
+    }
+
+    fn push(&mut self, x: T) {
+        if self.seen % self.stride == 0 {
+            self.points.push(x);
+            if self.points.len() > self.cap {
+                let mut k = 0;
+                self.points.retain(|_| {
+                    k += 1;
+                    k % 2 == 1
+                });
+                self.stride *= 2;
+            }
+        }
+        self.seen += 1;
+    }
+}
+
+/// The truth a run is scored against, read as the scoring goes: one vehicle's samples at a
+/// time and the common biases in time order, so that a long run's truth need not be held.
+pub trait TruthFeed: Sync {
+    /// The samples of `vehicle` in time order.
+    fn samples_of(
+        &self,
+        vehicle: &str,
+    ) -> Box<dyn Iterator<Item = Result<TruthSample, ScoreError>> + '_>;
+    /// The time of the latest sample of `vehicle` (`None`: it has none).
+    fn last_time(&self, vehicle: &str) -> Option<GpsTime>;
+    /// The true common biases in time order.
+    fn common_bias(
+        &self,
+    ) -> Result<Box<dyn Iterator<Item = Result<TruthCommonBias, ScoreError>> + '_>, ScoreError>;
+}
+
+/// A [`Truth`] in memory as a [`TruthFeed`] (samples of a vehicle and common biases sorted
+/// by time, ties in their order).
+pub struct TruthInMemory<'a> {
+    by_vehicle: HashMap<&'a str, Vec<&'a TruthSample>>,
+    common_bias: Vec<&'a TruthCommonBias>,
+}
+
+impl<'a> TruthInMemory<'a> {
+    /// Sorts `truth` for scoring.
+    pub fn new(truth: &'a Truth) -> Self {
+        let order = |a: &GpsTime, b: &GpsTime| a.diff_s(b).total_cmp(&0.0);
+        let mut by_vehicle: HashMap<&str, Vec<&TruthSample>> = HashMap::new();
+        for s in &truth.samples {
+            by_vehicle.entry(&s.vehicle).or_default().push(s);
+        }
+        for v in by_vehicle.values_mut() {
+            v.sort_by(|a, b| order(&a.time, &b.time));
+        }
+        let mut common_bias: Vec<&TruthCommonBias> = truth.common_bias.iter().collect();
+        common_bias.sort_by(|a, b| order(&a.time, &b.time));
+        TruthInMemory {
+            by_vehicle,
+            common_bias,
+        }
+    }
+}
+
+impl TruthFeed for TruthInMemory<'_> {
+    fn samples_of(
+        &self,
+        vehicle: &str,
+    ) -> Box<dyn Iterator<Item = Result<TruthSample, ScoreError>> + '_> {
+        let v = self.by_vehicle.get(vehicle).map_or(&[][..], Vec::as_slice);
+        Box::new(v.iter().map(|s| Ok((*s).clone())))
+    }
+    fn last_time(&self, vehicle: &str) -> Option<GpsTime> {
+        self.by_vehicle.get(vehicle)?.last().map(|s| s.time)
+    }
+    fn common_bias(
+        &self,
+    ) -> Result<Box<dyn Iterator<Item = Result<TruthCommonBias, ScoreError>> + '_>, ScoreError>
+    {
+        Ok(Box::new(self.common_bias.iter().map(|c| Ok(**c))))
+    }
+}
+
+/// A [`Truth`] in memory read as a feed without preparation (each call sorts what it gives:
+/// for tests and small runs; [`TruthInMemory`] sorts once).
+impl TruthFeed for Truth {
+    fn samples_of(
+        &self,
+        vehicle: &str,
+    ) -> Box<dyn Iterator<Item = Result<TruthSample, ScoreError>> + '_> {
+        let mut v: Vec<&TruthSample> = self
+            .samples
+            .iter()
+            .filter(|s| s.vehicle == vehicle)
+            .collect();
+        v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
+        Box::new(v.into_iter().map(|s| Ok(s.clone())))
+    }
+    fn last_time(&self, vehicle: &str) -> Option<GpsTime> {
+        (self.samples.iter())
+            .filter(|s| s.vehicle == vehicle)
+            .map(|s| s.time)
+            .max_by(|a, b| a.diff_s(b).total_cmp(&0.0))
+    }
+    fn common_bias(
+        &self,
+    ) -> Result<Box<dyn Iterator<Item = Result<TruthCommonBias, ScoreError>> + '_>, ScoreError>
+    {
+        let mut v: Vec<&TruthCommonBias> = self.common_bias.iter().collect();
+        v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
+        Ok(Box::new(v.into_iter().map(|c| Ok(*c))))
+    }
+}
+
+impl TruthFeed for crate::gnss::truth::TruthIndex {
+    fn samples_of(
+        &self,
+        vehicle: &str,
+    ) -> Box<dyn Iterator<Item = Result<TruthSample, ScoreError>> + '_> {
+        let dir = self.dir().to_path_buf();
+        Box::new(
+            crate::gnss::truth::TruthIndex::samples_of(self, vehicle).map(move |r| {
+                r.map_err(|e| ScoreError::File {
+                    path: dir.clone(),
+                    message: e.to_string(),
+                })
+            }),
+        )
+    }
+    fn last_time(&self, vehicle: &str) -> Option<GpsTime> {
+        crate::gnss::truth::TruthIndex::last_time(self, vehicle)
+    }
+    fn common_bias(
+        &self,
+    ) -> Result<Box<dyn Iterator<Item = Result<TruthCommonBias, ScoreError>> + '_>, ScoreError>
+    {
+        let dir = self.dir().to_path_buf();
+        let err = move |e: crate::gnss::truth::TruthError| ScoreError::File {
+            path: dir.clone(),
+            message: e.to_string(),
+        };
+        let rows = crate::gnss::truth::TruthIndex::common_bias(self).map_err(err.clone())?;
+        Ok(Box::new(rows.map(move |r| r.map_err(err.clone()))))
+    }
+}
+
+/// Of time-ordered items, the one nearest to a time within a tolerance, for times that only
+/// grow: the last item before the time and the first at or after it are held.
+struct NearestCursor<'a, T> {
+    items: Box<dyn Iterator<Item = Result<T, ScoreError>> + 'a>,
+    before: Option<T>,
+    next: Option<T>,
+}
+
+impl<'a, T> NearestCursor<'a, T> {
+    fn new(
+        mut items: Box<dyn Iterator<Item = Result<T, ScoreError>> + 'a>,
+    ) -> Result<Self, ScoreError> {
+        let next = items.next().transpose()?;
+        Ok(NearestCursor {
+            items,
+            before: None,
+            next,
+        })
+    }
+
+    /// The item nearest to `t` within `tol_s` (ties: the earlier); `t` must not decrease.
+    fn at(
+        &mut self,
+        t: &GpsTime,
+        time_of: impl Fn(&T) -> GpsTime,
+        tol_s: f64,
+    ) -> Result<Option<&T>, ScoreError> {
+        while self
+            .next
+            .as_ref()
+            .is_some_and(|x| time_of(x).diff_s(t) < 0.0)
+        {
+            let n = self.items.next().transpose()?;
+            self.before = std::mem::replace(&mut self.next, n);
+        }
+        let mut best: Option<(&T, f64)> = None;
+        for x in [self.before.as_ref(), self.next.as_ref()]
+            .into_iter()
+            .flatten()
+        {
             let d = time_of(x).diff_s(t).abs();
             if d <= tol_s && best.is_none_or(|(_, bd)| d < bd) {
                 best = Some((x, d));
             }
         }
+        Ok(best.map(|(x, _)| x))
     }
-    best.map(|(x, _)| x)
+}
+
+/// The true common bias of each satellite nearest to the times asked (which only grow), from
+/// one time-ordered reading of the truth's common biases: per satellite the last value before
+/// the time asked and those up to the tolerance after it.
+struct BiasTruthCursor<'a> {
+    rows: std::iter::Peekable<Box<dyn Iterator<Item = Result<TruthCommonBias, ScoreError>> + 'a>>,
+    sats: HashMap<
+        SatId,
+        (
+            Option<TruthCommonBias>,
+            std::collections::VecDeque<TruthCommonBias>,
+        ),
+    >,
+}
+
+impl<'a> BiasTruthCursor<'a> {
+    fn at(
+        &mut self,
+        sat: SatId,
+        t: &GpsTime,
+        tol_s: f64,
+    ) -> Result<Option<TruthCommonBias>, ScoreError> {
+        let settle = |(before, ahead): &mut (
+            Option<TruthCommonBias>,
+            std::collections::VecDeque<TruthCommonBias>,
+        )| {
+            while ahead.front().is_some_and(|x| x.time.diff_s(t) < 0.0) {
+                *before = ahead.pop_front();
+            }
+        };
+        loop {
+            match self.rows.peek() {
+                Some(Ok(r)) if r.time.diff_s(t) <= tol_s => {}
+                Some(Err(_)) => return Err(self.rows.next().expect("peeked").expect_err("peeked")),
+                _ => break,
+            }
+            let r = self.rows.next().expect("peeked")?;
+            let e = self.sats.entry(r.sat).or_default();
+            e.1.push_back(r);
+            settle(e);
+        }
+        let Some(e) = self.sats.get_mut(&sat) else {
+            return Ok(None);
+        };
+        settle(e);
+        let mut best: Option<(TruthCommonBias, f64)> = None;
+        for x in [e.0.as_ref(), e.1.front()].into_iter().flatten() {
+            let d = x.time.diff_s(t).abs();
+            if d <= tol_s && best.is_none_or(|(_, bd)| d < bd) {
+                best = Some((*x, d));
+            }
+        }
+        Ok(best.map(|(x, _)| x))
+    }
+}
+
+/// Per satellite, the common-bias errors after warm-up, accumulated.
+#[derive(Debug, Clone, Default)]
+struct BiasAcc {
+    n: usize,
+    squares: ExactSum,
+    sum: ExactSum,
+    sigma: ExactSum,
+    within_2sigma: usize,
+}
+
+/// A vehicle being scored.
+struct VehicleState<'a> {
+    first: GpsTime,
+    /// Time of its last truth sample.
+    truth_last: GpsTime,
+    heading: Option<f64>,
+    truth: NearestCursor<'a, TruthSample>,
+    metrics: MetricsAcc,
+}
+
+/// One run scored as its estimates and common biases arrive in time order, holding only the
+/// vehicles whose truth has not ended (a vehicle's metrics are final once the estimates are
+/// past its last truth sample by more than the tolerance).
+pub struct RunScorer<'a> {
+    noise_model: String,
+    method: String,
+    run: String,
+    seed: Option<u64>,
+    run_time_s: Option<f64>,
+    params: ScoreParams,
+    truth: &'a dyn TruthFeed,
+    index: LaneIndex,
+    lanes: HashMap<String, usize>,
+    t0: Option<GpsTime>,
+    last: Option<GpsTime>,
+    distinct: usize,
+    open: HashMap<String, VehicleState<'a>>,
+    /// (time of the last truth sample, vehicle) of the open vehicles.
+    closing: std::collections::BinaryHeap<std::cmp::Reverse<(OrdTime, String)>>,
+    per_vehicle: BTreeMap<String, Metrics>,
+    overall: MetricsAcc,
+    unmatched: usize,
+    warmup_excluded: usize,
+    series: Option<(String, Thinned<EpochScore>)>,
+    errors: Distribution,
+    bias_truth: Option<BiasTruthCursor<'a>>,
+    bias_last: Option<GpsTime>,
+    bias: BTreeMap<u8, (BiasAcc, Thinned<BiasEpoch>)>,
+}
+
+/// A time in total GPS seconds, ordered with [`f64::total_cmp`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct OrdTime(f64);
+impl Eq for OrdTime {}
+impl PartialOrd for OrdTime {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for OrdTime {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+impl<'a> RunScorer<'a> {
+    /// A scorer of the run `input` names (its estimates and common biases are not read: they
+    /// are given to [`RunScorer::estimate`] and [`RunScorer::common_bias`]) against `truth`;
+    /// `t0` is the run's first estimate or common-bias time, the origin of the series' times.
+    pub fn new(
+        input: &RunInput<'_>,
+        truth: &'a dyn TruthFeed,
+        t0: Option<GpsTime>,
+        params: &ScoreParams,
+    ) -> Result<Self, ScoreError> {
+        if !(params.warmup_s >= 0.0 && params.warmup_s.is_finite()) {
+            return Err(ScoreError::BadParam {
+                name: "warmup_s",
+                value: params.warmup_s,
+                expected: "a finite number >= 0",
+            });
+        }
+        if !(params.time_tolerance_s >= 0.0 && params.time_tolerance_s.is_finite()) {
+            return Err(ScoreError::BadParam {
+                name: "time_tolerance_s",
+                value: params.time_tolerance_s,
+                expected: "a finite number >= 0",
+            });
+        }
+        Ok(RunScorer {
+            noise_model: input.noise_model.to_string(),
+            method: input.method.to_string(),
+            run: input.run.to_string(),
+            seed: input.seed,
+            run_time_s: input.run_time_s,
+            params: *params,
+            truth,
+            index: LaneIndex::all_lanes(input.map),
+            lanes: (input.map.lanes.iter().enumerate())
+                .map(|(i, l)| (l.id.clone(), i))
+                .collect(),
+            t0,
+            last: None,
+            distinct: 0,
+            open: HashMap::new(),
+            closing: Default::default(),
+            per_vehicle: BTreeMap::new(),
+            overall: MetricsAcc::default(),
+            unmatched: 0,
+            warmup_excluded: 0,
+            series: None,
+            errors: Distribution::default(),
+            bias_truth: None,
+            bias_last: None,
+            bias: BTreeMap::new(),
+        })
+    }
+
+    /// Completes the vehicles whose truth ended more than the tolerance before `t`.
+    fn close_before(&mut self, t: &GpsTime) {
+        while let Some(std::cmp::Reverse((_, v))) = self.closing.peek() {
+            let last = self.open[v].truth_last;
+            if t.diff_s(&last) <= self.params.time_tolerance_s {
+                break;
+            }
+            let std::cmp::Reverse((_, v)) = self.closing.pop().expect("peeked");
+            if let Some(st) = self.open.remove(&v) {
+                self.per_vehicle.insert(v, st.metrics.finish());
+            }
+        }
+    }
+
+    /// Scores the next estimate (estimates in time order).
+    pub fn estimate(&mut self, e: &VehicleEstimate) -> Result<(), ScoreError> {
+        check_finite(&self.run, e)?;
+        if self.last.is_none_or(|l| l.total_s() != e.time.total_s()) {
+            self.distinct += 1;
+            self.last = Some(e.time);
+            self.close_before(&e.time);
+        }
+        if !self.open.contains_key(&e.vehicle) {
+            if self.per_vehicle.contains_key(&e.vehicle) {
+                // Past its truth: no sample within the tolerance.
+                self.unmatched += 1;
+                return Ok(());
+            }
+            let tol = self.params.time_tolerance_s;
+            match self.truth.last_time(&e.vehicle) {
+                Some(last) if e.time.diff_s(&last) <= tol => {
+                    let st = VehicleState {
+                        first: e.time,
+                        truth_last: last,
+                        heading: None,
+                        truth: NearestCursor::new(self.truth.samples_of(&e.vehicle))?,
+                        metrics: MetricsAcc::default(),
+                    };
+                    self.open.insert(e.vehicle.clone(), st);
+                    (self.closing).push(std::cmp::Reverse((
+                        OrdTime(last.total_s()),
+                        e.vehicle.clone(),
+                    )));
+                }
+                _ => {
+                    self.per_vehicle
+                        .insert(e.vehicle.clone(), MetricsAcc::default().finish());
+                    self.unmatched += 1;
+                    return Ok(());
+                }
+            }
+        }
+        let st = self.open.get_mut(&e.vehicle).expect("opened above");
+        let tol = self.params.time_tolerance_s;
+        let Some(s) = st.truth.at(&e.time, |s| s.time, tol)? else {
+            self.unmatched += 1;
+            return Ok(());
+        };
+        let err = [e.pos_m[0] - s.pos_m[0], e.pos_m[1] - s.pos_m[1]];
+        let speed = s.vel_mps[0].hypot(s.vel_mps[1]);
+        let h = if speed.is_finite() && speed >= HEADING_MIN_SPEED_MPS {
+            Some(s.vel_mps[1].atan2(s.vel_mps[0]))
+        } else {
+            s.lane
+                .as_deref()
+                .and_then(|id| self.lanes.get(id))
+                .and_then(|&l| self.index.lane_heading_at(l, [s.pos_m[0], s.pos_m[1]]))
+                .or(st.heading)
+        };
+        st.heading = h;
+        let (along, cross) = match h {
+            Some(h) => {
+                let (sn, cs) = h.sin_cos();
+                (
+                    Some(err[0] * cs + err[1] * sn),
+                    Some(-err[0] * sn + err[1] * cs),
+                )
+            }
+            None => (None, None),
+        };
+        let [a, b, c, d] = e.cov_xy_m2;
+        let (b, c) = (0.5 * (b + c), 0.5 * (b + c));
+        let det = a * d - b * c;
+        let mahalanobis2 = (a > 0.0 && det > 0.0)
+            .then(|| (d * err[0] * err[0] - (b + c) * err[0] * err[1] + a * err[1] * err[1]) / det);
+        let warmup = e.time.diff_s(&st.first) < self.params.warmup_s;
+        self.warmup_excluded += warmup as usize;
+        let score = EpochScore {
+            vehicle: e.vehicle.clone(),
+            time: e.time,
+            t_s: self.t0.map_or(0.0, |t0| e.time.diff_s(&t0)),
+            est_xy_m: [e.pos_m[0], e.pos_m[1]],
+            true_xy_m: [s.pos_m[0], s.pos_m[1]],
+            horizontal_m: err[0].hypot(err[1]),
+            along_m: along,
+            cross_m: cross,
+            lane_correct: s.lane.as_ref().map(|tl| e.lane.as_ref() == Some(tl)),
+            cov_det_m4: det,
+            mahalanobis2,
+            warmup,
+        };
+        st.metrics.add(&score);
+        self.overall.add(&score);
+        if !score.warmup {
+            self.errors.add(score.horizontal_m);
+        }
+        match &mut self.series {
+            Some((v, s)) if *v == e.vehicle => s.push(score),
+            Some((v, _)) if *v < e.vehicle => {}
+            _ => {
+                let mut s = Thinned::new(SERIES_POINTS);
+                s.push(score);
+                self.series = Some((e.vehicle.clone(), s));
+            }
+        }
+        Ok(())
+    }
+
+    /// Scores the next common-bias estimate (in time order); non-finite ones are left out.
+    pub fn common_bias(&mut self, b: &CommonBiasEstimate) -> Result<(), ScoreError> {
+        if !(b.bias_m.is_finite() && b.sigma_m.is_finite()) {
+            return Ok(());
+        }
+        if self.bias_last.is_some_and(|l| b.time.diff_s(&l) < 0.0) {
+            return Err(ScoreError::File {
+                path: self.run.clone().into(),
+                message: format!(
+                    "common-bias estimates out of time order at GPS week {} {} s",
+                    b.time.week, b.time.tow_s
+                ),
+            });
+        }
+        self.bias_last = Some(b.time);
+        if self.bias_truth.is_none() {
+            self.bias_truth = Some(BiasTruthCursor {
+                rows: self.truth.common_bias()?.peekable(),
+                sats: HashMap::new(),
+            });
+        }
+        let cursor = self.bias_truth.as_mut().expect("made above");
+        let tol = self.params.time_tolerance_s;
+        let Some(tb) = cursor.at(SatId::gps(b.prn), &b.time, tol)? else {
+            return Ok(());
+        };
+        let t_s = self.t0.map_or(0.0, |t0| b.time.diff_s(&t0));
+        let epoch = BiasEpoch {
+            prn: b.prn,
+            t_s,
+            error_m: b.bias_m - tb.common_m,
+            sigma_m: b.sigma_m,
+            warmup: t_s < self.params.warmup_s,
+        };
+        let (acc, series) = (self.bias)
+            .entry(b.prn)
+            .or_insert_with(|| (BiasAcc::default(), Thinned::new(BIAS_SERIES_POINTS)));
+        if !epoch.warmup {
+            acc.n += 1;
+            acc.squares.add(epoch.error_m * epoch.error_m);
+            acc.sum.add(epoch.error_m);
+            acc.sigma.add(epoch.sigma_m);
+            acc.within_2sigma += usize::from(epoch.error_m.abs() <= 2.0 * epoch.sigma_m);
+        }
+        series.push(epoch);
+        Ok(())
+    }
+
+    /// The run's summary row and series.
+    pub fn finish(mut self) -> (RunRow, RunSeries) {
+        for (v, st) in std::mem::take(&mut self.open) {
+            self.per_vehicle.insert(v, st.metrics.finish());
+        }
+        let mut sat_errors = Vec::new();
+        let mut bias = Vec::new();
+        for (prn, (acc, series)) in std::mem::take(&mut self.bias) {
+            if acc.n > 0 {
+                let n = acc.n as f64;
+                sat_errors.push(SatBiasError {
+                    prn,
+                    epochs: acc.n,
+                    rms_m: (acc.squares.value() / n).sqrt(),
+                    mean_m: acc.sum.value() / n,
+                    mean_sigma_m: acc.sigma.value() / n,
+                    within_2sigma: acc.within_2sigma as f64 / n,
+                });
+            }
+            bias.extend(series.points);
+        }
+        let epochs_per_s = self
+            .run_time_s
+            .filter(|t| *t > 0.0 && t.is_finite())
+            .map(|t| self.distinct as f64 / t);
+        let row = RunRow {
+            noise_model: self.noise_model.clone(),
+            method: self.method.clone(),
+            run: self.run.clone(),
+            seed: self.seed,
+            vehicles: self.per_vehicle.len(),
+            epochs: self.distinct,
+            warmup_excluded: self.warmup_excluded,
+            unmatched: self.unmatched,
+            run_time_s: self.run_time_s.filter(|t| t.is_finite()),
+            epochs_per_s,
+            overall: self.overall.finish(),
+            per_vehicle: self.per_vehicle,
+            common_bias: sat_errors,
+        };
+        let series = RunSeries {
+            noise_model: row.noise_model.clone(),
+            method: row.method.clone(),
+            run: row.run.clone(),
+            seed: row.seed,
+            epochs: self.series.map(|(_, s)| s.points).unwrap_or_default(),
+            bias,
+            horizontal_errors: self.errors,
+        };
+        (row, series)
+    }
+}
+
+/// Scores one run from its estimates and common biases in time order (e.g. read from its
+/// files as it goes) against `truth`.
+pub fn score_stream<E, B>(
+    input: &RunInput<'_>,
+    mut estimates: std::iter::Peekable<E>,
+    mut biases: std::iter::Peekable<B>,
+    truth: &dyn TruthFeed,
+    params: &ScoreParams,
+) -> Result<(RunRow, RunSeries), ScoreError>
+where
+    E: Iterator<Item = Result<VehicleEstimate, ScoreError>>,
+    B: Iterator<Item = Result<CommonBiasEstimate, ScoreError>>,
+{
+    let first_e = match estimates.peek() {
+        Some(Ok(e)) => Some(e.time),
+        _ => None,
+    };
+    let first_b = match biases.peek() {
+        Some(Ok(b)) => Some(b.time),
+        _ => None,
+    };
+    let t0 = [first_e, first_b]
+        .into_iter()
+        .flatten()
+        .min_by(|a, b| a.diff_s(b).total_cmp(&0.0));
+    let mut s = RunScorer::new(input, truth, t0, params)?;
+    for e in estimates {
+        s.estimate(&e?)?;
+    }
+    for b in biases {
+        s.common_bias(&b?)?;
+    }
+    Ok(s.finish())
 }
 
 fn check_finite(run: &str, e: &VehicleEstimate) -> Result<(), ScoreError> {
@@ -380,218 +1298,25 @@ fn check_finite(run: &str, e: &VehicleEstimate) -> Result<(), ScoreError> {
     Ok(())
 }
 
-/// Scores one run: its summary row and its per-epoch series.
+/// Scores one run in memory: its summary row and its series ([`score_stream`] on the
+/// estimates and common biases sorted by time, ties in their order).
 pub fn score_run(
     input: &RunInput<'_>,
     params: &ScoreParams,
 ) -> Result<(RunRow, RunSeries), ScoreError> {
-    if !(params.warmup_s >= 0.0 && params.warmup_s.is_finite()) {
-        return Err(ScoreError::BadParam {
-            name: "warmup_s",
-            value: params.warmup_s,
-            expected: "a finite number >= 0",
-        });
-    }
-    if !(params.time_tolerance_s >= 0.0 && params.time_tolerance_s.is_finite()) {
-        return Err(ScoreError::BadParam {
-            name: "time_tolerance_s",
-            value: params.time_tolerance_s,
-            expected: "a finite number >= 0",
-        });
-    }
-    for e in input.estimates {
-        check_finite(input.run, e)?;
-    }
-    // Truth by vehicle, time-sorted.
-    let mut truth_by_vehicle: HashMap<&str, Vec<&TruthSample>> = HashMap::new();
-    for s in &input.truth.samples {
-        truth_by_vehicle.entry(&s.vehicle).or_default().push(s);
-    }
-    for v in truth_by_vehicle.values_mut() {
-        v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
-    }
-    let index = LaneIndex::all_lanes(input.map);
-    let lanes: HashMap<&str, usize> = (input.map.lanes.iter().enumerate())
-        .map(|(i, l)| (l.id.as_str(), i))
-        .collect();
-    // Estimates by vehicle (sorted by id for a fixed order), each time-sorted.
-    let mut by_vehicle: BTreeMap<&str, Vec<&VehicleEstimate>> = BTreeMap::new();
-    for e in input.estimates {
-        by_vehicle.entry(&e.vehicle).or_default().push(e);
-    }
-    for v in by_vehicle.values_mut() {
-        v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
-    }
-    let t0 = input
-        .estimates
-        .iter()
-        .map(|e| e.time)
-        .chain(input.common_bias.iter().map(|b| b.time))
-        .min_by(|a, b| a.diff_s(b).total_cmp(&0.0));
-    let mut distinct: Vec<f64> = input.estimates.iter().map(|e| e.time.total_s()).collect();
-    distinct.sort_by(f64::total_cmp);
-    distinct.dedup();
-
-    let mut epochs = Vec::with_capacity(input.estimates.len());
-    let (mut unmatched, mut warmup_excluded) = (0usize, 0usize);
-    for (vehicle, ests) in &by_vehicle {
-        let truth = truth_by_vehicle
-            .get(vehicle)
-            .map(Vec::as_slice)
-            .unwrap_or(&[]);
-        let first = ests[0].time;
-        let mut heading: Option<f64> = None;
-        for e in ests {
-            let Some(s) = nearest(truth, &e.time, |s| s.time, params.time_tolerance_s) else {
-                unmatched += 1;
-                continue;
-            };
-            let err = [e.pos_m[0] - s.pos_m[0], e.pos_m[1] - s.pos_m[1]];
-            let speed = s.vel_mps[0].hypot(s.vel_mps[1]);
-            let h = if speed.is_finite() && speed >= HEADING_MIN_SPEED_MPS {
-                Some(s.vel_mps[1].atan2(s.vel_mps[0]))
-            } else {
-                s.lane
-                    .as_deref()
-                    .and_then(|id| lanes.get(id))
-                    .and_then(|&l| index.lane_heading_at(l, [s.pos_m[0], s.pos_m[1]]))
-                    .or(heading)
-            };
-            heading = h;
-            let (along, cross) = match h {
-                Some(h) => {
-                    let (sn, cs) = h.sin_cos();
-                    (
-                        Some(err[0] * cs + err[1] * sn),
-                        Some(-err[0] * sn + err[1] * cs),
-                    )
-                }
-                None => (None, None),
-            };
-            let [a, b, c, d] = e.cov_xy_m2;
-            let (b, c) = (0.5 * (b + c), 0.5 * (b + c));
-            let det = a * d - b * c;
-            let mahalanobis2 = (a > 0.0 && det > 0.0).then(|| {
-                (d * err[0] * err[0] - (b + c) * err[0] * err[1] + a * err[1] * err[1]) / det
-            });
-            let warmup = e.time.diff_s(&first) < params.warmup_s;
-            warmup_excluded += warmup as usize;
-            epochs.push(EpochScore {
-                vehicle: vehicle.to_string(),
-                time: e.time,
-                t_s: t0.map_or(0.0, |t0| e.time.diff_s(&t0)),
-                est_xy_m: [e.pos_m[0], e.pos_m[1]],
-                true_xy_m: [s.pos_m[0], s.pos_m[1]],
-                horizontal_m: err[0].hypot(err[1]),
-                along_m: along,
-                cross_m: cross,
-                lane_correct: s.lane.as_ref().map(|tl| e.lane.as_ref() == Some(tl)),
-                cov_det_m4: det,
-                mahalanobis2,
-                warmup,
-            });
-        }
-    }
-
-    // Common biases.
-    let mut truth_bias: BTreeMap<SatId, Vec<&TruthCommonBias>> = BTreeMap::new();
-    for b in &input.truth.common_bias {
-        truth_bias.entry(b.sat).or_default().push(b);
-    }
-    for v in truth_bias.values_mut() {
-        v.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
-    }
-    let mut est_bias: Vec<&CommonBiasEstimate> = input
-        .common_bias
-        .iter()
-        .filter(|b| b.bias_m.is_finite() && b.sigma_m.is_finite())
-        .collect();
-    est_bias.sort_by(|a, b| {
-        a.prn
-            .cmp(&b.prn)
-            .then(a.time.diff_s(&b.time).total_cmp(&0.0))
-    });
-    let mut bias = Vec::new();
-    for b in est_bias {
-        let Some(tb) = truth_bias
-            .get(&SatId::gps(b.prn))
-            .and_then(|v| nearest(v, &b.time, |x| x.time, params.time_tolerance_s))
-        else {
-            continue;
-        };
-        let t_s = t0.map_or(0.0, |t0| b.time.diff_s(&t0));
-        bias.push(BiasEpoch {
-            prn: b.prn,
-            t_s,
-            error_m: b.bias_m - tb.common_m,
-            sigma_m: b.sigma_m,
-            warmup: t_s < params.warmup_s,
-        });
-    }
-    let mut sat_errors = Vec::new();
-    let mut k = 0;
-    while k < bias.len() {
-        let prn = bias[k].prn;
-        let mut end = k;
-        while end < bias.len() && bias[end].prn == prn {
-            end += 1;
-        }
-        let scored: Vec<&BiasEpoch> = bias[k..end].iter().filter(|b| !b.warmup).collect();
-        if !scored.is_empty() {
-            let n = scored.len() as f64;
-            sat_errors.push(SatBiasError {
-                prn,
-                epochs: scored.len(),
-                rms_m: (scored.iter().map(|b| b.error_m * b.error_m).sum::<f64>() / n).sqrt(),
-                mean_m: scored.iter().map(|b| b.error_m).sum::<f64>() / n,
-                mean_sigma_m: scored.iter().map(|b| b.sigma_m).sum::<f64>() / n,
-                within_2sigma: scored
-                    .iter()
-                    .filter(|b| b.error_m.abs() <= 2.0 * b.sigma_m)
-                    .count() as f64
-                    / n,
-            });
-        }
-        k = end;
-    }
-
-    let per_vehicle: BTreeMap<String, Metrics> = by_vehicle
-        .keys()
-        .map(|v| {
-            (
-                v.to_string(),
-                Metrics::of(epochs.iter().filter(|e| e.vehicle == *v)),
-            )
-        })
-        .collect();
-    let epochs_per_s = input
-        .run_time_s
-        .filter(|t| *t > 0.0 && t.is_finite())
-        .map(|t| distinct.len() as f64 / t);
-    let row = RunRow {
-        noise_model: input.noise_model.to_string(),
-        method: input.method.to_string(),
-        run: input.run.to_string(),
-        seed: input.seed,
-        vehicles: by_vehicle.len(),
-        epochs: distinct.len(),
-        warmup_excluded,
-        unmatched,
-        run_time_s: input.run_time_s.filter(|t| t.is_finite()),
-        epochs_per_s,
-        overall: Metrics::of(&epochs),
-        per_vehicle,
-        common_bias: sat_errors,
-    };
-    let series = RunSeries {
-        noise_model: row.noise_model.clone(),
-        method: row.method.clone(),
-        run: row.run.clone(),
-        seed: row.seed,
-        epochs,
-        bias,
-    };
-    Ok((row, series))
+    let order = |a: &GpsTime, b: &GpsTime| a.diff_s(b).total_cmp(&0.0);
+    let mut est: Vec<&VehicleEstimate> = input.estimates.iter().collect();
+    est.sort_by(|a, b| order(&a.time, &b.time));
+    let mut bias: Vec<&CommonBiasEstimate> = input.common_bias.iter().collect();
+    bias.sort_by(|a, b| order(&a.time, &b.time));
+    let truth = TruthInMemory::new(input.truth);
+    score_stream(
+        input,
+        est.into_iter().map(|e| Ok(e.clone())).peekable(),
+        bias.into_iter().map(|b| Ok(*b)).peekable(),
+        &truth,
+        params,
+    )
 }
 
 #[cfg(test)]

@@ -30,8 +30,9 @@ pub mod suite;
 
 pub use html::{render_html, write_html, REPORT_HTML};
 pub use metrics::{
-    percentile_sorted, score_run, BiasEpoch, EpochScore, ErrorStats, Metrics, RunInput, RunRow,
-    RunSeries, SatBiasError, ScoreError, ScoreParams, CHI2_2_95,
+    percentile_sorted, score_run, score_stream, BiasEpoch, Distribution, EpochScore, ErrorStats,
+    ExactSum, Metrics, MetricsAcc, RunInput, RunRow, RunScorer, RunSeries, SatBiasError,
+    ScoreError, ScoreParams, TruthFeed, TruthInMemory, CHI2_2_95,
 };
 pub use plots::{render_all, PlotData, PlotOptions};
 pub use report::{
@@ -77,16 +78,19 @@ pub fn find_results_dirs(root: &std::path::Path) -> Result<Vec<std::path::PathBu
 
 /// Scores every method results directory under `results_root` (see [`find_results_dirs`] and
 /// [`crate::output::results`]): `truth_of(run)` gives the truth of a run id (called once per
-/// run id), `noise_model` and `seed` come from each `run.json`. Runs are scored in parallel; the
-/// result does not depend on the thread count.
-pub fn score_results_dir<F>(
+/// run id), `noise_model` and `seed` come from each `run.json`. Each run is scored as its
+/// `estimates.csv` and `common_bias.csv` are read ([`score_stream`]), so that memory does not
+/// grow with the runs' length; runs are scored in parallel, a few at a time, and the result
+/// does not depend on the thread count.
+pub fn score_results_dir<F, T>(
     results_root: &std::path::Path,
     truth_of: F,
     map: &crate::map::RoadMap,
     params: ScoreParams,
 ) -> Result<Scorer, ScoreError>
 where
-    F: Fn(&str) -> Result<crate::gnss::truth::Truth, String> + Sync,
+    F: Fn(&str) -> Result<T, String> + Sync,
+    T: metrics::TruthFeed + Send,
 {
     use rayon::prelude::*;
     let dirs = find_results_dirs(results_root)?;
@@ -96,19 +100,21 @@ where
             message: "no results directory (with a run.json) found".into(),
         });
     }
-    let results: Vec<crate::output::MethodResults> = dirs
+    let file_err = |d: &std::path::Path| {
+        let d = d.to_path_buf();
+        move |e: crate::output::OutputError| ScoreError::File {
+            path: d.clone(),
+            message: e.to_string(),
+        }
+    };
+    let infos: Vec<crate::output::RunInfo> = dirs
         .par_iter()
-        .map(|d| {
-            crate::output::read_method_results(d).map_err(|e| ScoreError::File {
-                path: d.clone(),
-                message: e.to_string(),
-            })
-        })
+        .map(|d| crate::output::read_run_info(d).map_err(file_err(d)))
         .collect::<Result<_, _>>()?;
-    let mut run_ids: Vec<&str> = results.iter().map(|r| r.info.run.as_str()).collect();
+    let mut run_ids: Vec<&str> = infos.iter().map(|r| r.run.as_str()).collect();
     run_ids.sort_unstable();
     run_ids.dedup();
-    let truths: std::collections::HashMap<&str, crate::gnss::truth::Truth> = run_ids
+    let truths: std::collections::HashMap<&str, T> = run_ids
         .par_iter()
         .map(|id| {
             truth_of(id)
@@ -119,28 +125,43 @@ where
                 })
         })
         .collect::<Result<_, _>>()?;
-    let scored: Vec<(RunRow, RunSeries)> = results
-        .par_iter()
-        .map(|r| {
-            score_run(
-                &RunInput {
-                    noise_model: r.info.noise_model.as_deref().unwrap_or("unknown"),
-                    method: &r.info.method,
-                    run: &r.info.run,
-                    seed: r.info.seed,
-                    estimates: &r.estimates,
-                    common_bias: &r.common_bias,
-                    truth: &truths[r.info.run.as_str()],
-                    map,
-                    run_time_s: r.info.run_time_s,
-                },
-                &params,
-            )
-        })
-        .collect::<Result<_, _>>()?;
+    let score_dir = |(d, info): (&std::path::PathBuf, &crate::output::RunInfo)| {
+        let est = crate::output::csv::estimates_csv_rows(&d.join("estimates.csv"))
+            .map_err(file_err(d))?
+            .map(|r| r.map_err(file_err(d)));
+        let bias = crate::output::csv::common_bias_csv_rows(&d.join("common_bias.csv"))
+            .map_err(file_err(d))?
+            .map(|r| r.map_err(file_err(d)));
+        score_stream(
+            &RunInput {
+                noise_model: info.noise_model.as_deref().unwrap_or("unknown"),
+                method: &info.method,
+                run: &info.run,
+                seed: info.seed,
+                estimates: &[],
+                common_bias: &[],
+                truth: &crate::gnss::truth::Truth::default(),
+                map,
+                run_time_s: info.run_time_s,
+            },
+            est.peekable(),
+            bias.peekable(),
+            &truths[info.run.as_str()],
+            &params,
+        )
+    };
     let mut scorer = Scorer::new(params);
-    for (row, series) in scored {
-        scorer.add_scored(row, series);
+    // A few runs at a time: each holds its vehicles on the road and its series until added.
+    let jobs: Vec<(&std::path::PathBuf, &crate::output::RunInfo)> =
+        dirs.iter().zip(&infos).collect();
+    for chunk in jobs.chunks(2 * rayon::current_num_threads().max(1)) {
+        let scored: Vec<(RunRow, RunSeries)> = chunk
+            .par_iter()
+            .map(|&j| score_dir(j))
+            .collect::<Result<_, _>>()?;
+        for (row, series) in scored {
+            scorer.add_scored(row, series);
+        }
     }
     Ok(scorer)
 }
@@ -182,13 +203,7 @@ impl Scorer {
             .horizontal_errors
             .entry(key.clone())
             .or_default()
-            .extend(
-                series
-                    .epochs
-                    .iter()
-                    .filter(|e| !e.warmup)
-                    .map(|e| e.horizontal_m),
-            );
+            .merge(&series.horizontal_errors);
         let replace = match self.plot.examples.get(&key) {
             None => true,
             Some(prev) => {

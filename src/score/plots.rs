@@ -14,8 +14,8 @@
 //! | `NM_map_junctions` | the same, zoomed on each junction the vehicle crosses (at most six, in the order crossed; without junctions in the map, the start, middle and end of its path), lanes drawn at their width |
 //!
 //! Legends sit in a column beside the plot areas, never over data. The time series come from
-//! one example run (the lowest seed) and one vehicle (the first id unless
-//! [`PlotOptions::vehicle`] names one).
+//! one example run (the lowest seed) and one vehicle (the lowest id with a scored epoch: the
+//! one [`super::RunSeries`] keeps).
 use super::metrics::{RunSeries, ScoreError};
 use super::report::method_rank;
 use crate::map::RoadMap;
@@ -54,8 +54,6 @@ pub fn register_bundled_font() -> Result<(), ScoreError> {
 /// What to plot.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PlotOptions {
-    /// Vehicle of the time-series plots (default: the first vehicle id of the example run).
-    pub vehicle: Option<String>,
     /// Warm-up interval shaded in the time series (s).
     pub warmup_s: f64,
 }
@@ -67,7 +65,7 @@ pub struct PlotData {
     /// (noise model, method) -> the example run's series.
     pub examples: BTreeMap<(String, String), RunSeries>,
     /// (noise model, method) -> horizontal errors (m) of every scored epoch of every run.
-    pub horizontal_errors: BTreeMap<(String, String), Vec<f64>>,
+    pub horizontal_errors: BTreeMap<(String, String), super::metrics::Distribution>,
 }
 
 /// Colour of a method (fixed per method so that every plot agrees).
@@ -534,6 +532,10 @@ fn cdf_axis_max_m(errors: &[(String, Vec<f64>)]) -> Option<f64> {
     (hi > 0.0).then_some(1.1 * hi)
 }
 
+/// Points of an error CDF drawn from a binned distribution (one with more errors than
+/// [`super::metrics::EXACT_VALUES`]; below that, every error is drawn).
+const CDF_POINTS: usize = 4096;
+
 fn cdf_plot<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
@@ -997,12 +999,10 @@ pub fn render_all(
             .collect();
         examples.sort_by_key(|s| method_rank(&s.method));
         let file_nm = crate::output::vehicle_file_stem(nm);
-        let vehicle = opts.vehicle.clone().or_else(|| {
-            examples
-                .iter()
-                .flat_map(|s| s.epochs.iter().map(|e| e.vehicle.clone()))
-                .min()
-        });
+        let vehicle = examples
+            .iter()
+            .flat_map(|s| s.epochs.iter().map(|e| e.vehicle.clone()))
+            .min();
         let vehicle_label = vehicle.clone().unwrap_or_else(|| "-".into());
         let run_label = examples
             .first()
@@ -1078,11 +1078,7 @@ pub fn render_all(
             .horizontal_errors
             .iter()
             .filter(|(k, _)| k.0 == nm)
-            .map(|(k, v)| {
-                let mut v = v.clone();
-                v.sort_by(f64::total_cmp);
-                (k.1.clone(), v)
-            })
+            .map(|(k, v)| (k.1.clone(), v.sorted_sample(CDF_POINTS)))
             .collect();
         cdf.sort_by_key(|(m, _)| method_rank(m));
         let title =
@@ -1214,9 +1210,10 @@ mod tests {
                 seed: None,
                 epochs: vec![],
                 bias: vec![],
+                horizontal_errors: Default::default(),
             },
         );
-        data.horizontal_errors.insert(key, vec![]);
+        data.horizontal_errors.insert(key, Default::default());
         let files = render_all(
             dir.path(),
             &data,

@@ -1018,7 +1018,7 @@ fn reproduce_runs_a_scenario_suite_as_one_job_with_one_matrix() {
 /// A mixed GPS + Galileo run (`emulate --systems GE`) gives every estimator exactly the results
 /// of its GPS-only twin (the same files with the Galileo observations, ephemerides and truth
 /// taken out): the estimators are GPS-only, and the pipeline keeps them so in one place
-/// (`pipeline::run::estimator_logs`).
+/// (`pipeline::ObsStream`).
 #[test]
 fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin() {
     use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};

@@ -16,7 +16,7 @@ mod nav;
 mod obs;
 
 pub use nav::{parse_nav, read_nav, write_nav};
-pub use obs::{parse_obs, read_obs, write_obs, ObsWriteOptions};
+pub use obs::{open_obs, parse_obs, read_obs, write_obs, ObsReader, ObsWriteOptions};
 
 use std::fmt;
 use std::io::{self, BufRead};

@@ -10,13 +10,7 @@ use std::path::Path;
 
 /// Reads a RINEX 2.1x or 3.0x observation file (`.gz` decompressed on the fly).
 pub fn read_obs(path: impl AsRef<Path>) -> Result<ObsLog, RinexError> {
-    let path = path.as_ref();
-    let name = path.display().to_string();
-    let reader = crate::util::open_maybe_gz(path).map_err(|source| RinexError::Io {
-        path: name.clone(),
-        source,
-    })?;
-    parse_obs(reader, &name)
+    open_obs(path)?.into_log()
 }
 
 /// Where the L1/E1 quantities sit in a satellite's list of observations.
@@ -115,20 +109,82 @@ struct ObsHead {
 /// assert!(err.to_string().starts_with("mem.rnx:5:4: expected an observation value"));
 /// ```
 pub fn parse_obs<R: BufRead>(reader: R, name: &str) -> Result<ObsLog, RinexError> {
-    let mut lines = Lines::new(reader, name);
-    let head = parse_header(&mut lines)?;
-    let mut epochs = Vec::new();
-    let mut zero_pseudoranges = 0;
-    if head.major == 3 {
-        read_epochs_v3(&mut lines, &head, &mut epochs, &mut zero_pseudoranges)?;
-    } else {
-        read_epochs_v2(&mut lines, &head, &mut epochs, &mut zero_pseudoranges)?;
+    ObsReader::new(reader, name)?.into_log()
+}
+
+/// Opens a RINEX 2.1x or 3.0x observation file (`.gz` decompressed on the fly) for reading
+/// epoch by epoch ([`ObsReader`]).
+pub fn open_obs(path: impl AsRef<Path>) -> Result<ObsReader<Box<dyn BufRead>>, RinexError> {
+    let path = path.as_ref();
+    let name = path.display().to_string();
+    let reader = crate::util::open_maybe_gz(path).map_err(|source| RinexError::Io {
+        path: name.clone(),
+        source,
+    })?;
+    ObsReader::new(reader, &name)
+}
+
+/// A RINEX observation file read one epoch at a time: the one parser of observation files
+/// ([`parse_obs`] collects its epochs). Holds one epoch's buffers, whatever the file's length.
+pub struct ObsReader<R> {
+    lines: Lines<R>,
+    head: ObsHead,
+    /// Observation values of the satellite being read.
+    values: Vec<Option<f64>>,
+    /// RINEX 2: the satellite list of the epoch being read.
+    sat_ids: Vec<(char, u8)>,
+    /// The previous epoch's time and line (epochs must follow each other in time).
+    last: Option<(crate::frames::GpsTime, usize)>,
+    zero_pseudoranges: usize,
+}
+
+impl<R: BufRead> ObsReader<R> {
+    /// Reads the header from `reader`; `name` is used in error messages.
+    pub fn new(reader: R, name: &str) -> Result<Self, RinexError> {
+        let mut lines = Lines::new(reader, name);
+        let head = parse_header(&mut lines)?;
+        Ok(ObsReader {
+            lines,
+            head,
+            values: Vec::with_capacity(32),
+            sat_ids: Vec::with_capacity(64),
+            last: None,
+            zero_pseudoranges: 0,
+        })
     }
-    Ok(ObsLog {
-        header: head.header,
-        epochs,
-        zero_pseudoranges,
-    })
+
+    /// The file's header.
+    pub fn header(&self) -> &ObsHeader {
+        &self.head.header
+    }
+
+    /// Exactly-zero L1/E1 pseudo-ranges met so far ([`ObsLog::zero_pseudoranges`]).
+    pub fn zero_pseudoranges(&self) -> usize {
+        self.zero_pseudoranges
+    }
+
+    /// The rest of the file as a whole log.
+    pub fn into_log(mut self) -> Result<ObsLog, RinexError> {
+        let mut epochs = Vec::new();
+        while let Some(e) = self.next_epoch()? {
+            epochs.push(e);
+        }
+        Ok(ObsLog {
+            zero_pseudoranges: self.zero_pseudoranges,
+            header: self.head.header,
+            epochs,
+        })
+    }
+
+    /// The next observation epoch (flags 0 and 1; special records are skipped), `None` at the
+    /// end of the file.
+    pub fn next_epoch(&mut self) -> Result<Option<ObsEpoch>, RinexError> {
+        if self.head.major == 3 {
+            self.next_epoch_v3()
+        } else {
+            self.next_epoch_v2()
+        }
+    }
 }
 
 fn parse_header<R: BufRead>(lines: &mut Lines<R>) -> Result<ObsHead, RinexError> {
@@ -457,20 +513,19 @@ fn parse_prn<R: BufRead>(
 /// (a duplicate, or a file concatenated out of order) is an error at its line.
 fn check_order<R: BufRead>(
     lines: &Lines<R>,
-    epochs: &[ObsEpoch],
-    last_line: &mut usize,
+    last: &mut Option<(crate::frames::GpsTime, usize)>,
     time: crate::frames::GpsTime,
     line_no: usize,
     column: usize,
 ) -> Result<(), RinexError> {
-    if let Some(prev) = epochs.last() {
-        let dt = time.diff_s(&prev.time);
+    if let Some((prev, prev_line)) = *last {
+        let dt = time.diff_s(&prev);
         if dt <= 0.0 {
             return Err(RinexError::Syntax {
                 path: lines.name.clone(),
                 line: line_no,
                 column,
-                expected: format!("an epoch later than the one on line {}", *last_line),
+                expected: format!("an epoch later than the one on line {prev_line}"),
                 found: if dt == 0.0 {
                     "the same epoch again".to_string()
                 } else {
@@ -479,200 +534,195 @@ fn check_order<R: BufRead>(
             });
         }
     }
-    *last_line = line_no;
+    *last = Some((time, line_no));
     Ok(())
 }
 
-fn read_epochs_v3<R: BufRead>(
-    lines: &mut Lines<R>,
-    head: &ObsHead,
-    epochs: &mut Vec<ObsEpoch>,
-    zero_pseudoranges: &mut usize,
-) -> Result<(), RinexError> {
-    let mut values: Vec<Option<f64>> = Vec::with_capacity(32);
-    let mut last_line = 0usize;
-    while let Some(line) = lines.next_line()? {
-        if line.text.trim().is_empty() {
-            continue;
-        }
-        if !line.text.starts_with('>') {
-            return Err(lines.err(
-                &line,
-                0,
-                "an epoch record starting with '>'",
-                &format!("'{}'", line.field(0, 20).trim_end()),
-            ));
-        }
-        let flag = req_i64(lines, &line, 31, 32, "epoch flag")?;
-        let n = req_i64(
-            lines,
-            &line,
-            32,
-            35,
-            "number of satellites or special records",
-        )?;
-        if n < 0 {
-            return Err(lines.err(&line, 32, "a non-negative count", &n.to_string()));
-        }
-        match flag {
-            0 | 1 => {}
-            2..=6 => {
-                // Events, header records inside the data (2-5) and cycle-slip records (6):
-                // n lines follow that carry no observations coopnav uses.
-                for _ in 0..n {
-                    lines.expect_line("a special record announced by the epoch flag")?;
-                }
+impl<R: BufRead> ObsReader<R> {
+    fn next_epoch_v3(&mut self) -> Result<Option<ObsEpoch>, RinexError> {
+        let (lines, head, values) = (&mut self.lines, &self.head, &mut self.values);
+        let zero_pseudoranges = &mut self.zero_pseudoranges;
+        while let Some(line) = lines.next_line()? {
+            if line.text.trim().is_empty() {
                 continue;
             }
-            _ => return Err(lines.err(&line, 31, "an epoch flag 0-6", &flag.to_string())),
-        }
-        let year = req_i64(lines, &line, 2, 6, "year")?;
-        let month = req_i64(lines, &line, 6, 9, "month")?;
-        let day = req_i64(lines, &line, 9, 12, "day")?;
-        let hour = req_i64(lines, &line, 12, 15, "hour")?;
-        let minute = req_i64(lines, &line, 15, 18, "minute")?;
-        let second = req_f64(lines, &line, 18, 29, "second")?;
-        let time = epoch_time(lines, &line, 2, year, month, day, hour, minute, second)?;
-        check_order(lines, epochs, &mut last_line, time, line.no, 3)?;
-        let mut sats = Vec::with_capacity(n as usize);
-        for _ in 0..n {
-            let sl = lines.expect_line("a satellite observation record")?;
-            if sl.text.starts_with('>') {
+            if !line.text.starts_with('>') {
                 return Err(lines.err(
-                    &sl,
+                    &line,
                     0,
-                    &format!("{n} satellite records after the epoch line {}", line.no),
-                    "a new epoch record (truncated epoch)",
+                    "an epoch record starting with '>'",
+                    &format!("'{}'", line.field(0, 20).trim_end()),
                 ));
             }
-            let (s, prn) = parse_prn(lines, &sl, 0, 'G')?;
-            let Some(system) = System::from_letter(s) else {
-                continue;
-            };
-            let st = &head.v3_types[system as usize];
-            let ntypes = st.n;
-            if sl.len() > 3 + 16 * ntypes && !sl.field(3 + 16 * ntypes, sl.len()).trim().is_empty()
-            {
-                return Err(lines.err(
-                    &sl,
-                    3 + 16 * ntypes,
-                    &format!(
-                        "at most {ntypes} {} observations (line length {})",
-                        system.name(),
-                        3 + 16 * ntypes
-                    ),
-                    &format!("a line of {} characters", sl.len()),
-                ));
+            let flag = req_i64(lines, &line, 31, 32, "epoch flag")?;
+            let n = req_i64(
+                lines,
+                &line,
+                32,
+                35,
+                "number of satellites or special records",
+            )?;
+            if n < 0 {
+                return Err(lines.err(&line, 32, "a non-negative count", &n.to_string()));
             }
-            values.clear();
-            for (k, div) in st.divisor.iter().enumerate() {
-                values.push(obs_value(lines, &sl, 3 + 16 * k)?.map(|v| v / div));
-            }
-            let sat = SatId { system, prn };
-            if let Some(o) = sat_obs_from(&values, &st.l1, sat, zero_pseudoranges) {
-                sats.push(o);
-            }
-        }
-        epochs.push(ObsEpoch {
-            time,
-            flag: flag as u8,
-            sats,
-        });
-    }
-    Ok(())
-}
-
-fn read_epochs_v2<R: BufRead>(
-    lines: &mut Lines<R>,
-    head: &ObsHead,
-    epochs: &mut Vec<ObsEpoch>,
-    zero_pseudoranges: &mut usize,
-) -> Result<(), RinexError> {
-    let ntypes = head.n_types_v2;
-    let lines_per_sat = ntypes.div_ceil(5).max(1);
-    let mut values: Vec<Option<f64>> = Vec::with_capacity(ntypes);
-    let mut sat_ids: Vec<(char, u8)> = Vec::with_capacity(64);
-    let mut last_line = 0usize;
-    while let Some(line) = lines.next_line()? {
-        if line.text.trim().is_empty() {
-            continue;
-        }
-        let flag = opt_i64(lines, &line, 28, 29, "epoch flag")?.unwrap_or(0);
-        let n = req_i64(
-            lines,
-            &line,
-            29,
-            32,
-            "number of satellites or special records",
-        )?;
-        if n < 0 {
-            return Err(lines.err(&line, 29, "a non-negative count", &n.to_string()));
-        }
-        match flag {
-            0 | 1 | 6 => {}
-            2..=5 => {
-                for _ in 0..n {
-                    lines.expect_line("a special record announced by the epoch flag")?;
+            match flag {
+                0 | 1 => {}
+                2..=6 => {
+                    // Events, header records inside the data (2-5) and cycle-slip records (6):
+                    // n lines follow that carry no observations coopnav uses.
+                    for _ in 0..n {
+                        lines.expect_line("a special record announced by the epoch flag")?;
+                    }
+                    continue;
                 }
-                continue;
+                _ => return Err(lines.err(&line, 31, "an epoch flag 0-6", &flag.to_string())),
             }
-            _ => return Err(lines.err(&line, 28, "an epoch flag 0-6", &flag.to_string())),
-        }
-        let year = full_year(req_i64(lines, &line, 0, 3, "year")?);
-        let month = req_i64(lines, &line, 3, 6, "month")?;
-        let day = req_i64(lines, &line, 6, 9, "day")?;
-        let hour = req_i64(lines, &line, 9, 12, "hour")?;
-        let minute = req_i64(lines, &line, 12, 15, "minute")?;
-        let second = req_f64(lines, &line, 15, 26, "second")?;
-        let time = epoch_time(lines, &line, 0, year, month, day, hour, minute, second)?;
-        if flag != 6 {
-            check_order(lines, epochs, &mut last_line, time, line.no, 1)?;
-        }
-        sat_ids.clear();
-        let mut cur = line;
-        for k in 0..n as usize {
-            if k > 0 && k % 12 == 0 {
-                cur = lines.expect_line("a continuation line of the epoch's satellite list")?;
-            }
-            let col = 32 + 3 * (k % 12);
-            sat_ids.push(parse_prn(lines, &cur, col, head.v2_system)?);
-        }
-        let mut sats = Vec::with_capacity(sat_ids.len());
-        for &(s, prn) in &sat_ids {
-            values.clear();
-            for j in 0..lines_per_sat {
-                let ol = lines.expect_line("an observation record line")?;
-                let in_line = (ntypes - 5 * j).min(5);
-                if ol.len() > 16 * in_line && !ol.field(16 * in_line, ol.len()).trim().is_empty() {
+            let year = req_i64(lines, &line, 2, 6, "year")?;
+            let month = req_i64(lines, &line, 6, 9, "month")?;
+            let day = req_i64(lines, &line, 9, 12, "day")?;
+            let hour = req_i64(lines, &line, 12, 15, "hour")?;
+            let minute = req_i64(lines, &line, 15, 18, "minute")?;
+            let second = req_f64(lines, &line, 18, 29, "second")?;
+            let time = epoch_time(lines, &line, 2, year, month, day, hour, minute, second)?;
+            check_order(lines, &mut self.last, time, line.no, 3)?;
+            let mut sats = Vec::with_capacity(n as usize);
+            for _ in 0..n {
+                let sl = lines.expect_line("a satellite observation record")?;
+                if sl.text.starts_with('>') {
                     return Err(lines.err(
-                        &ol,
-                        16 * in_line,
-                        &format!("at most {in_line} observations on this line"),
-                        &format!("a line of {} characters", ol.len()),
+                        &sl,
+                        0,
+                        &format!("{n} satellite records after the epoch line {}", line.no),
+                        "a new epoch record (truncated epoch)",
                     ));
                 }
-                for k in 0..in_line {
-                    values.push(obs_value(lines, &ol, 16 * k)?);
+                let (s, prn) = parse_prn(lines, &sl, 0, 'G')?;
+                let Some(system) = System::from_letter(s) else {
+                    continue;
+                };
+                let st = &head.v3_types[system as usize];
+                let ntypes = st.n;
+                if sl.len() > 3 + 16 * ntypes
+                    && !sl.field(3 + 16 * ntypes, sl.len()).trim().is_empty()
+                {
+                    return Err(lines.err(
+                        &sl,
+                        3 + 16 * ntypes,
+                        &format!(
+                            "at most {ntypes} {} observations (line length {})",
+                            system.name(),
+                            3 + 16 * ntypes
+                        ),
+                        &format!("a line of {} characters", sl.len()),
+                    ));
+                }
+                values.clear();
+                for (k, div) in st.divisor.iter().enumerate() {
+                    values.push(obs_value(lines, &sl, 3 + 16 * k)?.map(|v| v / div));
+                }
+                let sat = SatId { system, prn };
+                if let Some(o) = sat_obs_from(values, &st.l1, sat, zero_pseudoranges) {
+                    sats.push(o);
                 }
             }
-            let Some(system) = System::from_letter(s).filter(|_| flag != 6) else {
-                continue;
-            };
-            let sat = SatId { system, prn };
-            if let Some(o) = sat_obs_from(&values, &head.l1, sat, zero_pseudoranges) {
-                sats.push(o);
-            }
+            return Ok(Some(ObsEpoch {
+                time,
+                flag: flag as u8,
+                sats,
+            }));
         }
-        if flag == 6 {
-            continue;
-        }
-        epochs.push(ObsEpoch {
-            time,
-            flag: flag as u8,
-            sats,
-        });
+        Ok(None)
     }
-    Ok(())
+
+    fn next_epoch_v2(&mut self) -> Result<Option<ObsEpoch>, RinexError> {
+        let (lines, head) = (&mut self.lines, &self.head);
+        let (values, sat_ids) = (&mut self.values, &mut self.sat_ids);
+        let zero_pseudoranges = &mut self.zero_pseudoranges;
+        let ntypes = head.n_types_v2;
+        let lines_per_sat = ntypes.div_ceil(5).max(1);
+        while let Some(line) = lines.next_line()? {
+            if line.text.trim().is_empty() {
+                continue;
+            }
+            let flag = opt_i64(lines, &line, 28, 29, "epoch flag")?.unwrap_or(0);
+            let n = req_i64(
+                lines,
+                &line,
+                29,
+                32,
+                "number of satellites or special records",
+            )?;
+            if n < 0 {
+                return Err(lines.err(&line, 29, "a non-negative count", &n.to_string()));
+            }
+            match flag {
+                0 | 1 | 6 => {}
+                2..=5 => {
+                    for _ in 0..n {
+                        lines.expect_line("a special record announced by the epoch flag")?;
+                    }
+                    continue;
+                }
+                _ => return Err(lines.err(&line, 28, "an epoch flag 0-6", &flag.to_string())),
+            }
+            let year = full_year(req_i64(lines, &line, 0, 3, "year")?);
+            let month = req_i64(lines, &line, 3, 6, "month")?;
+            let day = req_i64(lines, &line, 6, 9, "day")?;
+            let hour = req_i64(lines, &line, 9, 12, "hour")?;
+            let minute = req_i64(lines, &line, 12, 15, "minute")?;
+            let second = req_f64(lines, &line, 15, 26, "second")?;
+            let time = epoch_time(lines, &line, 0, year, month, day, hour, minute, second)?;
+            if flag != 6 {
+                check_order(lines, &mut self.last, time, line.no, 1)?;
+            }
+            sat_ids.clear();
+            let mut cur = line;
+            for k in 0..n as usize {
+                if k > 0 && k % 12 == 0 {
+                    cur = lines.expect_line("a continuation line of the epoch's satellite list")?;
+                }
+                let col = 32 + 3 * (k % 12);
+                sat_ids.push(parse_prn(lines, &cur, col, head.v2_system)?);
+            }
+            let mut sats = Vec::with_capacity(sat_ids.len());
+            for &(s, prn) in sat_ids.iter() {
+                values.clear();
+                for j in 0..lines_per_sat {
+                    let ol = lines.expect_line("an observation record line")?;
+                    let in_line = (ntypes - 5 * j).min(5);
+                    if ol.len() > 16 * in_line
+                        && !ol.field(16 * in_line, ol.len()).trim().is_empty()
+                    {
+                        return Err(lines.err(
+                            &ol,
+                            16 * in_line,
+                            &format!("at most {in_line} observations on this line"),
+                            &format!("a line of {} characters", ol.len()),
+                        ));
+                    }
+                    for k in 0..in_line {
+                        values.push(obs_value(lines, &ol, 16 * k)?);
+                    }
+                }
+                let Some(system) = System::from_letter(s).filter(|_| flag != 6) else {
+                    continue;
+                };
+                let sat = SatId { system, prn };
+                if let Some(o) = sat_obs_from(values, &head.l1, sat, zero_pseudoranges) {
+                    sats.push(o);
+                }
+            }
+            if flag == 6 {
+                continue;
+            }
+            return Ok(Some(ObsEpoch {
+                time,
+                flag: flag as u8,
+                sats,
+            }));
+        }
+        Ok(None)
+    }
 }
 
 /// Options of the RINEX 3.04 observation writer. The header's marker name, marker type
