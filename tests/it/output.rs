@@ -837,7 +837,9 @@ fn scoring_a_results_tree_equals_scoring_in_memory() {
     let mut direct = Scorer::new(ScoreParams::default());
     for seed in 1..=2u64 {
         for (i, (method, sigma)) in [("smoothed_static", 0.8), ("rbpf", 0.4)].iter().enumerate() {
-            let est = estimates(&truth, *sigma, *sigma, seed * 100 + i as u64);
+            let mut est = estimates(&truth, *sigma, *sigma, seed * 100 + i as u64);
+            // In time order, as `coopnav run` writes them (score reads the tables as streams).
+            est.sort_by(|a, b| a.time.diff_s(&b.time).total_cmp(&0.0));
             let bias = common_bias(&truth, 0.3, seed);
             let run = format!("{}-seed-{seed}", score::PAPER_MULTIPATH);
             let info = output::RunInfo {
