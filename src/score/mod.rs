@@ -231,7 +231,6 @@ impl Scorer {
     pub fn plot_options(&self) -> PlotOptions {
         PlotOptions {
             warmup_s: self.params.warmup_s,
-            ..Default::default()
         }
     }
 
