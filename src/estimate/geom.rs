@@ -138,7 +138,14 @@ pub fn geometry_at(
     (g, residuals_m)
 }
 
+/// Largest horizontal dilution of precision of a fix: beyond it metre-level pseudo-range
+/// errors move the fix by hundreds of metres or more (three satellites close together in the
+/// sky, as a street canyon leaves them), and a filter seeded from it starts anywhere.
+pub const MAX_HDOP: f64 = 50.0;
+
 /// Least-squares fix of (x, y, clock) with the height from `height(x, y)`, starting at `xy0`.
+/// A fix with a horizontal dilution of precision above [`MAX_HDOP`] is
+/// [`EstimateError::BadGeometry`].
 /// `common_m(prn)` is subtracted from each pseudo-range first (0 for a plain fix).
 pub fn solve_fix(
     proj: &NetProjection,
@@ -189,7 +196,8 @@ pub fn solve_fix(
     }
     let (inv, _) = last.expect("at least one iteration");
     let (g, residuals_m) = geometry_at(proj, ve, xy, height, elevation_mask_rad, clock, common_m);
-    if !(xy[0].is_finite() && xy[1].is_finite() && clock.is_finite()) {
+    let hdop = (inv[(0, 0)] + inv[(1, 1)]).sqrt();
+    if !(xy[0].is_finite() && xy[1].is_finite() && clock.is_finite() && hdop <= MAX_HDOP) {
         return Err(EstimateError::BadGeometry {
             vehicle: ve.id.clone(),
         });
@@ -308,5 +316,59 @@ impl VehicleGeometry {
             }
             rows.swap_remove(worst.0);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::estimate::input::{Measurement, VehicleEpoch};
+    use crate::frames::NetLocation;
+
+    fn meas(prn: u8, sat: Vector3<f64>, rx: &Vector3<f64>) -> Measurement {
+        Measurement {
+            prn,
+            pseudorange_m: observation::range_m(&sat, rx),
+            sat_pos_ecef_m: sat,
+            sat_clock_s: 0.0,
+            iono_m: 0.0,
+            tropo_m: 0.0,
+            elevation_rad: 1.0,
+            sat_vel_ecef_mps: Vector3::zeros(),
+            range_rate_mps: None,
+        }
+    }
+
+    /// Three satellites, two of them 2 km apart in the sky: the fix is exact but its
+    /// horizontal dilution of precision is in the thousands, and it is refused; with the
+    /// second one moved across the sky the same pseudo-ranges give a fix.
+    #[test]
+    fn a_fix_with_a_huge_dilution_of_precision_is_bad_geometry() {
+        let loc = NetLocation {
+            proj_parameter: "!".into(),
+            ..Default::default()
+        };
+        let proj = NetProjection::from_location(&loc, None).unwrap();
+        let rx = proj.net_to_ecef([0.0, 0.0, 0.0]);
+        let up = rx.normalize();
+        let east = Vector3::z().cross(&up).normalize();
+        let north = up.cross(&east);
+        let sat = |e: f64, n: f64| rx + (up * 20e6 + east * e + north * n);
+        let ve = |b: Vector3<f64>| VehicleEpoch {
+            id: "car".into(),
+            meas: vec![
+                meas(1, sat(10e6, 0.0), &rx),
+                meas(2, b, &rx),
+                meas(3, sat(-5e6, 8e6), &rx),
+            ],
+        };
+        let h = |_: [f64; 2]| 0.0;
+        let close = ve(sat(10e6, 2e3));
+        let e = solve_fix(&proj, &close, [30.0, -20.0], &h, 0.0, &|_| 0.0).unwrap_err();
+        assert!(matches!(e, EstimateError::BadGeometry { .. }), "{e:?}");
+        let spread = ve(sat(-5e6, -8e6));
+        let f = solve_fix(&proj, &spread, [30.0, -20.0], &h, 0.0, &|_| 0.0).unwrap();
+        assert!(f.xy[0].hypot(f.xy[1]) < 1e-3, "{:?}", f.xy);
+        assert!((f.cofactor[(0, 0)] + f.cofactor[(1, 1)]).sqrt() <= MAX_HDOP);
     }
 }
