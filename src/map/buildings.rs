@@ -30,6 +30,7 @@
 //! Every wall is listed in the cells of a uniform grid that its segment's box meets; a ray
 //! visits the cells along its plan projection (Amanatides and Woo's traversal) up to where it
 //! passes the highest roof, so a test costs what the street around the antenna holds.
+use super::grid::Grid;
 use super::{EdgeFunction, LaneIndex, RoadMap};
 use rand::rngs::StdRng;
 use rand::RngExt;
@@ -85,13 +86,8 @@ pub struct BuildingIndex {
     walls: Vec<Wall>,
     buildings: usize,
     max_height_m: f64,
-    origin: [f64; 2],
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
-    /// `start[c]..start[c + 1]` indexes `ids` for cell `c = iy * nx + ix`.
-    start: Vec<u32>,
-    ids: Vec<u32>,
+    /// The walls' plan boxes in cells ([`Grid`]), by wall id.
+    grid: Grid,
 }
 
 /// Twice the signed area of a polygon (positive counter-clockwise).
@@ -138,68 +134,24 @@ impl BuildingIndex {
                 });
             }
         }
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for w in &walls {
-            for p in [w.a, w.b] {
-                lo = [lo[0].min(p[0]), lo[1].min(p[1])];
-                hi = [hi[0].max(p[0]), hi[1].max(p[1])];
-            }
-        }
-        if walls.is_empty() {
-            (lo, hi) = ([0.0; 2], [0.0; 2]);
-        }
-        let (wx, wy) = (hi[0] - lo[0], hi[1] - lo[1]);
-        let mut cell_m = CELL_M;
-        while ((wx / cell_m).floor() + 1.0) * ((wy / cell_m).floor() + 1.0) > MAX_CELLS as f64 {
-            cell_m *= 1.5;
-        }
-        let nx = (wx / cell_m).floor() as usize + 1;
-        let ny = (wy / cell_m).floor() as usize + 1;
-        let coord =
-            |v: f64, lo: f64, n: usize| (((v - lo) / cell_m).floor().max(0.0) as usize).min(n - 1);
-        let span = |w: &Wall| {
-            (
-                coord(w.a[0].min(w.b[0]), lo[0], nx),
-                coord(w.a[0].max(w.b[0]), lo[0], nx),
-                coord(w.a[1].min(w.b[1]), lo[1], ny),
-                coord(w.a[1].max(w.b[1]), lo[1], ny),
-            )
-        };
-        let mut start = vec![0u32; nx * ny + 1];
-        for w in &walls {
-            let (x0, x1, y0, y1) = span(w);
-            for iy in y0..=y1 {
-                for ix in x0..=x1 {
-                    start[iy * nx + ix + 1] += 1;
-                }
-            }
-        }
-        for c in 0..nx * ny {
-            start[c + 1] += start[c];
-        }
-        let mut fill = start.clone();
-        let mut ids = vec![0u32; start[nx * ny] as usize];
-        for (id, w) in walls.iter().enumerate() {
-            let (x0, x1, y0, y1) = span(w);
-            for iy in y0..=y1 {
-                for ix in x0..=x1 {
-                    let c = iy * nx + ix;
-                    ids[fill[c] as usize] = id as u32;
-                    fill[c] += 1;
-                }
-            }
-        }
+        let boxes: Vec<[f64; 4]> = walls
+            .iter()
+            .map(|w| {
+                [
+                    w.a[0].min(w.b[0]),
+                    w.a[1].min(w.b[1]),
+                    w.a[0].max(w.b[0]),
+                    w.a[1].max(w.b[1]),
+                ]
+            })
+            .collect();
+        let grid = Grid::with_cells(&boxes, CELL_M, MAX_CELLS);
         let max_height_m = walls.iter().map(|w| w.height_m).fold(0.0, f64::max);
         BuildingIndex {
             walls,
             buildings: kept,
             max_height_m,
-            origin: lo,
-            cell_m,
-            nx,
-            ny,
-            start,
-            ids,
+            grid,
         }
     }
 
@@ -219,7 +171,7 @@ impl BuildingIndex {
     }
 
     fn cell(&self, c: usize) -> &[u32] {
-        &self.ids[self.start[c] as usize..self.start[c + 1] as usize]
+        self.grid.cell_at(c)
     }
 
     /// Calls `f` with each cell the plan segment `p -> p + len d` (d a unit vector) visits, in
@@ -235,10 +187,10 @@ impl BuildingIndex {
             return false;
         }
         // Clip the segment to the grid's box (Liang-Barsky), parameter t in metres along d.
-        let lo = self.origin;
+        let lo = self.grid.origin;
         let hi = [
-            lo[0] + self.nx as f64 * self.cell_m,
-            lo[1] + self.ny as f64 * self.cell_m,
+            lo[0] + self.grid.nx as f64 * self.grid.cell_m,
+            lo[1] + self.grid.ny as f64 * self.grid.cell_m,
         ];
         let (mut t0, mut t1) = (0.0f64, len);
         for k in 0..2 {
@@ -256,10 +208,10 @@ impl BuildingIndex {
         if t0 > t1 {
             return false;
         }
-        let c = self.cell_m;
+        let c = self.grid.cell_m;
         let q = [p[0] + t0 * d[0] - lo[0], p[1] + t0 * d[1] - lo[1]];
         let clampi = |v: f64, n: usize| ((v / c).floor().max(0.0) as usize).min(n - 1) as i64;
-        let (mut ix, mut iy) = (clampi(q[0], self.nx), clampi(q[1], self.ny));
+        let (mut ix, mut iy) = (clampi(q[0], self.grid.nx), clampi(q[1], self.grid.ny));
         let step = |dk: f64| if dk > 0.0 { 1i64 } else { -1 };
         let (sx, sy) = (step(d[0]), step(d[1]));
         let next = |i: i64, s: i64, qk: f64, dk: f64| {
@@ -273,7 +225,7 @@ impl BuildingIndex {
         let (mut tx, mut ty) = (next(ix, sx, q[0], d[0]), next(iy, sy, q[1], d[1]));
         let (dtx, dty) = (c / d[0].abs(), c / d[1].abs());
         loop {
-            if f(iy as usize * self.nx + ix as usize) {
+            if f(iy as usize * self.grid.nx + ix as usize) {
                 return true;
             }
             if tx < ty {
@@ -289,7 +241,7 @@ impl BuildingIndex {
                 iy += sy;
                 ty += dty;
             }
-            if ix < 0 || iy < 0 || ix >= self.nx as i64 || iy >= self.ny as i64 {
+            if ix < 0 || iy < 0 || ix >= self.grid.nx as i64 || iy >= self.grid.ny as i64 {
                 return false;
             }
         }
@@ -371,20 +323,22 @@ impl BuildingIndex {
         let o = antenna;
         // Walls listed in the cells within max_reflection_m of the antenna.
         let cell = |v: f64, lo: f64, n: usize| {
-            (((v - lo) / self.cell_m).floor().clamp(0.0, (n - 1) as f64)) as usize
+            (((v - lo) / self.grid.cell_m)
+                .floor()
+                .clamp(0.0, (n - 1) as f64)) as usize
         };
         let (x0, x1) = (
-            cell(o[0] - max_reflection_m, self.origin[0], self.nx),
-            cell(o[0] + max_reflection_m, self.origin[0], self.nx),
+            cell(o[0] - max_reflection_m, self.grid.origin[0], self.grid.nx),
+            cell(o[0] + max_reflection_m, self.grid.origin[0], self.grid.nx),
         );
         let (y0, y1) = (
-            cell(o[1] - max_reflection_m, self.origin[1], self.ny),
-            cell(o[1] + max_reflection_m, self.origin[1], self.ny),
+            cell(o[1] - max_reflection_m, self.grid.origin[1], self.grid.ny),
+            cell(o[1] + max_reflection_m, self.grid.origin[1], self.grid.ny),
         );
         let mut cand: Vec<u32> = Vec::new();
         for iy in y0..=y1 {
             for ix in x0..=x1 {
-                cand.extend_from_slice(self.cell(iy * self.nx + ix));
+                cand.extend_from_slice(self.cell(iy * self.grid.nx + ix));
             }
         }
         cand.sort_unstable();

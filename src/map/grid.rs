@@ -13,10 +13,13 @@ const MAX_CELLS: usize = 1 << 22;
 #[derive(Debug, Clone)]
 pub(super) struct Grid {
     /// Lower-left corner of cell (0, 0) (m).
-    origin: [f64; 2],
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
+    pub(super) origin: [f64; 2],
+    /// Side of a cell (m).
+    pub(super) cell_m: f64,
+    /// Cells along x.
+    pub(super) nx: usize,
+    /// Cells along y.
+    pub(super) ny: usize,
     /// `start[c]..start[c + 1]` indexes `ids` for cell `c = iy * nx + ix`.
     start: Vec<u32>,
     ids: Vec<u32>,
@@ -37,6 +40,12 @@ fn cell_coord(v: f64, lo: f64, cell_m: f64, n: usize) -> usize {
 impl Grid {
     /// The grid over `boxes` (xmin, ymin, xmax, ymax per segment, by segment id).
     pub(super) fn new(boxes: &[[f64; 4]]) -> Grid {
+        Grid::with_cells(boxes, CELL_M, MAX_CELLS)
+    }
+
+    /// The grid over `boxes` (xmin, ymin, xmax, ymax per item, by item id) with cells of
+    /// `cell_m`, raised by factors of 1.5 until there are at most `max_cells`.
+    pub(super) fn with_cells(boxes: &[[f64; 4]], cell_m: f64, max_cells: usize) -> Grid {
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for b in boxes {
             lo = [lo[0].min(b[0]), lo[1].min(b[1])];
@@ -46,8 +55,8 @@ impl Grid {
             (lo, hi) = ([0.0; 2], [0.0; 2]);
         }
         let (wx, wy) = (hi[0] - lo[0], hi[1] - lo[1]);
-        let mut cell_m = CELL_M;
-        while ((wx / cell_m).floor() + 1.0) * ((wy / cell_m).floor() + 1.0) > MAX_CELLS as f64 {
+        let mut cell_m = cell_m;
+        while ((wx / cell_m).floor() + 1.0) * ((wy / cell_m).floor() + 1.0) > max_cells as f64 {
             cell_m *= 1.5;
         }
         let nx = (wx / cell_m).floor() as usize + 1;
@@ -96,7 +105,11 @@ impl Grid {
     }
 
     fn cell(&self, ix: usize, iy: usize) -> &[u32] {
-        let c = iy * self.nx + ix;
+        self.cell_at(iy * self.nx + ix)
+    }
+
+    /// The ids listed in cell `c = iy * nx + ix`, ascending.
+    pub(super) fn cell_at(&self, c: usize) -> &[u32] {
         &self.ids[self.start[c] as usize..self.start[c + 1] as usize]
     }
 
