@@ -390,16 +390,22 @@ pub struct RbpfConfig {
     /// the epoch interval. The paper's per-epoch sigma_c^2 dt^2 (sigma_c^2 = 0.01 m^2/s^2 at
     /// its dt = 0.1 s, eq. 2) is 0.001 m^2/s; the same here (it replaces `sigma_c2_m2s2`).
     pub bias_random_walk_m2_per_s: f64,
-    /// Anchor of the common biases to the broadcast models' error budget (coopnav option;
-    /// 0 = off, the paper's random walk): with a correlation time > 0 every common bias is a
-    /// first-order Gauss-Markov process b' = phi b + w, phi = exp(-dt / tau),
+    /// Anchor of the common biases to the broadcast models' error budget (coopnav, default
+    /// 600 s; 0 = off, the paper's random walk): with a correlation time > 0 every common bias
+    /// is a first-order Gauss-Markov process b' = phi b + w, phi = exp(-dt / tau),
     /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + q dt, which reverts toward 0
     /// (the broadcast models are unbiased) and keeps the prior sd as the process's
     /// stationary spread. The prior enters through the dynamics, never as a per-epoch weight,
-    /// so it is not counted again each epoch. Correlation time tau (s).
+    /// so it is not counted again each epoch. Why: the pseudo-ranges cannot tell a common
+    /// offset of the group from a shift of every satellite's bias, so along a direction no
+    /// lane constrains (a group on parallel carriageways or streets) a random walk leaves the
+    /// particles' mean offset free to drift by resampling, metres along the road; the anchor
+    /// pulls it back toward the broadcast models' solution there, while the map still sets it
+    /// wherever lanes cross. Correlation time tau (s).
     pub bias_correlation_s: f64,
     /// Stationary standard deviation of a common bias under the Gauss-Markov anchor (m): the
-    /// broadcast models' residual budget per satellite.
+    /// broadcast models' residual budget per satellite (ionosphere after Klobuchar, clock and
+    /// orbit), a few metres.
     pub bias_prior_sigma_m: f64,
     /// alpha_1: below F^-1(alpha_1) a pseudo-range is accepted with certainty. Paper 0.95.
     pub alpha1: f64,
@@ -461,8 +467,8 @@ impl Default for RbpfConfig {
         RbpfConfig {
             particles: 200,
             bias_random_walk_m2_per_s: PAPER_DT_S * 0.01,
-            bias_correlation_s: 0.0,
-            bias_prior_sigma_m: 3.0,
+            bias_correlation_s: 600.0,
+            bias_prior_sigma_m: 4.0,
             alpha1: 0.95,
             alpha2: 1.0,
             alpha3: 0.99,

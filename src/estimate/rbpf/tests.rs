@@ -159,8 +159,11 @@ fn observed_roughening_leaves_an_unweighted_offset_alone() {
 }
 
 #[test]
-fn gauss_markov_anchor_keeps_the_prior_spread_and_the_random_walk_is_the_default() {
+fn gauss_markov_anchor_keeps_the_prior_spread_and_off_is_the_random_walk() {
     let mut cfg = EstimatorConfig::default();
+    assert!(cfg.rbpf.bias_correlation_s > 0.0, "the anchor is a default");
+    assert_eq!(cfg.paper_preset().rbpf.bias_correlation_s, 0.0);
+    cfg.rbpf.bias_correlation_s = 0.0;
     let (phi, sd) = BiasWalk::new(&cfg).transition(0.1);
     assert_eq!(phi, 1.0);
     assert!((sd - (0.1 * cfg.rbpf.bias_random_walk_m2_per_s).sqrt()).abs() < 1e-15);
