@@ -396,12 +396,12 @@ pub struct RbpfConfig {
     /// var(w) = `bias_prior_sigma_m`^2 (1 - phi^2) + q dt, which reverts toward 0
     /// (the broadcast models are unbiased) and keeps the prior sd as the process's
     /// stationary spread. The prior enters through the dynamics, never as a per-epoch weight,
-    /// so it is not counted again each epoch. Why: the pseudo-ranges cannot tell a common
-    /// offset of the group from a shift of every satellite's bias, so along a direction no
-    /// lane constrains (a group on parallel carriageways or streets) a random walk leaves the
-    /// particles' mean offset free to drift by resampling, metres along the road; the anchor
-    /// pulls it back toward the broadcast models' solution there, while the map still sets it
-    /// wherever lanes cross. Correlation time tau (s).
+    /// so it is not counted again each epoch. Why: with the paper's slow random walk a group
+    /// seeded at a wrong common offset keeps it for minutes; the anchor's faster diffusion
+    /// (2 sigma_p^2 / tau per second) lets the map weights move it back, and unlike a random
+    /// walk of that rate its spread stays at sigma_p however long the run. The cost is the
+    /// same diffusion along directions no lane constrains (a group on one straight road).
+    /// Correlation time tau (s).
     pub bias_correlation_s: f64,
     /// Stationary standard deviation of a common bias under the Gauss-Markov anchor (m): the
     /// broadcast models' residual budget per satellite (ionosphere after Klobuchar, clock and
