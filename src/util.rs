@@ -63,6 +63,60 @@ impl Drop for AtomicFile {
     }
 }
 
+/// An anonymous temporary file in a given directory, written once and read back once: where a
+/// streaming writer parks what it may only put into its output later (an MCAP file's
+/// messages until the vehicle ends, a RINEX body until its header is known), so that memory
+/// holds a write buffer instead of the data. The file has no name (the operating system
+/// removes it when the spool is dropped, also when the process is killed), and it lives
+/// beside the output, on the same file system.
+pub struct Spool {
+    file: io::BufWriter<std::fs::File>,
+    len: u64,
+}
+
+impl Spool {
+    /// An empty spool in `dir`.
+    pub fn create_in(dir: &Path) -> io::Result<Self> {
+        Ok(Spool {
+            file: io::BufWriter::new(tempfile::tempfile_in(dir)?),
+            len: 0,
+        })
+    }
+
+    /// Bytes written so far.
+    pub fn len(&self) -> u64 {
+        self.len
+    }
+
+    /// Whether nothing was written.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The bytes written, from the first, as a buffered reader.
+    pub fn into_reader(self) -> io::Result<io::BufReader<std::fs::File>> {
+        let mut f = self.file.into_inner().map_err(|e| e.into_error())?;
+        f.seek(SeekFrom::Start(0))?;
+        Ok(io::BufReader::new(f))
+    }
+}
+
+impl Write for Spool {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let n = self.file.write(buf)?;
+        self.len += n as u64;
+        Ok(n)
+    }
+    fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
+        self.file.write_all(buf)?;
+        self.len += buf.len() as u64;
+        Ok(())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.file.flush()
+    }
+}
+
 /// Writes `bytes` to `target` atomically (temporary file + rename).
 pub fn write_atomic(target: &Path, bytes: &[u8]) -> io::Result<()> {
     let mut f = AtomicFile::create(target)?;

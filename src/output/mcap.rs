@@ -23,7 +23,7 @@ use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::{GpsTime, NetProjection, GPS_LEAP_SECONDS_2017};
 use crate::gnss::truth::TruthSample;
 use crate::map::RoadMap;
-use crate::util::AtomicFile;
+use crate::util::{AtomicFile, Spool};
 use nalgebra::Matrix2;
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -96,8 +96,12 @@ pub struct VehicleMcapWriter {
     proj: NetProjection,
     lanes: Vec<LaneLine>,
     lanes_written: bool,
-    writer: ::mcap::Writer<AtomicFile>,
-    channel_ids: [u16; CHANNELS],
+    /// The output, under its temporary name; written at [`finish`](Self::finish).
+    file: AtomicFile,
+    /// The messages until then ([`SpooledMessage`] records): an open MCAP writer holds its
+    /// compressor's state (megabytes), a spool only a write buffer, so a run's memory does not
+    /// follow the number of vehicles on the road.
+    spool: Spool,
     sequence: [u32; CHANNELS],
     yaw: PoseYaw,
     last_truth: Option<(GpsTime, [f64; 2])>,
@@ -119,50 +123,13 @@ impl VehicleMcapWriter {
             path: path.to_path_buf(),
             source,
         };
-        let mcap_err = |source| OutputError::Mcap {
-            path: path.to_path_buf(),
-            source,
-        };
         super::ensure_parent(path)?;
         let file = AtomicFile::create(path).map_err(io_err)?;
-        let mut writer = ::mcap::WriteOptions::new()
-            .compression(Some(::mcap::Compression::Zstd))
-            .compression_threads(0)
-            .library(concat!("coopnav ", env!("CARGO_PKG_VERSION")))
-            .create(file)
-            .map_err(mcap_err)?;
-        let schemas: [(&str, Value); 7] = [
-            ("foxglove.LocationFix", super::schemas::location_fix()),
-            ("foxglove.PoseInFrame", super::schemas::pose_in_frame()),
-            ("foxglove.FrameTransform", super::schemas::frame_transform()),
-            ("foxglove.SceneUpdate", super::schemas::scene_update()),
-            ("coopnav.VehicleState", super::schemas::vehicle_state()),
-            ("coopnav.CommonBias", super::schemas::common_bias()),
-            ("coopnav.EstimateError", super::schemas::estimate_error()),
-        ];
-        let mut schema_ids = [0u16; 7];
-        for (i, (name, schema)) in schemas.iter().enumerate() {
-            let bytes = serde_json::to_vec(schema).expect("schema serialises");
-            schema_ids[i] = writer
-                .add_schema(name, "jsonschema", &bytes)
-                .map_err(mcap_err)?;
-        }
-        let topics: [(&str, usize); CHANNELS] = [
-            (TOPIC_ESTIMATE_FIX, 0),
-            (TOPIC_TRUTH_FIX, 0),
-            (TOPIC_ESTIMATE_POSE, 1),
-            (TOPIC_TF, 2),
-            (TOPIC_MAP_LANES, 3),
-            (TOPIC_ESTIMATE_STATE, 4),
-            (TOPIC_COMMON_BIAS, 5),
-            (TOPIC_ESTIMATE_ERROR, 6),
-        ];
-        let mut channel_ids = [0u16; CHANNELS];
-        for (i, (topic, schema)) in topics.iter().enumerate() {
-            channel_ids[i] = writer
-                .add_channel(schema_ids[*schema], topic, "json", &BTreeMap::new())
-                .map_err(mcap_err)?;
-        }
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        let spool = Spool::create_in(dir).map_err(io_err)?;
         let mut meta = BTreeMap::new();
         meta.insert("vehicle".to_string(), vehicle.to_string());
         meta.insert("map_frame".to_string(), MAP_FRAME.to_string());
@@ -193,8 +160,8 @@ impl VehicleMcapWriter {
             proj: proj.clone(),
             lanes,
             lanes_written: false,
-            writer,
-            channel_ids,
+            file,
+            spool,
             sequence: [0; CHANNELS],
             yaw: PoseYaw::new(map),
             last_truth: None,
@@ -206,13 +173,6 @@ impl VehicleMcapWriter {
     /// The vehicle this file is for.
     pub fn vehicle(&self) -> &str {
         &self.vehicle
-    }
-
-    fn mcap_err(&self, source: ::mcap::McapError) -> OutputError {
-        OutputError::Mcap {
-            path: self.path.clone(),
-            source,
-        }
     }
 
     fn non_finite(&self, time: GpsTime, what: &'static str) -> OutputError {
@@ -244,16 +204,18 @@ impl VehicleMcapWriter {
 
     fn put_bytes(&mut self, ch: Ch, log_time_ns: u64, bytes: Vec<u8>) -> Result<(), OutputError> {
         let i = ch as usize;
-        let header = ::mcap::records::MessageHeader {
-            channel_id: self.channel_ids[i],
+        let m = SpooledMessage {
+            channel: i as u8,
             sequence: self.sequence[i],
-            log_time: log_time_ns,
-            publish_time: log_time_ns,
+            log_time_ns,
         };
         self.sequence[i] = self.sequence[i].wrapping_add(1);
-        let r = self.writer.write_to_known_channel(&header, &bytes);
+        let r = m.write(&mut self.spool, &bytes);
         self.buf = bytes;
-        r.map_err(|e| self.mcap_err(e))
+        r.map_err(|source| OutputError::Io {
+            path: self.path.clone(),
+            source,
+        })
     }
 
     /// Writes the lanes once, at the first message's time; lanes without heights are drawn at
@@ -650,21 +612,123 @@ impl VehicleMcapWriter {
     /// (at log time 0) if no message came.
     pub fn finish(mut self) -> Result<PathBuf, OutputError> {
         self.ensure_lanes(0, 0.0)?;
-        let metadata = ::mcap::records::Metadata {
-            name: "coopnav".to_string(),
-            metadata: std::mem::take(&mut self.metadata),
-        };
-        self.writer
-            .write_metadata(&metadata)
-            .map_err(|e| self.mcap_err(e))?;
-        self.writer.finish().map_err(|e| self.mcap_err(e))?;
         let path = self.path.clone();
-        let file = self.writer.into_inner();
-        file.commit().map_err(|source| OutputError::Io {
+        let io_err = |source| OutputError::Io {
             path: path.clone(),
             source,
-        })?;
+        };
+        let mcap_err = |source| OutputError::Mcap {
+            path: path.clone(),
+            source,
+        };
+        let (mut writer, channel_ids) = open_mcap(self.file).map_err(mcap_err)?;
+        let mut r = self.spool.into_reader().map_err(io_err)?;
+        let mut bytes = self.buf;
+        while let Some(m) = SpooledMessage::read(&mut r, &mut bytes).map_err(io_err)? {
+            let header = ::mcap::records::MessageHeader {
+                channel_id: channel_ids[m.channel as usize],
+                sequence: m.sequence,
+                log_time: m.log_time_ns,
+                publish_time: m.log_time_ns,
+            };
+            writer
+                .write_to_known_channel(&header, &bytes)
+                .map_err(mcap_err)?;
+        }
+        let metadata = ::mcap::records::Metadata {
+            name: "coopnav".to_string(),
+            metadata: self.metadata,
+        };
+        writer.write_metadata(&metadata).map_err(mcap_err)?;
+        writer.finish().map_err(mcap_err)?;
+        writer.into_inner().commit().map_err(io_err)?;
         Ok(path)
+    }
+}
+
+/// The MCAP writer of one vehicle's file over `file`: zstd on one thread, the schemas and the
+/// channels of every topic. Returns it with the channel id of each [`Ch`].
+fn open_mcap(
+    file: AtomicFile,
+) -> Result<(::mcap::Writer<AtomicFile>, [u16; CHANNELS]), ::mcap::McapError> {
+    let mut writer = ::mcap::WriteOptions::new()
+        .compression(Some(::mcap::Compression::Zstd))
+        .compression_threads(0)
+        .library(concat!("coopnav ", env!("CARGO_PKG_VERSION")))
+        .create(file)?;
+    let schemas: [(&str, Value); 7] = [
+        ("foxglove.LocationFix", super::schemas::location_fix()),
+        ("foxglove.PoseInFrame", super::schemas::pose_in_frame()),
+        ("foxglove.FrameTransform", super::schemas::frame_transform()),
+        ("foxglove.SceneUpdate", super::schemas::scene_update()),
+        ("coopnav.VehicleState", super::schemas::vehicle_state()),
+        ("coopnav.CommonBias", super::schemas::common_bias()),
+        ("coopnav.EstimateError", super::schemas::estimate_error()),
+    ];
+    let mut schema_ids = [0u16; 7];
+    for (i, (name, schema)) in schemas.iter().enumerate() {
+        let bytes = serde_json::to_vec(schema).expect("schema serialises");
+        schema_ids[i] = writer.add_schema(name, "jsonschema", &bytes)?;
+    }
+    let topics: [(&str, usize); CHANNELS] = [
+        (TOPIC_ESTIMATE_FIX, 0),
+        (TOPIC_TRUTH_FIX, 0),
+        (TOPIC_ESTIMATE_POSE, 1),
+        (TOPIC_TF, 2),
+        (TOPIC_MAP_LANES, 3),
+        (TOPIC_ESTIMATE_STATE, 4),
+        (TOPIC_COMMON_BIAS, 5),
+        (TOPIC_ESTIMATE_ERROR, 6),
+    ];
+    let mut channel_ids = [0u16; CHANNELS];
+    for (i, (topic, schema)) in topics.iter().enumerate() {
+        channel_ids[i] =
+            writer.add_channel(schema_ids[*schema], topic, "json", &BTreeMap::new())?;
+    }
+    Ok((writer, channel_ids))
+}
+
+/// One message as a [`VehicleMcapWriter`] spools it: its channel (a [`Ch`]), sequence number
+/// and log time, then its bytes (length-prefixed, little-endian).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct SpooledMessage {
+    channel: u8,
+    sequence: u32,
+    log_time_ns: u64,
+}
+
+impl SpooledMessage {
+    fn write(&self, w: &mut impl std::io::Write, bytes: &[u8]) -> std::io::Result<()> {
+        let len = u32::try_from(bytes.len()).map_err(std::io::Error::other)?;
+        w.write_all(&[self.channel])?;
+        w.write_all(&self.sequence.to_le_bytes())?;
+        w.write_all(&self.log_time_ns.to_le_bytes())?;
+        w.write_all(&len.to_le_bytes())?;
+        w.write_all(bytes)
+    }
+
+    /// The next message and its bytes (into `bytes`), `None` at the end of the spool.
+    fn read(
+        r: &mut impl std::io::Read,
+        bytes: &mut Vec<u8>,
+    ) -> std::io::Result<Option<SpooledMessage>> {
+        let mut head = [0u8; 17];
+        match r.read_exact(&mut head[..1]) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => return Ok(None),
+            Err(e) => return Err(e),
+        }
+        r.read_exact(&mut head[1..])?;
+        let m = SpooledMessage {
+            channel: head[0],
+            sequence: u32::from_le_bytes(head[1..5].try_into().expect("4 bytes")),
+            log_time_ns: u64::from_le_bytes(head[5..13].try_into().expect("8 bytes")),
+        };
+        let len = u32::from_le_bytes(head[13..17].try_into().expect("4 bytes")) as usize;
+        bytes.clear();
+        bytes.resize(len, 0);
+        r.read_exact(bytes)?;
+        Ok(Some(m))
     }
 }
 
@@ -883,6 +947,105 @@ mod tests {
         }
         w.finish().unwrap();
         std::fs::read(path).unwrap()
+    }
+
+    /// The writer spools its messages and writes the MCAP file when it finishes: the file is
+    /// byte for byte what writing the same messages straight into an MCAP writer gives (as
+    /// the writer did before it spooled), over more than one chunk, and no spool is left.
+    #[test]
+    fn spooled_file_equals_the_same_messages_written_directly() {
+        let dir = tempfile::tempdir().unwrap();
+        let (map, proj) = sample_map();
+        let path = dir.path().join("a.mcap");
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        for k in 0..2000 {
+            w.write_estimate(&estimate(k)).unwrap();
+        }
+        // The messages are on disk, not in the writer.
+        assert!(w.spool.len() > 1_000_000, "{} bytes spooled", w.spool.len());
+        let metadata = w.metadata.clone();
+        w.finish().unwrap();
+        let a = std::fs::read(&path).unwrap();
+        let summary = ::mcap::Summary::read(&a).unwrap().unwrap();
+        assert!(summary.chunk_indexes.len() > 1, "one chunk only");
+        let b_path = dir.path().join("b.mcap");
+        let (mut direct, _) = open_mcap(AtomicFile::create(&b_path).unwrap()).unwrap();
+        let mut n = 0;
+        for m in ::mcap::MessageStream::new(&a).unwrap() {
+            let m = m.unwrap();
+            let header = ::mcap::records::MessageHeader {
+                channel_id: m.channel.id,
+                sequence: m.sequence,
+                log_time: m.log_time,
+                publish_time: m.publish_time,
+            };
+            direct.write_to_known_channel(&header, &m.data).unwrap();
+            n += 1;
+        }
+        assert_eq!(n, 2000 * 4 + 1);
+        let metadata = ::mcap::records::Metadata {
+            name: "coopnav".to_string(),
+            metadata,
+        };
+        direct.write_metadata(&metadata).unwrap();
+        direct.finish().unwrap();
+        direct.into_inner().commit().unwrap();
+        assert!(a == std::fs::read(&b_path).unwrap(), "spooled file differs");
+        let mut names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, ["a.mcap", "b.mcap"]);
+    }
+
+    #[test]
+    fn spooled_messages_read_back_as_written() {
+        let mut buf = Vec::new();
+        let msgs = [
+            (
+                SpooledMessage {
+                    channel: 0,
+                    sequence: 0,
+                    log_time_ns: 5,
+                },
+                vec![],
+            ),
+            (
+                SpooledMessage {
+                    channel: 7,
+                    sequence: u32::MAX,
+                    log_time_ns: u64::MAX,
+                },
+                vec![1u8; 70_000],
+            ),
+            (
+                SpooledMessage {
+                    channel: 3,
+                    sequence: 2,
+                    log_time_ns: 0,
+                },
+                b"{}".to_vec(),
+            ),
+        ];
+        for (m, b) in &msgs {
+            m.write(&mut buf, b).unwrap();
+        }
+        let mut r = &buf[..];
+        let mut bytes = Vec::new();
+        for (m, b) in &msgs {
+            assert_eq!(SpooledMessage::read(&mut r, &mut bytes).unwrap(), Some(*m));
+            assert_eq!(&bytes, b);
+        }
+        assert_eq!(SpooledMessage::read(&mut r, &mut bytes).unwrap(), None);
+        // A record cut short is an error, not the end.
+        let mut cut = &buf[..buf.len() - 1];
+        let mut n = 0;
+        while let Ok(Some(_)) = SpooledMessage::read(&mut cut, &mut bytes) {
+            n += 1;
+        }
+        assert_eq!(n, 2);
+        assert!(SpooledMessage::read(&mut &buf[..3], &mut bytes).is_err());
     }
 
     #[test]
