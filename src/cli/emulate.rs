@@ -7,7 +7,7 @@ use coopnav::gnss::emulator::{EmulatorConfig, PRESET_NAMES};
 use coopnav::gnss::rinex::read_nav;
 use coopnav::gnss::Systems;
 use coopnav::pipeline::{
-    emulate_run, load_trace_on_net, preset_name, resolve_buildings, EmulateSpec,
+    emulate_run, preset_name, resolve_buildings, scan_trace_on_net, EmulateSpec, TraceInput,
 };
 use std::path::{Path, PathBuf};
 
@@ -173,7 +173,7 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
         cfg.galileo = s.galileo;
     }
     let origin = args.origin.as_deref().map(parse_origin).transpose()?;
-    let (map, traj) = load_trace_on_net(&args.net, &args.fcd, origin)?;
+    let (map, scan) = scan_trace_on_net(&args.net, &args.fcd, origin)?;
     let buildings = resolve_buildings(&cfg, &map, args.buildings.as_deref())?;
     let nav = match &args.nav {
         Some(p) => Some(read_nav(p)?),
@@ -183,13 +183,13 @@ pub fn run(args: EmulateArgs) -> anyhow::Result<()> {
         args.quiet,
         "emulating {bar:40} {pos}/{len} vehicles, {elapsed} elapsed, ETA {eta}",
     );
-    bar.set_length(traj.vehicles.len() as u64);
+    bar.set_length(scan.vehicles.len() as u64);
     let scenario = args
         .scenario
         .clone()
         .unwrap_or_else(|| scenario_name(&args.fcd));
     let spec = EmulateSpec {
-        traj: &traj,
+        trace: TraceInput::Stream(&scan),
         map: &map,
         fcd_path: &args.fcd,
         scenario: &scenario,

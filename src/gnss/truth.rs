@@ -282,69 +282,132 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
     let mut b = String::new();
     for s in &truth.samples {
-        csv_field(&mut b, &s.vehicle);
-        b.push_str(&format!(
-            ",{},{},{:.4},{:.4},{:.4},{:.9},{:.9},{:.4},{:.4},{:.4},",
-            s.time.week,
-            tow(&s.time),
-            s.pos_m[0],
-            s.pos_m[1],
-            s.pos_m[2],
-            s.lat_lon_h[0],
-            s.lat_lon_h[1],
-            s.lat_lon_h[2],
-            s.vel_mps[0],
-            s.vel_mps[1],
-        ));
-        if let Some(l) = &s.lane {
-            csv_field(&mut b, l);
-        }
-        b.push_str(&format!(
-            ",{:.4},{:.6}\n",
-            s.clock_bias_m, s.clock_drift_mps
-        ));
+        push_sample_row(&mut b, s);
     }
     write_file(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, &b)?;
-    // GPS only: PRNs, as before Galileo; otherwise every satellite with its system.
-    let gps_only = (truth.common_bias.iter().map(|c| c.sat))
-        .chain(truth.multipath.iter().map(|m| m.sat))
-        .all(|s| s.system == System::Gps);
-    let sat = |s: SatId| {
-        if gps_only {
+    let format = TruthFormat::of(
+        (truth.common_bias.iter().map(|c| c.sat)).chain(truth.multipath.iter().map(|m| m.sat)),
+        truth.has_nlos(),
+    );
+    let mut b = String::new();
+    for c in &truth.common_bias {
+        format.push_common_row(&mut b, c);
+    }
+    write_file(&dir.join(COMMON_BIAS_CSV), format.common_header(), &b)?;
+    let mut b = String::new();
+    for m in &truth.multipath {
+        format.push_multipath_row(&mut b, m);
+    }
+    write_file(&dir.join(MULTIPATH_CSV), format.multipath_header(), &b)
+}
+
+/// The header line of [`VEHICLES_CSV`] (without its newline).
+pub fn vehicles_header() -> String {
+    VEHICLES_HEADER.join(",")
+}
+
+/// Appends the [`VEHICLES_CSV`] row of `s` (with its newline) to `b`.
+pub fn push_sample_row(b: &mut String, s: &TruthSample) {
+    csv_field(b, &s.vehicle);
+    b.push_str(&format!(
+        ",{},{},{:.4},{:.4},{:.4},{:.9},{:.9},{:.4},{:.4},{:.4},",
+        s.time.week,
+        tow(&s.time),
+        s.pos_m[0],
+        s.pos_m[1],
+        s.pos_m[2],
+        s.lat_lon_h[0],
+        s.lat_lon_h[1],
+        s.lat_lon_h[2],
+        s.vel_mps[0],
+        s.vel_mps[1],
+    ));
+    if let Some(l) = &s.lane {
+        csv_field(b, l);
+    }
+    b.push_str(&format!(
+        ",{:.4},{:.6}\n",
+        s.clock_bias_m, s.clock_drift_mps
+    ));
+}
+
+/// How [`COMMON_BIAS_CSV`] and [`MULTIPATH_CSV`] are written, which depends on the whole
+/// truth: GPS-only truth names satellites by PRN (as before Galileo), other truth as `G07` /
+/// `E11`; the NLOS columns are there when some signal was received by reflection.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TruthFormat {
+    gps_only: bool,
+    los: bool,
+}
+
+impl TruthFormat {
+    /// The format of a truth whose common-bias and multipath rows have the satellites `sats`
+    /// and, if `nlos`, a reflected signal.
+    pub fn of(mut sats: impl Iterator<Item = SatId>, nlos: bool) -> Self {
+        TruthFormat {
+            gps_only: sats.all(|s| s.system == System::Gps),
+            los: nlos,
+        }
+    }
+
+    /// The format of a truth that is GPS only (`gps_only`) and has a reflected signal
+    /// (`nlos`) or not.
+    pub fn from_flags(gps_only: bool, nlos: bool) -> Self {
+        TruthFormat {
+            gps_only,
+            los: nlos,
+        }
+    }
+
+    fn sat(&self, s: SatId) -> String {
+        if self.gps_only {
             s.prn.to_string()
         } else {
             s.to_string()
         }
-    };
-    let mut b = String::new();
-    for c in &truth.common_bias {
+    }
+
+    /// The header of [`COMMON_BIAS_CSV`].
+    pub fn common_header(&self) -> &'static [&'static str] {
+        if self.gps_only {
+            COMMON_HEADER
+        } else {
+            COMMON_HEADER_SAT
+        }
+    }
+
+    /// The header of [`MULTIPATH_CSV`].
+    pub fn multipath_header(&self) -> &'static [&'static str] {
+        match (self.gps_only, self.los) {
+            (true, false) => MULTIPATH_HEADER,
+            (false, false) => MULTIPATH_HEADER_SAT,
+            (true, true) => MULTIPATH_HEADER_LOS,
+            (false, true) => MULTIPATH_HEADER_SAT_LOS,
+        }
+    }
+
+    /// Appends the [`COMMON_BIAS_CSV`] row of `c` to `b`.
+    pub fn push_common_row(&self, b: &mut String, c: &TruthCommonBias) {
         b.push_str(&format!(
             "{},{},{},{:.4}\n",
             c.time.week,
             tow(&c.time),
-            sat(c.sat),
+            self.sat(c.sat),
             c.common_m
         ));
     }
-    let los = truth.has_nlos();
-    let (common_header, multipath_header) = match (gps_only, los) {
-        (true, false) => (COMMON_HEADER, MULTIPATH_HEADER),
-        (false, false) => (COMMON_HEADER_SAT, MULTIPATH_HEADER_SAT),
-        (true, true) => (COMMON_HEADER, MULTIPATH_HEADER_LOS),
-        (false, true) => (COMMON_HEADER_SAT, MULTIPATH_HEADER_SAT_LOS),
-    };
-    write_file(&dir.join(COMMON_BIAS_CSV), common_header, &b)?;
-    let mut b = String::new();
-    for m in &truth.multipath {
-        csv_field(&mut b, &m.vehicle);
+
+    /// Appends the [`MULTIPATH_CSV`] row of `m` to `b`.
+    pub fn push_multipath_row(&self, b: &mut String, m: &TruthMultipath) {
+        csv_field(b, &m.vehicle);
         b.push_str(&format!(
             ",{},{},{},{:.4}",
             m.time.week,
             tow(&m.time),
-            sat(m.sat),
+            self.sat(m.sat),
             m.multipath_m
         ));
-        if los {
+        if self.los {
             match m.nlos_delay_m {
                 None => b.push_str(",1,0.0000"),
                 Some(d) => b.push_str(&format!(",0,{d:.4}")),
@@ -352,7 +415,6 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
         }
         b.push('\n');
     }
-    write_file(&dir.join(MULTIPATH_CSV), multipath_header, &b)
 }
 
 /// One data row being parsed: the file, line and fields, with typed accessors.

@@ -1,9 +1,9 @@
 //! `coopnav reproduce`: the paper's experiment end to end (emulate, run every method, score),
 //! resumable, with one progress bar over the whole job.
 use super::{
-    check_methods, emulate_run, input_err, io_err, is_complete, is_non_empty_dir,
-    load_trace_on_net, made_with, preset_name, relative_path, resolve_buildings, results_dir,
-    run_loaded, stage_cost, EmulateSpec, JobShare, PipelineError, Progress, RunLogs, COST_UNITS,
+    check_methods, emulate_run, input_err, io_err, is_complete, is_non_empty_dir, made_with,
+    preset_name, relative_path, resolve_buildings, results_dir, run_loaded, scan_trace_on_net,
+    stage_cost, EmulateSpec, JobShare, PipelineError, Progress, RunLogs, COST_UNITS,
 };
 use crate::estimate::{EstimatorConfig, Method};
 use crate::frames::Geodetic;
@@ -191,7 +191,7 @@ struct RunPlan<'a> {
 /// One scenario, checked and loaded, with its plan.
 struct Prepared<'a> {
     map: super::MapInput,
-    traj: crate::trajectory::Trajectories,
+    trace: super::TraceScan,
     dir: PathBuf,
     plan: Vec<RunPlan<'a>>,
     runs_reused: usize,
@@ -282,7 +282,7 @@ fn prepare<'a>(
     let dir = scenario_dir(opts, i);
     let record = ReproduceRecord::of(opts, sc, &dir)?;
     check_record(&record, &dir, opts.force)?;
-    let (map, traj) = load_trace_on_net(&sc.net, &sc.fcd, opts.origin)?;
+    let (map, trace) = scan_trace_on_net(&sc.net, &sc.fcd, opts.origin)?;
     std::fs::create_dir_all(&dir).map_err(io_err(&dir))?;
     let record_path = dir.join(REPRODUCE_RECORD);
     let text = serde_json::to_string_pretty(&record).expect("record serialises") + "\n";
@@ -330,7 +330,7 @@ fn prepare<'a>(
     }
     Ok(Prepared {
         map,
-        traj,
+        trace,
         dir,
         plan,
         runs_reused,
@@ -425,10 +425,10 @@ pub fn reproduce(
             let dir = sc.dir.join("logs").join(&r.id);
             let emulated = if r.emulate {
                 let share = JobShare::new(progress, units(None));
-                share.set_total(sc.traj.vehicles.len().max(1) as u64);
+                share.set_total(sc.trace.vehicles.len().max(1) as u64);
                 let m = resolve_buildings(r.cfg, &sc.map, None).and_then(|buildings| {
                     let spec = EmulateSpec {
-                        traj: &sc.traj,
+                        trace: super::TraceInput::Stream(&sc.trace),
                         map: &sc.map,
                         fcd_path: &input.fcd,
                         scenario: &input.name,

@@ -388,15 +388,82 @@ fn vehicle<R: BufRead>(
     Ok(())
 }
 
+/// Numbers a trace's vehicles (in order of first appearance) and lanes (interned) as
+/// [`Trajectories`] does, one record at a time: what [`TrajectoriesBuilder`] and a reader
+/// that streams the trace share.
+#[derive(Debug, Default)]
+pub struct TraceInterner {
+    vehicle_index: HashMap<String, usize>,
+    vehicle_ids: Vec<String>,
+    lane_index: HashMap<String, u32>,
+    lane_ids: Vec<String>,
+    /// Last lane of each vehicle: most samples repeat it, which saves a hash lookup.
+    last_lane: Vec<u32>,
+}
+
+impl TraceInterner {
+    /// The vehicle index of `v` (whether it is new) and its sample at `time_s`.
+    pub fn sample(&mut self, time_s: f64, v: &FcdVehicle) -> (usize, bool, FcdSample) {
+        let (vi, new) = match self.vehicle_index.get(v.id.as_str()) {
+            Some(&i) => (i, false),
+            None => {
+                let i = self.vehicle_ids.len();
+                self.vehicle_index.insert(v.id.clone(), i);
+                self.vehicle_ids.push(v.id.clone());
+                self.last_lane.push(NO_LANE);
+                (i, true)
+            }
+        };
+        let lane = match v.lane.as_deref() {
+            None => NO_LANE,
+            Some(l) => {
+                let last = self.last_lane[vi];
+                if last != NO_LANE && self.lane_ids[last as usize] == l {
+                    last
+                } else {
+                    let li = match self.lane_index.get(l) {
+                        Some(&li) => li,
+                        None => {
+                            let li = self.lane_ids.len() as u32;
+                            self.lane_ids.push(l.to_string());
+                            self.lane_index.insert(l.to_string(), li);
+                            li
+                        }
+                    };
+                    self.last_lane[vi] = li;
+                    li
+                }
+            }
+        };
+        let s = FcdSample {
+            time_s,
+            x_m: v.x_m,
+            y_m: v.y_m,
+            z_m: v.z_m.unwrap_or(0.0) as f32,
+            angle_deg: v.angle_deg as f32,
+            speed_mps: v.speed_mps as f32,
+            lane,
+        };
+        (vi, new, s)
+    }
+
+    /// The lane ids interned so far ([`FcdSample::lane`] indexes them).
+    pub fn lane_ids(&self) -> &[String] {
+        &self.lane_ids
+    }
+
+    /// The vehicle ids in order of first appearance.
+    pub fn vehicle_ids(&self) -> &[String] {
+        &self.vehicle_ids
+    }
+}
+
 /// Collects timesteps into [`Trajectories`] (vehicles in order of first appearance, lane ids
 /// interned).
 #[derive(Debug, Default)]
 pub struct TrajectoriesBuilder {
     traj: Trajectories,
-    vehicle_index: HashMap<String, usize>,
-    lane_index: HashMap<String, u32>,
-    /// Last lane of each vehicle: most samples repeat it, which saves a hash lookup.
-    last_lane: Vec<u32>,
+    interner: TraceInterner,
 }
 
 impl TrajectoriesBuilder {
@@ -404,52 +471,17 @@ impl TrajectoriesBuilder {
     pub fn push(&mut self, step: &FcdTimestep) {
         self.traj.timesteps += 1;
         for v in &step.vehicles {
-            let vi = match self.vehicle_index.get(v.id.as_str()) {
-                Some(&i) => i,
-                None => {
-                    let i = self.traj.vehicles.len();
-                    self.vehicle_index.insert(v.id.clone(), i);
-                    self.traj.vehicles.push(VehicleTrack {
-                        id: v.id.clone(),
-                        has_z: false,
-                        samples: Vec::new(),
-                    });
-                    self.last_lane.push(NO_LANE);
-                    i
-                }
-            };
-            let lane = match v.lane.as_deref() {
-                None => NO_LANE,
-                Some(l) => {
-                    let last = self.last_lane[vi];
-                    if last != NO_LANE && self.traj.lane_ids[last as usize] == l {
-                        last
-                    } else {
-                        let li = match self.lane_index.get(l) {
-                            Some(&li) => li,
-                            None => {
-                                let li = self.traj.lane_ids.len() as u32;
-                                self.traj.lane_ids.push(l.to_string());
-                                self.lane_index.insert(l.to_string(), li);
-                                li
-                            }
-                        };
-                        self.last_lane[vi] = li;
-                        li
-                    }
-                }
-            };
+            let (vi, new, sample) = self.interner.sample(step.time_s, v);
+            if new {
+                self.traj.vehicles.push(VehicleTrack {
+                    id: v.id.clone(),
+                    has_z: false,
+                    samples: Vec::new(),
+                });
+            }
             let track = &mut self.traj.vehicles[vi];
             track.has_z |= v.z_m.is_some();
-            track.samples.push(FcdSample {
-                time_s: step.time_s,
-                x_m: v.x_m,
-                y_m: v.y_m,
-                z_m: v.z_m.unwrap_or(0.0) as f32,
-                angle_deg: v.angle_deg as f32,
-                speed_mps: v.speed_mps as f32,
-                lane,
-            });
+            track.samples.push(sample);
         }
     }
 
@@ -458,6 +490,7 @@ impl TrajectoriesBuilder {
         for v in &mut self.traj.vehicles {
             v.samples.shrink_to_fit();
         }
+        self.traj.lane_ids = self.interner.lane_ids;
         self.traj
     }
 }

@@ -13,7 +13,9 @@ mod summary;
 mod xml;
 
 pub use error::SumoError;
-pub use fcd::{parse_fcd, read_fcd, FcdReader, FcdTimestep, FcdVehicle, TrajectoriesBuilder};
+pub use fcd::{
+    parse_fcd, read_fcd, FcdReader, FcdTimestep, FcdVehicle, TraceInterner, TrajectoriesBuilder,
+};
 pub use net::{
     allows_passenger, parse_net, parse_net_file, read_net, NetEdge, NetFile, NetLane,
     DEFAULT_LANE_WIDTH_M,

@@ -64,7 +64,7 @@ use super::{Ephemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatId, SatObs, Syst
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
 use crate::map::buildings::{Building, BuildingIndex, LineOfSight};
 use crate::map::{LaneIndex, RoadMap};
-use crate::trajectory::{Trajectories, VehicleTrack, NO_LANE};
+use crate::trajectory::{FcdSample, Trajectories, NO_LANE};
 use models::{std_normal, stream_rng, GaussMarkov, ReceiverClock, SecondOrderGaussMarkov, Stream};
 use nalgebra::Vector3;
 use rand::RngExt;
@@ -173,6 +173,12 @@ pub enum EmulateError {
         /// The span the file's toe values cover, as text.
         coverage: String,
     },
+    /// The trace could not be read.
+    #[error("{0}")]
+    Trace(String),
+    /// The results could not be written.
+    #[error(transparent)]
+    Output(#[from] run_dir::RunDirError),
 }
 
 /// Klobuchar obliquity factor F = 1 + 16 (0.53 - E)^3, E the elevation in semicircles.
@@ -191,7 +197,13 @@ fn el_az(frame: &LocalFrame, rx: &Vector3<f64>, sat: &Vector3<f64>) -> (f64, f64
 /// The synthetic constellation ([`constellation::synthetic_nav`]) covering the whole trace as
 /// `cfg` maps it to GPS time, with `cfg`'s Klobuchar coefficients.
 pub fn synthetic_nav_for(traj: &Trajectories, cfg: &EmulatorConfig) -> NavData {
-    let (t0, t1) = trace_span_s(traj).unwrap_or((0.0, 0.0));
+    synthetic_nav_for_span(trace_span_s(traj), cfg)
+}
+
+/// [`synthetic_nav_for`] of a trace whose samples span `span` (first and last SUMO time, s;
+/// `None` for a trace without samples).
+pub fn synthetic_nav_for_span(span: Option<(f64, f64)>, cfg: &EmulatorConfig) -> NavData {
+    let (t0, t1) = span.unwrap_or((0.0, 0.0));
     let (start, end) = (cfg.start.add_s(t0), cfg.start.add_s(t1));
     let mut nav =
         constellation::synthetic_nav(&start, &end, cfg.ionosphere.alpha, cfg.ionosphere.beta);
@@ -207,13 +219,55 @@ fn trace_span_s(traj: &Trajectories) -> Option<(f64, f64)> {
     let mut span: Option<(f64, f64)> = None;
     for v in &traj.vehicles {
         if let (Some(a), Some(b)) = (v.samples.first(), v.samples.last()) {
-            span = Some(match span {
-                None => (a.time_s, b.time_s),
-                Some((x, y)) => (x.min(a.time_s), y.max(b.time_s)),
-            });
+            span = Some(widen_span(span, a.time_s, b.time_s));
         }
     }
     span
+}
+
+/// `span` widened to hold `[a, b]`.
+pub fn widen_span(span: Option<(f64, f64)>, a: f64, b: f64) -> (f64, f64) {
+    match span {
+        None => (a, b),
+        Some((x, y)) => (x.min(a), y.max(b)),
+    }
+}
+
+/// Refuses a sample of vehicle `vehicle` that holds a non-finite number.
+pub fn check_sample(vehicle: &str, s: &FcdSample) -> Result<(), EmulateError> {
+    let bad = |what| EmulateError::BadSample {
+        vehicle: vehicle.to_string(),
+        time_s: s.time_s,
+        what,
+    };
+    if !s.time_s.is_finite() {
+        return Err(bad("time"));
+    }
+    if !s.x_m.is_finite() || !s.y_m.is_finite() {
+        return Err(bad("x/y"));
+    }
+    if !s.z_m.is_finite() {
+        return Err(bad("z"));
+    }
+    if !s.angle_deg.is_finite() {
+        return Err(bad("angle"));
+    }
+    if !s.speed_mps.is_finite() {
+        return Err(bad("speed"));
+    }
+    Ok(())
+}
+
+/// Refuses an unusable configuration, then a trace with a non-finite value
+/// ([`check_sample`]): what [`emulate`] checks before it starts.
+pub fn check_trace(traj: &Trajectories, cfg: &EmulatorConfig) -> Result<(), EmulateError> {
+    cfg.validate().map_err(EmulateError::Config)?;
+    for v in &traj.vehicles {
+        for s in &v.samples {
+            check_sample(&v.id, s)?;
+        }
+    }
+    Ok(())
 }
 
 /// One epoch of a vehicle before the random parts: antenna on the lane centre.
@@ -233,89 +287,281 @@ fn lerp_angle_deg(a: f64, b: f64, t: f64) -> f64 {
     a + t * d
 }
 
-/// The epochs of one vehicle on the global grid k / rate (SUMO seconds), interpolated.
-fn base_track(
-    v: &VehicleTrack,
-    lane_z: &(dyn Fn(u32, [f64; 2]) -> Option<f64> + Sync),
-    cfg: &EmulatorConfig,
-) -> Result<Vec<BaseEpoch>, EmulateError> {
-    for s in &v.samples {
-        let bad = |what| EmulateError::BadSample {
-            vehicle: v.id.clone(),
-            time_s: s.time_s,
-            what,
-        };
-        if !s.time_s.is_finite() {
-            return Err(bad("time"));
-        }
-        if !s.x_m.is_finite() || !s.y_m.is_finite() {
-            return Err(bad("x/y"));
-        }
-        if !s.z_m.is_finite() {
-            return Err(bad("z"));
-        }
-        if !s.angle_deg.is_finite() {
-            return Err(bad("angle"));
-        }
-        if !s.speed_mps.is_finite() {
-            return Err(bad("speed"));
+/// Tolerance (s, and in epochs) of the epoch grid against the samples' times.
+const GRID_EPS: f64 = 1e-6;
+
+/// The epochs `k0..=k1` of the grid k / rate (SUMO seconds) that a vehicle whose samples run
+/// from `first_s` to `last_s` may have.
+fn epoch_range(first_s: f64, last_s: f64, rate_hz: f64) -> (i64, i64) {
+    (
+        (first_s * rate_hz - GRID_EPS).ceil() as i64,
+        (last_s * rate_hz + GRID_EPS).floor() as i64,
+    )
+}
+
+/// A vehicle of a trace as the emulator knows it before reading its samples: what a first
+/// pass over the trace gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TraceVehicle {
+    /// SUMO vehicle id.
+    pub id: String,
+    /// SUMO time of its first and last sample (s); `None` for a vehicle without samples.
+    pub span_s: Option<(f64, f64)>,
+    /// Whether its samples carry z ([`crate::trajectory::VehicleTrack::has_z`]).
+    pub has_z: bool,
+}
+
+impl TraceVehicle {
+    /// The vehicles of `traj`, in its order.
+    pub fn of(traj: &Trajectories) -> Vec<TraceVehicle> {
+        (traj.vehicles.iter())
+            .map(|v| TraceVehicle {
+                id: v.id.clone(),
+                span_s: v
+                    .samples
+                    .first()
+                    .zip(v.samples.last())
+                    .map(|(a, b)| (a.time_s, b.time_s)),
+                has_z: v.has_z,
+            })
+            .collect()
+    }
+}
+
+/// A trace read in time order, one timestep at a time: what the emulator reads while it
+/// emulates. Vehicles are numbered by their index in the [`TraceVehicle`] list the emulator
+/// is given; each vehicle's samples come in increasing time, and a timestep's time is later
+/// than the one before.
+pub trait SampleSource {
+    /// Reads the next timestep into `out` (cleared first) as (vehicle index, sample) pairs
+    /// and returns its time (s); `None` at the end of the trace.
+    fn next_timestep(
+        &mut self,
+        out: &mut Vec<(usize, FcdSample)>,
+    ) -> Result<Option<f64>, EmulateError>;
+    /// The lane ids that [`FcdSample::lane`] indexes (those read so far at least).
+    fn lane_ids(&self) -> &[String];
+}
+
+/// [`Trajectories`] as a [`SampleSource`]: every vehicle's samples merged in time order.
+pub struct TrajectorySource<'a> {
+    traj: &'a Trajectories,
+    next: Vec<usize>,
+    heap: std::collections::BinaryHeap<std::cmp::Reverse<(TimeKey, usize)>>,
+}
+
+/// A sample time ordered by `total_cmp` (for the merge heap).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct TimeKey(f64);
+impl Eq for TimeKey {}
+impl PartialOrd for TimeKey {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for TimeKey {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&o.0)
+    }
+}
+
+impl<'a> TrajectorySource<'a> {
+    /// Reads `traj` (vehicle indices are its vehicles' order).
+    pub fn new(traj: &'a Trajectories) -> Self {
+        let heap = (traj.vehicles.iter().enumerate())
+            .filter_map(|(i, v)| Some(std::cmp::Reverse((TimeKey(v.samples.first()?.time_s), i))))
+            .collect();
+        TrajectorySource {
+            traj,
+            next: vec![0; traj.vehicles.len()],
+            heap,
         }
     }
-    let mut out = Vec::new();
-    let (Some(first), Some(last)) = (v.samples.first(), v.samples.last()) else {
-        return Ok(out);
-    };
-    let rate = cfg.rate_hz;
-    let eps = 1e-6;
-    let k0 = (first.time_s * rate - eps).ceil() as i64;
-    let k1 = (last.time_s * rate + eps).floor() as i64;
-    let back = cfg
-        .antenna
-        .antenna_back_m
-        .unwrap_or(cfg.antenna.vehicle_length_m / 2.0);
-    let mut i = 0usize;
-    for k in k0..=k1 {
-        let t = k as f64 / rate;
-        while i + 1 < v.samples.len() && v.samples[i + 1].time_s <= t + eps {
-            i += 1;
+}
+
+impl SampleSource for TrajectorySource<'_> {
+    fn next_timestep(
+        &mut self,
+        out: &mut Vec<(usize, FcdSample)>,
+    ) -> Result<Option<f64>, EmulateError> {
+        out.clear();
+        let Some(&std::cmp::Reverse((t, _))) = self.heap.peek() else {
+            return Ok(None);
+        };
+        while let Some(&std::cmp::Reverse((u, vi))) = self.heap.peek() {
+            if u != t {
+                break;
+            }
+            self.heap.pop();
+            let samples = &self.traj.vehicles[vi].samples;
+            out.push((vi, samples[self.next[vi]]));
+            self.next[vi] += 1;
+            if let Some(s) = samples.get(self.next[vi]) {
+                self.heap.push(std::cmp::Reverse((TimeKey(s.time_s), vi)));
+            }
         }
-        let a = &v.samples[i];
-        let (sx, sy, sz, ang, spd, lane) =
-            if (t - a.time_s).abs() <= eps || i + 1 >= v.samples.len() {
-                if (t - a.time_s).abs() > eps {
-                    continue;
-                }
-                (
-                    a.x_m,
-                    a.y_m,
-                    a.z_m as f64,
-                    a.angle_deg as f64,
-                    a.speed_mps as f64,
-                    a.lane,
-                )
-            } else {
-                let b = &v.samples[i + 1];
-                let gap = b.time_s - a.time_s;
-                if gap > cfg.max_interpolation_gap_s || gap <= 0.0 {
-                    continue;
-                }
-                let f = (t - a.time_s) / gap;
-                (
-                    a.x_m + f * (b.x_m - a.x_m),
-                    a.y_m + f * (b.y_m - a.y_m),
-                    a.z_m as f64 + f * (b.z_m as f64 - a.z_m as f64),
-                    lerp_angle_deg(a.angle_deg as f64, b.angle_deg as f64, f),
-                    a.speed_mps as f64 + f * (b.speed_mps as f64 - a.speed_mps as f64),
-                    if f < 0.5 { a.lane } else { b.lane },
-                )
+        Ok(Some(t.0))
+    }
+
+    fn lane_ids(&self) -> &[String] {
+        &self.traj.lane_ids
+    }
+}
+
+/// Where an emulation's results go as they are made: the run in memory ([`emulate`]) or a run
+/// directory written as it goes ([`run_dir::RunDirWriter`]).
+pub trait RunSink {
+    /// What receives one vehicle's epochs.
+    type Vehicle: VehicleSink;
+    /// A vehicle (index `index` of the trace) starts.
+    fn open_vehicle(&mut self, index: usize, id: &str) -> Result<Self::Vehicle, EmulateError>;
+    /// The true common biases of one epoch (in epoch order).
+    fn common_bias(&mut self, rows: &[TruthCommonBias]) -> Result<(), EmulateError>;
+    /// A vehicle is complete: its observation header (`None` when no epoch had satellites,
+    /// and then it has no log). Called in the trace's vehicle order, once per vehicle.
+    fn close_vehicle(
+        &mut self,
+        index: usize,
+        vehicle: Self::Vehicle,
+        header: Option<ObsHeader>,
+    ) -> Result<(), EmulateError>;
+}
+
+/// Receives one vehicle's epochs, in time order (from a worker thread).
+pub trait VehicleSink: Send {
+    /// One epoch: its observations (`None` when no satellite was received), its truth and
+    /// the truth of its multipath.
+    fn epoch(
+        &mut self,
+        obs: Option<&ObsEpoch>,
+        truth: &TruthSample,
+        multipath: &[TruthMultipath],
+    ) -> Result<(), EmulateError>;
+}
+
+/// [`RunSink`] into memory: the [`EmulatedRun`].
+#[derive(Default)]
+struct MemorySink {
+    logs: Vec<(String, ObsLog)>,
+    truth: Truth,
+}
+
+#[derive(Default)]
+struct MemoryVehicle {
+    id: String,
+    epochs: Vec<ObsEpoch>,
+    samples: Vec<TruthSample>,
+    multipath: Vec<TruthMultipath>,
+}
+
+impl VehicleSink for MemoryVehicle {
+    fn epoch(
+        &mut self,
+        obs: Option<&ObsEpoch>,
+        truth: &TruthSample,
+        multipath: &[TruthMultipath],
+    ) -> Result<(), EmulateError> {
+        self.epochs.extend(obs.cloned());
+        self.samples.push(truth.clone());
+        self.multipath.extend_from_slice(multipath);
+        Ok(())
+    }
+}
+
+impl RunSink for MemorySink {
+    type Vehicle = MemoryVehicle;
+    fn open_vehicle(&mut self, _index: usize, id: &str) -> Result<MemoryVehicle, EmulateError> {
+        Ok(MemoryVehicle {
+            id: id.to_string(),
+            ..MemoryVehicle::default()
+        })
+    }
+    fn common_bias(&mut self, rows: &[TruthCommonBias]) -> Result<(), EmulateError> {
+        self.truth.common_bias.extend_from_slice(rows);
+        Ok(())
+    }
+    fn close_vehicle(
+        &mut self,
+        _index: usize,
+        v: MemoryVehicle,
+        header: Option<ObsHeader>,
+    ) -> Result<(), EmulateError> {
+        if let Some(header) = header {
+            let log = ObsLog {
+                header,
+                epochs: v.epochs,
+                zero_pseudoranges: 0,
             };
+            self.logs.push((v.id, log));
+        }
+        self.truth.samples.extend(v.samples);
+        self.truth.multipath.extend(v.multipath);
+        Ok(())
+    }
+}
+
+/// A vehicle's samples around the epoch being emulated, turned into [`BaseEpoch`]s on the
+/// epoch grid k / rate (SUMO seconds): at a sample's time its values, between two samples at
+/// most `max_interpolation_gap_s` apart the interpolation, elsewhere nothing.
+struct TrackCursor {
+    /// `samples[0]` is the latest sample at or before the epoch last resolved (or the first).
+    samples: std::collections::VecDeque<FcdSample>,
+}
+
+impl TrackCursor {
+    /// The base epoch `k`, or `None`. Every sample up to `k / rate + max gap` must have been
+    /// pushed (the look-ahead the interpolation needs), and `k` must not decrease between
+    /// calls.
+    fn resolve(
+        &mut self,
+        k: i64,
+        cfg: &EmulatorConfig,
+        back_m: f64,
+        has_z: bool,
+        lane_z: &dyn Fn(u32, [f64; 2]) -> Option<f64>,
+    ) -> Option<BaseEpoch> {
+        let eps = GRID_EPS;
+        let t = k as f64 / cfg.rate_hz;
+        while self.samples.len() > 1 && self.samples[1].time_s <= t + eps {
+            self.samples.pop_front();
+        }
+        let a = self.samples.front()?;
+        let (sx, sy, sz, ang, spd, lane) = if (t - a.time_s).abs() <= eps || self.samples.len() < 2
+        {
+            if (t - a.time_s).abs() > eps {
+                return None;
+            }
+            (
+                a.x_m,
+                a.y_m,
+                a.z_m as f64,
+                a.angle_deg as f64,
+                a.speed_mps as f64,
+                a.lane,
+            )
+        } else {
+            let b = &self.samples[1];
+            let gap = b.time_s - a.time_s;
+            if gap > cfg.max_interpolation_gap_s || gap <= 0.0 {
+                return None;
+            }
+            let f = (t - a.time_s) / gap;
+            (
+                a.x_m + f * (b.x_m - a.x_m),
+                a.y_m + f * (b.y_m - a.y_m),
+                a.z_m as f64 + f * (b.z_m as f64 - a.z_m as f64),
+                lerp_angle_deg(a.angle_deg as f64, b.angle_deg as f64, f),
+                a.speed_mps as f64 + f * (b.speed_mps as f64 - a.speed_mps as f64),
+                if f < 0.5 { a.lane } else { b.lane },
+            )
+        };
         let hd = ang.to_radians();
         let (s, c) = hd.sin_cos();
-        let (x, y) = (sx - back * s, sy - back * c);
+        let (x, y) = (sx - back_m * s, sy - back_m * c);
         let z_rel = lane_z(lane, [x, y])
-            .or(if v.has_z { Some(sz) } else { None })
+            .or(if has_z { Some(sz) } else { None })
             .unwrap_or(0.0);
-        out.push(BaseEpoch {
+        Some(BaseEpoch {
             k,
             x,
             y,
@@ -323,41 +569,387 @@ fn base_track(
             heading_rad: hd,
             speed_mps: spd,
             lane,
-        });
+        })
     }
-    Ok(out)
 }
 
-/// Everything shared by the vehicles, per global epoch.
-struct Common {
-    k_min: i64,
-    /// Satellites present in the NAV data, sorted (GPS first); their index is their slot.
-    sats: Vec<SatId>,
-    /// Per epoch: ephemeris index per slot (into nav.ephemerides), usize::MAX if none.
-    eph_idx: Vec<Vec<usize>>,
-    /// Per epoch: bit set of slots the receivers may track (the N-highest set, or all).
-    selected: Vec<u128>,
-    /// Per slot and epoch: satellite residual (m).
-    sat_res: Vec<Vec<f64>>,
-    /// Per PRN slot and epoch: zenith ionosphere residual (m).
-    iono_res: Vec<Vec<f64>>,
-    /// Per epoch: zenith troposphere residual (m).
-    tropo_res: Vec<f64>,
+/// Everything shared by the vehicles at one epoch.
+struct EpochCommon {
+    /// Per slot: ephemeris index (into nav.ephemerides), usize::MAX if none.
+    eph_idx: Vec<usize>,
+    /// Bit set of slots the receivers may track (the N-highest set, or all).
+    selected: u128,
+    /// Per slot: satellite residual (m).
+    sat_res: Vec<f64>,
+    /// Per slot: zenith ionosphere residual (m).
+    iono_res: Vec<f64>,
+    /// Zenith troposphere residual (m).
+    tropo_res: f64,
     /// Ionosphere scale error s.
     iono_scale: f64,
 }
 
-fn series(n: usize, mut f: impl FnMut(usize) -> f64) -> Vec<f64> {
-    (0..n).map(&mut f).collect()
+/// One common random process, advanced one epoch at a time.
+enum Series {
+    Zero,
+    GaussMarkov {
+        g: GaussMarkov,
+        rng: rand::rngs::StdRng,
+    },
+    Walk {
+        x: f64,
+        step: f64,
+        rng: rand::rngs::StdRng,
+    },
 }
 
-fn gm_series(n: usize, sigma: f64, tau: f64, dt: f64, seed: u64, s: Stream, idx: u64) -> Vec<f64> {
-    if sigma == 0.0 {
-        return vec![0.0; n];
+impl Series {
+    fn gauss_markov(sigma: f64, tau: f64, seed: u64, s: Stream, idx: u64) -> Series {
+        if sigma == 0.0 {
+            return Series::Zero;
+        }
+        let mut rng = stream_rng(seed, s, idx);
+        let g = GaussMarkov::new(sigma, tau, &mut rng);
+        Series::GaussMarkov { g, rng }
     }
-    let mut rng = stream_rng(seed, s, idx);
-    let mut g = GaussMarkov::new(sigma, tau, &mut rng);
-    series(n, |i| if i == 0 { g.x } else { g.step(dt, &mut rng) })
+
+    /// The value at the first epoch (`first`) or the next one.
+    fn value(&mut self, first: bool, dt: f64) -> f64 {
+        match self {
+            Series::Zero => 0.0,
+            Series::GaussMarkov { g, rng } => {
+                if first {
+                    g.x
+                } else {
+                    g.step(dt, rng)
+                }
+            }
+            Series::Walk { x, step, rng } => {
+                if !first {
+                    *x += *step * std_normal(rng);
+                }
+                *x
+            }
+        }
+    }
+}
+
+/// The satellites, ephemerides, models and buildings of one emulation: what does not change
+/// from epoch to epoch.
+struct Setup<'a> {
+    proj: &'a NetProjection,
+    cfg: &'a EmulatorConfig,
+    seed: u64,
+    nav: NavData,
+    alpha: [f64; 4],
+    beta: [f64; 4],
+    index: LaneIndex,
+    by_id: HashMap<&'a str, usize>,
+    city: Option<(BuildingIndex, &'a UrbanConfig)>,
+    /// Satellites present in the NAV data, sorted (GPS first); their index is their slot.
+    prns: Vec<SatId>,
+    /// Ephemerides per slot (with their index in `nav.ephemerides`), so that choosing one
+    /// is a scan of that satellite's records only.
+    per_prn: Vec<(Vec<Ephemeris>, Vec<usize>)>,
+}
+
+impl<'a> Setup<'a> {
+    fn new(
+        map: &'a RoadMap,
+        proj: &'a NetProjection,
+        nav: &NavData,
+        cfg: &'a EmulatorConfig,
+        seed: u64,
+        buildings: Option<&[Building]>,
+    ) -> Result<Self, EmulateError> {
+        cfg.validate().map_err(EmulateError::Config)?;
+        let city = match (&cfg.urban, buildings) {
+            (None, Some(_)) => {
+                return Err(EmulateError::Config(
+                    "buildings are given but the configuration has no urban model (use the \
+                     urban preset or an [urban] table)"
+                        .into(),
+                ))
+            }
+            (None, None) => None,
+            (Some(u), Some(b)) => Some((BuildingIndex::new(b), u)),
+            (Some(u), None) => {
+                let b = u
+                    .blocks
+                    .generate(map, &mut stream_rng(seed, Stream::Buildings, 0));
+                Some((BuildingIndex::new(&b), u))
+            }
+        };
+        let mut nav = nav.clone();
+        if nav.iono_alpha.is_none() || nav.iono_beta.is_none() {
+            nav.iono_alpha = Some(cfg.ionosphere.alpha.map(constellation::rinex_header_exact));
+            nav.iono_beta = Some(cfg.ionosphere.beta.map(constellation::rinex_header_exact));
+        }
+        let alpha = nav.iono_alpha.expect("set above");
+        let beta = nav.iono_beta.expect("set above");
+        let index = LaneIndex::all_lanes(map);
+        let by_id: HashMap<&str, usize> = (map.lanes.iter().enumerate())
+            .map(|(i, l)| (l.id.as_str(), i))
+            .collect();
+        let mut prns: Vec<SatId> = nav
+            .ephemerides
+            .iter()
+            .map(|e| e.sat)
+            .filter(|s| (1..=MAX_PRN).contains(&s.prn))
+            .filter(|s| cfg.galileo || s.system == System::Gps)
+            .collect();
+        prns.sort_unstable();
+        prns.dedup();
+        prns.truncate(MAX_SLOTS);
+        let per_prn = prns
+            .iter()
+            .map(|&p| {
+                let idx: Vec<usize> = (0..nav.ephemerides.len())
+                    .filter(|&i| nav.ephemerides[i].sat == p)
+                    .collect();
+                (idx.iter().map(|&i| nav.ephemerides[i]).collect(), idx)
+            })
+            .collect();
+        Ok(Setup {
+            proj,
+            cfg,
+            seed,
+            nav,
+            alpha,
+            beta,
+            index,
+            by_id,
+            city,
+            prns,
+            per_prn,
+        })
+    }
+
+    fn epoch_time(&self, k: i64) -> GpsTime {
+        self.cfg.start.add_s(k as f64 / self.cfg.rate_hz)
+    }
+
+    fn eph_at(&self, j: usize, t: &GpsTime) -> usize {
+        let (ephs, idx) = &self.per_prn[j];
+        select_ephemeris(ephs, self.prns[j], t)
+            .and_then(|e| ephs.iter().position(|x| std::ptr::eq(x, e)))
+            .map(|pos| idx[pos])
+            .unwrap_or(usize::MAX)
+    }
+
+    /// Refuses navigation data with fewer than 4 usable satellites at epoch `k` (`which`:
+    /// "start" or "end" of the scenario).
+    fn check_nav_at(&self, which: &'static str, k: i64) -> Result<(), EmulateError> {
+        let t = self.epoch_time(k);
+        let healthy = (0..self.prns.len())
+            .filter(|&j| self.eph_at(j, &t) != usize::MAX)
+            .count();
+        if healthy >= 4 {
+            return Ok(());
+        }
+        let cov = self
+            .nav
+            .ephemerides
+            .iter()
+            .map(|e| GpsTime::new(e.week, e.toe_s))
+            .fold(None, |acc: Option<(GpsTime, GpsTime)>, t| {
+                Some(match acc {
+                    None => (t, t),
+                    Some((a, b)) => (
+                        if t.diff_s(&a) < 0.0 { t } else { a },
+                        if t.diff_s(&b) > 0.0 { t } else { b },
+                    ),
+                })
+            });
+        let coverage = match cov {
+            None => "nothing (no GPS ephemeris)".to_string(),
+            Some((a, b)) => format!(
+                "toe from week {} {:.0} s to week {} {:.0} s (each valid about 2 h either side)",
+                a.week, a.tow_s, b.week, b.tow_s
+            ),
+        };
+        Err(EmulateError::NavNotValid {
+            which,
+            week: t.week,
+            tow_s: t.tow_s,
+            healthy,
+            coverage,
+        })
+    }
+}
+
+/// The common processes and the satellite selection, advanced epoch by epoch from the
+/// scenario's first epoch.
+struct CommonProcesses {
+    sat_res: Vec<Series>,
+    iono_res: Vec<Series>,
+    tropo_res: Series,
+    iono_scale: f64,
+    /// The N-highest selection (`max_satellites`) carried from epoch to epoch.
+    set: Vec<usize>,
+    have_set: bool,
+    first: bool,
+}
+
+impl CommonProcesses {
+    fn new(s: &Setup) -> Self {
+        let (cfg, seed) = (s.cfg, s.seed);
+        let dt = 1.0 / cfg.rate_hz;
+        let sat_res = (s.prns.iter())
+            .map(|&p| match &cfg.satellite_residual {
+                CommonResidual::None => Series::Zero,
+                CommonResidual::GaussMarkov { sigma_m, tau_s } => {
+                    Series::gauss_markov(*sigma_m, *tau_s, seed, Stream::SatResidual, sat_stream(p))
+                }
+                CommonResidual::PaperRandomWalk {
+                    sigma_c2_m2_s2,
+                    initial_sigma_m,
+                } => {
+                    let mut rng = stream_rng(seed, Stream::SatResidual, sat_stream(p));
+                    let x = initial_sigma_m * std_normal(&mut rng);
+                    Series::Walk {
+                        x,
+                        step: sigma_c2_m2_s2.sqrt() * dt,
+                        rng,
+                    }
+                }
+            })
+            .collect();
+        let io = &cfg.ionosphere;
+        let iono_res = (s.prns.iter())
+            .map(|&p| {
+                Series::gauss_markov(
+                    io.residual_sigma_m,
+                    io.residual_tau_s,
+                    seed,
+                    Stream::IonoResidual,
+                    sat_stream(p),
+                )
+            })
+            .collect();
+        let tr = &cfg.troposphere;
+        let tropo_res = Series::gauss_markov(
+            tr.zenith_residual_sigma_m,
+            tr.zenith_residual_tau_s,
+            seed,
+            Stream::Tropo,
+            0,
+        );
+        let iono_scale = io.scale_error_sigma * std_normal(&mut stream_rng(seed, Stream::Run, 0));
+        CommonProcesses {
+            sat_res,
+            iono_res,
+            tropo_res,
+            iono_scale,
+            set: Vec::new(),
+            have_set: false,
+            first: true,
+        }
+    }
+
+    /// The next epoch `k` with the vehicles' base epochs `bases` (in vehicle order): the
+    /// ephemerides, the selection at the group centre (the mean antenna position) and the
+    /// common processes, with the true common error at the centre for each selected
+    /// satellite.
+    fn epoch(
+        &mut self,
+        s: &Setup,
+        k: i64,
+        bases: &[BaseEpoch],
+    ) -> (EpochCommon, Vec<TruthCommonBias>) {
+        let cfg = s.cfg;
+        let dt = 1.0 / cfg.rate_hz;
+        let mask = cfg.elevation_mask_deg.to_radians();
+        let bit = |j: usize| 1u128 << j;
+        let t = s.epoch_time(k);
+        let mut sum = [0.0f64; 4];
+        for e in bases {
+            sum[0] += e.x;
+            sum[1] += e.y;
+            sum[2] += e.h;
+            sum[3] += 1.0;
+        }
+        let idx: Vec<usize> = (0..s.prns.len()).map(|j| s.eph_at(j, &t)).collect();
+        let mut geom = vec![None; s.prns.len()];
+        let mut sel = 0u128;
+        let mut centre = None;
+        if sum[3] > 0.0 {
+            let c = [sum[0] / sum[3], sum[1] / sum[3], sum[2] / sum[3]];
+            let rx = s.proj.net_to_ecef(c);
+            let g = ecef_to_geodetic(&rx);
+            let frame = LocalFrame::new(g);
+            // (elevation, slot): slots are in satellite order, so ties go as by satellite.
+            let mut vis: Vec<(f64, usize)> = Vec::new();
+            for j in 0..s.prns.len() {
+                if idx[j] == usize::MAX {
+                    continue;
+                }
+                let (st, _, _) = light_time_geometry(&s.nav.ephemerides[idx[j]], &t, &rx);
+                let (el, az) = el_az(&frame, &rx, &st.pos_m);
+                geom[j] = Some((el, az));
+                if el >= mask {
+                    vis.push((el, j));
+                }
+            }
+            vis.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+            match cfg.max_satellites {
+                None => sel = vis.iter().fold(0u128, |m, &(_, p)| m | bit(p)),
+                Some(n) => {
+                    let visible = |p: usize| vis.iter().any(|&(_, q)| q == p);
+                    if !self.have_set {
+                        self.set = vis.iter().take(n).map(|&(_, p)| p).collect();
+                        self.have_set = true;
+                    } else {
+                        self.set.retain(|&p| visible(p));
+                        for &(_, p) in &vis {
+                            if self.set.len() >= n {
+                                break;
+                            }
+                            if !self.set.contains(&p) {
+                                self.set.push(p);
+                            }
+                        }
+                    }
+                    sel = self.set.iter().fold(0u128, |m, &p| m | bit(p));
+                }
+            }
+            centre = Some(g);
+        }
+        let first = std::mem::replace(&mut self.first, false);
+        let common = EpochCommon {
+            eph_idx: idx,
+            selected: sel,
+            sat_res: (self.sat_res.iter_mut())
+                .map(|x| x.value(first, dt))
+                .collect(),
+            iono_res: (self.iono_res.iter_mut())
+                .map(|x| x.value(first, dt))
+                .collect(),
+            tropo_res: self.tropo_res.value(first, dt),
+            iono_scale: self.iono_scale,
+        };
+        let mut rows = Vec::new();
+        if let Some(g) = centre {
+            for (j, &p) in s.prns.iter().enumerate() {
+                if common.selected & bit(j) == 0 {
+                    continue;
+                }
+                let Some((el, az)) = geom[j] else {
+                    continue;
+                };
+                if el < mask {
+                    continue;
+                }
+                let c = common_error_m(&common, &s.alpha, &s.beta, &g, el, az, &t, j);
+                rows.push(TruthCommonBias {
+                    time: t,
+                    sat: p,
+                    common_m: c,
+                });
+            }
+        }
+        (common, rows)
+    }
 }
 
 /// Emulates every vehicle of `traj` on the network `map` (projected by `proj`) with the
@@ -378,7 +970,7 @@ pub fn emulate(
 
 /// [`emulate`] with the buildings `buildings` (a polygon file's) instead of the city-block
 /// model when `cfg.urban` is set (refused otherwise), calling `vehicle_done` once per vehicle
-/// when it is finished (from worker threads), for a progress bar.
+/// when it is finished, for a progress bar.
 #[allow(clippy::too_many_arguments)]
 pub fn emulate_with_progress(
     traj: &Trajectories,
@@ -390,361 +982,254 @@ pub fn emulate_with_progress(
     buildings: Option<&[Building]>,
     vehicle_done: &(dyn Fn() + Sync),
 ) -> Result<EmulatedRun, EmulateError> {
-    cfg.validate().map_err(EmulateError::Config)?;
-    let city = match (&cfg.urban, buildings) {
-        (None, Some(_)) => {
-            return Err(EmulateError::Config(
-                "buildings are given but the configuration has no urban model (use the urban \
-                 preset or an [urban] table)"
-                    .into(),
-            ))
-        }
-        (None, None) => None,
-        (Some(u), Some(b)) => Some((BuildingIndex::new(b), u)),
-        (Some(u), None) => {
-            let b = u
-                .blocks
-                .generate(map, &mut stream_rng(seed, Stream::Buildings, 0));
-            Some((BuildingIndex::new(&b), u))
-        }
-    };
-    let mut nav = nav.clone();
-    if nav.iono_alpha.is_none() || nav.iono_beta.is_none() {
-        nav.iono_alpha = Some(cfg.ionosphere.alpha.map(constellation::rinex_header_exact));
-        nav.iono_beta = Some(cfg.ionosphere.beta.map(constellation::rinex_header_exact));
-    }
-    let alpha = nav.iono_alpha.expect("set above");
-    let beta = nav.iono_beta.expect("set above");
-
-    // Height of the trace's lane (by the trace's lane index) nearest a point.
-    let index = LaneIndex::all_lanes(map);
-    let by_id: HashMap<&str, usize> = (map.lanes.iter().enumerate())
-        .map(|(i, l)| (l.id.as_str(), i))
-        .collect();
-    let trace_lanes: Vec<Option<usize>> = (traj.lane_ids.iter())
-        .map(|id| by_id.get(id.as_str()).copied())
-        .collect();
-    let lane_z = |lane: u32, p: [f64; 2]| {
-        let l = trace_lanes.get(lane as usize).copied().flatten()?;
-        index.lane_height_at(l, p)
-    };
-
-    let tracks: Vec<Vec<BaseEpoch>> = traj
-        .vehicles
-        .par_iter()
-        .map(|v| base_track(v, &lane_z, cfg))
-        .collect::<Result<_, _>>()?;
-    let k_min = tracks.iter().filter_map(|t| t.first()).map(|e| e.k).min();
-    let k_max = tracks.iter().filter_map(|t| t.last()).map(|e| e.k).max();
-    let (Some(k_min), Some(k_max)) = (k_min, k_max) else {
-        return Err(EmulateError::EmptyTrace);
-    };
-    let n_ep = (k_max - k_min + 1) as usize;
-    let dt = 1.0 / cfg.rate_hz;
-    let epoch_time = |k: i64| cfg.start.add_s(k as f64 / cfg.rate_hz);
-
-    // Group centre per epoch (mean antenna position in net coordinates).
-    let mut sum = vec![[0.0f64; 4]; n_ep];
-    for t in &tracks {
-        for e in t {
-            let s = &mut sum[(e.k - k_min) as usize];
-            s[0] += e.x;
-            s[1] += e.y;
-            s[2] += e.h;
-            s[3] += 1.0;
-        }
-    }
-
-    let mut prns: Vec<SatId> = nav
-        .ephemerides
-        .iter()
-        .map(|e| e.sat)
-        .filter(|s| (1..=MAX_PRN).contains(&s.prn))
-        .filter(|s| cfg.galileo || s.system == System::Gps)
-        .collect();
-    prns.sort_unstable();
-    prns.dedup();
-    prns.truncate(MAX_SLOTS);
-    let bit = |j: usize| 1u128 << j;
-
-    // Ephemerides per satellite (with their index in `nav.ephemerides`), so that choosing one
-    // is a scan of that satellite's records only.
-    let per_prn: Vec<(Vec<Ephemeris>, Vec<usize>)> = prns
-        .iter()
-        .map(|&p| {
-            let idx: Vec<usize> = (0..nav.ephemerides.len())
-                .filter(|&i| nav.ephemerides[i].sat == p)
-                .collect();
-            (idx.iter().map(|&i| nav.ephemerides[i]).collect(), idx)
-        })
-        .collect();
-    let eph_at = |j: usize, t: &GpsTime| -> usize {
-        let (ephs, idx) = &per_prn[j];
-        select_ephemeris(ephs, prns[j], t)
-            .and_then(|e| ephs.iter().position(|x| std::ptr::eq(x, e)))
-            .map(|pos| idx[pos])
-            .unwrap_or(usize::MAX)
-    };
-    for (which, k) in [("start", k_min), ("end", k_max)] {
-        let t = epoch_time(k);
-        let healthy = (0..prns.len())
-            .filter(|&j| eph_at(j, &t) != usize::MAX)
-            .count();
-        if healthy < 4 {
-            let cov = nav
-                .ephemerides
-                .iter()
-                .map(|e| GpsTime::new(e.week, e.toe_s))
-                .fold(None, |acc: Option<(GpsTime, GpsTime)>, t| {
-                    Some(match acc {
-                        None => (t, t),
-                        Some((a, b)) => (
-                            if t.diff_s(&a) < 0.0 { t } else { a },
-                            if t.diff_s(&b) > 0.0 { t } else { b },
-                        ),
-                    })
-                });
-            let coverage = match cov {
-                None => "nothing (no GPS ephemeris)".to_string(),
-                Some((a, b)) => format!(
-                    "toe from week {} {:.0} s to week {} {:.0} s (each valid about 2 h either side)",
-                    a.week, a.tow_s, b.week, b.tow_s
-                ),
-            };
-            return Err(EmulateError::NavNotValid {
-                which,
-                week: t.week,
-                tow_s: t.tow_s,
-                healthy,
-                coverage,
-            });
-        }
-    }
-
-    // Ephemeris choice and satellite selection per epoch, at the group centre.
-    let mask = cfg.elevation_mask_deg.to_radians();
-    let mut eph_idx = Vec::with_capacity(n_ep);
-    let mut selected = Vec::with_capacity(n_ep);
-    let mut centre_geom: Vec<Vec<Option<(f64, f64)>>> = Vec::with_capacity(n_ep);
-    let mut centre_geo = Vec::with_capacity(n_ep);
-    let mut set: Vec<usize> = Vec::new();
-    let mut have_set = false;
-    for (i, s) in sum.iter().enumerate() {
-        let k = k_min + i as i64;
-        let t = epoch_time(k);
-        let idx: Vec<usize> = (0..prns.len()).map(|j| eph_at(j, &t)).collect();
-        let mut geom = vec![None; prns.len()];
-        let mut sel = 0u128;
-        if s[3] > 0.0 {
-            let c = [s[0] / s[3], s[1] / s[3], s[2] / s[3]];
-            let rx = proj.net_to_ecef(c);
-            let g = ecef_to_geodetic(&rx);
-            let frame = LocalFrame::new(g);
-            // (elevation, slot): slots are in satellite order, so ties go as by satellite.
-            let mut vis: Vec<(f64, usize)> = Vec::new();
-            for j in 0..prns.len() {
-                if idx[j] == usize::MAX {
-                    continue;
-                }
-                let (st, _, _) = light_time_geometry(&nav.ephemerides[idx[j]], &t, &rx);
-                let (el, az) = el_az(&frame, &rx, &st.pos_m);
-                geom[j] = Some((el, az));
-                if el >= mask {
-                    vis.push((el, j));
-                }
-            }
-            vis.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-            match cfg.max_satellites {
-                None => sel = vis.iter().fold(0u128, |m, &(_, p)| m | bit(p)),
-                Some(n) => {
-                    let visible = |p: usize| vis.iter().any(|&(_, q)| q == p);
-                    if !have_set {
-                        set = vis.iter().take(n).map(|&(_, p)| p).collect();
-                        have_set = true;
-                    } else {
-                        set.retain(|&p| visible(p));
-                        for &(_, p) in &vis {
-                            if set.len() >= n {
-                                break;
-                            }
-                            if !set.contains(&p) {
-                                set.push(p);
-                            }
-                        }
-                    }
-                    sel = set.iter().fold(0u128, |m, &p| m | bit(p));
-                }
-            }
-            centre_geo.push(Some(g));
-        } else {
-            centre_geo.push(None);
-        }
-        eph_idx.push(idx);
-        selected.push(sel);
-        centre_geom.push(geom);
-    }
-
-    // Common processes.
-    let sat_res: Vec<Vec<f64>> = prns
-        .iter()
-        .map(|&p| match &cfg.satellite_residual {
-            CommonResidual::None => vec![0.0; n_ep],
-            CommonResidual::GaussMarkov { sigma_m, tau_s } => gm_series(
-                n_ep,
-                *sigma_m,
-                *tau_s,
-                dt,
-                seed,
-                Stream::SatResidual,
-                sat_stream(p),
-            ),
-            CommonResidual::PaperRandomWalk {
-                sigma_c2_m2_s2,
-                initial_sigma_m,
-            } => {
-                let mut rng = stream_rng(seed, Stream::SatResidual, sat_stream(p));
-                let mut x = initial_sigma_m * std_normal(&mut rng);
-                let step = sigma_c2_m2_s2.sqrt() * dt;
-                series(n_ep, |i| {
-                    if i > 0 {
-                        x += step * std_normal(&mut rng);
-                    }
-                    x
-                })
-            }
-        })
-        .collect();
-    let io = &cfg.ionosphere;
-    let iono_res: Vec<Vec<f64>> = prns
-        .iter()
-        .map(|&p| {
-            gm_series(
-                n_ep,
-                io.residual_sigma_m,
-                io.residual_tau_s,
-                dt,
-                seed,
-                Stream::IonoResidual,
-                sat_stream(p),
-            )
-        })
-        .collect();
-    let tr = &cfg.troposphere;
-    let tropo_res = gm_series(
-        n_ep,
-        tr.zenith_residual_sigma_m,
-        tr.zenith_residual_tau_s,
-        dt,
+    check_trace(traj, cfg)?;
+    let mut sink = MemorySink::default();
+    let inputs = EmulationInputs {
+        map,
+        proj,
+        nav,
+        cfg,
         seed,
-        Stream::Tropo,
-        0,
-    );
-    let iono_scale = io.scale_error_sigma * std_normal(&mut stream_rng(seed, Stream::Run, 0));
-    let common = Common {
-        k_min,
-        sats: prns,
-        eph_idx,
-        selected,
-        sat_res,
-        iono_res,
-        tropo_res,
-        iono_scale,
+        buildings,
     };
-
-    // The true common error at the centre, per epoch and selected satellite.
-    let mut common_bias = Vec::new();
-    for i in 0..n_ep {
-        let Some(g) = centre_geo[i] else { continue };
-        let t = epoch_time(k_min + i as i64);
-        for (j, &p) in common.sats.iter().enumerate() {
-            if common.selected[i] & (1u128 << j) == 0 {
-                continue;
-            }
-            let Some((el, az)) = centre_geom[i][j] else {
-                continue;
-            };
-            if el < mask {
-                continue;
-            }
-            let c = common_error_m(&common, &alpha, &beta, &g, el, az, &t, i, j);
-            common_bias.push(TruthCommonBias {
-                time: t,
-                sat: p,
-                common_m: c,
-            });
-        }
-    }
-
-    let per_vehicle: Vec<VehicleOut> = traj
-        .vehicles
-        .par_iter()
-        .zip(tracks.par_iter())
-        .enumerate()
-        .map(|(vi, (v, track))| {
-            let out = emulate_vehicle(
-                vi,
-                v,
-                track,
-                traj,
-                proj,
-                &nav,
-                &alpha,
-                &beta,
-                cfg,
-                seed,
-                &common,
-                city.as_ref(),
-            );
-            vehicle_done();
-            out
-        })
-        .collect();
-
-    let mut logs = Vec::new();
-    let mut truth = Truth {
-        common_bias,
-        ..Truth::default()
-    };
-    for o in per_vehicle {
-        if let Some(l) = o.log {
-            logs.push(l);
-        }
-        truth.samples.extend(o.samples);
-        truth.multipath.extend(o.multipath);
-    }
-    Ok(EmulatedRun { logs, truth, nav })
+    let vehicles = TraceVehicle::of(traj);
+    let nav = emulate_into(
+        &inputs,
+        &vehicles,
+        &mut TrajectorySource::new(traj),
+        &mut sink,
+        vehicle_done,
+    )?;
+    Ok(EmulatedRun {
+        logs: sink.logs,
+        truth: sink.truth,
+        nav,
+    })
 }
 
-/// The common error C (see the module doc) for a receiver at `g` seeing PRN slot `j` at
-/// elevation/azimuth `el`, `az`, at epoch index `i`.
+/// What an emulation is made with besides its trace: see [`emulate`].
+#[derive(Clone, Copy)]
+pub struct EmulationInputs<'a> {
+    /// The network.
+    pub map: &'a RoadMap,
+    /// Its projection.
+    pub proj: &'a NetProjection,
+    /// The broadcast orbits.
+    pub nav: &'a NavData,
+    /// The error model.
+    pub cfg: &'a EmulatorConfig,
+    /// The seed.
+    pub seed: u64,
+    /// A polygon file's buildings for the urban model (else the city-block model).
+    pub buildings: Option<&'a [Building]>,
+}
+
+/// A vehicle on the road during a streamed emulation.
+struct Active<V> {
+    index: usize,
+    has_z: bool,
+    k0: i64,
+    k1: i64,
+    cursor: TrackCursor,
+    emu: VehicleEmu,
+    sink: V,
+    pending: Option<BaseEpoch>,
+}
+
+/// Emulates the trace `vehicles` (what a first pass found) read from `source`, epoch by
+/// epoch, into `sink`; returns the navigation data the logs were made with (what the NAV
+/// file must contain). Memory holds the vehicles on the road and the samples of the
+/// interpolation's look-ahead (`max_interpolation_gap_s`), not the run: [`emulate`] is this
+/// with the run collected in memory. The results are the same on any number of threads.
+pub fn emulate_into<S: RunSink>(
+    inputs: &EmulationInputs,
+    vehicles: &[TraceVehicle],
+    source: &mut dyn SampleSource,
+    sink: &mut S,
+    vehicle_done: &(dyn Fn() + Sync),
+) -> Result<NavData, EmulateError> {
+    let s = Setup::new(
+        inputs.map,
+        inputs.proj,
+        inputs.nav,
+        inputs.cfg,
+        inputs.seed,
+        inputs.buildings,
+    )?;
+    let cfg = inputs.cfg;
+    let rate = cfg.rate_hz;
+    let back_m = cfg
+        .antenna
+        .antenna_back_m
+        .unwrap_or(cfg.antenna.vehicle_length_m / 2.0);
+    let ranges: Vec<Option<(i64, i64)>> = (vehicles.iter())
+        .map(|v| v.span_s.map(|(a, b)| epoch_range(a, b, rate)))
+        .collect();
+    let k_start = ranges.iter().flatten().map(|r| r.0).min();
+    let k_end = ranges.iter().flatten().map(|r| r.1).max();
+
+    let mut active: Vec<Active<S::Vehicle>> = Vec::new();
+    let mut seen = vec![false; vehicles.len()];
+    // Closed vehicles waiting for an earlier one, released to the sink in trace order.
+    let mut closed: std::collections::BTreeMap<usize, (S::Vehicle, Option<ObsHeader>)> =
+        Default::default();
+    let mut next_release = 0usize;
+    let mut release = |closed: &mut std::collections::BTreeMap<usize, _>,
+                       sink: &mut S|
+     -> Result<(), EmulateError> {
+        while let Some((v, h)) = closed.remove(&next_release) {
+            sink.close_vehicle(next_release, v, h)?;
+            vehicle_done();
+            next_release += 1;
+        }
+        Ok(())
+    };
+    for (i, v) in vehicles.iter().enumerate() {
+        if v.span_s.is_none() {
+            seen[i] = true;
+            closed.insert(i, (sink.open_vehicle(i, &v.id)?, None));
+        }
+    }
+    release(&mut closed, sink)?;
+
+    // Trace lane index -> map lane, filled as the source interns lanes.
+    let mut trace_lanes: Vec<Option<usize>> = Vec::new();
+    let mut common: Option<CommonProcesses> = None;
+    let mut k_max: Option<i64> = None;
+    let mut step = Vec::new();
+    let mut t_read = f64::NEG_INFINITY;
+    let mut eof = false;
+    let mut k = k_start.unwrap_or(0);
+    let horizon_s = cfg.max_interpolation_gap_s + GRID_EPS;
+    loop {
+        if !eof {
+            match source.next_timestep(&mut step)? {
+                None => eof = true,
+                Some(t) => {
+                    t_read = t;
+                    for &(vi, sample) in &step {
+                        if !seen[vi] {
+                            seen[vi] = true;
+                            let (k0, k1) = ranges[vi].expect("a vehicle with samples has a span");
+                            let a = Active {
+                                index: vi,
+                                has_z: vehicles[vi].has_z,
+                                k0,
+                                k1,
+                                cursor: TrackCursor {
+                                    samples: Default::default(),
+                                },
+                                emu: VehicleEmu::new(vi, &vehicles[vi].id, &s),
+                                sink: sink.open_vehicle(vi, &vehicles[vi].id)?,
+                                pending: None,
+                            };
+                            let at = active.partition_point(|x| x.index < vi);
+                            active.insert(at, a);
+                        }
+                        let at = active.partition_point(|x| x.index < vi);
+                        if let Some(a) = active.get_mut(at).filter(|a| a.index == vi) {
+                            a.cursor.samples.push_back(sample);
+                        }
+                    }
+                }
+            }
+            let lane_ids = source.lane_ids();
+            while trace_lanes.len() < lane_ids.len() {
+                trace_lanes.push(s.by_id.get(lane_ids[trace_lanes.len()].as_str()).copied());
+            }
+        }
+        let Some(k_last) = k_end else {
+            if eof {
+                break;
+            }
+            continue;
+        };
+        // Every epoch whose interpolation has all the samples it may need.
+        while k <= k_last && (eof || t_read > k as f64 / rate + horizon_s) {
+            let lane_z = |lane: u32, p: [f64; 2]| {
+                let l = trace_lanes.get(lane as usize).copied().flatten()?;
+                s.index.lane_height_at(l, p)
+            };
+            let mut bases = Vec::new();
+            for a in active.iter_mut() {
+                if a.k0 <= k && k <= a.k1 {
+                    a.pending = a.cursor.resolve(k, cfg, back_m, a.has_z, &lane_z);
+                    bases.extend(a.pending);
+                }
+            }
+            if !bases.is_empty() && common.is_none() {
+                s.check_nav_at("start", k)?;
+                common = Some(CommonProcesses::new(&s));
+            }
+            if let Some(c) = common.as_mut() {
+                if !bases.is_empty() {
+                    k_max = Some(k);
+                }
+                let (ec, rows) = c.epoch(&s, k, &bases);
+                sink.common_bias(&rows)?;
+                let lane_ids = source.lane_ids();
+                active
+                    .par_iter_mut()
+                    .filter(|a| a.pending.is_some())
+                    .try_for_each(|a| {
+                        let e = a.pending.take().expect("filtered");
+                        let (obs, truth, mp) = a.emu.step(&e, &ec, &s, lane_ids);
+                        a.sink.epoch(obs.as_ref(), &truth, &mp)
+                    })?;
+            }
+            // Vehicles past their last epoch.
+            let mut i = 0;
+            while i < active.len() {
+                if active[i].k1 <= k {
+                    let a = active.remove(i);
+                    let header = a.emu.header(&s);
+                    closed.insert(a.index, (a.sink, header));
+                } else {
+                    i += 1;
+                }
+            }
+            release(&mut closed, sink)?;
+            k += 1;
+        }
+        if eof {
+            break;
+        }
+    }
+    for a in active.drain(..) {
+        let header = a.emu.header(&s);
+        closed.insert(a.index, (a.sink, header));
+    }
+    release(&mut closed, sink)?;
+    let Some(k_max) = k_max else {
+        return Err(EmulateError::EmptyTrace);
+    };
+    s.check_nav_at("end", k_max)?;
+    Ok(s.nav)
+}
+
+/// The common error C (see the module doc) for a receiver at `g` seeing slot `j` at
+/// elevation/azimuth `el`, `az`.
 #[allow(clippy::too_many_arguments)]
 fn common_error_m(
-    c: &Common,
+    c: &EpochCommon,
     alpha: &[f64; 4],
     beta: &[f64; 4],
     g: &crate::frames::Geodetic,
     el: f64,
     az: f64,
     t: &GpsTime,
-    i: usize,
     j: usize,
 ) -> f64 {
     let k = klobuchar_delay_m(alpha, beta, g.lat_rad, g.lon_rad, az, el, t.tow_s);
-    common_error_from_klobuchar(c, k, el, i, j)
+    common_error_from_klobuchar(c, k, el, j)
 }
 
 /// [`common_error_m`] given the broadcast Klobuchar delay `k_m` already computed.
-fn common_error_from_klobuchar(c: &Common, k_m: f64, el: f64, i: usize, j: usize) -> f64 {
-    c.sat_res[j][i]
+fn common_error_from_klobuchar(c: &EpochCommon, k_m: f64, el: f64, j: usize) -> f64 {
+    c.sat_res[j]
         + c.iono_scale * k_m
-        + klobuchar_obliquity(el) * c.iono_res[j][i]
-        + c.tropo_res[i] / el.sin()
-}
-
-struct VehicleOut {
-    log: Option<(String, ObsLog)>,
-    samples: Vec<TruthSample>,
-    multipath: Vec<TruthMultipath>,
+        + klobuchar_obliquity(el) * c.iono_res[j]
+        + c.tropo_res / el.sin()
 }
 
 /// Per-satellite multipath state of one receiver.
@@ -753,53 +1238,81 @@ enum MpState {
     Gm { g: GaussMarkov, last_k: i64 },
 }
 
-#[allow(clippy::too_many_arguments)]
-fn emulate_vehicle(
-    vi: usize,
-    v: &VehicleTrack,
-    track: &[BaseEpoch],
-    traj: &Trajectories,
-    proj: &NetProjection,
-    nav: &NavData,
-    alpha: &[f64; 4],
-    beta: &[f64; 4],
-    cfg: &EmulatorConfig,
-    seed: u64,
-    common: &Common,
-    city: Option<&(BuildingIndex, &UrbanConfig)>,
-) -> VehicleOut {
-    let mut rng = stream_rng(seed, Stream::Vehicle, vi as u64);
-    // C/N0 noise: its own stream, so the pseudo-ranges draw what they drew without it.
-    let mut cn0_rng = stream_rng(seed, Stream::Cn0, vi as u64);
-    let rate = cfg.rate_hz;
-    let dt = 1.0 / rate;
-    let ck = &cfg.receiver_clock;
-    let b0 = ck.initial_bias_sigma_m * std_normal(&mut rng);
-    let d0 = ck.initial_drift_sigma_mps * std_normal(&mut rng);
-    let mut clock = ReceiverClock::new(ck.q_bias_m2_s, ck.q_drift_m2_s3, b0, d0);
-    let mut wander = (cfg.wander.sigma_m > 0.0)
-        .then(|| SecondOrderGaussMarkov::new(cfg.wander.sigma_m, cfg.wander.tau_s, dt, &mut rng));
-    let mut mp: Vec<MpState> = (0..common.sats.len()).map(|_| MpState::Fresh).collect();
-    let mut last_tau = vec![0.075f64; common.sats.len()];
-    let mask = cfg.elevation_mask_deg.to_radians();
-    let lambda = C_MPS / L1_HZ;
+/// One receiver's state from epoch to epoch: its random streams, clock, lateral wander,
+/// multipath processes, and what its RINEX header will say.
+struct VehicleEmu {
+    id: String,
+    rng: rand::rngs::StdRng,
+    /// C/N0 noise: its own stream, so the pseudo-ranges draw what they drew without it.
+    cn0_rng: rand::rngs::StdRng,
+    clock: ReceiverClock,
+    wander: Option<SecondOrderGaussMarkov>,
+    mp: Vec<MpState>,
+    last_tau: Vec<f64>,
+    prev_k: Option<i64>,
+    /// Its own first single-point fix ([`own_first_fix`]), once one epoch gave one.
+    approx: Option<[f64; 3]>,
+    any_epoch: bool,
+    has_galileo: bool,
+}
 
-    let mut samples = Vec::with_capacity(track.len());
-    let mut multipath = Vec::new();
-    let mut epochs = Vec::with_capacity(track.len());
-    let mut prev_k: Option<i64> = None;
-    for e in track {
-        if let Some(pk) = prev_k {
+impl VehicleEmu {
+    fn new(vi: usize, id: &str, s: &Setup) -> Self {
+        let cfg = s.cfg;
+        let mut rng = stream_rng(s.seed, Stream::Vehicle, vi as u64);
+        let cn0_rng = stream_rng(s.seed, Stream::Cn0, vi as u64);
+        let dt = 1.0 / cfg.rate_hz;
+        let ck = &cfg.receiver_clock;
+        let b0 = ck.initial_bias_sigma_m * std_normal(&mut rng);
+        let d0 = ck.initial_drift_sigma_mps * std_normal(&mut rng);
+        let clock = ReceiverClock::new(ck.q_bias_m2_s, ck.q_drift_m2_s3, b0, d0);
+        let wander = (cfg.wander.sigma_m > 0.0).then(|| {
+            SecondOrderGaussMarkov::new(cfg.wander.sigma_m, cfg.wander.tau_s, dt, &mut rng)
+        });
+        VehicleEmu {
+            id: id.to_string(),
+            rng,
+            cn0_rng,
+            clock,
+            wander,
+            mp: (0..s.prns.len()).map(|_| MpState::Fresh).collect(),
+            last_tau: vec![0.075f64; s.prns.len()],
+            prev_k: None,
+            approx: None,
+            any_epoch: false,
+            has_galileo: false,
+        }
+    }
+
+    /// Emulates base epoch `e`: the observations (if any satellite is received), the truth
+    /// and the truth of the multipath.
+    fn step(
+        &mut self,
+        e: &BaseEpoch,
+        common: &EpochCommon,
+        s: &Setup,
+        lane_ids: &[String],
+    ) -> (Option<ObsEpoch>, TruthSample, Vec<TruthMultipath>) {
+        let (cfg, proj, nav) = (s.cfg, s.proj, &s.nav);
+        let (alpha, beta) = (&s.alpha, &s.beta);
+        let rate = cfg.rate_hz;
+        let dt = 1.0 / rate;
+        let mask = cfg.elevation_mask_deg.to_radians();
+        let lambda = C_MPS / L1_HZ;
+        let rng = &mut self.rng;
+        let clock = &mut self.clock;
+        let mut multipath = Vec::new();
+        if let Some(pk) = self.prev_k {
             let steps = e.k - pk;
-            clock.step(steps as f64 * dt, &mut rng);
-            if let Some(w) = wander.as_mut() {
+            clock.step(steps as f64 * dt, rng);
+            if let Some(w) = self.wander.as_mut() {
                 for _ in 0..steps {
-                    w.step(&mut rng);
+                    w.step(rng);
                 }
             }
         }
-        prev_k = Some(e.k);
-        let (lat_off, lat_rate) = wander.map(|w| (w.y, w.rate)).unwrap_or((0.0, 0.0));
+        self.prev_k = Some(e.k);
+        let (lat_off, lat_rate) = self.wander.map(|w| (w.y, w.rate)).unwrap_or((0.0, 0.0));
         let (sh, chd) = e.heading_rad.sin_cos();
         // Left normal of the heading (E, N) = (sin, cos): (-cos, sin).
         let x = e.x - lat_off * chd;
@@ -814,28 +1327,27 @@ fn emulate_vehicle(
         // (a projected net's axes are turned from east and north by the meridian
         // convergence, a degree or more on a UTM net); the vertical velocity is left out.
         let v_ecef = proj.ecef_jacobian_xy(net) * nalgebra::Vector2::new(vx, vy);
-        let i = (e.k - common.k_min) as usize;
         let t = cfg.start.add_s(e.k as f64 / rate);
         let t_r = t.add_s(-clock.bias_m / C_MPS);
         let mut sats = Vec::new();
-        for (j, &p) in common.sats.iter().enumerate() {
-            if common.selected[i] & (1u128 << j) == 0 {
+        for (j, &p) in s.prns.iter().enumerate() {
+            if common.selected & (1u128 << j) == 0 {
                 continue;
             }
-            let ei = common.eph_idx[i][j];
+            let ei = common.eph_idx[j];
             if ei == usize::MAX {
                 continue;
             }
             let (st, rho, tau) =
-                light_time_geometry_from(&nav.ephemerides[ei], &t_r, &rx, last_tau[j]);
-            last_tau[j] = tau;
+                light_time_geometry_from(&nav.ephemerides[ei], &t_r, &rx, self.last_tau[j]);
+            self.last_tau[j] = tau;
             let (el, az) = el_az(&frame, &rx, &st.pos_m);
             if el < mask {
                 continue;
             }
             let kl = klobuchar_delay_m(alpha, beta, g.lat_rad, g.lon_rad, az, el, t.tow_s);
             let saas = saastamoinen_delay_m(g.lat_rad, g.height_m, el);
-            let common_m = common_error_from_klobuchar(common, kl, el, i, j);
+            let common_m = common_error_from_klobuchar(common, kl, el, j);
             let m = match &cfg.multipath {
                 MultipathConfig::None => 0.0,
                 MultipathConfig::Bernoulli {
@@ -853,15 +1365,15 @@ fn emulate_vehicle(
                     elevation_scale_deg,
                     tau_s,
                 } => {
-                    let u = match &mut mp[j] {
+                    let u = match &mut self.mp[j] {
                         st @ MpState::Fresh => {
-                            let g = GaussMarkov::new(1.0, *tau_s, &mut rng);
+                            let g = GaussMarkov::new(1.0, *tau_s, rng);
                             let u = g.x;
                             *st = MpState::Gm { g, last_k: e.k };
                             u
                         }
                         MpState::Gm { g, last_k } => {
-                            let u = g.step((e.k - *last_k) as f64 * dt, &mut rng);
+                            let u = g.step((e.k - *last_k) as f64 * dt, rng);
                             *last_k = e.k;
                             u
                         }
@@ -874,16 +1386,16 @@ fn emulate_vehicle(
             } else {
                 cfg.noise.sigma_z_m
             };
-            let noise = sigma * std_normal(&mut rng);
+            let noise = sigma * std_normal(rng);
             let pr = rho + clock.bias_m - C_MPS * st.clock_s + kl + saas + common_m + m + noise;
             let doppler_hz = cfg.extra_observables.doppler_sigma_hz.map(|sd| {
                 let los = (st.pos_m - rx) / rho;
                 let rate_mps = (st.vel_mps - v_ecef).dot(&los);
                 let d = -(rate_mps + clock.drift_mps - C_MPS * st.clock_drift) / lambda;
-                round_mm(d + sd * std_normal(&mut rng))
+                round_mm(d + sd * std_normal(rng))
             });
             // Every draw above is made whatever the buildings do to this signal.
-            let (nlos_delay_m, loss_db) = match city {
+            let (nlos_delay_m, loss_db) = match &s.city {
                 None => (None, 0.0),
                 Some((index, u)) => {
                     let antenna = [x, y, u.antenna_height_m];
@@ -902,7 +1414,7 @@ fn emulate_vehicle(
             let ex = &cfg.extra_observables;
             let snr_dbhz = ex.snr.then(|| {
                 let noise = if ex.snr_sigma_dbhz > 0.0 {
-                    ex.snr_sigma_dbhz * std_normal(&mut cn0_rng)
+                    ex.snr_sigma_dbhz * std_normal(&mut self.cn0_rng)
                 } else {
                     0.0
                 };
@@ -911,7 +1423,7 @@ fn emulate_vehicle(
             if m != 0.0 || nlos_delay_m.is_some() {
                 multipath.push(TruthMultipath {
                     time: t,
-                    vehicle: v.id.clone(),
+                    vehicle: self.id.clone(),
                     sat: p,
                     multipath_m: m,
                     nlos_delay_m,
@@ -924,30 +1436,39 @@ fn emulate_vehicle(
                 snr_dbhz,
             });
         }
-        if !sats.is_empty() {
-            epochs.push(ObsEpoch {
-                time: t,
-                flag: 0,
-                sats,
-            });
+        let obs = (!sats.is_empty()).then_some(ObsEpoch {
+            time: t,
+            flag: 0,
+            sats,
+        });
+        if let Some(o) = &obs {
+            self.any_epoch = true;
+            self.has_galileo |= o.sats.iter().any(|s| s.sat.system == System::Galileo);
+            if self.approx.is_none() {
+                self.approx = own_first_fix(o, nav);
+            }
         }
-        samples.push(TruthSample {
-            vehicle: v.id.clone(),
+        let truth = TruthSample {
+            vehicle: self.id.clone(),
             time: t,
             pos_m: net,
             lat_lon_h: [g.lat_deg(), g.lon_deg(), g.height_m],
             vel_mps: [vx, vy],
             lane: (e.lane != NO_LANE)
-                .then(|| traj.lane_ids.get(e.lane as usize).cloned())
+                .then(|| lane_ids.get(e.lane as usize).cloned())
                 .flatten(),
-            clock_bias_m: clock.bias_m,
-            clock_drift_mps: clock.drift_mps,
-        });
+            clock_bias_m: self.clock.bias_m,
+            clock_drift_mps: self.clock.drift_mps,
+        };
+        (obs, truth, multipath)
     }
-    let approx = own_first_fix(&epochs, nav);
-    let has_galileo =
-        (epochs.iter()).any(|e| e.sats.iter().any(|s| s.sat.system == System::Galileo));
-    let log = (!epochs.is_empty()).then(|| {
+
+    /// The header of the vehicle's observation file, `None` when no epoch had satellites.
+    fn header(&self, s: &Setup) -> Option<ObsHeader> {
+        if !self.any_epoch {
+            return None;
+        }
+        let cfg = s.cfg;
         let mut types = vec!["C1C".to_string()];
         if cfg.extra_observables.doppler_sigma_hz.is_some() {
             types.push("D1C".into());
@@ -955,44 +1476,30 @@ fn emulate_vehicle(
         if cfg.extra_observables.snr {
             types.push("S1C".into());
         }
-        (
-            v.id.clone(),
-            ObsLog {
-                header: ObsHeader {
-                    version: 3.04,
-                    marker_name: v.id.clone(),
-                    marker_type: "GROUND_CRAFT".into(),
-                    approx_position_m: approx,
-                    interval_s: Some(dt),
-                    galileo_obs_types: if has_galileo {
-                        types.clone()
-                    } else {
-                        Vec::new()
-                    },
-                    gps_obs_types: types,
-                },
-                epochs,
-                zero_pseudoranges: 0,
+        Some(ObsHeader {
+            version: 3.04,
+            marker_name: self.id.clone(),
+            marker_type: "GROUND_CRAFT".into(),
+            approx_position_m: self.approx,
+            interval_s: Some(1.0 / cfg.rate_hz),
+            galileo_obs_types: if self.has_galileo {
+                types.clone()
+            } else {
+                Vec::new()
             },
-        )
-    });
-    VehicleOut {
-        log,
-        samples,
-        multipath,
+            gps_obs_types: types,
+        })
     }
 }
 
 /// What a receiver writes into its RINEX header's APPROX POSITION XYZ: its own first
 /// single-point fix ([`solve_epoch`] with the default settings, on the observations as
-/// written), to the millimetre; `None` (written as zeros) when no epoch gives one. Never the
-/// true position, which a receiver cannot know.
-fn own_first_fix(epochs: &[ObsEpoch], nav: &NavData) -> Option<[f64; 3]> {
+/// written), to the millimetre; tried on each epoch until one gives a fix (`None`, written
+/// as zeros, when none does). Never the true position, which a receiver cannot know.
+fn own_first_fix(e: &ObsEpoch, nav: &NavData) -> Option<[f64; 3]> {
     let cfg = SppConfig::default();
-    epochs.iter().find_map(|e| {
-        let p = solve_epoch(e, nav, &cfg, None).ok()?.pos_ecef_m;
-        Some([round_mm(p.x), round_mm(p.y), round_mm(p.z)])
-    })
+    let p = solve_epoch(e, nav, &cfg, None).ok()?.pos_ecef_m;
+    Some([round_mm(p.x), round_mm(p.y), round_mm(p.z)])
 }
 
 fn round_mm(x: f64) -> f64 {

@@ -1,7 +1,7 @@
 //! Unit tests of the emulator: geometry conventions, satellite selection, determinism.
 use super::*;
 use crate::gnss::orbit::sat_state;
-use crate::trajectory::FcdSample;
+use crate::trajectory::VehicleTrack;
 
 /// `n` vehicles driving east at 10 m/s on a straight lane along y = 0, 20 m apart, sampled at
 /// 1 s (SUMO's default step) for `secs` seconds.

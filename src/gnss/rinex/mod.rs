@@ -16,7 +16,9 @@ mod nav;
 mod obs;
 
 pub use nav::{parse_nav, read_nav, write_nav};
-pub use obs::{open_obs, parse_obs, read_obs, write_obs, ObsReader, ObsWriteOptions};
+pub use obs::{
+    open_obs, parse_obs, read_obs, write_obs, ObsBodyWriter, ObsReader, ObsSummary, ObsWriteOptions,
+};
 
 use std::fmt;
 use std::io::{self, BufRead};

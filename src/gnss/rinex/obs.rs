@@ -767,24 +767,62 @@ impl Default for ObsWriteOptions {
 /// on the log and the options: the PGM / RUN BY / DATE record carries the time of the first
 /// observation, not the wall clock.
 pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io::Result<()> {
-    let any_doppler = log
-        .epochs
-        .iter()
-        .any(|e| e.sats.iter().any(|s| s.doppler_hz.is_some()));
-    let any_snr = log
-        .epochs
-        .iter()
-        .any(|e| e.sats.iter().any(|s| s.snr_dbhz.is_some()));
-    let with_d = opt.doppler && any_doppler;
-    let with_s = opt.snr && any_snr;
-    let mut types = vec!["C1C"];
-    if with_d {
-        types.push("D1C");
+    let mut summary = ObsSummary::default();
+    for e in &log.epochs {
+        summary.add(e)?;
     }
-    if with_s {
-        types.push("S1C");
+    let body = summary.write_header(&mut w, &log.header, opt)?;
+    let mut out = String::with_capacity(4096);
+    for e in &log.epochs {
+        body.write_epoch(&mut w, e, &mut out)?;
     }
-    for (i, e) in log.epochs.iter().enumerate() {
+    Ok(())
+}
+
+/// What the header of an observation file written by [`write_obs`] needs to know of the
+/// epochs that follow it (which systems and observables they carry, the first two epoch
+/// times), gathered one epoch at a time: a writer that streams its epochs to a spool keeps
+/// this, then writes the header ([`ObsSummary::write_header`]) and the epochs
+/// ([`ObsBodyWriter::write_epoch`]) with the same bytes as [`write_obs`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObsSummary {
+    epochs: usize,
+    first: Option<crate::frames::GpsTime>,
+    second: Option<crate::frames::GpsTime>,
+    any_doppler: bool,
+    any_snr: bool,
+    systems: crate::gnss::Systems,
+}
+
+impl Default for ObsSummary {
+    fn default() -> Self {
+        ObsSummary {
+            epochs: 0,
+            first: None,
+            second: None,
+            any_doppler: false,
+            any_snr: false,
+            systems: crate::gnss::Systems {
+                gps: false,
+                galileo: false,
+            },
+        }
+    }
+}
+
+/// Writes the epochs of a file whose header [`ObsSummary::write_header`] wrote.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ObsBodyWriter {
+    with_d: bool,
+    with_s: bool,
+}
+
+impl ObsSummary {
+    /// Counts epoch `e` (the next of the log), refusing what RINEX 3.04 cannot hold: more
+    /// than 999 satellites, a PRN outside 1-99, a value that F14.3 cannot hold (the error
+    /// names the epoch's index in the log).
+    pub fn add(&mut self, e: &ObsEpoch) -> io::Result<()> {
+        let i = self.epochs;
         if e.sats.len() > 999 {
             return Err(io::Error::new(
                 io::ErrorKind::InvalidInput,
@@ -809,89 +847,134 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
                     format!("epoch {i}: {} has a value that F14.3 cannot hold", s.sat),
                 ));
             }
+            self.any_doppler |= s.doppler_hz.is_some();
+            self.any_snr |= s.snr_dbhz.is_some();
+            match s.sat.system {
+                System::Gps => self.systems.gps = true,
+                System::Galileo => self.systems.galileo = true,
+            }
         }
-    }
-    let h = &log.header;
-    let systems = log.systems();
-    let mut out = String::with_capacity(4096);
-    out += &writer_header_start(
-        "OBSERVATION DATA",
-        match (systems.gps, systems.galileo) {
-            (true, true) => "M (MIXED)",
-            (false, true) => "E (GALILEO)",
-            _ => "G (GPS)",
-        },
-        &cut(&opt.run_by, 20),
-        log.epochs.first().map(|e| e.time),
-    );
-    for c in &opt.comments {
-        out += &header_line(&cut(c, 60), "COMMENT");
-    }
-    out += &header_line(&cut(&h.marker_name, 60), "MARKER NAME");
-    let mtype = if h.marker_type.is_empty() {
-        "GROUND_CRAFT"
-    } else {
-        &h.marker_type
-    };
-    out += &header_line(&cut(mtype, 20), "MARKER TYPE");
-    out += &header_line(
-        &format!("{:<20}{:<40}", cut(&opt.observer, 20), cut(&opt.agency, 40)),
-        "OBSERVER / AGENCY",
-    );
-    out += &header_line(
-        &format!(
-            "{:<20}{:<20}{:<20}",
-            "0",
-            cut(&opt.receiver_type, 20),
-            env!("CARGO_PKG_VERSION")
-        ),
-        "REC # / TYPE / VERS",
-    );
-    out += &header_line(
-        &format!("{:<20}{:<20}", "0", cut(&opt.antenna_type, 20)),
-        "ANT # / TYPE",
-    );
-    let p = h.approx_position_m.unwrap_or([0.0; 3]);
-    out += &header_line(
-        &format!("{:14.4}{:14.4}{:14.4}", p[0], p[1], p[2]),
-        "APPROX POSITION XYZ",
-    );
-    out += &header_line(
-        &format!("{:14.4}{:14.4}{:14.4}", 0.0, 0.0, 0.0),
-        "ANTENNA: DELTA H/E/N",
-    );
-    for sys in systems
-        .iter()
-        .chain((!systems.gps && !systems.galileo).then_some(System::Gps))
-    {
-        let mut st = format!("{}  {:3}", sys.letter(), types.len());
-        for t in &types {
-            st += &format!(" {t}");
+        match i {
+            0 => self.first = Some(e.time),
+            1 => self.second = Some(e.time),
+            _ => {}
         }
-        out += &header_line(&st, "SYS / # / OBS TYPES");
+        self.epochs += 1;
+        Ok(())
     }
-    if with_s {
-        out += &header_line("DBHZ", "SIGNAL STRENGTH UNIT");
-    }
-    let interval = h
-        .interval_s
-        .or_else(|| (log.epochs.len() > 1).then(|| log.epochs[1].time.diff_s(&log.epochs[0].time)));
-    if let Some(iv) = interval.filter(|v| v.is_finite() && *v > 0.0) {
-        out += &header_line(&format!("{iv:10.3}"), "INTERVAL");
-    }
-    if let Some(e) = log.epochs.first() {
-        let (y, mo, d, hh, mi, s) = e.time.to_calendar();
-        out += &header_line(
-            &format!("{y:6}{mo:6}{d:6}{hh:6}{mi:6}{s:13.7}{:5}{}", "", "GPS"),
-            "TIME OF FIRST OBS",
-        );
-    }
-    out += &header_line(&format!("{:6}", 0), "RCV CLOCK OFFS APPL");
-    out += &header_line("", "END OF HEADER");
-    w.write_all(out.as_bytes())?;
 
-    let mut line = String::with_capacity(128);
-    for e in &log.epochs {
+    /// Epochs counted.
+    pub fn epochs(&self) -> usize {
+        self.epochs
+    }
+
+    /// Writes the header of the file with `header`'s fields and `opt`; returns the writer of
+    /// its epochs.
+    pub fn write_header<W: Write>(
+        &self,
+        mut w: W,
+        h: &ObsHeader,
+        opt: &ObsWriteOptions,
+    ) -> io::Result<ObsBodyWriter> {
+        let with_d = opt.doppler && self.any_doppler;
+        let with_s = opt.snr && self.any_snr;
+        let mut types = vec!["C1C"];
+        if with_d {
+            types.push("D1C");
+        }
+        if with_s {
+            types.push("S1C");
+        }
+        let systems = self.systems;
+        let mut out = String::with_capacity(4096);
+        out += &writer_header_start(
+            "OBSERVATION DATA",
+            match (systems.gps, systems.galileo) {
+                (true, true) => "M (MIXED)",
+                (false, true) => "E (GALILEO)",
+                _ => "G (GPS)",
+            },
+            &cut(&opt.run_by, 20),
+            self.first,
+        );
+        for c in &opt.comments {
+            out += &header_line(&cut(c, 60), "COMMENT");
+        }
+        out += &header_line(&cut(&h.marker_name, 60), "MARKER NAME");
+        let mtype = if h.marker_type.is_empty() {
+            "GROUND_CRAFT"
+        } else {
+            &h.marker_type
+        };
+        out += &header_line(&cut(mtype, 20), "MARKER TYPE");
+        out += &header_line(
+            &format!("{:<20}{:<40}", cut(&opt.observer, 20), cut(&opt.agency, 40)),
+            "OBSERVER / AGENCY",
+        );
+        out += &header_line(
+            &format!(
+                "{:<20}{:<20}{:<20}",
+                "0",
+                cut(&opt.receiver_type, 20),
+                env!("CARGO_PKG_VERSION")
+            ),
+            "REC # / TYPE / VERS",
+        );
+        out += &header_line(
+            &format!("{:<20}{:<20}", "0", cut(&opt.antenna_type, 20)),
+            "ANT # / TYPE",
+        );
+        let p = h.approx_position_m.unwrap_or([0.0; 3]);
+        out += &header_line(
+            &format!("{:14.4}{:14.4}{:14.4}", p[0], p[1], p[2]),
+            "APPROX POSITION XYZ",
+        );
+        out += &header_line(
+            &format!("{:14.4}{:14.4}{:14.4}", 0.0, 0.0, 0.0),
+            "ANTENNA: DELTA H/E/N",
+        );
+        for sys in systems
+            .iter()
+            .chain((!systems.gps && !systems.galileo).then_some(System::Gps))
+        {
+            let mut st = format!("{}  {:3}", sys.letter(), types.len());
+            for t in &types {
+                st += &format!(" {t}");
+            }
+            out += &header_line(&st, "SYS / # / OBS TYPES");
+        }
+        if with_s {
+            out += &header_line("DBHZ", "SIGNAL STRENGTH UNIT");
+        }
+        let interval = h.interval_s.or_else(|| match (self.first, self.second) {
+            (Some(a), Some(b)) => Some(b.diff_s(&a)),
+            _ => None,
+        });
+        if let Some(iv) = interval.filter(|v| v.is_finite() && *v > 0.0) {
+            out += &header_line(&format!("{iv:10.3}"), "INTERVAL");
+        }
+        if let Some(t) = self.first {
+            let (y, mo, d, hh, mi, s) = t.to_calendar();
+            out += &header_line(
+                &format!("{y:6}{mo:6}{d:6}{hh:6}{mi:6}{s:13.7}{:5}{}", "", "GPS"),
+                "TIME OF FIRST OBS",
+            );
+        }
+        out += &header_line(&format!("{:6}", 0), "RCV CLOCK OFFS APPL");
+        out += &header_line("", "END OF HEADER");
+        w.write_all(out.as_bytes())?;
+        Ok(ObsBodyWriter { with_d, with_s })
+    }
+}
+
+impl ObsBodyWriter {
+    /// Writes one epoch (`out` is a reusable buffer).
+    pub fn write_epoch<W: Write>(
+        &self,
+        mut w: W,
+        e: &ObsEpoch,
+        out: &mut String,
+    ) -> io::Result<()> {
         out.clear();
         let (y, mo, d, hh, mi, s) = e.time.to_calendar();
         // Round the seconds to the format's 7 decimals, carrying into the minute if needed.
@@ -902,32 +985,32 @@ pub fn write_obs<W: Write>(mut w: W, log: &ObsLog, opt: &ObsWriteOptions) -> io:
         } else {
             (y, mo, d, hh, mi, s)
         };
-        out += &format!(
+        *out += &format!(
             "> {y:04} {mo:02} {d:02} {hh:02} {mi:02}{s:11.7}  {}{:3}\n",
             e.flag.min(6),
             e.sats.len()
         );
+        let mut line = String::with_capacity(128);
         for sat in &e.sats {
             line.clear();
             line += &format!("{}{:14.3}  ", sat.sat, sat.pseudorange_m);
-            if with_d {
+            if self.with_d {
                 match sat.doppler_hz {
                     Some(v) => line += &format!("{v:14.3}  "),
                     None => line += &" ".repeat(16),
                 }
             }
-            if with_s {
+            if self.with_s {
                 match sat.snr_dbhz {
                     Some(v) => line += &format!("{v:14.3}  "),
                     None => line += &" ".repeat(16),
                 }
             }
-            out += line.trim_end();
+            *out += line.trim_end();
             out.push('\n');
         }
-        w.write_all(out.as_bytes())?;
+        w.write_all(out.as_bytes())
     }
-    Ok(())
 }
 
 fn cut(s: &str, n: usize) -> String {
