@@ -21,6 +21,7 @@ mod batch;
 mod config;
 mod emulate;
 mod inspect;
+mod plot;
 mod reproduce;
 mod run;
 mod score;
@@ -48,6 +49,8 @@ enum Command {
     Run(run::RunArgs),
     /// Score results against the ground truth (report.json, report.md, plots), or merge reports.
     Score(score::ScoreArgs),
+    /// Plot one method's GNSS diagnostics per vehicle: skyplot, DOP and satellites, residuals.
+    Plot(plot::PlotArgs),
     /// The paper's experiment end to end: emulate, run every method, score, print Table 2.
     Reproduce(reproduce::ReproduceArgs),
     /// Run methods over a directory of stored runs: parallel, resumable, shardable.
@@ -160,6 +163,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Config(a) => config::run(a),
         Command::Run(a) => run::run(a),
         Command::Score(a) => score::run(a),
+        Command::Plot(a) => plot::run(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::Batch(a) => batch::run(a),
     }

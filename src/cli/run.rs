@@ -37,7 +37,10 @@ pub struct RunArgs {
     pub origin: Option<String>,
     /// Result files to write, comma-separated: csv (estimates.csv and common_bias.csv, what
     /// `score` reads), mcap (one MCAP per vehicle with its Foxglove layout), tum (one TUM
-    /// trajectory per vehicle). run.json is always written.
+    /// trajectory per vehicle), diagnostics (per vehicle VEHICLE.diagnostics.csv and
+    /// VEHICLE.dop.csv, and /diagnostics/* topics in the MCAP; `coopnav plot` draws them),
+    /// geojson (tracks.geojson: estimate, truth and lanes for a web map). run.json is always
+    /// written.
     #[arg(long, value_delimiter = ',', default_value = "csv,mcap,tum")]
     pub outputs: Vec<OutputKind>,
     /// No progress bar.

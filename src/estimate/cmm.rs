@@ -18,7 +18,7 @@
 #![allow(clippy::needless_range_loop)]
 use super::config::EstimatorConfig;
 use super::resample::{normalise_log_weights, stream, Stream};
-use super::single::{finite_estimate, fix, lane_of, FORGET_AFTER_S};
+use super::single::{finite_estimate, fix, lane_of, mask_rad, FORGET_AFTER_S};
 use super::{
     CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
     VehicleEstimate,
@@ -242,6 +242,8 @@ impl Estimator for StaticCmm {
         let ess = 1.0 / corr.particles.iter().map(|(_, w)| w * w).sum::<f64>();
         // Common biases: mean residual per satellite at the corrected positions.
         let mut per_sat: BTreeMap<u8, Vec<f64>> = BTreeMap::new();
+        // The estimates pushed, for their diagnostics once the common biases are known.
+        let mut emitted = Vec::new();
         for (((ve, f), pr), v) in fixes.iter().zip(&priors).zip(&vels) {
             let xy = [pr.xy[0] + corr.mean[0], pr.xy[1] + corr.mean[1]];
             let g = &f.geom;
@@ -279,8 +281,12 @@ impl Estimator for StaticCmm {
             };
             if finite_estimate(&e) {
                 sink.vehicle(&e);
+                if sink.wants_diagnostics() {
+                    emitted.push((*ve, e));
+                }
             }
         }
+        let mut bias_m: BTreeMap<u8, f64> = BTreeMap::new();
         for (prn, v) in per_sat {
             let n = v.len() as f64;
             let m = v.iter().sum::<f64>() / n;
@@ -289,12 +295,24 @@ impl Estimator for StaticCmm {
             } else {
                 s2.sqrt()
             };
+            bias_m.insert(prn, m);
             sink.common_bias(&CommonBiasEstimate {
                 time: epoch.time,
                 prn,
                 bias_m: m,
                 sigma_m: sd,
             });
+        }
+        for (ve, e) in emitted {
+            let out = &e.diag.excluded_prns;
+            sink.diagnostics(super::diagnostics::diagnose(
+                &self.ctx.proj,
+                ve,
+                &e,
+                mask_rad(&self.cfg),
+                &|prn| bias_m.get(&prn).copied().unwrap_or(0.0),
+                &|prn| f64::from(u8::from(!out.contains(&prn))),
+            ));
         }
         Ok(())
     }

@@ -336,6 +336,7 @@ mod tests {
             elevation_rad: 1.0,
             sat_vel_ecef_mps: Vector3::zeros(),
             range_rate_mps: None,
+            snr_dbhz: None,
         }
     }
 

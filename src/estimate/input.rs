@@ -33,6 +33,9 @@ pub struct Measurement {
     /// `-lambda D + c dts/dt` = range rate + receiver clock drift + noise. `None` where the
     /// log has no Doppler.
     pub range_rate_mps: Option<f64>,
+    /// C/N0 (dB-Hz, RINEX `S1C`) where the log records it; no estimator weighs it (it is
+    /// reported in the diagnostics, [`crate::estimate::diagnostics`]).
+    pub snr_dbhz: Option<f64>,
 }
 
 impl Measurement {
@@ -95,6 +98,7 @@ pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic)
             range_rate_mps: s
                 .doppler_hz
                 .map(|d| -d * C_MPS / L1_HZ + C_MPS * s.clock_drift),
+            snr_dbhz: s.snr_dbhz,
         });
     }
     meas.sort_by_key(|m| m.prn);

@@ -10,6 +10,7 @@
 //! ([`group`]).
 pub mod cmm;
 pub mod config;
+pub mod diagnostics;
 pub mod ekf;
 pub mod geom;
 pub mod input;
@@ -20,6 +21,7 @@ pub mod resample;
 mod single;
 
 pub use config::{ConfigError, EstimatorConfig, GroundHeight, ValidConfig};
+pub use diagnostics::{EpochDiagnostics, SatDiagnostics, SatStatus};
 pub use input::{GroupEpoch, Measurement, VehicleEpoch};
 pub use method::Method;
 
@@ -281,6 +283,14 @@ pub trait Sink {
     fn vehicle(&mut self, estimate: &VehicleEstimate);
     /// Receives a common-bias estimate; ignored by default.
     fn common_bias(&mut self, _estimate: &CommonBiasEstimate) {}
+    /// Whether this sink takes [`EpochDiagnostics`]: estimators compute them only then (the
+    /// default is no, and costs nothing).
+    fn wants_diagnostics(&self) -> bool {
+        false
+    }
+    /// Receives one vehicle's diagnostics, after its estimate of the same epoch; ignored by
+    /// default.
+    fn diagnostics(&mut self, _diagnostics: EpochDiagnostics) {}
 }
 
 impl Sink for () {

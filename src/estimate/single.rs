@@ -1,6 +1,7 @@
 //! Single-vehicle methods: `spp` (a fix per epoch) and `ekf` (one EKF per vehicle, no map), and
 //! helpers the other methods share.
 use super::config::EstimatorConfig;
+use super::diagnostics::diagnose;
 use super::ekf::{self, Ekf, ProcessNoise};
 use super::geom::{geometry_at, solve_fix, Fix, VehicleGeometry, VelocityFix, DOPPLER_FALSE_ALARM};
 use super::{Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate};
@@ -265,6 +266,17 @@ impl Estimator for Spp {
             };
             if finite_estimate(&e) {
                 sink.vehicle(&e);
+                if sink.wants_diagnostics() {
+                    let out = &f.excluded_prns;
+                    sink.diagnostics(diagnose(
+                        &self.ctx.proj,
+                        ve,
+                        &e,
+                        mask_rad(&self.cfg),
+                        &|_| 0.0,
+                        &|prn| f64::from(u8::from(!out.contains(&prn))),
+                    ));
+                }
             }
         }
         Ok(())
@@ -416,7 +428,8 @@ impl Estimator for EkfEstimator {
                 rows.push((gx, gy));
                 nu.push(g.sats[k].rho_m - rg - e.x[ekf::IB]);
             }
-            if rows.len() >= 3 {
+            let updated = rows.len() >= 3;
+            if updated {
                 ekf::batch_update(&mut e, &rows, &nu, r);
             }
             if let Some(v) = doppler_fix(&self.cfg, &g) {
@@ -438,6 +451,17 @@ impl Estimator for EkfEstimator {
             );
             if finite_estimate(&est) {
                 sink.vehicle(&est);
+                if sink.wants_diagnostics() {
+                    let out = &est.diag.excluded_prns;
+                    sink.diagnostics(diagnose(
+                        &self.ctx.proj,
+                        ve,
+                        &est,
+                        mask_rad(&self.cfg),
+                        &|_| 0.0,
+                        &|prn| f64::from(u8::from(updated && !out.contains(&prn))),
+                    ));
+                }
                 self.tracks.insert(
                     ve.id.clone(),
                     Track {

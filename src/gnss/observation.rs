@@ -136,6 +136,9 @@ pub struct SatAtTransmission<'a> {
     /// The epoch's Doppler of this satellite (Hz), where it was recorded
     /// ([`epoch_satellites`] fills it; [`sat_at_transmission`] leaves it `None`).
     pub doppler_hz: Option<f64>,
+    /// The epoch's C/N0 of this satellite (dB-Hz, RINEX `S1C`), where it was recorded (filled
+    /// as [`SatAtTransmission::doppler_hz`]).
+    pub snr_dbhz: Option<f64>,
 }
 
 /// The satellite of `eph` at the transmission time of a pseudo-range `pr_m` received at
@@ -162,6 +165,7 @@ pub fn sat_at_transmission<'a>(
         vel_ecef_mps: s.vel_mps,
         clock_drift: s.clock_drift,
         doppler_hz: None,
+        snr_dbhz: None,
     }
 }
 
@@ -180,6 +184,7 @@ pub fn epoch_satellites<'a>(
         let eph = select_ephemeris(&nav.ephemerides, s.sat, &epoch.time)?;
         let st = SatAtTransmission {
             doppler_hz: s.doppler_hz.filter(|d| d.is_finite()),
+            snr_dbhz: s.snr_dbhz.filter(|d| d.is_finite()),
             ..sat_at_transmission(eph, &epoch.time, s.pseudorange_m)
         };
         (st.pos_ecef_m.iter().all(|v| v.is_finite()) && st.clock_s.is_finite()).then_some(st)

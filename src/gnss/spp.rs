@@ -120,6 +120,40 @@ pub struct Dop {
     pub vdop: f64,
 }
 
+impl Dop {
+    /// The dilutions of precision of satellites at (azimuth, elevation) (rad; azimuth
+    /// clockwise from north): with unit weights, the rows `[cos el sin az, cos el cos az,
+    /// sin el, 1]` (east, north, up, clock) give `Q = (H^T H)^-1`, and GDOP = sqrt(tr Q),
+    /// PDOP = sqrt(Q_ee + Q_nn + Q_uu), HDOP = sqrt(Q_ee + Q_nn), VDOP = sqrt(Q_uu).
+    /// `None` when the inversion of `H^T H` fails; with fewer than four satellites it may
+    /// instead give huge values (callers that report DOPs ask for four).
+    ///
+    /// ```
+    /// use coopnav::gnss::spp::Dop;
+    /// // One satellite at the zenith, three at the horizon 120 deg apart.
+    /// let deg = |d: f64| d.to_radians();
+    /// let d = Dop::from_az_el([(0.0, deg(90.0)), (0.0, 0.0), (deg(120.0), 0.0), (deg(240.0), 0.0)]).unwrap();
+    /// assert!((d.hdop - (4.0f64 / 3.0).sqrt()).abs() < 1e-12);
+    /// ```
+    ///
+    /// # References
+    /// Misra and Enge, *Global Positioning System*, 2nd ed., section 6.1.3.
+    pub fn from_az_el(az_el_rad: impl IntoIterator<Item = (f64, f64)>) -> Option<Dop> {
+        let mut g = Matrix4::<f64>::zeros();
+        for (az, el) in az_el_rad {
+            let (se, ce) = el.sin_cos();
+            let h = Vector4::new(ce * az.sin(), ce * az.cos(), se, 1.0);
+            g += h * h.transpose();
+        }
+        g.try_inverse().map(|q| Dop {
+            gdop: q.trace().max(0.0).sqrt(),
+            pdop: (q[(0, 0)] + q[(1, 1)] + q[(2, 2)]).max(0.0).sqrt(),
+            hdop: (q[(0, 0)] + q[(1, 1)]).max(0.0).sqrt(),
+            vdop: q[(2, 2)].max(0.0).sqrt(),
+        })
+    }
+}
+
 /// One epoch's single-point fix.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SppFix {
@@ -564,32 +598,21 @@ fn solve_all(
             let pos = Vector3::new(x[0], x[1], x[2]);
             let mut residuals = Vec::with_capacity(nv);
             let mut used_sats = Vec::with_capacity(nv);
-            let mut g = Matrix4::<f64>::zeros();
+            let mut used_azel = Vec::with_capacity(nv);
             for k in 0..n_prep {
                 if used[k] {
                     let sat = sats[k].map(|s| s.sat).unwrap_or_default();
                     residuals.push((sat, resid[k]));
                     used_sats.push(sat);
-                    let (az, el) = azel[k];
-                    let (se, ce) = el.sin_cos();
-                    let h = Vector4::new(ce * az.sin(), ce * az.cos(), se, 1.0);
-                    g += h * h.transpose();
+                    used_azel.push(azel[k]);
                 }
             }
-            let dop = g
-                .try_inverse()
-                .map(|q| Dop {
-                    gdop: q.trace().max(0.0).sqrt(),
-                    pdop: (q[(0, 0)] + q[(1, 1)] + q[(2, 2)]).max(0.0).sqrt(),
-                    hdop: (q[(0, 0)] + q[(1, 1)]).max(0.0).sqrt(),
-                    vdop: q[(2, 2)].max(0.0).sqrt(),
-                })
-                .unwrap_or(Dop {
-                    gdop: f64::INFINITY,
-                    pdop: f64::INFINITY,
-                    hdop: f64::INFINITY,
-                    vdop: f64::INFINITY,
-                });
+            let dop = Dop::from_az_el(used_azel).unwrap_or(Dop {
+                gdop: f64::INFINITY,
+                pdop: f64::INFINITY,
+                hdop: f64::INFINITY,
+                vdop: f64::INFINITY,
+            });
             if cfg.chi2_test && nrows > nx {
                 let threshold = chi2_threshold(nrows - nx);
                 if chi2 > threshold {

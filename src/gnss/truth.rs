@@ -795,9 +795,15 @@ impl Iterator for VehicleTruth {
 
 /// Checks every row of a truth directory's `multipath.csv` (without keeping them).
 pub fn check_multipath(dir: &Path) -> Result<(), TruthError> {
+    for_each_multipath(dir, |_| ())
+}
+
+/// Reads a truth directory's (or a run directory's) `multipath.csv` row by row into `f`,
+/// keeping nothing.
+pub fn for_each_multipath(dir: &Path, mut f: impl FnMut(TruthMultipath)) -> Result<(), TruthError> {
     let dir = truth_dir(dir);
     read_rows_any(&dir.join(MULTIPATH_CSV), MULTIPATH_HEADERS, |r| {
-        multipath_row(r)?;
+        f(multipath_row(r)?);
         Ok(())
     })
 }

@@ -130,7 +130,7 @@ pub fn bias_as_written(b: &CommonBiasEstimate) -> CommonBiasEstimate {
     }
 }
 
-fn quote(field: &str) -> String {
+pub(crate) fn quote(field: &str) -> String {
     if field.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", field.replace('"', "\"\""))
     } else {
@@ -347,7 +347,7 @@ fn split_csv(line: &str) -> Result<Vec<String>, &'static str> {
 
 /// A parsed table: column index by name, rows with their line numbers.
 /// A CSV table read row by row: the header's columns by name, then one row at a time.
-struct TableReader {
+pub(crate) struct TableReader {
     path: std::path::PathBuf,
     lines: std::iter::Enumerate<std::io::Lines<Box<dyn std::io::BufRead>>>,
     columns: HashMap<String, usize>,
@@ -356,7 +356,7 @@ struct TableReader {
 
 impl TableReader {
     /// Opens `path` (`.gz` accepted) and checks that its header has the `required` columns.
-    fn open(path: &Path, required: &str) -> Result<TableReader, OutputError> {
+    pub(crate) fn open(path: &Path, required: &str) -> Result<TableReader, OutputError> {
         let io = |source| OutputError::Io {
             path: path.to_path_buf(),
             source,
@@ -433,7 +433,7 @@ impl TableReader {
     }
 
     /// The next row, parsed by `f`.
-    fn next_with<T>(
+    pub(crate) fn next_with<T>(
         &mut self,
         f: impl Fn(&Row) -> Result<T, OutputError>,
     ) -> Result<Option<(usize, T)>, OutputError> {
@@ -450,7 +450,7 @@ impl TableReader {
     }
 }
 
-struct Row<'a> {
+pub(crate) struct Row<'a> {
     path: &'a Path,
     line: usize,
     fields: &'a [String],
@@ -458,10 +458,10 @@ struct Row<'a> {
 }
 
 impl Row<'_> {
-    fn text(&self, name: &str) -> &str {
+    pub(crate) fn text(&self, name: &str) -> &str {
         &self.fields[self.columns[name]]
     }
-    fn err(&self, name: &str, message: String) -> OutputError {
+    pub(crate) fn err(&self, name: &str, message: String) -> OutputError {
         OutputError::Parse {
             path: self.path.to_path_buf(),
             line: self.line,
@@ -469,13 +469,17 @@ impl Row<'_> {
             message,
         }
     }
-    fn num<T: std::str::FromStr>(&self, name: &str, what: &str) -> Result<T, OutputError> {
+    pub(crate) fn num<T: std::str::FromStr>(
+        &self,
+        name: &str,
+        what: &str,
+    ) -> Result<T, OutputError> {
         let t = self.text(name);
         t.trim()
             .parse()
             .map_err(|_| self.err(name, format!("{t:?} is not {what}")))
     }
-    fn f64(&self, name: &str) -> Result<f64, OutputError> {
+    pub(crate) fn f64(&self, name: &str) -> Result<f64, OutputError> {
         let v: f64 = self.num(name, "a number")?;
         if v.is_finite() {
             Ok(v)
@@ -483,7 +487,7 @@ impl Row<'_> {
             Err(self.err(name, "value is not finite".into()))
         }
     }
-    fn opt_f64(&self, name: &str) -> Result<Option<f64>, OutputError> {
+    pub(crate) fn opt_f64(&self, name: &str) -> Result<Option<f64>, OutputError> {
         if self.text(name).trim().is_empty() {
             Ok(None)
         } else {

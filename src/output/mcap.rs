@@ -12,6 +12,8 @@
 //! | `/estimate/state` | `coopnav.VehicleState` | velocity, clock, lane, covariance, diagnostics |
 //! | `/estimate/common_bias` | `coopnav.CommonBias` | per-satellite common-bias estimates with sigma |
 //! | `/estimate/error` | `coopnav.EstimateError` | estimate minus truth (east, north, horizontal), only where the run has truth at the epoch |
+//! | `/diagnostics/satellites` | `coopnav.SatelliteDiagnostics` | per satellite: azimuth, elevation, C/N0, residual, used share, status (only when diagnostics are written) |
+//! | `/diagnostics/dop` | `coopnav.Dop` | GDOP, PDOP, HDOP, VDOP and satellite counts (as above) |
 //!
 //! Beside each file, [`write_foxglove_layout`] writes a Foxglove layout naming these topics.
 //!
@@ -19,7 +21,7 @@
 //! written under a temporary name and renamed by [`VehicleMcapWriter::finish`]; zstd runs on one
 //! thread so that the bytes do not depend on the machine.
 use super::{yaw_quaternion, OutputError, PoseYaw};
-use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
+use crate::estimate::{CommonBiasEstimate, EpochDiagnostics, SatStatus, VehicleEstimate};
 use crate::frames::{GpsTime, NetProjection, GPS_LEAP_SECONDS_2017};
 use crate::gnss::truth::TruthSample;
 use crate::map::RoadMap;
@@ -54,6 +56,11 @@ pub const TOPIC_ESTIMATE_STATE: &str = "/estimate/state";
 pub const TOPIC_COMMON_BIAS: &str = "/estimate/common_bias";
 /// Topic of the error of the estimate against the truth (written only where there is truth).
 pub const TOPIC_ESTIMATE_ERROR: &str = "/estimate/error";
+/// Topic of the per-satellite GNSS diagnostics (only with `--outputs ...,diagnostics`).
+pub const TOPIC_DIAGNOSTICS_SATELLITES: &str = "/diagnostics/satellites";
+/// Topic of the dilutions of precision and satellite counts (as
+/// [`TOPIC_DIAGNOSTICS_SATELLITES`]).
+pub const TOPIC_DIAGNOSTICS_DOP: &str = "/diagnostics/dop";
 
 /// Estimate and truth count as the same epoch when their times differ by less than this (s).
 const SAME_EPOCH_S: f64 = 1e-6;
@@ -103,6 +110,10 @@ pub struct VehicleMcapWriter {
     last_truth: Option<(GpsTime, [f64; 2])>,
     metadata: BTreeMap<String, String>,
     buf: Vec<u8>,
+    /// The diagnostics channels (`/diagnostics/satellites`, `/diagnostics/dop`) with their
+    /// next sequence numbers, added at the first diagnostics written: files without them keep
+    /// their bytes.
+    diagnostics: Option<[(u16, u32); 2]>,
 }
 
 impl VehicleMcapWriter {
@@ -200,6 +211,7 @@ impl VehicleMcapWriter {
             last_truth: None,
             metadata: meta,
             buf: Vec::new(),
+            diagnostics: None,
         })
     }
 
@@ -542,6 +554,96 @@ impl VehicleMcapWriter {
         Ok(())
     }
 
+    /// Writes one epoch's GNSS diagnostics ([`crate::estimate::diagnostics`]):
+    /// `/diagnostics/satellites` (`coopnav.SatelliteDiagnostics`) and `/diagnostics/dop`
+    /// (`coopnav.Dop`). Their schemas and channels are added at the first call.
+    pub fn write_diagnostics(&mut self, d: &EpochDiagnostics) -> Result<(), OutputError> {
+        self.check_vehicle(&d.vehicle)?;
+        let finite = d.sats.iter().all(|s| {
+            s.azimuth_deg.is_finite()
+                && s.elevation_deg.is_finite()
+                && s.residual_m.is_finite()
+                && s.used_share.is_finite()
+                && s.snr_dbhz.is_none_or(f64::is_finite)
+        });
+        if !finite {
+            return Err(self.non_finite(d.time, "diagnostics"));
+        }
+        let channels = match self.diagnostics {
+            Some(c) => c,
+            None => {
+                let mut c = [(0u16, 0u32); 2];
+                let named = [
+                    (
+                        TOPIC_DIAGNOSTICS_SATELLITES,
+                        "coopnav.SatelliteDiagnostics",
+                        super::schemas::satellite_diagnostics(),
+                    ),
+                    (TOPIC_DIAGNOSTICS_DOP, "coopnav.Dop", super::schemas::dop()),
+                ];
+                for (i, (topic, name, schema)) in named.iter().enumerate() {
+                    let bytes = serde_json::to_vec(schema).expect("schema serialises");
+                    let schema_id = (self.writer)
+                        .add_schema(name, "jsonschema", &bytes)
+                        .map_err(|e| self.mcap_err(e))?;
+                    c[i].0 = (self.writer)
+                        .add_channel(schema_id, topic, "json", &BTreeMap::new())
+                        .map_err(|e| self.mcap_err(e))?;
+                }
+                c
+            }
+        };
+        let t = d.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
+        let sats = SatelliteDiagnosticsMessage {
+            timestamp: timestamp(t),
+            gps_week: d.time.week,
+            gps_tow_s: d.time.tow_s,
+            satellites: (d.sats.iter())
+                .map(|s| SatelliteMessage {
+                    sat: format!("G{:02}", s.prn),
+                    azimuth_deg: s.azimuth_deg,
+                    elevation_deg: s.elevation_deg,
+                    snr_dbhz: s.snr_dbhz,
+                    residual_m: s.residual_m,
+                    used_share: s.used_share,
+                    status: s.status.as_str(),
+                })
+                .collect(),
+        };
+        let dop = DopMessage {
+            timestamp: timestamp(t),
+            gps_week: d.time.week,
+            gps_tow_s: d.time.tow_s,
+            sats_in_view: d.in_view(),
+            sats_used: d.count(SatStatus::Used),
+            sats_rejected: d.count(SatStatus::Rejected),
+            sats_masked: d.count(SatStatus::Masked),
+            gdop: d.dop.map(|p| p.gdop),
+            pdop: d.dop.map(|p| p.pdop),
+            hdop: d.dop.map(|p| p.hdop),
+            vdop: d.dop.map(|p| p.vdop),
+        };
+        let messages = [
+            serde_json::to_vec(&sats).expect("message serialises"),
+            serde_json::to_vec(&dop).expect("message serialises"),
+        ];
+        let mut channels = channels;
+        for (k, bytes) in messages.into_iter().enumerate() {
+            let header = ::mcap::records::MessageHeader {
+                channel_id: channels[k].0,
+                sequence: channels[k].1,
+                log_time: t,
+                publish_time: t,
+            };
+            channels[k].1 = channels[k].1.wrapping_add(1);
+            (self.writer)
+                .write_to_known_channel(&header, &bytes)
+                .map_err(|e| self.mcap_err(e))?;
+        }
+        self.diagnostics = Some(channels);
+        Ok(())
+    }
+
     /// A Foxglove layout for this file (write it with [`write_foxglove_layout`] beside the file):
     /// a Map panel with `/estimate/fix` and `/truth/fix`, a 3D panel with `/map/lanes` and
     /// `/estimate/pose` following the vehicle's frame (from `/tf`), and Plot panels of
@@ -848,6 +950,40 @@ struct CommonBiasMessage {
     gps_week: i32,
     gps_tow_s: f64,
     satellites: Vec<SatelliteBias>,
+}
+
+#[derive(Serialize)]
+struct SatelliteMessage {
+    sat: String,
+    azimuth_deg: f64,
+    elevation_deg: f64,
+    snr_dbhz: Option<f64>,
+    residual_m: f64,
+    used_share: f64,
+    status: &'static str,
+}
+
+#[derive(Serialize)]
+struct SatelliteDiagnosticsMessage {
+    timestamp: Time,
+    gps_week: i32,
+    gps_tow_s: f64,
+    satellites: Vec<SatelliteMessage>,
+}
+
+#[derive(Serialize)]
+struct DopMessage {
+    timestamp: Time,
+    gps_week: i32,
+    gps_tow_s: f64,
+    sats_in_view: usize,
+    sats_used: usize,
+    sats_rejected: usize,
+    sats_masked: usize,
+    gdop: Option<f64>,
+    pdop: Option<f64>,
+    hdop: Option<f64>,
+    vdop: Option<f64>,
 }
 
 #[cfg(test)]

@@ -6,6 +6,8 @@
 use std::path::PathBuf;
 
 pub mod csv;
+pub mod diagnostics;
+pub mod geojson;
 pub mod mcap;
 pub mod results;
 pub mod schemas;

@@ -21,7 +21,7 @@ use super::{
     read_common_bias_csv, read_estimates_csv, write_common_bias_csv, write_estimates_csv,
     OutputError,
 };
-use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
+use crate::estimate::{CommonBiasEstimate, EpochDiagnostics, VehicleEstimate};
 use crate::frames::NetProjection;
 use crate::gnss::truth::Truth;
 use crate::map::RoadMap;
@@ -41,15 +41,22 @@ pub enum OutputKind {
     Tum,
     /// The scored report's plots (`plots/`; `report.html` shows them).
     Plots,
+    /// Per vehicle, the GNSS diagnostics (`VEHICLE.diagnostics.csv`, `VEHICLE.dop.csv`, and
+    /// the `/diagnostics/...` topics in `VEHICLE.mcap` when MCAP is written too).
+    Diagnostics,
+    /// `tracks.geojson`: estimate and truth tracks per vehicle and the lanes, WGS-84.
+    Geojson,
 }
 
 impl OutputKind {
     /// Every kind, in the order of the `--outputs` list.
-    pub const ALL: [OutputKind; 4] = [
+    pub const ALL: [OutputKind; 6] = [
         OutputKind::Csv,
         OutputKind::Mcap,
         OutputKind::Tum,
         OutputKind::Plots,
+        OutputKind::Diagnostics,
+        OutputKind::Geojson,
     ];
 
     /// The kind's name in `--outputs`.
@@ -59,6 +66,8 @@ impl OutputKind {
             OutputKind::Mcap => "mcap",
             OutputKind::Tum => "tum",
             OutputKind::Plots => "plots",
+            OutputKind::Diagnostics => "diagnostics",
+            OutputKind::Geojson => "geojson",
         }
     }
 }
@@ -91,6 +100,12 @@ impl OutputSet {
     /// Every kind.
     pub fn all() -> OutputSet {
         OutputSet::from_kinds(&OutputKind::ALL)
+    }
+
+    /// What results written before the selection existed hold: csv, mcap, tum (and plots,
+    /// the kinds there were then).
+    pub fn legacy() -> OutputSet {
+        OutputSet::from_kinds(&OutputKind::ALL[..4])
     }
 
     /// The set of `kinds`.
@@ -156,7 +171,7 @@ pub struct RunInfo {
     pub coopnav_version: String,
     /// The output kinds written beside `run.json` (results written before the selection
     /// existed hold every kind).
-    #[serde(default = "OutputSet::all")]
+    #[serde(default = "OutputSet::legacy")]
     pub outputs: OutputSet,
     /// Per vehicle with estimates: how often fault detection left satellites out of its
     /// single-receiver fixes ([`fault_exclusions`]; absent in results written before it).
@@ -213,6 +228,27 @@ pub struct Collector {
     pub estimates: Vec<VehicleEstimate>,
     /// Common-bias estimates, in the order received.
     pub common_bias: Vec<CommonBiasEstimate>,
+    /// Per-vehicle diagnostics, in the order received (only when asked for).
+    pub diagnostics: Vec<EpochDiagnostics>,
+    /// Whether the estimator is asked for diagnostics.
+    pub wants_diagnostics: bool,
+}
+
+impl Collector {
+    /// A collector that asks the estimator for its diagnostics too.
+    pub fn with_diagnostics() -> Collector {
+        Collector {
+            wants_diagnostics: true,
+            ..Default::default()
+        }
+    }
+
+    /// Empties the collected records (the request for diagnostics stays).
+    pub fn clear(&mut self) {
+        self.estimates.clear();
+        self.common_bias.clear();
+        self.diagnostics.clear();
+    }
 }
 
 impl crate::estimate::Sink for Collector {
@@ -221,6 +257,14 @@ impl crate::estimate::Sink for Collector {
     }
     fn common_bias(&mut self, estimate: &CommonBiasEstimate) {
         self.common_bias.push(*estimate);
+    }
+    fn wants_diagnostics(&self) -> bool {
+        self.wants_diagnostics
+    }
+    fn diagnostics(&mut self, diagnostics: EpochDiagnostics) {
+        if self.wants_diagnostics {
+            self.diagnostics.push(diagnostics);
+        }
     }
 }
 

@@ -349,3 +349,61 @@ pub fn estimate_error() -> Value {
         "required": ["timestamp", "east_m", "north_m", "horizontal_m"]
     })
 }
+
+/// `coopnav.SatelliteDiagnostics` (`/diagnostics/satellites`): every satellite of one
+/// vehicle epoch with its residual against the estimate and the estimator's decision
+/// ([`crate::estimate::diagnostics`]).
+pub fn satellite_diagnostics() -> Value {
+    json!({
+        "title": "coopnav.SatelliteDiagnostics",
+        "description": "Per satellite of one vehicle epoch: azimuth, elevation, C/N0, pseudo-range residual against the estimate, and whether the estimator used or rejected it",
+        "type": "object",
+        "properties": {
+            "timestamp": time("epoch (UTC)"),
+            "gps_week": {"type": "integer"},
+            "gps_tow_s": {"type": "number"},
+            "satellites": {
+                "type": "array",
+                "items": {
+                    "type": "object",
+                    "properties": {
+                        "sat": {"type": "string", "description": "satellite, e.g. G05"},
+                        "azimuth_deg": {"type": "number", "minimum": 0, "maximum": 360},
+                        "elevation_deg": {"type": "number", "minimum": -90, "maximum": 90},
+                        "snr_dbhz": {"type": ["number", "null"], "description": "C/N0 (S1C), null where not recorded"},
+                        "residual_m": {"type": "number", "description": "corrected pseudo-range minus range, clock and common bias of the estimate"},
+                        "used_share": {"type": "number", "minimum": 0, "maximum": 1, "description": "weight share of the estimate that used the pseudo-range"},
+                        "status": {"enum": ["used", "rejected", "masked"]}
+                    },
+                    "required": ["sat", "azimuth_deg", "elevation_deg", "snr_dbhz", "residual_m", "used_share", "status"]
+                }
+            }
+        },
+        "required": ["timestamp", "gps_week", "gps_tow_s", "satellites"]
+    })
+}
+
+/// `coopnav.Dop` (`/diagnostics/dop`): dilutions of precision and satellite counts of one
+/// vehicle epoch.
+pub fn dop() -> Value {
+    let dop = |d: &str| json!({"type": ["number", "null"], "minimum": 0, "description": d});
+    json!({
+        "title": "coopnav.Dop",
+        "description": "Dilutions of precision of the satellites used (null with fewer than four) and satellite counts of one vehicle epoch",
+        "type": "object",
+        "properties": {
+            "timestamp": time("epoch (UTC)"),
+            "gps_week": {"type": "integer"},
+            "gps_tow_s": {"type": "number"},
+            "sats_in_view": {"type": "integer", "minimum": 0},
+            "sats_used": {"type": "integer", "minimum": 0},
+            "sats_rejected": {"type": "integer", "minimum": 0},
+            "sats_masked": {"type": "integer", "minimum": 0},
+            "gdop": dop("geometric"),
+            "pdop": dop("position"),
+            "hdop": dop("horizontal"),
+            "vdop": dop("vertical")
+        },
+        "required": ["timestamp", "gps_week", "gps_tow_s", "sats_in_view", "sats_used", "sats_rejected", "sats_masked", "gdop", "pdop", "hdop", "vdop"]
+    })
+}

@@ -11,7 +11,7 @@ use super::{
     vehicle_file_stem, OutputError, OutputKind, OutputSet, TumWriter, VehicleMcapWriter,
     COMMON_BIAS_CSV_HEADER, ESTIMATES_CSV_HEADER,
 };
-use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
+use crate::estimate::{CommonBiasEstimate, EpochDiagnostics, VehicleEstimate};
 use crate::frames::NetProjection;
 use crate::gnss::truth::{Truth, TruthIndex, TruthSample};
 use crate::map::RoadMap;
@@ -55,6 +55,11 @@ pub trait Sink {
         estimates: &[VehicleEstimate],
         biases: &[CommonBiasEstimate],
     ) -> Result<(), OutputError>;
+    /// The diagnostics an estimator gave at one epoch (after [`Sink::epoch`] of the same
+    /// epoch); ignored by default.
+    fn diagnostics(&mut self, _diagnostics: &[EpochDiagnostics]) -> Result<(), OutputError> {
+        Ok(())
+    }
     /// No estimate of `vehicle` follows: its files are completed. Returns them.
     fn vehicle_done(&mut self, _vehicle: &str) -> Result<Vec<PathBuf>, OutputError> {
         Ok(Vec::new())
@@ -241,6 +246,15 @@ impl Sink for McapSink<'_> {
         Ok(())
     }
 
+    fn diagnostics(&mut self, diagnostics: &[EpochDiagnostics]) -> Result<(), OutputError> {
+        for d in diagnostics {
+            if let Some((w, _)) = self.open.get_mut(&d.vehicle) {
+                w.write_diagnostics(d)?;
+            }
+        }
+        Ok(())
+    }
+
     fn vehicle_done(&mut self, vehicle: &str) -> Result<Vec<PathBuf>, OutputError> {
         match self.open.remove(vehicle) {
             Some((w, c)) => self.close(vehicle, w, c),
@@ -391,6 +405,15 @@ impl<'a> ResultsWriter<'a> {
             sinks.push(Box::new(TumSink::new(dir, map, truth)));
             per_vehicle = true;
         }
+        if outputs.has(OutputKind::Diagnostics) {
+            sinks.push(Box::new(super::diagnostics::DiagnosticsSink::new(dir)));
+            per_vehicle = true;
+        }
+        if outputs.has(OutputKind::Geojson) {
+            sinks.push(Box::new(super::geojson::GeoJsonSink::new(
+                dir, map, proj, truth,
+            )));
+        }
         ResultsWriter {
             dir: dir.to_path_buf(),
             sinks,
@@ -460,6 +483,17 @@ impl<'a> ResultsWriter<'a> {
         Ok(())
     }
 
+    /// One estimator epoch's diagnostics (after [`ResultsWriter::epoch`] of the epoch).
+    pub fn diagnostics(&mut self, diagnostics: &[EpochDiagnostics]) -> Result<(), OutputError> {
+        if diagnostics.is_empty() {
+            return Ok(());
+        }
+        for s in &mut self.sinks {
+            s.diagnostics(diagnostics)?;
+        }
+        Ok(())
+    }
+
     /// No estimate of `vehicle` follows (its observations ended): its files are completed.
     pub fn vehicle_done(&mut self, vehicle: &str) -> Result<(), OutputError> {
         self.closed.insert(vehicle.to_string());
@@ -500,6 +534,10 @@ impl<'a> ResultsWriter<'a> {
                 1
             } else if n.ends_with(".truth.tum") {
                 3
+            } else if n.ends_with(".diagnostics.csv") {
+                4
+            } else if n.ends_with(".dop.csv") {
+                5
             } else {
                 2
             }
@@ -632,7 +670,8 @@ mod tests {
         let mut want_names = names(&want);
         assert_eq!(want_names.pop().as_deref(), Some("run.json"));
         assert_eq!(names(&files), want_names);
-        assert_eq!(files.len(), 2 + 2 * 4);
+        // The two tables and tracks.geojson, then per vehicle MCAP, layout and two TUM files.
+        assert_eq!(files.len(), 3 + 2 * 4);
         for n in want_names {
             let a = std::fs::read(stream.path().join(&n)).unwrap();
             let b = std::fs::read(whole.path().join(&n)).unwrap();

@@ -55,7 +55,7 @@ pub(super) fn made_with(
     let now: serde_json::Value = serde_json::from_str(&text).expect("own JSON parses");
     // Results written before the selection existed hold every kind.
     let disk_outputs = match v.get("outputs") {
-        None => OutputSet::all(),
+        None => OutputSet::legacy(),
         Some(o) => serde_json::from_value(o.clone())
             .map_err(|e| input_err(&p, format!("not a coopnav run.json: outputs: {e}")))?,
     };

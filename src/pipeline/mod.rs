@@ -21,6 +21,7 @@
 mod batch;
 mod emulate;
 mod logs;
+mod plot;
 mod reproduce;
 mod run;
 mod scoring;
@@ -28,6 +29,7 @@ mod scoring;
 pub use batch::*;
 pub use emulate::*;
 pub use logs::*;
+pub use plot::*;
 pub use reproduce::*;
 pub use run::*;
 pub use scoring::*;

@@ -161,7 +161,10 @@ pub fn run_loaded(
     for f in &logs.obs {
         *open_files.entry(f.header.marker_name.as_str()).or_default() += 1;
     }
-    let mut step = Collector::default();
+    let mut step = Collector {
+        wants_diagnostics: outputs.has(crate::output::OutputKind::Diagnostics),
+        ..Default::default()
+    };
     let (mut n_epochs, mut n_estimates) = (0usize, 0usize);
     let mut fault_exclusions = BTreeMap::new();
     // The estimator's own time, without the reading and writing around it.
@@ -171,8 +174,7 @@ pub fn run_loaded(
     let mut reseeds = std::collections::VecDeque::with_capacity(RESEED_WINDOW_EPOCHS);
     let mut next = Some(first);
     while let Some(e) = next {
-        step.estimates.clear();
-        step.common_bias.clear();
+        step.clear();
         let t = Instant::now();
         est.step(&e, &mut step).map_err(est_err)?;
         run_time += t.elapsed();
@@ -203,6 +205,7 @@ pub fn run_loaded(
         writer
             .epoch(&step.estimates, &step.common_bias)
             .map_err(out_err)?;
+        writer.diagnostics(&step.diagnostics).map_err(out_err)?;
         for i in epochs.take_finished() {
             let id = logs.obs[i].header.marker_name.as_str();
             let left = open_files.get_mut(id).expect("every file counted");

@@ -16,6 +16,8 @@
 //! Legends sit in a column beside the plot areas, never over data. The time series come from
 //! one example run (the lowest seed) and one vehicle (the lowest id with a scored epoch: the
 //! one [`super::RunSeries`] keeps).
+pub mod diagnostics;
+
 use super::metrics::{RunSeries, ScoreError};
 use super::report::method_rank;
 use crate::map::RoadMap;

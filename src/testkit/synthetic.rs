@@ -209,6 +209,7 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
                     elevation_rad: el,
                     sat_vel_ecef_mps: s.vel_mps,
                     range_rate_mps: None,
+                    snr_dbhz: None,
                 });
             }
             ves.push(VehicleEpoch {
@@ -289,25 +290,49 @@ pub fn evaluate(s: &Scenario, est: &[VehicleEstimate], skip: usize) -> Metrics {
     }
 }
 
+/// The estimator `method` for the scenario with `config`.
+fn build_for(
+    s: &Scenario,
+    method: &str,
+    config: &EstimatorConfig,
+) -> Result<Box<dyn estimate::Estimator>, EstimateError> {
+    let proj = NetProjection::from_location(&s.location, None).expect("tangent plane");
+    let ctx = estimate::Context::new(proj, &s.map, s.ground_height_m);
+    let mut cfg = config.clone();
+    cfg.map.ground_height_m = s.ground_height_m.into();
+    estimate::build(
+        method.parse()?,
+        ctx,
+        &cfg.validate()?,
+        Some(s.initial_common_bias.clone()),
+    )
+}
+
 /// Runs one method over the scenario with `config` and returns its vehicle estimates.
 pub fn run_method(
     s: &Scenario,
     method: &str,
     config: &EstimatorConfig,
 ) -> Result<Vec<VehicleEstimate>, EstimateError> {
-    let proj = NetProjection::from_location(&s.location, None).expect("tangent plane");
-    let ctx = estimate::Context::new(proj, &s.map, s.ground_height_m);
-    let mut cfg = config.clone();
-    cfg.map.ground_height_m = s.ground_height_m.into();
-    let mut est = estimate::build(
-        method.parse()?,
-        ctx,
-        &cfg.validate()?,
-        Some(s.initial_common_bias.clone()),
-    )?;
+    let mut est = build_for(s, method, config)?;
     let mut out: Vec<VehicleEstimate> = Vec::new();
     for e in &s.epochs {
         est.step(e, &mut out)?;
     }
     Ok(out)
+}
+
+/// [`run_method`] with the estimator's diagnostics asked for: the estimates and one
+/// [`estimate::EpochDiagnostics`] per estimate, in the order pushed.
+pub fn run_method_with_diagnostics(
+    s: &Scenario,
+    method: &str,
+    config: &EstimatorConfig,
+) -> Result<(Vec<VehicleEstimate>, Vec<estimate::EpochDiagnostics>), EstimateError> {
+    let mut est = build_for(s, method, config)?;
+    let mut out = crate::output::Collector::with_diagnostics();
+    for e in &s.epochs {
+        est.step(e, &mut out)?;
+    }
+    Ok((out.estimates, out.diagnostics))
 }

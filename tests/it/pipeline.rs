@@ -1095,3 +1095,150 @@ fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin()
         );
     }
 }
+
+/// `--outputs ...,diagnostics,geojson`: per vehicle the diagnostics tables (one row per
+/// satellite and epoch, one per epoch with DOPs and counts) and the `/diagnostics/*` MCAP
+/// topics, which the independent Python checks read and validate; `tracks.geojson` is valid
+/// RFC 7946 near the estimates; the estimates themselves are byte for byte those of a run
+/// without diagnostics; and `coopnav plot` draws each vehicle's three plots.
+#[test]
+fn diagnostics_and_geojson_outputs_are_written_checked_and_plotted() {
+    let tmp = tempfile::tempdir().unwrap();
+    let logs = tmp.path().join("logs/real1");
+    emulate("realistic", 1, &logs);
+    for m in ["spp", "rbpf"] {
+        let plain = tmp.path().join("plain").join(m);
+        let out = tmp.path().join("results").join(m);
+        for (dir, outputs) in [(&plain, "csv,mcap"), (&out, "csv,mcap,diagnostics,geojson")] {
+            ok(&[
+                "run",
+                "--logs",
+                logs.to_str().unwrap(),
+                "--net",
+                net().to_str().unwrap(),
+                "--method",
+                m,
+                "--out",
+                dir.to_str().unwrap(),
+                "--outputs",
+                outputs,
+                "--quiet",
+            ]);
+        }
+        let est = std::fs::read(out.join("estimates.csv")).unwrap();
+        assert!(
+            est == std::fs::read(plain.join("estimates.csv")).unwrap(),
+            "{m}: estimates changed"
+        );
+        for v in ["east", "west", "north", "south"] {
+            let sats = std::fs::read_to_string(out.join(format!("{v}.diagnostics.csv"))).unwrap();
+            let dop = std::fs::read_to_string(out.join(format!("{v}.dop.csv"))).unwrap();
+            assert!(sats.starts_with(
+                "gps_week,gps_tow_s,sat,azimuth_deg,elevation_deg,snr_dbhz,residual_m,used_share,status\n"
+            ));
+            // One DOP row per estimate of the vehicle.
+            let n_est = String::from_utf8_lossy(&est)
+                .lines()
+                .filter(|l| l.starts_with(&format!("{v},")))
+                .count();
+            assert_eq!(dop.lines().count() - 1, n_est, "{m} {v}");
+            // Every satellite row has a status, a share in [0, 1] and the emulated C/N0.
+            let mut used = 0;
+            for l in sats.lines().skip(1) {
+                let f: Vec<&str> = l.split(',').collect();
+                assert_eq!(f.len(), 9, "{l}");
+                let share: f64 = f[7].parse().unwrap();
+                assert!((0.0..=1.0).contains(&share), "{l}");
+                assert!(["used", "rejected", "masked"].contains(&f[8]), "{l}");
+                let snr: f64 = f[5].parse().unwrap();
+                assert!((20.0..=60.0).contains(&snr), "{l}");
+                used += usize::from(f[8] == "used");
+            }
+            assert!(used > 4 * n_est, "{m} {v}: {used} used pseudo-ranges");
+        }
+        let Some(venv) = common::venv_for_extra_check() else {
+            continue;
+        };
+        let files: Vec<_> = ["east", "west", "north", "south"]
+            .iter()
+            .map(|v| out.join(format!("{v}.mcap")))
+            .collect();
+        let mut cmd = std::process::Command::new(venv.join("bin/python"));
+        cmd.arg(common::root().join("tests/py/check_mcap.py"))
+            .args(["--require", "/diagnostics/satellites"])
+            .args(["--require", "/diagnostics/dop"])
+            .args(&files);
+        let (code, stdout, stderr) = common::run(&mut cmd);
+        assert_eq!(code, 0, "check_mcap.py failed on {m}:\n{stdout}\n{stderr}");
+        assert_eq!(stdout.lines().filter(|l| l.starts_with("OK ")).count(), 4);
+        // GeoJSON: every position within 5 km of the first estimate (lon, lat order).
+        let first = String::from_utf8_lossy(&est)
+            .lines()
+            .nth(1)
+            .unwrap()
+            .to_string();
+        let f: Vec<&str> = first.split(',').collect();
+        let near = format!("{},{},5", f[8], f[7]);
+        let mut cmd = std::process::Command::new(venv.join("bin/python"));
+        cmd.arg(common::root().join("tests/py/check_geojson.py"))
+            .args(["--near", &near])
+            .arg(out.join("tracks.geojson"));
+        let (code, stdout, stderr) = common::run(&mut cmd);
+        assert_eq!(
+            code, 0,
+            "check_geojson.py failed on {m}:\n{stdout}\n{stderr}"
+        );
+        assert!(
+            stdout.contains("estimate=4") && stdout.contains("truth=4"),
+            "{stdout}"
+        );
+    }
+    let plots = tmp.path().join("plots");
+    let s = ok(&[
+        "plot",
+        "--results",
+        tmp.path().join("results/rbpf").to_str().unwrap(),
+        "--logs",
+        logs.to_str().unwrap(),
+        "--out",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(s.contains("24 plot files"), "{s}");
+    for v in ["east", "west", "north", "south"] {
+        for p in ["skyplot", "dop", "residuals"] {
+            for ext in ["svg", "png"] {
+                let f = plots.join(format!("{v}_{p}.{ext}"));
+                assert!(std::fs::metadata(&f).unwrap().len() > 1000, "{f:?}");
+            }
+        }
+    }
+}
+
+/// The GeoJSON checker can fail: longitude and latitude swapped are refused.
+#[test]
+#[cfg_attr(
+    coopnav_no_venv,
+    ignore = "needs the Python virtualenv (.ci/install.sh, or COOPNAV_VENV)"
+)]
+fn swapped_geojson_coordinates_are_caught_by_the_python_check() {
+    let venv = common::venv();
+    let tmp = tempfile::tempdir().unwrap();
+    let p = tmp.path().join("t.geojson");
+    let doc = |a: f64, b: f64| {
+        format!(
+            "{{\"type\":\"FeatureCollection\",\"features\":[{{\"type\":\"Feature\",\
+             \"properties\":{{\"kind\":\"estimate\"}},\"geometry\":{{\"type\":\"LineString\",\
+             \"coordinates\":[[{a},{b}],[{a},{b}]]}}}}]}}"
+        )
+    };
+    let check = |text: String| {
+        std::fs::write(&p, text).unwrap();
+        let mut cmd = std::process::Command::new(venv.join("bin/python"));
+        cmd.arg(common::root().join("tests/py/check_geojson.py"))
+            .args(["--near", "-83.5,42.3,5"])
+            .arg(&p);
+        common::run(&mut cmd).0
+    };
+    assert_eq!(check(doc(-83.5, 42.3)), 0);
+    assert_ne!(check(doc(42.3, -83.5)), 0);
+}

@@ -7,6 +7,10 @@ For every file given:
     (jsonschema, draft 2020-12), after checking the schema itself;
   * checks that each message's `timestamp` equals its log time (UTC nanoseconds), that log times
     never decrease per channel, and that the required topics are present;
+  * where the GNSS diagnostics topics are present, checks that they agree: one
+    `/diagnostics/dop` per `/diagnostics/satellites` message at the same log time, whose counts
+    are those of its satellites' statuses, a satellite `used` exactly when its used share is at
+    least 1/2, and DOPs present exactly when four or more satellites are used;
   * runs `pymcap-cli doctor FILE` (from the same virtualenv) and requires a clean exit.
 
 Usage: check_mcap.py [--require TOPIC]... FILE...
@@ -31,6 +35,8 @@ EXPECTED_SCHEMA = {
     "/estimate/state": "coopnav.VehicleState",
     "/estimate/common_bias": "coopnav.CommonBias",
     "/estimate/error": "coopnav.EstimateError",
+    "/diagnostics/satellites": "coopnav.SatelliteDiagnostics",
+    "/diagnostics/dop": "coopnav.Dop",
 }
 
 
@@ -54,6 +60,8 @@ def check_file(path, required, pymcap_cli):
     validators = {}
     counts = {}
     last_time = {}
+    sat_msgs = {}
+    dop_msgs = {}
     with open(path, "rb") as f:
         reader = make_reader(f, validate_crcs=True)
         summary = reader.get_summary()
@@ -93,12 +101,29 @@ def check_file(path, required, pymcap_cli):
             last_time[topic] = message.log_time
             if topic == "/estimate/fix" and msg["position_covariance_type"] != 3:
                 fail(path, "/estimate/fix covariance type is not KNOWN (3)")
+            if topic == "/diagnostics/satellites":
+                for s in msg["satellites"]:
+                    if (s["status"] == "used") != (s["used_share"] >= 0.5 and s["status"] != "masked"):
+                        fail(path, f"{topic} message {message.sequence}: {s['sat']} is {s['status']} with used share {s['used_share']}")
+                sat_msgs[message.log_time] = msg
+            if topic == "/diagnostics/dop":
+                dop_msgs[message.log_time] = msg
             counts[topic] = counts.get(topic, 0) + 1
         if n != summary.statistics.message_count:
             fail(path, f"read {n} messages, statistics say {summary.statistics.message_count}")
     for t in required:
         if counts.get(t, 0) == 0:
             fail(path, f"required topic {t} has no messages")
+    if set(sat_msgs) != set(dop_msgs):
+        fail(path, "/diagnostics/satellites and /diagnostics/dop are not at the same log times")
+    for t, d in dop_msgs.items():
+        status = [s["status"] for s in sat_msgs[t]["satellites"]]
+        want = (len(status), status.count("used"), status.count("rejected"), status.count("masked"))
+        got = (d["sats_in_view"], d["sats_used"], d["sats_rejected"], d["sats_masked"])
+        if want != got:
+            fail(path, f"/diagnostics/dop at {t}: counts {got}, its satellites say {want}")
+        if (d["hdop"] is not None) != (want[1] >= 4):
+            fail(path, f"/diagnostics/dop at {t}: hdop {d['hdop']} with {want[1]} satellites used")
     if counts.get("/map/lanes", 0) != 1:
         fail(path, f"/map/lanes has {counts.get('/map/lanes', 0)} messages, expected 1")
     doctor = subprocess.run([pymcap_cli, "doctor", path], capture_output=True, text=True)

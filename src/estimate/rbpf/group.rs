@@ -45,7 +45,8 @@ use crate::estimate::config::ValidConfig;
 use crate::estimate::resample::{stream, Stream};
 use crate::estimate::single::{fix, fix_surely_within, FORGET_AFTER_S};
 use crate::estimate::{
-    CommonBiasEstimate, Context, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate,
+    CommonBiasEstimate, Context, EpochDiagnostics, EstimateError, Estimator, GroupEpoch, Sink,
+    VehicleEstimate,
 };
 use crate::frames::{GpsTime, NetProjection};
 use crate::map::prob::SegmentSource;
@@ -91,6 +92,9 @@ struct Member {
 struct Collected {
     vehicles: Vec<VehicleEstimate>,
     biases: Vec<CommonBiasEstimate>,
+    /// Whether the group's filter is asked for diagnostics (the caller's sink wants them).
+    wants_diagnostics: bool,
+    diagnostics: Vec<EpochDiagnostics>,
 }
 
 impl Sink for Collected {
@@ -99,6 +103,12 @@ impl Sink for Collected {
     }
     fn common_bias(&mut self, estimate: &CommonBiasEstimate) {
         self.biases.push(*estimate);
+    }
+    fn wants_diagnostics(&self) -> bool {
+        self.wants_diagnostics
+    }
+    fn diagnostics(&mut self, diagnostics: EpochDiagnostics) {
+        self.diagnostics.push(diagnostics);
     }
 }
 
@@ -451,10 +461,14 @@ impl Estimator for Grouped {
             .iter_mut()
             .filter_map(|(g, grp)| shares.get(g).map(|e| (*g, grp, e)))
             .collect();
+        let wants_diagnostics = sink.wants_diagnostics();
         let results: Vec<(u64, Result<Collected, EstimateError>)> = jobs
             .par_iter_mut()
             .map(|(g, grp, e)| {
-                let mut out = Collected::default();
+                let mut out = Collected {
+                    wants_diagnostics,
+                    ..Default::default()
+                };
                 let r = grp.step(e, &mut out).map(|()| out);
                 (*g, r)
             })
@@ -468,6 +482,9 @@ impl Estimator for Grouped {
                 self.grouping
                     .moved(&est.vehicle, [est.pos_m[0], est.pos_m[1]]);
                 sink.vehicle(est);
+            }
+            for d in out.diagnostics {
+                sink.diagnostics(d);
             }
             if !out.biases.is_empty() {
                 reporting += 1;

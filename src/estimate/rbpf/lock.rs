@@ -104,6 +104,7 @@ impl Rbpf {
                 }
             }
             let weighted = Weighted {
+                accepted: super::update::accepted_shares(&w, outs, &work),
                 w,
                 rejected,
                 reseeded,
@@ -126,6 +127,7 @@ impl Rbpf {
             w: vec![1.0 / n as f64; n],
             rejected: vec![0.0; work.len()],
             reseeded: vec![true; work.len()],
+            accepted: vec![None; work.len()],
         };
         Some((weighted, work))
     }

@@ -57,6 +57,9 @@ use std::collections::{BTreeMap, VecDeque};
 const DROP_SAT_AFTER_S: f64 = 30.0;
 /// Most pseudo-ranges of one vehicle used per epoch.
 const MAX_SATS: usize = 32;
+/// The bit of [`ParticleOut::accepted`] that says the gate ran (above the [`MAX_SATS`]
+/// satellites' bits).
+const GATED_BIT: u32 = 63;
 
 /// One vehicle's EKF in one particle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,6 +120,9 @@ struct VehWork {
 struct ParticleOut {
     dlogw: f64,
     rejected: Vec<u32>,
+    /// Per vehicle of the work, with diagnostics asked for (else empty): bit k set where the
+    /// gate accepted the vehicle's k-th pseudo-range, bit [`GATED_BIT`] where the gate ran.
+    accepted: Vec<u64>,
     /// Per vehicle, the log of this epoch's map fit (the loss-of-lock test's number).
     log_map: Vec<f64>,
 }
@@ -128,6 +134,9 @@ struct Weighted {
     rejected: Vec<f64>,
     /// Per vehicle of the work: (re-)initialised at this epoch.
     reseeded: Vec<bool>,
+    /// Per vehicle of the work, with diagnostics asked for: per satellite of its geometry,
+    /// the weight share of the particles whose gate accepted it (`None` where no gate ran).
+    accepted: Vec<Option<Vec<f64>>>,
 }
 
 /// The models chosen when the filter is built.
@@ -309,9 +318,14 @@ impl Rbpf {
 
     /// Steps 1-4 of the paper for every particle (in parallel; each particle has its own
     /// random stream), then the log-sum-exp normalisation. `None`: every weight vanished.
-    fn update_particles(&mut self, work: &[VehWork]) -> (Vec<ParticleOut>, Option<Vec<f64>>) {
+    fn update_particles(
+        &mut self,
+        work: &[VehWork],
+        diagnostics: bool,
+    ) -> (Vec<ParticleOut>, Option<Vec<f64>>) {
         let (seed, ei) = (self.cfg.seed, self.epoch_index);
         let epoch = update::EpochModels {
+            diagnostics,
             ctx: &self.ctx,
             cfg: &self.cfg,
             gate: &self.models.gate,
@@ -347,6 +361,12 @@ impl Rbpf {
         let ess = effective_sample_size(w);
         // The particles that carry weight.
         let live = || self.parts.iter().zip(w).filter(|(_, pw)| **pw > 0.0);
+        // With diagnostics: the mixture's common bias of each satellite slot, for residuals.
+        let bias_of: Option<Vec<f64>> = sink.wants_diagnostics().then(|| {
+            (0..self.sats.len())
+                .map(|j| live().map(|(p, &pw)| p.bias[j] * pw).sum())
+                .collect()
+        });
         for (wi, wk) in work.iter().enumerate() {
             let mut m = ekf::State::zeros();
             let mut tot = 0.0;
@@ -396,6 +416,9 @@ impl Rbpf {
             );
             if finite_estimate(&est) {
                 sink.vehicle(&est);
+                if let Some(bias) = &bias_of {
+                    self.push_diagnostics(epoch, wt, wi, wk, &est, bias, sink);
+                }
             }
         }
         for (j, s) in self.sats.iter().enumerate() {
@@ -413,6 +436,49 @@ impl Rbpf {
                 });
             }
         }
+    }
+
+    /// Pushes the diagnostics of the estimate `est` of work vehicle `wi` (common biases
+    /// `bias` per satellite slot): a satellite is used by the weight share of the particles
+    /// whose gate accepted it; where no gate ran (the vehicle was (re-)initialised from its
+    /// fix at this epoch) by all of them, except the satellites that fix excluded.
+    #[allow(clippy::too_many_arguments)]
+    fn push_diagnostics(
+        &self,
+        epoch: &GroupEpoch,
+        wt: &Weighted,
+        wi: usize,
+        wk: &VehWork,
+        est: &super::VehicleEstimate,
+        bias: &[f64],
+        sink: &mut dyn Sink,
+    ) {
+        let Some(ve) = epoch.vehicles.iter().find(|v| v.id == est.vehicle) else {
+            return;
+        };
+        let gated = wt.accepted.get(wi).and_then(Option::as_ref);
+        let gated = gated.filter(|_| !wt.reseeded[wi]);
+        let excluded = &est.diag.excluded_prns;
+        let index = |prn: u8| wk.geom.sats.iter().position(|s| s.prn == prn);
+        let share = |prn: u8| match (index(prn), gated) {
+            (Some(k), _) if k >= MAX_SATS => 0.0,
+            (Some(k), Some(sh)) => sh[k],
+            (Some(_), None) => f64::from(u8::from(!excluded.contains(&prn))),
+            (None, _) => 0.0,
+        };
+        let common = |prn: u8| {
+            (self.sat_slot(prn))
+                .and_then(|j| bias.get(j).copied())
+                .unwrap_or(0.0)
+        };
+        sink.diagnostics(super::diagnostics::diagnose(
+            &self.ctx.proj,
+            ve,
+            est,
+            mask_rad(&self.cfg),
+            &common,
+            &share,
+        ));
     }
 
     /// Forgets satellites and vehicles unseen for a while.
@@ -533,7 +599,7 @@ impl Estimator for Rbpf {
         let work = self.prepare(epoch, seeded);
         // 1-4 per particle and vehicle: predict X_t (eq. 4-5), gate (eq. 10), weigh and update
         // (eq. 11-14), map weight (eq. 17); then normalise.
-        let (outs, w) = self.update_particles(&work);
+        let (outs, w) = self.update_particles(&work, sink.wants_diagnostics());
         // coopnav: loss of lock (lock.rs) re-seeds the group or re-initialises lost vehicles.
         let Some((weighted, work)) = self.keep_lock(epoch, w, &outs, work) else {
             self.skip();

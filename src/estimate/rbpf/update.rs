@@ -13,7 +13,7 @@
 use super::super::ekf;
 use super::map_weight::{MapQuery, MapWeight};
 use super::predict::{Motion, Rng};
-use super::{Particle, ParticleOut, VehFilter, VehWork, MAX_SATS};
+use super::{Particle, ParticleOut, VehFilter, VehWork, GATED_BIT, MAX_SATS};
 use crate::estimate::config::{EstimatorConfig, WeightForm as WeightFormKind};
 use crate::estimate::Context;
 use crate::map::prob::{DirectionFilter, Gaussian2};
@@ -162,6 +162,8 @@ impl Row {
 
 /// Everything the particles share at one epoch: the models and the vehicles' work.
 pub(super) struct EpochModels<'a> {
+    /// Whether each particle reports its gate decisions ([`ParticleOut::accepted`]).
+    pub(super) diagnostics: bool,
     pub(super) ctx: &'a Context,
     pub(super) cfg: &'a EstimatorConfig,
     pub(super) gate: &'a Gate,
@@ -186,6 +188,11 @@ impl EpochModels<'_> {
         let mut out = ParticleOut {
             dlogw: 0.0,
             rejected: vec![0u32; self.work.len()],
+            accepted: if self.diagnostics {
+                vec![0u64; self.work.len()]
+            } else {
+                Vec::new()
+            },
             log_map: vec![0.0; self.work.len()],
         };
         let mut rows = [Row::default(); MAX_SATS];
@@ -197,6 +204,9 @@ impl EpochModels<'_> {
                 self.motion.predict(vf, w, rng);
                 let ns = innovations(vf, w, &p.bias, &mut rows);
                 let accept = self.gate_all(&rows[..ns], rng);
+                if let Some(a) = out.accepted.get_mut(wi) {
+                    *a = (0..ns).fold(1u64 << GATED_BIT, |m, k| m | (u64::from(accept[k]) << k));
+                }
                 let rejected = self.weigh_and_update(vf, w, &rows[..ns], &accept, &mut out);
                 out.rejected[wi] = rejected;
                 if let Some(v) = &w.velocity {
@@ -306,4 +316,36 @@ fn direction_of(cfg: &EstimatorConfig, e: &ekf::Ekf) -> Option<DirectionFilter> 
         return None;
     }
     super::super::single::direction(cfg, vx, vy)
+}
+
+/// Per vehicle of the work: the weight share (weights `w`) of the particles whose gate
+/// accepted each of its pseudo-ranges, among those whose gate ran; `None` where no gate ran
+/// for the vehicle, and for every vehicle when the particles did not report their decisions.
+pub(super) fn accepted_shares(
+    w: &[f64],
+    outs: &[ParticleOut],
+    work: &[VehWork],
+) -> Vec<Option<Vec<f64>>> {
+    (work.iter().enumerate())
+        .map(|(wi, wk)| {
+            let ns = wk.geom.sats.len().min(MAX_SATS);
+            let mut acc = vec![0.0; ns];
+            let mut tot = 0.0;
+            for (o, &pw) in outs.iter().zip(w) {
+                let Some(&m) = o.accepted.get(wi) else {
+                    return None;
+                };
+                if m >> GATED_BIT & 1 == 0 || pw <= 0.0 {
+                    continue;
+                }
+                tot += pw;
+                for (k, a) in acc.iter_mut().enumerate() {
+                    if m >> k & 1 == 1 {
+                        *a += pw;
+                    }
+                }
+            }
+            (tot > 0.0).then(|| acc.into_iter().map(|a| a / tot).collect())
+        })
+        .collect()
 }
