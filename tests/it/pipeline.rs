@@ -1178,10 +1178,11 @@ fn diagnostics_and_geojson_outputs_are_written_checked_and_plotted() {
             .unwrap()
             .to_string();
         let f: Vec<&str> = first.split(',').collect();
-        let near = format!("{},{},5", f[8], f[7]);
+        // `--near=`: a negative longitude must not read as an option.
+        let near = format!("--near={},{},5", f[8], f[7]);
         let mut cmd = std::process::Command::new(venv.join("bin/python"));
         cmd.arg(common::root().join("tests/py/check_geojson.py"))
-            .args(["--near", &near])
+            .arg(&near)
             .arg(out.join("tracks.geojson"));
         let (code, stdout, stderr) = common::run(&mut cmd);
         assert_eq!(
@@ -1235,7 +1236,7 @@ fn swapped_geojson_coordinates_are_caught_by_the_python_check() {
         std::fs::write(&p, text).unwrap();
         let mut cmd = std::process::Command::new(venv.join("bin/python"));
         cmd.arg(common::root().join("tests/py/check_geojson.py"))
-            .args(["--near", "-83.5,42.3,5"])
+            .arg("--near=-83.5,42.3,5")
             .arg(&p);
         common::run(&mut cmd).0
     };

@@ -8,7 +8,7 @@ of two or more positions); every position is [longitude, latitude] with longitud
 it). With --near LON,LAT,KM every position must also lie within KM kilometres of that point
 (a swapped lon/lat order fails this). Prints one summary line per file; exits 1 on failure.
 
-Usage: check_geojson.py [--near LON,LAT,KM] FILE...
+Usage: check_geojson.py [--near=LON,LAT,KM] FILE...  (with `=`: a negative longitude is not an option)
 """
 import argparse
 import json

@@ -4,7 +4,7 @@
 //! | file | content |
 //! | --- | --- |
 //! | `VEHICLE_skyplot` | every satellite's track in azimuth and elevation (north up, east right, zenith in the centre); a dot where the estimator used the pseudo-range, a cross where it rejected it, coloured by the truth's LOS (green) or NLOS (red) where the run's truth is given, else blue |
-//! | `VEHICLE_dop` | HDOP, VDOP, PDOP and GDOP of the used satellites over time (above), satellites in view, used and rejected (below) |
+//! | `VEHICLE_dop` | HDOP, VDOP, PDOP and GDOP of the used satellites over time (above; drawn at most at 20, one-pixel lines: plotters' wider lines throw spikes at sharp turns), satellites in view, used and rejected (below) |
 //! | `VEHICLE_residuals` | pseudo-range residual over time, one panel per satellite: used (blue) and rejected (red), a triangle where the truth says NLOS |
 use super::{
     entry, grid_of, message_panel, padded, render_both, side_legend, span, tick,
@@ -102,20 +102,26 @@ fn skyplot<DB: DrawingBackend>(
         None => USED,
     };
     let mut last: BTreeMap<u8, (f64, f64)> = BTreeMap::new();
+    // LOS first, so that the NLOS points on the same stretch of track stay visible.
+    let mut points: Vec<(Option<bool>, (f64, f64), SatStatus)> = Vec::new();
     for d in epochs.iter().step_by(step) {
         for s in d.sats.iter().filter(|s| s.elevation_deg >= 0.0) {
             let p = xy(s.azimuth_deg, s.elevation_deg);
-            let c = colour(is_nlos(nlos, d, s.prn));
             last.insert(s.prn, p);
-            match s.status {
-                SatStatus::Used => chart
-                    .draw_series(std::iter::once(Circle::new(p, 2, c.filled())))
-                    .map_err(e)?,
-                _ => chart
-                    .draw_series(std::iter::once(Cross::new(p, 3, c.stroke_width(1))))
-                    .map_err(e)?,
-            };
+            points.push((is_nlos(nlos, d, s.prn), p, s.status));
         }
+    }
+    points.sort_by_key(|x| x.0 == Some(true));
+    for &(n, p, status) in &points {
+        let c = colour(n);
+        match status {
+            SatStatus::Used => chart
+                .draw_series(std::iter::once(Circle::new(p, 2, c.filled())))
+                .map_err(e)?,
+            _ => chart
+                .draw_series(std::iter::once(Cross::new(p, 3, c.stroke_width(1))))
+                .map_err(e)?,
+        };
     }
     for (prn, p) in last {
         chart
@@ -200,7 +206,7 @@ fn dop_plot<DB: DrawingBackend>(
         }
         for r in runs.into_iter().filter(|r| !r.is_empty()) {
             chart
-                .draw_series(LineSeries::new(r, c.stroke_width(2)))
+                .draw_series(LineSeries::new(r, c.stroke_width(1)))
                 .map_err(e)?;
         }
         legend.push(entry(name, Mark::Line(c)));
@@ -233,7 +239,7 @@ fn dop_plot<DB: DrawingBackend>(
             (t_of(epochs, d), n as f64)
         });
         chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            .draw_series(LineSeries::new(pts, c.stroke_width(1)))
             .map_err(e)?;
         legend.push(entry(format!("satellites {name}"), Mark::Line(c)));
     }
