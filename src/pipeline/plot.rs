@@ -4,7 +4,7 @@
 use super::{input_err, PipelineError};
 use crate::output::diagnostics::{read_vehicle_diagnostics, vehicles_with_diagnostics};
 use crate::output::{read_run_info, vehicle_file_stem};
-use crate::score::plots::diagnostics::{render_vehicle_diagnostics, NlosSet};
+use crate::score::plots::diagnostics::{nlos_key, render_vehicle_diagnostics, NlosSet};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -54,7 +54,7 @@ pub fn plot_diagnostics(
             crate::gnss::truth::for_each_multipath(dir, |m| {
                 if m.nlos_delay_m.is_some() && m.sat.system == crate::gnss::System::Gps {
                     if let Some(set) = by.get_mut(&vehicle_file_stem(&m.vehicle)) {
-                        set.insert((m.time.week, m.time.tow_s.to_bits(), m.sat.prn));
+                        set.insert(nlos_key(&m.time, m.sat.prn));
                     }
                 }
             })

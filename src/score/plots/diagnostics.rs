@@ -17,8 +17,15 @@ use plotters::prelude::*;
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
 
-/// (GPS week, seconds of week as bits, PRN) of the pseudo-ranges the truth says are NLOS.
-pub type NlosSet = HashSet<(i32, u64, u8)>;
+/// (GPS week, seconds of week in units of 0.1 ms, PRN) of the pseudo-ranges the truth says
+/// are NLOS ([`nlos_key`]).
+pub type NlosSet = HashSet<(i32, i64, u8)>;
+
+/// The key of a pseudo-range in an [`NlosSet`]: the truth writes its times to 0.1 us and the
+/// diagnostics in shortest round-trip form, so they are matched at 0.1 ms.
+pub fn nlos_key(t: &crate::frames::GpsTime, prn: u8) -> (i32, i64, u8) {
+    (t.week, (t.tow_s * 1e4).round() as i64, prn)
+}
 
 const USED: RGBColor = RGBColor(31, 119, 180);
 const REJECTED: RGBColor = RGBColor(214, 39, 40);
@@ -33,7 +40,7 @@ fn step_of(n: usize) -> usize {
 }
 
 fn is_nlos(nlos: Option<&NlosSet>, d: &EpochDiagnostics, prn: u8) -> Option<bool> {
-    nlos.map(|s| s.contains(&(d.time.week, d.time.tow_s.to_bits(), prn)))
+    nlos.map(|s| s.contains(&nlos_key(&d.time, prn)))
 }
 
 fn skyplot<DB: DrawingBackend>(
