@@ -332,9 +332,7 @@ pub(super) fn accepted_shares(
             let mut acc = vec![0.0; ns];
             let mut tot = 0.0;
             for (o, &pw) in outs.iter().zip(w) {
-                let Some(&m) = o.accepted.get(wi) else {
-                    return None;
-                };
+                let &m = o.accepted.get(wi)?;
                 if m >> GATED_BIT & 1 == 0 || pw <= 0.0 {
                     continue;
                 }
