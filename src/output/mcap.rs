@@ -75,8 +75,13 @@ enum Ch {
     State,
     Bias,
     Error,
+    DiagSats,
+    DiagDop,
 }
-const CHANNELS: usize = 8;
+/// Every channel; the last [`DIAGNOSTICS_CHANNELS`] exist only in files with diagnostics.
+const CHANNELS: usize = 10;
+/// The diagnostics channels (`/diagnostics/satellites`, `/diagnostics/dop`).
+const DIAGNOSTICS_CHANNELS: usize = 2;
 
 struct LaneLine {
     points: Vec<[f64; 2]>,
@@ -114,10 +119,9 @@ pub struct VehicleMcapWriter {
     last_truth: Option<(GpsTime, [f64; 2])>,
     metadata: BTreeMap<String, String>,
     buf: Vec<u8>,
-    /// The diagnostics channels (`/diagnostics/satellites`, `/diagnostics/dop`) with their
-    /// next sequence numbers, added at the first diagnostics written: files without them keep
-    /// their bytes.
-    diagnostics: Option<[(u16, u32); 2]>,
+    /// Diagnostics were written: the file gets the diagnostics channels (`/diagnostics/*`);
+    /// files without them keep their bytes.
+    diagnostics: bool,
 }
 
 impl VehicleMcapWriter {
@@ -178,7 +182,7 @@ impl VehicleMcapWriter {
             last_truth: None,
             metadata: meta,
             buf: Vec::new(),
-            diagnostics: None,
+            diagnostics: false,
         })
     }
 
@@ -518,7 +522,7 @@ impl VehicleMcapWriter {
 
     /// Writes one epoch's GNSS diagnostics ([`crate::estimate::diagnostics`]):
     /// `/diagnostics/satellites` (`coopnav.SatelliteDiagnostics`) and `/diagnostics/dop`
-    /// (`coopnav.Dop`). Their schemas and channels are added at the first call.
+    /// (`coopnav.Dop`). Their schemas and channels are in the file only if this was called.
     pub fn write_diagnostics(&mut self, d: &EpochDiagnostics) -> Result<(), OutputError> {
         self.check_vehicle(&d.vehicle)?;
         let finite = d.sats.iter().all(|s| {
@@ -531,30 +535,6 @@ impl VehicleMcapWriter {
         if !finite {
             return Err(self.non_finite(d.time, "diagnostics"));
         }
-        let channels = match self.diagnostics {
-            Some(c) => c,
-            None => {
-                let mut c = [(0u16, 0u32); 2];
-                let named = [
-                    (
-                        TOPIC_DIAGNOSTICS_SATELLITES,
-                        "coopnav.SatelliteDiagnostics",
-                        super::schemas::satellite_diagnostics(),
-                    ),
-                    (TOPIC_DIAGNOSTICS_DOP, "coopnav.Dop", super::schemas::dop()),
-                ];
-                for (i, (topic, name, schema)) in named.iter().enumerate() {
-                    let bytes = serde_json::to_vec(schema).expect("schema serialises");
-                    let schema_id = (self.writer)
-                        .add_schema(name, "jsonschema", &bytes)
-                        .map_err(|e| self.mcap_err(e))?;
-                    c[i].0 = (self.writer)
-                        .add_channel(schema_id, topic, "json", &BTreeMap::new())
-                        .map_err(|e| self.mcap_err(e))?;
-                }
-                c
-            }
-        };
         let t = d.time.unix_utc_ns(GPS_LEAP_SECONDS_2017);
         let sats = SatelliteDiagnosticsMessage {
             timestamp: timestamp(t),
@@ -585,25 +565,11 @@ impl VehicleMcapWriter {
             hdop: d.dop.map(|p| p.hdop),
             vdop: d.dop.map(|p| p.vdop),
         };
-        let messages = [
-            serde_json::to_vec(&sats).expect("message serialises"),
-            serde_json::to_vec(&dop).expect("message serialises"),
-        ];
-        let mut channels = channels;
-        for (k, bytes) in messages.into_iter().enumerate() {
-            let header = ::mcap::records::MessageHeader {
-                channel_id: channels[k].0,
-                sequence: channels[k].1,
-                log_time: t,
-                publish_time: t,
-            };
-            channels[k].1 = channels[k].1.wrapping_add(1);
-            (self.writer)
-                .write_to_known_channel(&header, &bytes)
-                .map_err(|e| self.mcap_err(e))?;
-        }
-        self.diagnostics = Some(channels);
-        Ok(())
+        self.diagnostics = true;
+        let sats = serde_json::to_vec(&sats).expect("message serialises");
+        self.put_bytes(Ch::DiagSats, t, sats)?;
+        let dop = serde_json::to_vec(&dop).expect("message serialises");
+        self.put_bytes(Ch::DiagDop, t, dop)
     }
 
     /// A Foxglove layout for this file (write it with [`write_foxglove_layout`] beside the file):
@@ -723,7 +689,7 @@ impl VehicleMcapWriter {
             path: path.clone(),
             source,
         };
-        let (mut writer, channel_ids) = open_mcap(self.file).map_err(mcap_err)?;
+        let (mut writer, channel_ids) = open_mcap(self.file, self.diagnostics).map_err(mcap_err)?;
         let mut r = self.spool.into_reader().map_err(io_err)?;
         let mut bytes = self.buf;
         while let Some(m) = SpooledMessage::read(&mut r, &mut bytes).map_err(io_err)? {
@@ -749,9 +715,11 @@ impl VehicleMcapWriter {
 }
 
 /// The MCAP writer of one vehicle's file over `file`: zstd on one thread, the schemas and the
-/// channels of every topic. Returns it with the channel id of each [`Ch`].
+/// channels of every topic (the diagnostics' only with `diagnostics`). Returns it with the
+/// channel id of each [`Ch`].
 fn open_mcap(
     file: AtomicFile,
+    diagnostics: bool,
 ) -> Result<(::mcap::Writer<AtomicFile>, [u16; CHANNELS]), ::mcap::McapError> {
     let mut writer = ::mcap::WriteOptions::new()
         .compression(Some(::mcap::Compression::Zstd))
@@ -772,7 +740,7 @@ fn open_mcap(
         let bytes = serde_json::to_vec(schema).expect("schema serialises");
         schema_ids[i] = writer.add_schema(name, "jsonschema", &bytes)?;
     }
-    let topics: [(&str, usize); CHANNELS] = [
+    let topics: [(&str, usize); CHANNELS - DIAGNOSTICS_CHANNELS] = [
         (TOPIC_ESTIMATE_FIX, 0),
         (TOPIC_TRUTH_FIX, 0),
         (TOPIC_ESTIMATE_POSE, 1),
@@ -786,6 +754,27 @@ fn open_mcap(
     for (i, (topic, schema)) in topics.iter().enumerate() {
         channel_ids[i] =
             writer.add_channel(schema_ids[*schema], topic, "json", &BTreeMap::new())?;
+    }
+    if diagnostics {
+        let named = [
+            (
+                Ch::DiagSats,
+                TOPIC_DIAGNOSTICS_SATELLITES,
+                "coopnav.SatelliteDiagnostics",
+                super::schemas::satellite_diagnostics(),
+            ),
+            (
+                Ch::DiagDop,
+                TOPIC_DIAGNOSTICS_DOP,
+                "coopnav.Dop",
+                super::schemas::dop(),
+            ),
+        ];
+        for (ch, topic, name, schema) in named {
+            let bytes = serde_json::to_vec(&schema).expect("schema serialises");
+            let id = writer.add_schema(name, "jsonschema", &bytes)?;
+            channel_ids[ch as usize] = writer.add_channel(id, topic, "json", &BTreeMap::new())?;
+        }
     }
     Ok((writer, channel_ids))
 }
@@ -1105,7 +1094,7 @@ mod tests {
         let summary = ::mcap::Summary::read(&a).unwrap().unwrap();
         assert!(summary.chunk_indexes.len() > 1, "one chunk only");
         let b_path = dir.path().join("b.mcap");
-        let (mut direct, _) = open_mcap(AtomicFile::create(&b_path).unwrap()).unwrap();
+        let (mut direct, _) = open_mcap(AtomicFile::create(&b_path).unwrap(), false).unwrap();
         let mut n = 0;
         for m in ::mcap::MessageStream::new(&a).unwrap() {
             let m = m.unwrap();
