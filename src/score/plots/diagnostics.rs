@@ -173,7 +173,7 @@ fn dop_plot<DB: DrawingBackend>(
     let t1 = t_of(epochs, epochs.last().expect("not empty")).max(1.0);
     type Pick = fn(&crate::gnss::spp::Dop) -> f64;
     let dops: [(&str, RGBColor, Pick); 4] = [
-        ("HDOP", RGBColor(31, 119, 180), |d| d.hdop),
+        ("HDOP", RGBColor(140, 86, 75), |d| d.hdop),
         ("VDOP", RGBColor(255, 127, 14), |d| d.vdop),
         ("PDOP", RGBColor(44, 160, 44), |d| d.pdop),
         ("GDOP", RGBColor(148, 103, 189), |d| d.gdop),
