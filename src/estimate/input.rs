@@ -2,6 +2,7 @@
 //! already computed from the navigation data, and the builder that makes it from RINEX logs.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
+use crate::frames::OrdTime;
 use crate::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
 use crate::gnss::observation::{self, az_el_rad, enu_rows, Atmosphere};
 use crate::gnss::{NavData, ObsEpoch, C_MPS, L1_HZ};
@@ -179,21 +180,6 @@ pub struct GroupEpochStream<'a, I> {
     approx: &'a Geodetic,
     /// Sources that gave their last epoch since the last [`GroupEpochStream::take_finished`].
     finished: Vec<usize>,
-}
-
-/// A time in total GPS seconds, ordered with [`f64::total_cmp`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct OrdTime(f64);
-impl Eq for OrdTime {}
-impl PartialOrd for OrdTime {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for OrdTime {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0)
-    }
 }
 
 impl<'a, E, I: Iterator<Item = Result<ObsEpoch, E>>> GroupEpochStream<'a, I> {

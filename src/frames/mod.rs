@@ -10,4 +10,5 @@ mod time;
 
 pub use geodesy::{ecef_to_geodetic, Geodetic, LocalFrame, WGS84_A_M, WGS84_E2, WGS84_F};
 pub use projection::{NetLocation, NetProjection, ProjectionError, DEFAULT_ORIGIN};
+pub(crate) use time::OrdTime;
 pub use time::{GpsTime, GPS_LEAP_SECONDS_2017, SECONDS_PER_WEEK};

@@ -123,6 +123,22 @@ impl GpsTime {
     }
 }
 
+/// A time in total GPS seconds, ordered with [`f64::total_cmp`]: a key for the min-heaps
+/// that merge streams in time order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct OrdTime(pub(crate) f64);
+impl Eq for OrdTime {}
+impl PartialOrd for OrdTime {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for OrdTime {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

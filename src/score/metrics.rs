@@ -22,6 +22,7 @@
 //!   definite counts as outside.
 use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::GpsTime;
+use crate::frames::OrdTime;
 use crate::gnss::truth::{Truth, TruthCommonBias, TruthSample};
 use crate::gnss::SatId;
 use crate::map::{LaneIndex, RoadMap};
@@ -957,21 +958,6 @@ pub struct RunScorer<'a> {
     bias_truth: Option<BiasTruthCursor<'a>>,
     bias_last: Option<GpsTime>,
     bias: BTreeMap<u8, (BiasAcc, Thinned<BiasEpoch>)>,
-}
-
-/// A time in total GPS seconds, ordered with [`f64::total_cmp`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct OrdTime(f64);
-impl Eq for OrdTime {}
-impl PartialOrd for OrdTime {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for OrdTime {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0)
-    }
 }
 
 impl<'a> RunScorer<'a> {
