@@ -445,6 +445,13 @@ pub struct RbpfConfig {
     /// along any direction the map cannot see (a group on one straight street or motorway),
     /// and the whole group's estimate drifts along the road.
     pub roughening_mode: RougheningMode,
+    /// Where the lanes under a group's vehicles all run within 10 degrees of one direction
+    /// (a group on one road), the map weight cannot see the common offset along it; resampling
+    /// by weights blind to that direction still moves the set's mean along it at random, epoch
+    /// after epoch, and the group's estimate drifts along the road. With this on, the
+    /// resampled set is translated back along that direction (vehicles and biases together)
+    /// to the mean it had before (coopnav; paper: off).
+    pub resample_hold_mean: bool,
     /// Map initialisation: the group's epochs of the last `init_window_s` seconds (the current
     /// one included) feed the robust per-satellite residual mean and the map search of the
     /// common offset, so that one epoch's noise and multipath do not set the biases. 0 = the
@@ -483,6 +490,7 @@ impl Default for RbpfConfig {
             roughening_factor: 1.0,
             roughening_min_m: 0.01,
             roughening_mode: RougheningMode::Observed,
+            resample_hold_mean: true,
             init_window_s: 2.0,
             lock_window_s: 2.0,
             lock_max_rejected: 0.4,
@@ -673,6 +681,7 @@ impl EstimatorConfig {
             truth_sigma_n2_m2: 0.25,
             bias_correlation_s: 0.0,
             roughening_factor: 0.0,
+            resample_hold_mean: false,
             lock_window_s: 0.0,
             ..self.rbpf.clone()
         };

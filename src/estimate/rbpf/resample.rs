@@ -13,6 +13,7 @@ use super::super::ekf;
 use super::super::resample::{effective_sample_size, stream, systematic, Stream};
 use super::{Particle, Rbpf, VehWork};
 use crate::estimate::config::{RbpfConfig, Resample, RougheningMode};
+use crate::map::prob::SegmentSource;
 use nalgebra::Matrix2;
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -79,6 +80,9 @@ pub(super) struct Resampler {
     min_ess: Option<f64>,
     /// `None`: no roughening (the paper).
     roughening: Option<Box<dyn Roughening>>,
+    /// `rbpf.resample_hold_mean`: translate the resampled set by [`MeanShift::correction`]
+    /// where the map is blind along one direction.
+    hold_mean: bool,
 }
 
 impl Resampler {
@@ -99,6 +103,7 @@ impl Resampler {
                 Resample::Ess => Some(cfg.ess_threshold * cfg.particles as f64),
             },
             roughening,
+            hold_mean: cfg.resample_hold_mean,
         }
     }
 
@@ -126,6 +131,11 @@ impl Rbpf {
             .roughening
             .as_ref()
             .and_then(|r| r.observe(&common_offsets(&self.parts, nv), w));
+        let shift = if rs.hold_mean {
+            MeanShift::observe(&self.parts, nv, self.ctx.lanes.as_ref())
+        } else {
+            None
+        };
         let mut rng = self.resampling_stream();
         let idx = systematic(w, n, rng.random::<f64>());
         // Copy into the spare set, reusing its allocations, then swap.
@@ -138,12 +148,21 @@ impl Rbpf {
         }
         std::mem::swap(&mut self.parts, &mut self.spare);
         self.logw = vec![-(n as f64).ln(); n];
-        let Some(r) = self.models.resample.roughening.as_ref() else {
+        let rough = self.models.resample.roughening.as_ref();
+        if rough.is_none() && shift.is_none() {
             return;
-        };
-        let kernel = r.kernel(&self.parts, nv, before);
+        }
         let g = mean_gradients(self.sats.len(), work);
-        self.roughen(&kernel, &g);
+        if let Some(r) = rough {
+            let kernel = r.kernel(&self.parts, nv, before);
+            self.roughen(&kernel, &g);
+        }
+        if let Some(s) = shift {
+            let eta = s.correction(&self.parts, nv);
+            for p in self.parts.iter_mut() {
+                translate(p, eta, &g);
+            }
+        }
     }
 
     /// Moves each particle's vehicles by eta drawn from the kernel and its biases by -g eta.
@@ -158,19 +177,139 @@ impl Rbpf {
                 dirs[(0, 0)] * a[0] + dirs[(0, 1)] * a[1],
                 dirs[(1, 0)] * a[0] + dirs[(1, 1)] * a[1],
             ];
-            for v in p.veh.iter_mut().flatten() {
-                v.ekf.x[ekf::IX] += eta[0];
-                v.ekf.x[ekf::IY] += eta[1];
-            }
-            for j in 0..g.len() {
-                p.bias[j] -= g[j][0] * eta[0] + g[j][1] * eta[1];
-            }
+            translate(p, eta, g);
         }
     }
 }
 
+/// Moves a particle's vehicles by `eta` (m, east and north) and its biases by -g eta, which
+/// keeps its pseudo-range fit.
+pub(super) fn translate(p: &mut Particle, eta: [f64; 2], g: &[[f64; 2]]) {
+    for v in p.veh.iter_mut().flatten() {
+        v.ekf.x[ekf::IX] += eta[0];
+        v.ekf.x[ekf::IY] += eta[1];
+    }
+    for j in 0..g.len() {
+        p.bias[j] -= g[j][0] * eta[0] + g[j][1] * eta[1];
+    }
+}
+
+/// Within this angle (rad) of one another, the lane directions under a group's vehicles
+/// leave the direction along them blind to the map weight (a group on one road).
+const BLIND_SPREAD_RAD: f64 = 10.0 * std::f64::consts::PI / 180.0;
+
+/// A vehicle's lane direction is that of the nearest lane piece within this distance (m) of
+/// its mean position.
+const BLIND_LANE_RADIUS_M: f64 = 10.0;
+
+/// What [`MeanShift::correction`] needs of the set before resampling.
+struct MeanShift {
+    /// Per vehicle slot, the unweighted mean position (`None` where no particle holds it).
+    mean_before: Vec<Option<[f64; 2]>>,
+    /// The unit direction the map weight cannot see, if any.
+    blind: [f64; 2],
+}
+
+impl MeanShift {
+    /// `None` when the lanes under the group's vehicles see the common offset in every
+    /// direction.
+    fn observe(parts: &[Particle], nv: usize, lanes: &dyn SegmentSource) -> Option<MeanShift> {
+        let mean_before = vehicle_means(parts, nv, None);
+        let blind = blind_direction(&mean_before, lanes)?;
+        Some(MeanShift { mean_before, blind })
+    }
+
+    /// The translation along the blind direction that gives the resampled set `parts` the
+    /// mean common offset it had there before.
+    fn correction(&self, parts: &[Particle], nv: usize) -> [f64; 2] {
+        let after = vehicle_means(parts, nv, None);
+        let moved = mean_difference(&after, &self.mean_before);
+        let d = self.blind;
+        let s = moved[0] * d[0] + moved[1] * d[1];
+        [-s * d[0], -s * d[1]]
+    }
+}
+
+/// The direction along the lanes under the vehicles at `means` when those lanes are within
+/// [`BLIND_SPREAD_RAD`] of one direction: the eigenvector of the smaller eigenvalue of the sum
+/// of their normals' outer products, where that eigenvalue is at most sin^2 of the angle
+/// times the trace (one lane normal at an angle a to the others contributes sin^2 a).
+pub(super) fn blind_direction(
+    means: &[Option<[f64; 2]>],
+    lanes: &dyn SegmentSource,
+) -> Option<[f64; 2]> {
+    let segs = lanes.segments();
+    let mut near = Vec::new();
+    let mut m = Matrix2::zeros();
+    for xy in means.iter().flatten() {
+        lanes.segments_near(*xy, BLIND_LANE_RADIUS_M, &mut near);
+        let nearest = near
+            .iter()
+            .map(|&i| &segs[i as usize])
+            .map(|sg| (sg.distance_m(*xy), sg))
+            .filter(|(d, _)| *d <= BLIND_LANE_RADIUS_M)
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, sg)) = nearest {
+            let n = nalgebra::Vector2::new(-sg.u[1], sg.u[0]);
+            m += n * n.transpose();
+        }
+    }
+    let trace = m.trace();
+    if trace <= 0.0 {
+        return None;
+    }
+    let e = nalgebra::SymmetricEigen::new(m);
+    let i = if e.eigenvalues[0] <= e.eigenvalues[1] {
+        0
+    } else {
+        1
+    };
+    (e.eigenvalues[i] <= BLIND_SPREAD_RAD.sin().powi(2) * trace)
+        .then(|| [e.eigenvectors[(0, i)], e.eigenvectors[(1, i)]])
+}
+
+/// Per vehicle slot (of `nv`), the mean position over the particles that hold it, unweighted
+/// (`None`) or with normalised weights `w`.
+pub(super) fn vehicle_means(
+    parts: &[Particle],
+    nv: usize,
+    w: Option<&[f64]>,
+) -> Vec<Option<[f64; 2]>> {
+    let mut sum = vec![[0.0; 3]; nv];
+    for (k, p) in parts.iter().enumerate() {
+        let wk = w.map_or(1.0, |w| w[k]);
+        for (i, v) in p.veh.iter().enumerate() {
+            if let Some(vf) = v {
+                sum[i][0] += wk * vf.ekf.x[ekf::IX];
+                sum[i][1] += wk * vf.ekf.x[ekf::IY];
+                sum[i][2] += wk;
+            }
+        }
+    }
+    sum.iter()
+        .map(|s| (s[2] > 0.0).then(|| [s[0] / s[2], s[1] / s[2]]))
+        .collect()
+}
+
+/// The mean over the vehicle slots both hold of `a - b`.
+fn mean_difference(a: &[Option<[f64; 2]>], b: &[Option<[f64; 2]>]) -> [f64; 2] {
+    let (mut d, mut k) = ([0.0; 2], 0usize);
+    for (x, y) in a.iter().zip(b) {
+        if let (Some(x), Some(y)) = (x, y) {
+            d[0] += x[0] - y[0];
+            d[1] += x[1] - y[1];
+            k += 1;
+        }
+    }
+    if k > 0 {
+        [d[0] / k as f64, d[1] / k as f64]
+    } else {
+        d
+    }
+}
+
 /// Mean range gradient per satellite slot (of `ns`) over this epoch's vehicles.
-fn mean_gradients(ns: usize, work: &[VehWork]) -> Vec<[f64; 2]> {
+pub(super) fn mean_gradients(ns: usize, work: &[VehWork]) -> Vec<[f64; 2]> {
     let mut g = vec![[0.0; 2]; ns];
     let mut gc = vec![0usize; ns];
     for wk in work {

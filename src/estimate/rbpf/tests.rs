@@ -5,6 +5,8 @@ use super::resample::{common_offsets, offset_cov};
 use super::update::pseudorange_variance_m2;
 use super::*;
 use crate::estimate::config::{Resample, RougheningMode};
+use predict::Rng;
+use rand_distr::{Distribution, StandardNormal};
 #[test]
 fn underflowed_weights_reseed_the_group_and_say_so() {
     let (s, mut f) = synthetic_filter_with(2, 60, |_| {});
@@ -545,4 +547,105 @@ fn a_rising_satellite_is_seeded_from_the_predicted_states() {
     let want = acc / n as f64 + z * sz / (n as f64).sqrt();
     let got = *p.bias.last().unwrap();
     assert!((got - want).abs() < 1e-6, "{got} vs {want}");
+}
+
+#[test]
+fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
+    // On one east-west road, twenty resamplings by weights that see the common offset's
+    // north component only (its spread renewed before each): the
+    // set's mean east offset drifts by chance without the hold and stays put with it, while
+    // the north mean still follows the weights.
+    let drift = |hold: bool| {
+        let (s, mut f) = synthetic_filter_with(5, 40, |cfg| {
+            cfg.rbpf.resample = Resample::Always;
+            cfg.rbpf.roughening_factor = 0.0;
+            cfg.rbpf.resample_hold_mean = hold;
+        });
+        let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+        for e in &s.epochs[..30] {
+            f.step(e, &mut out).unwrap();
+        }
+        // From here on the map is the east-west road alone: every vehicle near a lane is on
+        // it, and the map cannot see an offset along it.
+        let mut ew = s.map.clone();
+        ew.lanes
+            .retain(|l| l.id.starts_with("eb") || l.id.starts_with("wb"));
+        let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+        f.ctx.lanes = Context::new(proj, &ew, s.ground_height_m).lanes;
+        let nv = f.vehs.len();
+        // Spread the east offsets (vehicles and biases together) so there is something to drift.
+        let work = f.make_work(&s.epochs[30], &[]);
+        let g = super::resample::mean_gradients(f.sats.len(), &work);
+        let mut r = <Rng as rand::SeedableRng>::seed_from_u64(99);
+        for p in f.parts.iter_mut() {
+            let east: f64 = StandardNormal.sample(&mut r);
+            super::resample::translate(p, [east, 0.0], &g);
+        }
+        let mean = |f: &Rbpf| {
+            let o = super::resample::vehicle_means(&f.parts, nv, None);
+            let k = o.iter().flatten().count() as f64;
+            let s = o
+                .iter()
+                .flatten()
+                .fold([0.0; 2], |a, m| [a[0] + m[0], a[1] + m[1]]);
+            [s[0] / k, s[1] / k]
+        };
+        let start = mean(&f);
+        let (mut east2, mut north) = (0.0, 0.0);
+        for i in 0..20 {
+            // Fresh north spread each time (a diffusion the weights then cut down again).
+            let mut r = <Rng as rand::SeedableRng>::seed_from_u64(100 + i);
+            for p in f.parts.iter_mut() {
+                let north: f64 = StandardNormal.sample(&mut r);
+                super::resample::translate(p, [0.0, north], &g);
+            }
+            let before = mean(&f);
+            let o = common_offsets(&f.parts, nv);
+            let w: Vec<f64> = o
+                .iter()
+                .map(|o| (-0.5 * (o[1] / 0.2).powi(2)).exp())
+                .collect();
+            let sum: f64 = w.iter().sum();
+            let w: Vec<f64> = w.iter().map(|x| x / sum).collect();
+            let expected_north: f64 = o.iter().zip(&w).map(|(o, w)| o[1] * w).sum();
+            f.resample(&w, &work);
+            f.epoch_index += 1;
+            let after = mean(&f);
+            east2 += (after[0] - before[0]).powi(2);
+            north += ((after[1] - before[1]) - expected_north).abs();
+        }
+        let end = mean(&f);
+        ((end[0] - start[0]).abs(), east2.sqrt(), north / 20.0)
+    };
+    let (free_end, free_steps, _) = drift(false);
+    let (held_end, held_steps, held_north) = drift(true);
+    assert!(free_steps > 0.1, "the free set drifts east: {free_steps} m");
+    assert!(
+        held_steps < free_steps / 3.0,
+        "{held_steps} vs {free_steps} m"
+    );
+    assert!(
+        held_end < 0.2 * free_end.max(0.05),
+        "{held_end} vs {free_end} m"
+    );
+    // North follows the weighted mean within a few cm per resampling.
+    assert!(held_north < 0.05, "{held_north} m");
+}
+
+#[test]
+fn the_map_is_blind_along_one_road_and_sees_a_crossing() {
+    let s = crate::testkit::synthetic::generate(&Default::default());
+    let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
+    let ctx = Context::new(proj, &s.map, s.ground_height_m);
+    let blind = |xy: &[[f64; 2]]| {
+        let means: Vec<Option<[f64; 2]>> = xy.iter().copied().map(Some).collect();
+        super::resample::blind_direction(&means, ctx.lanes.as_ref())
+    };
+    // Two vehicles on the east-west road, one off every lane (ignored).
+    let d = blind(&[[-200.0, -1.9], [150.0, 1.6], [300.0, 300.0]]).expect("blind along the road");
+    assert!(d[0].abs() > 0.999, "{d:?}");
+    // One more vehicle on the north-south road: the map sees every direction.
+    assert_eq!(blind(&[[-200.0, -1.9], [150.0, 1.6], [1.7, 120.0]]), None);
+    // No vehicle near a lane.
+    assert_eq!(blind(&[[300.0, 300.0]]), None);
 }
