@@ -737,16 +737,14 @@ mod suite {
         held_out("city", "city.fcd.xml.gz", CITY_M);
     }
 
-    /// Measured rbpf RMS on each held-out slice with the current defaults (the Doppler and the
-    /// common-bias anchor; m, 95 % consistency in brackets): multilane 3.68 (76 %), skewed 1.73
-    /// (67 %), motorway 5.27 (36 %: the first minute has few vehicles, all on one carriageway,
-    /// so the group's offset along the road is barely observed), city 1.48 (45 %). Before the
-    /// anchor they were 0.69, 2.56, 3.23 and 1.50: two slices worse (multilane, motorway),
-    /// reported as measured in the README; the defaults were chosen on the tuning set only.
-    const MULTILANE_M: f64 = 3.68;
-    const SKEWED_M: f64 = 1.73;
-    const MOTORWAY_M: f64 = 5.27;
-    const CITY_M: f64 = 1.48;
+    /// Measured rbpf RMS on each held-out slice with the current defaults (the Doppler, the
+    /// common-bias anchor and the mean held along a road the map cannot see; m, 95 %
+    /// consistency in brackets): multilane 0.99 (75 %), skewed 0.54 (75 %), motorway 1.58
+    /// (48 %: the first minute has few vehicles, all on one carriageway), city 1.45 (46 %).
+    const MULTILANE_M: f64 = 0.99;
+    const SKEWED_M: f64 = 0.54;
+    const MOTORWAY_M: f64 = 1.58;
+    const CITY_M: f64 = 1.45;
 }
 
 /// The emulator's Dopplers and the estimators' Doppler model agree with the trajectory on a
