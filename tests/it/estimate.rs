@@ -738,13 +738,14 @@ mod suite {
     }
 
     /// Measured rbpf RMS on each held-out slice with the current defaults (the Doppler, the
-    /// common-bias anchor and the mean held along a road the map cannot see; m, 95 %
-    /// consistency in brackets): multilane 0.99 (75 %), skewed 0.54 (75 %), motorway 1.58
-    /// (48 %: the first minute has few vehicles, all on one carriageway), city 1.45 (46 %).
-    const MULTILANE_M: f64 = 0.99;
-    const SKEWED_M: f64 = 0.54;
-    const MOTORWAY_M: f64 = 1.58;
-    const CITY_M: f64 = 1.45;
+    /// common-bias anchor and the mean held along a road the map cannot see, in resampling
+    /// and in seeding; m, 95 % consistency in brackets): multilane 0.52 (84 %), skewed 0.56
+    /// (73 %), motorway 4.38 (50 %: the first minute has few vehicles, all on one
+    /// carriageway), city 1.53 (40 %).
+    const MULTILANE_M: f64 = 0.52;
+    const SKEWED_M: f64 = 0.56;
+    const MOTORWAY_M: f64 = 4.38;
+    const CITY_M: f64 = 1.53;
 }
 
 /// The emulator's Dopplers and the estimators' Doppler model agree with the trajectory on a

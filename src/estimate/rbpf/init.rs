@@ -360,13 +360,35 @@ impl Rbpf {
         }
         let w = normalise_log_weights(&mut lw).unwrap_or_else(|| vec![1.0 / m as f64; m]);
         let idx = systematic(&w, n, rng.random::<f64>());
-        idx.iter()
+        let chosen: Vec<nalgebra::Vector2<f64>> = idx
+            .iter()
             .map(|&i| {
-                let e = cand[i]
-                    + nalgebra::Vector2::new(
-                        StandardNormal.sample(rng),
-                        StandardNormal.sample(rng),
-                    ) * INIT_JITTER_M;
+                cand[i]
+                    + nalgebra::Vector2::new(StandardNormal.sample(rng), StandardNormal.sample(rng))
+                        * INIT_JITTER_M
+            })
+            .collect();
+        // Along a direction the map cannot see (a group on one road), the map weight did
+        // not choose the offset: the set keeps the prior's mean there, zero, as resampling
+        // does later (`rbpf.resample_hold_mean`).
+        let at: Vec<Option<[f64; 2]>> = fixes.iter().map(|(_, f)| Some(f.xy)).collect();
+        let blind = if self.cfg.rbpf.resample_hold_mean {
+            super::resample::blind_direction(&at, self.ctx.lanes.as_ref())
+        } else {
+            None
+        };
+        let along = blind.map_or(0.0, |d| {
+            chosen
+                .iter()
+                .map(|e| e[0] * d[0] + e[1] * d[1])
+                .sum::<f64>()
+                / n.max(1) as f64
+        });
+        let d = blind.unwrap_or([0.0; 2]);
+        chosen
+            .iter()
+            .map(|&e| {
+                let e = e - nalgebra::Vector2::new(d[0], d[1]) * along;
                 (0..prior.prns.len())
                     .map(|j| prior.rbar[j] + prior.gbar[j][0] * e[0] + prior.gbar[j][1] * e[1])
                     .collect()
