@@ -38,7 +38,7 @@ struct Input {
     base: RoadMap,
     proj: coopnav::frames::NetProjection,
     epochs: Vec<GroupEpoch>,
-    truth_bias: BTreeMap<u8, f64>,
+    truth_bias: BTreeMap<coopnav::gnss::SatId, f64>,
     ground_height_m: f64,
 }
 
@@ -56,7 +56,7 @@ fn input() -> Input {
     let ctx = Context::new(proj.clone(), &base, ground_height_m);
     let approx = proj.net_to_geodetic([ctx.start_xy[0], ctx.start_xy[1], ground_height_m]);
     let epochs = group_epochs(&logs, &run.nav, &approx);
-    let truth_bias = truth_common_bias_at(&run.truth, &epochs[0].time);
+    let truth_bias = truth_common_bias_at(&run.truth, &epochs[0].time, coopnav::gnss::Systems::GPS);
     Input {
         base,
         proj,

@@ -57,7 +57,7 @@ fn data() -> (
             });
             bias.push(CommonBiasEstimate {
                 time,
-                prn,
+                sat: coopnav::gnss::SatId::gps(prn),
                 bias_m: prn as f64 + 0.1,
                 sigma_m: 0.2,
             });

@@ -34,6 +34,12 @@ pub struct BatchArgs {
     /// `--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<Shard>,
+    /// Satellite systems the estimators use: G (GPS), E (Galileo) or GE. Default: every
+    /// system that both the observation files and the navigation file carry (as `coopnav
+    /// spp`). With GE a vehicle's filter adds a Galileo-minus-GPS inter-system bias state;
+    /// with G a mixed log gives exactly the results of its GPS-only twin.
+    #[arg(long, value_parser = coopnav::gnss::Systems::parse)]
+    pub systems: Option<coopnav::gnss::Systems>,
     /// Estimator configuration (TOML).
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -68,6 +74,7 @@ pub fn run(args: BatchArgs) -> anyhow::Result<()> {
         config,
         outputs,
         force: args.force,
+        systems: args.systems,
     };
     let bar = progress_bar(
         args.quiet,

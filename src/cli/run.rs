@@ -23,6 +23,12 @@ pub struct RunArgs {
     /// Estimator configuration (TOML; `coopnav config --print` shows the defaults).
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Satellite systems the estimators use: G (GPS), E (Galileo) or GE. Default: every
+    /// system that both the observation files and the navigation file carry (as `coopnav
+    /// spp`). With GE a vehicle's filter adds a Galileo-minus-GPS inter-system bias state;
+    /// with G a mixed log gives exactly the results of its GPS-only twin.
+    #[arg(long, value_parser = coopnav::gnss::Systems::parse)]
+    pub systems: Option<coopnav::gnss::Systems>,
     /// Results directory (created). One with contents is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
@@ -59,7 +65,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         .map(super::emulate::parse_origin)
         .transpose()?;
     let map = MapInput::load(&args.net, origin)?;
-    let logs = RunLogs::load(&args.logs).context("--logs")?;
+    let mut logs = RunLogs::load(&args.logs).context("--logs")?;
+    logs.select_systems(args.systems).context("--systems")?;
     let nav_path = ["nav.rnx", "nav.rnx.gz"]
         .iter()
         .map(|n| args.logs.join(n))

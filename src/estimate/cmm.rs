@@ -24,6 +24,7 @@ use super::{
     VehicleEstimate,
 };
 use crate::frames::GpsTime;
+use crate::gnss::{SatId, System};
 use crate::map::prob::SegmentSource;
 use nalgebra::{Matrix2, Matrix4, Vector2, Vector4};
 use rand_distr::{Distribution, StandardNormal};
@@ -241,7 +242,7 @@ impl Estimator for StaticCmm {
         };
         let ess = 1.0 / corr.particles.iter().map(|(_, w)| w * w).sum::<f64>();
         // Common biases: mean residual per satellite at the corrected positions.
-        let mut per_sat: BTreeMap<u8, Vec<f64>> = BTreeMap::new();
+        let mut per_sat: BTreeMap<SatId, Vec<f64>> = BTreeMap::new();
         // The estimates pushed, for their diagnostics once the common biases are known.
         let mut emitted = Vec::new();
         for (((ve, f), pr), v) in fixes.iter().zip(&priors).zip(&vels) {
@@ -250,15 +251,38 @@ impl Estimator for StaticCmm {
             let p = g.ecef(xy[0], xy[1]);
             // The satellites fault detection left out of the fix stay out.
             let used: Vec<usize> = (0..g.sats.len())
-                .filter(|&k| !f.excluded_prns.contains(&g.sats[k].prn))
+                .filter(|&k| !f.excluded_prns.contains(&g.sats[k].sat))
                 .collect();
             let res: Vec<f64> = used
                 .iter()
                 .map(|&k| g.sats[k].rho_m - g.range_and_grad(k, &p).0)
                 .collect();
-            let clock = res.iter().sum::<f64>() / res.len().max(1) as f64;
+            // One clock per system: the mean residual of its satellites (a Galileo
+            // satellite's is the receiver clock plus its inter-system bias).
+            let clock_of = |system: System| {
+                let (sum, n) = (used.iter().zip(&res))
+                    .filter(|(&k, _)| g.sats[k].sat.system == system)
+                    .fold((0.0, 0usize), |(s, n), (_, r)| (s + r, n + 1));
+                sum / n.max(1) as f64
+            };
+            let clocks = System::ALL.map(clock_of);
+            // The vehicle's clock is GPS's where it has GPS satellites, and its
+            // inter-system bias Galileo's minus GPS's (0 with one system).
+            let has_gps = used.iter().any(|&k| g.sats[k].sat.system == System::Gps);
+            let has_gal = used
+                .iter()
+                .any(|&k| g.sats[k].sat.system == System::Galileo);
+            let (clock, isb_m) = match (has_gps, has_gal) {
+                (true, true) => (clocks[0], clocks[1] - clocks[0]),
+                (true, false) => (clocks[0], 0.0),
+                (false, _) => (clocks[1], 0.0),
+            };
             for (&k, r) in used.iter().zip(&res) {
-                per_sat.entry(g.sats[k].prn).or_default().push(r - clock);
+                let s = g.sats[k].sat.system;
+                per_sat
+                    .entry(g.sats[k].sat)
+                    .or_default()
+                    .push(r - clocks[s as usize]);
             }
             // The vehicle's own error (P_i) and the common correction's.
             let c = pr.cov + corr.cov;
@@ -282,11 +306,11 @@ impl Estimator for StaticCmm {
             if finite_estimate(&e) {
                 sink.vehicle(&e);
                 if sink.wants_diagnostics() {
-                    emitted.push((*ve, e));
+                    emitted.push((*ve, e, isb_m));
                 }
             }
         }
-        let mut bias_m: BTreeMap<u8, f64> = BTreeMap::new();
+        let mut bias_m: BTreeMap<SatId, f64> = BTreeMap::new();
         for (prn, v) in per_sat {
             let n = v.len() as f64;
             let m = v.iter().sum::<f64>() / n;
@@ -298,19 +322,26 @@ impl Estimator for StaticCmm {
             bias_m.insert(prn, m);
             sink.common_bias(&CommonBiasEstimate {
                 time: epoch.time,
-                prn,
+                sat: prn,
                 bias_m: m,
                 sigma_m: sd,
             });
         }
-        for (ve, e) in emitted {
+        for (ve, e, isb_m) in emitted {
             let out = &e.diag.excluded_prns;
             sink.diagnostics(super::diagnostics::diagnose(
                 &self.ctx.proj,
                 ve,
                 &e,
                 mask_rad(&self.cfg),
-                &|prn| bias_m.get(&prn).copied().unwrap_or(0.0),
+                &|sat| {
+                    let isb = if sat.system == System::Galileo {
+                        isb_m
+                    } else {
+                        0.0
+                    };
+                    bias_m.get(&sat).copied().unwrap_or(0.0) + isb
+                },
                 &|prn| f64::from(u8::from(!out.contains(&prn))),
             ));
         }

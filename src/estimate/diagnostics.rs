@@ -31,6 +31,7 @@ use super::VehicleEstimate;
 use crate::frames::{ecef_to_geodetic, GpsTime, NetProjection};
 use crate::gnss::observation::{az_el_rad, enu_rows};
 pub use crate::gnss::spp::Dop;
+use crate::gnss::SatId;
 use serde::{Deserialize, Serialize};
 
 /// What became of one satellite's pseudo-range at one epoch.
@@ -59,8 +60,8 @@ impl SatStatus {
 /// One satellite as one vehicle's estimate saw it at one epoch.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SatDiagnostics {
-    /// Satellite PRN (GPS: the estimators are GPS-only).
-    pub prn: u8,
+    /// The satellite.
+    pub sat: SatId,
     /// Azimuth at the estimate (deg, clockwise from north, in [0, 360)).
     pub azimuth_deg: f64,
     /// Elevation at the estimate (deg).
@@ -109,8 +110,8 @@ pub fn diagnose(
     ve: &VehicleEpoch,
     est: &VehicleEstimate,
     elevation_mask_rad: f64,
-    common_m: &dyn Fn(u8) -> f64,
-    used_share: &dyn Fn(u8) -> f64,
+    common_m: &dyn Fn(SatId) -> f64,
+    used_share: &dyn Fn(SatId) -> f64,
 ) -> EpochDiagnostics {
     let p = proj.net_to_ecef(est.pos_m);
     let enu = enu_rows(&ecef_to_geodetic(&p));
@@ -122,11 +123,11 @@ pub fn diagnose(
             continue;
         }
         let (az, el) = az_el_rad(&enu, &(m.sat_pos_ecef_m - p).normalize());
-        let residual_m = rho - m.range_m(&p) - est.clock_bias_m - common_m(m.prn);
+        let residual_m = rho - m.range_m(&p) - est.clock_bias_m - common_m(m.sat);
         let (share, status) = if m.elevation_rad < elevation_mask_rad {
             (0.0, SatStatus::Masked)
         } else {
-            let s = used_share(m.prn).clamp(0.0, 1.0);
+            let s = used_share(m.sat).clamp(0.0, 1.0);
             let st = if s >= 0.5 {
                 SatStatus::Used
             } else {
@@ -138,7 +139,7 @@ pub fn diagnose(
             used_az_el.push((az, el));
         }
         sats.push(SatDiagnostics {
-            prn: m.prn,
+            sat: m.sat,
             azimuth_deg: az.to_degrees().rem_euclid(360.0),
             elevation_deg: el.to_degrees(),
             snr_dbhz: m.snr_dbhz,
@@ -147,7 +148,7 @@ pub fn diagnose(
             status,
         });
     }
-    sats.sort_by_key(|s| s.prn);
+    sats.sort_by_key(|s| s.sat);
     let dop = (used_az_el.len() >= 4)
         .then(|| Dop::from_az_el(used_az_el))
         .flatten()
@@ -199,12 +200,12 @@ mod tests {
             ..Default::default()
         });
         let victim = s.epochs[0].vehicles[0].id.clone();
-        let prn = s.epochs[0].vehicles[0].meas[3].prn;
+        let prn = s.epochs[0].vehicles[0].meas[3].sat;
         for e in &mut s.epochs {
             for v in &mut e.vehicles {
                 if v.id == victim {
                     for m in &mut v.meas {
-                        if m.prn == prn {
+                        if m.sat == prn {
                             m.pseudorange_m += 1000.0;
                         }
                     }
@@ -220,8 +221,8 @@ mod tests {
             assert_eq!(diag.len(), est.len(), "{method}");
             let (mut checked, mut others, mut others_used) = (0, 0, 0);
             for d in diag.iter().filter(|d| d.vehicle == victim).skip(10) {
-                let bad = d.sats.iter().find(|x| x.prn == prn).unwrap();
-                let rest = d.sats.iter().filter(|x| x.prn != prn);
+                let bad = d.sats.iter().find(|x| x.sat == prn).unwrap();
+                let rest = d.sats.iter().filter(|x| x.sat != prn);
                 if method == "ekf" {
                     assert_eq!(bad.status, SatStatus::Used, "{method}");
                     continue;

@@ -7,6 +7,12 @@
 //! acceleration variances sigma_ax^2 along and sigma_ay^2 across the heading, rotated into the
 //! vehicle's direction of travel. Measurement rows h = [dZ/dx, 0, dZ/dy, 0, 1, 0] (the clock
 //! column is 1, not the text's 0). Updates use the Joseph form.
+//!
+//! GPS + Galileo (coopnav): a vehicle whose filter uses Galileo pseudo-ranges carries a seventh
+//! state, the inter-system bias (ISB, Galileo's receiver clock minus GPS's, m; [`Isb`]). A GPS
+//! row has 0 in its column, a Galileo row 1. It is stored beside the six states (its mean,
+//! variance and covariance with them) and is absent (`None`) until the first Galileo row:
+//! a GPS-only filter computes exactly the six-state numbers, with no 7 x 7 arithmetic.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
 use super::config::PAPER_DT_S;
@@ -30,6 +36,32 @@ pub const IB: usize = 4;
 /// Index of the clock drift.
 pub const ID: usize = 5;
 
+/// Index of the inter-system bias in the seven-state form of a filter that has one.
+pub const IISB: usize = 6;
+
+/// Prior standard deviation of a vehicle's inter-system bias where nothing else gives one (its
+/// first Galileo satellite arrives after a GPS-only fix) (m): 100 m (333 ns) is no information
+/// next to metre pseudo-ranges, and covers the ISBs of receivers and GGTO (tens of ns).
+pub const ISB_PRIOR_SIGMA_M: f64 = 100.0;
+
+/// Random walk of the inter-system bias: the variance it gains per second (m^2/s). A receiver's
+/// ISB is a hardware delay that drifts with temperature by tenths of a nanosecond over hours;
+/// 1e-4 m^2/s (0.6 m over an hour) lets the filter follow that and keeps its variance from
+/// collapsing to nothing.
+pub const ISB_RANDOM_WALK_M2_PER_S: f64 = 1e-4;
+
+/// The inter-system bias of a filter ([`IISB`] of the seven-state form): mean, covariance with
+/// the six states, variance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Isb {
+    /// Mean (m).
+    pub m: f64,
+    /// Covariance with the six states, in state order (m^2, m^2/s).
+    pub cross: State,
+    /// Variance (m^2).
+    pub var: f64,
+}
+
 /// A Gaussian over the state.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ekf {
@@ -37,6 +69,62 @@ pub struct Ekf {
     pub x: State,
     /// Covariance.
     pub p: Cov,
+    /// The inter-system bias, for a filter that has used Galileo (module doc).
+    pub isb: Option<Isb>,
+}
+
+/// The seven-state mean.
+type State7 = SVector<f64, 7>;
+/// Its covariance.
+type Cov7 = SMatrix<f64, 7, 7>;
+
+impl Ekf {
+    /// A six-state filter (no inter-system bias).
+    pub fn new(x: State, p: Cov) -> Ekf {
+        Ekf { x, p, isb: None }
+    }
+
+    /// The inter-system bias's mean (m), 0 without one.
+    pub fn isb_m(&self) -> f64 {
+        self.isb.map_or(0.0, |i| i.m)
+    }
+
+    /// Gives the filter an inter-system bias of mean `m` and variance `var_m2`, independent of
+    /// the other states, if it has none.
+    pub fn ensure_isb(&mut self, m: f64, var_m2: f64) {
+        if self.isb.is_none() {
+            self.isb = Some(Isb {
+                m,
+                cross: State::zeros(),
+                var: var_m2,
+            });
+        }
+    }
+
+    fn full(&self, i: &Isb) -> (State7, Cov7) {
+        let mut x = State7::zeros();
+        let mut p = Cov7::zeros();
+        x.fixed_rows_mut::<6>(0).copy_from(&self.x);
+        x[IISB] = i.m;
+        p.fixed_view_mut::<6, 6>(0, 0).copy_from(&self.p);
+        p.fixed_view_mut::<6, 1>(0, IISB).copy_from(&i.cross);
+        p.fixed_view_mut::<1, 6>(IISB, 0)
+            .copy_from(&i.cross.transpose());
+        p[(IISB, IISB)] = i.var;
+        (x, p)
+    }
+
+    fn from_full(x: &State7, p: &Cov7) -> Ekf {
+        Ekf {
+            x: x.fixed_rows::<6>(0).into_owned(),
+            p: p.fixed_view::<6, 6>(0, 0).into_owned(),
+            isb: Some(Isb {
+                m: x[IISB],
+                cross: p.fixed_view::<6, 1>(0, IISB).into_owned(),
+                var: p[(IISB, IISB)],
+            }),
+        }
+    }
 }
 
 /// Process-noise parameters (paper Table 1 symbols).
@@ -122,7 +210,29 @@ pub fn predict(s: &Ekf, q: &ProcessNoise, dt_s: f64) -> Ekf {
         }
     }
     p += process_noise(q, s.x[IVX], s.x[IVY], dt_s);
-    Ekf { x, p }
+    // The ISB is a random walk: its covariance with the states is A c.
+    let isb = s.isb.map(|mut i| {
+        for k in [IX, IY, IB] {
+            i.cross[k] += dt_s * i.cross[k + 1];
+        }
+        i.var += ISB_RANDOM_WALK_M2_PER_S * dt_s;
+        i
+    });
+    Ekf { x, p, isb }
+}
+
+/// [`innovation_variance`] of a row with `isb` (0 or 1) in the inter-system bias's column: a
+/// Galileo row of a filter with an ISB adds its variance and covariances.
+#[inline]
+pub fn innovation_variance_isb(s: &Ekf, gx: f64, gy: f64, isb: f64, r_m2: f64) -> f64 {
+    let v = innovation_variance(&s.p, gx, gy, r_m2);
+    match s.isb {
+        Some(i) if isb != 0.0 => {
+            let c = gx * i.cross[IX] + gy * i.cross[IY] + i.cross[IB];
+            v + isb * (2.0 * c + isb * i.var)
+        }
+        _ => v,
+    }
 }
 
 /// Variance of the predicted pseudo-range with row h = [gx, 0, gy, 0, 1, 0] plus `r_m2`:
@@ -151,6 +261,9 @@ pub struct ScalarObs {
     pub nu_m: f64,
     /// Noise variance (m^2).
     pub r_m2: f64,
+    /// The row's inter-system-bias column: 1 for a Galileo pseudo-range, 0 for GPS. A row
+    /// with 1 needs a filter with an ISB ([`Ekf::ensure_isb`]); without one it is taken as 0.
+    pub isb: f64,
 }
 
 /// Scalar update in the Joseph form P' = (I - k h) P (I - k h)^T + k r k^T (paper eq. 12-14
@@ -163,19 +276,60 @@ pub struct ScalarObs {
 /// negative one (a cold receiver clock of 1e8 m sd beside 1 m positions).
 #[inline]
 pub fn scalar_update_joseph(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64) -> f64 {
-    let ph: SVector<f64, 6> = s.p.column(IX) * gx + s.p.column(IY) * gy + s.p.column(IB);
-    let sv = gx * ph[IX] + gy * ph[IY] + ph[IB] + r_m2;
+    if s.isb.is_some() {
+        return seven_states(s, |x, p| joseph(x, p, gx, gy, 0.0, nu_m, r_m2));
+    }
+    joseph(&mut s.x, &mut s.p, gx, gy, 0.0, nu_m, r_m2)
+}
+
+/// `f` on the seven-state form of a filter with an ISB, written back. Kept out of line, so
+/// that the six-state path (every GPS-only filter) is compiled as it was without the ISB.
+#[inline(never)]
+fn seven_states<T>(s: &mut Ekf, f: impl FnOnce(&mut State7, &mut Cov7) -> T) -> T {
+    let i = s.isb.expect("called with an ISB");
+    let (mut x, mut p) = s.full(&i);
+    let out = f(&mut x, &mut p);
+    *s = Ekf::from_full(&x, &p);
+    out
+}
+
+/// [`scalar_update_joseph`] on an `N`-state mean and covariance (6, or 7 with the ISB), with
+/// `isb` in the row's [`IISB`] column (used only when `N` > 6). For `N` = 6 these are the
+/// six-state filter's operations, in its order.
+#[inline]
+fn joseph<const N: usize>(
+    x: &mut SVector<f64, N>,
+    p: &mut SMatrix<f64, N, N>,
+    gx: f64,
+    gy: f64,
+    isb: f64,
+    nu_m: f64,
+    r_m2: f64,
+) -> f64 {
+    let with_isb = N > IISB && isb != 0.0;
+    let mut ph: SVector<f64, N> = p.column(IX) * gx + p.column(IY) * gy + p.column(IB);
+    if with_isb {
+        ph += p.column(IISB) * isb;
+    }
+    let mut hph = gx * ph[IX] + gy * ph[IY] + ph[IB];
+    if with_isb {
+        hph += isb * ph[IISB];
+    }
+    let sv = hph + r_m2;
     let k = ph / sv;
-    s.x += k * nu_m;
+    *x += k * nu_m;
     // M = (I - k h) P, then M (I - k h)^T = M - (M h^T) k^T.
-    let m = s.p - k * ph.transpose();
-    let mh: SVector<f64, 6> = m.column(IX) * gx + m.column(IY) * gy + m.column(IB);
+    let m = *p - k * ph.transpose();
+    let mut mh: SVector<f64, N> = m.column(IX) * gx + m.column(IY) * gy + m.column(IB);
+    if with_isb {
+        mh += m.column(IISB) * isb;
+    }
     let n = m - mh * k.transpose();
-    for j in 0..6 {
-        for i in j..6 {
+    for j in 0..N {
+        for i in j..N {
             let v = 0.5 * (n[(i, j)] + n[(j, i)]) + r_m2 * k[i] * k[j];
-            s.p[(i, j)] = v;
-            s.p[(j, i)] = v;
+            p[(i, j)] = v;
+            p[(j, i)] = v;
         }
     }
     sv
@@ -185,18 +339,36 @@ pub fn scalar_update_joseph(s: &mut Ekf, gx: f64, gy: f64, nu_m: f64, r_m2: f64)
 /// [`scalar_update_joseph`]s, each innovation moved to the running state (nu - h (x - x0)):
 /// the same posterior as the batch form for diagonal noise. `each(S, nu)` receives every
 /// update's innovation variance and innovation, in order (the RBPF's exact weight).
+///
+/// A filter with an ISB is updated in its seven-state form (assembled once for all rows).
 #[inline]
 pub fn sequential_update(
     s: &mut Ekf,
     obs: impl IntoIterator<Item = ScalarObs>,
+    each: impl FnMut(f64, f64),
+) {
+    if s.isb.is_some() {
+        return seven_states(s, |x, p| sequential(x, p, obs, each));
+    }
+    sequential(&mut s.x, &mut s.p, obs, each)
+}
+
+#[inline]
+fn sequential<const N: usize>(
+    xs: &mut SVector<f64, N>,
+    p: &mut SMatrix<f64, N, N>,
+    obs: impl IntoIterator<Item = ScalarObs>,
     mut each: impl FnMut(f64, f64),
 ) {
-    let x0 = s.x;
+    let x0 = *xs;
     for o in obs {
-        let x = &s.x;
-        let lin = o.gx * (x[IX] - x0[IX]) + o.gy * (x[IY] - x0[IY]) + (x[IB] - x0[IB]);
+        let x = &*xs;
+        let mut lin = o.gx * (x[IX] - x0[IX]) + o.gy * (x[IY] - x0[IY]) + (x[IB] - x0[IB]);
+        if N > IISB && o.isb != 0.0 {
+            lin += o.isb * (x[IISB] - x0[IISB]);
+        }
         let nu = o.nu_m - lin;
-        let sv = scalar_update_joseph(s, o.gx, o.gy, nu, o.r_m2);
+        let sv = joseph(xs, p, o.gx, o.gy, o.isb, nu, o.r_m2);
         each(sv, nu);
     }
 }
@@ -205,12 +377,24 @@ pub fn sequential_update(
 /// noise `r_m2`, through [`sequential_update`]. Returns false (state unchanged) if an
 /// innovation variance is not positive and finite.
 pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64)], nu: &[f64], r_m2: f64) -> bool {
+    let rows: Vec<(f64, f64, f64)> = rows.iter().map(|&(gx, gy)| (gx, gy, 0.0)).collect();
+    batch_update_isb(s, &rows, nu, r_m2)
+}
+
+/// [`batch_update`] with rows (gx, gy, ISB column: 1 for Galileo, 0 for GPS).
+pub fn batch_update_isb(s: &mut Ekf, rows: &[(f64, f64, f64)], nu: &[f64], r_m2: f64) -> bool {
     let mut next = *s;
     let mut ok = true;
     let obs = rows
         .iter()
         .zip(nu)
-        .map(|(&(gx, gy), &nu_m)| ScalarObs { gx, gy, nu_m, r_m2 });
+        .map(|(&(gx, gy, isb), &nu_m)| ScalarObs {
+            gx,
+            gy,
+            nu_m,
+            r_m2,
+            isb,
+        });
     sequential_update(&mut next, obs, |sv, _| ok &= sv.is_finite() && sv > 0.0);
     if ok {
         *s = next;
@@ -227,23 +411,49 @@ pub fn velocity_update(
     z: &nalgebra::Vector3<f64>,
     r: &nalgebra::Matrix3<f64>,
 ) -> Option<f64> {
+    if s.isb.is_some() {
+        return velocity_update_isb(s, z, r);
+    }
+    velocity(&mut s.x, &mut s.p, z, r)
+}
+
+#[cold]
+#[inline(never)]
+fn velocity_update_isb(
+    s: &mut Ekf,
+    z: &nalgebra::Vector3<f64>,
+    r: &nalgebra::Matrix3<f64>,
+) -> Option<f64> {
+    let mut next = *s;
+    let d2 = seven_states(&mut next, |x, p| velocity_isb(x, p, z, r))?;
+    *s = next;
+    Some(d2)
+}
+
+#[inline(always)]
+fn velocity(
+    xs: &mut State,
+    p: &mut Cov,
+    z: &nalgebra::Vector3<f64>,
+    r: &nalgebra::Matrix3<f64>,
+) -> Option<f64> {
     const IDX: [usize; 3] = [IVX, IVY, ID];
     let mut ph = SMatrix::<f64, 6, 3>::zeros();
     for (c, &j) in IDX.iter().enumerate() {
-        ph.set_column(c, &s.p.column(j));
+        ph.set_column(c, &p.column(j));
     }
     let mut sm = *r;
     let mut nu = *z;
     for (a, &i) in IDX.iter().enumerate() {
-        nu[a] -= s.x[i];
+        nu[a] -= xs[i];
         for (b, &j) in IDX.iter().enumerate() {
-            sm[(a, b)] += s.p[(i, j)];
+            sm[(a, b)] += p[(i, j)];
         }
     }
     let chol = sm.cholesky()?;
     let k = ph * chol.inverse();
     let d2 = nu.dot(&chol.solve(&nu));
-    s.x += k * nu;
+    *xs += k * nu;
     // (I - K H) P (I - K H)^T + K R K^T.
     let mut ikh = Cov::identity();
     for (c, &j) in IDX.iter().enumerate() {
@@ -251,8 +461,49 @@ pub fn velocity_update(
             ikh[(i, j)] -= k[(i, c)];
         }
     }
-    let n = ikh * s.p * ikh.transpose() + k * r * k.transpose();
-    s.p = 0.5 * (n + n.transpose());
+    let n = ikh * *p * ikh.transpose() + k * r * k.transpose();
+    *p = 0.5 * (n + n.transpose());
+    Some(d2)
+}
+
+/// The velocity update of the seven-state form: [`velocity`]'s equations with the innovation
+/// covariance inverted in closed form (positive definiteness checked by its leading minors),
+/// so that the six-state path keeps its Cholesky factorisation inlined.
+fn velocity_isb(
+    xs: &mut State7,
+    p: &mut Cov7,
+    z: &nalgebra::Vector3<f64>,
+    r: &nalgebra::Matrix3<f64>,
+) -> Option<f64> {
+    const IDX: [usize; 3] = [IVX, IVY, ID];
+    let mut ph = SMatrix::<f64, 7, 3>::zeros();
+    for (c, &j) in IDX.iter().enumerate() {
+        ph.set_column(c, &p.column(j));
+    }
+    let mut sm = *r;
+    let mut nu = *z;
+    for (a, &i) in IDX.iter().enumerate() {
+        nu[a] -= xs[i];
+        for (b, &j) in IDX.iter().enumerate() {
+            sm[(a, b)] += p[(i, j)];
+        }
+    }
+    let minor2 = sm[(0, 0)] * sm[(1, 1)] - sm[(0, 1)] * sm[(1, 0)];
+    if !(sm[(0, 0)] > 0.0 && minor2 > 0.0 && sm.determinant() > 0.0) {
+        return None;
+    }
+    let sinv = sm.try_inverse()?;
+    let k = ph * sinv;
+    let d2 = nu.dot(&(sinv * nu));
+    *xs += k * nu;
+    let mut ikh = Cov7::identity();
+    for (c, &j) in IDX.iter().enumerate() {
+        for i in 0..7 {
+            ikh[(i, j)] -= k[(i, c)];
+        }
+    }
+    let n = ikh * *p * ikh.transpose() + k * r * k.transpose();
+    *p = 0.5 * (n + n.transpose());
     Some(d2)
 }
 
@@ -275,6 +526,7 @@ mod tests {
         let s = Ekf {
             x: State::from_column_slice(&[1.0, 2.0, 3.0, -1.0, 10.0, 0.5]),
             p: Cov::identity(),
+            isb: None,
         };
         let dt = 0.1;
         // Heading along +x (vx = 2, vy = -1 is not axis aligned: use vy = 0 for the hand case).
@@ -304,6 +556,7 @@ mod tests {
         let s0 = Ekf {
             x: State::from_column_slice(&[0.0, 3.0, 0.0, 4.0, 0.0, 0.0]),
             p: Cov::zeros(),
+            isb: None,
         };
         let mut fine = s0;
         for _ in 0..10 {
@@ -337,6 +590,7 @@ mod tests {
         let s0 = Ekf {
             x: State::zeros(),
             p: Cov::zeros(),
+            isb: None,
         };
         let mut fine = s0;
         for _ in 0..10 {
@@ -361,6 +615,7 @@ mod tests {
         let mut s = Ekf {
             x: State::zeros(),
             p,
+            isb: None,
         };
         let sv = scalar_update_joseph(&mut s, 0.0, 0.0, 2.0, 1.0);
         assert!((sv - 5.0).abs() < 1e-9);
@@ -385,6 +640,7 @@ mod tests {
         Ekf {
             x: s.x + State::from_column_slice(dx.as_slice()),
             p: Cov::from_column_slice(pn.as_slice()),
+            isb: None,
         }
     }
 
@@ -396,6 +652,7 @@ mod tests {
         let s0 = Ekf {
             x: State::zeros(),
             p,
+            isb: None,
         };
         let rows = [(0.3, -0.8), (-0.7, 0.1), (0.2, 0.6), (0.9, 0.3)];
         let nu = [1.0, -0.5, 0.25, 2.0];
@@ -417,6 +674,7 @@ mod tests {
         let s0 = Ekf {
             x: State::zeros(),
             p,
+            isb: None,
         };
         let rows = [(0.6, -0.5), (-0.7, 0.2), (0.1, 0.8), (0.5, 0.5)];
         let nu = [0.0; 4];
@@ -450,6 +708,7 @@ mod tests {
         let mut s = Ekf {
             x: State::from_column_slice(&[1.0, 10.0, -2.0, 3.0, 50.0, 0.4]),
             p: Cov::identity() * 0.5,
+            isb: None,
         };
         s.p[(IX, IVX)] = 0.2;
         s.p[(IVX, IX)] = 0.2;

@@ -9,14 +9,14 @@
 use super::input::{Measurement, VehicleEpoch};
 use super::EstimateError;
 use crate::frames::NetProjection;
-use crate::gnss::{observation, C_MPS, OMEGA_E_DOT_RAD_S};
-use nalgebra::{Matrix3, Matrix3x2, Vector3};
+use crate::gnss::{observation, SatId, System, C_MPS, OMEGA_E_DOT_RAD_S};
+use nalgebra::{Matrix3, Matrix3x2, SMatrix, SVector, Vector3};
 
 /// One satellite as one vehicle sees it at one epoch.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SatGeom {
-    /// PRN.
-    pub prn: u8,
+    /// The satellite.
+    pub sat: SatId,
     /// Satellite position (ECEF of the transmission time) (m).
     pub sat_m: Vector3<f64>,
     /// Corrected pseudo-range (m): range + receiver clock + C^j + noise.
@@ -26,6 +26,15 @@ pub struct SatGeom {
     /// Pseudo-range rate from the Doppler (m/s): range rate + receiver clock drift + noise
     /// ([`Measurement::range_rate_mps`]).
     pub rate_mps: Option<f64>,
+}
+
+impl SatGeom {
+    /// The coefficient of the receiver's inter-system bias (Galileo minus GPS) in this
+    /// pseudo-range: 1 for Galileo, 0 for GPS.
+    #[inline]
+    pub fn isb_column(&self) -> f64 {
+        f64::from(u8::from(self.sat.system == System::Galileo))
+    }
 }
 
 /// A vehicle's linearised measurement model at one epoch.
@@ -41,6 +50,16 @@ pub struct VehicleGeometry {
     pub jac: Matrix3x2<f64>,
     /// The satellites used.
     pub sats: Vec<SatGeom>,
+}
+
+/// Whether satellites of both GPS and Galileo are among `sats`: a fix then has a fourth
+/// unknown, the inter-system bias.
+pub fn both_systems(sats: &[SatGeom]) -> bool {
+    let gal = sats
+        .iter()
+        .filter(|s| s.sat.system == System::Galileo)
+        .count();
+    gal > 0 && gal < sats.len()
 }
 
 impl VehicleGeometry {
@@ -61,7 +80,7 @@ impl VehicleGeometry {
                 m.corrected_m().is_finite() && m.sat_pos_ecef_m.iter().all(|v| v.is_finite())
             })
             .map(|m: &Measurement| SatGeom {
-                prn: m.prn,
+                sat: m.sat,
                 sat_m: m.sat_pos_ecef_m,
                 rho_m: m.corrected_m(),
                 sat_vel_mps: m.sat_vel_ecef_mps,
@@ -105,6 +124,9 @@ pub struct Fix {
     pub clock_m: f64,
     /// Covariance of (x, y, clock) for unit pseudo-range variance: (H^T H)^-1.
     pub cofactor: Matrix3<f64>,
+    /// The receiver's inter-system bias (Galileo minus GPS), a fourth unknown of a fix with
+    /// satellites of both systems; `None` with one system.
+    pub isb: Option<FixIsb>,
     /// Post-fit residuals per satellite (m), in the order of the geometry's satellites.
     pub residuals_m: Vec<f64>,
     /// The geometry at the fix.
@@ -113,12 +135,23 @@ pub struct Fix {
     /// in the order excluded; empty for a plain fix. `geom` and `residuals_m` still hold every
     /// satellite above the mask (an excluded one with its large residual), as the filters
     /// seeded from the fix expect.
-    pub excluded_prns: Vec<u8>,
+    pub excluded_prns: Vec<SatId>,
+}
+
+/// The inter-system bias of a [`Fix`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FixIsb {
+    /// Estimate (m).
+    pub m: f64,
+    /// Its covariances with (x, y, clock) and its variance, for unit pseudo-range variance:
+    /// the last row of (H^T H)^-1.
+    pub cofactor: [f64; 4],
 }
 
 /// The geometry of `ve` at net point `xy` (height from `height`, satellites above the mask)
-/// and the residual of each of its satellites for receiver clock `clock_m`, `common_m(prn)`
-/// subtracted first.
+/// and the residual of each of its satellites for receiver clock `clock_m` (plus `isb_m` for
+/// Galileo), `common_m(sat)` subtracted first.
+#[allow(clippy::too_many_arguments)]
 pub fn geometry_at(
     proj: &NetProjection,
     ve: &VehicleEpoch,
@@ -126,13 +159,18 @@ pub fn geometry_at(
     height: &dyn Fn([f64; 2]) -> f64,
     elevation_mask_rad: f64,
     clock_m: f64,
-    common_m: &dyn Fn(u8) -> f64,
+    isb_m: f64,
+    common_m: &dyn Fn(SatId) -> f64,
 ) -> (VehicleGeometry, Vec<f64>) {
     let g = VehicleGeometry::new(proj, xy, height(xy), ve, elevation_mask_rad);
     let residuals_m = (0..g.sats.len())
         .map(|k| {
             let (r, _, _) = g.range_and_grad(k, &g.p0);
-            g.sats[k].rho_m - common_m(g.sats[k].prn) - (r + clock_m)
+            let clock = match g.sats[k].isb_column() != 0.0 {
+                true => clock_m + isb_m,
+                false => clock_m,
+            };
+            g.sats[k].rho_m - common_m(g.sats[k].sat) - (r + clock)
         })
         .collect();
     (g, residuals_m)
@@ -153,32 +191,67 @@ pub fn solve_fix(
     xy0: [f64; 2],
     height: &dyn Fn([f64; 2]) -> f64,
     elevation_mask_rad: f64,
-    common_m: &dyn Fn(u8) -> f64,
+    common_m: &dyn Fn(SatId) -> f64,
+) -> Result<Fix, EstimateError> {
+    let used = |system: System| {
+        (ve.meas.iter()).any(|m| {
+            m.sat.system == system
+                && m.elevation_rad >= elevation_mask_rad
+                && m.corrected_m().is_finite()
+                && m.sat_pos_ecef_m.iter().all(|v| v.is_finite())
+        })
+    };
+    if used(System::Galileo) && used(System::Gps) {
+        solve_fix_n::<4>(proj, ve, xy0, height, elevation_mask_rad, common_m)
+    } else {
+        solve_fix_n::<3>(proj, ve, xy0, height, elevation_mask_rad, common_m)
+    }
+}
+
+/// [`solve_fix`] with `N` unknowns: (x, y, clock), and the inter-system bias for `N` = 4.
+fn solve_fix_n<const N: usize>(
+    proj: &NetProjection,
+    ve: &VehicleEpoch,
+    xy0: [f64; 2],
+    height: &dyn Fn([f64; 2]) -> f64,
+    elevation_mask_rad: f64,
+    common_m: &dyn Fn(SatId) -> f64,
 ) -> Result<Fix, EstimateError> {
     let mut xy = xy0;
     let mut clock = 0.0;
+    let mut isb = 0.0;
     let mut last = None;
     for iter in 0..12 {
         let g = VehicleGeometry::new(proj, xy, height(xy), ve, elevation_mask_rad);
         let n = g.sats.len();
-        if n < 3 {
+        if n < N {
             return Err(EstimateError::TooFewSatellites {
                 vehicle: ve.id.clone(),
                 found: n,
-                needed: 3,
+                needed: N,
             });
         }
         let p = g.p0;
-        let mut hth = Matrix3::<f64>::zeros();
-        let mut htr = Vector3::<f64>::zeros();
-        let mut res = Vec::with_capacity(n);
+        let mut hth = SMatrix::<f64, N, N>::zeros();
+        let mut htr = SVector::<f64, N>::zeros();
         for k in 0..n {
             let (r, gx, gy) = g.range_and_grad(k, &p);
-            let v = g.sats[k].rho_m - common_m(g.sats[k].prn) - (r + clock);
-            let h = Vector3::new(gx, gy, 1.0);
+            let col = g.sats[k].isb_column();
+            let rx_clock = if N > 3 && col != 0.0 {
+                clock + isb
+            } else {
+                clock
+            };
+            let v = g.sats[k].rho_m - common_m(g.sats[k].sat) - (r + rx_clock);
+            let mut h = SVector::<f64, N>::zeros();
+            h[0] = gx;
+            h[1] = gy;
+            h[2] = 1.0;
+            if N > 3 {
+                h[3] = col;
+            }
             hth += h * h.transpose();
             htr += h * v;
-            res.push(v);
         }
         let Some(inv) = hth.try_inverse() else {
             return Err(EstimateError::BadGeometry {
@@ -188,16 +261,38 @@ pub fn solve_fix(
         let dx = inv * htr;
         xy = [xy[0] + dx[0], xy[1] + dx[1]];
         clock += dx[2];
+        if N > 3 {
+            isb += dx[3];
+        }
         let small = dx.norm() < 1e-4;
-        last = Some((inv, g));
+        last = Some(inv);
         if small && iter > 0 {
             break;
         }
     }
-    let (inv, _) = last.expect("at least one iteration");
-    let (g, residuals_m) = geometry_at(proj, ve, xy, height, elevation_mask_rad, clock, common_m);
+    let inv = last.expect("at least one iteration");
+    let isb = (N > 3).then(|| FixIsb {
+        m: isb,
+        cofactor: [inv[(3, 0)], inv[(3, 1)], inv[(3, 2)], inv[(3, 3)]],
+    });
+    let isb_m = isb.map_or(0.0, |i| i.m);
+    let (g, residuals_m) = geometry_at(
+        proj,
+        ve,
+        xy,
+        height,
+        elevation_mask_rad,
+        clock,
+        isb_m,
+        common_m,
+    );
     let hdop = (inv[(0, 0)] + inv[(1, 1)]).sqrt();
-    if !(xy[0].is_finite() && xy[1].is_finite() && clock.is_finite() && hdop <= MAX_HDOP) {
+    if !(xy[0].is_finite()
+        && xy[1].is_finite()
+        && clock.is_finite()
+        && isb_m.is_finite()
+        && hdop <= MAX_HDOP)
+    {
         return Err(EstimateError::BadGeometry {
             vehicle: ve.id.clone(),
         });
@@ -205,7 +300,8 @@ pub fn solve_fix(
     Ok(Fix {
         xy,
         clock_m: clock,
-        cofactor: inv,
+        cofactor: inv.fixed_view::<3, 3>(0, 0).into_owned(),
+        isb,
         residuals_m,
         geom: g,
         excluded_prns: Vec::new(),
@@ -327,7 +423,7 @@ mod tests {
 
     fn meas(prn: u8, sat: Vector3<f64>, rx: &Vector3<f64>) -> Measurement {
         Measurement {
-            prn,
+            sat: SatId::gps(prn),
             pseudorange_m: observation::range_m(&sat, rx),
             sat_pos_ecef_m: sat,
             sat_clock_s: 0.0,

@@ -5,14 +5,14 @@
 use crate::frames::OrdTime;
 use crate::frames::{ecef_to_geodetic, Geodetic, GpsTime, LocalFrame};
 use crate::gnss::observation::{self, az_el_rad, enu_rows, Atmosphere};
-use crate::gnss::{NavData, ObsEpoch, C_MPS, L1_HZ};
+use crate::gnss::{NavData, ObsEpoch, SatId, C_MPS, L1_HZ};
 use nalgebra::Vector3;
 
 /// One pseudo-range with the satellite's state and the broadcast corrections.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Measurement {
-    /// Satellite PRN.
-    pub prn: u8,
+    /// The satellite (system and number: GPS G05 and Galileo E05 are two satellites).
+    pub sat: SatId,
     /// Measured pseudo-range (m).
     pub pseudorange_m: f64,
     /// Satellite position at transmission time, in the ECEF frame of the transmission time
@@ -57,7 +57,7 @@ impl Measurement {
 pub struct VehicleEpoch {
     /// Vehicle id (RINEX MARKER NAME).
     pub id: String,
-    /// Its pseudo-ranges, any order, at most one per PRN.
+    /// Its pseudo-ranges, any order, at most one per satellite.
     pub meas: Vec<Measurement>,
 }
 
@@ -88,7 +88,7 @@ pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic)
         }
         let (iono, tropo) = atmosphere.delays_m(approx, az, el, obs.time.tow_s);
         meas.push(Measurement {
-            prn: s.eph.sat.prn,
+            sat: s.eph.sat,
             pseudorange_m: s.pseudorange_m,
             sat_pos_ecef_m: s.pos_ecef_m,
             sat_clock_s: s.clock_s,
@@ -102,8 +102,8 @@ pub fn vehicle_epoch(id: &str, obs: &ObsEpoch, nav: &NavData, approx: &Geodetic)
             snr_dbhz: s.snr_dbhz,
         });
     }
-    meas.sort_by_key(|m| m.prn);
-    meas.dedup_by_key(|m| m.prn);
+    meas.sort_by_key(|m| m.sat);
+    meas.dedup_by_key(|m| m.sat);
     VehicleEpoch {
         id: id.to_string(),
         meas,
@@ -303,7 +303,7 @@ mod tests {
     use super::*;
     use crate::frames::DEFAULT_ORIGIN;
     use crate::gnss::observation::light_time_geometry;
-    use crate::gnss::{ObsHeader, ObsLog, SatObs};
+    use crate::gnss::{ObsHeader, ObsLog, SatObs, System};
 
     #[test]
     fn builder_undoes_light_time_earth_rotation_and_satellite_clock() {
@@ -323,7 +323,7 @@ mod tests {
                 doppler_hz: None,
                 snr_dbhz: None,
             });
-            expect.push((e.sat.prn, rho));
+            expect.push((e.sat, rho));
         }
         assert!(sats.len() >= 4);
         let log = ObsLog {
@@ -342,10 +342,63 @@ mod tests {
         assert_eq!(g.len(), 1);
         assert_eq!(g[0].vehicles.len(), 1, "same marker twice is one vehicle");
         for m in &g[0].vehicles[0].meas {
-            let want = expect.iter().find(|(p, _)| *p == m.prn).unwrap().1;
+            let want = expect.iter().find(|(p, _)| *p == m.sat).unwrap().1;
             let got = m.corrected_m() + m.iono_m + m.tropo_m;
-            assert!((got - m.range_m(&rx)).abs() < 1e-3, "prn {}", m.prn);
-            assert!((got - want).abs() < 1e-3, "prn {}: {got} vs {want}", m.prn);
+            assert!((got - m.range_m(&rx)).abs() < 1e-3, "{}", m.sat);
+            assert!((got - want).abs() < 1e-3, "{}: {got} vs {want}", m.sat);
+        }
+    }
+
+    /// GPS G05 and Galileo E05 in one epoch are two measurements, each with its own
+    /// satellite's position and range (regression: the estimators keyed satellites by a bare
+    /// PRN and dropped one of the two).
+    #[test]
+    fn gps_and_galileo_satellites_of_one_number_stay_apart() {
+        use crate::gnss::emulator::constellation::synthetic_galileo;
+        use crate::gnss::orbit::select_ephemeris;
+        let t_rx = GpsTime::new(2300, 30_000.0);
+        let mut nav = crate::testkit::constellation(t_rx);
+        nav.ephemerides.extend(synthetic_galileo(&t_rx, &t_rx));
+        let rx = DEFAULT_ORIGIN.to_ecef();
+        let mut ids: Vec<SatId> = nav.ephemerides.iter().map(|e| e.sat).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        let mut sats = Vec::new();
+        for id in ids {
+            let Some(e) = select_ephemeris(&nav.ephemerides, id, &t_rx) else {
+                continue;
+            };
+            let (s, rho, _) = light_time_geometry(e, &t_rx, &rx);
+            if elevation_rad(&rx, &s.pos_m) > 0.0 {
+                sats.push(SatObs {
+                    sat: id,
+                    pseudorange_m: rho - C_MPS * s.clock_s,
+                    doppler_hz: None,
+                    snr_dbhz: None,
+                });
+            }
+        }
+        let ep = ObsEpoch {
+            time: t_rx,
+            flag: 0,
+            sats: sats.clone(),
+        };
+        let ve = vehicle_epoch("car", &ep, &nav, &DEFAULT_ORIGIN);
+        assert_eq!(ve.meas.len(), sats.len(), "every satellite kept");
+        let both: Vec<u8> = (ve.meas.iter())
+            .filter(|m| m.sat.system == System::Gps)
+            .map(|m| m.sat.prn)
+            .filter(|&p| ve.meas.iter().any(|m| m.sat == SatId::galileo(p)))
+            .collect();
+        assert!(!both.is_empty(), "no G/E pair of one number in view");
+        for p in both {
+            let g = ve.meas.iter().find(|m| m.sat == SatId::gps(p)).unwrap();
+            let e = ve.meas.iter().find(|m| m.sat == SatId::galileo(p)).unwrap();
+            assert_ne!(g.sat_pos_ecef_m, e.sat_pos_ecef_m, "{p}");
+            for m in [g, e] {
+                let got = m.corrected_m() + m.iono_m + m.tropo_m;
+                assert!((got - m.range_m(&rx)).abs() < 1e-3, "{}", m.sat);
+            }
         }
     }
 
@@ -368,7 +421,7 @@ mod tests {
         let (vx, vy, drift) = (13.0, -4.5, 2.5);
         let rx = proj.net_to_ecef([xy[0], xy[1], 0.0]);
         let v_rx = proj.ecef_jacobian_xy([xy[0], xy[1], 0.0]) * nalgebra::Vector2::new(vx, vy);
-        let make = |fault_prn: Option<u8>| {
+        let make = |fault_prn: Option<SatId>| {
             let mut sats = Vec::new();
             for e in nav.ephemerides.iter().filter(|e| e.toe_s == 28_800.0) {
                 let (s, rho, _) = light_time_geometry(e, &t_rx, &rx);
@@ -378,7 +431,7 @@ mod tests {
                 let los = (s.pos_m - rx) / rho;
                 let rate = (s.vel_mps - v_rx).dot(&los);
                 let mut d = -(rate + drift - C_MPS * s.clock_drift) * L1_HZ / C_MPS;
-                if Some(e.sat.prn) == fault_prn {
+                if Some(e.sat) == fault_prn {
                     d += 40.0;
                 }
                 sats.push(SatObs {
@@ -417,7 +470,7 @@ mod tests {
                 want[k]
             );
         }
-        let bad = geom.sats[2].prn;
+        let bad = geom.sats[2].sat;
         let g2 = make(Some(bad));
         let f = g2.velocity_fix(0.05, DOPPLER_FALSE_ALARM).unwrap();
         assert_eq!(

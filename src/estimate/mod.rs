@@ -27,7 +27,7 @@ pub use method::Method;
 
 use crate::frames::{ecef_to_geodetic, GpsTime, NetProjection};
 use crate::gnss::spp::{solve_epoch, SppConfig};
-use crate::gnss::{NavData, ObsLog};
+use crate::gnss::{NavData, ObsLog, SatId};
 use crate::map::prob::SegmentSource;
 use crate::map::LaneIndex;
 use serde::{Deserialize, Serialize};
@@ -197,7 +197,7 @@ pub fn build(
     method: Method,
     ctx: Context,
     config: &ValidConfig,
-    truth_common_bias: Option<BTreeMap<u8, f64>>,
+    truth_common_bias: Option<BTreeMap<SatId, f64>>,
 ) -> Result<Box<dyn Estimator>, EstimateError> {
     let config = if method.uses_paper_preset() {
         config.paper_preset()
@@ -238,7 +238,7 @@ pub struct Diagnostics {
     /// (`ekf`, whose update then leaves them out as well; `rbpf`, whose gate judges them
     /// itself). Empty otherwise.
     #[serde(default)]
-    pub excluded_prns: Vec<u8>,
+    pub excluded_prns: Vec<SatId>,
 }
 
 /// One vehicle's estimate at one epoch, in the local (SUMO net) frame.
@@ -269,8 +269,8 @@ pub struct VehicleEstimate {
 pub struct CommonBiasEstimate {
     /// Epoch time.
     pub time: GpsTime,
-    /// Satellite PRN.
-    pub prn: u8,
+    /// The satellite.
+    pub sat: SatId,
     /// Estimated common bias (m).
     pub bias_m: f64,
     /// Its standard deviation (m).

@@ -3,6 +3,7 @@
 //! the named random streams.
 // Index loops read like the maths they implement.
 #![allow(clippy::needless_range_loop)]
+use crate::gnss::{SatId, System};
 use rand::SeedableRng;
 
 /// Normalises log weights in place with log-sum-exp and returns the linear weights (summing to
@@ -113,8 +114,8 @@ pub enum Stream {
     MapSamples,
     /// The seed of an RBPF group from the configuration seed, per group.
     GroupSeed,
-    /// RBPF seeding of a rising satellite's bias (the PRN), per particle and epoch.
-    NewSatellite(u8),
+    /// RBPF seeding of a rising satellite's bias (the satellite), per particle and epoch.
+    NewSatellite(SatId),
 }
 
 impl Stream {
@@ -129,7 +130,11 @@ impl Stream {
             Stream::BiasWalk => 51,
             Stream::MapSamples => 61,
             Stream::GroupSeed => 71,
-            Stream::NewSatellite(prn) => 1000 + prn as u64,
+            // GPS keeps the key it had when the estimators were GPS-only (1000 + PRN).
+            Stream::NewSatellite(sat) => match sat.system {
+                System::Gps => 1000 + sat.prn as u64,
+                System::Galileo => 1256 + sat.prn as u64,
+            },
         }
     }
 }
@@ -170,7 +175,8 @@ mod tests {
         ]
         .iter()
         .map(|s| s.key())
-        .chain((0..=u8::MAX).map(|prn| Stream::NewSatellite(prn).key()))
+        .chain((0..=u8::MAX).map(|prn| Stream::NewSatellite(SatId::gps(prn)).key()))
+        .chain((0..=u8::MAX).map(|prn| Stream::NewSatellite(SatId::galileo(prn)).key()))
         .collect();
         let n = keys.len();
         keys.sort_unstable();

@@ -6,6 +6,7 @@ use super::ekf::{self, Ekf, ProcessNoise};
 use super::geom::{geometry_at, solve_fix, Fix, VehicleGeometry, VelocityFix, DOPPLER_FALSE_ALARM};
 use super::{Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink, VehicleEstimate};
 use crate::frames::GpsTime;
+use crate::gnss::{SatId, System};
 use crate::map::prob::{lane_at, DirectionFilter};
 use std::collections::BTreeMap;
 
@@ -72,9 +73,9 @@ pub(crate) const FAULT_SIGMA_M: f64 = 30.0;
 
 /// The fault test of a fix's residuals: chi2 / threshold (> 1: a fault), with the fix's
 /// degrees of freedom (0 without redundancy).
-fn inconsistency(cfg: &EstimatorConfig, residuals_m: &[f64]) -> f64 {
+fn inconsistency(cfg: &EstimatorConfig, residuals_m: &[f64], unknowns: usize) -> f64 {
     let var_m2 = cfg.measurement.sigma_z2_m2 + FAULT_SIGMA_M * FAULT_SIGMA_M;
-    let dof = residuals_m.len().saturating_sub(3);
+    let dof = residuals_m.len().saturating_sub(unknowns);
     if dof == 0 {
         return 0.0;
     }
@@ -131,7 +132,8 @@ pub(crate) fn fix_surely_within(
     let dx = inv * htv;
     let residuals: Vec<f64> = rows.iter().map(|(h, v)| v - h.dot(&dx)).collect();
     let margin = (WITHIN_MARGIN * radius_m).max(WITHIN_MARGIN_MIN_M);
-    dx[0].hypot(dx[1]) <= radius_m - margin && inconsistency(cfg, &residuals) <= WITHIN_CONSISTENCY
+    dx[0].hypot(dx[1]) <= radius_m - margin
+        && inconsistency(cfg, &residuals, 3) <= WITHIN_CONSISTENCY
 }
 
 /// A fix starting from `start` (or the map centre), with the height from the map, with fault
@@ -157,34 +159,41 @@ pub(crate) fn fix(
             &|_| 0.0,
         )
     };
-    let inconsistency = |f: &Fix| inconsistency(cfg, &f.residuals_m);
+    // (x, y, clock), and the inter-system bias with both systems.
+    let unknowns = |f: &Fix| 3 + usize::from(f.isb.is_some());
+    let inconsistency = |f: &Fix| inconsistency(cfg, &f.residuals_m, unknowns(f));
     let first = solve(ve);
     let mut err = match first {
         Ok(f) if inconsistency(&f) <= 1.0 => return Ok(f),
         Ok(f) => Ok(f),
         Err(e) => Err(e),
     };
-    let mut excluded: Vec<u8> = Vec::new();
+    let mut excluded: Vec<SatId> = Vec::new();
     let mut sub = ve.clone();
     loop {
-        let candidates: Vec<u8> = ve
+        let candidates: Vec<SatId> = ve
             .meas
             .iter()
-            .filter(|m| m.elevation_rad >= mask_rad(cfg) && !excluded.contains(&m.prn))
-            .map(|m| m.prn)
+            .filter(|m| m.elevation_rad >= mask_rad(cfg) && !excluded.contains(&m.sat))
+            .map(|m| m.sat)
             .collect();
-        // One more out must leave a redundant satellite (3 unknowns with the map's height).
-        if candidates.len() < 5 {
+        // One more out must leave a redundant satellite (3 unknowns with the map's height, 4
+        // with both systems).
+        let has = |sys: System| {
+            (ve.meas.iter()).any(|m| m.sat.system == sys && candidates.contains(&m.sat))
+        };
+        let isb = has(System::Gps) && has(System::Galileo);
+        if candidates.len() < 5 + usize::from(isb) {
             return err;
         }
-        let mut best_ok: Option<(f64, u8, Fix)> = None;
-        let mut best_bad: Option<(f64, u8, Fix)> = None;
+        let mut best_ok: Option<(f64, SatId, Fix)> = None;
+        let mut best_bad: Option<(f64, SatId, Fix)> = None;
         for &prn in &candidates {
             sub.meas.clear();
             sub.meas.extend(
                 ve.meas
                     .iter()
-                    .filter(|m| m.prn != prn && !excluded.contains(&m.prn))
+                    .filter(|m| m.sat != prn && !excluded.contains(&m.sat))
                     .cloned(),
             );
             let Ok(f) = solve(&sub) else { continue };
@@ -200,9 +209,18 @@ pub(crate) fn fix(
             }
         }
         // The solution without the excluded satellites; the geometry and residuals of all.
-        let with_all = |mut f: Fix, excluded: &[u8]| {
-            (f.geom, f.residuals_m) =
-                geometry_at(&ctx.proj, ve, f.xy, &h, mask_rad(cfg), f.clock_m, &|_| 0.0);
+        let with_all = |mut f: Fix, excluded: &[SatId]| {
+            let isb_m = f.isb.map_or(0.0, |i| i.m);
+            (f.geom, f.residuals_m) = geometry_at(
+                &ctx.proj,
+                ve,
+                f.xy,
+                &h,
+                mask_rad(cfg),
+                f.clock_m,
+                isb_m,
+                &|_| 0.0,
+            );
             f.excluded_prns = excluded.to_vec();
             f
         };
@@ -268,12 +286,13 @@ impl Estimator for Spp {
                 sink.vehicle(&e);
                 if sink.wants_diagnostics() {
                     let out = &f.excluded_prns;
+                    let isb_m = f.isb.map_or(0.0, |i| i.m);
                     sink.diagnostics(diagnose(
                         &self.ctx.proj,
                         ve,
                         &e,
                         mask_rad(&self.cfg),
-                        &|_| 0.0,
+                        &|sat| galileo_isb(sat, isb_m),
                         &|prn| f64::from(u8::from(!out.contains(&prn))),
                     ));
                 }
@@ -287,12 +306,10 @@ impl Estimator for Spp {
     }
 }
 
-/// Initial EKF of a vehicle from its fix.
-pub(crate) fn ekf_from_fix(cfg: &EstimatorConfig, f: &Fix, clock_shift: &[f64; 3]) -> Ekf {
-    let mut e = Ekf {
-        x: ekf::State::zeros(),
-        p: ekf::Cov::zeros(),
-    };
+/// Initial EKF of a vehicle from its fix, shifted by `clock_shift` (x, y, clock, ISB); with
+/// the fix's inter-system bias when it has one.
+pub(crate) fn ekf_from_fix(cfg: &EstimatorConfig, f: &Fix, clock_shift: &[f64; 4]) -> Ekf {
+    let mut e = Ekf::new(ekf::State::zeros(), ekf::Cov::zeros());
     e.x[ekf::IX] = f.xy[0] + clock_shift[0];
     e.x[ekf::IY] = f.xy[1] + clock_shift[1];
     e.x[ekf::IB] = f.clock_m + clock_shift[2];
@@ -312,7 +329,37 @@ pub(crate) fn ekf_from_fix(cfg: &EstimatorConfig, f: &Fix, clock_shift: &[f64; 3
     e.p[(ekf::IVX, ekf::IVX)] = cfg.init.sigma_vel_mps.powi(2);
     e.p[(ekf::IVY, ekf::IVY)] = cfg.init.sigma_vel_mps.powi(2);
     e.p[(ekf::ID, ekf::ID)] = cfg.init.sigma_clock_drift_mps.powi(2);
+    if let Some(i) = &f.isb {
+        let s2 = cfg.measurement.sigma_z2_m2;
+        let mut cross = ekf::State::zeros();
+        for (k, &j) in idx.iter().enumerate() {
+            cross[j] = i.cofactor[k] * s2;
+        }
+        e.isb = Some(ekf::Isb {
+            m: i.m + clock_shift[3],
+            cross,
+            var: i.cofactor[3] * s2,
+        });
+    }
     e
+}
+
+/// The inter-system bias `isb_m` for a Galileo satellite, 0 for GPS: what a diagnostics
+/// residual subtracts besides the receiver clock.
+pub(crate) fn galileo_isb(sat: SatId, isb_m: f64) -> f64 {
+    if sat.system == System::Galileo {
+        isb_m
+    } else {
+        0.0
+    }
+}
+
+/// A Galileo pseudo-range's arrival at a filter without an inter-system bias gives it one,
+/// of prior [`ekf::ISB_PRIOR_SIGMA_M`].
+pub(crate) fn ensure_isb_for(e: &mut Ekf, g: &VehicleGeometry) {
+    if e.isb.is_none() && g.sats.iter().any(|s| s.isb_column() != 0.0) {
+        e.ensure_isb(0.0, ekf::ISB_PRIOR_SIGMA_M * ekf::ISB_PRIOR_SIGMA_M);
+    }
 }
 
 /// The Doppler velocity fix of a vehicle's geometry when the configuration uses Dopplers
@@ -406,7 +453,7 @@ impl Estimator for EkfEstimator {
                     let Ok(f) = fix(&self.ctx, &self.cfg, ve, None) else {
                         continue;
                     };
-                    (ekf_from_fix(&self.cfg, &f, &[0.0; 3]), f.excluded_prns)
+                    (ekf_from_fix(&self.cfg, &f, &[0.0; 4]), f.excluded_prns)
                 }
             };
             let xy = [e.x[ekf::IX], e.x[ekf::IY]];
@@ -418,19 +465,21 @@ impl Estimator for EkfEstimator {
                 mask_rad(&self.cfg),
             );
             let p = g.ecef(xy[0], xy[1]);
+            ensure_isb_for(&mut e, &g);
             let mut rows = Vec::with_capacity(g.sats.len());
             let mut nu = Vec::with_capacity(g.sats.len());
             for k in 0..g.sats.len() {
-                if excluded.contains(&g.sats[k].prn) {
+                if excluded.contains(&g.sats[k].sat) {
                     continue;
                 }
                 let (rg, gx, gy) = g.range_and_grad(k, &p);
-                rows.push((gx, gy));
-                nu.push(g.sats[k].rho_m - rg - e.x[ekf::IB]);
+                let col = g.sats[k].isb_column();
+                rows.push((gx, gy, col));
+                nu.push(g.sats[k].rho_m - rg - e.x[ekf::IB] - col * e.isb_m());
             }
             let updated = rows.len() >= 3;
             if updated {
-                ekf::batch_update(&mut e, &rows, &nu, r);
+                ekf::batch_update_isb(&mut e, &rows, &nu, r);
             }
             if let Some(v) = doppler_fix(&self.cfg, &g) {
                 ekf::velocity_update(&mut e, &v.mean, &v.cov);
@@ -458,7 +507,7 @@ impl Estimator for EkfEstimator {
                         ve,
                         &est,
                         mask_rad(&self.cfg),
-                        &|_| 0.0,
+                        &|sat| galileo_isb(sat, e.isb_m()),
                         &|prn| f64::from(u8::from(updated && !out.contains(&prn))),
                     ));
                 }
@@ -584,7 +633,7 @@ mod tests {
             ..Default::default()
         });
         let victim = s.epochs[0].vehicles[0].id.clone();
-        let prn = s.epochs[0].vehicles[0].meas[0].prn;
+        let prn = s.epochs[0].vehicles[0].meas[0].sat;
         s.epochs[0].vehicles[0].meas[0].pseudorange_m += 1.0e4;
         let cfg = EstimatorConfig::default();
         let spp = run_method(&s, "spp", &cfg).unwrap();

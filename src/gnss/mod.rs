@@ -192,6 +192,40 @@ impl std::fmt::Display for SatId {
     }
 }
 
+/// Serde of a satellite in the `prn` fields of coopnav's result files: a GPS satellite as its
+/// PRN (the integer of the files the GPS-only estimators wrote), any other as its RINEX id
+/// (`"E05"`), so that G05 and E05 differ. Use with `#[serde(with = "crate::gnss::prn_or_id")]`.
+pub mod prn_or_id {
+    use super::{SatId, System};
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// Writes `sat` as its PRN (GPS) or RINEX id.
+    pub fn serialize<S: Serializer>(sat: &SatId, s: S) -> Result<S::Ok, S::Error> {
+        match sat.system {
+            System::Gps => s.serialize_u8(sat.prn),
+            _ => s.collect_str(sat),
+        }
+    }
+
+    /// Reads a PRN (GPS) or a RINEX id.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<SatId, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Key {
+            Prn(u8),
+            Id(String),
+        }
+        match Key::deserialize(d)? {
+            Key::Prn(p) if p > 0 => Ok(SatId::gps(p)),
+            Key::Id(t) => SatId::parse(&t)
+                .ok_or_else(|| serde::de::Error::custom(format!("{t:?} is not a satellite"))),
+            Key::Prn(p) => Err(serde::de::Error::custom(format!(
+                "PRN {p} is not a satellite"
+            ))),
+        }
+    }
+}
+
 /// One broadcast ephemeris record, GPS LNAV (IS-GPS-200) or Galileo I/NAV or F/NAV (Galileo
 /// OS SIS ICD): both are Keplerian elements with harmonic corrections and a clock polynomial,
 /// in the RINEX 3.04 record's order. Field names are GPS's; where Galileo's record carries

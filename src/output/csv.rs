@@ -24,13 +24,15 @@
 //! | `used_sats`, `rejected_sats` | satellites used; pseudo-ranges rejected (mean over particles) |
 //! | `effective_sample_size` | particle filters' ESS (empty for other methods) |
 //! | `reseeded`, `uses_truth` | `true`/`false` diagnostics |
-//! | `excluded` | satellites fault detection left out of the vehicle's single-receiver fix at this epoch (`G05 G12`; empty when none; see [`Diagnostics::excluded_prns`]) |
+//! | `excluded` | satellites fault detection left out of the vehicle's single-receiver fix at this epoch (`G05 E12`; empty when none; see [`Diagnostics::excluded_prns`]) |
 //!
-//! `common_bias.csv` columns ([`COMMON_BIAS_CSV_HEADER`]): `gps_week`, `gps_tow_s`, `prn`,
+//! `common_bias.csv` columns ([`COMMON_BIAS_CSV_HEADER`]): `gps_week`, `gps_tow_s`, `prn`
+//! (a GPS satellite's PRN, `5`; any other satellite's RINEX id, `E05`: [`sat_column`]),
 //! `bias_m`, `sigma_m`.
 use super::OutputError;
 use crate::estimate::{CommonBiasEstimate, Diagnostics, VehicleEstimate};
 use crate::frames::{GpsTime, NetProjection, GPS_LEAP_SECONDS_2017};
+use crate::gnss::{SatId, System};
 use crate::util::AtomicFile;
 use std::collections::HashMap;
 use std::io::{BufRead, Write};
@@ -144,19 +146,35 @@ pub(crate) fn utc_seconds_text(t: &GpsTime) -> String {
     format!("{}.{:09}", ns / 1_000_000_000, ns % 1_000_000_000)
 }
 
-/// PRNs as `G05 G12` (the `excluded` column, as `coopnav spp` writes it).
-pub fn prn_list(prns: &[u8]) -> String {
-    prns.iter()
-        .map(|p| format!("G{p:02}"))
+/// Satellites as `G05 E12` (the `excluded` column, as `coopnav spp` writes it).
+pub fn prn_list(sats: &[SatId]) -> String {
+    sats.iter()
+        .map(|s| s.to_string())
         .collect::<Vec<_>>()
         .join(" ")
 }
 
-/// The PRNs of a [`prn_list`]; `None` for anything else.
-fn parse_prn_list(text: &str) -> Option<Vec<u8>> {
-    text.split_whitespace()
-        .map(|t| t.strip_prefix('G')?.parse().ok().filter(|&p| p > 0))
-        .collect()
+/// The satellites of a [`prn_list`]; `None` for anything else.
+fn parse_prn_list(text: &str) -> Option<Vec<SatId>> {
+    text.split_whitespace().map(SatId::parse).collect()
+}
+
+/// The `prn` column of `common_bias.csv`: a GPS satellite as its PRN (`5`, the column of the
+/// GPS-only tables), any other as its RINEX id (`E05`), so that G05 and E05 differ.
+pub fn sat_column(sat: SatId) -> String {
+    match sat.system {
+        System::Gps => sat.prn.to_string(),
+        _ => sat.to_string(),
+    }
+}
+
+/// A [`sat_column`] value (a bare number is GPS); `None` for anything else.
+pub fn parse_sat_column(text: &str) -> Option<SatId> {
+    let t = text.trim();
+    match t.parse::<u8>() {
+        Ok(p) => (p > 0).then_some(SatId::gps(p)),
+        Err(_) => SatId::parse(t),
+    }
 }
 
 /// Writes estimates as CSV (header first) to any writer.
@@ -268,7 +286,7 @@ pub fn format_common_bias_row<W: Write>(w: &mut W, b: &CommonBiasEstimate) -> st
         "{},{},{},{},{}",
         b.time.week,
         b.time.tow_s,
-        b.prn,
+        sat_column(b.sat),
         fixed(b.bias_m, METRE_DECIMALS),
         fixed(b.sigma_m, METRE_DECIMALS)
     )
@@ -533,7 +551,7 @@ fn estimate_row(r: &Row) -> Result<VehicleEstimate, OutputError> {
                     r.err(
                         "excluded",
                         format!(
-                            "{:?} is not a list of GPS satellites (G05 G12)",
+                            "{:?} is not a list of satellites (G05 E12)",
                             r.text("excluded")
                         ),
                     )
@@ -546,7 +564,15 @@ fn estimate_row(r: &Row) -> Result<VehicleEstimate, OutputError> {
 fn common_bias_row(r: &Row) -> Result<CommonBiasEstimate, OutputError> {
     Ok(CommonBiasEstimate {
         time: GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?),
-        prn: r.num("prn", "a PRN (1-255)")?,
+        sat: parse_sat_column(r.text("prn")).ok_or_else(|| {
+            r.err(
+                "prn",
+                format!(
+                    "{:?} is not a satellite (a GPS PRN 1-99, or a RINEX id such as E05)",
+                    r.text("prn")
+                ),
+            )
+        })?,
         bias_m: r.f64("bias_m")?,
         sigma_m: r.f64("sigma_m")?,
     })
@@ -656,7 +682,11 @@ mod tests {
                 effective_sample_size: (k % 2 == 0).then_some(123.5),
                 reseeded: k == 1,
                 uses_truth: false,
-                excluded_prns: if k == 2 { vec![5, 12] } else { Vec::new() },
+                excluded_prns: if k == 2 {
+                    vec![SatId::gps(5), SatId::galileo(12)]
+                } else {
+                    Vec::new()
+                },
             },
         }
     }
@@ -729,13 +759,27 @@ mod tests {
     fn common_bias_round_trip_and_bad_value_names_line_and_column() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("common_bias.csv");
-        let v = vec![CommonBiasEstimate {
-            time: GpsTime::new(2312, 10.0),
-            prn: 7,
-            bias_m: 1.25,
-            sigma_m: 0.3,
-        }];
+        // GPS G07 as the GPS-only tables wrote it, Galileo E07 beside it as its RINEX id.
+        let v = vec![
+            CommonBiasEstimate {
+                time: GpsTime::new(2312, 10.0),
+                sat: SatId::gps(7),
+                bias_m: 1.25,
+                sigma_m: 0.3,
+            },
+            CommonBiasEstimate {
+                time: GpsTime::new(2312, 10.0),
+                sat: SatId::galileo(7),
+                bias_m: -2.5,
+                sigma_m: 0.4,
+            },
+        ];
         write_common_bias_csv(&path, &v).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            text.contains("\n2312,10,7,1.25,0.3\n2312,10,E07,-2.5,0.4\n"),
+            "{text}"
+        );
         assert_eq!(read_common_bias_csv(&path).unwrap(), v);
         std::fs::write(
             &path,

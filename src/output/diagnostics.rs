@@ -26,6 +26,7 @@ use super::{vehicle_file_stem, OutputError};
 use crate::estimate::diagnostics::{Dop, EpochDiagnostics, SatDiagnostics, SatStatus};
 use crate::estimate::{CommonBiasEstimate, VehicleEstimate};
 use crate::frames::GpsTime;
+use crate::gnss::SatId;
 use crate::util::AtomicFile;
 use std::collections::{BTreeMap, HashMap};
 use std::io::Write;
@@ -60,10 +61,10 @@ pub fn format_diagnostics_rows<W: Write>(
     for s in &d.sats {
         writeln!(
             sats,
-            "{},{},G{:02},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}",
             d.time.week,
             d.time.tow_s,
-            s.prn,
+            s.sat,
             fixed(s.azimuth_deg, ANGLE_DECIMALS),
             fixed(s.elevation_deg, ANGLE_DECIMALS),
             s.snr_dbhz
@@ -203,10 +204,8 @@ fn time_key(t: &GpsTime) -> (i32, u64) {
 fn sat_row(r: &Row) -> Result<(GpsTime, SatDiagnostics), OutputError> {
     let time = GpsTime::new(r.num("gps_week", "an integer week")?, r.f64("gps_tow_s")?);
     let sat = r.text("sat");
-    let prn = (sat.strip_prefix('G'))
-        .and_then(|p| p.parse::<u8>().ok())
-        .filter(|&p| p > 0)
-        .ok_or_else(|| r.err("sat", format!("{sat:?} is not a GPS satellite (G01)")))?;
+    let sat = SatId::parse(sat)
+        .ok_or_else(|| r.err("sat", format!("{sat:?} is not a satellite (G01, E05)")))?;
     let status = match r.text("status") {
         "used" => SatStatus::Used,
         "rejected" => SatStatus::Rejected,
@@ -216,7 +215,7 @@ fn sat_row(r: &Row) -> Result<(GpsTime, SatDiagnostics), OutputError> {
     Ok((
         time,
         SatDiagnostics {
-            prn,
+            sat,
             azimuth_deg: r.f64("azimuth_deg")?,
             elevation_deg: r.f64("elevation_deg")?,
             snr_dbhz: r.opt_f64("snr_dbhz")?,
@@ -309,7 +308,7 @@ mod tests {
             time: GpsTime::new(2312, 1000.1),
             sats: vec![
                 SatDiagnostics {
-                    prn: 5,
+                    sat: SatId::gps(5),
                     azimuth_deg: 359.99999,
                     elevation_deg: 45.25,
                     snr_dbhz: Some(44.123),
@@ -317,8 +316,9 @@ mod tests {
                     used_share: 1.0,
                     status: SatStatus::Used,
                 },
+                // Galileo E05 beside GPS G05: two satellites.
                 SatDiagnostics {
-                    prn: 12,
+                    sat: SatId::galileo(5),
                     azimuth_deg: 10.0,
                     elevation_deg: 5.0,
                     snr_dbhz: None,
@@ -356,10 +356,11 @@ mod tests {
             text.contains("2312,1000.1,G05,360,45.25,44.12,-1.2346,1,used\n"),
             "{text}"
         );
-        assert!(text.contains(",G12,10,5,,30,0,masked\n"), "{text}");
+        assert!(text.contains(",E05,10,5,,30,0,masked\n"), "{text}");
         let back = read_vehicle_diagnostics(dir.path(), "car 1").unwrap();
         assert_eq!(back.len(), 2);
         assert_eq!(back[0].sats.len(), 2);
+        assert_eq!(back[0].sats[1].sat, SatId::galileo(5), "E05 is not G05");
         assert_eq!(back[0].dop, None);
         assert_eq!(back[1].dop, d.dop);
         assert_eq!(back[1].sats[0].status, SatStatus::Used);

@@ -413,7 +413,7 @@ impl VehicleMcapWriter {
                     effective_sample_size: e.diag.effective_sample_size,
                     reseeded: e.diag.reseeded,
                     uses_truth: e.diag.uses_truth,
-                    excluded_prns: &e.diag.excluded_prns,
+                    excluded_prns: e.diag.excluded_prns.iter().map(|&s| SatKey(s)).collect(),
                 },
             },
         );
@@ -507,7 +507,7 @@ impl VehicleMcapWriter {
                     satellites: group
                         .iter()
                         .map(|b| SatelliteBias {
-                            prn: b.prn,
+                            prn: SatKey(b.sat),
                             bias_m: b.bias_m,
                             sigma_m: b.sigma_m,
                         })
@@ -542,7 +542,7 @@ impl VehicleMcapWriter {
             gps_tow_s: d.time.tow_s,
             satellites: (d.sats.iter())
                 .map(|s| SatelliteMessage {
-                    sat: format!("G{:02}", s.prn),
+                    sat: s.sat.to_string(),
                     azimuth_deg: s.azimuth_deg,
                     elevation_deg: s.elevation_deg,
                     snr_dbhz: s.snr_dbhz,
@@ -957,14 +957,18 @@ struct EastNorth {
 }
 
 #[derive(Serialize)]
-struct StateDiagnostics<'a> {
+struct StateDiagnostics {
     used_sats: u32,
     rejected_sats: f64,
     effective_sample_size: Option<f64>,
     reseeded: bool,
     uses_truth: bool,
-    excluded_prns: &'a [u8],
+    excluded_prns: Vec<SatKey>,
 }
+
+/// A satellite in the MCAP messages' `prn` fields ([`crate::gnss::prn_or_id`]).
+#[derive(Debug, Clone, Copy, Serialize)]
+struct SatKey(#[serde(with = "crate::gnss::prn_or_id")] crate::gnss::SatId);
 
 #[derive(Serialize)]
 struct VehicleState<'a> {
@@ -979,12 +983,12 @@ struct VehicleState<'a> {
     clock_drift_mps: f64,
     covariance_xy_m2: [f64; 4],
     lane: Option<&'a str>,
-    diagnostics: StateDiagnostics<'a>,
+    diagnostics: StateDiagnostics,
 }
 
 #[derive(Serialize)]
 struct SatelliteBias {
-    prn: u8,
+    prn: SatKey,
     bias_m: f64,
     sigma_m: f64,
 }

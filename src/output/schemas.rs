@@ -293,8 +293,8 @@ pub fn vehicle_state() -> Value {
                     "reseeded": {"type": "boolean"},
                     "uses_truth": {"type": "boolean"},
                     "excluded_prns": {
-                        "type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 255},
-                        "description": "GPS satellites fault detection left out of the vehicle's single-receiver fix at this epoch"
+                        "type": "array", "items": sat(),
+                        "description": "satellites fault detection left out of the vehicle's single-receiver fix at this epoch"
                     }
                 },
                 "required": ["used_sats", "rejected_sats", "effective_sample_size", "reseeded",
@@ -304,6 +304,14 @@ pub fn vehicle_state() -> Value {
         "required": ["timestamp", "vehicle", "frame_id", "gps_week", "gps_tow_s", "position_m",
                      "velocity_mps", "clock_bias_m", "clock_drift_mps", "covariance_xy_m2",
                      "lane", "diagnostics"]
+    })
+}
+
+/// A satellite in a `prn` field: a GPS satellite as its PRN, any other as its RINEX id.
+fn sat() -> Value {
+    json!({
+        "type": ["integer", "string"], "minimum": 1, "maximum": 99, "pattern": "^[EG][0-9]{2}$",
+        "description": "GPS satellite: its PRN (5); other systems: RINEX id (E05)"
     })
 }
 
@@ -322,7 +330,7 @@ pub fn common_bias() -> Value {
                 "items": {
                     "type": "object",
                     "properties": {
-                        "prn": {"type": "integer", "minimum": 1, "maximum": 255},
+                        "prn": sat(),
                         "bias_m": {"type": "number"},
                         "sigma_m": {"type": "number", "minimum": 0}
                     },

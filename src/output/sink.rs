@@ -216,7 +216,7 @@ impl Sink for McapSink<'_> {
         biases: &[CommonBiasEstimate],
     ) -> Result<(), OutputError> {
         let mut sorted: Vec<CommonBiasEstimate> = biases.to_vec();
-        sorted.sort_by(|a, b| order(&a.time, &b.time).then(a.prn.cmp(&b.prn)));
+        sorted.sort_by(|a, b| order(&a.time, &b.time).then(a.sat.cmp(&b.sat)));
         for e in estimates {
             if !self.open.contains_key(&e.vehicle) {
                 let path = self
@@ -615,7 +615,7 @@ mod tests {
                 .iter()
                 .map(|&prn| CommonBiasEstimate {
                     time: ests[0].time,
-                    prn,
+                    sat: crate::gnss::SatId::gps(prn),
                     bias_m: 0.1 * k as f64,
                     sigma_m: 1.0,
                 })

@@ -116,6 +116,8 @@ pub struct BatchOptions {
     /// Recompute the shard's jobs even when complete, and write into an `out` that is not the
     /// results root of an earlier batch (nothing else in it is removed).
     pub force: bool,
+    /// The systems the estimators use (`None`: each run's default, [`RunLogs::systems`]).
+    pub systems: Option<crate::gnss::Systems>,
 }
 
 /// What a [`batch`] did.
@@ -217,7 +219,10 @@ pub fn batch(
     let results: Vec<Result<RunSummary, PipelineError>> = todo
         .par_iter()
         .flat_map_iter(|(dir, methods)| {
-            let logs = RunLogs::load(dir);
+            let logs = RunLogs::load(dir).and_then(|mut l| {
+                l.select_systems(opts.systems)?;
+                Ok(l)
+            });
             if let Ok(l) = &logs {
                 let w = l.dropped_pseudorange_warnings();
                 warnings.lock().expect("no panic holds it").extend(w);

@@ -9,7 +9,7 @@ use crate::gnss::observation::DroppedPseudoranges;
 use crate::gnss::rinex::{open_obs, read_nav, ObsReader, RinexError};
 use crate::gnss::spp::CoverageCounter;
 use crate::gnss::truth::TruthIndex;
-use crate::gnss::{NavData, ObsEpoch, ObsHeader, ObsLog, System};
+use crate::gnss::{NavData, ObsEpoch, ObsHeader, ObsLog, System, Systems};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -84,6 +84,10 @@ pub struct RunLogs {
     pub truth_lanes: LaneCounts,
     /// `manifest.json`, when the run is an emulate output.
     pub manifest: Option<Manifest>,
+    /// The systems the estimators use: after [`RunLogs::load`] every system that both the
+    /// observations and the navigation data carry (as `coopnav spp` chooses), GPS when they
+    /// share none; [`RunLogs::select_systems`] sets them (`--systems`).
+    pub systems: Systems,
 }
 
 /// The id of a run directory: its name (`run` when it has none, e.g. `.`).
@@ -192,9 +196,19 @@ impl RunLogs {
         } else {
             None
         };
+        let both = Systems {
+            gps: nav.systems().gps,
+            galileo: nav.systems().galileo && obs.iter().any(|f| f.galileo),
+        };
+        let systems = if both.gps || both.galileo {
+            both
+        } else {
+            Systems::GPS
+        };
         Ok(RunLogs {
             dir: dir.to_path_buf(),
             id: run_id(dir),
+            systems,
             obs,
             coverage,
             nav,
@@ -204,20 +218,54 @@ impl RunLogs {
         })
     }
 
-    /// The group's epochs, GPS only ([`ObsStream`]), read from the
+    /// The estimators' systems from `--systems` (`None`: keep the default of
+    /// [`RunLogs::load`]). A selection of which the run has no observation with navigation
+    /// data is an error that says which system is missing.
+    pub fn select_systems(&mut self, asked: Option<Systems>) -> Result<(), PipelineError> {
+        let Some(asked) = asked else {
+            return Ok(());
+        };
+        let has_obs = |s: System| match s {
+            System::Gps => (self.obs.iter()).any(|f| !f.header.gps_obs_types.is_empty()),
+            System::Galileo => self.obs.iter().any(|f| f.galileo),
+        };
+        for s in asked.iter() {
+            let missing = match (has_obs(s), self.nav.systems().contains(s)) {
+                (false, _) => "observation files have",
+                (true, false) => "navigation file has",
+                (true, true) => continue,
+            };
+            return Err(input_err(
+                &self.dir,
+                format!(
+                    "--systems {asked}: no {} ({}): none of its {missing} them",
+                    s.name(),
+                    s.letter()
+                ),
+            ));
+        }
+        self.systems = asked;
+        Ok(())
+    }
+
+    /// The group's epochs, of [`RunLogs::systems`] only ([`ObsStream`]), read from the
     /// files as the merge reaches them: a file is opened at its first epoch and closed after
     /// its last, so that only the vehicles on the road hold a reader.
     pub fn epochs<'a>(&'a self, approx: &'a Geodetic) -> GroupEpochStream<'a, ObsStream> {
         let sources = (self.obs.iter())
             .map(|f| {
                 let first = f.span.map(|s| s.0);
-                (f.header.marker_name.clone(), first, ObsStream::new(&f.path))
+                (
+                    f.header.marker_name.clone(),
+                    first,
+                    ObsStream::new(&f.path, self.systems),
+                )
             })
             .collect();
         GroupEpochStream::new(sources, &self.nav, approx)
     }
 
-    /// Every file's epochs (GPS only) from the run's first epoch through `window_s` after it:
+    /// Every file's epochs ([`RunLogs::systems`] only) from the run's first epoch through `window_s` after it:
     /// what the ground height is taken from ([`crate::estimate::auto_ground_height_m`]).
     pub fn first_epochs(&self, window_s: f64) -> Result<Vec<ObsLog>, PipelineError> {
         let t0 = (self.obs.iter())
@@ -232,7 +280,7 @@ impl RunLogs {
                 continue;
             }
             let mut epochs = Vec::new();
-            for e in ObsStream::new(&f.path) {
+            for e in ObsStream::new(&f.path, self.systems) {
                 let e = e?;
                 let beyond = e.time.diff_s(&t0) > window_s;
                 epochs.push(e);
@@ -289,22 +337,21 @@ fn scan_obs(path: &Path, nav: &NavData) -> Result<(ObsFile, CoverageCounter), Ri
 /// One observation file's epochs as the estimators take them, read as the merge asks for them:
 /// opened at the first call, closed after the last epoch.
 ///
-/// GPS only: every estimator (`spp`, `ekf`, `static`, `smoothed_static`, `rbpf`,
-/// `rbpf_paper`) models one receiver clock and numbers its satellites, common biases and
-/// random streams by GPS PRN; a Galileo satellite would need an inter-system bias state and
-/// its own numbering, which they do not have yet. So a mixed GPS + Galileo log gives exactly
-/// the results of its GPS-only twin. This is the one place the pipeline drops Galileo;
-/// `coopnav spp` uses both systems.
+/// The observations of the systems not selected ([`RunLogs::systems`]) are dropped here, the
+/// one place the pipeline selects systems: with GPS alone a mixed GPS + Galileo log gives
+/// exactly the results of its GPS-only twin.
 pub struct ObsStream {
     path: PathBuf,
+    systems: Systems,
     reader: Option<ObsReader<Box<dyn std::io::BufRead>>>,
     done: bool,
 }
 
 impl ObsStream {
-    fn new(path: &Path) -> ObsStream {
+    fn new(path: &Path, systems: Systems) -> ObsStream {
         ObsStream {
             path: path.to_path_buf(),
+            systems,
             reader: None,
             done: false,
         }
@@ -330,7 +377,7 @@ impl Iterator for ObsStream {
         let r = self.reader.as_mut().expect("opened above");
         match r.next_epoch() {
             Ok(Some(mut e)) => {
-                e.sats.retain(|s| s.sat.system == System::Gps);
+                e.sats.retain(|s| self.systems.contains(s.sat.system));
                 Some(Ok(e))
             }
             Ok(None) => {

@@ -52,9 +52,9 @@ pub fn plot_diagnostics(
             let mut by: HashMap<String, NlosSet> =
                 stems.iter().map(|s| (s.clone(), NlosSet::new())).collect();
             crate::gnss::truth::for_each_multipath(dir, |m| {
-                if m.nlos_delay_m.is_some() && m.sat.system == crate::gnss::System::Gps {
+                if m.nlos_delay_m.is_some() {
                     if let Some(set) = by.get_mut(&vehicle_file_stem(&m.vehicle)) {
-                        set.insert(nlos_key(&m.time, m.sat.prn));
+                        set.insert(nlos_key(&m.time, m.sat));
                     }
                 }
             })

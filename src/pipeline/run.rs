@@ -3,16 +3,15 @@ use super::{input_err, io_err, MapInput, PipelineError, Progress, RunLogs};
 use crate::estimate::{self, Context, EstimatorConfig, Method};
 use crate::frames::GpsTime;
 use crate::gnss::truth::{Truth, TruthIndex};
-use crate::gnss::System;
+use crate::gnss::{SatId, Systems};
 use crate::output::{write_run_info, Collector, OutputSet, ResultsWriter, RunInfo, TruthSource};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// The true common bias of every GPS satellite at the first truth epoch at or after `t0` (1 ms
-/// tolerance): what `rbpf_paper` seeds its particles from (PRN -> m; the estimators are
-/// GPS-only, see [`super::ObsStream`]).
-pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime) -> BTreeMap<u8, f64> {
+/// The true common bias of every satellite of `systems` at the first truth epoch at or after
+/// `t0` (1 ms tolerance): what `rbpf_paper` seeds its particles from (satellite -> m).
+pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime, systems: Systems) -> BTreeMap<SatId, f64> {
     let first = truth
         .common_bias
         .iter()
@@ -25,8 +24,8 @@ pub fn truth_common_bias_at(truth: &Truth, t0: &GpsTime) -> BTreeMap<u8, f64> {
     truth
         .common_bias
         .iter()
-        .filter(|c| c.time.diff_s(&first).abs() < 1e-3 && c.sat.system == System::Gps)
-        .map(|c| (c.sat.prn, c.common_m))
+        .filter(|c| c.time.diff_s(&first).abs() < 1e-3 && systems.contains(c.sat.system))
+        .map(|c| (c.sat, c.common_m))
         .collect()
 }
 
@@ -121,7 +120,7 @@ pub fn run_loaded(
                 ),
             )
         })?;
-        let b = truth_common_bias_at_index(truth, &first.time)
+        let b = truth_common_bias_at_index(truth, &first.time, logs.systems)
             .map_err(|e| input_err(&logs.dir.join("truth"), e.to_string()))?;
         if b.is_empty() {
             return Err(input_err(
@@ -266,7 +265,8 @@ pub fn run_loaded(
 fn truth_common_bias_at_index(
     truth: &TruthIndex,
     t0: &GpsTime,
-) -> Result<BTreeMap<u8, f64>, crate::gnss::truth::TruthError> {
+    systems: Systems,
+) -> Result<BTreeMap<SatId, f64>, crate::gnss::truth::TruthError> {
     let mut first: Option<GpsTime> = None;
     truth.common_bias_while(|c| {
         if c.time.diff_s(t0) > -1e-3 && first.is_none_or(|f| c.time.diff_s(&f) < 0.0) {
@@ -279,8 +279,8 @@ fn truth_common_bias_at_index(
     };
     let mut out = BTreeMap::new();
     truth.common_bias_while(|c| {
-        if c.time.diff_s(&first).abs() < 1e-3 && c.sat.system == System::Gps {
-            out.insert(c.sat.prn, c.common_m);
+        if c.time.diff_s(&first).abs() < 1e-3 && systems.contains(c.sat.system) {
+            out.insert(c.sat, c.common_m);
         }
         true
     })?;

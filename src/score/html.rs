@@ -354,7 +354,7 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
     let _ = writeln!(s, "</table>");
 
     // Common biases per satellite.
-    type SatKey = ((usize, String), (usize, String), u8);
+    type SatKey = ((usize, String), (usize, String), crate::gnss::SatId);
     let mut sats: BTreeMap<SatKey, Vec<(usize, usize)>> = BTreeMap::new();
     for (i, run) in r.runs.iter().enumerate() {
         for (k, b) in run.common_bias.iter().enumerate() {
@@ -387,7 +387,7 @@ pub fn render_html(r: &Report, plots: &[(String, Vec<u8>)]) -> String {
             };
             let _ = writeln!(
                 s,
-                "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">G{prn:02}</td>\
+                "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{prn}</td>\
                  <td>{}</td>{}{}{}</tr>",
                 escape(nm),
                 escape(method),

@@ -128,8 +128,8 @@ pub struct EpochScore {
 /// One common-bias estimate compared with the truth.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BiasEpoch {
-    /// Satellite PRN.
-    pub prn: u8,
+    /// The satellite.
+    pub prn: SatId,
     /// Seconds since the run's first estimate.
     pub t_s: f64,
     /// Estimate minus truth (m).
@@ -549,8 +549,9 @@ impl MetricsAcc {
 /// Common-bias estimation error of one satellite over a run (after warm-up).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SatBiasError {
-    /// Satellite PRN.
-    pub prn: u8,
+    /// The satellite (written as its PRN for GPS, its RINEX id otherwise).
+    #[serde(with = "crate::gnss::prn_or_id")]
+    pub prn: SatId,
     /// Matched epochs.
     pub epochs: usize,
     /// RMS of estimate minus truth (m).
@@ -957,7 +958,7 @@ pub struct RunScorer<'a> {
     errors: Distribution,
     bias_truth: Option<BiasTruthCursor<'a>>,
     bias_last: Option<GpsTime>,
-    bias: BTreeMap<u8, (BiasAcc, Thinned<BiasEpoch>)>,
+    bias: BTreeMap<SatId, (BiasAcc, Thinned<BiasEpoch>)>,
 }
 
 impl<'a> RunScorer<'a> {
@@ -1154,19 +1155,19 @@ impl<'a> RunScorer<'a> {
         }
         let cursor = self.bias_truth.as_mut().expect("made above");
         let tol = self.params.time_tolerance_s;
-        let Some(tb) = cursor.at(SatId::gps(b.prn), &b.time, tol)? else {
+        let Some(tb) = cursor.at(b.sat, &b.time, tol)? else {
             return Ok(());
         };
         let t_s = self.t0.map_or(0.0, |t0| b.time.diff_s(&t0));
         let epoch = BiasEpoch {
-            prn: b.prn,
+            prn: b.sat,
             t_s,
             error_m: b.bias_m - tb.common_m,
             sigma_m: b.sigma_m,
             warmup: t_s < self.params.warmup_s,
         };
         let (acc, series) = (self.bias)
-            .entry(b.prn)
+            .entry(b.sat)
             .or_insert_with(|| (BiasAcc::default(), Thinned::new(BIAS_SERIES_POINTS)));
         if !epoch.warmup {
             acc.n += 1;
@@ -1470,7 +1471,7 @@ mod tests {
         let est: Vec<_> = (0..100)
             .map(|k| CommonBiasEstimate {
                 time: t(k),
-                prn: 5,
+                sat: SatId::gps(5),
                 bias_m: if k % 2 == 0 { 2.5 } else { 1.0 },
                 sigma_m: 0.3,
             })
@@ -1488,7 +1489,7 @@ mod tests {
         };
         let (row, _) = score_run(&input, &ScoreParams::default()).unwrap();
         let s = &row.common_bias[0];
-        assert_eq!((s.prn, s.epochs), (5, 50));
+        assert_eq!((s.prn, s.epochs), (SatId::gps(5), 50));
         assert!((s.mean_m - (-0.25)).abs() < 1e-12);
         assert!((s.rms_m - (0.5f64 * 0.25 + 0.5).sqrt()).abs() < 1e-12);
         assert!((s.within_2sigma - 0.5).abs() < 1e-12);

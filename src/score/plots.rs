@@ -615,7 +615,7 @@ fn bias_size(n: usize) -> (u32, u32) {
 fn bias_plot<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     title: &str,
-    sats: &[(u8, Vec<BiasSeries>)],
+    sats: &[(crate::gnss::SatId, Vec<BiasSeries>)],
     warmup_s: f64,
 ) -> Result<(), String> {
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
@@ -648,7 +648,7 @@ fn bias_plot<DB: DrawingBackend>(
         .map(|(lo, hi)| padded(lo, hi, 0.1, 0.5))
         .unwrap_or((-1.0, 1.0));
         let mut chart = ChartBuilder::on(part)
-            .caption(format!("G{prn:02}"), ("sans-serif", LABEL_PX))
+            .caption(format!("{prn}"), ("sans-serif", LABEL_PX))
             .margin(8)
             .x_label_area_size(40)
             .y_label_area_size(55)
@@ -1047,9 +1047,10 @@ pub fn render_all(
         )?);
 
         // Common bias: every satellite, the methods that estimate it overlaid.
-        let mut sats: BTreeMap<u8, Vec<BiasSeries>> = BTreeMap::new();
+        let mut sats: BTreeMap<crate::gnss::SatId, Vec<BiasSeries>> = BTreeMap::new();
         for s in examples.iter().filter(|s| !s.bias.is_empty()) {
-            let mut by_prn: BTreeMap<u8, Vec<(f64, f64, f64, bool)>> = BTreeMap::new();
+            let mut by_prn: BTreeMap<crate::gnss::SatId, Vec<(f64, f64, f64, bool)>> =
+                BTreeMap::new();
             for b in &s.bias {
                 by_prn
                     .entry(b.prn)
@@ -1063,7 +1064,7 @@ pub fn render_all(
                 });
             }
         }
-        let sats: Vec<(u8, Vec<BiasSeries>)> = sats.into_iter().collect();
+        let sats: Vec<(crate::gnss::SatId, Vec<BiasSeries>)> = sats.into_iter().collect();
         let title = format!(
             "Common-bias estimation error with 2σ bands, per satellite — {nm}, {run_label}"
         );

@@ -543,7 +543,7 @@ pub fn render_markdown(r: &Report) -> String {
     let _ = writeln!(s);
 
     // Common biases.
-    let mut sats: BTreeMap<(PairKey, u8), Vec<SatSummary>> = BTreeMap::new();
+    let mut sats: BTreeMap<(PairKey, crate::gnss::SatId), Vec<SatSummary>> = BTreeMap::new();
     for run in &r.runs {
         for b in &run.common_bias {
             sats.entry((
@@ -568,7 +568,7 @@ pub fn render_markdown(r: &Report) -> String {
             let n = v.len() as f64;
             let _ = writeln!(
                 s,
-                "| {nm} | {method} | G{prn:02} | {} | {:.2} | {:.2} | {:.1} % |",
+                "| {nm} | {method} | {prn} | {} | {:.2} | {:.2} | {:.1} % |",
                 v.len(),
                 v.iter().map(|x| x.0).sum::<f64>() / n,
                 v.iter().map(|x| x.1).sum::<f64>() / n,

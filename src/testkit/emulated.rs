@@ -10,6 +10,7 @@ use crate::frames::NetProjection;
 use crate::gnss::emulator::{emulate, synthetic_nav_for, EmulatorConfig};
 use crate::gnss::rinex::{parse_nav, parse_obs, write_nav, write_obs, ObsWriteOptions};
 use crate::gnss::truth::Truth;
+use crate::gnss::SatId;
 use crate::map::RoadMap;
 use crate::score::metrics::{score_run, Metrics, RunInput, ScoreParams};
 use crate::trajectory::Trajectories;
@@ -53,8 +54,8 @@ pub struct EmulatedScenario {
     pub epochs: Vec<GroupEpoch>,
     /// The truth of the run.
     pub truth: Truth,
-    /// True common bias per PRN at the first epoch (what `rbpf_paper` seeds from).
-    pub initial_common_bias: BTreeMap<u8, f64>,
+    /// True common bias per satellite at the first epoch (what `rbpf_paper` seeds from).
+    pub initial_common_bias: BTreeMap<SatId, f64>,
     /// Ellipsoidal height of net z = 0 (m).
     pub ground_height_m: f64,
     /// The preset's name.
@@ -141,11 +142,8 @@ impl EmulatedScenario {
         let mut initial_common_bias = BTreeMap::new();
         if let Some(first) = run.truth.common_bias.first() {
             let t0 = first.time;
-            let gps = |c: &&crate::gnss::truth::TruthCommonBias| {
-                c.time == t0 && c.sat.system == crate::gnss::System::Gps
-            };
-            for c in run.truth.common_bias.iter().filter(gps) {
-                initial_common_bias.insert(c.sat.prn, c.common_m);
+            for c in run.truth.common_bias.iter().filter(|c| c.time == t0) {
+                initial_common_bias.insert(c.sat, c.common_m);
             }
         }
         Ok(EmulatedScenario {
@@ -158,6 +156,26 @@ impl EmulatedScenario {
             preset: preset.to_string(),
             seed,
         })
+    }
+
+    /// The scenario with the pseudo-ranges of `systems` only (as `--systems` selects them).
+    pub fn only(&self, systems: crate::gnss::Systems) -> EmulatedScenario {
+        let mut epochs = self.epochs.clone();
+        for v in epochs.iter_mut().flat_map(|e| e.vehicles.iter_mut()) {
+            v.meas.retain(|m| systems.contains(m.sat.system));
+        }
+        let mut initial_common_bias = self.initial_common_bias.clone();
+        initial_common_bias.retain(|s, _| systems.contains(s.system));
+        EmulatedScenario {
+            map: self.map.clone(),
+            proj: self.proj.clone(),
+            epochs,
+            truth: self.truth.clone(),
+            initial_common_bias,
+            ground_height_m: self.ground_height_m,
+            preset: self.preset.clone(),
+            seed: self.seed,
+        }
     }
 
     /// The estimator context of this scenario.

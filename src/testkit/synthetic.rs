@@ -11,7 +11,7 @@ use crate::estimate::{self, EstimateError, EstimatorConfig, VehicleEstimate};
 use crate::frames::{GpsTime, NetLocation, NetProjection, DEFAULT_ORIGIN};
 use crate::gnss::observation;
 use crate::gnss::orbit::{sat_state, select_ephemeris};
-use crate::gnss::Ephemeris;
+use crate::gnss::{Ephemeris, SatId};
 use crate::map::RoadMap;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -77,7 +77,7 @@ pub struct Scenario {
     /// True horizontal position of every vehicle per epoch (same order as `epochs`).
     pub truth_xy: Vec<BTreeMap<String, [f64; 2]>>,
     /// True common bias per satellite at the first epoch.
-    pub initial_common_bias: BTreeMap<u8, f64>,
+    pub initial_common_bias: BTreeMap<SatId, f64>,
 }
 
 /// The crossing roads: eastbound y = -1.75, westbound y = +1.75, northbound x = +1.75,
@@ -127,9 +127,9 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
     let chosen: Vec<&Ephemeris> = els.iter().take(p.satellites).map(|(_, e)| *e).collect();
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(p.seed);
     let mut n = || -> f64 { StandardNormal.sample(&mut rng) };
-    let mut common: BTreeMap<u8, f64> = chosen
+    let mut common: BTreeMap<SatId, f64> = chosen
         .iter()
-        .map(|e| (e.sat.prn, p.common_sigma_m * n()))
+        .map(|e| (e.sat, p.common_sigma_m * n()))
         .collect();
     let initial_common_bias = common.clone();
     // Vehicles: (id, start, unit direction).
@@ -197,10 +197,10 @@ pub fn generate(p: &ScenarioParams) -> Scenario {
                     0.0
                 };
                 let el = elevation_rad(&here, &s.pos_m);
-                let pr = range + clocks[i].0 + common[&e.sat.prn] + p.sigma_z_m * n() + mp
+                let pr = range + clocks[i].0 + common[&e.sat] + p.sigma_z_m * n() + mp
                     - crate::gnss::C_MPS * s.clock_s;
                 meas.push(Measurement {
-                    prn: e.sat.prn,
+                    sat: e.sat,
                     pseudorange_m: pr,
                     sat_pos_ecef_m: s.pos_m,
                     sat_clock_s: s.clock_s,

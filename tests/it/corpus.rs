@@ -1013,7 +1013,7 @@ fn every_method_reports_a_fault_exclusion_in_its_outputs() {
         .min_by(|a, b| a.pseudorange_m.total_cmp(&b.pseudorange_m))
         .unwrap();
     victim.pseudorange_m += 1.0e9;
-    let prn = victim.sat.prn;
+    let prn = victim.sat;
     let mut bytes = Vec::new();
     coopnav::gnss::rinex::write_obs(
         &mut bytes,
@@ -1028,7 +1028,7 @@ fn every_method_reports_a_fault_exclusion_in_its_outputs() {
         let (code, _, err) = run_method(&logs, method.as_str(), &out, &[]);
         assert_eq!(code, 0, "{method}: {err}");
         let est = coopnav::output::read_estimates_csv(&out.join("estimates.csv")).unwrap();
-        let flagged: Vec<(String, f64, Vec<u8>)> = est
+        let flagged: Vec<(String, f64, Vec<coopnav::gnss::SatId>)> = est
             .iter()
             .filter(|e| !e.diag.excluded_prns.is_empty())
             .map(|e| {
@@ -1045,7 +1045,7 @@ fn every_method_reports_a_fault_exclusion_in_its_outputs() {
             || flagged[0].2 != [prn]
         {
             failures.push(format!(
-                "{method}: estimates.csv: {flagged:?}, want {vehicle} G{prn:02} at the first epoch"
+                "{method}: estimates.csv: {flagged:?}, want {vehicle} {prn} at the first epoch"
             ));
         }
         let info = coopnav::output::read_run_info(&out).unwrap();

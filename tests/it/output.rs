@@ -156,7 +156,7 @@ fn common_bias(truth: &Truth, sigma_m: f64, seed: u64) -> Vec<CommonBiasEstimate
         .iter()
         .map(|b| CommonBiasEstimate {
             time: b.time,
-            prn: b.sat.prn,
+            sat: b.sat,
             bias_m: b.common_m + n.sample(&mut rng),
             sigma_m,
         })

@@ -49,6 +49,7 @@ use crate::estimate::{
     VehicleEstimate,
 };
 use crate::frames::{GpsTime, NetProjection};
+use crate::gnss::SatId;
 use crate::map::prob::SegmentSource;
 use crate::map::LaneSegment;
 use rand::RngExt;
@@ -272,7 +273,7 @@ pub fn combine_common_bias(estimates: &[CommonBiasEstimate]) -> Option<CommonBia
             let sigma_m = (1.0 / sw).sqrt();
             (bias_m.is_finite() && sigma_m.is_finite()).then_some(CommonBiasEstimate {
                 time: first.time,
-                prn: first.prn,
+                sat: first.sat,
                 bias_m,
                 sigma_m,
             })
@@ -297,7 +298,7 @@ pub struct Grouped {
     start_xy: [f64; 2],
     fix_ctx: Context,
     cfg: ValidConfig,
-    truth: Option<BTreeMap<u8, f64>>,
+    truth: Option<BTreeMap<SatId, f64>>,
     method: &'static str,
     grouping: Grouping,
     groups: BTreeMap<u64, Rbpf>,
@@ -311,7 +312,7 @@ impl Grouped {
     pub fn new(
         ctx: Context,
         cfg: ValidConfig,
-        truth: Option<BTreeMap<u8, f64>>,
+        truth: Option<BTreeMap<SatId, f64>>,
         method: &'static str,
     ) -> Result<Grouped, EstimateError> {
         // Fails early exactly as the filter would (e.g. truth needed but missing).
@@ -473,7 +474,7 @@ impl Estimator for Grouped {
                 (*g, r)
             })
             .collect();
-        let mut biases: BTreeMap<u8, Vec<CommonBiasEstimate>> = BTreeMap::new();
+        let mut biases: BTreeMap<SatId, Vec<CommonBiasEstimate>> = BTreeMap::new();
         let mut reporting = 0usize;
         let mut single: Vec<CommonBiasEstimate> = Vec::new();
         for (_, r) in results {
@@ -489,7 +490,7 @@ impl Estimator for Grouped {
             if !out.biases.is_empty() {
                 reporting += 1;
                 for b in &out.biases {
-                    biases.entry(b.prn).or_default().push(*b);
+                    biases.entry(b.sat).or_default().push(*b);
                 }
                 single = out.biases;
             }
@@ -617,7 +618,7 @@ mod tests {
     fn common_bias_combines_by_inverse_variance() {
         let e = |b: f64, s: f64| CommonBiasEstimate {
             time: t(0.0),
-            prn: 7,
+            sat: SatId::gps(7),
             bias_m: b,
             sigma_m: s,
         };
@@ -625,7 +626,7 @@ mod tests {
         let c = combine_common_bias(&[e(1.0, 1.0), e(3.0, 2.0)]).unwrap();
         assert!((c.bias_m - 1.4).abs() < 1e-12, "{c:?}");
         assert!((c.sigma_m - (0.8f64).sqrt()).abs() < 1e-12);
-        assert_eq!(c.prn, 7);
+        assert_eq!(c.sat, SatId::gps(7));
         // One estimate passes through bit for bit; a collapsed set does not make NaN.
         assert_eq!(combine_common_bias(&[e(2.5, 0.3)]), Some(e(2.5, 0.3)));
         let c = combine_common_bias(&[e(1.0, 0.0), e(2.0, 0.0)]).unwrap();

@@ -24,6 +24,7 @@ use super::super::single::{ekf_from_fix, fix};
 use super::super::{ekf, EstimateError, GroupEpoch};
 use super::{Particle, Rbpf, SatSlot, VehFilter, VehSlot, VehWork};
 use crate::estimate::config::{BiasInit, EstimatorConfig};
+use crate::gnss::SatId;
 use crate::map::prob::{on_lane_probability_exact, Gaussian2};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -42,7 +43,7 @@ const INIT_JITTER_M: f64 = 0.1;
 /// How a particle set's common biases are seeded.
 pub(super) enum Seeding {
     /// The paper's first seeding: the truth (PRN -> true common bias, m) plus N(0, sigma_n^2).
-    Truth(BTreeMap<u8, f64>),
+    Truth(BTreeMap<SatId, f64>),
     /// coopnav: the group's residuals and a map search of the common offset. `read_truth`: the
     /// method read the truth once (`rbpf_paper` after its first seeding).
     Map {
@@ -55,7 +56,7 @@ impl Seeding {
     /// The seeding of `cfg`; the truth is required for `rbpf.init = "truth"`.
     pub(super) fn new(
         cfg: &EstimatorConfig,
-        truth: Option<BTreeMap<u8, f64>>,
+        truth: Option<BTreeMap<SatId, f64>>,
         method: &str,
     ) -> Result<Seeding, EstimateError> {
         match (cfg.rbpf.init, truth) {
@@ -84,7 +85,7 @@ impl Seeding {
 /// The group's satellites at a seeding and what the window says of their biases.
 struct BiasPrior {
     /// The satellites (sorted).
-    prns: Vec<u8>,
+    prns: Vec<SatId>,
     /// Robust mean residual per satellite (m).
     rbar: Vec<f64>,
     /// Mean range gradient (x, y) per satellite over the current fixes.
@@ -127,15 +128,31 @@ fn median_sorted(v: &[f64]) -> f64 {
 
 /// Per-particle state correction of a vehicle's fix for biases `c` (over the fix's
 /// satellites): Delta = (H^T H)^-1 H^T c, to be subtracted.
-fn fix_shift(f: &Fix, c: &[f64]) -> [f64; 3] {
+fn fix_shift(f: &Fix, c: &[f64]) -> [f64; 4] {
     let g = &f.geom;
+    if let Some(i) = &f.isb {
+        // Both systems: (x, y, clock, ISB) shift by the full cofactor.
+        let mut cof = nalgebra::Matrix4::zeros();
+        cof.fixed_view_mut::<3, 3>(0, 0).copy_from(&f.cofactor);
+        for k in 0..4 {
+            cof[(3, k)] = i.cofactor[k];
+            cof[(k, 3)] = i.cofactor[k];
+        }
+        let mut htc = nalgebra::Vector4::zeros();
+        for k in 0..g.sats.len() {
+            let (_, gx, gy) = g.range_and_grad(k, &g.p0);
+            htc += nalgebra::Vector4::new(gx, gy, 1.0, g.sats[k].isb_column()) * c[k];
+        }
+        let d = cof * htc;
+        return [-d[0], -d[1], -d[2], -d[3]];
+    }
     let mut htc = nalgebra::Vector3::zeros();
     for k in 0..g.sats.len() {
         let (_, gx, gy) = g.range_and_grad(k, &g.p0);
         htc += nalgebra::Vector3::new(gx, gy, 1.0) * c[k];
     }
     let d = f.cofactor * htc;
-    [-d[0], -d[1], -d[2]]
+    [-d[0], -d[1], -d[2], 0.0]
 }
 
 /// A vehicle's filter in a particle: its fix corrected by the particle's biases `c` over the
@@ -145,11 +162,11 @@ pub(super) fn filter_from_fix(cfg: &EstimatorConfig, f: &Fix, c: &[f64]) -> VehF
 }
 
 /// The biases of `prns` of one particle, over a fix's satellites (0 where it has none).
-fn biases_over(f: &Fix, bias_of: impl Fn(u8) -> Option<f64>) -> Vec<f64> {
+fn biases_over(f: &Fix, bias_of: impl Fn(SatId) -> Option<f64>) -> Vec<f64> {
     f.geom
         .sats
         .iter()
-        .map(|s| bias_of(s.prn).unwrap_or(0.0))
+        .map(|s| bias_of(s.sat).unwrap_or(0.0))
         .collect()
 }
 
@@ -160,17 +177,17 @@ impl BiasPrior {
         // Per satellite of the current fixes: the sum of its range gradients and their count.
         // The satellites are this map's keys, so every satellite of a fix has its entry (no
         // lookup that could miss).
-        let mut grads: BTreeMap<u8, ([f64; 2], usize)> = BTreeMap::new();
+        let mut grads: BTreeMap<SatId, ([f64; 2], usize)> = BTreeMap::new();
         for (_, f) in fixes {
             for (k, s) in f.geom.sats.iter().enumerate() {
                 let (_, gx, gy) = f.geom.range_and_grad(k, &f.geom.p0);
-                let e = grads.entry(s.prn).or_insert(([0.0; 2], 0));
+                let e = grads.entry(s.sat).or_insert(([0.0; 2], 0));
                 e.0[0] += gx;
                 e.0[1] += gy;
                 e.1 += 1;
             }
         }
-        let prns: Vec<u8> = grads.keys().copied().collect();
+        let prns: Vec<SatId> = grads.keys().copied().collect();
         let gbar: Vec<[f64; 2]> = grads
             .values()
             .map(|&(g, n)| [g[0] / n as f64, g[1] / n as f64])
@@ -179,7 +196,7 @@ impl BiasPrior {
         let mut res: Vec<Vec<f64>> = vec![Vec::new(); prns.len()];
         for f in window.iter().flatten() {
             for (k, s) in f.geom.sats.iter().enumerate() {
-                if let Ok(j) = prns.binary_search(&s.prn) {
+                if let Ok(j) = prns.binary_search(&s.sat) {
                     res[j].push(f.residuals_m[k]);
                 }
             }
@@ -188,7 +205,7 @@ impl BiasPrior {
         BiasPrior { prns, rbar, gbar }
     }
 
-    fn slot(&self, prn: u8) -> Option<usize> {
+    fn slot(&self, prn: SatId) -> Option<usize> {
         self.prns.binary_search(&prn).ok()
     }
 }
@@ -253,8 +270,8 @@ impl Rbpf {
         self.sats = prior
             .prns
             .iter()
-            .map(|&prn| SatSlot {
-                prn,
+            .map(|&sat| SatSlot {
+                sat,
                 last_seen: epoch.time,
             })
             .collect();
@@ -292,7 +309,7 @@ impl Rbpf {
     /// The paper's seeding: per particle, the truth plus N(0, sigma_n^2) per satellite.
     fn truth_biases(
         &self,
-        truth: &BTreeMap<u8, f64>,
+        truth: &BTreeMap<SatId, f64>,
         prior: &BiasPrior,
         rng: &mut rand::rngs::Xoshiro256PlusPlus,
     ) -> Vec<Vec<f64>> {
@@ -400,7 +417,7 @@ impl Rbpf {
     /// Puts a vehicle's filter from its fix `f` into every particle: appended (`slot` `None`)
     /// or replacing vehicle slot `slot`.
     pub(super) fn place_vehicle(&mut self, f: &Fix, slot: Option<usize>) {
-        let slots: Vec<Option<usize>> = f.geom.sats.iter().map(|s| self.sat_slot(s.prn)).collect();
+        let slots: Vec<Option<usize>> = f.geom.sats.iter().map(|s| self.sat_slot(s.sat)).collect();
         for p in &mut self.parts {
             let c: Vec<f64> = slots.iter().map(|s| s.map_or(0.0, |j| p.bias[j])).collect();
             let vf = Some(filter_from_fix(&self.cfg, f, &c));
@@ -415,16 +432,16 @@ impl Rbpf {
     /// given that particle's vehicles at this epoch: their states predicted to it (the mean of
     /// eq. 4; this runs before the particles' prediction), not the previous epoch's.
     pub(super) fn seed_new_sats(&mut self, epoch: &GroupEpoch, work: &[VehWork]) {
-        let mut new_prns: Vec<u8> = work
+        let mut new_prns: Vec<SatId> = work
             .iter()
-            .flat_map(|w| w.geom.sats.iter().map(|s| s.prn))
+            .flat_map(|w| w.geom.sats.iter().map(|s| s.sat))
             .filter(|&prn| self.sat_slot(prn).is_none())
             .collect();
         new_prns.sort_unstable();
         new_prns.dedup();
         for prn in new_prns {
             self.sats.push(SatSlot {
-                prn,
+                sat: prn,
                 last_seen: epoch.time,
             });
             let sz = self.cfg.measurement.sigma_z2_m2.sqrt();
@@ -435,7 +452,7 @@ impl Rbpf {
                     w.geom
                         .sats
                         .iter()
-                        .position(|s| s.prn == prn)
+                        .position(|s| s.sat == prn)
                         .map(|k| (wi, k))
                 })
                 .collect();
@@ -453,7 +470,8 @@ impl Rbpf {
                             .geom
                             .ecef(x[ekf::IX] + dt * x[ekf::IVX], x[ekf::IY] + dt * x[ekf::IVY]);
                         let (r, _, _) = w.geom.range_and_grad(k, &pos);
-                        acc += w.geom.sats[k].rho_m - r - (x[ekf::IB] + dt * x[ekf::ID]);
+                        let isb = w.geom.sats[k].isb_column() * vf.ekf.isb_m();
+                        acc += w.geom.sats[k].rho_m - r - (x[ekf::IB] + dt * x[ekf::ID]) - isb;
                         n += 1;
                     }
                 }
@@ -494,32 +512,32 @@ mod tests {
         let mut ep = s.epochs[0].clone();
         assert!(ep.vehicles.len() >= 2);
         // Only the first vehicle sees its first satellite.
-        let gone = ep.vehicles[0].meas[0].prn;
+        let gone = ep.vehicles[0].meas[0].sat;
         for ve in &mut ep.vehicles[1..] {
-            ve.meas.retain(|m| m.prn != gone);
+            ve.meas.retain(|m| m.sat != gone);
         }
         let fixes: Vec<(String, Fix)> = ep
             .vehicles
             .iter()
             .map(|ve| (ve.id.clone(), fix(&ctx, &cfg, ve, None).unwrap()))
             .collect();
-        assert!(fixes[0].1.geom.sats.iter().any(|x| x.prn == gone));
-        assert!(fixes[0].1.geom.sats[0].prn == gone);
-        assert!(fixes[1].1.geom.sats.iter().all(|x| x.prn != gone));
+        assert!(fixes[0].1.geom.sats.iter().any(|x| x.sat == gone));
+        assert!(fixes[0].1.geom.sats[0].sat == gone);
+        assert!(fixes[1].1.geom.sats.iter().all(|x| x.sat != gone));
         // A window epoch in which the first vehicle's fix lost `gone` and a satellite no
         // current fix has appears.
         let mut old = fixes[0].1.clone();
-        old.geom.sats[0].prn = 99;
+        old.geom.sats[0].sat = SatId::gps(99);
         let window = vec![vec![old], fixes.iter().map(|(_, f)| f.clone()).collect()];
         let prior = BiasPrior::new(&fixes, &window);
-        let mut want: Vec<u8> = fixes
+        let mut want: Vec<SatId> = fixes
             .iter()
-            .flat_map(|(_, f)| f.geom.sats.iter().map(|x| x.prn))
+            .flat_map(|(_, f)| f.geom.sats.iter().map(|x| x.sat))
             .collect();
         want.sort_unstable();
         want.dedup();
         assert_eq!(prior.prns, want);
-        assert!(prior.slot(99).is_none());
+        assert!(prior.slot(SatId::gps(99)).is_none());
         let j = prior.slot(gone).unwrap();
         let g0 = &fixes[0].1.geom;
         let (_, gx, gy) = g0.range_and_grad(0, &g0.p0);

@@ -50,6 +50,7 @@ use super::resample::{effective_sample_size, normalise_log_weights, stream, Stre
 use super::single::{self, estimate_from_ekf, finite_estimate, mask_rad, FORGET_AFTER_S};
 use super::{CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink};
 use crate::frames::GpsTime;
+use crate::gnss::{SatId, System};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, VecDeque};
 
@@ -89,7 +90,7 @@ struct Particle {
 
 #[derive(Debug, Clone)]
 struct SatSlot {
-    prn: u8,
+    sat: SatId,
     last_seen: GpsTime,
 }
 
@@ -114,6 +115,8 @@ struct VehWork {
     r_m2: Vec<f64>,
     /// The vehicle's Doppler velocity fix at this epoch, where the configuration uses one.
     velocity: Option<VelocityFix>,
+    /// Whether `geom` has a Galileo satellite (its filters then need an inter-system bias).
+    galileo: bool,
 }
 
 /// What one particle reports back from its update.
@@ -175,7 +178,7 @@ pub struct Rbpf {
     lock: VecDeque<(GpsTime, f64, f64)>,
     /// This epoch's vehicles whose filter was (re-)initialised from a fix with satellites
     /// excluded: vehicle id -> the excluded PRNs (`diag.excluded_prns`).
-    fix_exclusions: BTreeMap<String, Vec<u8>>,
+    fix_exclusions: BTreeMap<String, Vec<SatId>>,
 }
 
 impl Rbpf {
@@ -184,7 +187,7 @@ impl Rbpf {
     pub fn new(
         ctx: Context,
         cfg: ValidConfig,
-        truth: Option<BTreeMap<u8, f64>>,
+        truth: Option<BTreeMap<SatId, f64>>,
         method: &'static str,
     ) -> Result<Rbpf, EstimateError> {
         let cfg = cfg.into_inner();
@@ -251,8 +254,8 @@ impl Rbpf {
         }
     }
 
-    fn sat_slot(&self, prn: u8) -> Option<usize> {
-        self.sats.iter().position(|s| s.prn == prn)
+    fn sat_slot(&self, sat: SatId) -> Option<usize> {
+        self.sats.iter().position(|s| s.sat == sat)
     }
 
     fn veh_slot(&self, id: &str) -> Option<usize> {
@@ -295,7 +298,7 @@ impl Rbpf {
         let mut work = self.assign_sat_slots(work);
         for w in work.iter_mut() {
             for s in &w.geom.sats {
-                if let Some(j) = self.sat_slot(s.prn) {
+                if let Some(j) = self.sat_slot(s.sat) {
                     self.sats[j].last_seen = epoch.time;
                 }
             }
@@ -310,7 +313,7 @@ impl Rbpf {
                 .geom
                 .sats
                 .iter()
-                .map(|s| self.sat_slot(s.prn).expect("seeded"))
+                .map(|s| self.sat_slot(s.sat).expect("seeded"))
                 .collect();
         }
         work
@@ -370,16 +373,21 @@ impl Rbpf {
         for (wi, wk) in work.iter().enumerate() {
             let mut m = ekf::State::zeros();
             let mut tot = 0.0;
+            let mut isb_m = 0.0;
             for (p, &pw) in live() {
                 if let Some(vf) = &p.veh[wk.slot] {
                     m += vf.ekf.x * pw;
                     tot += pw;
+                    if wk.galileo {
+                        isb_m += vf.ekf.isb_m() * pw;
+                    }
                 }
             }
             if tot <= 0.0 {
                 continue;
             }
             m /= tot;
+            isb_m /= tot;
             // Of the mixture's covariance only the position block is reported.
             let mut c = ekf::Cov::zeros();
             for (p, &pw) in live() {
@@ -393,7 +401,7 @@ impl Rbpf {
                     }
                 }
             }
-            let mix = Ekf { x: m, p: c };
+            let mix = Ekf::new(m, c);
             let est = estimate_from_ekf(
                 &self.ctx,
                 &self.cfg,
@@ -417,7 +425,7 @@ impl Rbpf {
             if finite_estimate(&est) {
                 sink.vehicle(&est);
                 if let Some(bias) = &bias_of {
-                    self.push_diagnostics(epoch, wt, wi, wk, &est, bias, sink);
+                    self.push_diagnostics(epoch, wt, wi, wk, &est, (bias, isb_m), sink);
                 }
             }
         }
@@ -430,7 +438,7 @@ impl Rbpf {
             if m.is_finite() && v.is_finite() {
                 sink.common_bias(&CommonBiasEstimate {
                     time: epoch.time,
-                    prn: s.prn,
+                    sat: s.sat,
                     bias_m: m,
                     sigma_m: v.sqrt(),
                 });
@@ -450,7 +458,7 @@ impl Rbpf {
         wi: usize,
         wk: &VehWork,
         est: &super::VehicleEstimate,
-        bias: &[f64],
+        (bias, isb_m): (&[f64], f64),
         sink: &mut dyn Sink,
     ) {
         let Some(ve) = epoch.vehicles.iter().find(|v| v.id == est.vehicle) else {
@@ -459,17 +467,24 @@ impl Rbpf {
         let gated = wt.accepted.get(wi).and_then(Option::as_ref);
         let gated = gated.filter(|_| !wt.reseeded[wi]);
         let excluded = &est.diag.excluded_prns;
-        let index = |prn: u8| wk.geom.sats.iter().position(|s| s.prn == prn);
-        let share = |prn: u8| match (index(prn), gated) {
+        let index = |sat: SatId| wk.geom.sats.iter().position(|s| s.sat == sat);
+        let share = |prn: SatId| match (index(prn), gated) {
             (Some(k), _) if k >= MAX_SATS => 0.0,
             (Some(k), Some(sh)) => sh[k],
             (Some(_), None) => f64::from(u8::from(!excluded.contains(&prn))),
             (None, _) => 0.0,
         };
-        let common = |prn: u8| {
-            (self.sat_slot(prn))
+        // A Galileo satellite's residual is also net of the vehicle's inter-system bias.
+        let common = |sat: SatId| {
+            let isb = if sat.system == System::Galileo {
+                isb_m
+            } else {
+                0.0
+            };
+            (self.sat_slot(sat))
                 .and_then(|j| bias.get(j).copied())
                 .unwrap_or(0.0)
+                + isb
         };
         sink.diagnostics(super::diagnostics::diagnose(
             &self.ctx.proj,
@@ -559,6 +574,7 @@ impl Rbpf {
             }
             work.push(VehWork {
                 slot,
+                galileo: geom.sats.iter().any(|s| s.isb_column() != 0.0),
                 sat_slot: Vec::new(),
                 dt_s: dt,
                 fresh: is_fresh,

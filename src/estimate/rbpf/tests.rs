@@ -470,7 +470,7 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
     let mut cfg = EstimatorConfig::default().paper_preset();
     cfg.map.ground_height_m = s.ground_height_m.into();
     // A truth 30 m off every common bias: a seeding that reads it puts the biases there.
-    let truth: BTreeMap<u8, f64> = s
+    let truth: BTreeMap<SatId, f64> = s
         .initial_common_bias
         .iter()
         .map(|(&prn, &b)| (prn, b + 30.0))
@@ -486,7 +486,7 @@ fn the_paper_reads_the_truth_at_its_first_seeding_only() {
         let mut d = Vec::new();
         for p in &f.parts {
             for (j, sat) in f.sats.iter().enumerate() {
-                if let Some(t) = truth.get(&sat.prn) {
+                if let Some(t) = truth.get(&sat.sat) {
                     d.push((p.bias[j] - t).abs());
                 }
             }
@@ -514,21 +514,21 @@ fn a_rising_satellite_is_seeded_from_the_predicted_states() {
         f.step(e, &mut ()).unwrap();
     }
     // Forget the last satellite slot, as if it rose at the next epoch.
-    let prn = f.sats.pop().unwrap().prn;
+    let prn = f.sats.pop().unwrap().sat;
     for p in f.parts.iter_mut() {
         p.bias.pop();
     }
     let epoch = &s.epochs[10];
     let work = f.make_work(epoch, &[]);
     f.seed_new_sats(epoch, &work);
-    assert_eq!(f.sats.last().unwrap().prn, prn);
+    assert_eq!(f.sats.last().unwrap().sat, prn);
     // Particle 0: the mean residual over the vehicles that see it, each predicted by its
     // motion model (eq. 4), plus the stream's noise.
     let q = super::super::single::process_noise(&f.cfg);
     let p = &f.parts[0];
     let (mut acc, mut n) = (0.0, 0usize);
     for w in &work {
-        let Some(k) = w.geom.sats.iter().position(|sat| sat.prn == prn) else {
+        let Some(k) = w.geom.sats.iter().position(|sat| sat.sat == prn) else {
             continue;
         };
         let x = ekf::predict(&p.veh[w.slot].unwrap().ekf, &q, w.dt_s).x;

@@ -149,6 +149,8 @@ pub(super) fn weight_form(kind: WeightFormKind) -> Box<dyn WeightForm> {
 struct Row {
     gx: f64,
     gy: f64,
+    /// The inter-system bias's column: 1 for Galileo, 0 for GPS.
+    isb: f64,
     nu: f64,
     pv: f64,
 }
@@ -202,6 +204,10 @@ impl EpochModels<'_> {
             };
             if !w.fresh {
                 self.motion.predict(vf, w, rng);
+                if w.galileo {
+                    let sd = ekf::ISB_PRIOR_SIGMA_M;
+                    vf.ekf.ensure_isb(0.0, sd * sd);
+                }
                 let ns = innovations(vf, w, &p.bias, &mut rows);
                 let accept = self.gate_all(&rows[..ns], rng);
                 if let Some(a) = out.accepted.get_mut(wi) {
@@ -260,6 +266,7 @@ impl EpochModels<'_> {
             gy: r.gy,
             nu_m: r.nu,
             r_m2: w.r_m2[k],
+            isb: r.isb,
         });
         let weight = self.weight;
         ekf::sequential_update(&mut vf.ekf, obs, |s, nu| {
@@ -295,11 +302,20 @@ fn innovations(vf: &VehFilter, w: &VehWork, bias: &[f64], rows: &mut [Row; MAX_S
     let x0 = vf.ekf.x;
     let pos = w.geom.ecef(x0[ekf::IX], x0[ekf::IY]);
     let ns = w.geom.sats.len().min(MAX_SATS);
+    let isb_m = vf.ekf.isb_m();
     for k in 0..ns {
         let (rg, gx, gy) = w.geom.range_and_grad(k, &pos);
-        let nu = w.geom.sats[k].rho_m - (rg + bias[w.sat_slot[k]] + x0[ekf::IB]);
-        let pv = ekf::innovation_variance(&vf.ekf.p, gx, gy, w.r_m2[k]);
-        rows[k] = Row { gx, gy, nu, pv };
+        // A Galileo pseudo-range has the vehicle's inter-system bias (0 for GPS).
+        let isb = w.geom.sats[k].isb_column();
+        let nu = w.geom.sats[k].rho_m - (rg + bias[w.sat_slot[k]] + x0[ekf::IB] + isb * isb_m);
+        let pv = ekf::innovation_variance_isb(&vf.ekf, gx, gy, isb, w.r_m2[k]);
+        rows[k] = Row {
+            gx,
+            gy,
+            isb,
+            nu,
+            pv,
+        };
     }
     ns
 }

@@ -11,19 +11,20 @@ use super::{
     titled_with_legend, Entry, Mark, LABEL_PX, TICK_PX,
 };
 use crate::estimate::diagnostics::{EpochDiagnostics, SatStatus};
+use crate::gnss::SatId;
 use crate::score::ScoreError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
 
-/// (GPS week, seconds of week in units of 0.1 ms, PRN) of the pseudo-ranges the truth says
+/// (GPS week, seconds of week in units of 0.1 ms, satellite) of the pseudo-ranges the truth says
 /// are NLOS ([`nlos_key`]).
-pub type NlosSet = HashSet<(i32, i64, u8)>;
+pub type NlosSet = HashSet<(i32, i64, SatId)>;
 
 /// The key of a pseudo-range in an [`NlosSet`]: the truth writes its times to 0.1 us and the
 /// diagnostics in shortest round-trip form, so they are matched at 0.1 ms.
-pub fn nlos_key(t: &crate::frames::GpsTime, prn: u8) -> (i32, i64, u8) {
+pub fn nlos_key(t: &crate::frames::GpsTime, prn: SatId) -> (i32, i64, SatId) {
     (t.week, (t.tow_s * 1e4).round() as i64, prn)
 }
 
@@ -39,7 +40,7 @@ fn step_of(n: usize) -> usize {
     n.div_ceil(MAX_EPOCHS).max(1)
 }
 
-fn is_nlos(nlos: Option<&NlosSet>, d: &EpochDiagnostics, prn: u8) -> Option<bool> {
+fn is_nlos(nlos: Option<&NlosSet>, d: &EpochDiagnostics, prn: SatId) -> Option<bool> {
     nlos.map(|s| s.contains(&nlos_key(&d.time, prn)))
 }
 
@@ -108,14 +109,14 @@ fn skyplot<DB: DrawingBackend>(
         Some(false) => LOS,
         None => USED,
     };
-    let mut last: BTreeMap<u8, (f64, f64)> = BTreeMap::new();
+    let mut last: BTreeMap<SatId, (f64, f64)> = BTreeMap::new();
     // LOS first, so that the NLOS points on the same stretch of track stay visible.
     let mut points: Vec<(Option<bool>, (f64, f64), SatStatus)> = Vec::new();
     for d in epochs.iter().step_by(step) {
         for s in d.sats.iter().filter(|s| s.elevation_deg >= 0.0) {
             let p = xy(s.azimuth_deg, s.elevation_deg);
-            last.insert(s.prn, p);
-            points.push((is_nlos(nlos, d, s.prn), p, s.status));
+            last.insert(s.sat, p);
+            points.push((is_nlos(nlos, d, s.sat), p, s.status));
         }
     }
     points.sort_by_key(|x| x.0 == Some(true));
@@ -133,7 +134,7 @@ fn skyplot<DB: DrawingBackend>(
     for (prn, p) in last {
         chart
             .draw_series(std::iter::once(Text::new(
-                format!("G{prn:02}"),
+                format!("{prn}"),
                 (p.0 + 2.0, p.1 + 2.0),
                 ("sans-serif", TICK_PX).into_font(),
             )))
@@ -266,15 +267,15 @@ fn residuals_plot<DB: DrawingBackend>(
 ) -> Result<(), String> {
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
     // prn -> (t, residual, used, nlos)
-    let mut by_sat: BTreeMap<u8, Vec<(f64, f64, bool, bool)>> = BTreeMap::new();
+    let mut by_sat: BTreeMap<SatId, Vec<(f64, f64, bool, bool)>> = BTreeMap::new();
     let step = step_of(epochs.len());
     for d in epochs.iter().step_by(step) {
         for s in d.sats.iter().filter(|s| s.status != SatStatus::Masked) {
-            by_sat.entry(s.prn).or_default().push((
+            by_sat.entry(s.sat).or_default().push((
                 t_of(epochs, d),
                 s.residual_m,
                 s.status == SatStatus::Used,
-                is_nlos(nlos, d, s.prn) == Some(true),
+                is_nlos(nlos, d, s.sat) == Some(true),
             ));
         }
     }
@@ -292,7 +293,7 @@ fn residuals_plot<DB: DrawingBackend>(
         let (lo, hi) = span(used).unwrap_or((-5.0, 5.0));
         let (lo, hi) = padded(lo.min(-5.0), hi.max(5.0), 0.1, 1.0);
         let mut chart = ChartBuilder::on(panel)
-            .caption(format!("G{prn:02}"), ("sans-serif", LABEL_PX))
+            .caption(format!("{prn}"), ("sans-serif", LABEL_PX))
             .margin(8)
             .x_label_area_size(30)
             .y_label_area_size(55)
@@ -370,7 +371,7 @@ pub fn render_vehicle_diagnostics(
     )?);
     let n = (epochs.iter().flat_map(|d| d.sats.iter()))
         .filter(|s| s.status != SatStatus::Masked)
-        .map(|s| s.prn)
+        .map(|s| s.sat)
         .collect::<HashSet<_>>()
         .len();
     let t = format!("{label}: {stem}, pseudo-range residuals");
