@@ -20,6 +20,16 @@ use crate::trajectory::{FcdSample, NO_LANE};
 use rayon::prelude::*;
 use std::path::Path;
 
+/// The configuration as the manifest records it: with Galileo, the receivers' inter-system
+/// bias spread in use; a GPS-only run has none (it has no Galileo pseudo-range), so none is
+/// recorded and its manifest is that of a run made before the emulator had one.
+fn recorded_config(cfg: &EmulatorConfig) -> EmulatorConfig {
+    let mut c = cfg.clone();
+    let ck = &mut c.receiver_clock;
+    ck.galileo_isb_sigma_m = c.galileo.then(|| ck.isb_sigma_m());
+    c
+}
+
 /// The emulator preset named `name`, spelt with hyphens or underscores
 /// (`paper_multipath` = `paper-multipath`); its canonical name (hyphens) is what outputs record.
 pub fn preset_name(name: &str) -> Result<&'static str, String> {
@@ -541,7 +551,7 @@ pub fn emulate_run(
         preset: spec.preset.to_string(),
         config_path: spec.config_path.map(rel),
         seed: spec.seed,
-        config: spec.cfg.clone(),
+        config: recorded_config(spec.cfg),
         coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
         vehicles: 0,
         vehicle_epochs: 0,

@@ -151,8 +151,8 @@ fn rbpf_output_is_identical_for_any_thread_count() {
 #[test]
 fn rbpf_survives_vehicles_leaving_and_satellites_rising_and_setting() {
     let mut s = scenario(false);
-    let first_prn = s.epochs[0].vehicles[0].meas[0].prn;
-    let last_prn = s.epochs[0].vehicles[0].meas.last().unwrap().prn;
+    let first_prn = s.epochs[0].vehicles[0].meas[0].sat;
+    let last_prn = s.epochs[0].vehicles[0].meas.last().unwrap().sat;
     for (k, e) in s.epochs.iter_mut().enumerate() {
         // v3 leaves for 10 s (forgotten) and comes back.
         if (100..200).contains(&k) {
@@ -161,10 +161,10 @@ fn rbpf_survives_vehicles_leaving_and_satellites_rising_and_setting() {
         for v in e.vehicles.iter_mut() {
             // One satellite rises at epoch 80, another sets at epoch 250.
             if k < 80 {
-                v.meas.retain(|m| m.prn != first_prn);
+                v.meas.retain(|m| m.sat != first_prn);
             }
             if k >= 250 {
-                v.meas.retain(|m| m.prn != last_prn);
+                v.meas.retain(|m| m.sat != last_prn);
             }
         }
     }
@@ -326,6 +326,52 @@ mod intersection {
         }
     }
 
+    /// Horizontal RMS (m) of `methods` on the intersection emulated with `preset`, GPS +
+    /// Galileo, seed 1: (method, with GE, with the same logs' GPS alone).
+    fn mixed_vs_gps(preset: &str, methods: &[&'static str]) -> Vec<(&'static str, f64, f64)> {
+        use coopnav::gnss::emulator::EmulatorConfig;
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let map = coopnav::sumo::read_net(&root.join("maps/intersection.net.xml")).unwrap();
+        let traj = coopnav::sumo::read_fcd(&root.join("traces/intersection.fcd.xml")).unwrap();
+        let mut cfg = EmulatorConfig::preset(preset).unwrap();
+        cfg.galileo = true;
+        let ge = EmulatedScenario::with_emulator(&map, &traj, preset, &cfg, 1, None).unwrap();
+        let g = ge.only(coopnav::gnss::Systems::GPS);
+        let gal = (ge
+            .epochs
+            .iter()
+            .flat_map(|e| &e.vehicles)
+            .flat_map(|v| &v.meas))
+        .filter(|m| m.sat.system == coopnav::gnss::System::Galileo)
+        .count();
+        assert!(gal > 1000, "{gal} Galileo pseudo-ranges");
+        let cfg = EstimatorConfig::default();
+        let rms = |sc: &EmulatedScenario, m: &str| {
+            let est = sc.run(m, &cfg).unwrap();
+            let met = sc.score(m, &est, WARMUP_S).unwrap();
+            met.horizontal.unwrap().rms_m
+        };
+        let out: Vec<_> = (methods.iter())
+            .map(|&m| (m, rms(&ge, m), rms(&g, m)))
+            .collect();
+        eprintln!("{preset} (method, GE, G): {out:?}");
+        out
+    }
+
+    /// Galileo helps the filters: with about twice the satellites and a receiver
+    /// inter-system bias per vehicle (`realistic`), every method's error on a mixed log is at
+    /// most its error with the same log's GPS alone. Measured on seed 1 (GE / G): spp 1.13 /
+    /// 1.99 m, ekf 0.61 / 1.37 m, static 0.99 / 1.53 m, rbpf 0.29 / 0.43 m. Not on the paper
+    /// presets: their 6 highest satellites are chosen across both systems, so a mixed log's
+    /// GPS alone has fewer than 6 and is no fair comparison (measured there: rbpf 0.33 m GE,
+    /// 24.8 m with its GPS alone).
+    #[test]
+    fn gps_and_galileo_score_at_least_as_well_as_gps_alone() {
+        for (m, ge, g) in mixed_vs_gps("realistic", &["spp", "ekf", "static", "rbpf"]) {
+            assert!(ge <= g, "realistic {m}: GE {ge:.3} m vs G {g:.3} m");
+        }
+    }
+
     #[test]
     fn paper_ordering_and_budgets_on_intersection_multipath_free() {
         check("paper-multipath-free", 0, RBPF_RMS_M);
@@ -452,12 +498,13 @@ mod stress {
     #[test]
     fn a_satellite_sets_mid_run_and_another_rises() {
         let mut s = base();
-        let prns: Vec<u8> = s.epochs[0].vehicles[0].meas.iter().map(|m| m.prn).collect();
+        let prns: Vec<coopnav::gnss::SatId> =
+            s.epochs[0].vehicles[0].meas.iter().map(|m| m.sat).collect();
         let (sets, rises) = (prns[0], prns[prns.len() - 1]);
         for (k, e) in s.epochs.iter_mut().enumerate() {
             for v in &mut e.vehicles {
                 v.meas
-                    .retain(|m| !((m.prn == sets && k >= 250) || (m.prn == rises && k < 150)));
+                    .retain(|m| !((m.sat == sets && k >= 250) || (m.sat == rises && k < 150)));
             }
         }
         let est = run(&s);

@@ -1243,3 +1243,139 @@ fn swapped_geojson_coordinates_are_caught_by_the_python_check() {
     assert_eq!(check(doc(-83.5, 42.3)), 0);
     assert_ne!(check(doc(42.3, -83.5)), 0);
 }
+
+/// `coopnav run` on a mixed GPS + Galileo log (`emulate --systems GE`): by default both
+/// systems (the diagnostics show Galileo satellites used, and G05 beside E05 at one epoch);
+/// with `--systems G` exactly the files of its GPS-only twin (the same OBS files without
+/// their Galileo observations), byte for byte; and `--systems E` on the twin names what is
+/// missing.
+#[test]
+fn run_uses_galileo_on_a_mixed_log_and_systems_g_gives_the_gps_only_results() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (g, ge) = (tmp.path().join("g"), tmp.path().join("ge"));
+    ok(&[
+        "emulate",
+        "--net",
+        net().to_str().unwrap(),
+        "--fcd",
+        fcd().to_str().unwrap(),
+        "--preset",
+        "realistic",
+        "--seed",
+        "1",
+        "--systems",
+        "GE",
+        "--out",
+        ge.to_str().unwrap(),
+        "--quiet",
+    ]);
+    // The GPS-only twin: every OBS file without Galileo, the same NAV file.
+    std::fs::create_dir_all(g.join("obs")).unwrap();
+    std::fs::copy(ge.join("nav.rnx"), g.join("nav.rnx")).unwrap();
+    for e in std::fs::read_dir(ge.join("obs")).unwrap() {
+        let p = e.unwrap().path();
+        let log = coopnav::gnss::rinex::read_obs(&p).unwrap();
+        assert!(log.systems().galileo, "{}", p.display());
+        let mut bytes = Vec::new();
+        let opts = coopnav::gnss::rinex::ObsWriteOptions::default();
+        coopnav::gnss::rinex::write_obs(&mut bytes, &log.only(coopnav::gnss::Systems::GPS), &opts)
+            .unwrap();
+        std::fs::write(g.join("obs").join(p.file_name().unwrap()), bytes).unwrap();
+    }
+    let net_path = net();
+    for method in ["ekf", "rbpf"] {
+        let run = |logs: &Path, name: &str, extra: &[&str]| -> PathBuf {
+            let out = tmp.path().join(format!("{method}_{name}"));
+            let mut args = vec![
+                "run",
+                "--logs",
+                logs.to_str().unwrap(),
+                "--net",
+                net_path.to_str().unwrap(),
+                "--method",
+                method,
+                "--out",
+                out.to_str().unwrap(),
+                "--outputs",
+                "csv,diagnostics",
+                "--quiet",
+            ];
+            args.extend(extra);
+            ok(&args);
+            out
+        };
+        let gps = run(&g, "g", &[]);
+        let mixed_g = run(&ge, "ge_g", &["--systems", "G"]);
+        let mixed = run(&ge, "ge", &[]);
+        let (a, b) = (files(&gps), files(&mixed_g));
+        for (name, bytes) in a.iter().filter(|(n, _)| n.as_str() != "run.json") {
+            assert!(
+                b.get(name) == Some(bytes),
+                "{method}: {name} differs with --systems G"
+            );
+        }
+        assert_eq!(a.len(), b.len(), "{method}");
+        let d = std::fs::read_to_string(mixed.join("east.diagnostics.csv")).unwrap();
+        let used = |sys: char| {
+            (d.lines())
+                .filter(|l| l.split(',').nth(2).is_some_and(|s| s.starts_with(sys)))
+                .filter(|l| l.ends_with(",used"))
+                .count()
+        };
+        assert!(
+            used('E') > 1000,
+            "{method}: {} Galileo rows used",
+            used('E')
+        );
+        assert!(used('G') > 1000, "{method}: {} GPS rows used", used('G'));
+        // One epoch holds both satellites of one number, as two rows.
+        let mut by_epoch: BTreeMap<String, Vec<String>> = BTreeMap::new();
+        for l in d.lines().skip(1) {
+            let f: Vec<&str> = l.split(',').collect();
+            let epoch = format!("{},{}", f[0], f[1]);
+            by_epoch.entry(epoch).or_default().push(f[2].to_string());
+        }
+        let pair = by_epoch.values().any(|sats| {
+            sats.iter()
+                .any(|s| s.starts_with('G') && sats.contains(&s.replacen('G', "E", 1)))
+        });
+        assert!(pair, "{method}: no epoch with Gnn and Enn");
+        if method == "rbpf" {
+            // Common biases of both systems at one epoch, GPS n as `n` and Galileo n as `Enn`.
+            let c = std::fs::read_to_string(mixed.join("common_bias.csv")).unwrap();
+            let mut by_epoch: BTreeMap<String, Vec<String>> = BTreeMap::new();
+            for l in c.lines().skip(1) {
+                let f: Vec<&str> = l.split(',').collect();
+                by_epoch
+                    .entry(format!("{},{}", f[0], f[1]))
+                    .or_default()
+                    .push(f[2].into());
+            }
+            let pair = by_epoch.values().any(|sats| {
+                (sats.iter()).any(|s| {
+                    s.parse::<u8>()
+                        .is_ok_and(|n| sats.contains(&format!("E{n:02}")))
+                })
+            });
+            assert!(
+                pair,
+                "no epoch with the common biases of G n and E n: {c:.300}"
+            );
+        }
+    }
+    let err = fails(&[
+        "run",
+        "--logs",
+        g.to_str().unwrap(),
+        "--net",
+        net().to_str().unwrap(),
+        "--method",
+        "ekf",
+        "--systems",
+        "E",
+        "--out",
+        tmp.path().join("e").to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(err.contains("no GALILEO (E)"), "{err}");
+}

@@ -179,6 +179,27 @@ pub struct ClockConfig {
     /// Standard deviation of the initial drift (m/s). Default 1 m/s (3 ppb, a warmed-up,
     /// frequency-steered TCXO).
     pub initial_drift_sigma_mps: f64,
+    /// Standard deviation of each receiver's inter-system bias (m): a constant added to its
+    /// Galileo pseudo-ranges (Galileo's receiver clock minus GPS's: the receiver's
+    /// system-dependent hardware delays), drawn once per vehicle from its own seeded stream.
+    /// `None` (default): [`DEFAULT_GALILEO_ISB_SIGMA_M`]; the paper presets have 0 (their
+    /// receivers are GPS-only). Used, and written to the manifest, only when Galileo is
+    /// emitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub galileo_isb_sigma_m: Option<f64>,
+}
+
+/// Default spread of the receivers' inter-system biases (m): 3 m (10 ns), the size of
+/// low-cost receivers' GPS-Galileo biases (nanoseconds to tens of nanoseconds).
+pub const DEFAULT_GALILEO_ISB_SIGMA_M: f64 = 3.0;
+
+impl ClockConfig {
+    /// The inter-system bias spread in use (m): [`ClockConfig::galileo_isb_sigma_m`] or its
+    /// default.
+    pub fn isb_sigma_m(&self) -> f64 {
+        self.galileo_isb_sigma_m
+            .unwrap_or(DEFAULT_GALILEO_ISB_SIGMA_M)
+    }
 }
 
 /// A slowly varying error per satellite, common to all receivers of the group.
@@ -363,6 +384,7 @@ impl Default for ClockConfig {
             q_drift_m2_s3: 2.0 * std::f64::consts::PI.powi(2) * c2 * 2e-20,
             initial_bias_sigma_m: 100.0,
             initial_drift_sigma_mps: 1.0,
+            galileo_isb_sigma_m: None,
         }
     }
 }
@@ -471,6 +493,10 @@ impl EmulatorConfig {
                 elevation_dependent: false,
             },
             multipath: MultipathConfig::None,
+            receiver_clock: ClockConfig {
+                galileo_isb_sigma_m: Some(0.0),
+                ..ClockConfig::default()
+            },
             ..EmulatorConfig::default()
         }
     }
@@ -571,6 +597,10 @@ impl EmulatorConfig {
         nonneg(
             self.receiver_clock.initial_drift_sigma_mps,
             "receiver_clock.initial_drift_sigma_mps",
+        )?;
+        nonneg(
+            self.receiver_clock.isb_sigma_m(),
+            "receiver_clock.galileo_isb_sigma_m",
         )?;
         match &self.satellite_residual {
             CommonResidual::None => {}

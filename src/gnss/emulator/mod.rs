@@ -1246,6 +1246,8 @@ struct VehicleEmu {
     /// C/N0 noise: its own stream, so the pseudo-ranges draw what they drew without it.
     cn0_rng: rand::rngs::StdRng,
     clock: ReceiverClock,
+    /// Its inter-system bias (m), added to its Galileo pseudo-ranges.
+    isb_m: f64,
     wander: Option<SecondOrderGaussMarkov>,
     mp: Vec<MpState>,
     last_tau: Vec<f64>,
@@ -1269,11 +1271,18 @@ impl VehicleEmu {
         let wander = (cfg.wander.sigma_m > 0.0).then(|| {
             SecondOrderGaussMarkov::new(cfg.wander.sigma_m, cfg.wander.tau_s, dt, &mut rng)
         });
+        // Its own stream, so that every other draw is what it is without it.
+        let sigma_isb = ck.isb_sigma_m();
+        let isb_m = match cfg.galileo && sigma_isb > 0.0 {
+            true => sigma_isb * std_normal(&mut stream_rng(s.seed, Stream::Isb, vi as u64)),
+            false => 0.0,
+        };
         VehicleEmu {
             id: id.to_string(),
             rng,
             cn0_rng,
             clock,
+            isb_m,
             wander,
             mp: (0..s.prns.len()).map(|_| MpState::Fresh).collect(),
             last_tau: vec![0.075f64; s.prns.len()],
@@ -1387,7 +1396,13 @@ impl VehicleEmu {
                 cfg.noise.sigma_z_m
             };
             let noise = sigma * std_normal(rng);
-            let pr = rho + clock.bias_m - C_MPS * st.clock_s + kl + saas + common_m + m + noise;
+            let isb = if p.system == System::Galileo {
+                self.isb_m
+            } else {
+                0.0
+            };
+            let pr =
+                rho + clock.bias_m + isb - C_MPS * st.clock_s + kl + saas + common_m + m + noise;
             let doppler_hz = cfg.extra_observables.doppler_sigma_hz.map(|sd| {
                 let los = (st.pos_m - rx) / rho;
                 let rate_mps = (st.vel_mps - v_ecef).dot(&los);

@@ -34,6 +34,8 @@ pub enum Stream {
     Buildings = 6,
     /// C/N0 noise of one vehicle, by vehicle index.
     Cn0 = 7,
+    /// The inter-system bias of one vehicle's receiver, by vehicle index.
+    Isb = 8,
 }
 
 /// An RNG for `(seed, stream, index)`: independent of thread count and of the order in which
