@@ -23,7 +23,7 @@ use std::path::Path;
 /// The configuration as the manifest records it: with Galileo, the receivers' inter-system
 /// bias spread in use; a GPS-only run has none (it has no Galileo pseudo-range), so none is
 /// recorded and its manifest is that of a run made before the emulator had one.
-fn recorded_config(cfg: &EmulatorConfig) -> EmulatorConfig {
+pub(crate) fn recorded_config(cfg: &EmulatorConfig) -> EmulatorConfig {
     let mut c = cfg.clone();
     let ck = &mut c.receiver_clock;
     ck.galileo_isb_sigma_m = c.galileo.then(|| ck.isb_sigma_m());

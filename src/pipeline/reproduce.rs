@@ -301,7 +301,10 @@ fn prepare<'a>(
                 let bytes = std::fs::read(&mp).map_err(io_err(&mp))?;
                 let m: Manifest = serde_json::from_slice(&bytes)
                     .map_err(|e| input_err(&mp, format!("not a coopnav manifest: {e}")))?;
-                if m.seed != seed || m.preset != *preset || m.config != *cfg {
+                if m.seed != seed
+                    || m.preset != *preset
+                    || m.config != super::emulate::recorded_config(cfg)
+                {
                     return Err(PipelineError::ConfigurationChanged { path: run_dir });
                 }
                 runs_reused += 1;

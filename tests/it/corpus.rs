@@ -1071,7 +1071,7 @@ fn every_method_reports_a_fault_exclusion_in_its_outputs() {
                 }
             }
         }
-        if in_mcap != [vec![serde_json::json!(prn)]] {
+        if in_mcap != [vec![serde_json::json!(prn.prn)]] {
             failures.push(format!("{method}: MCAP: {in_mcap:?}"));
         }
     }

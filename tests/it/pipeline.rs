@@ -1015,10 +1015,10 @@ fn reproduce_runs_a_scenario_suite_as_one_job_with_one_matrix() {
     assert!(fails(&unknown).contains("not a shipped scenario"));
 }
 
-/// A mixed GPS + Galileo run (`emulate --systems GE`) gives every estimator exactly the results
-/// of its GPS-only twin (the same files with the Galileo observations, ephemerides and truth
-/// taken out): the estimators are GPS-only, and the pipeline keeps them so in one place
-/// (`pipeline::ObsStream`).
+/// A mixed GPS + Galileo run (`emulate --systems GE`) with `run --systems G` gives every
+/// estimator exactly the results of its GPS-only twin (the same files with the Galileo
+/// observations, ephemerides and truth taken out): the pipeline selects the systems in one
+/// place (`pipeline::ObsStream`).
 #[test]
 fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin() {
     use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};
@@ -1081,6 +1081,8 @@ fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin()
                 net().to_str().unwrap(),
                 "--method",
                 m,
+                "--systems",
+                "G",
                 "--out",
                 out.to_str().unwrap(),
             ]);
