@@ -620,13 +620,10 @@ fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
     let (free_end, free_steps, _) = drift(false);
     let (held_end, held_steps, held_north) = drift(true);
     assert!(free_steps > 0.1, "the free set drifts east: {free_steps} m");
+    // Held: the east mean is translated back exactly, to rounding.
     assert!(
-        held_steps < free_steps / 3.0,
-        "{held_steps} vs {free_steps} m"
-    );
-    assert!(
-        held_end < 0.2 * free_end.max(0.05),
-        "{held_end} vs {free_end} m"
+        held_steps < 1e-9 && held_end < 1e-9,
+        "{held_steps} {held_end} vs {free_steps} {free_end} m"
     );
     // North follows the weighted mean within a few cm per resampling.
     assert!(held_north < 0.05, "{held_north} m");
