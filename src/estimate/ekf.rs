@@ -425,20 +425,22 @@ fn velocity_update_isb(
     r: &nalgebra::Matrix3<f64>,
 ) -> Option<f64> {
     let mut next = *s;
-    let d2 = seven_states(&mut next, |x, p| velocity_isb(x, p, z, r))?;
+    let d2 = seven_states(&mut next, |x, p| velocity(x, p, z, r))?;
     *s = next;
     Some(d2)
 }
 
+/// The velocity update (Doppler fix of vx, vy and the clock drift) of an N-state form: the
+/// six states, or seven with the inter-system bias.
 #[inline(always)]
-fn velocity(
-    xs: &mut State,
-    p: &mut Cov,
+fn velocity<const N: usize>(
+    xs: &mut SVector<f64, N>,
+    p: &mut SMatrix<f64, N, N>,
     z: &nalgebra::Vector3<f64>,
     r: &nalgebra::Matrix3<f64>,
 ) -> Option<f64> {
     const IDX: [usize; 3] = [IVX, IVY, ID];
-    let mut ph = SMatrix::<f64, 6, 3>::zeros();
+    let mut ph = SMatrix::<f64, N, 3>::zeros();
     for (c, &j) in IDX.iter().enumerate() {
         ph.set_column(c, &p.column(j));
     }
@@ -455,50 +457,9 @@ fn velocity(
     let d2 = nu.dot(&chol.solve(&nu));
     *xs += k * nu;
     // (I - K H) P (I - K H)^T + K R K^T.
-    let mut ikh = Cov::identity();
+    let mut ikh = SMatrix::<f64, N, N>::identity();
     for (c, &j) in IDX.iter().enumerate() {
-        for i in 0..6 {
-            ikh[(i, j)] -= k[(i, c)];
-        }
-    }
-    let n = ikh * *p * ikh.transpose() + k * r * k.transpose();
-    *p = 0.5 * (n + n.transpose());
-    Some(d2)
-}
-
-/// The velocity update of the seven-state form: [`velocity`]'s equations with the innovation
-/// covariance inverted in closed form (positive definiteness checked by its leading minors),
-/// so that the six-state path keeps its Cholesky factorisation inlined.
-fn velocity_isb(
-    xs: &mut State7,
-    p: &mut Cov7,
-    z: &nalgebra::Vector3<f64>,
-    r: &nalgebra::Matrix3<f64>,
-) -> Option<f64> {
-    const IDX: [usize; 3] = [IVX, IVY, ID];
-    let mut ph = SMatrix::<f64, 7, 3>::zeros();
-    for (c, &j) in IDX.iter().enumerate() {
-        ph.set_column(c, &p.column(j));
-    }
-    let mut sm = *r;
-    let mut nu = *z;
-    for (a, &i) in IDX.iter().enumerate() {
-        nu[a] -= xs[i];
-        for (b, &j) in IDX.iter().enumerate() {
-            sm[(a, b)] += p[(i, j)];
-        }
-    }
-    let minor2 = sm[(0, 0)] * sm[(1, 1)] - sm[(0, 1)] * sm[(1, 0)];
-    if !(sm[(0, 0)] > 0.0 && minor2 > 0.0 && sm.determinant() > 0.0) {
-        return None;
-    }
-    let sinv = sm.try_inverse()?;
-    let k = ph * sinv;
-    let d2 = nu.dot(&(sinv * nu));
-    *xs += k * nu;
-    let mut ikh = Cov7::identity();
-    for (c, &j) in IDX.iter().enumerate() {
-        for i in 0..7 {
+        for i in 0..N {
             ikh[(i, j)] -= k[(i, c)];
         }
     }
