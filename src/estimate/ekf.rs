@@ -373,16 +373,11 @@ fn sequential<const N: usize>(
     }
 }
 
-/// Batch update with rows `h` (gx, gy per row; clock column 1), innovations `nu` and diagonal
+/// Batch update with rows `h` (gx, gy and the ISB column, 1 for Galileo and 0 for GPS, per row;
+/// clock column 1), innovations `nu` and diagonal
 /// noise `r_m2`, through [`sequential_update`]. Returns false (state unchanged) if an
 /// innovation variance is not positive and finite.
-pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64)], nu: &[f64], r_m2: f64) -> bool {
-    let rows: Vec<(f64, f64, f64)> = rows.iter().map(|&(gx, gy)| (gx, gy, 0.0)).collect();
-    batch_update_isb(s, &rows, nu, r_m2)
-}
-
-/// [`batch_update`] with rows (gx, gy, ISB column: 1 for Galileo, 0 for GPS).
-pub fn batch_update_isb(s: &mut Ekf, rows: &[(f64, f64, f64)], nu: &[f64], r_m2: f64) -> bool {
+pub fn batch_update(s: &mut Ekf, rows: &[(f64, f64, f64)], nu: &[f64], r_m2: f64) -> bool {
     let mut next = *s;
     let mut ok = true;
     let obs = rows
@@ -471,6 +466,11 @@ fn velocity<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// GPS rows (ISB column 0) for [`batch_update`].
+    fn gps_rows(rows: &[(f64, f64)]) -> Vec<(f64, f64, f64)> {
+        rows.iter().map(|&(gx, gy)| (gx, gy, 0.0)).collect()
+    }
 
     fn q() -> ProcessNoise {
         ProcessNoise {
@@ -619,7 +619,7 @@ mod tests {
         let nu = [1.0, -0.5, 0.25, 2.0];
         let want = information_form(&s0, &rows, &nu, 1.0);
         let mut b = s0;
-        assert!(batch_update(&mut b, &rows, &nu, 1.0));
+        assert!(batch_update(&mut b, &gps_rows(&rows), &nu, 1.0));
         assert!((b.x - want.x).norm() < 1e-9, "{} vs {}", b.x, want.x);
         assert!((b.p - want.p).norm() < 1e-9);
     }
@@ -653,7 +653,7 @@ mod tests {
             "short form stayed positive: {short}"
         );
         let mut j = s0;
-        assert!(batch_update(&mut j, &rows, &nu, r));
+        assert!(batch_update(&mut j, &gps_rows(&rows), &nu, r));
         assert_eq!(j.p, j.p.transpose());
         assert!(j.p.cholesky().is_some(), "Joseph form lost PD: {}", j.p);
         let want = information_form(&s0, &rows, &nu, r);

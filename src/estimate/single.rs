@@ -479,7 +479,7 @@ impl Estimator for EkfEstimator {
             }
             let updated = rows.len() >= 3;
             if updated {
-                ekf::batch_update_isb(&mut e, &rows, &nu, r);
+                ekf::batch_update(&mut e, &rows, &nu, r);
             }
             if let Some(v) = doppler_fix(&self.cfg, &g) {
                 ekf::velocity_update(&mut e, &v.mean, &v.cov);

@@ -21,20 +21,43 @@ fn ok<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S]) -> String {
 }
 
 fn emulate(preset: &str, seed: u64, out: &Path) {
-    ok(&[
+    emulate_with(preset, seed, out, &[]);
+}
+
+/// [`emulate`] with `extra` arguments (e.g. `--systems GE`).
+fn emulate_with(preset: &str, seed: u64, out: &Path, extra: &[&str]) {
+    let (seed, net, fcd) = (seed.to_string(), net(), fcd());
+    let mut args = vec![
         "emulate",
         "--net",
-        net().to_str().unwrap(),
+        net.to_str().unwrap(),
         "--fcd",
-        fcd().to_str().unwrap(),
+        fcd.to_str().unwrap(),
         "--preset",
         preset,
         "--seed",
-        &seed.to_string(),
+        &seed,
         "--out",
         out.to_str().unwrap(),
         "--quiet",
-    ]);
+    ];
+    args.extend(extra);
+    ok(&args);
+}
+
+/// Writes every OBS file of the run `mixed` (each must hold Galileo) into `twin/obs/` without
+/// its Galileo observations.
+fn write_gps_only_obs(mixed: &Path, twin: &Path) {
+    use coopnav::gnss::rinex::{read_obs, write_obs, ObsWriteOptions};
+    std::fs::create_dir_all(twin.join("obs")).unwrap();
+    for e in std::fs::read_dir(mixed.join("obs")).unwrap() {
+        let p = e.unwrap().path();
+        let log = read_obs(&p).unwrap();
+        assert!(log.systems().galileo, "{} has no Galileo", p.display());
+        let f = std::fs::File::create(twin.join("obs").join(p.file_name().unwrap())).unwrap();
+        let gps = log.only(coopnav::gnss::Systems::GPS);
+        write_obs(f, &gps, &ObsWriteOptions::default()).unwrap();
+    }
 }
 
 /// Every file under `dir` (relative path -> bytes).
@@ -1021,37 +1044,19 @@ fn reproduce_runs_a_scenario_suite_as_one_job_with_one_matrix() {
 /// place (`pipeline::ObsStream`).
 #[test]
 fn a_mixed_gps_galileo_run_gives_every_method_the_results_of_its_gps_only_twin() {
-    use coopnav::gnss::rinex::{read_nav, read_obs, write_nav, write_obs, ObsWriteOptions};
+    use coopnav::gnss::rinex::{read_nav, write_nav};
     use coopnav::gnss::truth::{read_truth, write_truth};
-    use coopnav::gnss::{System, Systems};
+    use coopnav::gnss::System;
     let tmp = tempfile::tempdir().unwrap();
     let mixed = tmp.path().join("mixed/run");
-    ok(&[
-        "emulate",
-        "--net",
-        net().to_str().unwrap(),
-        "--fcd",
-        fcd().to_str().unwrap(),
-        "--preset",
-        "realistic",
-        "--seed",
-        "3",
-        "--systems",
-        "GE",
-        "--out",
-        mixed.to_str().unwrap(),
-        "--quiet",
-    ]);
+    emulate_with("realistic", 3, &mixed, &["--systems", "GE"]);
     // The twin: same run directory name, GPS only.
     let twin = tmp.path().join("twin/run");
-    std::fs::create_dir_all(twin.join("obs")).unwrap();
+    write_gps_only_obs(&mixed, &twin);
     for (name, bytes) in files(&mixed) {
         let (from, to) = (mixed.join(&name), twin.join(&name));
         if name.starts_with("obs/") {
-            let log = read_obs(&from).unwrap();
-            assert!(log.systems().galileo, "{name} has no Galileo");
-            let f = std::fs::File::create(&to).unwrap();
-            write_obs(f, &log.only(Systems::GPS), &ObsWriteOptions::default()).unwrap();
+            continue;
         } else if name == "nav.rnx" {
             let mut nav = read_nav(&from).unwrap();
             nav.ephemerides.retain(|e| e.sat.system == System::Gps);
@@ -1255,35 +1260,10 @@ fn swapped_geojson_coordinates_are_caught_by_the_python_check() {
 fn run_uses_galileo_on_a_mixed_log_and_systems_g_gives_the_gps_only_results() {
     let tmp = tempfile::tempdir().unwrap();
     let (g, ge) = (tmp.path().join("g"), tmp.path().join("ge"));
-    ok(&[
-        "emulate",
-        "--net",
-        net().to_str().unwrap(),
-        "--fcd",
-        fcd().to_str().unwrap(),
-        "--preset",
-        "realistic",
-        "--seed",
-        "1",
-        "--systems",
-        "GE",
-        "--out",
-        ge.to_str().unwrap(),
-        "--quiet",
-    ]);
+    emulate_with("realistic", 1, &ge, &["--systems", "GE"]);
     // The GPS-only twin: every OBS file without Galileo, the same NAV file.
-    std::fs::create_dir_all(g.join("obs")).unwrap();
+    write_gps_only_obs(&ge, &g);
     std::fs::copy(ge.join("nav.rnx"), g.join("nav.rnx")).unwrap();
-    for e in std::fs::read_dir(ge.join("obs")).unwrap() {
-        let p = e.unwrap().path();
-        let log = coopnav::gnss::rinex::read_obs(&p).unwrap();
-        assert!(log.systems().galileo, "{}", p.display());
-        let mut bytes = Vec::new();
-        let opts = coopnav::gnss::rinex::ObsWriteOptions::default();
-        coopnav::gnss::rinex::write_obs(&mut bytes, &log.only(coopnav::gnss::Systems::GPS), &opts)
-            .unwrap();
-        std::fs::write(g.join("obs").join(p.file_name().unwrap()), bytes).unwrap();
-    }
     let net_path = net();
     for method in ["ekf", "rbpf"] {
         let run = |logs: &Path, name: &str, extra: &[&str]| -> PathBuf {

@@ -399,7 +399,7 @@ impl Rbpf {
                 .iter()
                 .map(|e| e[0] * d[0] + e[1] * d[1])
                 .sum::<f64>()
-                / n.max(1) as f64
+                / chosen.len() as f64
         });
         let d = blind.unwrap_or([0.0; 2]);
         chosen

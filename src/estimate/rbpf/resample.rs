@@ -214,7 +214,7 @@ impl MeanShift {
     /// `None` when the lanes under the group's vehicles see the common offset in every
     /// direction.
     fn observe(parts: &[Particle], nv: usize, lanes: &dyn SegmentSource) -> Option<MeanShift> {
-        let mean_before = vehicle_means(parts, nv, None);
+        let mean_before = vehicle_means(parts, nv);
         let blind = blind_direction(&mean_before, lanes)?;
         Some(MeanShift { mean_before, blind })
     }
@@ -222,7 +222,7 @@ impl MeanShift {
     /// The translation along the blind direction that gives the resampled set `parts` the
     /// mean common offset it had there before.
     fn correction(&self, parts: &[Particle], nv: usize) -> [f64; 2] {
-        let after = vehicle_means(parts, nv, None);
+        let after = vehicle_means(parts, nv);
         let moved = mean_difference(&after, &self.mean_before);
         let d = self.blind;
         let s = moved[0] * d[0] + moved[1] * d[1];
@@ -268,26 +268,23 @@ pub(super) fn blind_direction(
         .then(|| [e.eigenvectors[(0, i)], e.eigenvectors[(1, i)]])
 }
 
-/// Per vehicle slot (of `nv`), the mean position over the particles that hold it, unweighted
-/// (`None`) or with normalised weights `w`.
-pub(super) fn vehicle_means(
-    parts: &[Particle],
-    nv: usize,
-    w: Option<&[f64]>,
-) -> Vec<Option<[f64; 2]>> {
-    let mut sum = vec![[0.0; 3]; nv];
-    for (k, p) in parts.iter().enumerate() {
-        let wk = w.map_or(1.0, |w| w[k]);
+/// Per vehicle slot (of `nv`), the mean position over the particles that hold it (`None`
+/// where none does).
+pub(super) fn vehicle_means(parts: &[Particle], nv: usize) -> Vec<Option<[f64; 2]>> {
+    let mut sum = vec![[0.0; 2]; nv];
+    let mut cnt = vec![0usize; nv];
+    for p in parts {
         for (i, v) in p.veh.iter().enumerate() {
             if let Some(vf) = v {
-                sum[i][0] += wk * vf.ekf.x[ekf::IX];
-                sum[i][1] += wk * vf.ekf.x[ekf::IY];
-                sum[i][2] += wk;
+                sum[i][0] += vf.ekf.x[ekf::IX];
+                sum[i][1] += vf.ekf.x[ekf::IY];
+                cnt[i] += 1;
             }
         }
     }
     sum.iter()
-        .map(|s| (s[2] > 0.0).then(|| [s[0] / s[2], s[1] / s[2]]))
+        .zip(&cnt)
+        .map(|(s, &c)| (c > 0).then(|| [s[0] / c as f64, s[1] / c as f64]))
         .collect()
 }
 
@@ -333,32 +330,16 @@ pub(super) fn mean_gradients(ns: usize, work: &[VehWork]) -> Vec<[f64; 2]> {
 /// Each particle's common offset: the mean over its vehicles of the vehicle's position
 /// relative to the set's (unweighted) mean position of that vehicle (`nv` vehicle slots).
 pub(super) fn common_offsets(parts: &[Particle], nv: usize) -> Vec<[f64; 2]> {
-    let mut mean = vec![[0.0; 2]; nv];
-    let mut cnt = vec![0usize; nv];
-    for p in parts {
-        for (i, v) in p.veh.iter().enumerate() {
-            if let Some(vf) = v {
-                mean[i][0] += vf.ekf.x[ekf::IX];
-                mean[i][1] += vf.ekf.x[ekf::IY];
-                cnt[i] += 1;
-            }
-        }
-    }
-    for i in 0..nv {
-        if cnt[i] > 0 {
-            mean[i][0] /= cnt[i] as f64;
-            mean[i][1] /= cnt[i] as f64;
-        }
-    }
+    let mean = vehicle_means(parts, nv);
     parts
         .iter()
         .map(|p| {
             let mut o = [0.0; 2];
             let mut k = 0;
-            for (i, v) in p.veh.iter().enumerate() {
-                if let Some(vf) = v {
-                    o[0] += vf.ekf.x[ekf::IX] - mean[i][0];
-                    o[1] += vf.ekf.x[ekf::IY] - mean[i][1];
+            for (v, m) in p.veh.iter().zip(&mean) {
+                if let (Some(vf), Some(m)) = (v, m) {
+                    o[0] += vf.ekf.x[ekf::IX] - m[0];
+                    o[1] += vf.ekf.x[ekf::IY] - m[1];
                     k += 1;
                 }
             }

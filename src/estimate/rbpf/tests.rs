@@ -582,7 +582,7 @@ fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
             super::resample::translate(p, [east, 0.0], &g);
         }
         let mean = |f: &Rbpf| {
-            let o = super::resample::vehicle_means(&f.parts, nv, None);
+            let o = super::resample::vehicle_means(&f.parts, nv);
             let k = o.iter().flatten().count() as f64;
             let s = o
                 .iter()
