@@ -440,7 +440,8 @@ pub struct RbpfConfig {
     pub roughening_min_m: f64,
     /// Shape of the roughening: `isotropic` (factor x the set's common-offset spread in every
     /// direction) or `observed` (per principal direction, no more than the spread the map
-    /// weight removed there this epoch, so an offset the map cannot see is not inflated).
+    /// weight removed there this epoch beyond what weights remove by chance, so an offset the
+    /// map cannot see is not inflated).
     /// Default `observed`: isotropic roughening inflates the common offset epoch after epoch
     /// along any direction the map cannot see (a group on one straight street or motorway),
     /// and the whole group's estimate drifts along the road.

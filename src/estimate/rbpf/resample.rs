@@ -7,8 +7,9 @@
 //! and lets the map keep exploring the offset after resampling collapsed it. Kernels (chosen
 //! once, [`Resampler::new`]): *isotropic*, factor x the resampled set's common-offset spread
 //! in every direction; *observed*, along each principal direction of the weighted spread at
-//! most the spread the map weight removed there this epoch, so an offset the map cannot see
-//! (a group on one straight street) is not inflated epoch after epoch.
+//! most the spread the map weight removed there this epoch beyond what weighting removes by
+//! chance, so an offset the map cannot see (a group on one straight street) is not inflated
+//! epoch after epoch.
 use super::super::ekf;
 use super::super::resample::{effective_sample_size, stream, systematic, Stream};
 use super::{Particle, Rbpf, VehWork};
@@ -21,15 +22,28 @@ use rand_distr::{Distribution, StandardNormal};
 /// The roughening kernel: directions (columns) and standard deviations (m) along them.
 type Kernel = (Matrix2<f64>, [f64; 2]);
 
+/// The common offsets' spread before resampling, for [`Observed`].
+#[derive(Debug, Clone, Copy)]
+struct Before {
+    /// Unweighted covariance (m^2).
+    unweighted: Matrix2<f64>,
+    /// Weighted covariance (m^2).
+    weighted: Matrix2<f64>,
+    /// Effective sample size of the weights.
+    ess: f64,
+    /// Particle count.
+    n: f64,
+}
+
 /// A roughening kernel's shape.
 trait Roughening: Send + Sync {
     /// What the kernel needs of the weighted set before resampling (`w` its weights).
-    fn observe(&self, _offsets: &[[f64; 2]], _w: &[f64]) -> Option<[Matrix2<f64>; 2]> {
+    fn observe(&self, _offsets: &[[f64; 2]], _w: &[f64]) -> Option<Before> {
         None
     }
     /// The kernel from the resampled set (`nv` vehicle slots) and [`Roughening::observe`]'s
     /// result.
-    fn kernel(&self, parts: &[Particle], nv: usize, before: Option<[Matrix2<f64>; 2]>) -> Kernel;
+    fn kernel(&self, parts: &[Particle], nv: usize, before: Option<Before>) -> Kernel;
 }
 
 /// The same standard deviation in every direction: factor x the set's spread.
@@ -39,7 +53,7 @@ struct Isotropic {
 }
 
 impl Roughening for Isotropic {
-    fn kernel(&self, parts: &[Particle], nv: usize, _before: Option<[Matrix2<f64>; 2]>) -> Kernel {
+    fn kernel(&self, parts: &[Particle], nv: usize, _before: Option<Before>) -> Kernel {
         let c = offset_cov(&common_offsets(parts, nv), None);
         let sd = (0.5 * (c[(0, 0)] + c[(1, 1)])).max(0.0).sqrt();
         let sr = (self.factor * sd).max(self.min_sd_m);
@@ -47,26 +61,45 @@ impl Roughening for Isotropic {
     }
 }
 
+/// [`Observed`] counts a reduction of the spread as the map weight's only beyond this many
+/// standard deviations of the reduction that weights blind to the offset leave by chance.
+const CHANCE_REDUCTION_SDS: f64 = 2.0;
+
 /// Per principal direction of the weighted spread: at most what the map weight removed.
+///
+/// Weights that know nothing of the offset along a direction still change its spread by
+/// chance: for weights independent of offsets of variance v, the weighted variance differs
+/// from the unweighted one by about v sqrt(2 (1/ESS - 1/N)) (one standard deviation; the
+/// fourth moment of a Gaussian). Counting that chance reduction as the map's, while a chance
+/// increase is never taken back, made the spread along a blind direction grow at every
+/// resampling, geometrically (a group alone on a straight road: 2 m to 70 m in 30 s). Only the
+/// reduction beyond [`CHANCE_REDUCTION_SDS`] of those deviations is put back.
 struct Observed {
     factor: f64,
     min_sd_m: f64,
 }
 
 impl Roughening for Observed {
-    fn observe(&self, offsets: &[[f64; 2]], w: &[f64]) -> Option<[Matrix2<f64>; 2]> {
-        Some([offset_cov(offsets, None), offset_cov(offsets, Some(w))])
+    fn observe(&self, offsets: &[[f64; 2]], w: &[f64]) -> Option<Before> {
+        Some(Before {
+            unweighted: offset_cov(offsets, None),
+            weighted: offset_cov(offsets, Some(w)),
+            ess: effective_sample_size(w),
+            n: w.len() as f64,
+        })
     }
 
-    fn kernel(&self, _parts: &[Particle], _nv: usize, before: Option<[Matrix2<f64>; 2]>) -> Kernel {
-        let [unweighted, weighted] = before.expect("observed before resampling");
-        let e = nalgebra::SymmetricEigen::new(weighted);
+    fn kernel(&self, _parts: &[Particle], _nv: usize, before: Option<Before>) -> Kernel {
+        let b = before.expect("observed before resampling");
+        let chance = (2.0 * (1.0 / b.ess - 1.0 / b.n)).max(0.0).sqrt();
+        let e = nalgebra::SymmetricEigen::new(b.weighted);
         let mut sds = [0.0; 2];
         for i in 0..2 {
             let d = e.eigenvectors.column(i);
             let lw = e.eigenvalues[i].max(0.0);
-            let lu = (d.transpose() * unweighted * d)[(0, 0)];
-            let jv = lw.min((lu - lw).max(0.0));
+            let lu = (d.transpose() * b.unweighted * d)[(0, 0)];
+            let by_chance = CHANCE_REDUCTION_SDS * lu * chance;
+            let jv = lw.min((lu - lw - by_chance).max(0.0));
             sds[i] = (self.factor * jv.sqrt()).max(self.min_sd_m);
         }
         (e.eigenvectors, sds)

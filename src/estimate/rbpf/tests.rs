@@ -630,6 +630,52 @@ fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
 }
 
 #[test]
+fn observed_roughening_does_not_grow_a_spread_the_weights_cannot_see() {
+    // Forty resamplings, with the default (observed) roughening, by weights that see the
+    // common offset's north component only (its spread renewed before each): the east spread
+    // is what resampling and the roughening's floor leave of it, and does not grow. Counting
+    // the weights' chance reductions of the east spread as the map's made it grow at every
+    // resampling.
+    let (s, mut f) = synthetic_filter_with(5, 40, |cfg| {
+        cfg.rbpf.resample = Resample::Always;
+    });
+    assert_eq!(f.cfg.rbpf.roughening_mode, RougheningMode::Observed);
+    let mut out: Vec<super::super::VehicleEstimate> = Vec::new();
+    for e in &s.epochs[..30] {
+        f.step(e, &mut out).unwrap();
+    }
+    let nv = f.vehs.len();
+    let work = f.make_work(&s.epochs[30], &[]);
+    let g = super::resample::mean_gradients(f.sats.len(), &work);
+    let mut r = <Rng as rand::SeedableRng>::seed_from_u64(7);
+    for p in f.parts.iter_mut() {
+        let east: f64 = StandardNormal.sample(&mut r);
+        super::resample::translate(p, [2.0 * east, 0.0], &g);
+    }
+    let east_var = |f: &Rbpf| offset_cov(&common_offsets(&f.parts, nv), None)[(0, 0)];
+    let start = east_var(&f);
+    for i in 0..40 {
+        let mut r = <Rng as rand::SeedableRng>::seed_from_u64(200 + i);
+        for p in f.parts.iter_mut() {
+            let north: f64 = StandardNormal.sample(&mut r);
+            super::resample::translate(p, [0.0, north], &g);
+        }
+        let o = common_offsets(&f.parts, nv);
+        let w: Vec<f64> = o
+            .iter()
+            .map(|o| (-0.5 * (o[1] / 0.5).powi(2)).exp())
+            .collect();
+        let sum: f64 = w.iter().sum();
+        let w: Vec<f64> = w.iter().map(|x| x / sum).collect();
+        f.resample(&w, &work);
+        f.epoch_index += 1;
+    }
+    let end = east_var(&f);
+    assert!(start > 3.0, "{start} m^2");
+    assert!(end < start, "east variance {start} -> {end} m^2");
+}
+
+#[test]
 fn the_map_is_blind_along_one_road_and_sees_a_crossing() {
     let s = crate::testkit::synthetic::generate(&Default::default());
     let proj = crate::frames::NetProjection::from_location(&s.location, None).unwrap();
