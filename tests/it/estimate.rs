@@ -785,14 +785,14 @@ mod suite {
     }
 
     /// Measured rbpf RMS on each held-out slice with the current defaults (the Doppler, the
-    /// common-bias anchor and the mean held along a road the map cannot see, in resampling
-    /// and in seeding; m, 95 % consistency in brackets): multilane 0.52 (84 %), skewed 0.56
-    /// (73 %), motorway 4.38 (50 %: the first minute has few vehicles, all on one
-    /// carriageway), city 1.53 (40 %).
-    const MULTILANE_M: f64 = 0.52;
-    const SKEWED_M: f64 = 0.56;
-    const MOTORWAY_M: f64 = 4.38;
-    const CITY_M: f64 = 1.53;
+    /// common-bias anchor, the mean held along a road the map cannot see, and roughening that
+    /// counts only what the weights removed beyond chance; m, 95 % consistency in brackets):
+    /// multilane 0.51 (80 %), skewed 0.48 (73 %), motorway 1.71 (52 %: the first minute has few
+    /// vehicles, all on one carriageway), city 1.42 (45 %).
+    const MULTILANE_M: f64 = 0.51;
+    const SKEWED_M: f64 = 0.48;
+    const MOTORWAY_M: f64 = 1.71;
+    const CITY_M: f64 = 1.42;
 }
 
 /// The emulator's Dopplers and the estimators' Doppler model agree with the trajectory on a
