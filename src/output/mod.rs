@@ -22,7 +22,7 @@ pub use self::mcap::{VehicleMcapWriter, FIX_VERTICAL_VARIANCE_M2, MAP_FRAME};
 pub use self::results::{
     add_fault_exclusions, fault_exclusions, read_method_results, read_run_info, vehicle_file_stem,
     write_method_results, write_run_info, Collector, FaultExclusions, MethodOutput, MethodResults,
-    OutputKind, OutputSet, RunInfo,
+    OutputKind, OutputSet, RunInfo, RunSystems,
 };
 pub use self::sink::{CsvSink, McapSink, ResultsWriter, Sink, TruthSource, TumSink};
 pub use self::tum::{tum_from_estimates, tum_from_truth, write_tum, TumPose, TumWriter};

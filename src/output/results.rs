@@ -4,7 +4,7 @@
 //! ```text
 //! RESULTS/RUN/METHOD/
 //!   run.json          RunInfo: method, run id, noise model, seed, wall time, epochs, version,
-//!                     fault exclusions per vehicle
+//!                     fault exclusions per vehicle, satellite systems (unless GPS by default)
 //!   estimates.csv     every vehicle estimate (see output::csv)
 //!   common_bias.csv   per-satellite common-bias estimates (header only for methods without)
 //!   VEHICLE.mcap      one MCAP per vehicle (see output::mcap), with /truth/fix when truth is given
@@ -177,6 +177,77 @@ pub struct RunInfo {
     /// single-receiver fixes ([`fault_exclusions`]; absent in results written before it).
     #[serde(default)]
     pub fault_exclusions: BTreeMap<String, FaultExclusions>,
+    /// The satellite systems the estimator used, and those asked for. Not written when it is
+    /// GPS by default ([`RunSystems::GPS_BY_DEFAULT`], what a `run.json` without the field
+    /// has always meant), so that GPS-only results keep their bytes; read back as that when
+    /// absent (results written before the field may have used Galileo: see
+    /// `pipeline::made_with`).
+    #[serde(default, skip_serializing_if = "RunSystems::is_gps_by_default")]
+    pub systems: RunSystems,
+}
+
+/// The satellite systems of a method's run, as `run.json` records them: `"systems":
+/// {"used": "GE", "requested": "GE"}` (letters as `--systems` takes them; `requested` is
+/// `null` without `--systems`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "RunSystemsText", into = "RunSystemsText")]
+pub struct RunSystems {
+    /// The systems the estimator used.
+    pub used: crate::gnss::Systems,
+    /// The systems asked for (`--systems`), `None` for the run's default.
+    pub requested: Option<crate::gnss::Systems>,
+}
+
+impl RunSystems {
+    /// GPS, without `--systems`: the record of a GPS-only run by default.
+    pub const GPS_BY_DEFAULT: RunSystems = RunSystems {
+        used: crate::gnss::Systems::GPS,
+        requested: None,
+    };
+
+    /// Whether this is [`RunSystems::GPS_BY_DEFAULT`] (not written to `run.json`).
+    pub fn is_gps_by_default(&self) -> bool {
+        *self == RunSystems::GPS_BY_DEFAULT
+    }
+}
+
+impl Default for RunSystems {
+    fn default() -> RunSystems {
+        RunSystems::GPS_BY_DEFAULT
+    }
+}
+
+/// [`RunSystems`] as `run.json` spells it.
+#[derive(Serialize, Deserialize)]
+struct RunSystemsText {
+    used: String,
+    requested: Option<String>,
+}
+
+impl From<RunSystems> for RunSystemsText {
+    fn from(s: RunSystems) -> RunSystemsText {
+        RunSystemsText {
+            used: s.used.to_string(),
+            requested: s.requested.map(|r| r.to_string()),
+        }
+    }
+}
+
+impl TryFrom<RunSystemsText> for RunSystems {
+    type Error = String;
+    fn try_from(t: RunSystemsText) -> Result<RunSystems, String> {
+        let parse = |what: &str, text: &str| {
+            crate::gnss::Systems::parse(text).map_err(|e| format!("systems.{what}: {e}"))
+        };
+        Ok(RunSystems {
+            used: parse("used", &t.used)?,
+            requested: t
+                .requested
+                .as_deref()
+                .map(|r| parse("requested", r))
+                .transpose()?,
+        })
+    }
 }
 
 /// One vehicle's fault exclusions over a run ([`crate::estimate::Diagnostics::excluded_prns`]).

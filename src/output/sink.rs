@@ -647,6 +647,7 @@ mod tests {
             coopnav_version: String::new(),
             outputs: OutputSet::all(),
             fault_exclusions: Default::default(),
+            systems: Default::default(),
         };
         let data = super::super::MethodOutput {
             estimates: &all,

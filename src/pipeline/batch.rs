@@ -1,10 +1,11 @@
 //! `coopnav batch`: every method on every stored run under a root, resumable and shardable.
 use super::{
-    find_runs, input_err, io_err, is_non_empty_dir, run_id, run_loaded, stage_cost, JobShare,
-    MapInput, PipelineError, Progress, RunLogs, RunSummary, COST_UNITS,
+    find_runs, input_err, io_err, is_non_empty_dir, run_default_systems, run_id, run_loaded,
+    stage_cost, JobShare, MapInput, PipelineError, Progress, RunLogs, RunSummary, COST_UNITS,
 };
 use crate::estimate::{self, EstimatorConfig, Method};
-use crate::output::OutputSet;
+use crate::gnss::Systems;
+use crate::output::{OutputSet, RunSystems};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -37,13 +38,22 @@ pub fn is_batch_root(dir: &Path) -> bool {
     })
 }
 
-/// Whether the complete results in `dir` were made with `config` and hold `outputs` (as
-/// `run.json` records them).
+/// Whether the complete results in `dir` were made with `config`, hold `outputs` and used the
+/// systems that `asked` (`--systems`, `None`: the default) selects on the run in `run_dir`
+/// (as `run.json` records them).
+///
+/// A `run.json` without systems is GPS by default ([`RunSystems::GPS_BY_DEFAULT`]), or was
+/// written before the record existed, by a coopnav that may have used Galileo where the run
+/// has it. So it counts as made with GPS when the run has no Galileo to use (its results are
+/// reused with GPS asked for or by default), and as made with other systems otherwise: which
+/// systems such a result used on a mixed run cannot be decided.
 pub(super) fn made_with(
     dir: &Path,
     method: Method,
     config: &EstimatorConfig,
     outputs: OutputSet,
+    run_dir: &Path,
+    asked: Option<Systems>,
 ) -> Result<bool, PipelineError> {
     let p = dir.join("run.json");
     let bytes = std::fs::read(&p).map_err(io_err(&p))?;
@@ -59,7 +69,26 @@ pub(super) fn made_with(
         Some(o) => serde_json::from_value(o.clone())
             .map_err(|e| input_err(&p, format!("not a coopnav run.json: outputs: {e}")))?,
     };
-    Ok(v.get("configuration") == Some(&now) && disk_outputs == outputs)
+    if v.get("configuration") != Some(&now) || disk_outputs != outputs {
+        return Ok(false);
+    }
+    let recorded: Option<RunSystems> = match v.get("systems") {
+        None => None,
+        Some(s) => Some(
+            serde_json::from_value(s.clone())
+                .map_err(|e| input_err(&p, format!("not a coopnav run.json: systems: {e}")))?,
+        ),
+    };
+    Ok(match (recorded, asked) {
+        // The same request on the same logs selects the same systems.
+        (Some(r), a) if r.requested == a => true,
+        (Some(r), Some(a)) => r.used == a,
+        (Some(r), None) => r.used == run_default_systems(run_dir)?,
+        (None, a) => {
+            let default = run_default_systems(run_dir)?;
+            default == Systems::GPS && a.unwrap_or(default) == Systems::GPS
+        }
+    })
 }
 
 /// One shard of a batch: the runs whose index in the sorted run list satisfies
@@ -117,7 +146,7 @@ pub struct BatchOptions {
     /// results root of an earlier batch (nothing else in it is removed).
     pub force: bool,
     /// The systems the estimators use (`None`: each run's default, [`RunLogs::systems`]).
-    pub systems: Option<crate::gnss::Systems>,
+    pub systems: Option<Systems>,
 }
 
 /// What a [`batch`] did.
@@ -203,7 +232,7 @@ pub fn batch(
             let d = results_dir(&opts.out, &id, m.as_str());
             if opts.force || !is_complete(&d) {
                 pending.push(m);
-            } else if !made_with(&d, m, &opts.config, opts.outputs)? {
+            } else if !made_with(&d, m, &opts.config, opts.outputs, r, opts.systems)? {
                 return Err(PipelineError::ConfigurationChanged { path: d });
             }
         }

@@ -88,6 +88,37 @@ pub struct RunLogs {
     /// observations and the navigation data carry (as `coopnav spp` chooses), GPS when they
     /// share none; [`RunLogs::select_systems`] sets them (`--systems`).
     pub systems: Systems,
+    /// The systems asked for with [`RunLogs::select_systems`] (`None`: the default).
+    pub systems_requested: Option<Systems>,
+}
+
+/// The systems the estimators use on a run by default: every system that both the
+/// observations and the navigation data carry (GPS from the navigation data alone, as
+/// `coopnav spp` chooses; Galileo when some observation file holds it too), GPS when they
+/// share none.
+fn default_systems(nav: Systems, obs_galileo: bool) -> Systems {
+    let both = Systems {
+        gps: nav.gps,
+        galileo: nav.galileo && obs_galileo,
+    };
+    if both.gps || both.galileo {
+        both
+    } else {
+        Systems::GPS
+    }
+}
+
+/// The systems [`RunLogs::load`] chooses for the run in `dir` ([`RunLogs::systems`] before
+/// `--systems`), read cheaply where that decides it: from the navigation file alone when it
+/// has no Galileo ephemeris (a GPS-only run), else by loading the run.
+pub fn run_default_systems(dir: &Path) -> Result<Systems, PipelineError> {
+    let nav_file = nav_path(dir)
+        .ok_or_else(|| input_err(dir, "no nav.rnx: expected the run's RINEX navigation file"))?;
+    let nav = read_nav(&nav_file).map_err(|e| input_err(&nav_file, e.to_string()))?;
+    if !nav.systems().galileo {
+        return Ok(default_systems(nav.systems(), false));
+    }
+    Ok(RunLogs::load(dir)?.systems)
 }
 
 /// The id of a run directory: its name (`run` when it has none, e.g. `.`).
@@ -196,19 +227,12 @@ impl RunLogs {
         } else {
             None
         };
-        let both = Systems {
-            gps: nav.systems().gps,
-            galileo: nav.systems().galileo && obs.iter().any(|f| f.galileo),
-        };
-        let systems = if both.gps || both.galileo {
-            both
-        } else {
-            Systems::GPS
-        };
+        let systems = default_systems(nav.systems(), obs.iter().any(|f| f.galileo));
         Ok(RunLogs {
             dir: dir.to_path_buf(),
             id: run_id(dir),
             systems,
+            systems_requested: None,
             obs,
             coverage,
             nav,
@@ -245,6 +269,7 @@ impl RunLogs {
             ));
         }
         self.systems = asked;
+        self.systems_requested = Some(asked);
         Ok(())
     }
 

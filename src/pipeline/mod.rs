@@ -65,7 +65,8 @@ pub enum PipelineError {
     },
     /// A complete result of a batch was made with another configuration than the one given.
     #[error(
-        "{}: complete result of another configuration (its run.json); pass --force to \
+        "{}: complete result of another configuration, outputs or satellite systems (its \
+         run.json); pass --force to \
          recompute it, or give another --out",
         path.display()
     )]

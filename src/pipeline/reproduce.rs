@@ -314,7 +314,7 @@ fn prepare<'a>(
                 let d = results_dir(&results_root, &id, m.as_str());
                 if emulate || !is_complete(&d) {
                     methods.push(m);
-                } else if made_with(&d, m, &opts.config, opts.outputs)? {
+                } else if made_with(&d, m, &opts.config, opts.outputs, &run_dir, None)? {
                     jobs_reused += 1;
                 } else {
                     return Err(PipelineError::ConfigurationChanged { path: d });

@@ -238,6 +238,10 @@ pub fn run_loaded(
         coopnav_version: env!("CARGO_PKG_VERSION").to_string(),
         outputs,
         fault_exclusions,
+        systems: crate::output::RunSystems {
+            used: logs.systems,
+            requested: logs.systems_requested,
+        },
     };
     let mut files = writer.finish().map_err(out_err)?;
     files.push(write_run_info(staging.path(), &info).map_err(out_err)?);

@@ -182,6 +182,7 @@ fn write_mcaps(
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
         fault_exclusions: Default::default(),
         outputs: output::OutputSet::all(),
+        systems: Default::default(),
     };
     let data = output::MethodOutput {
         estimates: est,
@@ -853,6 +854,7 @@ fn scoring_a_results_tree_equals_scoring_in_memory() {
                 coopnav_version: env!("CARGO_PKG_VERSION").into(),
                 fault_exclusions: Default::default(),
                 outputs: output::OutputSet::all(),
+                systems: Default::default(),
             };
             let data = output::MethodOutput {
                 estimates: &est,

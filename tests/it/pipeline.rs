@@ -502,6 +502,83 @@ fn batch(runs: &Path, out: &Path, shard: Option<&str>) -> String {
     ok(&batch_args(runs, out, "spp,ekf", &extra))
 }
 
+/// Regression: a batch resume compared the configuration and the outputs but not the
+/// satellite systems (`run.json` did not record them), so `--systems GE` after `--systems G`
+/// on a mixed log skipped the finished jobs and kept GPS-only results. Now another selection
+/// is refused like another configuration (`--force` recomputes), the same one resumes, and a
+/// `run.json` without systems counts as GPS only where the run has no Galileo, and as not
+/// decidable (another selection) on a mixed run.
+#[test]
+fn batch_resume_compares_the_satellite_systems() {
+    let tmp = tempfile::tempdir().unwrap();
+    let runs = tmp.path().join("runs");
+    emulate_with("realistic", 2, &runs.join("mixed"), &["--systems", "GE"]);
+    let out = tmp.path().join("out");
+    let job = out.join("mixed/spp");
+    let recorded = || -> serde_json::Value {
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(job.join("run.json")).unwrap()).unwrap();
+        v["systems"].clone()
+    };
+    let batch_with = |extra: &[&str]| ok(&batch_args(&runs, &out, "spp", extra));
+    let s = batch_with(&["--systems", "G"]);
+    assert!(s.contains("1 job computed, 0 already complete"), "{s}");
+    assert_eq!(
+        recorded(),
+        serde_json::json!({"used": "G", "requested": "G"})
+    );
+    let s = batch_with(&["--systems", "G"]);
+    assert!(s.contains("0 jobs computed, 1 already complete"), "{s}");
+    // GPS + Galileo asked for, explicitly or by default: not the GPS-only result.
+    for extra in [&["--systems", "GE"][..], &[]] {
+        let err = fails(&batch_args(&runs, &out, "spp", extra));
+        assert!(
+            err.contains("mixed/spp")
+                && err.contains("satellite systems")
+                && err.contains("--force"),
+            "{extra:?}: {err}"
+        );
+    }
+    let s = batch_with(&["--systems", "GE", "--force"]);
+    assert!(s.contains("1 job computed, 0 already complete"), "{s}");
+    assert_eq!(
+        recorded(),
+        serde_json::json!({"used": "GE", "requested": "GE"})
+    );
+    // The same systems, asked for or as the run's default: resumed.
+    for extra in [&["--systems", "GE"][..], &[]] {
+        let s = batch_with(extra);
+        assert!(
+            s.contains("0 jobs computed, 1 already complete"),
+            "{extra:?}: {s}"
+        );
+    }
+    // A run.json of before the record, on a mixed run: which systems it used is not known.
+    let p = job.join("run.json");
+    let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(&p).unwrap()).unwrap();
+    v.as_object_mut().unwrap().remove("systems");
+    std::fs::write(&p, serde_json::to_vec_pretty(&v).unwrap()).unwrap();
+    for extra in [&["--systems", "G"][..], &["--systems", "GE"], &[]] {
+        let err = fails(&batch_args(&runs, &out, "spp", extra));
+        assert!(err.contains("satellite systems"), "{extra:?}: {err}");
+    }
+
+    // On a GPS-only run, results without the record (GPS by default, as every run.json
+    // before it) are reused with GPS asked for; Galileo asked for is refused by the run.
+    let gruns = tmp.path().join("gruns");
+    emulate("realistic", 2, &gruns.join("gps"));
+    let gout = tmp.path().join("gout");
+    let s = ok(&batch_args(&gruns, &gout, "spp", &[]));
+    assert!(s.contains("1 job computed, 0 already complete"), "{s}");
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(gout.join("gps/spp/run.json")).unwrap()).unwrap();
+    assert!(v.get("systems").is_none(), "{v}");
+    let s = ok(&batch_args(&gruns, &gout, "spp", &["--systems", "G"]));
+    assert!(s.contains("0 jobs computed, 1 already complete"), "{s}");
+    let err = fails(&batch_args(&gruns, &gout, "spp", &["--systems", "GE"]));
+    assert!(err.contains("satellite systems"), "{err}");
+}
+
 #[test]
 fn batch_resumes_and_shards_cover_every_run_once() {
     let tmp = tempfile::tempdir().unwrap();
