@@ -208,6 +208,45 @@ pub fn solve_fix(
     }
 }
 
+/// The normal equations of one Gauss-Newton step of the fix model with `N` unknowns ((x, y,
+/// clock), and the inter-system bias for `N` = 4) at `g`'s reference point: (H^T H, H^T v),
+/// where row k of H is (d/dx, d/dy, 1, and for `N` = 4 [`SatGeom::isb_column`]) and v_k is
+/// satellite k's pseudo-range less `common_m(sat)`, its range and the receiver clock `clock_m`
+/// (plus `isb_m` for Galileo when `N` = 4). `row(h, v)` is given each row, in the order of the
+/// geometry's satellites.
+pub(crate) fn fix_normal_equations<const N: usize>(
+    g: &VehicleGeometry,
+    clock_m: f64,
+    isb_m: f64,
+    common_m: &dyn Fn(SatId) -> f64,
+    mut row: impl FnMut(&SVector<f64, N>, f64),
+) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
+    let p = g.p0;
+    let mut hth = SMatrix::<f64, N, N>::zeros();
+    let mut htv = SVector::<f64, N>::zeros();
+    for k in 0..g.sats.len() {
+        let (r, gx, gy) = g.range_and_grad(k, &p);
+        let col = g.sats[k].isb_column();
+        let rx_clock = if N > 3 && col != 0.0 {
+            clock_m + isb_m
+        } else {
+            clock_m
+        };
+        let v = g.sats[k].rho_m - common_m(g.sats[k].sat) - (r + rx_clock);
+        let mut h = SVector::<f64, N>::zeros();
+        h[0] = gx;
+        h[1] = gy;
+        h[2] = 1.0;
+        if N > 3 {
+            h[3] = col;
+        }
+        hth += h * h.transpose();
+        htv += h * v;
+        row(&h, v);
+    }
+    (hth, htv)
+}
+
 /// [`solve_fix`] with `N` unknowns: (x, y, clock), and the inter-system bias for `N` = 4.
 fn solve_fix_n<const N: usize>(
     proj: &NetProjection,
@@ -231,28 +270,7 @@ fn solve_fix_n<const N: usize>(
                 needed: N,
             });
         }
-        let p = g.p0;
-        let mut hth = SMatrix::<f64, N, N>::zeros();
-        let mut htr = SVector::<f64, N>::zeros();
-        for k in 0..n {
-            let (r, gx, gy) = g.range_and_grad(k, &p);
-            let col = g.sats[k].isb_column();
-            let rx_clock = if N > 3 && col != 0.0 {
-                clock + isb
-            } else {
-                clock
-            };
-            let v = g.sats[k].rho_m - common_m(g.sats[k].sat) - (r + rx_clock);
-            let mut h = SVector::<f64, N>::zeros();
-            h[0] = gx;
-            h[1] = gy;
-            h[2] = 1.0;
-            if N > 3 {
-                h[3] = col;
-            }
-            hth += h * h.transpose();
-            htr += h * v;
-        }
+        let (hth, htr) = fix_normal_equations::<N>(&g, clock, isb, common_m, |_, _| {});
         let Some(inv) = hth.try_inverse() else {
             return Err(EstimateError::BadGeometry {
                 vehicle: ve.id.clone(),

@@ -96,13 +96,15 @@ const WITHIN_MARGIN_MIN_M: f64 = 5.0;
 const WITHIN_CONSISTENCY: f64 = 0.5;
 
 /// Whether [`fix`] of `ve` (from any start) is certainly a fault-free fix within `radius_m` of
-/// `xy`, judged from one Gauss-Newton step of (x, y, clock) from `xy` with every satellite: the
-/// pseudo-ranges are linear to 1e-4 m over tens of metres, so when the step lands well inside
-/// the radius and its residuals pass the fault test with room to spare, the least-squares fix
-/// (whose residuals are no larger) passes it too, excludes nothing, and lies where the step
-/// landed. `false` means "not known": compute the fix. The lost-vehicle guard asks this first,
-/// so that a vehicle whose estimate agrees with its pseudo-ranges costs one linearisation
-/// instead of the fix's iterations and fault search.
+/// `xy`, judged from one Gauss-Newton step from `xy` with every satellite, in the unknowns of
+/// the fix (x, y, clock, and the inter-system bias when satellites of both systems are in
+/// view, as [`solve_fix`](super::geom::solve_fix)): the pseudo-ranges are linear to 1e-4 m
+/// over tens of metres, so when the step lands well inside the radius and its residuals pass
+/// the fault test with room to spare, the least-squares fix (whose residuals are no larger)
+/// passes it too, excludes nothing, and lies where the step landed. `false` means "not
+/// known": compute the fix. The lost-vehicle guard asks this first, so that a vehicle whose
+/// estimate agrees with its pseudo-ranges costs one linearisation instead of the fix's
+/// iterations and fault search.
 pub(crate) fn fix_surely_within(
     ctx: &Context,
     cfg: &EstimatorConfig,
@@ -111,21 +113,27 @@ pub(crate) fn fix_surely_within(
     radius_m: f64,
 ) -> bool {
     let g = VehicleGeometry::new(&ctx.proj, xy, ctx.height_at(xy), ve, mask_rad(cfg));
+    if super::geom::both_systems(&g.sats) {
+        step_surely_within::<4>(cfg, &g, radius_m)
+    } else {
+        step_surely_within::<3>(cfg, &g, radius_m)
+    }
+}
+
+/// [`fix_surely_within`] with `N` unknowns, at the geometry `g` of its point.
+fn step_surely_within<const N: usize>(
+    cfg: &EstimatorConfig,
+    g: &VehicleGeometry,
+    radius_m: f64,
+) -> bool {
     let n = g.sats.len();
-    if n < 4 {
+    // At least one redundant satellite for the fault test.
+    if n <= N {
         return false;
     }
-    let mut hth = nalgebra::Matrix3::<f64>::zeros();
-    let mut htv = nalgebra::Vector3::<f64>::zeros();
     let mut rows = Vec::with_capacity(n);
-    for k in 0..n {
-        let (r, gx, gy) = g.range_and_grad(k, &g.p0);
-        let h = nalgebra::Vector3::new(gx, gy, 1.0);
-        let v = g.sats[k].rho_m - r;
-        hth += h * h.transpose();
-        htv += h * v;
-        rows.push((h, v));
-    }
+    let (hth, htv) =
+        super::geom::fix_normal_equations::<N>(g, 0.0, 0.0, &|_| 0.0, |h, v| rows.push((*h, v)));
     let Some(inv) = hth.try_inverse() else {
         return false;
     };
@@ -133,7 +141,7 @@ pub(crate) fn fix_surely_within(
     let residuals: Vec<f64> = rows.iter().map(|(h, v)| v - h.dot(&dx)).collect();
     let margin = (WITHIN_MARGIN * radius_m).max(WITHIN_MARGIN_MIN_M);
     dx[0].hypot(dx[1]) <= radius_m - margin
-        && inconsistency(cfg, &residuals, 3) <= WITHIN_CONSISTENCY
+        && inconsistency(cfg, &residuals, N) <= WITHIN_CONSISTENCY
 }
 
 /// A fix starting from `start` (or the map centre), with the height from the map, with fault
@@ -587,6 +595,62 @@ mod tests {
             }
         }
         assert!(yes > 0 && no > 0, "{yes} / {no}");
+    }
+
+    /// Regression: [`fix_surely_within`] stepped in (x, y, clock) alone, so on an epoch with
+    /// both systems the receiver's inter-system bias went into the step's position (and, when
+    /// large, its residuals), and the lost-vehicle guard computed full fixes it did not need.
+    /// With the bias as a fourth unknown (the model of `solve_fix`), on noise-free epochs of
+    /// four GPS and four Galileo satellites whose Galileo pseudo-ranges are `isb_m` longer,
+    /// the truth and every point 0.5 m inside the step's room (radius less margin: 39.5 m for
+    /// the 50 m guard) are surely within the guard, and a point 50 m off is not. (Before, with
+    /// a 10 m bias, 27 of 64 points 39.5 m away were refused, and with 100 m the truth itself.)
+    #[test]
+    fn a_fix_surely_within_models_the_inter_system_bias() {
+        use super::{fix_surely_within, WITHIN_MARGIN, WITHIN_MARGIN_MIN_M};
+        use crate::estimate::Context;
+        use crate::frames::NetProjection;
+        use crate::gnss::SatId;
+        let s = generate(&ScenarioParams {
+            epochs: 1,
+            satellites: 8,
+            sigma_z_m: 0.0,
+            common_sigma_m: 0.0,
+            ..Default::default()
+        });
+        let cfg = EstimatorConfig::default();
+        let ctx = Context::new(
+            NetProjection::from_location(&s.location, None).unwrap(),
+            &s.map,
+            s.ground_height_m,
+        );
+        let radius = cfg.groups.lost_after_m;
+        let room = radius - (WITHIN_MARGIN * radius).max(WITHIN_MARGIN_MIN_M) - 0.5;
+        for isb_m in [10.0, 100.0] {
+            for ve in &s.epochs[0].vehicles {
+                let truth = s.truth_xy[0][&ve.id];
+                let mut mixed = ve.clone();
+                for (k, m) in (mixed.meas.iter_mut().enumerate()).filter(|(k, _)| k % 2 == 1) {
+                    m.sat = SatId::galileo(k as u8 + 1);
+                    m.pseudorange_m += isb_m;
+                }
+                let at = |d: f64, j: usize| {
+                    let a = j as f64 * std::f64::consts::TAU / 64.0;
+                    [truth[0] + d * a.cos(), truth[1] + d * a.sin()]
+                };
+                assert!(fix_surely_within(&ctx, &cfg, &mixed, truth, radius));
+                for j in 0..64 {
+                    for (epoch, name) in [(ve, "GPS"), (&mixed, "mixed")] {
+                        assert!(
+                            fix_surely_within(&ctx, &cfg, epoch, at(room, j), radius),
+                            "{isb_m} m, {}, {name}: {room} m in direction {j} refused",
+                            ve.id
+                        );
+                    }
+                    assert!(!fix_surely_within(&ctx, &cfg, &mixed, at(50.0, j), radius));
+                }
+            }
+        }
     }
 
     /// One gross pseudo-range (+10 km on one satellite of one vehicle, every epoch) costs that
