@@ -1,7 +1,7 @@
 //! Ground truth of an emulated run: what the emulator knows and the estimators never read.
 //!
 //! # Files
-//! A run directory's `truth/` folder holds three CSV files (comma-separated, one header line,
+//! A run directory's `truth/` folder holds three CSV files (four with Galileo) (comma-separated, one header line,
 //! fields quoted only when they contain a comma or a quote; times in the GPS time scale):
 //!
 //! - `vehicles.csv`: `vehicle, gps_week, gps_tow_s, x_m, y_m, z_m, lat_deg, lon_deg, height_m,
@@ -19,6 +19,12 @@
 //!   (NLOS), whose pseudo-range carries the extra path `nlos_delay_m` (0 when `los` is 1) on
 //!   top of `multipath_m`; every NLOS pseudo-range has a row, so a pseudo-range without one
 //!   is a direct signal without multipath. Blocked signals have no pseudo-range.
+//!
+//! - `receivers.csv` (only in runs with Galileo): `vehicle, galileo_isb_m` — one row per
+//!   vehicle with truth samples, in the order of `vehicles.csv`: the receiver's inter-system
+//!   bias (m), the constant the emulator adds to each of its Galileo pseudo-ranges (Galileo's
+//!   receiver clock minus GPS's; drawn per vehicle with the spread
+//!   `receiver_clock.galileo_isb_sigma_m`). GPS-only runs have no such file.
 //!
 //! A run with GPS satellites only names them by PRN (`prn`, e.g. `7`); a run with Galileo
 //! satellites names every satellite with its system instead, in a `sat` column (`G07`,
@@ -39,6 +45,10 @@ pub const VEHICLES_CSV: &str = "vehicles.csv";
 pub const COMMON_BIAS_CSV: &str = "common_bias.csv";
 /// See [`VEHICLES_CSV`].
 pub const MULTIPATH_CSV: &str = "multipath.csv";
+/// See [`VEHICLES_CSV`] (written only for runs with Galileo).
+pub const RECEIVERS_CSV: &str = "receivers.csv";
+
+const RECEIVERS_HEADER: &[&str] = &["vehicle", "galileo_isb_m"];
 
 const VEHICLES_HEADER: &[&str] = &[
     "vehicle",
@@ -188,6 +198,15 @@ pub struct TruthMultipath {
     pub nlos_delay_m: Option<f64>,
 }
 
+/// One receiver's constants ([`RECEIVERS_CSV`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TruthReceiver {
+    /// Vehicle id.
+    pub vehicle: String,
+    /// Its inter-system bias (m): added to each of its Galileo pseudo-ranges.
+    pub galileo_isb_m: f64,
+}
+
 /// All truth of a run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct Truth {
@@ -197,6 +216,10 @@ pub struct Truth {
     pub common_bias: Vec<TruthCommonBias>,
     /// Multipath-affected pseudo-ranges (and, with buildings, every NLOS one).
     pub multipath: Vec<TruthMultipath>,
+    /// Each receiver's inter-system bias, in the vehicles' order (runs with Galileo; empty
+    /// for GPS-only runs, which have no [`RECEIVERS_CSV`]).
+    #[serde(default)]
+    pub receivers: Vec<TruthReceiver>,
 }
 
 impl Truth {
@@ -276,8 +299,8 @@ fn write_file(path: &Path, header: &[&str], body: &str) -> Result<(), TruthError
     f.commit().map_err(io_err(path))
 }
 
-/// Writes `truth` as the three CSV files of [`VEHICLES_CSV`] into `dir` (created if missing),
-/// each atomically.
+/// Writes `truth` as the CSV files of [`VEHICLES_CSV`] into `dir` (created if missing), each
+/// atomically ([`RECEIVERS_CSV`] only when `truth.receivers` is not empty).
 pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
     let mut b = String::new();
@@ -298,7 +321,26 @@ pub fn write_truth(dir: &Path, truth: &Truth) -> Result<(), TruthError> {
     for m in &truth.multipath {
         format.push_multipath_row(&mut b, m);
     }
-    write_file(&dir.join(MULTIPATH_CSV), format.multipath_header(), &b)
+    write_file(&dir.join(MULTIPATH_CSV), format.multipath_header(), &b)?;
+    if truth.receivers.is_empty() {
+        return Ok(());
+    }
+    let mut b = String::new();
+    for r in &truth.receivers {
+        push_receiver_row(&mut b, r);
+    }
+    write_file(&dir.join(RECEIVERS_CSV), RECEIVERS_HEADER, &b)
+}
+
+/// The header line of [`RECEIVERS_CSV`] (without its newline).
+pub fn receivers_header() -> String {
+    RECEIVERS_HEADER.join(",")
+}
+
+/// Appends the [`RECEIVERS_CSV`] row of `r` (with its newline) to `b`.
+pub fn push_receiver_row(b: &mut String, r: &TruthReceiver) {
+    csv_field(b, &r.vehicle);
+    b.push_str(&format!(",{:.4}\n", r.galileo_isb_m));
 }
 
 /// The header line of [`VEHICLES_CSV`] (without its newline).
@@ -925,6 +967,16 @@ pub fn read_truth(dir: &Path) -> Result<Truth, TruthError> {
         truth.multipath.push(multipath_row(r)?);
         Ok(())
     })?;
+    let receivers = dir.join(RECEIVERS_CSV);
+    if receivers.is_file() {
+        read_rows(&receivers, RECEIVERS_HEADER, None, |r| {
+            truth.receivers.push(TruthReceiver {
+                vehicle: r.str(0).to_string(),
+                galileo_isb_m: r.f64(1)?,
+            });
+            Ok(())
+        })?;
+    }
     Ok(truth)
 }
 
@@ -969,6 +1021,7 @@ mod tests {
                 multipath_m: 4.0,
                 nlos_delay_m: None,
             }],
+            receivers: Vec::new(),
         }
     }
 

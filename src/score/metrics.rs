@@ -1467,6 +1467,7 @@ mod tests {
                 })
                 .collect(),
             multipath: vec![],
+            receivers: vec![],
         };
         let est: Vec<_> = (0..100)
             .map(|k| CommonBiasEstimate {

@@ -114,6 +114,94 @@ fn emulate_writes_the_run_directory_with_identical_bytes_for_any_thread_count() 
     assert_eq!(truth.samples.len(), 4 * 201);
 }
 
+/// With Galileo the truth records each receiver's inter-system bias (`truth/receivers.csv`),
+/// and it is what the emulator added: the same run with the bias spread set to 0 (its own
+/// random stream, so every other draw stays) has every Galileo pseudo-range shorter by the
+/// recorded value (to the 1 mm of RINEX and the 0.1 mm of the table) and every GPS one
+/// equal. A GPS-only run has no such file.
+#[test]
+fn the_truth_records_the_inter_system_bias_the_emulator_added() {
+    use coopnav::gnss::rinex::read_obs;
+    use coopnav::gnss::truth::read_truth;
+    use coopnav::gnss::System;
+    let tmp = tempfile::tempdir().unwrap();
+    let (net, fcd) = scenario(tmp.path(), 4, 30);
+    let zero = tmp.path().join("zero.toml");
+    std::fs::write(&zero, "[receiver_clock]\ngalileo_isb_sigma_m = 0.0\n").unwrap();
+    let emulate = |out: &str, extra: &[&str]| -> PathBuf {
+        let dir = tmp.path().join(out);
+        let mut args = vec![
+            "emulate".to_string(),
+            "--net".into(),
+            net.display().to_string(),
+            "--fcd".into(),
+            fcd.display().to_string(),
+            "--seed".into(),
+            "5".into(),
+            "--out".into(),
+            dir.display().to_string(),
+            "--quiet".into(),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let (code, _, err) = run(coopnav().args(&args));
+        assert_eq!(code, 0, "{err}");
+        dir
+    };
+    let ge = emulate("ge", &["--systems", "GE"]);
+    let ge0 = emulate(
+        "ge0",
+        &["--systems", "GE", "--config", zero.to_str().unwrap()],
+    );
+    let g = emulate("g", &[]);
+    assert!(!g.join("truth/receivers.csv").exists());
+    assert!(read_truth(&g).unwrap().receivers.is_empty());
+    let text = std::fs::read_to_string(ge.join("truth/receivers.csv")).unwrap();
+    assert!(text.starts_with("vehicle,galileo_isb_m\n"), "{text}");
+    let receivers = read_truth(&ge).unwrap().receivers;
+    let zeros = read_truth(&ge0).unwrap().receivers;
+    let ids: Vec<&str> = receivers.iter().map(|r| r.vehicle.as_str()).collect();
+    assert_eq!(ids, ["veh0", "veh1", "veh2", "veh3"]);
+    assert!(zeros.iter().all(|r| r.galileo_isb_m == 0.0), "{zeros:?}");
+    for r in &receivers {
+        assert!(
+            r.galileo_isb_m != 0.0 && r.galileo_isb_m.abs() < 20.0,
+            "{r:?}"
+        );
+        let file = format!("obs/{}.obs", r.vehicle);
+        let (a, b) = (
+            read_obs(&ge.join(&file)).unwrap(),
+            read_obs(&ge0.join(&file)).unwrap(),
+        );
+        assert_eq!(a.epochs.len(), b.epochs.len());
+        let mut galileo = 0;
+        for (ea, eb) in a.epochs.iter().zip(&b.epochs) {
+            assert_eq!(ea.sats.len(), eb.sats.len());
+            for (sa, sb) in ea.sats.iter().zip(&eb.sats) {
+                assert_eq!(sa.sat, sb.sat);
+                let d = sa.pseudorange_m - sb.pseudorange_m;
+                if sa.sat.system == System::Galileo {
+                    galileo += 1;
+                    assert!(
+                        (d - r.galileo_isb_m).abs() <= 0.00105 + 0.00005,
+                        "{} {} {}: {d} m added, {} m recorded",
+                        r.vehicle,
+                        ea.time.tow_s,
+                        sa.sat,
+                        r.galileo_isb_m
+                    );
+                } else {
+                    assert_eq!(d, 0.0, "{} {}", r.vehicle, sa.sat);
+                }
+            }
+        }
+        assert!(
+            galileo > 100,
+            "{}: {galileo} Galileo pseudo-ranges",
+            r.vehicle
+        );
+    }
+}
+
 #[test]
 fn emulate_errors_are_one_line_with_exit_2() {
     let tmp = tempfile::tempdir().unwrap();

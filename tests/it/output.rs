@@ -100,6 +100,7 @@ fn truth() -> Truth {
         samples,
         common_bias,
         multipath: vec![],
+        receivers: vec![],
     }
 }
 

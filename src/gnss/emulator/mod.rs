@@ -59,7 +59,7 @@ use super::atmosphere::{klobuchar_delay_m, saastamoinen_delay_m};
 pub use super::observation::{light_time_geometry, light_time_geometry_from};
 use super::orbit::select_ephemeris;
 use super::spp::{solve_epoch, SppConfig};
-use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthSample};
+use super::truth::{Truth, TruthCommonBias, TruthMultipath, TruthReceiver, TruthSample};
 use super::{Ephemeris, NavData, ObsEpoch, ObsHeader, ObsLog, SatId, SatObs, System, C_MPS, L1_HZ};
 use crate::frames::{ecef_to_geodetic, GpsTime, LocalFrame, NetProjection};
 use crate::map::buildings::{Building, BuildingIndex, LineOfSight};
@@ -437,6 +437,9 @@ pub trait VehicleSink: Send {
         truth: &TruthSample,
         multipath: &[TruthMultipath],
     ) -> Result<(), EmulateError>;
+    /// The receiver's inter-system bias (m), added to its Galileo pseudo-ranges: given once,
+    /// before its first epoch, when the run emits Galileo (truth `receivers.csv`).
+    fn galileo_isb(&mut self, isb_m: f64) -> Result<(), EmulateError>;
 }
 
 /// [`RunSink`] into memory: the [`EmulatedRun`].
@@ -452,6 +455,7 @@ struct MemoryVehicle {
     epochs: Vec<ObsEpoch>,
     samples: Vec<TruthSample>,
     multipath: Vec<TruthMultipath>,
+    galileo_isb_m: Option<f64>,
 }
 
 impl VehicleSink for MemoryVehicle {
@@ -464,6 +468,10 @@ impl VehicleSink for MemoryVehicle {
         self.epochs.extend(obs.cloned());
         self.samples.push(truth.clone());
         self.multipath.extend_from_slice(multipath);
+        Ok(())
+    }
+    fn galileo_isb(&mut self, isb_m: f64) -> Result<(), EmulateError> {
+        self.galileo_isb_m = Some(isb_m);
         Ok(())
     }
 }
@@ -486,6 +494,12 @@ impl RunSink for MemorySink {
         v: MemoryVehicle,
         header: Option<ObsHeader>,
     ) -> Result<(), EmulateError> {
+        if let Some(isb_m) = v.galileo_isb_m {
+            self.truth.receivers.push(TruthReceiver {
+                vehicle: v.id.clone(),
+                galileo_isb_m: isb_m,
+            });
+        }
         if let Some(header) = header {
             let log = ObsLog {
                 header,
@@ -1111,7 +1125,7 @@ pub fn emulate_into<S: RunSink>(
                         if !seen[vi] {
                             seen[vi] = true;
                             let (k0, k1) = ranges[vi].expect("a vehicle with samples has a span");
-                            let a = Active {
+                            let mut a = Active {
                                 index: vi,
                                 has_z: vehicles[vi].has_z,
                                 k0,
@@ -1123,6 +1137,9 @@ pub fn emulate_into<S: RunSink>(
                                 sink: sink.open_vehicle(vi, &vehicles[vi].id)?,
                                 pending: None,
                             };
+                            if cfg.galileo {
+                                a.sink.galileo_isb(a.emu.isb_m)?;
+                            }
                             let at = active.partition_point(|x| x.index < vi);
                             active.insert(at, a);
                         }

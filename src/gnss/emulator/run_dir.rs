@@ -3,7 +3,7 @@
 //! ```text
 //! DIR/obs/VEHICLE.obs   one RINEX 3.04 observation file per vehicle
 //! DIR/nav.rnx           the RINEX 3 navigation file the logs were made with
-//! DIR/truth/*.csv       ground truth (see crate::gnss::truth)
+//! DIR/truth/*.csv       ground truth (see crate::gnss::truth; receivers.csv only with Galileo)
 //! DIR/manifest.json     scenario, inputs, seed, complete configuration, coopnav version
 //! ```
 //!
@@ -16,8 +16,9 @@ use super::{EmulateError, EmulatedRun, Manifest, RunSink, VehicleSink};
 use crate::frames::GpsTime;
 use crate::gnss::rinex::{write_nav, ObsSummary, ObsWriteOptions};
 use crate::gnss::truth::{
-    push_sample_row, vehicles_header, TruthCommonBias, TruthError, TruthFormat, TruthMultipath,
-    TruthSample, COMMON_BIAS_CSV, MULTIPATH_CSV, VEHICLES_CSV,
+    push_receiver_row, push_sample_row, receivers_header, vehicles_header, TruthCommonBias,
+    TruthError, TruthFormat, TruthMultipath, TruthReceiver, TruthSample, COMMON_BIAS_CSV,
+    MULTIPATH_CSV, RECEIVERS_CSV, VEHICLES_CSV,
 };
 use crate::gnss::{NavData, ObsEpoch, ObsHeader, SatId, SatObs, System};
 use crate::util::{AtomicFile, Spool};
@@ -114,11 +115,17 @@ pub fn write_run_dir(
         run.truth.samples.iter().peekable(),
         run.truth.multipath.iter().peekable(),
     );
+    let isb: BTreeMap<&str, f64> = (run.truth.receivers.iter())
+        .map(|r| (r.vehicle.as_str(), r.galileo_isb_m))
+        .collect();
     let mut index = 0;
     // Vehicles in the truth's order (that of the trace), with their log and multipath.
     while let Some(first) = samples.peek() {
         let id = first.vehicle.clone();
         let mut v = w.vehicle(index, &id)?;
+        if let Some(&isb_m) = isb.get(id.as_str()) {
+            v.galileo_isb_m = Some(isb_m);
+        }
         while let Some(s) = samples.next_if(|s| s.vehicle == id) {
             v.push_truth(s)?;
         }
@@ -159,6 +166,8 @@ pub struct RunDirWriter {
     multipath: Spool,
     gps_only: bool,
     nlos: bool,
+    /// The rows of `truth/receivers.csv` (vehicles with an inter-system bias, in order).
+    receivers: String,
     logs: usize,
     vehicle_epochs: usize,
     text: String,
@@ -171,6 +180,8 @@ pub struct RunDirVehicle {
     spool: Spool,
     summary: ObsSummary,
     samples: usize,
+    /// Its inter-system bias, when the run emits Galileo.
+    galileo_isb_m: Option<f64>,
     text: String,
     bytes: Vec<u8>,
     /// Where a spool error is reported: the vehicle's truth file.
@@ -205,6 +216,7 @@ impl RunDirWriter {
             multipath: Spool::create_in(dir).map_err(io_at(dir))?,
             gps_only: true,
             nlos: false,
+            receivers: String::new(),
             logs: 0,
             vehicle_epochs: 0,
             text: String::new(),
@@ -220,6 +232,7 @@ impl RunDirWriter {
             spool: Spool::create_in(&self.dir).map_err(io_at(&self.dir))?,
             summary: ObsSummary::default(),
             samples: 0,
+            galileo_isb_m: None,
             text: String::new(),
             bytes: Vec::new(),
             path: self.vehicles_path.clone(),
@@ -309,11 +322,19 @@ impl RunDirWriter {
             f.commit().map_err(io_at(&path))?;
             self.logs += 1;
         }
+        if let Some(isb_m) = v.galileo_isb_m {
+            let r = TruthReceiver {
+                vehicle: v.id.clone(),
+                galileo_isb_m: isb_m,
+            };
+            push_receiver_row(&mut self.receivers, &r);
+        }
         self.vehicle_epochs += v.samples;
         Ok(())
     }
 
-    /// Writes the NAV file `nav`, the truth's common-bias and multipath files and
+    /// Writes the NAV file `nav`, the truth's common-bias, multipath (and, with Galileo,
+    /// receivers) files and
     /// `manifest.json` (`manifest` with this run's `obs_files`, `vehicles` and
     /// `vehicle_epochs`), and returns that manifest. Observation files of an earlier run in
     /// `obs/` that this run does not have are removed, so the directory describes this run
@@ -378,6 +399,18 @@ impl RunDirWriter {
             f.write_all(self.text.as_bytes()).map_err(io_at(&path))?;
         }
         f.commit().map_err(io_at(&path))?;
+        // Only runs with Galileo have it (a GPS-only run's truth is as before it existed).
+        let path = truth_dir.join(RECEIVERS_CSV);
+        if self.receivers.is_empty() {
+            if path.exists() {
+                std::fs::remove_file(&path).map_err(io_at(&path))?;
+            }
+        } else {
+            atomic(&path, |w| {
+                w.write_all(format!("{}\n", receivers_header()).as_bytes())?;
+                w.write_all(self.receivers.as_bytes())
+            })?;
+        }
         let mut m = manifest.clone();
         m.obs_files = std::mem::take(&mut self.obs_files);
         m.vehicles = self.logs;
@@ -454,6 +487,10 @@ impl VehicleSink for RunDirVehicle {
         for m in multipath {
             self.push_multipath(m)?;
         }
+        Ok(())
+    }
+    fn galileo_isb(&mut self, isb_m: f64) -> Result<(), EmulateError> {
+        self.galileo_isb_m = Some(isb_m);
         Ok(())
     }
 }
