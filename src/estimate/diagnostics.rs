@@ -23,7 +23,9 @@
 //! - **Azimuth, elevation**: at the estimate's position (degrees; azimuth clockwise from
 //!   north).
 //! - **DOP**: [`Dop::from_az_el`] of the used satellites at the estimate (four states: east,
-//!   north, up, clock; unit weights); `None` with fewer than four or a singular geometry. The
+//!   north, up, clock; unit weights), RTKLIB's definition (`dops()` in `src/rtkcmn.c`): no
+//!   inter-system bias column when both systems are used, so the values compare with RTKLIB's
+//!   and with GPS-only runs; `None` with fewer than four or a singular geometry. The
 //!   estimators' own fixes take the height from the map (three states), whose HDOP
 //!   ([`super::geom::MAX_HDOP`]) is smaller.
 use super::input::VehicleEpoch;
