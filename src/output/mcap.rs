@@ -122,6 +122,10 @@ pub struct VehicleMcapWriter {
     /// Diagnostics were written: the file gets the diagnostics channels (`/diagnostics/*`);
     /// files without them keep their bytes.
     diagnostics: bool,
+    /// The satellites of the diagnostics so far (for the layout's per-satellite series), and
+    /// whether one had a C/N0.
+    diagnostics_sats: std::collections::BTreeSet<crate::gnss::SatId>,
+    diagnostics_cn0: bool,
 }
 
 impl VehicleMcapWriter {
@@ -183,6 +187,8 @@ impl VehicleMcapWriter {
             metadata: meta,
             buf: Vec::new(),
             diagnostics: false,
+            diagnostics_sats: Default::default(),
+            diagnostics_cn0: false,
         })
     }
 
@@ -566,6 +572,8 @@ impl VehicleMcapWriter {
             vdop: d.dop.map(|p| p.vdop),
         };
         self.diagnostics = true;
+        self.diagnostics_sats.extend(d.sats.iter().map(|s| s.sat));
+        self.diagnostics_cn0 |= d.sats.iter().any(|s| s.snr_dbhz.is_some());
         let sats = serde_json::to_vec(&sats).expect("message serialises");
         self.put_bytes(Ch::DiagSats, t, sats)?;
         let dop = serde_json::to_vec(&dop).expect("message serialises");
@@ -576,8 +584,13 @@ impl VehicleMcapWriter {
     /// a Map panel with `/estimate/fix` and `/truth/fix`, a 3D panel with `/map/lanes` and
     /// `/estimate/pose` following the vehicle's frame (from `/tf`), and Plot panels of
     /// `/estimate/error` (horizontal error) and of the effective sample size in
-    /// `/estimate/state`. It names only topics that have messages so far: call it after the
-    /// last message, before [`finish`](Self::finish).
+    /// `/estimate/state`; with diagnostics, a column of Plot panels of `/diagnostics/dop`
+    /// (HDOP, VDOP, PDOP, GDOP; satellites in view, used and rejected) and of
+    /// `/diagnostics/satellites` (each satellite's residual and, where the log has it, its
+    /// C/N0, one series per satellite), and a Raw Messages panel of `/diagnostics/satellites`
+    /// (every field of the latest epoch: status, used share, azimuth, elevation). It names
+    /// only topics that have messages so far: call it after the last message, before
+    /// [`finish`](Self::finish).
     pub fn foxglove_layout(&self) -> Value {
         let has = |ch: Ch| self.sequence[ch as usize] > 0;
         let mut map_topics = vec![TOPIC_ESTIMATE_FIX];
@@ -589,10 +602,13 @@ impl VehicleMcapWriter {
             .zip(["#1f77b4", "#2ca02c"])
             .map(|(t, c)| (t.to_string(), json!(c)))
             .collect();
-        let plot = |title: &str, path: String, label: &str| {
+        let plot_series = |title: &str, series: &[(String, String)]| {
+            let paths: Vec<Value> = (series.iter())
+                .map(|(path, label)| json!({"value": path, "enabled": true, "timestampMethod": "receiveTime", "label": label}))
+                .collect();
             json!({
                 "title": title,
-                "paths": [{"value": path, "enabled": true, "timestampMethod": "receiveTime", "label": label}],
+                "paths": paths,
                 "showLegend": true,
                 "legendDisplay": "floating",
                 "showXAxisLabels": true,
@@ -600,6 +616,9 @@ impl VehicleMcapWriter {
                 "isSynced": true,
                 "xAxisVal": "timestamp"
             })
+        };
+        let plot = |title: &str, path: String, label: &str| {
+            plot_series(title, &[(path, label.to_string())])
         };
         let mut config = serde_json::Map::new();
         config.insert(
@@ -656,6 +675,21 @@ impl VehicleMcapWriter {
             }
             _ => json!(plots[0]),
         };
+        let mut right = json!({
+            "direction": "column",
+            "first": "3D!coopnav",
+            "second": plots,
+            "splitPercentage": 55
+        });
+        if self.diagnostics {
+            let panels = self.diagnostics_panels(&mut config, &plot_series);
+            right = json!({
+                "direction": "row",
+                "first": right,
+                "second": stack("column", &panels),
+                "splitPercentage": 50
+            });
+        }
         json!({
             "configById": config,
             "globalVariables": {},
@@ -665,15 +699,77 @@ impl VehicleMcapWriter {
             "layout": {
                 "direction": "row",
                 "first": "map!coopnav",
-                "second": {
-                    "direction": "column",
-                    "first": "3D!coopnav",
-                    "second": plots,
-                    "splitPercentage": 55
-                },
+                "second": right,
                 "splitPercentage": 40
             }
         })
+    }
+
+    /// The layout's panels of the diagnostics topics, added to `config`; their ids, top to
+    /// bottom.
+    fn diagnostics_panels(
+        &self,
+        config: &mut serde_json::Map<String, Value>,
+        plot_series: &dyn Fn(&str, &[(String, String)]) -> Value,
+    ) -> Vec<String> {
+        let dop = |fields: &[&str]| -> Vec<(String, String)> {
+            (fields.iter())
+                .map(|f| (format!("{TOPIC_DIAGNOSTICS_DOP}.{f}"), f.to_string()))
+                .collect()
+        };
+        // One series per satellite: the element of the epoch's array with its id.
+        let per_sat = |field: &str| -> Vec<(String, String)> {
+            (self.diagnostics_sats.iter())
+                .map(|s| {
+                    let path = format!(
+                        "{TOPIC_DIAGNOSTICS_SATELLITES}.satellites[:]{{sat==\"{s}\"}}.{field}"
+                    );
+                    (path, s.to_string())
+                })
+                .collect()
+        };
+        let mut panels = vec![
+            (
+                "Plot!dop",
+                plot_series(
+                    "DOP (used satellites)",
+                    &dop(&["hdop", "vdop", "pdop", "gdop"]),
+                ),
+            ),
+            (
+                "Plot!sats",
+                plot_series(
+                    "Satellites in view, used, rejected",
+                    &dop(&["sats_in_view", "sats_used", "sats_rejected"]),
+                ),
+            ),
+            (
+                "Plot!residuals",
+                plot_series("Pseudo-range residuals (m)", &per_sat("residual_m")),
+            ),
+        ];
+        if self.diagnostics_cn0 {
+            panels.push((
+                "Plot!cn0",
+                plot_series("C/N0 (dB-Hz)", &per_sat("snr_dbhz")),
+            ));
+        }
+        panels.push((
+            "RawMessages!satellites",
+            json!({
+                "topicPath": TOPIC_DIAGNOSTICS_SATELLITES,
+                "diffEnabled": false,
+                "diffMethod": "custom",
+                "diffTopicPath": "",
+                "showFullMessageForDiff": false
+            }),
+        ));
+        (panels.into_iter())
+            .map(|(id, panel)| {
+                config.insert(id.to_string(), panel);
+                id.to_string()
+            })
+            .collect()
     }
 
     /// Finishes the file (summary, indexes) and renames it into place. The lanes are written
@@ -820,6 +916,21 @@ impl SpooledMessage {
         bytes.resize(len, 0);
         r.read_exact(bytes)?;
         Ok(Some(m))
+    }
+}
+
+/// Foxglove layout panels `ids` one after another in `direction` (`row` or `column`), each
+/// given the same share.
+fn stack(direction: &str, ids: &[String]) -> Value {
+    match ids {
+        [] => Value::Null,
+        [one] => json!(one),
+        [first, rest @ ..] => json!({
+            "direction": direction,
+            "first": first,
+            "second": stack(direction, rest),
+            "splitPercentage": 100 / ids.len()
+        }),
     }
 }
 
@@ -1259,6 +1370,121 @@ mod tests {
             .unwrap()
             .starts_with(TOPIC_ESTIMATE_ERROR));
         assert_eq!(layout["configById"]["3D!coopnav"]["followTf"], "veh0");
+    }
+
+    /// Regression: the layout named no diagnostics topic, so a file with diagnostics opened
+    /// in Foxglove showed none of them. Now every `/diagnostics/*` topic the file carries is
+    /// in the layout, each Plot series names a field its messages have (one residual and one
+    /// C/N0 series per satellite), and a file without diagnostics names none.
+    #[test]
+    fn the_layout_names_every_diagnostics_topic_the_file_carries() {
+        use crate::estimate::SatDiagnostics;
+        use crate::gnss::spp::Dop;
+        use crate::gnss::SatId;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("d.mcap");
+        let (map, proj) = sample_map();
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        let sat = |sat: SatId, snr_dbhz: Option<f64>, status: SatStatus| SatDiagnostics {
+            sat,
+            azimuth_deg: 120.0,
+            elevation_deg: 35.0,
+            snr_dbhz,
+            residual_m: -1.25,
+            used_share: 1.0,
+            status,
+        };
+        for k in 0..3 {
+            let e = estimate(k);
+            w.write_estimate(&e).unwrap();
+            w.write_diagnostics(&EpochDiagnostics {
+                vehicle: "veh0".into(),
+                time: e.time,
+                sats: vec![
+                    sat(SatId::gps(5), Some(44.0), SatStatus::Used),
+                    sat(SatId::galileo(11), None, SatStatus::Rejected),
+                ],
+                dop: Some(Dop {
+                    gdop: 2.0,
+                    pdop: 1.8,
+                    hdop: 1.0,
+                    vdop: 1.5,
+                }),
+            })
+            .unwrap();
+        }
+        let layout = w.foxglove_layout();
+        w.finish().unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        let mut messages: BTreeMap<String, Value> = BTreeMap::new();
+        for m in ::mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            if m.channel.topic.starts_with("/diagnostics/") {
+                messages.insert(
+                    m.channel.topic.clone(),
+                    serde_json::from_slice(&m.data).unwrap(),
+                );
+            }
+        }
+        let topics: Vec<&str> = messages.keys().map(String::as_str).collect();
+        assert_eq!(
+            topics,
+            [TOPIC_DIAGNOSTICS_DOP, TOPIC_DIAGNOSTICS_SATELLITES]
+        );
+        let config = layout["configById"].as_object().unwrap();
+        // Every topic of a panel of the layout, and every diagnostics panel is placed.
+        let text = layout["layout"].to_string();
+        let mut named: Vec<&str> = Vec::new();
+        for (id, panel) in config {
+            if let Some(t) = panel["topicPath"].as_str() {
+                named.push(t);
+            }
+            for p in panel["paths"].as_array().into_iter().flatten() {
+                let path = p["value"].as_str().unwrap();
+                let (topic, field) = path.split_once('.').unwrap();
+                named.push(topic);
+                let Some(msg) = messages.get(topic) else {
+                    continue;
+                };
+                // `a.b` or `satellites[:]{sat=="G05"}.b`: the field is in the message.
+                let field = match field.rsplit_once("}.") {
+                    Some((filter, f)) => {
+                        let sat = filter.split('"').nth(1).unwrap();
+                        let e = (msg["satellites"].as_array().unwrap().iter())
+                            .find(|s| s["sat"] == sat)
+                            .unwrap_or_else(|| panic!("{id}: no satellite {sat}"));
+                        assert!(e.get(f).is_some(), "{id}: {path}");
+                        continue;
+                    }
+                    None => field,
+                };
+                assert!(msg.get(field).is_some(), "{id}: {path}");
+            }
+            if id.contains("dop")
+                || id.contains("sats")
+                || id.contains("residuals")
+                || id.starts_with("RawMessages")
+            {
+                assert!(text.contains(&format!("\"{id}\"")), "{id} is not placed");
+            }
+        }
+        for t in &topics {
+            assert!(named.contains(t), "{t} not in the layout");
+        }
+        let series = |id: &str| -> Vec<String> {
+            (config[id]["paths"].as_array().unwrap().iter())
+                .map(|p| p["label"].as_str().unwrap().to_string())
+                .collect()
+        };
+        assert_eq!(series("Plot!residuals"), ["G05", "E11"]);
+        assert_eq!(series("Plot!cn0"), ["G05", "E11"]);
+        assert_eq!(series("Plot!dop"), ["hdop", "vdop", "pdop", "gdop"]);
+
+        // Without diagnostics: no diagnostics panel.
+        let mut w =
+            VehicleMcapWriter::create(&dir.path().join("x.mcap"), "veh0", &map, &proj).unwrap();
+        w.write_estimate(&estimate(0)).unwrap();
+        assert!(!w.foxglove_layout().to_string().contains("/diagnostics"));
     }
 
     #[test]
