@@ -81,6 +81,7 @@ fn bench(c: &mut Criterion) {
         coopnav_version: env!("CARGO_PKG_VERSION").into(),
         fault_exclusions: Default::default(),
         outputs: OutputSet::all(),
+        systems: Default::default(),
     };
     let mut g = c.benchmark_group("output");
     g.sample_size(10);

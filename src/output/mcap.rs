@@ -602,23 +602,8 @@ impl VehicleMcapWriter {
             .zip(["#1f77b4", "#2ca02c"])
             .map(|(t, c)| (t.to_string(), json!(c)))
             .collect();
-        let plot_series = |title: &str, series: &[(String, String)]| {
-            let paths: Vec<Value> = (series.iter())
-                .map(|(path, label)| json!({"value": path, "enabled": true, "timestampMethod": "receiveTime", "label": label}))
-                .collect();
-            json!({
-                "title": title,
-                "paths": paths,
-                "showLegend": true,
-                "legendDisplay": "floating",
-                "showXAxisLabels": true,
-                "showYAxisLabels": true,
-                "isSynced": true,
-                "xAxisVal": "timestamp"
-            })
-        };
         let plot = |title: &str, path: String, label: &str| {
-            plot_series(title, &[(path, label.to_string())])
+            plot_panel(title, &[(path, label.to_string())])
         };
         let mut config = serde_json::Map::new();
         config.insert(
@@ -682,7 +667,7 @@ impl VehicleMcapWriter {
             "splitPercentage": 55
         });
         if self.diagnostics {
-            let panels = self.diagnostics_panels(&mut config, &plot_series);
+            let panels = self.diagnostics_panels(&mut config);
             right = json!({
                 "direction": "row",
                 "first": right,
@@ -707,11 +692,7 @@ impl VehicleMcapWriter {
 
     /// The layout's panels of the diagnostics topics, added to `config`; their ids, top to
     /// bottom.
-    fn diagnostics_panels(
-        &self,
-        config: &mut serde_json::Map<String, Value>,
-        plot_series: &dyn Fn(&str, &[(String, String)]) -> Value,
-    ) -> Vec<String> {
+    fn diagnostics_panels(&self, config: &mut serde_json::Map<String, Value>) -> Vec<String> {
         let dop = |fields: &[&str]| -> Vec<(String, String)> {
             (fields.iter())
                 .map(|f| (format!("{TOPIC_DIAGNOSTICS_DOP}.{f}"), f.to_string()))
@@ -731,28 +712,25 @@ impl VehicleMcapWriter {
         let mut panels = vec![
             (
                 "Plot!dop",
-                plot_series(
+                plot_panel(
                     "DOP (used satellites)",
                     &dop(&["hdop", "vdop", "pdop", "gdop"]),
                 ),
             ),
             (
                 "Plot!sats",
-                plot_series(
+                plot_panel(
                     "Satellites in view, used, rejected",
                     &dop(&["sats_in_view", "sats_used", "sats_rejected"]),
                 ),
             ),
             (
                 "Plot!residuals",
-                plot_series("Pseudo-range residuals (m)", &per_sat("residual_m")),
+                plot_panel("Pseudo-range residuals (m)", &per_sat("residual_m")),
             ),
         ];
         if self.diagnostics_cn0 {
-            panels.push((
-                "Plot!cn0",
-                plot_series("C/N0 (dB-Hz)", &per_sat("snr_dbhz")),
-            ));
+            panels.push(("Plot!cn0", plot_panel("C/N0 (dB-Hz)", &per_sat("snr_dbhz"))));
         }
         panels.push((
             "RawMessages!satellites",
@@ -917,6 +895,23 @@ impl SpooledMessage {
         r.read_exact(bytes)?;
         Ok(Some(m))
     }
+}
+
+/// A Foxglove Plot panel titled `title` of the series (message path, label) against time.
+fn plot_panel(title: &str, series: &[(String, String)]) -> Value {
+    let paths: Vec<Value> = (series.iter())
+        .map(|(path, label)| json!({"value": path, "enabled": true, "timestampMethod": "receiveTime", "label": label}))
+        .collect();
+    json!({
+        "title": title,
+        "paths": paths,
+        "showLegend": true,
+        "legendDisplay": "floating",
+        "showXAxisLabels": true,
+        "showYAxisLabels": true,
+        "isSynced": true,
+        "xAxisVal": "timestamp"
+    })
 }
 
 /// Foxglove layout panels `ids` one after another in `direction` (`row` or `column`), each

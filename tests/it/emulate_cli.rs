@@ -169,8 +169,8 @@ fn the_truth_records_the_inter_system_bias_the_emulator_added() {
         );
         let file = format!("obs/{}.obs", r.vehicle);
         let (a, b) = (
-            read_obs(&ge.join(&file)).unwrap(),
-            read_obs(&ge0.join(&file)).unwrap(),
+            read_obs(ge.join(&file)).unwrap(),
+            read_obs(ge0.join(&file)).unwrap(),
         );
         assert_eq!(a.epochs.len(), b.epochs.len());
         let mut galileo = 0;
