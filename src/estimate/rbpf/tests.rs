@@ -549,6 +549,25 @@ fn a_rising_satellite_is_seeded_from_the_predicted_states() {
     assert!((got - want).abs() < 1e-6, "{got} vs {want}");
 }
 
+/// Moves every particle's common offset north by a fresh N(0, 1 m^2) draw (stream `seed`).
+fn renew_north_spread(f: &mut Rbpf, g: &[[f64; 2]], seed: u64) {
+    let mut r = <Rng as rand::SeedableRng>::seed_from_u64(seed);
+    for p in f.parts.iter_mut() {
+        let north: f64 = StandardNormal.sample(&mut r);
+        super::resample::translate(p, [0.0, north], g);
+    }
+}
+
+/// Normalised weights that see the common offsets' north component only, N(0, sigma_m^2).
+fn north_only_weights(o: &[[f64; 2]], sigma_m: f64) -> Vec<f64> {
+    let w: Vec<f64> = o
+        .iter()
+        .map(|o| (-0.5 * (o[1] / sigma_m).powi(2)).exp())
+        .collect();
+    let sum: f64 = w.iter().sum();
+    w.iter().map(|x| x / sum).collect()
+}
+
 #[test]
 fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
     // On one east-west road, twenty resamplings by weights that see the common offset's
@@ -594,19 +613,10 @@ fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
         let (mut east2, mut north) = (0.0, 0.0);
         for i in 0..20 {
             // Fresh north spread each time (a diffusion the weights then cut down again).
-            let mut r = <Rng as rand::SeedableRng>::seed_from_u64(100 + i);
-            for p in f.parts.iter_mut() {
-                let north: f64 = StandardNormal.sample(&mut r);
-                super::resample::translate(p, [0.0, north], &g);
-            }
+            renew_north_spread(&mut f, &g, 100 + i);
             let before = mean(&f);
             let o = common_offsets(&f.parts, nv);
-            let w: Vec<f64> = o
-                .iter()
-                .map(|o| (-0.5 * (o[1] / 0.2).powi(2)).exp())
-                .collect();
-            let sum: f64 = w.iter().sum();
-            let w: Vec<f64> = w.iter().map(|x| x / sum).collect();
+            let w = north_only_weights(&o, 0.2);
             let expected_north: f64 = o.iter().zip(&w).map(|(o, w)| o[1] * w).sum();
             f.resample(&w, &work);
             f.epoch_index += 1;
@@ -655,18 +665,8 @@ fn observed_roughening_does_not_grow_a_spread_the_weights_cannot_see() {
     let east_var = |f: &Rbpf| offset_cov(&common_offsets(&f.parts, nv), None)[(0, 0)];
     let start = east_var(&f);
     for i in 0..40 {
-        let mut r = <Rng as rand::SeedableRng>::seed_from_u64(200 + i);
-        for p in f.parts.iter_mut() {
-            let north: f64 = StandardNormal.sample(&mut r);
-            super::resample::translate(p, [0.0, north], &g);
-        }
-        let o = common_offsets(&f.parts, nv);
-        let w: Vec<f64> = o
-            .iter()
-            .map(|o| (-0.5 * (o[1] / 0.5).powi(2)).exp())
-            .collect();
-        let sum: f64 = w.iter().sum();
-        let w: Vec<f64> = w.iter().map(|x| x / sum).collect();
+        renew_north_spread(&mut f, &g, 200 + i);
+        let w = north_only_weights(&common_offsets(&f.parts, nv), 0.5);
         f.resample(&w, &work);
         f.epoch_index += 1;
     }
