@@ -549,12 +549,13 @@ fn a_rising_satellite_is_seeded_from_the_predicted_states() {
     assert!((got - want).abs() < 1e-6, "{got} vs {want}");
 }
 
-/// Moves every particle's common offset north by a fresh N(0, 1 m^2) draw (stream `seed`).
-fn renew_north_spread(f: &mut Rbpf, g: &[[f64; 2]], seed: u64) {
+/// Moves every particle's common offset (vehicles and biases together) by `dir_m` times a
+/// fresh standard normal draw (stream `seed`).
+fn spread_offsets(f: &mut Rbpf, g: &[[f64; 2]], seed: u64, dir_m: [f64; 2]) {
     let mut r = <Rng as rand::SeedableRng>::seed_from_u64(seed);
     for p in f.parts.iter_mut() {
-        let north: f64 = StandardNormal.sample(&mut r);
-        super::resample::translate(p, [0.0, north], g);
+        let z: f64 = StandardNormal.sample(&mut r);
+        super::resample::translate(p, [dir_m[0] * z, dir_m[1] * z], g);
     }
 }
 
@@ -595,11 +596,7 @@ fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
         // Spread the east offsets (vehicles and biases together) so there is something to drift.
         let work = f.make_work(&s.epochs[30], &[]);
         let g = super::resample::mean_gradients(f.sats.len(), &work);
-        let mut r = <Rng as rand::SeedableRng>::seed_from_u64(99);
-        for p in f.parts.iter_mut() {
-            let east: f64 = StandardNormal.sample(&mut r);
-            super::resample::translate(p, [east, 0.0], &g);
-        }
+        spread_offsets(&mut f, &g, 99, [1.0, 0.0]);
         let mean = |f: &Rbpf| {
             let o = super::resample::vehicle_means(&f.parts, nv);
             let k = o.iter().flatten().count() as f64;
@@ -613,7 +610,7 @@ fn holding_the_mean_stops_the_drift_along_a_direction_the_weights_cannot_see() {
         let (mut east2, mut north) = (0.0, 0.0);
         for i in 0..20 {
             // Fresh north spread each time (a diffusion the weights then cut down again).
-            renew_north_spread(&mut f, &g, 100 + i);
+            spread_offsets(&mut f, &g, 100 + i, [0.0, 1.0]);
             let before = mean(&f);
             let o = common_offsets(&f.parts, nv);
             let w = north_only_weights(&o, 0.2);
@@ -657,15 +654,11 @@ fn observed_roughening_does_not_grow_a_spread_the_weights_cannot_see() {
     let nv = f.vehs.len();
     let work = f.make_work(&s.epochs[30], &[]);
     let g = super::resample::mean_gradients(f.sats.len(), &work);
-    let mut r = <Rng as rand::SeedableRng>::seed_from_u64(7);
-    for p in f.parts.iter_mut() {
-        let east: f64 = StandardNormal.sample(&mut r);
-        super::resample::translate(p, [2.0 * east, 0.0], &g);
-    }
+    spread_offsets(&mut f, &g, 7, [2.0, 0.0]);
     let east_var = |f: &Rbpf| offset_cov(&common_offsets(&f.parts, nv), None)[(0, 0)];
     let start = east_var(&f);
     for i in 0..40 {
-        renew_north_spread(&mut f, &g, 200 + i);
+        spread_offsets(&mut f, &g, 200 + i, [0.0, 1.0]);
         let w = north_only_weights(&common_offsets(&f.parts, nv), 0.5);
         f.resample(&w, &work);
         f.epoch_index += 1;
