@@ -38,9 +38,35 @@ pub fn is_batch_root(dir: &Path) -> bool {
     })
 }
 
+/// The default satellite systems of one run ([`run_default_systems`]), read at most once
+/// however many of its methods' results [`made_with`] checks.
+pub(super) struct DefaultSystems<'a> {
+    run_dir: &'a Path,
+    read: Option<Systems>,
+}
+
+impl<'a> DefaultSystems<'a> {
+    /// Nothing is read until [`DefaultSystems::get`].
+    pub(super) fn new(run_dir: &'a Path) -> DefaultSystems<'a> {
+        DefaultSystems {
+            run_dir,
+            read: None,
+        }
+    }
+
+    fn get(&mut self) -> Result<Systems, PipelineError> {
+        if let Some(s) = self.read {
+            return Ok(s);
+        }
+        let s = run_default_systems(self.run_dir)?;
+        self.read = Some(s);
+        Ok(s)
+    }
+}
+
 /// Whether the complete results in `dir` were made with `config`, hold `outputs` and used the
-/// systems that `asked` (`--systems`, `None`: the default) selects on the run in `run_dir`
-/// (as `run.json` records them).
+/// systems that `asked` (`--systems`, `None`: the default) selects on the run whose default
+/// systems `run` gives (as `run.json` records them).
 ///
 /// A `run.json` without systems is GPS by default ([`RunSystems::GPS_BY_DEFAULT`]), or was
 /// written before the record existed, by a coopnav that may have used Galileo where the run
@@ -52,7 +78,7 @@ pub(super) fn made_with(
     method: Method,
     config: &EstimatorConfig,
     outputs: OutputSet,
-    run_dir: &Path,
+    run: &mut DefaultSystems,
     asked: Option<Systems>,
 ) -> Result<bool, PipelineError> {
     let p = dir.join("run.json");
@@ -83,9 +109,9 @@ pub(super) fn made_with(
         // The same request on the same logs selects the same systems.
         (Some(r), a) if r.requested == a => true,
         (Some(r), Some(a)) => r.used == a,
-        (Some(r), None) => r.used == run_default_systems(run_dir)?,
+        (Some(r), None) => r.used == run.get()?,
         (None, a) => {
-            let default = run_default_systems(run_dir)?;
+            let default = run.get()?;
             default == Systems::GPS && a.unwrap_or(default) == Systems::GPS
         }
     })
@@ -228,11 +254,19 @@ pub fn batch(
     for r in &runs {
         let id = run_id(r);
         let mut pending = Vec::new();
+        let mut defaults = DefaultSystems::new(r);
         for &m in &opts.methods {
             let d = results_dir(&opts.out, &id, m.as_str());
             if opts.force || !is_complete(&d) {
                 pending.push(m);
-            } else if !made_with(&d, m, &opts.config, opts.outputs, r, opts.systems)? {
+            } else if !made_with(
+                &d,
+                m,
+                &opts.config,
+                opts.outputs,
+                &mut defaults,
+                opts.systems,
+            )? {
                 return Err(PipelineError::ConfigurationChanged { path: d });
             }
         }

@@ -3,7 +3,8 @@
 use super::{
     check_methods, emulate_run, input_err, io_err, is_complete, is_non_empty_dir, made_with,
     preset_name, relative_path, resolve_buildings, results_dir, run_loaded, scan_trace_on_net,
-    stage_cost, EmulateSpec, JobShare, PipelineError, Progress, RunLogs, COST_UNITS,
+    stage_cost, DefaultSystems, EmulateSpec, JobShare, PipelineError, Progress, RunLogs,
+    COST_UNITS,
 };
 use crate::estimate::{EstimatorConfig, Method};
 use crate::frames::Geodetic;
@@ -310,11 +311,12 @@ fn prepare<'a>(
                 runs_reused += 1;
             }
             let mut methods = Vec::new();
+            let mut defaults = DefaultSystems::new(&run_dir);
             for &m in &opts.methods {
                 let d = results_dir(&results_root, &id, m.as_str());
                 if emulate || !is_complete(&d) {
                     methods.push(m);
-                } else if made_with(&d, m, &opts.config, opts.outputs, &run_dir, None)? {
+                } else if made_with(&d, m, &opts.config, opts.outputs, &mut defaults, None)? {
                     jobs_reused += 1;
                 } else {
                     return Err(PipelineError::ConfigurationChanged { path: d });

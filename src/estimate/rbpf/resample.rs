@@ -160,12 +160,13 @@ impl Rbpf {
         }
         let n = rs.particles;
         let nv = self.vehs.len();
+        let means = vehicle_means(&self.parts, nv);
         let before = rs
             .roughening
             .as_ref()
-            .and_then(|r| r.observe(&common_offsets(&self.parts, nv), w));
+            .and_then(|r| r.observe(&offsets_about(&self.parts, &means), w));
         let shift = if rs.hold_mean {
-            MeanShift::observe(&self.parts, nv, self.ctx.lanes.as_ref())
+            MeanShift::observe(means, self.ctx.lanes.as_ref())
         } else {
             None
         };
@@ -244,10 +245,9 @@ struct MeanShift {
 }
 
 impl MeanShift {
-    /// `None` when the lanes under the group's vehicles see the common offset in every
-    /// direction.
-    fn observe(parts: &[Particle], nv: usize, lanes: &dyn SegmentSource) -> Option<MeanShift> {
-        let mean_before = vehicle_means(parts, nv);
+    /// From the set's per-vehicle mean positions before resampling; `None` when the lanes
+    /// under the group's vehicles see the common offset in every direction.
+    fn observe(mean_before: Vec<Option<[f64; 2]>>, lanes: &dyn SegmentSource) -> Option<MeanShift> {
         let blind = blind_direction(&mean_before, lanes)?;
         Some(MeanShift { mean_before, blind })
     }
@@ -363,13 +363,17 @@ pub(super) fn mean_gradients(ns: usize, work: &[VehWork]) -> Vec<[f64; 2]> {
 /// Each particle's common offset: the mean over its vehicles of the vehicle's position
 /// relative to the set's (unweighted) mean position of that vehicle (`nv` vehicle slots).
 pub(super) fn common_offsets(parts: &[Particle], nv: usize) -> Vec<[f64; 2]> {
-    let mean = vehicle_means(parts, nv);
+    offsets_about(parts, &vehicle_means(parts, nv))
+}
+
+/// [`common_offsets`] relative to the per-vehicle mean positions `mean` ([`vehicle_means`]).
+fn offsets_about(parts: &[Particle], mean: &[Option<[f64; 2]>]) -> Vec<[f64; 2]> {
     parts
         .iter()
         .map(|p| {
             let mut o = [0.0; 2];
             let mut k = 0;
-            for (v, m) in p.veh.iter().zip(&mean) {
+            for (v, m) in p.veh.iter().zip(mean) {
                 if let (Some(vf), Some(m)) = (v, m) {
                     o[0] += vf.ekf.x[ekf::IX] - m[0];
                     o[1] += vf.ekf.x[ekf::IY] - m[1];
