@@ -433,6 +433,10 @@ impl EkfEstimator {
 
 impl Estimator for EkfEstimator {
     fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
+        // A track older than FORGET_AFTER_S is never predicted again (the vehicle starts from a
+        // fix), so it goes: the memory follows the vehicles on the road, not those of the run.
+        let now = epoch.time;
+        (self.tracks).retain(|_, t| now.diff_s(&t.last) <= FORGET_AFTER_S);
         let q = process_noise(&self.cfg);
         let r = self.cfg.measurement.sigma_z2_m2;
         for ve in &epoch.vehicles {

@@ -20,7 +20,7 @@
 //! Log and publish times are nanoseconds of UTC (GPS time minus the leap seconds). The file is
 //! written under a temporary name and renamed by [`VehicleMcapWriter::finish`]; zstd runs on one
 //! thread so that the bytes do not depend on the machine.
-use super::{yaw_quaternion, OutputError, PoseYaw};
+use super::{yaw_quaternion, OutputError, OutputMap, PoseYaw};
 use crate::estimate::{CommonBiasEstimate, EpochDiagnostics, SatStatus, VehicleEstimate};
 use crate::frames::{GpsTime, NetProjection, GPS_LEAP_SECONDS_2017};
 use crate::gnss::truth::TruthSample;
@@ -31,6 +31,7 @@ use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The local frame of the map (SUMO net coordinates: x east, y north, z height, metres).
 pub const MAP_FRAME: &str = "map";
@@ -83,10 +84,25 @@ const CHANNELS: usize = 10;
 /// The diagnostics channels (`/diagnostics/satellites`, `/diagnostics/dop`).
 const DIAGNOSTICS_CHANNELS: usize = 2;
 
-struct LaneLine {
+pub(crate) struct LaneLine {
     points: Vec<[f64; 2]>,
     z_m: Vec<Option<f64>>,
     internal: bool,
+}
+
+impl LaneLine {
+    /// The centre lines of `map`'s vehicle lanes.
+    pub(crate) fn of_map(map: &RoadMap) -> Vec<LaneLine> {
+        map.lanes
+            .iter()
+            .filter(|l| l.allows_vehicles && l.shape.len() >= 2)
+            .map(|l| LaneLine {
+                points: l.shape.clone(),
+                z_m: l.z_m.clone(),
+                internal: l.function == crate::map::EdgeFunction::Internal,
+            })
+            .collect()
+    }
 }
 
 /// Writes one vehicle's estimates (and, where known, its truth) to one MCAP file.
@@ -94,8 +110,9 @@ struct LaneLine {
 /// ```no_run
 /// # fn demo(map: &coopnav::map::RoadMap, proj: &coopnav::frames::NetProjection,
 /// #         est: &[coopnav::estimate::VehicleEstimate]) -> Result<(), coopnav::output::OutputError> {
-/// use coopnav::output::VehicleMcapWriter;
-/// let mut w = VehicleMcapWriter::create("out/veh0.mcap".as_ref(), "veh0", map, proj)?;
+/// use coopnav::output::{OutputMap, VehicleMcapWriter};
+/// let map = OutputMap::new(map); // once per run, shared by every vehicle's writer
+/// let mut w = VehicleMcapWriter::create("out/veh0.mcap".as_ref(), "veh0", &map, proj)?;
 /// for e in est {
 ///     w.write_estimate(e)?;
 /// }
@@ -106,7 +123,7 @@ pub struct VehicleMcapWriter {
     path: PathBuf,
     vehicle: String,
     proj: NetProjection,
-    lanes: Vec<LaneLine>,
+    map: Arc<OutputMap>,
     lanes_written: bool,
     /// The output, under its temporary name; written at [`finish`](Self::finish).
     file: AtomicFile,
@@ -135,7 +152,7 @@ impl VehicleMcapWriter {
     pub fn create(
         path: &Path,
         vehicle: &str,
-        map: &RoadMap,
+        map: &Arc<OutputMap>,
         proj: &NetProjection,
     ) -> Result<Self, OutputError> {
         let io_err = |source| OutputError::Io {
@@ -152,32 +169,16 @@ impl VehicleMcapWriter {
         let mut meta = BTreeMap::new();
         meta.insert("vehicle".to_string(), vehicle.to_string());
         meta.insert("map_frame".to_string(), MAP_FRAME.to_string());
-        meta.insert(
-            "proj_parameter".to_string(),
-            map.location.proj_parameter.clone(),
-        );
+        meta.insert("proj_parameter".to_string(), map.proj_parameter.clone());
         meta.insert(
             "net_offset_m".to_string(),
-            format!(
-                "{} {}",
-                map.location.net_offset_m[0], map.location.net_offset_m[1]
-            ),
+            format!("{} {}", map.net_offset_m[0], map.net_offset_m[1]),
         );
-        let lanes = map
-            .lanes
-            .iter()
-            .filter(|l| l.allows_vehicles && l.shape.len() >= 2)
-            .map(|l| LaneLine {
-                points: l.shape.clone(),
-                z_m: l.z_m.clone(),
-                internal: l.function == crate::map::EdgeFunction::Internal,
-            })
-            .collect();
         Ok(VehicleMcapWriter {
             path: path.to_path_buf(),
             vehicle: vehicle.to_string(),
             proj: proj.clone(),
-            lanes,
+            map: map.clone(),
             lanes_written: false,
             file,
             spool,
@@ -248,9 +249,7 @@ impl VehicleMcapWriter {
         }
         self.lanes_written = true;
         let ts = timestamp(log_time_ns);
-        let lines: Vec<Value> = self
-            .lanes
-            .iter()
+        let lines: Vec<Value> = (self.map.lines.iter())
             .map(|l| {
                 let points: Vec<Value> = l
                     .points
@@ -288,7 +287,11 @@ impl VehicleMcapWriter {
                 "triangles": [], "texts": [], "models": []
             }]
         });
-        self.put(Ch::Lanes, log_time_ns, &msg)
+        let r = self.put(Ch::Lanes, log_time_ns, &msg);
+        // The lanes are the one large message: the encoding buffer, kept for the small ones
+        // that follow, must not hold the map's size for as long as the vehicle is open.
+        self.buf = Vec::new();
+        r
     }
 
     /// ENU covariance (3x3 row-major) of a horizontal net-frame covariance at `net`: the
@@ -1176,7 +1179,7 @@ mod tests {
 
     fn write(path: &Path) -> Vec<u8> {
         let (map, proj) = sample_map();
-        let mut w = VehicleMcapWriter::create(path, "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(path, "veh0", &OutputMap::new(&map), &proj).unwrap();
         for k in 0..20 {
             w.write_estimate(&estimate(k)).unwrap();
         }
@@ -1192,7 +1195,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let (map, proj) = sample_map();
         let path = dir.path().join("a.mcap");
-        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &OutputMap::new(&map), &proj).unwrap();
         for k in 0..2000 {
             w.write_estimate(&estimate(k)).unwrap();
         }
@@ -1319,7 +1322,7 @@ mod tests {
         let path = dir.path().join("s.mcap");
         let (mut map, proj) = sample_map();
         map.lanes[0].shape = vec![[0.0, 0.0], [0.0, 100.0]]; // northbound
-        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &OutputMap::new(&map), &proj).unwrap();
         for k in 0..3 {
             let mut e = estimate(k);
             e.vel_mps = [0.0, 0.0];
@@ -1379,7 +1382,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("d.mcap");
         let (map, proj) = sample_map();
-        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &OutputMap::new(&map), &proj).unwrap();
         let sat = |sat: SatId, snr_dbhz: Option<f64>, status: SatStatus| SatDiagnostics {
             sat,
             azimuth_deg: 120.0,
@@ -1476,8 +1479,13 @@ mod tests {
         assert_eq!(series("Plot!dop"), ["hdop", "vdop", "pdop", "gdop"]);
 
         // Without diagnostics: no diagnostics panel.
-        let mut w =
-            VehicleMcapWriter::create(&dir.path().join("x.mcap"), "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(
+            &dir.path().join("x.mcap"),
+            "veh0",
+            &OutputMap::new(&map),
+            &proj,
+        )
+        .unwrap();
         w.write_estimate(&estimate(0)).unwrap();
         assert!(!w.foxglove_layout().to_string().contains("/diagnostics"));
     }
@@ -1486,8 +1494,13 @@ mod tests {
     fn no_truth_no_error_topic_in_the_layout() {
         let dir = tempfile::tempdir().unwrap();
         let (map, proj) = sample_map();
-        let mut w =
-            VehicleMcapWriter::create(&dir.path().join("x.mcap"), "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(
+            &dir.path().join("x.mcap"),
+            "veh0",
+            &OutputMap::new(&map),
+            &proj,
+        )
+        .unwrap();
         w.write_estimate(&estimate(0)).unwrap();
         let layout = w.foxglove_layout().to_string();
         assert!(!layout.contains(TOPIC_ESTIMATE_ERROR) && !layout.contains(TOPIC_TRUTH_FIX));
@@ -1498,7 +1511,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("bad.mcap");
         let (map, proj) = sample_map();
-        let mut w = VehicleMcapWriter::create(&path, "veh0", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(&path, "veh0", &OutputMap::new(&map), &proj).unwrap();
         let mut e = estimate(0);
         e.pos_m[0] = f64::NAN;
         let err = w.write_estimate(&e).unwrap_err();
@@ -1511,8 +1524,13 @@ mod tests {
     fn other_vehicle_is_refused() {
         let dir = tempfile::tempdir().unwrap();
         let (map, proj) = sample_map();
-        let mut w =
-            VehicleMcapWriter::create(&dir.path().join("x.mcap"), "veh1", &map, &proj).unwrap();
+        let mut w = VehicleMcapWriter::create(
+            &dir.path().join("x.mcap"),
+            "veh1",
+            &OutputMap::new(&map),
+            &proj,
+        )
+        .unwrap();
         assert!(matches!(
             w.write_estimate(&estimate(0)),
             Err(OutputError::WrongVehicle { .. })

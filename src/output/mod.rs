@@ -100,13 +100,43 @@ pub(crate) fn ensure_parent(path: &std::path::Path) -> Result<(), OutputError> {
     }
 }
 
+/// What every vehicle's output file needs of the map, built once per run and shared by the
+/// writers of all its vehicles ([`PoseYaw`]'s lane index, MCAP's lane lines and map metadata),
+/// so that a vehicle on the road costs its own state, not a copy of the map.
+pub struct OutputMap {
+    index: crate::map::LaneIndex,
+    by_id: std::collections::HashMap<String, usize>,
+    pub(crate) lines: Vec<mcap::LaneLine>,
+    pub(crate) proj_parameter: String,
+    pub(crate) net_offset_m: [f64; 2],
+}
+
+impl OutputMap {
+    /// The shared view of `map` (its vehicle lanes).
+    pub fn new(map: &crate::map::RoadMap) -> std::sync::Arc<Self> {
+        let by_id = map
+            .lanes
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.allows_vehicles)
+            .map(|(i, l)| (l.id.clone(), i))
+            .collect();
+        std::sync::Arc::new(OutputMap {
+            index: crate::map::LaneIndex::from_map(map),
+            by_id,
+            lines: mcap::LaneLine::of_map(map),
+            proj_parameter: map.location.proj_parameter.clone(),
+            net_offset_m: map.location.net_offset_m,
+        })
+    }
+}
+
 /// The yaw of the poses of one vehicle (MCAP, TUM): the direction of the velocity when the speed
 /// is at least [`HEADING_MIN_SPEED_MPS`]; below it, the yaw held from before; and where there is
 /// none yet (a vehicle standing from its first epoch on), the direction of its lane at its
 /// position (the lane named, else the nearest vehicle lane), 0 only on a map without lanes.
 pub struct PoseYaw {
-    index: crate::map::LaneIndex,
-    by_id: std::collections::HashMap<String, usize>,
+    map: std::sync::Arc<OutputMap>,
     near: Vec<u32>,
     yaw_rad: Option<f64>,
 }
@@ -116,18 +146,10 @@ pub struct PoseYaw {
 const YAW_LANE_SEARCH_M: f64 = 50.0;
 
 impl PoseYaw {
-    /// For one vehicle on `map` (its vehicle lanes are used).
-    pub fn new(map: &crate::map::RoadMap) -> Self {
-        let by_id = map
-            .lanes
-            .iter()
-            .enumerate()
-            .filter(|(_, l)| l.allows_vehicles)
-            .map(|(i, l)| (l.id.clone(), i))
-            .collect();
+    /// For one vehicle on `map`.
+    pub fn new(map: &std::sync::Arc<OutputMap>) -> Self {
         PoseYaw {
-            index: crate::map::LaneIndex::from_map(map),
-            by_id,
+            map: map.clone(),
             near: Vec::new(),
             yaw_rad: None,
         }
@@ -142,15 +164,15 @@ impl PoseYaw {
         } else if let Some(y) = self.yaw_rad {
             y
         } else {
+            let m = &*self.map;
             let named = lane
-                .and_then(|id| self.by_id.get(id))
-                .and_then(|&i| self.index.lane_heading_at(i, p));
+                .and_then(|id| m.by_id.get(id))
+                .and_then(|&i| m.index.lane_heading_at(i, p));
             named
                 .or_else(|| {
                     // The nearest centre line (ties: the lower segment id).
-                    self.index
-                        .segments_near(p, YAW_LANE_SEARCH_M, &mut self.near);
-                    let segs = self.index.segments();
+                    m.index.segments_near(p, YAW_LANE_SEARCH_M, &mut self.near);
+                    let segs = m.index.segments();
                     self.near
                         .iter()
                         .map(|&id| &segs[id as usize])

@@ -8,7 +8,7 @@
 //! renamed when complete, so an error leaves no half-written file.
 use super::{
     csv::{check_bias_finite, check_estimate_finite, format_common_bias_row, format_estimate_row},
-    vehicle_file_stem, OutputError, OutputKind, OutputSet, TumWriter, VehicleMcapWriter,
+    vehicle_file_stem, OutputError, OutputKind, OutputMap, OutputSet, TumWriter, VehicleMcapWriter,
     COMMON_BIAS_CSV_HEADER, ESTIMATES_CSV_HEADER,
 };
 use crate::estimate::{CommonBiasEstimate, EpochDiagnostics, VehicleEstimate};
@@ -19,6 +19,7 @@ use crate::util::AtomicFile;
 use std::collections::{BTreeMap, HashMap};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// One vehicle's truth samples in time order.
 pub type TruthSamples<'a> = Box<dyn Iterator<Item = Result<TruthSample, OutputError>> + 'a>;
@@ -161,7 +162,7 @@ impl<'a> TruthCursor<'a> {
 /// epochs with an estimate) and its Foxglove layout.
 pub struct McapSink<'a> {
     dir: PathBuf,
-    map: &'a RoadMap,
+    map: Arc<OutputMap>,
     proj: &'a NetProjection,
     truth: Option<&'a dyn TruthSource>,
     open: HashMap<String, (VehicleMcapWriter, TruthCursor<'a>)>,
@@ -177,7 +178,7 @@ impl<'a> McapSink<'a> {
     ) -> Self {
         McapSink {
             dir: dir.to_path_buf(),
-            map,
+            map: OutputMap::new(map),
             proj,
             truth,
             open: HashMap::new(),
@@ -222,7 +223,7 @@ impl Sink for McapSink<'_> {
                 let path = self
                     .dir
                     .join(format!("{}.mcap", vehicle_file_stem(&e.vehicle)));
-                let w = VehicleMcapWriter::create(&path, &e.vehicle, self.map, self.proj)?;
+                let w = VehicleMcapWriter::create(&path, &e.vehicle, &self.map, self.proj)?;
                 let samples = match self.truth {
                     Some(t) => t.samples_of(&e.vehicle),
                     None => Box::new(std::iter::empty()),
@@ -278,7 +279,7 @@ impl Sink for McapSink<'_> {
 /// `VEHICLE.truth.tum`.
 pub struct TumSink<'a> {
     dir: PathBuf,
-    map: &'a RoadMap,
+    map: Arc<OutputMap>,
     truth: Option<&'a dyn TruthSource>,
     open: HashMap<String, TumWriter>,
 }
@@ -288,7 +289,7 @@ impl<'a> TumSink<'a> {
     pub fn new(dir: &Path, map: &'a RoadMap, truth: Option<&'a dyn TruthSource>) -> Self {
         TumSink {
             dir: dir.to_path_buf(),
-            map,
+            map: OutputMap::new(map),
             truth,
             open: HashMap::new(),
         }
@@ -304,7 +305,7 @@ impl<'a> TumSink<'a> {
             return Ok(out);
         }
         let stem = vehicle_file_stem(vehicle);
-        let mut t = TumWriter::create(&self.dir.join(format!("{stem}.truth.tum")), self.map)?;
+        let mut t = TumWriter::create(&self.dir.join(format!("{stem}.truth.tum")), &self.map)?;
         for s in samples {
             let s = s?;
             t.write(s.time, s.pos_m, s.vel_mps, s.lane.as_deref())?;
@@ -323,7 +324,7 @@ impl Sink for TumSink<'_> {
         for e in estimates {
             if !self.open.contains_key(&e.vehicle) {
                 let stem = vehicle_file_stem(&e.vehicle);
-                let w = TumWriter::create(&self.dir.join(format!("{stem}.tum")), self.map)?;
+                let w = TumWriter::create(&self.dir.join(format!("{stem}.tum")), &self.map)?;
                 self.open.insert(e.vehicle.clone(), w);
             }
             let w = self.open.get_mut(&e.vehicle).expect("opened above");

@@ -4,7 +4,7 @@
 //! ([`super::PoseYaw`]: from the velocity, kept while the vehicle stands, from the lane when it
 //! stands from the start). Write one file per vehicle, for the
 //! estimate and for the truth, then e.g. `evo_ape tum truth.tum estimate.tum`.
-use super::{yaw_quaternion, OutputError, PoseYaw};
+use super::{yaw_quaternion, OutputError, OutputMap, PoseYaw};
 use crate::estimate::VehicleEstimate;
 use crate::frames::GpsTime;
 use crate::gnss::truth::TruthSample;
@@ -27,7 +27,7 @@ fn poses<'a>(
     items: impl Iterator<Item = (GpsTime, [f64; 3], [f64; 2], Option<&'a str>)> + 'a,
     map: &RoadMap,
 ) -> impl Iterator<Item = TumPose> + 'a {
-    let mut yaw = PoseYaw::new(map);
+    let mut yaw = PoseYaw::new(&OutputMap::new(map));
     items.map(move |(time, pos_m, vel, lane)| TumPose {
         time,
         pos_m,
@@ -126,7 +126,7 @@ pub struct TumWriter {
 
 impl TumWriter {
     /// Creates `path` (under a temporary name until finished); yaws on `map`.
-    pub fn create(path: &Path, map: &RoadMap) -> Result<TumWriter, OutputError> {
+    pub fn create(path: &Path, map: &std::sync::Arc<OutputMap>) -> Result<TumWriter, OutputError> {
         super::ensure_parent(path)?;
         let file = crate::util::AtomicFile::create(path).map_err(|source| OutputError::Io {
             path: path.to_path_buf(),
