@@ -368,7 +368,8 @@ fn scan_obs(path: &Path, nav: &NavData) -> Result<(ObsFile, CoverageCounter), Ri
 pub struct ObsStream {
     path: PathBuf,
     systems: Systems,
-    reader: Option<ObsReader<Box<dyn std::io::BufRead>>>,
+    /// Boxed: a run's streams all exist from its start, and only the open ones need a reader.
+    reader: Option<Box<ObsReader<Box<dyn std::io::BufRead>>>>,
     done: bool,
 }
 
@@ -392,7 +393,7 @@ impl Iterator for ObsStream {
         let err = |e: RinexError| input_err(&self.path, e.to_string());
         if self.reader.is_none() {
             match open_obs(&self.path) {
-                Ok(r) => self.reader = Some(r),
+                Ok(r) => self.reader = Some(Box::new(r)),
                 Err(e) => {
                     self.done = true;
                     return Some(Err(err(e)));
