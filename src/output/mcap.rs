@@ -1157,6 +1157,13 @@ mod tests {
     use super::*;
     use crate::estimate::Diagnostics;
 
+    /// A writer of `dir/x.mcap` for `vehicle` on [`sample_map`].
+    fn x_mcap_writer(dir: &Path, vehicle: &str) -> VehicleMcapWriter {
+        let (map, proj) = sample_map();
+        VehicleMcapWriter::create(&dir.join("x.mcap"), vehicle, &OutputMap::new(&map), &proj)
+            .unwrap()
+    }
+
     fn sample_map() -> (RoadMap, NetProjection) {
         let map = crate::testkit::one_lane_map(100.0);
         let proj = NetProjection::from_location(&map.location, None).unwrap();
@@ -1479,13 +1486,7 @@ mod tests {
         assert_eq!(series("Plot!dop"), ["hdop", "vdop", "pdop", "gdop"]);
 
         // Without diagnostics: no diagnostics panel.
-        let mut w = VehicleMcapWriter::create(
-            &dir.path().join("x.mcap"),
-            "veh0",
-            &OutputMap::new(&map),
-            &proj,
-        )
-        .unwrap();
+        let mut w = x_mcap_writer(dir.path(), "veh0");
         w.write_estimate(&estimate(0)).unwrap();
         assert!(!w.foxglove_layout().to_string().contains("/diagnostics"));
     }
@@ -1493,14 +1494,7 @@ mod tests {
     #[test]
     fn no_truth_no_error_topic_in_the_layout() {
         let dir = tempfile::tempdir().unwrap();
-        let (map, proj) = sample_map();
-        let mut w = VehicleMcapWriter::create(
-            &dir.path().join("x.mcap"),
-            "veh0",
-            &OutputMap::new(&map),
-            &proj,
-        )
-        .unwrap();
+        let mut w = x_mcap_writer(dir.path(), "veh0");
         w.write_estimate(&estimate(0)).unwrap();
         let layout = w.foxglove_layout().to_string();
         assert!(!layout.contains(TOPIC_ESTIMATE_ERROR) && !layout.contains(TOPIC_TRUTH_FIX));
@@ -1523,14 +1517,7 @@ mod tests {
     #[test]
     fn other_vehicle_is_refused() {
         let dir = tempfile::tempdir().unwrap();
-        let (map, proj) = sample_map();
-        let mut w = VehicleMcapWriter::create(
-            &dir.path().join("x.mcap"),
-            "veh1",
-            &OutputMap::new(&map),
-            &proj,
-        )
-        .unwrap();
+        let mut w = x_mcap_writer(dir.path(), "veh1");
         assert!(matches!(
             w.write_estimate(&estimate(0)),
             Err(OutputError::WrongVehicle { .. })
