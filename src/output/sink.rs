@@ -172,13 +172,13 @@ impl<'a> McapSink<'a> {
     /// MCAP files in `dir` on `map`; with `/truth/fix` from `truth` when given.
     pub fn new(
         dir: &Path,
-        map: &'a RoadMap,
+        map: &Arc<OutputMap>,
         proj: &'a NetProjection,
         truth: Option<&'a dyn TruthSource>,
     ) -> Self {
         McapSink {
             dir: dir.to_path_buf(),
-            map: OutputMap::new(map),
+            map: map.clone(),
             proj,
             truth,
             open: HashMap::new(),
@@ -286,10 +286,10 @@ pub struct TumSink<'a> {
 
 impl<'a> TumSink<'a> {
     /// TUM files in `dir`, yaws on `map`, with the truth's trajectories from `truth` when given.
-    pub fn new(dir: &Path, map: &'a RoadMap, truth: Option<&'a dyn TruthSource>) -> Self {
+    pub fn new(dir: &Path, map: &Arc<OutputMap>, truth: Option<&'a dyn TruthSource>) -> Self {
         TumSink {
             dir: dir.to_path_buf(),
-            map: OutputMap::new(map),
+            map: map.clone(),
             truth,
             open: HashMap::new(),
         }
@@ -398,12 +398,15 @@ impl<'a> ResultsWriter<'a> {
         mut sinks: Vec<Box<dyn Sink + 'a>>,
     ) -> Self {
         let mut per_vehicle = false;
-        if outputs.has(OutputKind::Mcap) {
-            sinks.push(Box::new(McapSink::new(dir, map, proj, truth)));
+        // One view of the map for both kinds of per-vehicle trajectory files.
+        let shared = (outputs.has(OutputKind::Mcap) || outputs.has(OutputKind::Tum))
+            .then(|| OutputMap::new(map));
+        if let (true, Some(m)) = (outputs.has(OutputKind::Mcap), &shared) {
+            sinks.push(Box::new(McapSink::new(dir, m, proj, truth)));
             per_vehicle = true;
         }
-        if outputs.has(OutputKind::Tum) {
-            sinks.push(Box::new(TumSink::new(dir, map, truth)));
+        if let (true, Some(m)) = (outputs.has(OutputKind::Tum), &shared) {
+            sinks.push(Box::new(TumSink::new(dir, m, truth)));
             per_vehicle = true;
         }
         if outputs.has(OutputKind::Diagnostics) {
