@@ -152,7 +152,8 @@ pub struct StaticCmm {
     ctx: Context,
     cfg: EstimatorConfig,
     smoothed: bool,
-    last_fix: BTreeMap<String, [f64; 2]>,
+    /// Per vehicle: its last fix, the next fix's starting point, and when it was.
+    last_fix: BTreeMap<String, ([f64; 2], GpsTime)>,
     smoothers: BTreeMap<String, Smoother>,
     epoch_index: u64,
 }
@@ -173,11 +174,18 @@ impl StaticCmm {
 
 impl Estimator for StaticCmm {
     fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
+        // A vehicle not seen for FORGET_AFTER_S starts afresh, as a new one (the same rule as
+        // `ekf`'s tracks): its smoother and the starting point of its fix go, so the memory
+        // follows the vehicles on the road, not those of the run.
+        let now = epoch.time;
+        (self.smoothers).retain(|_, sm| now.diff_s(&sm.last) <= FORGET_AFTER_S);
+        (self.last_fix).retain(|_, (_, t)| now.diff_s(t) <= FORGET_AFTER_S);
         let s2 = self.cfg.measurement.sigma_z2_m2;
         let mut fixes = Vec::new();
         for ve in &epoch.vehicles {
-            if let Ok(f) = fix(&self.ctx, &self.cfg, ve, self.last_fix.get(&ve.id).copied()) {
-                self.last_fix.insert(ve.id.clone(), f.xy);
+            let start = self.last_fix.get(&ve.id).map(|(xy, _)| *xy);
+            if let Ok(f) = fix(&self.ctx, &self.cfg, ve, start) {
+                self.last_fix.insert(ve.id.clone(), (f.xy, now));
                 fixes.push((ve, f));
             }
         }
@@ -207,9 +215,13 @@ impl Estimator for StaticCmm {
                         last: epoch.time,
                     });
                 let dt = epoch.time.diff_s(&sm.last);
-                if !(0.0..=FORGET_AFTER_S).contains(&dt) {
-                    sm.x = Vector4::new(f.xy[0], 0.0, f.xy[1], 0.0);
-                } else if dt > 0.0 {
+                if dt < 0.0 {
+                    return Err(EstimateError::TimeOrder {
+                        time: epoch.time,
+                        previous: sm.last,
+                    });
+                }
+                if dt > 0.0 {
                     smooth(sm, dt, self.cfg.static_cmm.smoother_sigma_a2_m2s4, f.xy, &r);
                 }
                 sm.last = epoch.time;
@@ -418,5 +430,57 @@ mod tests {
             }
         }
         assert_eq!(checked, 4 * 30);
+    }
+
+    /// A vehicle whose logs stop for longer than `FORGET_AFTER_S` comes back as a new one:
+    /// its estimates from then on are those of a run in which it was never seen before. The
+    /// smoother must start from its fix with the initial velocity uncertainty; keeping the
+    /// covariance it had converged to, with the velocity set to zero, left a vehicle at speed
+    /// lagging behind its fixes for seconds.
+    #[test]
+    fn a_vehicle_back_after_a_gap_restarts_as_a_new_one() {
+        let s = generate(&ScenarioParams {
+            epochs: 200,
+            speed_mps: 15.0,
+            ..Default::default()
+        });
+        let id = s.epochs[0].vehicles[0].id.clone();
+        let (gap, back) = (50, 120);
+        let mut with_gap = s.clone();
+        let mut unseen = s.clone();
+        for (k, (a, b)) in (with_gap.epochs.iter_mut())
+            .zip(unseen.epochs.iter_mut())
+            .enumerate()
+        {
+            if (gap..back).contains(&k) {
+                a.vehicles.retain(|v| v.id != id);
+            }
+            if k < back {
+                b.vehicles.retain(|v| v.id != id);
+            }
+        }
+        let t_back = s.epochs[back].time;
+        assert!(t_back.diff_s(&s.epochs[gap - 1].time) > super::FORGET_AFTER_S);
+        let mut cfg = EstimatorConfig::default();
+        cfg.map.ground_height_m = s.ground_height_m.into();
+        let after = |sc| {
+            let est = run_method(sc, "smoothed_static", &cfg).unwrap();
+            (est.into_iter())
+                .filter(|x| x.time.diff_s(&t_back) >= 0.0)
+                .collect::<Vec<_>>()
+        };
+        let (a, b) = (after(&with_gap), after(&unseen));
+        assert_eq!(a.len(), 4 * (200 - back));
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(&b) {
+            assert!(
+                x == y,
+                "{} at {:?}: velocity {:?} after the gap, {:?} when first seen",
+                x.vehicle,
+                x.time,
+                x.vel_mps,
+                y.vel_mps
+            );
+        }
     }
 }
