@@ -250,7 +250,8 @@ pub(crate) fn fix(
 pub struct Spp {
     ctx: Context,
     cfg: EstimatorConfig,
-    last: BTreeMap<String, [f64; 2]>,
+    /// Per vehicle: its last fix, the next fix's starting point, and when it was.
+    last: BTreeMap<String, ([f64; 2], GpsTime)>,
 }
 
 impl Spp {
@@ -266,11 +267,16 @@ impl Spp {
 
 impl Estimator for Spp {
     fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
+        // A vehicle not seen for FORGET_AFTER_S starts from the map again, as in the other
+        // methods, so the memory follows the vehicles on the road.
+        let now = epoch.time;
+        (self.last).retain(|_, (_, t)| now.diff_s(t) <= FORGET_AFTER_S);
         for ve in &epoch.vehicles {
-            let Ok(f) = fix(&self.ctx, &self.cfg, ve, self.last.get(&ve.id).copied()) else {
+            let start = self.last.get(&ve.id).map(|(xy, _)| *xy);
+            let Ok(f) = fix(&self.ctx, &self.cfg, ve, start) else {
                 continue;
             };
-            self.last.insert(ve.id.clone(), f.xy);
+            self.last.insert(ve.id.clone(), (f.xy, now));
             let s2 = self.cfg.measurement.sigma_z2_m2;
             let c = f.cofactor * s2;
             let e = VehicleEstimate {
