@@ -713,10 +713,9 @@ fn truth_dir(dir: &Path) -> PathBuf {
 #[derive(Debug, Clone)]
 pub struct TruthIndex {
     dir: PathBuf,
-    /// Per vehicle: its blocks of consecutive rows, (byte offset, line number).
-    blocks: std::collections::BTreeMap<String, Vec<(u64, usize)>>,
-    /// Per vehicle: the time of its latest sample.
-    last: std::collections::HashMap<String, GpsTime>,
+    /// Per vehicle: its blocks of consecutive rows, (byte offset, line number), and the time
+    /// of its latest sample.
+    vehicles: std::collections::BTreeMap<String, (Vec<(u64, usize)>, GpsTime)>,
 }
 
 impl TruthIndex {
@@ -724,30 +723,32 @@ impl TruthIndex {
     /// `truth/`) once, checking every row, and calls `f` with every sample in file order.
     pub fn build(dir: &Path, mut f: impl FnMut(&TruthSample)) -> Result<TruthIndex, TruthError> {
         let dir = truth_dir(dir);
-        let mut blocks: std::collections::BTreeMap<String, Vec<(u64, usize)>> = Default::default();
+        let mut vehicles: std::collections::BTreeMap<String, (Vec<(u64, usize)>, GpsTime)> =
+            Default::default();
         let mut r = RowReader::open(&dir.join(VEHICLES_CSV), VEHICLES_HEADER, None)?;
-        let mut latest: std::collections::HashMap<String, GpsTime> = Default::default();
         let mut last: Option<String> = None;
         while let Some((row, offset)) = r.next_row()? {
             let s = vehicle_sample(&row)?;
-            if last.as_deref() != Some(s.vehicle.as_str()) {
-                (blocks.entry(s.vehicle.clone()).or_default()).push((offset, row.line));
-                last = Some(s.vehicle.clone());
-            }
-            match latest.get_mut(&s.vehicle) {
-                Some(t) if s.time.diff_s(t) > 0.0 => *t = s.time,
-                Some(_) => {}
-                None => {
-                    latest.insert(s.vehicle.clone(), s.time);
+            let new_block = last.as_deref() != Some(s.vehicle.as_str());
+            match vehicles.get_mut(&s.vehicle) {
+                Some((blocks, latest)) => {
+                    if new_block {
+                        blocks.push((offset, row.line));
+                    }
+                    if s.time.diff_s(latest) > 0.0 {
+                        *latest = s.time;
+                    }
                 }
+                None => {
+                    vehicles.insert(s.vehicle.clone(), (vec![(offset, row.line)], s.time));
+                }
+            }
+            if new_block {
+                last = Some(s.vehicle.clone());
             }
             f(&s);
         }
-        Ok(TruthIndex {
-            dir,
-            blocks,
-            last: latest,
-        })
+        Ok(TruthIndex { dir, vehicles })
     }
 
     /// The truth directory.
@@ -757,7 +758,7 @@ impl TruthIndex {
 
     /// The vehicles with samples, sorted.
     pub fn vehicles(&self) -> impl Iterator<Item = &str> {
-        self.blocks.keys().map(String::as_str)
+        self.vehicles.keys().map(String::as_str)
     }
 
     /// One vehicle's samples in file order (time order, as [`write_truth`] writes them; a
@@ -767,7 +768,9 @@ impl TruthIndex {
         VehicleTruth {
             path: self.dir.join(VEHICLES_CSV),
             vehicle: vehicle.to_string(),
-            blocks: self.blocks.get(vehicle).cloned().unwrap_or_default().into(),
+            blocks: (self.vehicles.get(vehicle))
+                .map(|(b, _)| b.iter().copied().collect())
+                .unwrap_or_default(),
             reader: None,
             last: None,
         }
@@ -775,7 +778,7 @@ impl TruthIndex {
 
     /// The time of the latest sample of `vehicle` (`None`: no sample).
     pub fn last_time(&self, vehicle: &str) -> Option<GpsTime> {
-        self.last.get(vehicle).copied()
+        self.vehicles.get(vehicle).map(|(_, t)| *t)
     }
 
     /// The common biases of `common_bias.csv`, in file order (time order, as [`write_truth`]

@@ -51,8 +51,10 @@ fn is_obs_name(name: &str) -> bool {
 pub struct ObsFile {
     /// The file.
     pub path: PathBuf,
-    /// Its header.
-    pub header: ObsHeader,
+    /// Its header's MARKER NAME: the vehicle id.
+    pub marker_name: String,
+    /// Whether its header lists GPS observation codes.
+    pub gps_obs_types: bool,
     /// Time of its first and its last epoch (`None`: no epoch).
     pub span: Option<(GpsTime, GpsTime)>,
     /// Its epochs.
@@ -193,16 +195,18 @@ impl RunLogs {
             input_err(dir, "no nav.rnx: expected the run's RINEX navigation file")
         })?;
         let nav = read_nav(&nav_file).map_err(|e| input_err(&nav_file, e.to_string()))?;
-        let scanned: Vec<(ObsFile, CoverageCounter)> = files
+        // Each file's coverage is added as soon as it is counted (the counts commute): a run
+        // of thousands of vehicles holds one counter, not one per file.
+        let coverage = std::sync::Mutex::new(CoverageCounter::default());
+        let obs: Vec<ObsFile> = files
             .par_iter()
-            .map(|p| scan_obs(p, &nav).map_err(|e| input_err(p, e.to_string())))
-            .collect::<Result<_, _>>()?;
-        let mut coverage = CoverageCounter::default();
-        let mut obs = Vec::with_capacity(scanned.len());
-        for (f, c) in scanned {
-            coverage.merge(c);
-            obs.push(f);
-        }
+            .map(|p| {
+                let (f, c) = scan_obs(p, &nav).map_err(|e| input_err(p, e.to_string()))?;
+                coverage.lock().expect("no scan panics").merge(c);
+                Ok(f)
+            })
+            .collect::<Result<_, PipelineError>>()?;
+        let coverage = coverage.into_inner().expect("no scan panics");
         let truth_dir = dir.join("truth");
         let mut truth_lanes = LaneCounts::default();
         let truth = if truth_dir.is_dir() {
@@ -250,7 +254,7 @@ impl RunLogs {
             return Ok(());
         };
         let has_obs = |s: System| match s {
-            System::Gps => (self.obs.iter()).any(|f| !f.header.gps_obs_types.is_empty()),
+            System::Gps => (self.obs.iter()).any(|f| f.gps_obs_types),
             System::Galileo => self.obs.iter().any(|f| f.galileo),
         };
         for s in asked.iter() {
@@ -281,7 +285,7 @@ impl RunLogs {
             .map(|f| {
                 let first = f.span.map(|s| s.0);
                 (
-                    f.header.marker_name.clone(),
+                    f.marker_name.clone(),
                     first,
                     ObsStream::new(&f.path, self.systems),
                 )
@@ -314,7 +318,11 @@ impl RunLogs {
                 }
             }
             out.push(ObsLog {
-                header: f.header.clone(),
+                // Of the header, the marker name (the epochs are what the height needs).
+                header: ObsHeader {
+                    marker_name: f.marker_name.clone(),
+                    ..Default::default()
+                },
                 epochs,
                 zero_pseudoranges: 0,
             });
@@ -341,7 +349,8 @@ fn scan_obs(path: &Path, nav: &NavData) -> Result<(ObsFile, CoverageCounter), Ri
     let mut r = open_obs(path)?;
     let mut f = ObsFile {
         path: path.to_path_buf(),
-        header: r.header().clone(),
+        marker_name: r.header().marker_name.clone(),
+        gps_obs_types: !r.header().gps_obs_types.is_empty(),
         span: None,
         epochs: 0,
         galileo: false,

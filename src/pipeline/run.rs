@@ -158,7 +158,7 @@ pub fn run_loaded(
     // when the last one ends).
     let mut open_files: HashMap<&str, usize> = HashMap::new();
     for f in &logs.obs {
-        *open_files.entry(f.header.marker_name.as_str()).or_default() += 1;
+        *open_files.entry(f.marker_name.as_str()).or_default() += 1;
     }
     let mut step = Collector {
         wants_diagnostics: outputs.has(crate::output::OutputKind::Diagnostics),
@@ -206,7 +206,7 @@ pub fn run_loaded(
             .map_err(out_err)?;
         writer.diagnostics(&step.diagnostics).map_err(out_err)?;
         for i in epochs.take_finished() {
-            let id = logs.obs[i].header.marker_name.as_str();
+            let id = logs.obs[i].marker_name.as_str();
             let left = open_files.get_mut(id).expect("every file counted");
             *left -= 1;
             if *left == 0 {
