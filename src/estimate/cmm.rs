@@ -18,7 +18,7 @@
 #![allow(clippy::needless_range_loop)]
 use super::config::EstimatorConfig;
 use super::resample::{normalise_log_weights, stream, Stream};
-use super::single::{finite_estimate, fix, lane_of, mask_rad, FORGET_AFTER_S};
+use super::single::{finite_estimate, fix, lane_of, mask_rad, FixStarts, FORGET_AFTER_S};
 use super::{
     CommonBiasEstimate, Context, Diagnostics, EstimateError, Estimator, GroupEpoch, Sink,
     VehicleEstimate,
@@ -152,8 +152,7 @@ pub struct StaticCmm {
     ctx: Context,
     cfg: EstimatorConfig,
     smoothed: bool,
-    /// Per vehicle: its last fix, the next fix's starting point, and when it was.
-    last_fix: BTreeMap<String, ([f64; 2], GpsTime)>,
+    starts: FixStarts,
     smoothers: BTreeMap<String, Smoother>,
     epoch_index: u64,
 }
@@ -165,7 +164,7 @@ impl StaticCmm {
             ctx,
             cfg,
             smoothed,
-            last_fix: BTreeMap::new(),
+            starts: FixStarts::default(),
             smoothers: BTreeMap::new(),
             epoch_index: 0,
         }
@@ -175,17 +174,15 @@ impl StaticCmm {
 impl Estimator for StaticCmm {
     fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
         // A vehicle not seen for FORGET_AFTER_S starts afresh, as a new one (the same rule as
-        // `ekf`'s tracks): its smoother and the starting point of its fix go, so the memory
-        // follows the vehicles on the road, not those of the run.
+        // `ekf`'s tracks): its smoother and the starting point of its fix go.
         let now = epoch.time;
         (self.smoothers).retain(|_, sm| now.diff_s(&sm.last) <= FORGET_AFTER_S);
-        (self.last_fix).retain(|_, (_, t)| now.diff_s(t) <= FORGET_AFTER_S);
+        self.starts.forget_before(&now);
         let s2 = self.cfg.measurement.sigma_z2_m2;
         let mut fixes = Vec::new();
         for ve in &epoch.vehicles {
-            let start = self.last_fix.get(&ve.id).map(|(xy, _)| *xy);
-            if let Ok(f) = fix(&self.ctx, &self.cfg, ve, start) {
-                self.last_fix.insert(ve.id.clone(), (f.xy, now));
+            if let Ok(f) = fix(&self.ctx, &self.cfg, ve, self.starts.start(&ve.id)) {
+                self.starts.record(&ve.id, f.xy, now);
                 fixes.push((ve, f));
             }
         }

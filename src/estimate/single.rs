@@ -13,6 +13,29 @@ use std::collections::BTreeMap;
 /// A vehicle not seen for this long is forgotten and re-initialised when it returns (s).
 pub(crate) const FORGET_AFTER_S: f64 = 5.0;
 
+/// Per vehicle, its last fix and when it was: the starting point of its next fix. A vehicle
+/// not seen for [`FORGET_AFTER_S`] starts from the map again, so the memory follows the
+/// vehicles on the road, not those of the run.
+#[derive(Debug, Default)]
+pub(crate) struct FixStarts(BTreeMap<String, ([f64; 2], GpsTime)>);
+
+impl FixStarts {
+    /// Forgets the vehicles not seen for [`FORGET_AFTER_S`] before `now`.
+    pub(crate) fn forget_before(&mut self, now: &GpsTime) {
+        (self.0).retain(|_, (_, t)| now.diff_s(t) <= FORGET_AFTER_S);
+    }
+
+    /// Where the next fix of `vehicle` starts (`None`: from the map).
+    pub(crate) fn start(&self, vehicle: &str) -> Option<[f64; 2]> {
+        self.0.get(vehicle).map(|(xy, _)| *xy)
+    }
+
+    /// Records the fix `xy` of `vehicle` at `time`.
+    pub(crate) fn record(&mut self, vehicle: &str, xy: [f64; 2], time: GpsTime) {
+        self.0.insert(vehicle.to_string(), (xy, time));
+    }
+}
+
 pub(crate) fn process_noise(cfg: &EstimatorConfig) -> ProcessNoise {
     ProcessNoise {
         sigma_ax2_m2s4: cfg.motion.sigma_ax2_m2s4,
@@ -250,8 +273,7 @@ pub(crate) fn fix(
 pub struct Spp {
     ctx: Context,
     cfg: EstimatorConfig,
-    /// Per vehicle: its last fix, the next fix's starting point, and when it was.
-    last: BTreeMap<String, ([f64; 2], GpsTime)>,
+    starts: FixStarts,
 }
 
 impl Spp {
@@ -260,23 +282,19 @@ impl Spp {
         Spp {
             ctx,
             cfg,
-            last: BTreeMap::new(),
+            starts: FixStarts::default(),
         }
     }
 }
 
 impl Estimator for Spp {
     fn step(&mut self, epoch: &GroupEpoch, sink: &mut dyn Sink) -> Result<(), EstimateError> {
-        // A vehicle not seen for FORGET_AFTER_S starts from the map again, as in the other
-        // methods, so the memory follows the vehicles on the road.
-        let now = epoch.time;
-        (self.last).retain(|_, (_, t)| now.diff_s(t) <= FORGET_AFTER_S);
+        self.starts.forget_before(&epoch.time);
         for ve in &epoch.vehicles {
-            let start = self.last.get(&ve.id).map(|(xy, _)| *xy);
-            let Ok(f) = fix(&self.ctx, &self.cfg, ve, start) else {
+            let Ok(f) = fix(&self.ctx, &self.cfg, ve, self.starts.start(&ve.id)) else {
                 continue;
             };
-            self.last.insert(ve.id.clone(), (f.xy, now));
+            self.starts.record(&ve.id, f.xy, epoch.time);
             let s2 = self.cfg.measurement.sigma_z2_m2;
             let c = f.cofactor * s2;
             let e = VehicleEstimate {

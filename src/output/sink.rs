@@ -398,15 +398,16 @@ impl<'a> ResultsWriter<'a> {
         mut sinks: Vec<Box<dyn Sink + 'a>>,
     ) -> Self {
         let mut per_vehicle = false;
-        // One view of the map for both kinds of per-vehicle trajectory files.
-        let shared = (outputs.has(OutputKind::Mcap) || outputs.has(OutputKind::Tum))
-            .then(|| OutputMap::new(map));
-        if let (true, Some(m)) = (outputs.has(OutputKind::Mcap), &shared) {
-            sinks.push(Box::new(McapSink::new(dir, m, proj, truth)));
-            per_vehicle = true;
-        }
-        if let (true, Some(m)) = (outputs.has(OutputKind::Tum), &shared) {
-            sinks.push(Box::new(TumSink::new(dir, m, truth)));
+        let (mcap, tum) = (outputs.has(OutputKind::Mcap), outputs.has(OutputKind::Tum));
+        if mcap || tum {
+            // One view of the map for both kinds of per-vehicle trajectory files.
+            let m = OutputMap::new(map);
+            if mcap {
+                sinks.push(Box::new(McapSink::new(dir, &m, proj, truth)));
+            }
+            if tum {
+                sinks.push(Box::new(TumSink::new(dir, &m, truth)));
+            }
             per_vehicle = true;
         }
         if outputs.has(OutputKind::Diagnostics) {
